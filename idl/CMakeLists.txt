@@ -1,0 +1,1 @@
+# DDS contract (filled in below).

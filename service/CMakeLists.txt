@@ -1,0 +1,1 @@
+# The advisory service and the tools around it.
