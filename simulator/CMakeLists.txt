@@ -21,6 +21,7 @@ target_link_libraries(atm_sim
 # World: units, atmosphere, geodesy, categories, trajectories.
 target_sources(atm_sim PRIVATE
   src/units.cpp
+  src/isa.cpp
   src/geodesy.cpp
   src/category.cpp
   src/trajectory.cpp)
