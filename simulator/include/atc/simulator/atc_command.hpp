@@ -1,0 +1,55 @@
+// ATC commands of the reference paper (Table 1) plus resume own navigation, and their effect.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "atc/simulator/flight_intent.hpp"
+#include "atc/simulator/performance.hpp"
+
+namespace atc::simulator {
+
+enum class CommandKind {
+  kNone,
+  kClimb,        ///< change = + metres from the cleared level
+  kDescend,      ///< change = - metres from the cleared level
+  kSpeedUp,      ///< change = + m/s of the CAS target
+  kSlowDown,     ///< change = - m/s of the CAS target
+  kDirectTo,     ///< skip the active waypoint, fly direct to the one after it
+  kOffsetLeft,   ///< change = - metres: parallel offset left of the route
+  kOffsetRight,  ///< change = + metres: parallel offset right of the route
+  kResume,       ///< resume own navigation: route, filed level, own speed schedule
+};
+
+/// One instruction, in SI: metres for levels and offsets, m/s of CAS for speeds.
+struct AtcCommand {
+  CommandKind kind = CommandKind::kNone;
+  double change = 0.0;
+};
+
+std::string_view to_string(CommandKind kind);
+
+/// The airspace band commands may lead into (PAPER_NOTES: 6000..12000 m).
+struct LevelBand {
+  double min_m = 6000.0;
+  double max_m = 12000.0;
+};
+
+/// Applies `command` to `intent` for an aircraft in `state`: returns the new intent, or the
+/// reason the command is refused (outside the type's envelope or the level band, no waypoint
+/// to go direct to, a sign that disagrees with the kind).
+struct CommandOutcome {
+  std::optional<FlightIntent> intent;
+  std::string refusal;  ///< empty when accepted
+  bool accepted() const { return intent.has_value(); }
+};
+CommandOutcome apply_command(const AtcCommand& command, const FlightIntent& intent,
+                             const AircraftState& state, const AircraftPerformance& perf,
+                             LevelBand band = {});
+
+/// The CAS the aircraft is targeting now (its cleared CAS or its schedule at this altitude).
+double current_cas_target_mps(const FlightIntent& intent, const AircraftPerformance& perf,
+                              double alt_m);
+
+}  // namespace atc::simulator

@@ -1,0 +1,77 @@
+// One aircraft flown by the point-mass model, integrated by SUNDIALS CVODE, with guidance events.
+#pragma once
+
+#include <memory>
+#include <optional>
+
+#include "atc/simulator/atc_command.hpp"
+#include "atc/simulator/flight_intent.hpp"
+#include "atc/simulator/guidance.hpp"
+#include "atc/simulator/performance.hpp"
+
+namespace atc::simulator {
+
+/// Fixed controls instead of guidance: for flight-test manoeuvres and closed-form checks.
+struct OpenLoopControls {
+  double bank_rad = 0.0;
+  double vs_mps = 0.0;
+  double accel_mps2 = 0.0;
+};
+
+/// Integrator tolerances (CVODE Adams-Moulton, fixed-point iteration, no Jacobian).
+struct IntegratorTolerances {
+  double relative = 1e-6;
+  double position_rad = 1e-8;  ///< ~6 cm
+  double altitude_m = 1e-3;
+  double tas_mps = 1e-4;
+  double heading_rad = 1e-6;
+  double mass_kg = 1e-2;
+  double max_step_s = 30.0;
+};
+
+enum class IntegrationStatus { kOk, kFailed };
+
+/// An aircraft in flight. Waypoint passage (fly-by) and level-off are CVODE root events; a
+/// command or event re-initialises the integrator at that instant. Not thread-safe: use one
+/// instance per thread (reset() re-uses the CVODE memory).
+class FlightIntegrator {
+ public:
+  explicit FlightIntegrator(const AircraftPerformance& perf, PerformanceScaling scaling = {},
+                            IntegratorTolerances tolerances = {});
+  ~FlightIntegrator();
+  FlightIntegrator(FlightIntegrator&&) noexcept;
+  FlightIntegrator& operator=(FlightIntegrator&&) noexcept;
+  FlightIntegrator(const FlightIntegrator&) = delete;
+  FlightIntegrator& operator=(const FlightIntegrator&) = delete;
+
+  /// Starts from `state` at time t_s flying `intent` (the route must have >= 2 points).
+  void reset(double t_s, const AircraftState& state, const FlightIntent& intent);
+  /// Re-targets the same integrator at another type (prediction re-uses one per thread).
+  void set_performance(const AircraftPerformance& perf, PerformanceScaling scaling = {});
+  /// Flies fixed controls (nullopt: back to guidance) from now on.
+  void set_open_loop(std::optional<OpenLoopControls> controls);
+  /// Applies an ATC command now; a refused command leaves the intent unchanged.
+  CommandOutcome apply(const AtcCommand& command, LevelBand band = {});
+  /// Replaces the intent now (a flight plan update, a clearance taken over from elsewhere).
+  void set_intent(const FlightIntent& intent);
+
+  /// Integrates forward to t_s (>= t_s()); state() is then the state at exactly t_s.
+  [[nodiscard]] IntegrationStatus advance_to(double t_s) noexcept;
+
+  double t_s() const;
+  AircraftState state() const;
+  const FlightIntent& intent() const;
+  VerticalMode vertical_mode() const;
+  /// The controls in effect now and the vertical speed they give, for reporting tracks.
+  Controls controls() const;
+  const AircraftPerformance& performance() const;
+  /// Root events handled since reset (waypoint passages and level-offs), for tests.
+  int waypoint_events() const;
+  int level_off_events() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace atc::simulator

@@ -1,0 +1,74 @@
+// FMS guidance: route following with fly-by turns and offsets, level changes, speed holds.
+#pragma once
+
+#include <array>
+
+#include "atc/simulator/flight_intent.hpp"
+#include "atc/simulator/isa.hpp"
+#include "atc/simulator/performance.hpp"
+
+namespace atc::simulator {
+
+/// Guidance constants (documented in docs/flight_model.md).
+struct GuidanceLimits {
+  double bank_max_rad = 25.0 * 0.017453292519943295;  ///< nominal en-route bank (30 deg hard cap)
+  double intercept_max_rad = 30.0 * 0.017453292519943295;  ///< offset joins / route rejoins
+  double heading_time_constant_s = 5.0;
+  double track_lookahead_m = 4000.0;  ///< cross-track error -> intercept angle
+  double speed_time_constant_s = 20.0;
+  double accel_max_mps2 = 0.5;
+  double level_hold_time_constant_s = 10.0;
+};
+inline constexpr GuidanceLimits kGuidanceLimits{};
+
+/// The great-circle leg being flown, precomputed as unit vectors on the sphere.
+struct LegGeometry {
+  std::array<double, 3> to{};      ///< unit vector of the TO point
+  std::array<double, 3> normal{};  ///< unit normal of the leg's great circle (left of travel)
+  double turn_anticipation_m = 0.0;  ///< fly-by: switch legs this far before the TO point
+  bool has_next_leg = false;
+};
+
+enum class VerticalMode { kLevel, kClimb, kDescend };
+
+/// The control inputs of the point-mass model at one instant.
+struct Controls {
+  double bank_rad = 0.0;
+  double vs_mps = 0.0;
+  double accel_mps2 = 0.0;  ///< dTAS/dt
+  SpeedHold speed_hold = SpeedHold::kCas;
+};
+
+/// Builds the active leg of `intent` for an aircraft at `state` (turn anticipation from its TAS).
+LegGeometry make_leg(const FlightIntent& intent, const AircraftState& state,
+                     const GuidanceLimits& limits = kGuidanceLimits);
+
+/// Signed cross-track (+ right) and along-track distance still to go to the TO point, metres.
+struct LegPosition {
+  double cross_track_m;
+  double to_go_m;
+  double course_rad;  ///< the leg's true course at the aircraft's abeam point
+};
+LegPosition leg_position(const LegGeometry& leg, double lat_rad, double lon_rad);
+
+/// The vertical mode that brings the aircraft from alt_m to its cleared level.
+VerticalMode vertical_mode_for(double alt_m, double cleared_alt_m);
+
+/// Target TAS at altitude h for the intent's speed (cleared CAS, or the schedule: climb CAS below
+/// the crossover altitude, cruise Mach above), its derivative with altitude and which is held.
+struct SpeedTarget {
+  double tas_mps;
+  double dtas_dh_per_s;  ///< d(TAS)/dh, 1/s
+  SpeedHold hold;
+  double mach;
+};
+SpeedTarget speed_target(const FlightIntent& intent, const AircraftPerformance& perf,
+                         const PerformanceScaling& scaling, double alt_m);
+
+/// Closed-loop guidance: the controls for the aircraft at `state` flying `intent`.
+Controls guidance_controls(const AircraftState& state, double heading_rad, const FlightIntent& intent,
+                           const LegGeometry& leg, VerticalMode mode, const AircraftPerformance& perf,
+                           const PerformanceScaling& scaling,
+                           const GuidanceLimits& limits = kGuidanceLimits);
+
+}  // namespace atc::simulator

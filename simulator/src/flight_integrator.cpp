@@ -1,0 +1,243 @@
+// CVODE integration of the point-mass model with guidance, root events and re-initialisation.
+#include "atc/simulator/flight_integrator.hpp"
+
+#include <cvode/cvode.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "atc/simulator/point_mass_model.hpp"
+#include "atc/simulator/units.hpp"
+
+namespace atc::simulator {
+namespace {
+
+// State vector: latitude and longitude offsets from the reset point (rad) so that the relative
+// tolerance acts on the distance flown, altitude, TAS, heading (rad, continuous), mass.
+enum Index : sunindextype { kDLat = 0, kDLon, kAlt, kTas, kHeading, kMass, kStates };
+
+void check(int flag, const char* what) {
+  if (flag < 0) {
+    std::fprintf(stderr, "atm_sim: CVODE %s failed with flag %d\n", what, flag);
+    std::abort();
+  }
+}
+
+}  // namespace
+
+struct FlightIntegrator::Impl {
+  const AircraftPerformance* perf;
+  PerformanceScaling scaling;
+  IntegratorTolerances tol;
+  SUNContext ctx = nullptr;
+  void* cvode = nullptr;
+  N_Vector y = nullptr;
+  N_Vector abstol = nullptr;
+  SUNNonlinearSolver nls = nullptr;
+  bool initialised = false;
+
+  double t = 0.0;
+  double lat0_rad = 0.0, lon0_rad = 0.0;
+  FlightIntent intent;
+  LegGeometry leg;
+  VerticalMode mode = VerticalMode::kLevel;
+  std::optional<OpenLoopControls> open_loop;
+  int waypoint_events = 0;
+  int level_off_events = 0;
+
+  Impl(const AircraftPerformance& p, PerformanceScaling s, IntegratorTolerances tl)
+      : perf(&p), scaling(s), tol(tl) {
+    check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
+    y = N_VNew_Serial(kStates, ctx);
+    abstol = N_VNew_Serial(kStates, ctx);
+    double* a = N_VGetArrayPointer(abstol);
+    a[kDLat] = tol.position_rad;
+    a[kDLon] = tol.position_rad;
+    a[kAlt] = tol.altitude_m;
+    a[kTas] = tol.tas_mps;
+    a[kHeading] = tol.heading_rad;
+    a[kMass] = tol.mass_kg;
+    N_VConst(0.0, y);
+    cvode = CVodeCreate(CV_ADAMS, ctx);
+    if (cvode == nullptr) check(-1, "CVodeCreate");
+  }
+
+  ~Impl() {
+    if (cvode != nullptr) CVodeFree(&cvode);
+    if (nls != nullptr) SUNNonlinSolFree(nls);
+    if (y != nullptr) N_VDestroy(y);
+    if (abstol != nullptr) N_VDestroy(abstol);
+    if (ctx != nullptr) SUNContext_Free(&ctx);
+  }
+
+  AircraftState state_from(const double* v) const {
+    return {{rad_to_deg(lat0_rad + v[kDLat]), wrap_180(rad_to_deg(lon0_rad + v[kDLon]))},
+            v[kAlt], v[kTas], wrap_360(rad_to_deg(v[kHeading])), v[kMass]};
+  }
+
+  Controls controls_at(const double* v) const {
+    if (open_loop) {
+      return {open_loop->bank_rad, open_loop->vs_mps, open_loop->accel_mps2, SpeedHold::kCas};
+    }
+    return guidance_controls(state_from(v), v[kHeading], intent, leg, mode, *perf, scaling);
+  }
+
+  static int rhs(sunrealtype, N_Vector yv, N_Vector ydot, void* user) {
+    const auto* self = static_cast<const Impl*>(user);
+    const double* v = N_VGetArrayPointer(yv);
+    double* d = N_VGetArrayPointer(ydot);
+    const Controls c = self->controls_at(v);
+    const StateRates r = point_mass_rates(self->lat0_rad + v[kDLat], v[kAlt], v[kTas], v[kHeading],
+                                          v[kMass], c, *self->perf);
+    d[kDLat] = r.lat_rad_s;
+    d[kDLon] = r.lon_rad_s;
+    d[kAlt] = r.h_mps;
+    d[kTas] = r.tas_mps2;
+    d[kHeading] = r.heading_rad_s;
+    d[kMass] = r.mass_kgps;
+    return 0;
+  }
+
+  // g[0]: distance to go minus the fly-by anticipation (leg switch); g[1]: level-off.
+  static int roots(sunrealtype, N_Vector yv, sunrealtype* g, void* user) {
+    const auto* self = static_cast<const Impl*>(user);
+    const double* v = N_VGetArrayPointer(yv);
+    g[0] = 1.0;
+    g[1] = 1.0;
+    if (self->open_loop) return 0;
+    if (self->leg.has_next_leg) {
+      const LegPosition pos = leg_position(self->leg, self->lat0_rad + v[kDLat], self->lon0_rad + v[kDLon]);
+      g[0] = pos.to_go_m - self->leg.turn_anticipation_m;
+    }
+    if (self->mode != VerticalMode::kLevel) g[1] = v[kAlt] - self->intent.cleared_alt_m;
+    return 0;
+  }
+
+  void restart() {
+    if (!initialised) {
+      check(CVodeInit(cvode, rhs, t, y), "CVodeInit");
+      check(CVodeSVtolerances(cvode, tol.relative, abstol), "CVodeSVtolerances");
+      nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
+      check(CVodeSetNonlinearSolver(cvode, nls), "CVodeSetNonlinearSolver");
+      check(CVodeSetUserData(cvode, this), "CVodeSetUserData");
+      check(CVodeRootInit(cvode, 2, roots), "CVodeRootInit");
+      check(CVodeSetMaxNumSteps(cvode, 20000), "CVodeSetMaxNumSteps");
+      check(CVodeSetMaxStep(cvode, tol.max_step_s), "CVodeSetMaxStep");
+      check(CVodeSetNoInactiveRootWarn(cvode), "CVodeSetNoInactiveRootWarn");
+      initialised = true;
+    } else {
+      check(CVodeReInit(cvode, t, y), "CVodeReInit");
+    }
+  }
+
+  // Re-bases the position offsets on the current point (keeps them small) and restarts.
+  void rebase_and_restart() {
+    double* v = N_VGetArrayPointer(y);
+    lat0_rad += v[kDLat];
+    lon0_rad += v[kDLon];
+    v[kDLat] = 0.0;
+    v[kDLon] = 0.0;
+    restart();
+  }
+
+  void set_leg_and_mode() {
+    const double* v = N_VGetArrayPointer(y);
+    const AircraftState s = state_from(v);
+    leg = make_leg(intent, s);
+    mode = vertical_mode_for(s.alt_m, intent.cleared_alt_m);
+  }
+
+  void handle_roots() {
+    int found[2] = {0, 0};
+    check(CVodeGetRootInfo(cvode, found), "CVodeGetRootInfo");
+    double* v = N_VGetArrayPointer(y);
+    if (found[0] != 0 && leg.has_next_leg) {
+      ++waypoint_events;
+      intent.direct_from.reset();
+      ++intent.active_waypoint;
+      leg = make_leg(intent, state_from(v));
+    }
+    if (found[1] != 0 && mode != VerticalMode::kLevel) {
+      ++level_off_events;
+      v[kAlt] = intent.cleared_alt_m;
+      mode = VerticalMode::kLevel;
+    }
+    rebase_and_restart();
+  }
+};
+
+FlightIntegrator::FlightIntegrator(const AircraftPerformance& perf, PerformanceScaling scaling,
+                                   IntegratorTolerances tolerances)
+    : impl_(std::make_unique<Impl>(perf, scaling, tolerances)) {}
+FlightIntegrator::~FlightIntegrator() = default;
+FlightIntegrator::FlightIntegrator(FlightIntegrator&&) noexcept = default;
+FlightIntegrator& FlightIntegrator::operator=(FlightIntegrator&&) noexcept = default;
+
+void FlightIntegrator::reset(double t_s, const AircraftState& state, const FlightIntent& intent) {
+  Impl& m = *impl_;
+  m.t = t_s;
+  m.lat0_rad = deg_to_rad(state.position.lat_deg);
+  m.lon0_rad = deg_to_rad(state.position.lon_deg);
+  double* v = N_VGetArrayPointer(m.y);
+  v[kDLat] = 0.0;
+  v[kDLon] = 0.0;
+  v[kAlt] = state.alt_m;
+  v[kTas] = state.tas_mps;
+  v[kHeading] = deg_to_rad(state.heading_deg);
+  v[kMass] = state.mass_kg;
+  m.intent = intent;
+  m.open_loop.reset();
+  m.waypoint_events = 0;
+  m.level_off_events = 0;
+  m.set_leg_and_mode();
+  m.restart();
+}
+
+void FlightIntegrator::set_performance(const AircraftPerformance& perf, PerformanceScaling scaling) {
+  impl_->perf = &perf;
+  impl_->scaling = scaling;
+}
+
+void FlightIntegrator::set_open_loop(std::optional<OpenLoopControls> controls) {
+  impl_->open_loop = controls;
+  impl_->rebase_and_restart();
+}
+
+CommandOutcome FlightIntegrator::apply(const AtcCommand& command, LevelBand band) {
+  CommandOutcome outcome = apply_command(command, impl_->intent, state(), *impl_->perf, band);
+  if (outcome.accepted()) set_intent(*outcome.intent);
+  return outcome;
+}
+
+void FlightIntegrator::set_intent(const FlightIntent& intent) {
+  impl_->intent = intent;
+  impl_->set_leg_and_mode();
+  impl_->rebase_and_restart();
+}
+
+IntegrationStatus FlightIntegrator::advance_to(double t_s) noexcept {
+  Impl& m = *impl_;
+  while (m.t < t_s) {
+    sunrealtype t_reached = m.t;
+    const int flag = CVode(m.cvode, t_s, m.y, &t_reached, CV_NORMAL);
+    if (flag < 0) return IntegrationStatus::kFailed;
+    m.t = t_reached;
+    if (flag == CV_ROOT_RETURN) m.handle_roots();
+  }
+  return IntegrationStatus::kOk;
+}
+
+double FlightIntegrator::t_s() const { return impl_->t; }
+AircraftState FlightIntegrator::state() const { return impl_->state_from(N_VGetArrayPointer(impl_->y)); }
+const FlightIntent& FlightIntegrator::intent() const { return impl_->intent; }
+VerticalMode FlightIntegrator::vertical_mode() const { return impl_->mode; }
+Controls FlightIntegrator::controls() const { return impl_->controls_at(N_VGetArrayPointer(impl_->y)); }
+const AircraftPerformance& FlightIntegrator::performance() const { return *impl_->perf; }
+int FlightIntegrator::waypoint_events() const { return impl_->waypoint_events; }
+int FlightIntegrator::level_off_events() const { return impl_->level_off_events; }
+
+}  // namespace atc::simulator

@@ -1,0 +1,166 @@
+// FMS guidance laws: lateral path following, vertical level changes and speed holds.
+#include "atc/simulator/guidance.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "atc/simulator/units.hpp"
+
+namespace atc::simulator {
+namespace {
+
+using Vec3 = std::array<double, 3>;
+
+Vec3 unit_vector(LatLon p) {
+  const double lat = deg_to_rad(p.lat_deg), lon = deg_to_rad(p.lon_deg);
+  return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+}
+Vec3 cross(const Vec3& a, const Vec3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Vec3 normalized(const Vec3& a) {
+  const double n = std::sqrt(dot(a, a));
+  return {a[0] / n, a[1] / n, a[2] / n};
+}
+
+// Course (rad) of the great circle with unit normal `normal` at unit point `p`.
+double course_at(const Vec3& normal, const Vec3& p) {
+  const Vec3 t = cross(normal, p);
+  const double sin_lat = p[2], cos_lat = std::hypot(p[0], p[1]);
+  const double cos_lon = cos_lat > 0 ? p[0] / cos_lat : 1.0, sin_lon = cos_lat > 0 ? p[1] / cos_lat : 0.0;
+  const double east = -sin_lon * t[0] + cos_lon * t[1];
+  const double north = -sin_lat * cos_lon * t[0] - sin_lat * sin_lon * t[1] + cos_lat * t[2];
+  return std::atan2(east, north);
+}
+
+}  // namespace
+
+LegGeometry make_leg(const FlightIntent& intent, const AircraftState& state,
+                     const GuidanceLimits& limits) {
+  const std::size_t to = std::min(intent.active_waypoint, intent.route.size() - 1);
+  const LatLon from = intent.direct_from ? *intent.direct_from
+                      : to > 0           ? intent.route[to - 1].position
+                                         : state.position;
+  LegGeometry leg;
+  leg.to = unit_vector(intent.route[to].position);
+  Vec3 normal = cross(unit_vector(from), leg.to);
+  if (dot(normal, normal) < 1e-18) {
+    // Degenerate leg (from == to): fly the current heading's great circle through the TO point.
+    const double h = deg_to_rad(state.heading_deg);
+    const Vec3 p = leg.to;
+    const double cos_lat = std::hypot(p[0], p[1]);
+    const Vec3 east{-p[1] / cos_lat, p[0] / cos_lat, 0.0};
+    const Vec3 north{-p[2] * p[0] / cos_lat, -p[2] * p[1] / cos_lat, cos_lat};
+    const Vec3 dir{std::sin(h) * east[0] + std::cos(h) * north[0],
+                   std::sin(h) * east[1] + std::cos(h) * north[1],
+                   std::sin(h) * east[2] + std::cos(h) * north[2]};
+    normal = cross(p, dir);
+  }
+  leg.normal = normalized(normal);
+  leg.has_next_leg = to + 1 < intent.route.size();
+  if (leg.has_next_leg) {
+    const Vec3 next_normal = normalized(cross(leg.to, unit_vector(intent.route[to + 1].position)));
+    const double turn = std::abs(wrap_pi(course_at(next_normal, leg.to) - course_at(leg.normal, leg.to)));
+    const double radius = state.tas_mps * state.tas_mps / (kG0 * std::tan(limits.bank_max_rad));
+    leg.turn_anticipation_m = radius * std::tan(std::min(turn, deg_to_rad(120.0)) / 2.0);
+  }
+  return leg;
+}
+
+LegPosition leg_position(const LegGeometry& leg, double lat_rad, double lon_rad) {
+  const double cos_lat = std::cos(lat_rad);
+  const Vec3 p{cos_lat * std::cos(lon_rad), cos_lat * std::sin(lon_rad), std::sin(lat_rad)};
+  const double off_plane = std::clamp(dot(p, leg.normal), -1.0, 1.0);
+  const double to_go = std::atan2(dot(cross(p, leg.to), leg.normal), dot(p, leg.to));
+  return {-std::asin(off_plane) * kMeanEarthRadius, to_go * kMeanEarthRadius,
+          course_at(leg.normal, p)};
+}
+
+VerticalMode vertical_mode_for(double alt_m, double cleared_alt_m) {
+  constexpr double kLevelBand_m = 1.0;
+  if (cleared_alt_m > alt_m + kLevelBand_m) return VerticalMode::kClimb;
+  if (cleared_alt_m < alt_m - kLevelBand_m) return VerticalMode::kDescend;
+  return VerticalMode::kLevel;
+}
+
+namespace {
+struct HeldSpeed {
+  double tas_mps;
+  SpeedHold hold;
+  double mach;
+};
+HeldSpeed held_speed(const FlightIntent& intent, const AircraftPerformance& perf,
+                     const PerformanceScaling& scaling, double h) {
+  if (intent.cleared_cas_mps > 0.0) {
+    const double tas = cas_to_tas(intent.cleared_cas_mps, h);
+    return {tas, SpeedHold::kCas, tas_to_mach(tas, h)};
+  }
+  const double cas = perf.climb_cas_mps * scaling.speed;
+  const double mach = perf.cruise_mach * scaling.speed;
+  const double tas_cas = cas_to_tas(cas, h), tas_mach = mach_to_tas(mach, h);
+  return tas_mach < tas_cas ? HeldSpeed{tas_mach, SpeedHold::kMach, mach}
+                            : HeldSpeed{tas_cas, SpeedHold::kCas, tas_to_mach(tas_cas, h)};
+}
+}  // namespace
+
+SpeedTarget speed_target(const FlightIntent& intent, const AircraftPerformance& perf,
+                         const PerformanceScaling& scaling, double alt_m) {
+  const HeldSpeed here = held_speed(intent, perf, scaling, alt_m);
+  constexpr double kDh = 1.0;
+  const double up = held_speed(intent, perf, scaling, alt_m + kDh).tas_mps;
+  const double down = held_speed(intent, perf, scaling, alt_m - kDh).tas_mps;
+  return {here.tas_mps, (up - down) / (2.0 * kDh), here.hold, here.mach};
+}
+
+Controls guidance_controls(const AircraftState& state, double heading_rad, const FlightIntent& intent,
+                           const LegGeometry& leg, VerticalMode mode, const AircraftPerformance& perf,
+                           const PerformanceScaling& scaling, const GuidanceLimits& limits) {
+  Controls c;
+  const double v = state.tas_mps;
+  const double h = state.alt_m;
+  const double m = state.mass_kg;
+
+  // Lateral: steer onto the (offset) leg with at most the intercept angle, bank-limited.
+  const LegPosition pos = leg_position(leg, deg_to_rad(state.position.lat_deg),
+                                       deg_to_rad(state.position.lon_deg));
+  const double error_m = pos.cross_track_m - intent.offset_m;
+  const double intercept = std::clamp(std::atan(error_m / limits.track_lookahead_m),
+                                      -limits.intercept_max_rad, limits.intercept_max_rad);
+  const double heading_error = wrap_pi(pos.course_rad - intercept - heading_rad);
+  const double gain = v / (kG0 * limits.heading_time_constant_s);
+  c.bank_rad = std::clamp(std::atan(gain * heading_error), -limits.bank_max_rad, limits.bank_max_rad);
+
+  // Speed target first: the held speed decides which WRAP rate applies and the energy share.
+  const SpeedTarget target = speed_target(intent, perf, scaling, h);
+  c.speed_hold = target.hold;
+
+  // Vertical: the type's mean rate, capped by the excess thrust of the total-energy model.
+  if (mode == VerticalMode::kLevel) {
+    c.vs_mps = std::clamp((intent.cleared_alt_m - h) / limits.level_hold_time_constant_s, -1.0, 1.0);
+  } else if (mode == VerticalMode::kClimb) {
+    const double rate = (target.hold == SpeedHold::kMach ? perf.climb_rate_mach_mps
+                                                         : perf.climb_rate_cas_mps) *
+                        scaling.climb_rate;
+    const double drag = perf.drag_n(v, h, m, 0.0, c.bank_rad);
+    const double f = 1.0 / (1.0 + v / kG0 * target.dtas_dh_per_s);
+    const double tem_max = (perf.max_climb_thrust_n(h) - drag) * v / (m * kG0) * f;
+    c.vs_mps = std::max(0.0, std::min(rate, tem_max));
+  } else {
+    const double rate = (target.hold == SpeedHold::kMach ? perf.descent_rate_mach_mps
+                                                         : perf.descent_rate_cas_mps) *
+                        scaling.descent_rate;
+    c.vs_mps = -rate;
+  }
+
+  // Speed: follow the held speed's change with altitude, close the error, within thrust.
+  const double drag = perf.drag_n(v, h, m, std::asin(std::clamp(c.vs_mps / v, -1.0, 1.0)), c.bank_rad);
+  const double thrust_accel_max = (perf.max_climb_thrust_n(h) - drag) / m - kG0 * c.vs_mps / v;
+  const double wanted = target.dtas_dh_per_s * c.vs_mps +
+                        (target.tas_mps - v) / limits.speed_time_constant_s;
+  c.accel_mps2 = std::clamp(wanted, -limits.accel_max_mps2,
+                            std::max(0.0, std::min(limits.accel_max_mps2, thrust_accel_max)));
+  return c;
+}
+
+}  // namespace atc::simulator
