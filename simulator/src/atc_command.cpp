@@ -43,7 +43,7 @@ std::string_view to_string(CommandKind kind) {
 double current_cas_target_mps(const FlightIntent& intent, const AircraftPerformance& perf,
                               double alt_m) {
   if (intent.cleared_cas_mps > 0.0) return intent.cleared_cas_mps;
-  return tas_to_cas(speed_target(intent, perf, {}, alt_m).tas_mps, alt_m);
+  return tas_to_cas(target_tas_mps(intent, perf, alt_m), alt_m);
 }
 
 CommandOutcome apply_command(const AtcCommand& command, const FlightIntent& intent,

@@ -43,8 +43,7 @@ struct FlightIntegrator::Impl {
   double t = 0.0;
   double lat0_rad = 0.0, lon0_rad = 0.0;
   FlightIntent intent;
-  LegGeometry leg;
-  VerticalMode mode = VerticalMode::kLevel;
+  GuidancePlan plan;
   std::optional<OpenLoopControls> open_loop;
   int waypoint_events = 0;
   int level_off_events = 0;
@@ -83,7 +82,8 @@ struct FlightIntegrator::Impl {
     if (open_loop) {
       return {open_loop->bank_rad, open_loop->vs_mps, open_loop->accel_mps2, SpeedHold::kCas};
     }
-    return guidance_controls(state_from(v), v[kHeading], intent, leg, mode, *perf, scaling);
+    return guidance_controls(lat0_rad + v[kDLat], lon0_rad + v[kDLon], v[kAlt], v[kTas], v[kHeading],
+                             v[kMass], plan, *perf, scaling);
   }
 
   static int rhs(sunrealtype, N_Vector yv, N_Vector ydot, void* user) {
@@ -109,11 +109,12 @@ struct FlightIntegrator::Impl {
     g[0] = 1.0;
     g[1] = 1.0;
     if (self->open_loop) return 0;
-    if (self->leg.has_next_leg) {
-      const LegPosition pos = leg_position(self->leg, self->lat0_rad + v[kDLat], self->lon0_rad + v[kDLon]);
-      g[0] = pos.to_go_m - self->leg.turn_anticipation_m;
+    const LegGeometry& leg = self->plan.leg;
+    if (leg.has_next_leg) {
+      const LegPosition pos = leg_position(leg, self->lat0_rad + v[kDLat], self->lon0_rad + v[kDLon]);
+      g[0] = pos.to_go_m - leg.turn_anticipation_m;
     }
-    if (self->mode != VerticalMode::kLevel) g[1] = v[kAlt] - self->intent.cleared_alt_m;
+    if (self->plan.mode != VerticalMode::kLevel) g[1] = v[kAlt] - self->plan.cleared_alt_m;
     return 0;
   }
 
@@ -132,6 +133,7 @@ struct FlightIntegrator::Impl {
     } else {
       check(CVodeReInit(cvode, t, y), "CVodeReInit");
     }
+    check(CVodeSetInitStep(cvode, tol.initial_step_s), "CVodeSetInitStep");
   }
 
   // Re-bases the position offsets on the current point (keeps them small) and restarts.
@@ -144,27 +146,22 @@ struct FlightIntegrator::Impl {
     restart();
   }
 
-  void set_leg_and_mode() {
-    const double* v = N_VGetArrayPointer(y);
-    const AircraftState s = state_from(v);
-    leg = make_leg(intent, s);
-    mode = vertical_mode_for(s.alt_m, intent.cleared_alt_m);
-  }
+  void make_plan() { plan = make_guidance_plan(intent, state_from(N_VGetArrayPointer(y)), *perf, scaling); }
 
   void handle_roots() {
     int found[2] = {0, 0};
     check(CVodeGetRootInfo(cvode, found), "CVodeGetRootInfo");
     double* v = N_VGetArrayPointer(y);
-    if (found[0] != 0 && leg.has_next_leg) {
+    if (found[0] != 0 && plan.leg.has_next_leg) {
       ++waypoint_events;
       intent.direct_from.reset();
       ++intent.active_waypoint;
-      leg = make_leg(intent, state_from(v));
+      plan.leg = make_leg(intent, state_from(v));
     }
-    if (found[1] != 0 && mode != VerticalMode::kLevel) {
+    if (found[1] != 0 && plan.mode != VerticalMode::kLevel) {
       ++level_off_events;
       v[kAlt] = intent.cleared_alt_m;
-      mode = VerticalMode::kLevel;
+      plan.mode = VerticalMode::kLevel;
     }
     rebase_and_restart();
   }
@@ -193,13 +190,14 @@ void FlightIntegrator::reset(double t_s, const AircraftState& state, const Fligh
   m.open_loop.reset();
   m.waypoint_events = 0;
   m.level_off_events = 0;
-  m.set_leg_and_mode();
+  m.make_plan();
   m.restart();
 }
 
 void FlightIntegrator::set_performance(const AircraftPerformance& perf, PerformanceScaling scaling) {
   impl_->perf = &perf;
   impl_->scaling = scaling;
+  if (!impl_->intent.route.empty()) impl_->make_plan();
 }
 
 void FlightIntegrator::set_open_loop(std::optional<OpenLoopControls> controls) {
@@ -215,7 +213,7 @@ CommandOutcome FlightIntegrator::apply(const AtcCommand& command, LevelBand band
 
 void FlightIntegrator::set_intent(const FlightIntent& intent) {
   impl_->intent = intent;
-  impl_->set_leg_and_mode();
+  impl_->make_plan();
   impl_->rebase_and_restart();
 }
 
@@ -234,7 +232,7 @@ IntegrationStatus FlightIntegrator::advance_to(double t_s) noexcept {
 double FlightIntegrator::t_s() const { return impl_->t; }
 AircraftState FlightIntegrator::state() const { return impl_->state_from(N_VGetArrayPointer(impl_->y)); }
 const FlightIntent& FlightIntegrator::intent() const { return impl_->intent; }
-VerticalMode FlightIntegrator::vertical_mode() const { return impl_->mode; }
+VerticalMode FlightIntegrator::vertical_mode() const { return impl_->plan.mode; }
 Controls FlightIntegrator::controls() const { return impl_->controls_at(N_VGetArrayPointer(impl_->y)); }
 const AircraftPerformance& FlightIntegrator::performance() const { return *impl_->perf; }
 int FlightIntegrator::waypoint_events() const { return impl_->waypoint_events; }

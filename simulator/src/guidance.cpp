@@ -84,47 +84,71 @@ VerticalMode vertical_mode_for(double alt_m, double cleared_alt_m) {
   return VerticalMode::kLevel;
 }
 
+SpeedSchedule make_speed_schedule(const FlightIntent& intent, const AircraftPerformance& perf,
+                                  const PerformanceScaling& scaling) {
+  SpeedSchedule s;
+  s.cleared_cas_mps = intent.cleared_cas_mps;
+  s.cas_mps = perf.climb_cas_mps * scaling.speed;
+  s.mach = perf.cruise_mach * scaling.speed;
+  s.crossover_alt_m = crossover_altitude_m(s.cas_mps, s.mach);
+  return s;
+}
+
 namespace {
-struct HeldSpeed {
-  double tas_mps;
-  SpeedHold hold;
-  double mach;
-};
-HeldSpeed held_speed(const FlightIntent& intent, const AircraftPerformance& perf,
-                     const PerformanceScaling& scaling, double h) {
-  if (intent.cleared_cas_mps > 0.0) {
-    const double tas = cas_to_tas(intent.cleared_cas_mps, h);
-    return {tas, SpeedHold::kCas, tas_to_mach(tas, h)};
+double held_tas(const SpeedSchedule& s, double h, const Atmosphere& atm, SpeedHold* hold) {
+  if (s.cleared_cas_mps > 0.0) {
+    *hold = SpeedHold::kCas;
+    return cas_to_tas(s.cleared_cas_mps, atm);
   }
-  const double cas = perf.climb_cas_mps * scaling.speed;
-  const double mach = perf.cruise_mach * scaling.speed;
-  const double tas_cas = cas_to_tas(cas, h), tas_mach = mach_to_tas(mach, h);
-  return tas_mach < tas_cas ? HeldSpeed{tas_mach, SpeedHold::kMach, mach}
-                            : HeldSpeed{tas_cas, SpeedHold::kCas, tas_to_mach(tas_cas, h)};
+  if (h >= s.crossover_alt_m) {
+    *hold = SpeedHold::kMach;
+    return s.mach * atm.speed_of_sound_mps;
+  }
+  *hold = SpeedHold::kCas;
+  return cas_to_tas(s.cas_mps, atm);
 }
 }  // namespace
 
-SpeedTarget speed_target(const FlightIntent& intent, const AircraftPerformance& perf,
-                         const PerformanceScaling& scaling, double alt_m) {
-  const HeldSpeed here = held_speed(intent, perf, scaling, alt_m);
-  constexpr double kDh = 1.0;
-  const double up = held_speed(intent, perf, scaling, alt_m + kDh).tas_mps;
-  const double down = held_speed(intent, perf, scaling, alt_m - kDh).tas_mps;
-  return {here.tas_mps, (up - down) / (2.0 * kDh), here.hold, here.mach};
+SpeedTarget speed_target(const SpeedSchedule& schedule, double alt_m, const Atmosphere& atm,
+                         bool with_derivative) {
+  SpeedTarget t{0.0, 0.0, SpeedHold::kCas};
+  t.tas_mps = held_tas(schedule, alt_m, atm, &t.hold);
+  if (with_derivative) {
+    constexpr double kDh = 1.0;
+    SpeedHold ignored = SpeedHold::kCas;
+    const double up = held_tas(schedule, alt_m + kDh, isa(alt_m + kDh), &ignored);
+    const double down = held_tas(schedule, alt_m - kDh, isa(alt_m - kDh), &ignored);
+    t.dtas_dh_per_s = (up - down) / (2.0 * kDh);
+  }
+  return t;
 }
 
-Controls guidance_controls(const AircraftState& state, double heading_rad, const FlightIntent& intent,
-                           const LegGeometry& leg, VerticalMode mode, const AircraftPerformance& perf,
+double target_tas_mps(const FlightIntent& intent, const AircraftPerformance& perf, double alt_m,
+                      const PerformanceScaling& scaling) {
+  return speed_target(make_speed_schedule(intent, perf, scaling), alt_m, isa(alt_m), false).tas_mps;
+}
+
+GuidancePlan make_guidance_plan(const FlightIntent& intent, const AircraftState& state,
+                                const AircraftPerformance& perf, const PerformanceScaling& scaling,
+                                const GuidanceLimits& limits) {
+  GuidancePlan plan;
+  plan.leg = make_leg(intent, state, limits);
+  plan.mode = vertical_mode_for(state.alt_m, intent.cleared_alt_m);
+  plan.speed = make_speed_schedule(intent, perf, scaling);
+  plan.cleared_alt_m = intent.cleared_alt_m;
+  plan.offset_m = intent.offset_m;
+  return plan;
+}
+
+Controls guidance_controls(double lat_rad, double lon_rad, double h, double v, double heading_rad,
+                           double m, const GuidancePlan& plan, const AircraftPerformance& perf,
                            const PerformanceScaling& scaling, const GuidanceLimits& limits) {
   Controls c;
-  const double v = state.tas_mps;
-  const double h = state.alt_m;
-  const double m = state.mass_kg;
+  const Atmosphere atm = isa(h);
 
   // Lateral: steer onto the (offset) leg with at most the intercept angle, bank-limited.
-  const LegPosition pos = leg_position(leg, deg_to_rad(state.position.lat_deg),
-                                       deg_to_rad(state.position.lon_deg));
-  const double error_m = pos.cross_track_m - intent.offset_m;
+  const LegPosition pos = leg_position(plan.leg, lat_rad, lon_rad);
+  const double error_m = pos.cross_track_m - plan.offset_m;
   const double intercept = std::clamp(std::atan(error_m / limits.track_lookahead_m),
                                       -limits.intercept_max_rad, limits.intercept_max_rad);
   const double heading_error = wrap_pi(pos.course_rad - intercept - heading_rad);
@@ -132,19 +156,20 @@ Controls guidance_controls(const AircraftState& state, double heading_rad, const
   c.bank_rad = std::clamp(std::atan(gain * heading_error), -limits.bank_max_rad, limits.bank_max_rad);
 
   // Speed target first: the held speed decides which WRAP rate applies and the energy share.
-  const SpeedTarget target = speed_target(intent, perf, scaling, h);
+  const SpeedTarget target = speed_target(plan.speed, h, atm, plan.mode != VerticalMode::kLevel);
   c.speed_hold = target.hold;
 
   // Vertical: the type's mean rate, capped by the excess thrust of the total-energy model.
-  if (mode == VerticalMode::kLevel) {
-    c.vs_mps = std::clamp((intent.cleared_alt_m - h) / limits.level_hold_time_constant_s, -1.0, 1.0);
-  } else if (mode == VerticalMode::kClimb) {
+  double thrust_max = -1.0;  // evaluated only where needed
+  if (plan.mode == VerticalMode::kLevel) {
+    c.vs_mps = std::clamp((plan.cleared_alt_m - h) / limits.level_hold_time_constant_s, -1.0, 1.0);
+  } else if (plan.mode == VerticalMode::kClimb) {
     const double rate = (target.hold == SpeedHold::kMach ? perf.climb_rate_mach_mps
                                                          : perf.climb_rate_cas_mps) *
                         scaling.climb_rate;
-    const double drag = perf.drag_n(v, h, m, 0.0, c.bank_rad);
+    thrust_max = perf.max_climb_thrust_n(atm);
     const double f = 1.0 / (1.0 + v / kG0 * target.dtas_dh_per_s);
-    const double tem_max = (perf.max_climb_thrust_n(h) - drag) * v / (m * kG0) * f;
+    const double tem_max = (thrust_max - perf.drag_n(v, atm, m, 0.0, c.bank_rad)) * v / (m * kG0) * f;
     c.vs_mps = std::max(0.0, std::min(rate, tem_max));
   } else {
     const double rate = (target.hold == SpeedHold::kMach ? perf.descent_rate_mach_mps
@@ -154,12 +179,17 @@ Controls guidance_controls(const AircraftState& state, double heading_rad, const
   }
 
   // Speed: follow the held speed's change with altitude, close the error, within thrust.
-  const double drag = perf.drag_n(v, h, m, std::asin(std::clamp(c.vs_mps / v, -1.0, 1.0)), c.bank_rad);
-  const double thrust_accel_max = (perf.max_climb_thrust_n(h) - drag) / m - kG0 * c.vs_mps / v;
   const double wanted = target.dtas_dh_per_s * c.vs_mps +
                         (target.tas_mps - v) / limits.speed_time_constant_s;
-  c.accel_mps2 = std::clamp(wanted, -limits.accel_max_mps2,
-                            std::max(0.0, std::min(limits.accel_max_mps2, thrust_accel_max)));
+  double upper = limits.accel_max_mps2;
+  if (wanted > 0.0) {
+    if (thrust_max < 0.0) thrust_max = perf.max_climb_thrust_n(atm);
+    const double gamma = std::asin(std::clamp(c.vs_mps / v, -1.0, 1.0));
+    const double thrust_accel_max =
+        (thrust_max - perf.drag_n(v, atm, m, gamma, c.bank_rad)) / m - kG0 * c.vs_mps / v;
+    upper = std::max(0.0, std::min(upper, thrust_accel_max));
+  }
+  c.accel_mps2 = std::clamp(wanted, -limits.accel_max_mps2, upper);
   return c;
 }
 

@@ -28,8 +28,9 @@ double cas_from_impact_pressure(double qc) {
 }
 }  // namespace
 
-double cas_to_tas(double cas_mps, double h_m) {
-  const Atmosphere a = isa(h_m);
+double cas_to_tas(double cas_mps, double h_m) { return cas_to_tas(cas_mps, isa(h_m)); }
+
+double cas_to_tas(double cas_mps, const Atmosphere& a) {
   const double qc = impact_pressure_from_cas(cas_mps);
   return std::sqrt(7.0 * a.pressure_pa / a.density_kgpm3 *
                    (std::pow(1.0 + qc / a.pressure_pa, 2.0 / 7.0) - 1.0));

@@ -16,8 +16,8 @@ namespace detail {
 extern const std::string_view kEmbeddedPerformanceCsv;
 }
 
-double AircraftPerformance::max_climb_thrust_n(double h_m) const {
-  const double sigma = isa(h_m).density_kgpm3 / kIsaRho0;
+double AircraftPerformance::max_climb_thrust_n(const Atmosphere& atm) const {
+  const double sigma = atm.density_kgpm3 / kIsaRho0;
   return climb_thrust_calibration * engine_count * max_thrust_per_engine_n * thrust_climb_ratio_sl *
          std::pow(sigma, thrust_lapse_exp_sigma);
 }
@@ -29,9 +29,9 @@ double AircraftPerformance::fuel_flow_kgps(double thrust_n) const {
   return engine_count * per_engine;
 }
 
-double AircraftPerformance::drag_n(double tas_mps, double h_m, double mass_kg, double gamma_rad,
-                                   double bank_rad) const {
-  const double q = 0.5 * isa(h_m).density_kgpm3 * tas_mps * tas_mps;
+double AircraftPerformance::drag_n(double tas_mps, const Atmosphere& atm, double mass_kg,
+                                   double gamma_rad, double bank_rad) const {
+  const double q = 0.5 * atm.density_kgpm3 * tas_mps * tas_mps;
   const double cl = mass_kg * kG0 * std::cos(gamma_rad) / (q * wing_area_m2 * std::cos(bank_rad));
   return q * wing_area_m2 * (cd0 + k * cl * cl);
 }

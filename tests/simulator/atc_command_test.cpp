@@ -27,7 +27,7 @@ FlightIntegrator flying(const AircraftPerformance& perf, double alt_m, LatLon at
   s.position = at;
   s.alt_m = alt_m;
   s.heading_deg = bearing_deg(at, intent.route[1].position);
-  s.tas_mps = speed_target(intent, perf, {}, alt_m).tas_mps;
+  s.tas_mps = target_tas_mps(intent, perf, alt_m);
   s.mass_kg = perf.typical_mass_kg;
   fi.reset(0.0, s, intent);
   return fi;

@@ -29,7 +29,7 @@ AircraftState on_route(double alt_m, const FlightIntent& intent, const AircraftP
   s.position = {30.0, 113.0};
   s.alt_m = alt_m;
   s.heading_deg = bearing_deg(s.position, intent.route[1].position);
-  s.tas_mps = speed_target(intent, perf, {}, alt_m).tas_mps;
+  s.tas_mps = target_tas_mps(intent, perf, alt_m);
   s.mass_kg = perf.typical_mass_kg;
   return s;
 }

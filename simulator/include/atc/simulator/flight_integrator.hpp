@@ -27,6 +27,7 @@ struct IntegratorTolerances {
   double heading_rad = 1e-6;
   double mass_kg = 1e-2;
   double max_step_s = 30.0;
+  double initial_step_s = 1.0;  ///< after each (re)start: skips CVODE's tiny first steps
 };
 
 enum class IntegrationStatus { kOk, kFailed };

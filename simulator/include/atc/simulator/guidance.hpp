@@ -54,21 +54,46 @@ LegPosition leg_position(const LegGeometry& leg, double lat_rad, double lon_rad)
 /// The vertical mode that brings the aircraft from alt_m to its cleared level.
 VerticalMode vertical_mode_for(double alt_m, double cleared_alt_m);
 
-/// Target TAS at altitude h for the intent's speed (cleared CAS, or the schedule: climb CAS below
-/// the crossover altitude, cruise Mach above), its derivative with altitude and which is held.
+/// The speed the aircraft holds: a cleared CAS, or its schedule (climb CAS below the crossover
+/// altitude, cruise Mach above), scaled by the performance error of a perturbed aircraft.
+struct SpeedSchedule {
+  double cleared_cas_mps = 0.0;  ///< > 0: this CAS is held at every altitude
+  double cas_mps = 0.0;
+  double mach = 0.0;
+  double crossover_alt_m = 0.0;
+};
+SpeedSchedule make_speed_schedule(const FlightIntent& intent, const AircraftPerformance& perf,
+                                  const PerformanceScaling& scaling);
+
+/// Target TAS at altitude h, its derivative with altitude (computed only when asked: climbs and
+/// descents) and which speed is held.
 struct SpeedTarget {
   double tas_mps;
-  double dtas_dh_per_s;  ///< d(TAS)/dh, 1/s
+  double dtas_dh_per_s;  ///< d(TAS)/dh, 1/s; 0 when not asked for
   SpeedHold hold;
-  double mach;
 };
-SpeedTarget speed_target(const FlightIntent& intent, const AircraftPerformance& perf,
-                         const PerformanceScaling& scaling, double alt_m);
+SpeedTarget speed_target(const SpeedSchedule& schedule, double alt_m, const Atmosphere& atm,
+                         bool with_derivative);
+/// Convenience: the intent's target TAS at an altitude.
+double target_tas_mps(const FlightIntent& intent, const AircraftPerformance& perf, double alt_m,
+                      const PerformanceScaling& scaling = {});
 
-/// Closed-loop guidance: the controls for the aircraft at `state` flying `intent`.
-Controls guidance_controls(const AircraftState& state, double heading_rad, const FlightIntent& intent,
-                           const LegGeometry& leg, VerticalMode mode, const AircraftPerformance& perf,
-                           const PerformanceScaling& scaling,
+/// Everything guidance needs that changes only with the intent or at events, computed once.
+struct GuidancePlan {
+  LegGeometry leg;
+  VerticalMode mode = VerticalMode::kLevel;
+  SpeedSchedule speed;
+  double cleared_alt_m = 0.0;
+  double offset_m = 0.0;
+};
+GuidancePlan make_guidance_plan(const FlightIntent& intent, const AircraftState& state,
+                                const AircraftPerformance& perf, const PerformanceScaling& scaling,
+                                const GuidanceLimits& limits = kGuidanceLimits);
+
+/// Closed-loop guidance: the controls for an aircraft at (lat, lon, h, V, psi, m) flying `plan`.
+Controls guidance_controls(double lat_rad, double lon_rad, double alt_m, double tas_mps,
+                           double heading_rad, double mass_kg, const GuidancePlan& plan,
+                           const AircraftPerformance& perf, const PerformanceScaling& scaling,
                            const GuidanceLimits& limits = kGuidanceLimits);
 
 }  // namespace atc::simulator

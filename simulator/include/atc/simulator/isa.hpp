@@ -27,6 +27,8 @@ struct Atmosphere {
 Atmosphere isa(double h_m);
 
 double cas_to_tas(double cas_mps, double h_m);
+/// CAS to TAS in a known atmosphere (saves re-evaluating the ISA in hot loops).
+double cas_to_tas(double cas_mps, const Atmosphere& atm);
 double tas_to_cas(double tas_mps, double h_m);
 double mach_to_tas(double mach, double h_m);
 double tas_to_mach(double tas_mps, double h_m);

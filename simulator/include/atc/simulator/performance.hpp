@@ -5,6 +5,8 @@
 #include <string_view>
 #include <vector>
 
+#include "atc/simulator/isa.hpp"
+
 namespace atc::simulator {
 
 /// One type's figures (SI). Rates are magnitudes (WRAP means); masses in kg; thrust in N.
@@ -25,11 +27,16 @@ struct AircraftPerformance {
   double climb_thrust_calibration = 1.0;
 
   /// Maximum climb thrust at pressure altitude h, all engines, calibrated, N.
-  double max_climb_thrust_n(double h_m) const;
+  double max_climb_thrust_n(double h_m) const { return max_climb_thrust_n(isa(h_m)); }
+  double max_climb_thrust_n(const Atmosphere& atm) const;
   /// Fuel flow for total thrust T at this type's engines (OpenAP curve), kg/s.
   double fuel_flow_kgps(double thrust_n) const;
   /// Clean drag at TAS V, altitude h, mass m, flight path angle gamma, bank phi, N.
-  double drag_n(double tas_mps, double h_m, double mass_kg, double gamma_rad, double bank_rad) const;
+  double drag_n(double tas_mps, double h_m, double mass_kg, double gamma_rad, double bank_rad) const {
+    return drag_n(tas_mps, isa(h_m), mass_kg, gamma_rad, bank_rad);
+  }
+  double drag_n(double tas_mps, const Atmosphere& atm, double mass_kg, double gamma_rad,
+                double bank_rad) const;
 };
 
 /// The performance table with its fallback type for unknown or empty designators.

@@ -1,0 +1,58 @@
+// Trajectory prediction: the traffic flown forward in fast time, and what-ifs under a command.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "atc/simulator/atc_command.hpp"
+#include "atc/simulator/flight_integrator.hpp"
+#include "atc/simulator/flight_intent.hpp"
+#include "atc/simulator/performance.hpp"
+#include "atc/simulator/trajectory.hpp"
+
+namespace atc::simulator {
+
+/// One aircraft of the traffic picture as the predictor sees it.
+struct TrafficAircraft {
+  std::string id;                             ///< track id or call sign
+  const AircraftPerformance* perf = nullptr;  ///< never null (the fallback type when unknown)
+  AircraftState state;
+  FlightIntent intent;
+  double alt_quantum_m = 0.0;
+};
+
+/// Horizon and sampling (DESIGN.md Horizons: 720 s, samples at most 5 s apart).
+struct PredictionSettings {
+  double horizon_s = 720.0;
+  double dt_s = 5.0;
+};
+
+/// Predicts trajectories with one re-used CVODE integrator. Not thread-safe: one per thread.
+class TrajectoryPredictor {
+ public:
+  TrajectoryPredictor();
+
+  /// The aircraft flown from its state at t0_s (data time of the state) to t0_s + horizon.
+  /// Returns nullopt if the integration fails (an aircraft far outside its envelope).
+  std::optional<Trajectory> predict(const TrafficAircraft& aircraft, double t0_s,
+                                    const PredictionSettings& settings = {});
+  /// The same under a command given at t0_s; nullopt if refused (reason in *refusal) or failed.
+  std::optional<Trajectory> what_if(const TrafficAircraft& aircraft, const AtcCommand& command,
+                                    double t0_s, const PredictionSettings& settings = {},
+                                    std::string* refusal = nullptr, LevelBand band = {});
+  /// Every aircraft; an aircraft whose integration fails gets an empty trajectory.
+  std::vector<Trajectory> predict_all(std::span<const TrafficAircraft> traffic, double t0_s,
+                                      const PredictionSettings& settings = {});
+
+ private:
+  std::optional<Trajectory> fly(const TrafficAircraft& aircraft, double t0_s,
+                                const PredictionSettings& settings);
+  FlightIntegrator integrator_;
+};
+
+/// Samples the integrator's present state as a trajectory point.
+TrajectorySample sample_of(const FlightIntegrator& integrator, double t_s);
+
+}  // namespace atc::simulator

@@ -1,0 +1,74 @@
+// Fast-time trajectory prediction with one re-used integrator.
+#include "atc/simulator/trajectory_predictor.hpp"
+
+#include <cmath>
+
+namespace atc::simulator {
+
+TrajectorySample sample_of(const FlightIntegrator& integrator, double t_s) {
+  const AircraftState s = integrator.state();
+  const double vs = integrator.controls().vs_mps;
+  const double gs = std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs));
+  return make_sample(t_s, s.position, s.alt_m, gs, s.heading_deg, vs);
+}
+
+TrajectoryPredictor::TrajectoryPredictor() : integrator_(PerformanceTable::builtin().fallback()) {}
+
+std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircraft, double t0_s,
+                                                   const PredictionSettings& settings) {
+  Trajectory trajectory;
+  trajectory.id = aircraft.id;
+  trajectory.alt_quantum_m = aircraft.alt_quantum_m;
+  trajectory.t0_s = t0_s;
+  trajectory.dt_s = settings.dt_s;
+  const auto n = static_cast<std::size_t>(std::floor(settings.horizon_s / settings.dt_s + 1e-9)) + 1;
+  trajectory.samples.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = t0_s + settings.dt_s * static_cast<double>(k);
+    if (integrator_.advance_to(t) != IntegrationStatus::kOk) return std::nullopt;
+    trajectory.samples.push_back(sample_of(integrator_, t));
+  }
+  return trajectory;
+}
+
+std::optional<Trajectory> TrajectoryPredictor::predict(const TrafficAircraft& aircraft, double t0_s,
+                                                       const PredictionSettings& settings) {
+  integrator_.set_performance(*aircraft.perf);
+  integrator_.reset(t0_s, aircraft.state, aircraft.intent);
+  return fly(aircraft, t0_s, settings);
+}
+
+std::optional<Trajectory> TrajectoryPredictor::what_if(const TrafficAircraft& aircraft,
+                                                       const AtcCommand& command, double t0_s,
+                                                       const PredictionSettings& settings,
+                                                       std::string* refusal, LevelBand band) {
+  const CommandOutcome outcome =
+      apply_command(command, aircraft.intent, aircraft.state, *aircraft.perf, band);
+  if (!outcome.accepted()) {
+    if (refusal != nullptr) *refusal = outcome.refusal;
+    return std::nullopt;
+  }
+  integrator_.set_performance(*aircraft.perf);
+  integrator_.reset(t0_s, aircraft.state, *outcome.intent);
+  return fly(aircraft, t0_s, settings);
+}
+
+std::vector<Trajectory> TrajectoryPredictor::predict_all(std::span<const TrafficAircraft> traffic,
+                                                         double t0_s,
+                                                         const PredictionSettings& settings) {
+  std::vector<Trajectory> out;
+  out.reserve(traffic.size());
+  for (const TrafficAircraft& a : traffic) {
+    std::optional<Trajectory> t = predict(a, t0_s, settings);
+    if (!t) {
+      t = Trajectory{};
+      t->id = a.id;
+      t->t0_s = t0_s;
+      t->dt_s = settings.dt_s;
+    }
+    out.push_back(std::move(*t));
+  }
+  return out;
+}
+
+}  // namespace atc::simulator
