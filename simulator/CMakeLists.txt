@@ -25,3 +25,48 @@ target_sources(atm_sim PRIVATE
   src/geodesy.cpp
   src/category.cpp
   src/trajectory.cpp)
+
+# Scenario files: JSON Lines reading (with checks naming file, line and key) and writing.
+target_sources(atm_sim PRIVATE
+  src/scenario_file.cpp)
+target_link_libraries(atm_sim PRIVATE nlohmann_json::nlohmann_json)
+
+# Flight model: performance, point-mass ODE, guidance, commands, CVODE integration.
+target_sources(atm_sim PRIVATE
+  ${ATC_PERFORMANCE_CPP}
+  src/performance.cpp
+  src/guidance.cpp
+  src/point_mass_model.cpp
+  src/atc_command.cpp
+  src/flight_integrator.cpp)
+
+# Prediction, the separation check and scenarios.
+target_sources(atm_sim PRIVATE
+  src/trajectory_predictor.cpp
+  src/separation_check.cpp
+  src/scenario_traffic.cpp
+  src/scenario_generator.cpp)
+
+# Route network: airways and fixes, the synthetic generator, the real navigation data reader.
+target_sources(atm_sim PRIVATE
+  src/route_network.cpp
+  src/airway_generator.cpp
+  src/navdata_reader.cpp)
+
+# Conflict detection: separation minima, trajectory- and state-based detectors, spatial index.
+target_sources(atm_sim PRIVATE
+  src/conflict_detection.cpp
+  src/state_detection.cpp
+  src/spatial_index.cpp)
+
+# atc-sim: thin main, one subcommand per file, one DDS conversion file (sim_dds.cpp).
+add_executable(atc-sim
+  app/main.cpp
+  app/scenario_source.cpp
+  app/scenarios_command.cpp
+  app/detect_command.cpp
+  app/bench_command.cpp
+  app/run_command.cpp
+  app/sim_dds.cpp)
+target_link_libraries(atc-sim PRIVATE atm_sim atm_dds atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(atc-sim PRIVATE ATC_VERSION="${PROJECT_VERSION}" ATC_GIT_REVISION="${ATC_GIT_REVISION}")

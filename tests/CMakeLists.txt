@@ -18,4 +18,61 @@ target_compile_definitions(atm_sim_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DI
 target_sources(atm_sim_tests PRIVATE
   simulator/geodesy_test.cpp)
 
+# Scenario files.
+target_sources(atm_sim_tests PRIVATE
+  simulator/scenario_file_test.cpp)
+
+# Flight model.
+target_sources(atm_sim_tests PRIVATE
+  simulator/isa_test.cpp
+  simulator/flight_model_test.cpp
+  simulator/atc_command_test.cpp)
+
+# Scenarios and the separation check.
+target_sources(atm_sim_tests PRIVATE
+  simulator/scenario_generator_test.cpp)
+
+# Route network.
+target_sources(atm_sim_tests PRIVATE
+  simulator/route_network_test.cpp)
+
+# Conflict detection.
+target_sources(atm_sim_tests PRIVATE
+  simulator/conflict_detection_test.cpp
+  simulator/state_detection_test.cpp)
+
 gtest_discover_tests(atm_sim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Detection benchmarks (Google Benchmark; not a ctest test).
+add_executable(atm_sim_bench bench/detection_bench.cpp)
+target_link_libraries(atm_sim_bench PRIVATE atm_sim atc_warnings benchmark::benchmark_main)
+
+# --- DDS layer (atm_dds), atc-echo and Cyclone DDS interoperability: integration tests on
+# loopback, each on its own domain id ATC_TEST_DOMAIN_BASE + offset (tests/dds/test_support.hpp).
+# Fixture `dds_shm`: stale Fast DDS shared-memory files are removed before and after; every
+# DDS test sets FIXTURES_REQUIRED dds_shm.
+add_test(NAME dds_shm_clean_before COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_shm_clean.sh)
+add_test(NAME dds_shm_clean_after COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/dds_shm_clean.sh)
+set_tests_properties(dds_shm_clean_before PROPERTIES FIXTURES_SETUP dds_shm LABELS integration)
+set_tests_properties(dds_shm_clean_after PROPERTIES FIXTURES_CLEANUP dds_shm LABELS integration)
+
+add_executable(atm_dds_tests)
+target_sources(atm_dds_tests PRIVATE
+  dds/test_support.cpp
+  dds/config_test.cpp
+  dds/roundtrip_test.cpp
+  dds/instances_test.cpp
+  dds/bounds_test.cpp
+  dds/end_instance_test.cpp
+  dds/echo_test.cpp)
+target_link_libraries(atm_dds_tests PRIVATE atm_dds atc_warnings GTest::gtest_main
+                      nlohmann_json::nlohmann_json)
+target_compile_definitions(atm_dds_tests PRIVATE
+  ATC_TEST_DOMAIN_BASE=${ATC_TEST_DOMAIN_BASE}
+  ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds"
+  ATC_ECHO_PATH="$<TARGET_FILE:atc-echo>")
+add_dependencies(atm_dds_tests atc-echo)
+gtest_discover_tests(atm_dds_tests PROPERTIES LABELS integration FIXTURES_REQUIRED dds_shm
+                     TIMEOUT 60 DISCOVERY_TIMEOUT 60)
+add_subdirectory(interop)
+# --- end DDS

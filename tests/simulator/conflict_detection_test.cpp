@@ -16,9 +16,9 @@ namespace atc::simulator {
 namespace {
 
 constexpr double kDt = 5.0;
-constexpr double kMetre = 1.0;      // position tolerance against closed forms
-constexpr double kTenthS = 0.1;     // time tolerance against closed forms
-constexpr double kExactM = 1e-6;    // where the geometry is exact in binary
+constexpr double kMetre = 1.0;    // position tolerance against closed forms
+constexpr double kTenthS = 0.1;   // time tolerance against closed forms
+constexpr double kExactM = 1e-6;  // where the geometry is exact in binary
 constexpr double kExactS = 1e-6;
 
 /// A straight trajectory in the tangent plane x = a at (0 N, 0 E): ECEF y is east, z north, so
@@ -77,6 +77,17 @@ TEST(ConflictDetection, ExactlyTenKilometresAbeamInFormationIsSeparated) {
   ASSERT_TRUE(r.min_h_m.has_value());
   EXPECT_NEAR(*r.min_h_m, 10000.0, kExactM);
   EXPECT_FALSE(r.min_v_m.has_value());  // never horizontally within
+}
+
+TEST(ConflictDetection, ExactlyTenKilometresDiagonalInFormationIsSeparated) {
+  // 6 km east and 8 km north: exactly 10 km, and no single axis clears it (the quadratic decides).
+  const Trajectory a = flat_line("A", 0, 121, 0, 0, 200, 150, 9000, 0);
+  const Trajectory b = flat_line("B", 0, 121, 6000, 8000, 200, 150, 9000, 0);
+  EXPECT_FALSE(analyze_pair(a, b, 0, 600).loss.has_value());
+  EXPECT_FALSE(any_loss(a, b, 0, 600));
+  const Trajectory b_in = flat_line("B", 0, 121, 6000, 7999, 200, 150, 9000, 0);
+  EXPECT_TRUE(analyze_pair(a, b_in, 0, 600).loss.has_value());
+  EXPECT_TRUE(any_loss(a, b_in, 0, 600));
 }
 
 TEST(ConflictDetection, FormationInsideIsOneLossOverTheWholeWindow) {
@@ -259,7 +270,7 @@ TEST(ConflictDetection, AgreesWithClosedFormCpaOfStraightLineEncounters) {
     EXPECT_NEAR(r.loss->los_alt_m, 10050.0, 1e-6);
     EXPECT_EQ(r.loss->category, c.category);
     // The midpoint at first loss, against the plane positions.
-    const double t = cf.t_in_s;
+    const double t = r.loss->los_t_s;
     const Enu mid{0.5 * (c.ea + c.vea * t + c.eb + c.veb * t),
                   0.5 * (c.na + c.vna * t + c.nb + c.vnb * t), 0.0};
     double h = 0.0;
@@ -272,8 +283,12 @@ void expect_same(const PairSeparation& x, const PairSeparation& y, double tol_s,
   ASSERT_EQ(x.loss.has_value(), y.loss.has_value());
   ASSERT_EQ(x.min_h_m.has_value(), y.min_h_m.has_value());
   ASSERT_EQ(x.min_v_m.has_value(), y.min_v_m.has_value());
-  if (x.min_h_m) EXPECT_NEAR(*x.min_h_m, *y.min_h_m, tol_m);
-  if (x.min_v_m) EXPECT_NEAR(*x.min_v_m, *y.min_v_m, tol_m);
+  if (x.min_h_m) {
+    EXPECT_NEAR(*x.min_h_m, *y.min_h_m, tol_m);
+  }
+  if (x.min_v_m) {
+    EXPECT_NEAR(*x.min_v_m, *y.min_v_m, tol_m);
+  }
   if (!x.loss) return;
   EXPECT_NEAR(x.loss->los_t_s, y.loss->los_t_s, tol_s);
   EXPECT_NEAR(x.loss->los_end_t_s, y.loss->los_end_t_s, tol_s);
@@ -319,7 +334,8 @@ TEST(ConflictDetection, SymmetricInTheTwoAircraft) {
       const PairSeparation ab = analyze_pair(traffic[i], traffic[j], 30, 700);
       const PairSeparation ba = analyze_pair(traffic[j], traffic[i], 30, 700);
       expect_same(ab, ba, 1e-9, 1e-6);
-      EXPECT_EQ(any_loss(traffic[i], traffic[j], 30, 700), any_loss(traffic[j], traffic[i], 30, 700));
+      EXPECT_EQ(any_loss(traffic[i], traffic[j], 30, 700),
+                any_loss(traffic[j], traffic[i], 30, 700));
       losses += ab.loss ? 1 : 0;
     }
   }

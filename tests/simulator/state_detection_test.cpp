@@ -17,8 +17,8 @@ constexpr double kMetre = 1.0;
 constexpr double kTenthS = 0.1;
 constexpr double kExactS = 1e-6;
 
-AircraftState state(LatLon p, double track_deg, double gs_mps, double alt_m, double vs_mps = 0.0,
-                    double quantum_m = 0.0, double t_s = 0.0) {
+StateVector state(LatLon p, double track_deg, double gs_mps, double alt_m, double vs_mps = 0.0,
+                  double quantum_m = 0.0, double t_s = 0.0) {
   return {t_s, p, alt_m, quantum_m, gs_mps, track_deg, vs_mps};
 }
 
@@ -27,20 +27,23 @@ AircraftState state(LatLon p, double track_deg, double gs_mps, double alt_m, dou
 double equator_chord_m(double lon_deg) {
   return to_ecef({0.0, lon_deg}, 0.0)[1] - to_ecef({0.0, -lon_deg}, 0.0)[1];
 }
-double equator_lon_for_chord_deg(double chord_m) { return rad_to_deg(std::asin(0.5 * chord_m / kWgs84A)); }
+double equator_lon_for_chord_deg(double chord_m) {
+  return rad_to_deg(std::asin(0.5 * chord_m / kWgs84A));
+}
 
 TEST(StateDetection, ExactlyAtTheMinimumInFormationIsSeparated) {
   const double lon = equator_lon_for_chord_deg(10000.0);
   const SeparationMinima at_chord{equator_chord_m(lon), 300.0};
-  const AircraftState a = state({0.0, -lon}, 0.0, 230.0, 9000.0);
-  const AircraftState b = state({0.0, lon}, 0.0, 230.0, 9000.0);
+  const StateVector a = state({0.0, -lon}, 0.0, 230.0, 9000.0);
+  const StateVector b = state({0.0, lon}, 0.0, 230.0, 9000.0);
   const PairSeparation r = analyze_state_pair(a, b, 0.0, 600.0, at_chord);
   EXPECT_FALSE(r.loss.has_value());
   ASSERT_TRUE(r.min_h_m.has_value());
   EXPECT_NEAR(*r.min_h_m, at_chord.horizontal_m, 1e-6);
   EXPECT_FALSE(r.min_v_m.has_value());
   // One millimetre more minimum: in loss over the whole horizon, closest at its start.
-  const PairSeparation in = analyze_state_pair(a, b, 0.0, 600.0, {at_chord.horizontal_m + 1e-3, 300.0});
+  const PairSeparation in =
+      analyze_state_pair(a, b, 0.0, 600.0, {at_chord.horizontal_m + 1e-3, 300.0});
   ASSERT_TRUE(in.loss.has_value());
   EXPECT_NEAR(in.loss->los_t_s, 0.0, kExactS);
   EXPECT_NEAR(in.loss->los_end_t_s, 600.0, kExactS);
@@ -60,11 +63,12 @@ TEST(StateDetection, FormationAt9999MetresIsInLossAtTenKilometresIsNot) {
 }
 
 TEST(StateDetection, TangentRelativePathIsSeparatedNearTangentMatchesClosedForm) {
-  // A north, B south on meridians whose chord is the minimum; abeam at t = 0, window from -100 s.
+  // Overtaking on parallel meridians whose chord is the minimum: the relative path runs along
+  // the circle's tangent. A (250 m/s) draws abeam of B (200 m/s) at t = 0; window from -100 s.
   const double lon = equator_lon_for_chord_deg(10000.0);
   const double h = equator_chord_m(lon);
-  const AircraftState a = state({0.0, -lon}, 0.0, 240.0, 9000.0);
-  const AircraftState b = state({0.0, lon}, 180.0, 240.0, 9000.0);
+  const StateVector a = state({0.0, -lon}, 0.0, 250.0, 9000.0);
+  const StateVector b = state({0.0, lon}, 0.0, 200.0, 9000.0);
   const PairSeparation tangent = analyze_state_pair(a, b, -100.0, 600.0, {h, 300.0});
   EXPECT_FALSE(tangent.loss.has_value());
   ASSERT_TRUE(tangent.min_h_m.has_value());
@@ -73,30 +77,29 @@ TEST(StateDetection, TangentRelativePathIsSeparatedNearTangentMatchesClosedForm)
   const double h_in = h + 1.0;
   const PairSeparation r = analyze_state_pair(a, b, -100.0, 600.0, {h_in, 300.0});
   ASSERT_TRUE(r.loss.has_value());
-  const double half_s = std::sqrt(h_in * h_in - h * h) / 480.0;
+  const double half_s = std::sqrt(h_in * h_in - h * h) / 50.0;  // 2.83 s
   EXPECT_NEAR(r.loss->los_t_s, -half_s, 1e-6);
   EXPECT_NEAR(r.loss->los_end_t_s, half_s, 1e-6);
   EXPECT_NEAR(r.loss->cpa_t_s, 0.0, 1e-6);
   EXPECT_NEAR(r.loss->cpa_h_m, h, 1e-6);
-  EXPECT_EQ(r.loss->category, Category::kReciprocal);
+  EXPECT_EQ(r.loss->category, Category::kSame);
 }
 
 TEST(StateDetection, ExactlyThreeHundredMetresVerticalIsSeparated) {
   const double lon = equator_lon_for_chord_deg(2000.0);
-  const AircraftState a = state({0.0, -lon}, 0.0, 230.0, 9000.0);
+  const StateVector a = state({0.0, -lon}, 0.0, 230.0, 9000.0);
   const PairSeparation r = analyze_state_pair(a, state({0.0, lon}, 0.0, 230.0, 9300.0), 0.0);
   EXPECT_FALSE(r.loss.has_value());
   ASSERT_TRUE(r.min_v_m.has_value());
   EXPECT_NEAR(*r.min_v_m, 300.0, 1e-9);
   EXPECT_FALSE(r.min_h_m.has_value());
-  EXPECT_TRUE(
-      analyze_state_pair(a, state({0.0, lon}, 0.0, 230.0, 9299.9), 0.0).loss.has_value());
+  EXPECT_TRUE(analyze_state_pair(a, state({0.0, lon}, 0.0, 230.0, 9299.9), 0.0).loss.has_value());
 }
 
 TEST(StateDetection, OppositeVerticalRatesCrossTheLevelBand) {
   const double lon = equator_lon_for_chord_deg(2000.0);
-  const AircraftState a = state({0.0, -lon}, 0.0, 230.0, 9500.0, -2.0);
-  const AircraftState b = state({0.0, lon}, 0.0, 230.0, 8500.0, 2.0);
+  const StateVector a = state({0.0, -lon}, 0.0, 230.0, 9500.0, -2.0);
+  const StateVector b = state({0.0, lon}, 0.0, 230.0, 8500.0, 2.0);
   const PairSeparation r = analyze_state_pair(a, b, 0.0);
   ASSERT_TRUE(r.loss.has_value());
   EXPECT_NEAR(r.loss->los_t_s, 175.0, kTenthS);
@@ -110,10 +113,10 @@ TEST(StateDetection, OppositeVerticalRatesCrossTheLevelBand) {
 TEST(StateDetection, ModeCQuantumSeparatesAdjacentFeetLevelsReported975FtApart) {
   const double lon = equator_lon_for_chord_deg(2000.0);
   const double fl330 = fl_to_m(330), mode_c = ft_to_m(100);
-  const AircraftState a = state({0.0, -lon}, 90.0, 230.0, fl330 + ft_to_m(975), 0.0, mode_c);
-  const AircraftState b = state({0.0, lon}, 90.0, 230.0, fl330, 0.0, mode_c);
+  const StateVector a = state({0.0, -lon}, 90.0, 230.0, fl330 + ft_to_m(975), 0.0, mode_c);
+  const StateVector b = state({0.0, lon}, 90.0, 230.0, fl330, 0.0, mode_c);
   EXPECT_FALSE(analyze_state_pair(a, b, 0.0).loss.has_value());
-  AircraftState a_exact = a, b_exact = b;
+  StateVector a_exact = a, b_exact = b;
   a_exact.alt_quantum_m = b_exact.alt_quantum_m = 0.0;
   EXPECT_TRUE(analyze_state_pair(a_exact, b_exact, 0.0).loss.has_value());
 }
@@ -121,8 +124,8 @@ TEST(StateDetection, ModeCQuantumSeparatesAdjacentFeetLevelsReported975FtApart) 
 TEST(StateDetection, AlreadyInLossAtStartHeadOnAlongTheEquator) {
   const double lon = equator_lon_for_chord_deg(5000.0);
   const double gs = 250.0;
-  const AircraftState a = state({0.0, -lon}, 90.0, gs, 9000.0);
-  const AircraftState b = state({0.0, lon}, 270.0, gs, 9000.0);
+  const StateVector a = state({0.0, -lon}, 90.0, gs, 9000.0);
+  const StateVector b = state({0.0, lon}, 270.0, gs, 9000.0);
   const PairSeparation r = analyze_state_pair(a, b, 0.0);
   ASSERT_TRUE(r.loss.has_value());
   // Both lines lie in the equatorial plane; relative motion is along ECEF y.
@@ -138,10 +141,10 @@ TEST(StateDetection, StatesAreProjectedFromTheirOwnTimesAndTheHorizonClips) {
   // Head-on with closest approach 300 s after t_from = 100 s; B's state is 20 s old.
   const LocalFrame frame({40.0, -3.0});
   double h = 0.0;
-  const AircraftState a = state(frame.to_geodetic({-75000.0, 0.0, 0.0}, &h), 90.0, 250.0, 9000.0,
-                                0.0, 0.0, 100.0);
-  const AircraftState b_now = state(frame.to_geodetic({75000.0, 2000.0, 0.0}, &h), 270.0, 250.0,
-                                    9000.0, 0.0, 0.0, 100.0);
+  const StateVector a =
+      state(frame.to_geodetic({-75000.0, 0.0, 0.0}, &h), 90.0, 250.0, 9000.0, 0.0, 0.0, 100.0);
+  const StateVector b_now =
+      state(frame.to_geodetic({80000.0, 2000.0, 0.0}, &h), 270.0, 250.0, 9000.0, 0.0, 0.0, 80.0);
   const PairSeparation r = analyze_state_pair(a, b_now, 100.0);
   ASSERT_TRUE(r.loss.has_value());
   EXPECT_NEAR(r.loss->cpa_t_s, 400.0, 1.0);
@@ -168,7 +171,7 @@ struct Encounter {
 
 /// A state at `start` (ENU) aimed along the geodesic through the plane point it reaches at
 /// t = 120 s, at the speed that gets it there.
-AircraftState aimed(const LocalFrame& frame, double e, double n, double ve, double vn, double alt) {
+StateVector aimed(const LocalFrame& frame, double e, double n, double ve, double vn, double alt) {
   double h = 0.0;
   const LatLon start = frame.to_geodetic({e, n, 0.0}, &h);
   const LatLon target = frame.to_geodetic({e + 120.0 * ve, n + 120.0 * vn, 0.0}, &h);
@@ -180,13 +183,13 @@ TEST(StateDetection, AgreesWithClosedFormCpaOfStraightLineEncounters) {
   const Encounter cases[] = {
       {"crossing", -30000, 0, 250, 0, 2000, -26400, 0, 220},
       {"head-on offset", -30000, 0, 250, 0, 27600, 4000, -230, 0},
-      {"converging 13 deg", -24000, -12000, 200, 100, -21600, -18000, 180, 150},
+      {"converging 30 deg", -30000, 0, 250, 0, -25980, -12000, 216.5, 125},
       {"oblique", -20000, 20000, 170, -170, 26400, 3600, -220, -30},
   };
   for (const Encounter& c : cases) {
     SCOPED_TRACE(c.name);
-    const AircraftState a = aimed(frame, c.ea, c.na, c.vea, c.vna, 10000);
-    const AircraftState b = aimed(frame, c.eb, c.nb, c.veb, c.vnb, 10000);
+    const StateVector a = aimed(frame, c.ea, c.na, c.vea, c.vna, 10000);
+    const StateVector b = aimed(frame, c.eb, c.nb, c.veb, c.vnb, 10000);
     const double px = c.ea - c.eb, py = c.na - c.nb, vx = c.vea - c.veb, vy = c.vna - c.vnb;
     const double qa = vx * vx + vy * vy, qb = px * vx + py * vy;
     const double t_cpa = -qb / qa, d_cpa = std::hypot(px + vx * t_cpa, py + vy * t_cpa);
@@ -202,9 +205,9 @@ TEST(StateDetection, AgreesWithClosedFormCpaOfStraightLineEncounters) {
   }
 }
 
-std::vector<AircraftState> random_states(Rng& rng, int n, double box_m) {
+std::vector<StateVector> random_states(Rng& rng, int n, double box_m) {
   const LocalFrame frame({35.0, 100.0});
-  std::vector<AircraftState> states;
+  std::vector<StateVector> states;
   for (int i = 0; i < n; ++i) {
     double h = 0.0;
     const LatLon p = frame.to_geodetic(
@@ -219,7 +222,7 @@ std::vector<AircraftState> random_states(Rng& rng, int n, double box_m) {
 
 TEST(StateDetection, SymmetricInTheTwoAircraft) {
   Rng rng(41);
-  const std::vector<AircraftState> states = random_states(rng, 80, 150000);
+  const std::vector<StateVector> states = random_states(rng, 80, 150000);
   int losses = 0;
   for (std::size_t i = 0; i < states.size(); ++i) {
     for (std::size_t j = i + 1; j < states.size(); ++j) {
@@ -228,8 +231,12 @@ TEST(StateDetection, SymmetricInTheTwoAircraft) {
       ASSERT_EQ(ab.loss.has_value(), ba.loss.has_value());
       ASSERT_EQ(ab.min_h_m.has_value(), ba.min_h_m.has_value());
       ASSERT_EQ(ab.min_v_m.has_value(), ba.min_v_m.has_value());
-      if (ab.min_h_m) EXPECT_NEAR(*ab.min_h_m, *ba.min_h_m, 1e-6);
-      if (ab.min_v_m) EXPECT_NEAR(*ab.min_v_m, *ba.min_v_m, 1e-6);
+      if (ab.min_h_m) {
+        EXPECT_NEAR(*ab.min_h_m, *ba.min_h_m, 1e-6);
+      }
+      if (ab.min_v_m) {
+        EXPECT_NEAR(*ab.min_v_m, *ba.min_v_m, 1e-6);
+      }
       if (!ab.loss) continue;
       ++losses;
       EXPECT_NEAR(ab.loss->los_t_s, ba.loss->los_t_s, 1e-9);
@@ -244,7 +251,7 @@ TEST(StateDetection, SymmetricInTheTwoAircraft) {
 
 TEST(StateDetection, SpatialIndexFindsTheSameConflictsAsAllPairs) {
   Rng rng(43);
-  const std::vector<AircraftState> states = random_states(rng, 600, 400000);
+  const std::vector<StateVector> states = random_states(rng, 600, 400000);
   const std::vector<PairConflict> found = detect_state_conflicts(states, 0.0);
   std::vector<PairConflict> brute;
   for (std::size_t i = 0; i < states.size(); ++i) {

@@ -1,0 +1,47 @@
+// A DDS domain participant created from an XML profile (one per process).
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "atc/dds/profiles.hpp"
+
+namespace atc::dds {
+
+namespace detail {
+struct ParticipantImpl;
+}
+
+/// How to create the participant. The domain id is already resolved (resolve_domain()).
+struct ParticipantOptions {
+  int domain_id = 0;                      ///< 0..232
+  std::string profile = kDefaultProfile;  ///< participant profile name in the XML file
+  std::filesystem::path profile_file;     ///< explicit XML file; empty: find_profile_file()
+};
+
+/// Owns the Fast DDS participant, its publisher, subscriber and topics. The XML profiles are
+/// loaded before any QoS is read, so transports come from the XML, never from code.
+/// Writers and readers keep the underlying participant alive, so destruction order does not
+/// matter. Thread safe: writers and readers may be created from any thread.
+class Participant {
+ public:
+  /// Throws ConfigError (bad domain id, no profile file, unknown profile name) or DdsError.
+  explicit Participant(const ParticipantOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  int domain_id() const noexcept;
+  const std::string& profile() const noexcept;
+  /// The XML file the profile was loaded from.
+  const std::filesystem::path& profile_file() const noexcept;
+
+  /// For the endpoint implementations in atm_dds only.
+  const std::shared_ptr<detail::ParticipantImpl>& impl() const noexcept { return impl_; }
+
+ private:
+  std::shared_ptr<detail::ParticipantImpl> impl_;
+};
+
+}  // namespace atc::dds

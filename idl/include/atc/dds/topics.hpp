@@ -1,0 +1,75 @@
+// The ICD's topics: their names, the generated type each carries, and each one's QoS.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace atm {
+class Track;
+class FlightPlan;
+class Clearance;
+class Conflict;
+class Advisory;
+class ServiceHealth;
+}  // namespace atm
+
+namespace atc::dds {
+
+/// Every topic of the ICD.
+enum class Topic { kTracks, kFlightPlans, kClearances, kConflicts, kAdvisories, kHealth };
+
+inline constexpr std::array<Topic, 6> kAllTopics = {Topic::kTracks,    Topic::kFlightPlans,
+                                                    Topic::kClearances, Topic::kConflicts,
+                                                    Topic::kAdvisories, Topic::kHealth};
+
+/// The QoS the ICD gives a topic. History is always keep-last 1 per instance.
+struct TopicQos {
+  bool reliable = false;         ///< reliable, else best effort
+  bool transient_local = false;  ///< transient local, else volatile
+};
+
+/// Resource limits set in code on every reader and writer (never taken from XML): enough for
+/// at least 10,000 aircraft, with one sample kept per instance.
+inline constexpr int kMaxInstances = 32768;
+inline constexpr int kMaxSamples = kMaxInstances;
+inline constexpr int kAllocatedSamples = 256;  ///< initial allocation; grows to kMaxSamples
+
+/// "atm/tracks" etc. Thread safe.
+std::string_view topic_name(Topic topic) noexcept;
+/// The registered type name ("atm::Track"), the same for every DDS implementation. Thread safe.
+std::string_view type_name(Topic topic) noexcept;
+/// The ICD's QoS of a topic. Thread safe.
+TopicQos topic_qos(Topic topic) noexcept;
+/// The topic called `name` ("atm/tracks"), or nothing when the ICD has no such topic.
+std::optional<Topic> topic_from_name(std::string_view name) noexcept;
+
+/// The topic that carries the generated type T (specialised below for each ICD type).
+template <class T>
+struct TopicOf;
+template <>
+struct TopicOf<atm::Track> {
+  static constexpr Topic value = Topic::kTracks;
+};
+template <>
+struct TopicOf<atm::FlightPlan> {
+  static constexpr Topic value = Topic::kFlightPlans;
+};
+template <>
+struct TopicOf<atm::Clearance> {
+  static constexpr Topic value = Topic::kClearances;
+};
+template <>
+struct TopicOf<atm::Conflict> {
+  static constexpr Topic value = Topic::kConflicts;
+};
+template <>
+struct TopicOf<atm::Advisory> {
+  static constexpr Topic value = Topic::kAdvisories;
+};
+template <>
+struct TopicOf<atm::ServiceHealth> {
+  static constexpr Topic value = Topic::kHealth;
+};
+
+}  // namespace atc::dds

@@ -1,0 +1,54 @@
+// Typed writer of one ICD topic with the ICD's QoS and resource limits.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+
+#include "atc/dds/bound_check.hpp"
+#include "atc/dds/endpoint.hpp"
+#include "atc/dds/participant.hpp"
+#include "atc/dds/topics.hpp"
+
+namespace atc::dds {
+
+/// Writes samples of the generated type T (atm::Track, ...) on TopicOf<T>::value.
+/// Include the generated "atm.h" where it is instantiated (the program's conversion file).
+/// Thread safe.
+template <class T>
+class Writer {
+ public:
+  static constexpr Topic kTopic = TopicOf<T>::value;
+
+  /// Creates the DataWriter. Throws DdsError.
+  explicit Writer(const Participant& participant) : core_(participant, kTopic) {}
+
+  /// Writes `sample` unless `check` (filled while converting into it) holds a bound violation
+  /// or a sequence exceeds its bound: then nothing is written, the refusal is counted and the
+  /// result names the field and bound. Never throws. Reliable write: ~35 us; best effort ~15 us.
+  WriteResult write(const T& sample, const BoundCheck& check = {}) {
+    return core_.write(&sample, check);
+  }
+
+  /// Ends an instance: writes `final_sample` (the caller sets state = CONFLICT_ENDED where the
+  /// type has one), then disposes and unregisters the instance, so that its slot is freed.
+  /// Never throws.
+  WriteResult end_instance(const T& final_sample, const BoundCheck& check = {}) {
+    return core_.end_instance(&final_sample, check);
+  }
+
+  /// Readers currently matched.
+  std::size_t matched_readers() const { return core_.matched_readers(); }
+  /// Waits up to `timeout` for at least `count` matched readers; returns whether they came.
+  bool wait_for_readers(std::size_t count, std::chrono::milliseconds timeout) const {
+    return core_.wait_for_readers(count, timeout);
+  }
+  /// Samples refused because a value exceeded its bound.
+  std::uint64_t refused_too_long() const noexcept { return core_.refused_too_long(); }
+  /// Operations Fast DDS refused.
+  std::uint64_t failed() const noexcept { return core_.failed(); }
+
+ private:
+  detail::WriterCore core_;
+};
+
+}  // namespace atc::dds

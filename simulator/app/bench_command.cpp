@@ -1,0 +1,118 @@
+// atc-sim bench: the flight model's speed, measured in this process on one core (medians).
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "atc/simulator/conflict_detection.hpp"
+#include "atc/simulator/flight_integrator.hpp"
+#include "atc/simulator/scenario_generator.hpp"
+#include "atc/simulator/scenario_traffic.hpp"
+#include "atc/simulator/state_detection.hpp"
+#include "atc/simulator/trajectory_predictor.hpp"
+#include "sim_commands.hpp"
+
+namespace atc::simulator::app {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <typename F>
+double median_s(int repeats, F&& f) {
+  std::vector<double> t;
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = Clock::now();
+    f();
+    t.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+std::vector<StateVector> random_states(std::size_t n, Rng& rng) {
+  // 1500 km box centred on 32N 112E, FL200-FL400, 200-250 m/s, any track.
+  std::vector<StateVector> out;
+  const LatLon centre{32.0, 112.0};
+  for (std::size_t i = 0; i < n; ++i) {
+    const LatLon p = destination(destination(centre, 90.0, uniform(rng, -750e3, 750e3)), 0.0,
+                                 uniform(rng, -750e3, 750e3));
+    out.push_back({0.0, p, uniform(rng, 6096.0, 12192.0), 0.0, uniform(rng, 200.0, 250.0),
+                   uniform(rng, 0.0, 360.0), 0.0});
+  }
+  return out;
+}
+
+}  // namespace
+
+int run_bench(const BenchOptions& options) {
+  ScenarioGeneratorConfig config;
+  config.aircraft_min = 30;
+  config.aircraft_max = 30;
+  ScenarioGenerator generator(7, config);
+  const Scenario scenario = generator.generate(0);
+  const PerformanceTable& table = PerformanceTable::builtin();
+  const std::vector<TrafficAircraft> traffic = traffic_of(scenario, table);
+  std::fprintf(stderr, "atc-sim bench: %zu aircraft of scenario %s, %d repeats\n", traffic.size(),
+               scenario.id.c_str(), options.repeats);
+
+  // Simulation: every aircraft sampled at 1 Hz for an hour, as atc-sim run flies them.
+  constexpr double kSimulated_s = 3600.0;
+  const double sim_s = median_s(options.repeats, [&] {
+    std::vector<FlightIntegrator> fleet;
+    for (const TrafficAircraft& a : traffic) {
+      fleet.emplace_back(*a.perf);
+      fleet.back().reset(0.0, a.state, a.intent);
+    }
+    for (double t = 1.0; t <= kSimulated_s; t += 1.0) {
+      for (FlightIntegrator& f : fleet) {
+        if (f.advance_to(t) != IntegrationStatus::kOk) std::abort();
+      }
+    }
+  });
+
+  TrajectoryPredictor predictor;
+  std::vector<Trajectory> cached;
+  const double predict_s = median_s(options.repeats, [&] {
+    cached = predictor.predict_all(traffic, 0.0, {600.0, 5.0});
+  });
+
+  std::vector<Trajectory> cached_720 = predictor.predict_all(traffic, 0.0, {720.0, 5.0});
+  std::vector<const Trajectory*> neighbours;
+  for (std::size_t i = 1; i < cached_720.size(); ++i) neighbours.push_back(&cached_720[i]);
+  constexpr int kWhatIfs = 50;
+  bool sink = false;
+  const double whatif_s = median_s(options.repeats, [&] {
+    for (int i = 0; i < kWhatIfs; ++i) {
+      const auto t = predictor.what_if(traffic[0], {CommandKind::kClimb, 300.0}, 0.0, {720.0, 5.0});
+      if (!t) std::abort();
+      const std::array<const Trajectory*, 1> subject{&*t};
+      sink ^= any_loss(subject, neighbours, 0.0, 720.0);
+    }
+  });
+
+  Rng rng(derive_seed(7, "bench"));
+  const std::vector<StateVector> states = random_states(5000, rng);
+  std::size_t found = 0;
+  const double state_s = median_s(options.repeats, [&] {
+    found = detect_state_conflicts(states, 0.0, 600.0).size();
+  });
+
+  nlohmann::json j{{"realtime_factor_30ac", kSimulated_s / sim_s},
+                   {"predict_30ac_600s_ms", predict_s * 1e3},
+                   {"whatif_us", whatif_s / kWhatIfs * 1e6},
+                   {"state_detect_5000ac_ms", state_s * 1e3},
+                   {"state_detect_5000ac_conflicts", found},
+                   {"aircraft", traffic.size()},
+                   {"repeats", options.repeats},
+                   {"whatif_loss", sink}};
+  if (options.json) {
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::cout << j.dump(2) << std::endl;
+  }
+  return 0;
+}
+
+}  // namespace atc::simulator::app

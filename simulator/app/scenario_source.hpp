@@ -1,0 +1,17 @@
+// Loading or generating the scenarios a subcommand works on.
+#pragma once
+
+#include <vector>
+
+#include "atc/simulator/scenario.hpp"
+#include "atc/simulator/scenario_generator.hpp"
+#include "sim_commands.hpp"
+
+namespace atc::simulator::app {
+
+/// The generator for a source (synthetic network, or real airways in a region).
+ScenarioGenerator make_generator(const ScenarioSource& source);
+/// Reads the file or generates the scenarios; InputError on bad input (file:line: key: ...).
+std::vector<Scenario> load_scenarios(const ScenarioSource& source, std::vector<ScenarioFacts>* facts = nullptr);
+
+}  // namespace atc::simulator::app

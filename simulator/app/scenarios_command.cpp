@@ -1,0 +1,86 @@
+// atc-sim scenarios: generate conflict scenarios, write them, and report their statistics.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "atc/simulator/navdata_reader.hpp"
+#include "atc/simulator/scenario_file.hpp"
+#include "scenario_source.hpp"
+#include "sim_commands.hpp"
+
+namespace atc::simulator::app {
+
+int run_scenarios(const ScenariosOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  if (!options.source.generate) throw InputError("scenarios: --generate N is required");
+  ScenarioGenerator generator = make_generator(options.source);
+  std::vector<Scenario> scenarios;
+  std::vector<ScenarioFacts> facts;
+  const std::size_t n = *options.source.generate;
+  for (std::size_t i = 0; i < n; ++i) {
+    ScenarioFacts f;
+    scenarios.push_back(generator.generate(i, &f));
+    facts.push_back(f);
+    if (n >= 50 && (i + 1) % 50 == 0) std::fprintf(stderr, "atc-sim: %zu / %zu scenarios\n", i + 1, n);
+  }
+  if (!options.out.empty()) {
+    try {
+      write_scenarios(options.out, scenarios);
+    } catch (const ScenarioFileError& e) {
+      throw InputError(e.what());
+    }
+  } else if (!options.json) {
+    for (const Scenario& s : scenarios) std::cout << to_json_line(s) << '\n';
+  }
+  if (!options.stats) return 0;
+
+  nlohmann::json j;
+  j["count"] = scenarios.size();
+  std::size_t amin = SIZE_MAX, amax = 0, same = 0, reciprocal = 0, crossing = 0, changes = 0, blocked = 0;
+  double tmin = 1e300, tmax = -1e300;
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    const Scenario& s = scenarios[i];
+    amin = std::min(amin, s.aircraft.size());
+    amax = std::max(amax, s.aircraft.size());
+    tmin = std::min(tmin, s.conflict->t_los_s);
+    tmax = std::max(tmax, s.conflict->t_los_s);
+    switch (s.conflict->category) {
+      case Category::kSame: ++same; break;
+      case Category::kReciprocal: ++reciprocal; break;
+      case Category::kCrossing: ++crossing; break;
+    }
+    if (facts[i].level_change) ++changes;
+    if (facts[i].blocked) ++blocked;
+  }
+  const double count = static_cast<double>(std::max<std::size_t>(1, scenarios.size()));
+  j["aircraft_min"] = amin;
+  j["aircraft_max"] = amax;
+  j["t_los_s_min"] = tmin;
+  j["t_los_s_max"] = tmax;
+  j["categories"] = {{"same", same}, {"reciprocal", reciprocal}, {"crossing", crossing}};
+  j["level_change_share"] = static_cast<double>(changes) / count;
+  j["blocked_share"] = static_cast<double>(blocked) / count;
+  const NetworkStats net = generator.network().stats();
+  j["leg_km_median"] = net.leg_km_median;
+  j["crossing_deg_median"] = net.crossing_deg_median;
+  if (const std::optional<NetworkStats> real = real_china_stats(options.shared_dir)) {
+    j["real_china_leg_km_median"] = real->leg_km_median;
+    j["real_china_crossing_deg_median"] = real->crossing_deg_median;
+  } else {
+    j["real_china_leg_km_median"] = nullptr;
+    j["real_china_crossing_deg_median"] = nullptr;
+    std::fprintf(stderr, "atc-sim: %s/realdata/airways_traffic/earth_awy.dat not found: no real-airway figures\n",
+                 options.shared_dir.c_str());
+  }
+  j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.json) {
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::cerr << j.dump(2) << std::endl;
+  }
+  return 0;
+}
+
+}  // namespace atc::simulator::app

@@ -1,0 +1,60 @@
+// The subcommands of atc-sim: each takes its parsed options and returns the exit code.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace atc::simulator::app {
+
+/// Where scenarios come from: a file, or N generated from a seed (on real airways if given).
+struct ScenarioSource {
+  std::string file;
+  std::optional<std::size_t> generate;
+  std::uint64_t seed = 0;
+  std::string airways_file;  ///< earth_awy.dat: build scenarios on real routes
+  std::string region;        ///< "lat_min,lat_max,lon_min,lon_max" for the real airways
+};
+
+struct ScenariosOptions {
+  ScenarioSource source;
+  std::string out;
+  bool stats = false;
+  bool json = false;
+  std::string shared_dir;  ///< for the real-airway figures beside --stats
+};
+int run_scenarios(const ScenariosOptions& options);
+
+struct DetectOptions {
+  std::string scenarios;
+  std::string method = "intent";
+  double horizon_s = 600.0;
+};
+int run_detect(const DetectOptions& options);
+
+struct BenchOptions {
+  bool json = false;
+  int repeats = 7;
+};
+int run_bench(const BenchOptions& options);
+
+struct RunOptions {
+  ScenarioSource source;
+  double rate = 1.0;
+  bool fast = false;
+  double duration_s = 600.0;
+  bool noise = false;
+  bool perturb = false;
+  std::optional<std::int64_t> domain;
+  std::string profile = "local";
+  double reaction_delay_s = 5.0;
+};
+int run_run(const RunOptions& options);
+
+/// Thrown for usage and input errors (exit code 2).
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace atc::simulator::app

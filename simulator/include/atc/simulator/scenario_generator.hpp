@@ -1,0 +1,63 @@
+// The conflict scenario generator of PAPER_NOTES (Scenario sample): seeded, on an airway network.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "atc/simulator/airway_generator.hpp"
+#include "atc/simulator/performance.hpp"
+#include "atc/simulator/route_network.hpp"
+#include "atc/simulator/scenario.hpp"
+
+namespace atc::simulator {
+
+/// Shape of the generated samples (defaults: PAPER_NOTES and the issue).
+struct ScenarioGeneratorConfig {
+  int aircraft_min = 10;
+  int aircraft_max = 30;
+  double t_los_target_s = 300.0;   ///< the pair's first loss lies in target +- tolerance
+  double t_los_tolerance_s = 30.0;
+  double share_same = 0.30;        ///< category shares (normalised)
+  double share_reciprocal = 0.35;
+  double share_crossing = 0.35;
+  double level_change_share = 0.35;  ///< pairs where one aircraft is changing level (>= 20 %)
+  double blocked_share = 0.35;       ///< scenarios with a neighbour blocking a +-300 m change
+  double box_half_width_m = 100000.0;  ///< 200 km x 200 km around the conflict point
+  double level_min_m = 6000.0;
+  double level_max_m = 12000.0;
+  double alt_quantum_m = 0.0;        ///< reporting resolution written into every aircraft
+  std::int64_t start_time_ns = 1527840000LL * 1000000000LL;  ///< 2018-06-01T08:00:00Z
+};
+
+/// Facts about one generated scenario, for --stats.
+struct ScenarioFacts {
+  bool level_change = false;  ///< one aircraft of the pair is changing level
+  bool blocked = false;       ///< a +-300 m change of a pair aircraft would cause a neighbour loss
+};
+
+/// Generates scenarios g<seed>_<index>. Scenario i depends only on (seed, i, config, network):
+/// the same N and S give the same scenarios in every program, and a prefix of a larger set is
+/// the smaller set. Thread-compatible (one instance per thread).
+class ScenarioGenerator {
+ public:
+  /// Uses the synthetic airway network of the default region generated from `seed`.
+  ScenarioGenerator(std::uint64_t seed, ScenarioGeneratorConfig config = {});
+  /// Uses a given network (real airways read with --region).
+  ScenarioGenerator(std::uint64_t seed, RouteNetwork network, ScenarioGeneratorConfig config = {});
+
+  /// Scenario number `index`; retries internally until one meets every constraint.
+  Scenario generate(std::size_t index, ScenarioFacts* facts = nullptr);
+  const RouteNetwork& network() const { return network_; }
+
+ private:
+  std::uint64_t seed_;
+  ScenarioGeneratorConfig config_;
+  RouteNetwork network_;
+};
+
+/// China's metric flight levels within [min, max]: 300 m steps to 8400 m, then the RVSM levels
+/// 8900 m to 12500 m in 300 m steps.
+std::vector<double> metric_flight_levels(double min_m, double max_m);
+
+}  // namespace atc::simulator

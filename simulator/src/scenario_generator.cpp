@@ -1,0 +1,317 @@
+// Conflict scenarios on an airway network: a designated pair losing separation 300 +- 30 s ahead,
+// neighbours on the airways around it, some of them blocking the smallest level change.
+#include "atc/simulator/scenario_generator.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <set>
+
+#include "atc/simulator/conflict_detection.hpp"
+#include "atc/simulator/guidance.hpp"
+#include "atc/simulator/scenario_traffic.hpp"
+#include "atc/simulator/trajectory_predictor.hpp"
+#include "atc/simulator/units.hpp"
+
+namespace atc::simulator {
+namespace {
+
+constexpr double kHorizon_s = 720.0;
+constexpr int kAttempts = 400;
+constexpr std::array<const char*, 10> kAirlines{"CCA", "CES", "CSN", "CHH", "CXA",
+                                                "CSC", "CDG", "CQH", "CSZ", "CHB"};
+
+struct Placement {
+  AirwayPoint point;  ///< where the aircraft is at t_s
+  Direction dir;
+  double t_s;         ///< seconds after the start at which it passes `point`
+};
+
+class Builder {
+ public:
+  Builder(const RouteNetwork& network, const ScenarioGeneratorConfig& config, Rng& rng)
+      : network_(network), config_(config), rng_(rng),
+        table_(PerformanceTable::builtin()),
+        levels_(metric_flight_levels(config.level_min_m, config.level_max_m)) {}
+
+  std::optional<Scenario> build(std::size_t index, std::uint64_t seed, Category category,
+                                bool level_change, ScenarioFacts* facts);
+
+ private:
+  const AircraftPerformance& random_type() {
+    const auto& types = table_.types();
+    return types[static_cast<std::size_t>(uniform_int(rng_, 0, static_cast<std::int64_t>(types.size()) - 1))];
+  }
+  double random_level() {
+    return levels_[static_cast<std::size_t>(uniform_int(rng_, 0, static_cast<std::int64_t>(levels_.size()) - 1))];
+  }
+  std::string callsign() {
+    for (;;) {
+      char buf[16];
+      std::snprintf(buf, sizeof buf, "%s%04d", kAirlines[static_cast<std::size_t>(uniform_int(rng_, 0, 9))],
+                    static_cast<int>(uniform_int(rng_, 100, 9999)));
+      if (used_.insert(buf).second) return buf;
+    }
+  }
+  double schedule_tas(const AircraftPerformance& perf, double alt_m) const {
+    FlightIntent intent;
+    return target_tas_mps(intent, perf, alt_m);
+  }
+
+  // The aircraft placed so that it passes `p.point` at p.t_s (flying at its level's TAS), on a
+  // route reaching at least `beyond_m` past the point (past its last fix it holds the last course).
+  std::optional<AircraftInit> place(const Placement& p, const AircraftPerformance& perf, double alt_m,
+                                    double cleared_alt_m, double beyond_m = 50000.0) {
+    const double v = schedule_tas(perf, alt_m);
+    const auto route = network_.route_along(p.point, p.dir, -v * p.t_s, v * p.t_s + beyond_m);
+    if (!route || route->waypoints.size() > 128) return std::nullopt;
+    AircraftInit a;
+    a.callsign = callsign();
+    a.type = perf.icao_type;
+    a.position = route->start;
+    a.alt_m = alt_m;
+    a.tas_mps = v;
+    a.heading_deg = route->start_track_deg;
+    a.cleared_alt_m = cleared_alt_m;
+    a.mass_kg = perf.typical_mass_kg;
+    a.alt_quantum_m = config_.alt_quantum_m;
+    a.route = route->waypoints;
+    a.active_waypoint = 1;
+    return a;
+  }
+
+  std::optional<Trajectory> predict(const AircraftInit& a) {
+    return predictor_.predict(traffic_of(a, table_), 0.0, {kHorizon_s, 5.0});
+  }
+
+  bool in_box(const Trajectory& t, double t_s, LatLon centre) const {
+    const auto k = static_cast<std::size_t>(std::lround(t_s / t.dt_s));
+    if (k >= t.samples.size()) return false;
+    const TrajectorySample& s = t.samples[k];
+    const LocalFrame frame(centre);
+    const Enu e = frame.to_enu(s.position, 0.0);
+    return std::abs(e[0]) < config_.box_half_width_m && std::abs(e[1]) < config_.box_half_width_m &&
+           s.alt_m >= config_.level_min_m && s.alt_m <= config_.level_max_m;
+  }
+
+  const RouteNetwork& network_;
+  const ScenarioGeneratorConfig& config_;
+  Rng& rng_;
+  const PerformanceTable& table_;
+  std::vector<double> levels_;
+  std::set<std::string> used_;
+  TrajectoryPredictor predictor_;
+};
+
+std::optional<Scenario> Builder::build(std::size_t index, std::uint64_t seed, Category category,
+                                       bool level_change, ScenarioFacts* facts) {
+  used_.clear();
+  const double t_target = config_.t_los_target_s + uniform(rng_, -0.6, 0.6) * config_.t_los_tolerance_s;
+
+  // Geometry of the pair: where and when each passes its point on the airways.
+  Placement pa{}, pb{};
+  const AircraftPerformance* type_a = &random_type();
+  const AircraftPerformance* type_b = &random_type();
+  const double level = random_level();
+  double alt_b0 = level;
+  if (level_change) {
+    const double change = 300.0 * static_cast<double>(uniform_int(rng_, 2, 4));
+    alt_b0 = level + (uniform(rng_, 0.0, 1.0) < 0.5 ? change : -change);
+    if (alt_b0 < config_.level_min_m || alt_b0 > config_.level_max_m) alt_b0 = 2.0 * level - alt_b0;
+    if (alt_b0 < config_.level_min_m || alt_b0 > config_.level_max_m) return std::nullopt;
+  }
+  const double va = schedule_tas(*type_a, level);
+  double vb = schedule_tas(*type_b, alt_b0);
+  // Seconds between the first loss and the closest approach, a first guess refined below.
+  double lead_s = 0.0;
+  if (category == Category::kCrossing) {
+    const std::vector<std::size_t> candidates =
+        network_.crossings_near(network_.fixes()[0].position, 1e9, 55.0, 125.0);
+    if (candidates.empty()) return std::nullopt;
+    const Crossing& c = network_.crossings()[candidates[static_cast<std::size_t>(
+        uniform_int(rng_, 0, static_cast<std::int64_t>(candidates.size()) - 1))]];
+    const Direction da = uniform(rng_, 0.0, 1.0) < 0.5 ? Direction::kForward : Direction::kBackward;
+    const Direction db = uniform(rng_, 0.0, 1.0) < 0.5 ? Direction::kForward : Direction::kBackward;
+    const double angle = deg_to_rad(encounter_angle_deg(c, da, db));
+    const double closure = std::sqrt(va * va + vb * vb - 2.0 * va * vb * std::cos(angle));
+    lead_s = 10000.0 / closure;
+    const double miss_s = uniform(rng_, -15.0, 15.0);
+    pa = {c.a, da, t_target + lead_s};
+    pb = {c.b, db, t_target + lead_s + miss_s};
+  } else {
+    const std::optional<AirwayPoint> at = network_.random_point(rng_, 250000.0);
+    if (!at) return std::nullopt;
+    if (category == Category::kReciprocal) {
+      lead_s = 10000.0 / (va + vb);
+      pa = {*at, Direction::kForward, t_target + lead_s};
+      pb = {*at, Direction::kBackward, t_target + lead_s + uniform(rng_, -5.0, 5.0)};
+    } else {
+      // Same track: the faster one overtakes; find types whose speeds differ enough.
+      for (int i = 0; i < 20 && std::abs(va - vb) < 10.0; ++i) {
+        type_b = &random_type();
+        vb = schedule_tas(*type_b, alt_b0);
+      }
+      if (std::abs(va - vb) < 10.0) return std::nullopt;
+      // Both pass `at` (the slower first) so that the gap closes to 10 km at t_target.
+      const double dv = std::abs(va - vb);
+      const double t_catch = t_target + 10000.0 / dv;
+      pa = {*at, Direction::kForward, t_catch};
+      pb = {*at, Direction::kForward, t_catch};
+    }
+  }
+
+  // Place, predict, and shift the meeting time until the first loss is on target.
+  std::optional<AircraftInit> a, b;
+  std::optional<Trajectory> ta, tb;
+  std::optional<LossOfSeparation> loss;
+  for (int iteration = 0; iteration < 4; ++iteration) {
+    used_.clear();
+    a = place(pa, *type_a, level, level);
+    b = place(pb, *type_b, alt_b0, level);
+    if (!a || !b) return std::nullopt;
+    ta = predict(*a);
+    tb = predict(*b);
+    if (!ta || !tb) return std::nullopt;
+    const PairSeparation sep = analyze_pair(*ta, *tb, 0.0, kHorizon_s);
+    if (!sep.loss) return std::nullopt;
+    loss = sep.loss;
+    const double error = loss->los_t_s - t_target;
+    if (std::abs(error) < 3.0) break;
+    if (category == Category::kSame) {
+      // Overtaking: move the faster aircraft's passage, which moves the catch-up time 1:1 in gap.
+      Placement& faster = va > vb ? pa : pb;
+      faster.t_s -= error * std::abs(va - vb) / std::max(va, vb);
+      // Keep the slower one unchanged; the loss moves by about `error`.
+    } else {
+      pa.t_s -= error;
+      pb.t_s -= error;
+    }
+  }
+  if (!loss || std::abs(loss->los_t_s - config_.t_los_target_s) > config_.t_los_tolerance_s) return std::nullopt;
+  if (loss->category != category) return std::nullopt;
+  const double window_end = std::min(kHorizon_s, loss->los_t_s + 300.0);
+  const LatLon centre = loss->los_position;
+  const double t_conflict = loss->los_t_s;
+
+  Scenario scenario;
+  char id[48];
+  std::snprintf(id, sizeof id, "g%llu_%06zu", static_cast<unsigned long long>(seed), index);
+  scenario.id = id;
+  scenario.start_time_ns = config_.start_time_ns;
+  scenario.conflict = ScenarioConflict{a->callsign, b->callsign, loss->los_t_s, category};
+  scenario.aircraft = {*a, *b};
+  std::vector<Trajectory> trajectories{*ta, *tb};
+
+  const auto neighbour_fits = [&](const Trajectory& t) {
+    if (!in_box(t, t_conflict, centre)) return false;
+    // The neighbour is the one subject, so the pair is not tested against itself.
+    const std::array<const Trajectory*, 1> subject{&t};
+    const std::array<const Trajectory*, 2> pair{&trajectories[0], &trajectories[1]};
+    return !any_loss(subject, pair, 0.0, window_end);
+  };
+
+  const auto total_aircraft = static_cast<std::size_t>(uniform_int(rng_, config_.aircraft_min, config_.aircraft_max));
+  // A blocker: flies with a level pair aircraft 300 m above or below it, close alongside.
+  if (uniform(rng_, 0.0, 1.0) < config_.blocked_share) {
+    const bool use_a = !level_change || uniform(rng_, 0.0, 1.0) < 0.5;
+    const Placement& p = use_a ? pa : pb;
+    const AircraftInit& x = use_a ? *a : *b;
+    const double up = uniform(rng_, 0.0, 1.0) < 0.5 ? 300.0 : -300.0;
+    double alt = x.cleared_alt_m + up;
+    if (alt > config_.level_max_m || alt < config_.level_min_m) alt = x.cleared_alt_m - up;
+    const AircraftPerformance& perf = table_.find_or_fallback(x.type);
+    Placement q = p;
+    q.t_s += uniform(rng_, -20.0, 20.0);
+    if (auto n = place(q, perf, alt, alt)) {
+      if (auto tn = predict(*n); tn && neighbour_fits(*tn)) {
+        scenario.aircraft.push_back(*n);
+        trajectories.push_back(std::move(*tn));
+      }
+    }
+  }
+  // Neighbours: anywhere on the airways within 1.5 box half-widths, several per airway at other
+  // levels as on a busy trunk route, passing their point at a random time before the conflict.
+  const std::vector<std::size_t> legs = network_.legs_near(centre, 1.5 * config_.box_half_width_m);
+  for (int tries = 0; scenario.aircraft.size() < total_aircraft && tries < 300 && !legs.empty(); ++tries) {
+    const Leg& leg = network_.all_legs()[legs[static_cast<std::size_t>(
+        uniform_int(rng_, 0, static_cast<std::int64_t>(legs.size()) - 1))]];
+    const AirwayPoint point{leg.airway, leg.start_along_m + uniform(rng_, 0.0, leg.length_m)};
+    const Direction dir = uniform(rng_, 0.0, 1.0) < 0.5 ? Direction::kForward : Direction::kBackward;
+    const AircraftPerformance& perf = random_type();
+    const double alt = random_level();
+    std::optional<AircraftInit> n = place({point, dir, uniform(rng_, 0.0, t_conflict)}, perf, alt, alt, 1000.0);
+    if (!n) n = place({point, dir, 0.0}, perf, alt, alt, 1000.0);  // near the airway's start
+    if (n) {
+      if (auto tn = predict(*n); tn && neighbour_fits(*tn)) {
+        scenario.aircraft.push_back(*n);
+        trajectories.push_back(std::move(*tn));
+      }
+    }
+  }
+  if (scenario.aircraft.size() < static_cast<std::size_t>(config_.aircraft_min)) return std::nullopt;
+
+  if (facts != nullptr) {
+    facts->level_change = level_change;
+    facts->blocked = false;
+    std::vector<const Trajectory*> neighbours;
+    for (std::size_t i = 2; i < trajectories.size(); ++i) neighbours.push_back(&trajectories[i]);
+    for (std::size_t x = 0; x < 2 && !facts->blocked; ++x) {
+      for (const double change : {300.0, -300.0}) {
+        const TrafficAircraft t = traffic_of(scenario.aircraft[x], table_);
+        const auto what_if = predictor_.what_if(
+            t, {change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change}, 0.0,
+            {kHorizon_s, 5.0});
+        if (!what_if) continue;
+        const std::array<const Trajectory*, 1> subject{&*what_if};
+        if (any_loss(subject, neighbours, 0.0, window_end)) {
+          facts->blocked = true;
+          break;
+        }
+      }
+    }
+  }
+  return scenario;
+}
+
+RouteNetwork default_network(std::uint64_t seed) {
+  Rng rng(derive_seed(seed, "airways"));
+  return generate_airways(AirwayGeneratorConfig{}, rng);
+}
+
+}  // namespace
+
+std::vector<double> metric_flight_levels(double min_m, double max_m) {
+  std::vector<double> levels;
+  for (double l = 600.0; l <= 8400.0; l += 300.0) levels.push_back(l);
+  for (double l = 8900.0; l <= 12500.0; l += 300.0) levels.push_back(l);
+  std::erase_if(levels, [&](double l) { return l < min_m || l > max_m; });
+  return levels;
+}
+
+ScenarioGenerator::ScenarioGenerator(std::uint64_t seed, ScenarioGeneratorConfig config)
+    : ScenarioGenerator(seed, default_network(seed), config) {}
+
+ScenarioGenerator::ScenarioGenerator(std::uint64_t seed, RouteNetwork network,
+                                     ScenarioGeneratorConfig config)
+    : seed_(seed), config_(config), network_(std::move(network)) {}
+
+Scenario ScenarioGenerator::generate(std::size_t index, ScenarioFacts* facts) {
+  Rng rng(derive_seed(derive_seed(seed_, "scenario") + index, "index"));
+  // Category and level change are drawn once, so that retries keep the configured shares.
+  const double total = config_.share_same + config_.share_reciprocal + config_.share_crossing;
+  const double draw = uniform(rng, 0.0, total);
+  const Category category = draw < config_.share_same ? Category::kSame
+                            : draw < config_.share_same + config_.share_reciprocal
+                                ? Category::kReciprocal
+                                : Category::kCrossing;
+  const bool level_change = uniform(rng, 0.0, 1.0) < config_.level_change_share;
+  Builder builder(network_, config_, rng);
+  for (int attempt = 0; attempt < kAttempts; ++attempt) {
+    if (std::optional<Scenario> s = builder.build(index, seed_, category, level_change, facts)) return *s;
+  }
+  throw std::runtime_error("scenario generator: no scenario met the constraints after " +
+                           std::to_string(kAttempts) + " attempts (index " + std::to_string(index) + ")");
+}
+
+}  // namespace atc::simulator

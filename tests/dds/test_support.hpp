@@ -1,0 +1,69 @@
+// Helpers for DDS integration tests: per-test domain ids, loopback participants, child processes.
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "atc/dds/participant.hpp"
+
+namespace atc::dds::test {
+
+/// Offsets added to ATC_TEST_DOMAIN_BASE, one per test (base + offset must stay <= 232).
+/// Every DDS test takes an offset of its own from this list (add new ones at the end).
+enum DomainOffset : int {
+  kRoundTrip = 0,
+  kTransientLocal = 1,
+  kVolatile = 2,
+  kReliabilityMatch = 3,
+  kManyInstances = 4,
+  kBounds = 5,
+  kEndInstance = 6,
+  kWriterGone = 7,
+  kEcho = 8,
+  kInterop = 9,
+  kEchoSignal = 10,
+};
+
+/// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.
+int domain_id(DomainOffset offset);
+
+/// Options for a participant on `domain` with the `local` profile of this source tree.
+ParticipantOptions local_options(int domain, const std::string& profile = "local");
+
+/// Polls `done` every 2 ms until it is true or `timeout` passes; returns its last value.
+bool eventually(const std::function<bool()>& done,
+                std::chrono::milliseconds timeout = std::chrono::seconds(5));
+
+/// A child process with its stdout (and stderr) read through pipes.
+class Child {
+ public:
+  /// Starts `argv[0]` with the given arguments and extra environment entries ("K=V").
+  /// Throws std::runtime_error when the process cannot be started.
+  Child(const std::vector<std::string>& argv, const std::vector<std::string>& env = {});
+  ~Child();
+  Child(const Child&) = delete;
+  Child& operator=(const Child&) = delete;
+
+  /// Reads one line of the child's stdout (without '\n'); false at end of file or timeout.
+  bool read_line(std::string& line, std::chrono::milliseconds timeout);
+  /// Waits for the child to exit (kills it after `timeout`); returns its exit code, or -1 when
+  /// it was killed or died of a signal.
+  int wait(std::chrono::milliseconds timeout);
+  /// Everything the child wrote on stderr (call after wait()).
+  std::string stderr_text();
+  /// Sends a signal.
+  void signal(int sig);
+
+ private:
+  int pid_ = -1;
+  int out_fd_ = -1;
+  int err_fd_ = -1;
+  std::string out_buffer_;
+  bool exited_ = false;
+  int exit_code_ = -1;
+};
+
+}  // namespace atc::dds::test

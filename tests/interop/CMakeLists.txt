@@ -1,0 +1,22 @@
+# Cyclone DDS 0.10 peer built from the same idl/atm.idl, and the Fast DDS <-> Cyclone test.
+find_package(CycloneDDS REQUIRED)
+
+idlc_generate(TARGET atm_cyclone_types FILES ${ATM_IDL_FILE})
+add_executable(atm_cyclone_peer cyclone_peer.c)
+target_link_libraries(atm_cyclone_peer PRIVATE atm_cyclone_types CycloneDDS::ddsc)
+# Warnings for our peer only (the idlc-generated atm.c is compiled into the same target).
+set_source_files_properties(cyclone_peer.c PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Wpedantic;-Wconversion")
+
+add_executable(atm_interop_tests)
+target_sources(atm_interop_tests PRIVATE
+  ../dds/test_support.cpp
+  interop_test.cpp)
+target_include_directories(atm_interop_tests PRIVATE ../dds)
+target_link_libraries(atm_interop_tests PRIVATE atm_dds atc_warnings GTest::gtest_main)
+target_compile_definitions(atm_interop_tests PRIVATE
+  ATC_TEST_DOMAIN_BASE=${ATC_TEST_DOMAIN_BASE}
+  ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds"
+  ATC_CYCLONE_PEER_PATH="$<TARGET_FILE:atm_cyclone_peer>")
+add_dependencies(atm_interop_tests atm_cyclone_peer)
+gtest_discover_tests(atm_interop_tests PROPERTIES LABELS integration FIXTURES_REQUIRED dds_shm
+                     TIMEOUT 60 DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,145 @@
+/* Cyclone DDS 0.10 peer for the interoperability test: reads a Fast DDS track and flight plan,
+ * publishes a track of its own. Usage: atm_cyclone_peer DOMAIN [TIMEOUT_S]. Prints one line per
+ * received sample ("track ..." / "plan ..."), keeps publishing its own track "CYCLONE1" every
+ * 20 ms, and exits 0 one second after it has both; 1 on timeout or error. QoS as in the ICD,
+ * set explicitly (Cyclone's defaults differ from Fast DDS's). */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "atm.h"
+#include "dds/dds.h"
+
+#define MAX_SAMPLES 16
+
+static dds_qos_t* icd_qos(int reliable, int transient_local) {
+  dds_qos_t* qos = dds_create_qos();
+  if (reliable) {
+    dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_MSECS(100));
+  } else {
+    dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
+  }
+  dds_qset_durability(qos, transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
+                                           : DDS_DURABILITY_VOLATILE);
+  dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+  dds_qset_resource_limits(qos, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, 1);
+  return qos;
+}
+
+static const char* source_name(atm_TrackSource s) {
+  switch (s) {
+    case atm_SOURCE_SIMULATED: return "SOURCE_SIMULATED";
+    case atm_SOURCE_ADSB: return "SOURCE_ADSB";
+    case atm_SOURCE_RADAR: return "SOURCE_RADAR";
+    case atm_SOURCE_FUSED: return "SOURCE_FUSED";
+  }
+  return "UNKNOWN";
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    fprintf(stderr, "usage: atm_cyclone_peer DOMAIN [TIMEOUT_S]\n");
+    return 2;
+  }
+  const dds_domainid_t domain = (dds_domainid_t)strtoul(argv[1], NULL, 10);
+  const int timeout_s = argc > 2 ? atoi(argv[2]) : 15;
+
+  const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
+  if (participant < 0) {
+    fprintf(stderr, "atm_cyclone_peer: dds_create_participant: %s\n",
+            dds_strretcode(-participant));
+    return 1;
+  }
+  const dds_entity_t track_topic =
+      dds_create_topic(participant, &atm_Track_desc, "atm/tracks", NULL, NULL);
+  const dds_entity_t plan_topic =
+      dds_create_topic(participant, &atm_FlightPlan_desc, "atm/flight_plans", NULL, NULL);
+  dds_qos_t* track_qos = icd_qos(0, 0);
+  dds_qos_t* plan_qos = icd_qos(1, 1);
+  const dds_entity_t track_reader = dds_create_reader(participant, track_topic, track_qos, NULL);
+  const dds_entity_t plan_reader = dds_create_reader(participant, plan_topic, plan_qos, NULL);
+  const dds_entity_t track_writer = dds_create_writer(participant, track_topic, track_qos, NULL);
+  dds_delete_qos(track_qos);
+  dds_delete_qos(plan_qos);
+  if (track_topic < 0 || plan_topic < 0 || track_reader < 0 || plan_reader < 0 ||
+      track_writer < 0) {
+    fprintf(stderr, "atm_cyclone_peer: cannot create topics, readers or writers\n");
+    dds_delete(participant);
+    return 1;
+  }
+
+  atm_Track own;
+  memset(&own, 0, sizeof own);
+  strcpy(own.track_id, "CYCLONE1");
+  strcpy(own.callsign, "CYC123");
+  strcpy(own.aircraft_type, "B77W");
+  own.icao24 = 0x780ABCu;
+  own.time_ns = INT64_C(1527840000987654321);
+  own.lat_deg = 31.25;
+  own.lon_deg = 121.5;
+  own.alt_m = 10668.0;
+  own.alt_quantum_m = 30.48;
+  own.gs_mps = 250.0;
+  own.track_deg = 270.0;
+  own.vs_mps = 1.5;
+  own.source = atm_SOURCE_ADSB;
+
+  void* tracks[MAX_SAMPLES] = {NULL};
+  void* plans[MAX_SAMPLES] = {NULL};
+  dds_sample_info_t infos[MAX_SAMPLES];
+  int have_track = 0;
+  int have_plan = 0;
+  const dds_time_t start = dds_time();
+  dds_time_t both_at = 0;
+  int rc = 1;
+  for (;;) {
+    const dds_time_t now = dds_time();
+    if (both_at != 0 && now - both_at > DDS_SECS(1)) {
+      rc = 0;
+      break;
+    }
+    if (now - start > DDS_SECS(timeout_s)) {
+      fprintf(stderr, "atm_cyclone_peer: timeout (track %s, flight plan %s)\n",
+              have_track ? "received" : "missing", have_plan ? "received" : "missing");
+      break;
+    }
+    own.time_ns += 20000000;
+    dds_write(track_writer, &own);
+
+    int n = dds_take(track_reader, tracks, infos, MAX_SAMPLES, MAX_SAMPLES);
+    for (int i = 0; i < n; ++i) {
+      const atm_Track* t = (const atm_Track*)tracks[i];
+      if (infos[i].valid_data && !have_track && strcmp(t->track_id, "FASTDDS1") == 0) {
+        printf("track %s %s %s %u %lld %.6f %.6f %.3f %.3f %s\n", t->track_id, t->callsign,
+               t->aircraft_type, t->icao24, (long long)t->time_ns, t->lat_deg, t->lon_deg,
+               t->alt_m, t->vs_mps, source_name(t->source));
+        fflush(stdout);
+        have_track = 1;
+      }
+    }
+    if (n > 0) {
+      dds_return_loan(track_reader, tracks, n);
+    }
+    n = dds_take(plan_reader, plans, infos, MAX_SAMPLES, MAX_SAMPLES);
+    for (int i = 0; i < n; ++i) {
+      const atm_FlightPlan* p = (const atm_FlightPlan*)plans[i];
+      if (infos[i].valid_data && !have_plan && strcmp(p->callsign, "FDS001") == 0) {
+        printf("plan %s %s %u %s %.6f %u %.1f %lld\n", p->callsign, p->aircraft_type,
+               p->route._length, p->route._length > 1 ? p->route._buffer[1].name : "-",
+               p->route._length > 1 ? p->route._buffer[1].lat_deg : 0.0, p->active_waypoint,
+               p->cleared_alt_m, (long long)p->time_ns);
+        fflush(stdout);
+        have_plan = 1;
+      }
+    }
+    if (n > 0) {
+      dds_return_loan(plan_reader, plans, n);
+    }
+    if (have_track && have_plan && both_at == 0) {
+      both_at = now;
+    }
+    dds_sleepfor(DDS_MSECS(20));
+  }
+  dds_delete(participant);
+  return rc;
+}
