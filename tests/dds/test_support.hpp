@@ -25,6 +25,7 @@ enum DomainOffset : int {
   kEcho = 8,
   kInterop = 9,
   kEchoSignal = 10,
+  kSimRun = 11,
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.
