@@ -18,10 +18,6 @@ namespace atc::simulator {
 namespace {
 
 using detail::RelativeMotion;
-using detail::Vec3;
-using detail::operator+;
-using detail::operator-;
-using detail::operator*;
 
 /// Loss intervals of adjacent sample intervals closer than this are one loss, s.
 constexpr double kMergeGapS = 1e-9;
@@ -485,7 +481,7 @@ std::vector<PairConflict> detect_conflicts(std::span<const Trajectory> traffic, 
       SweptBox box;
       for (std::int64_t k = r.first; k <= r.last; ++k) {
         const TrajectorySample& s = sample(t, k);
-        box.include(detail::dot(axes.x, s.surface), detail::dot(axes.y, s.surface), s.alt_m);
+        box.include(dot(axes.x, s.surface), dot(axes.y, s.surface), s.alt_m);
       }
       box.inflate(0.5 * minima.horizontal_m, 0.5 * minima.vertical_m);
       boxes[static_cast<std::size_t>(j) * n + i] = box;

@@ -153,6 +153,15 @@ double along_track_m(LatLon start, LatLon end, LatLon p) {
   return (std::cos(theta13 - theta12) < 0.0 ? -dat : dat) * kMeanEarthRadius;
 }
 
+Vec3 unit_vector(LatLon p) {
+  const double lat = deg_to_rad(p.lat_deg), lon = deg_to_rad(p.lon_deg);
+  return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
+}
+
+LatLon from_unit_vector(const Vec3& v) {
+  return {rad_to_deg(std::atan2(v[2], std::hypot(v[0], v[1]))), rad_to_deg(std::atan2(v[1], v[0]))};
+}
+
 Ecef to_ecef(LatLon p, double h_m) {
   const double lat = deg_to_rad(p.lat_deg), lon = deg_to_rad(p.lon_deg);
   const double sin_lat = std::sin(lat), cos_lat = std::cos(lat);

@@ -9,21 +9,6 @@
 namespace atc::simulator {
 namespace {
 
-using Vec3 = std::array<double, 3>;
-
-Vec3 unit_vector(LatLon p) {
-  const double lat = deg_to_rad(p.lat_deg), lon = deg_to_rad(p.lon_deg);
-  return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
-}
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-Vec3 normalized(const Vec3& a) {
-  const double n = std::sqrt(dot(a, a));
-  return {a[0] / n, a[1] / n, a[2] / n};
-}
-
 // Course (rad) of the great circle with unit normal `normal` at unit point `p`.
 double course_at(const Vec3& normal, const Vec3& p) {
   const Vec3 t = cross(normal, p);

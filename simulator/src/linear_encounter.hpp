@@ -6,23 +6,9 @@
 #include <cmath>
 #include <limits>
 
+#include "atc/simulator/vector3.hpp"
+
 namespace atc::simulator::detail {
-
-using Vec3 = std::array<double, 3>;
-
-inline Vec3 operator-(const Vec3& a, const Vec3& b) noexcept {
-  return {a[0] - b[0], a[1] - b[1], a[2] - b[2]};
-}
-inline Vec3 operator+(const Vec3& a, const Vec3& b) noexcept {
-  return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
-}
-inline Vec3 operator*(const Vec3& a, double s) noexcept { return {a[0] * s, a[1] * s, a[2] * s}; }
-inline double dot(const Vec3& a, const Vec3& b) noexcept {
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline Vec3 cross(const Vec3& a, const Vec3& b) noexcept {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
 
 /// Relative motion below this over a span (m) counts as none: the distance is then taken as
 /// constant, which keeps the quadratic well conditioned (formation flight).

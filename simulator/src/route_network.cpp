@@ -15,7 +15,6 @@
 namespace atc::simulator {
 namespace {
 
-using Vec3 = std::array<double, 3>;
 
 /// Tolerance of the along-airway bounds of route_along, m.
 constexpr double kAlongTolerance_m = 1e-6;
@@ -24,23 +23,6 @@ constexpr double kSameIntersection_m = 10.0;
 /// Cells of the spatial indices, degrees.
 constexpr double kCell_deg = 1.0;
 constexpr int kLonCells = 360;
-
-Vec3 unit_vector(LatLon p) {
-  const double lat = deg_to_rad(p.lat_deg), lon = deg_to_rad(p.lon_deg);
-  return {std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon), std::sin(lat)};
-}
-
-Vec3 cross(const Vec3& a, const Vec3& b) {
-  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
-}
-
-double dot(const Vec3& a, const Vec3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-
-double norm(const Vec3& a) { return std::sqrt(dot(a, a)); }
-
-LatLon to_latlon(const Vec3& v) {
-  return {rad_to_deg(std::atan2(v[2], std::hypot(v[0], v[1]))), rad_to_deg(std::atan2(v[1], v[0]))};
-}
 
 /// The intersection of the great-circle arcs a0-a1 and b0-b1 (each shorter than half the
 /// circumference), if they intersect: spherical, exact up to the ellipsoid's flattening.
@@ -52,17 +34,17 @@ std::optional<LatLon> arc_intersection(LatLon a0, LatLon a1, LatLon b0, LatLon b
   const double len = norm(x);
   if (len <= 1e-12 * norm(na) * norm(nb)) return std::nullopt;  // the same or parallel circles
   for (double& c : x) c /= len;
-  const Vec3 mid_a{pa0[0] + pa1[0], pa0[1] + pa1[1], pa0[2] + pa1[2]};
+  const Vec3 mid_a = pa0 + pa1;
   if (dot(x, mid_a) < 0.0) {
     for (double& c : x) c = -c;
   }
   constexpr double kEps = -1e-15;
   const auto on_arc = [&](const Vec3& p0, const Vec3& p1, const Vec3& n) {
     return dot(cross(p0, x), n) >= kEps && dot(cross(x, p1), n) >= kEps &&
-           dot(x, Vec3{p0[0] + p1[0], p0[1] + p1[1], p0[2] + p1[2]}) > 0.0;
+           dot(x, p0 + p1) > 0.0;
   };
   if (!on_arc(pa0, pa1, na) || !on_arc(pb0, pb1, nb)) return std::nullopt;
-  return to_latlon(x);
+  return from_unit_vector(x);
 }
 
 /// Circular mean of two directions, degrees [0, 360).

@@ -14,10 +14,6 @@ namespace atc::simulator {
 namespace {
 
 using detail::RelativeMotion;
-using detail::Vec3;
-using detail::operator+;
-using detail::operator-;
-using detail::operator*;
 
 /// One aircraft's straight line at t_from: ECEF position and velocity, altitude and rate.
 struct Kinematics {
@@ -91,7 +87,7 @@ std::vector<PairConflict> detect_state_conflicts(std::span<const StateVector> st
   for (std::size_t i = 0; i < n; ++i) {
     lines[i] = kinematics(states[i], t_from_s);
     centre = centre + lines[i].p_m;
-    max_speed_mps = std::max(max_speed_mps, std::sqrt(detail::dot(lines[i].v_mps, lines[i].v_mps)));
+    max_speed_mps = std::max(max_speed_mps, std::sqrt(dot(lines[i].v_mps, lines[i].v_mps)));
   }
   const double span_s = std::max(0.0, horizon_s);
   // Slices in which the fastest aircraft moves about one horizontal minimum.
@@ -104,8 +100,8 @@ std::vector<PairConflict> detect_state_conflicts(std::span<const StateVector> st
   std::vector<SweptBox> boxes(n_slices * n);
   for (std::size_t i = 0; i < n; ++i) {
     const Kinematics& k = lines[i];
-    const double x0 = detail::dot(axes.x, k.p_m), vx = detail::dot(axes.x, k.v_mps);
-    const double y0 = detail::dot(axes.y, k.p_m), vy = detail::dot(axes.y, k.v_mps);
+    const double x0 = dot(axes.x, k.p_m), vx = dot(axes.x, k.v_mps);
+    const double y0 = dot(axes.y, k.p_m), vy = dot(axes.y, k.v_mps);
     for (std::size_t s = 0; s < n_slices; ++s) {
       SweptBox& b = boxes[s * n + i];
       for (const double t :

@@ -1,7 +1,7 @@
 // WGS-84 geodesy: distances, bearings, destination points, cross-track, ECEF and a local ENU frame.
 #pragma once
 
-#include <array>
+#include "atc/simulator/vector3.hpp"
 
 namespace atc::simulator {
 
@@ -20,9 +20,9 @@ struct LatLon {
 };
 
 /// Earth-centred, earth-fixed Cartesian coordinates, metres.
-using Ecef = std::array<double, 3>;
+using Ecef = Vec3;
 /// Local east-north-up coordinates, metres.
-using Enu = std::array<double, 3>;
+using Enu = Vec3;
 
 /// Ellipsoidal (Vincenty inverse) distance between two points, metres; accurate to < 1 mm.
 /// Falls back to the spherical distance scaled to the ellipsoid for nearly antipodal points.
@@ -38,6 +38,11 @@ double cross_track_m(LatLon start, LatLon end, LatLon p);
 /// Along-track distance of the foot of `p` on the great circle start -> end from `start`, metres
 /// (spherical), negative behind `start`.
 double along_track_m(LatLon start, LatLon end, LatLon p);
+
+/// The position as a unit vector of the sphere (x towards 0N 0E, z towards the north pole).
+Vec3 unit_vector(LatLon p);
+/// Inverse of unit_vector (the vector need not be normalised).
+LatLon from_unit_vector(const Vec3& v);
 
 /// Geodetic position and height above the ellipsoid to ECEF.
 Ecef to_ecef(LatLon p, double h_m);

@@ -1,18 +1,18 @@
 // FMS guidance: route following with fly-by turns and offsets, level changes, speed holds.
 #pragma once
 
-#include <array>
-
 #include "atc/simulator/flight_intent.hpp"
 #include "atc/simulator/isa.hpp"
 #include "atc/simulator/performance.hpp"
+#include "atc/simulator/units.hpp"
+#include "atc/simulator/vector3.hpp"
 
 namespace atc::simulator {
 
 /// Guidance constants (documented in docs/flight_model.md).
 struct GuidanceLimits {
-  double bank_max_rad = 25.0 * 0.017453292519943295;  ///< nominal en-route bank (30 deg hard cap)
-  double intercept_max_rad = 30.0 * 0.017453292519943295;  ///< offset joins / route rejoins
+  double bank_max_rad = deg_to_rad(25.0);       ///< nominal en-route bank (30 deg hard cap)
+  double intercept_max_rad = deg_to_rad(30.0);  ///< offset joins / route rejoins
   double heading_time_constant_s = 5.0;
   double track_lookahead_m = 4000.0;  ///< cross-track error -> intercept angle
   double speed_time_constant_s = 20.0;
@@ -23,8 +23,8 @@ inline constexpr GuidanceLimits kGuidanceLimits{};
 
 /// The great-circle leg being flown, precomputed as unit vectors on the sphere.
 struct LegGeometry {
-  std::array<double, 3> to{};      ///< unit vector of the TO point
-  std::array<double, 3> normal{};  ///< unit normal of the leg's great circle (left of travel)
+  Vec3 to{};      ///< unit vector of the TO point
+  Vec3 normal{};  ///< unit normal of the leg's great circle (left of travel)
   double turn_anticipation_m = 0.0;  ///< fly-by: switch legs this far before the TO point
   bool has_next_leg = false;
 };
