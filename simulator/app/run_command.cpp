@@ -5,7 +5,6 @@
 #include <cmath>
 #include <csignal>
 #include <cstdio>
-#include <map>
 #include <thread>
 
 #include "atc/dds/domain.hpp"
@@ -36,7 +35,6 @@ struct Flight {
   double alt_quantum_m;
   std::vector<std::pair<double, AtcCommand>> pending;  ///< (scenario time to apply, command)
   TrackReport last_track;
-  std::size_t plan_version = 0;
 };
 
 PlanReport plan_of(const Flight& f, std::int64_t time_ns) {
@@ -76,7 +74,7 @@ int run_run(const RunOptions& options) {
                    uniform(perturb_rng, 0.8, 1.2), uniform(perturb_rng, 0.98, 1.02)};
         flown.state.mass_kg *= scaling.mass;
       }
-      Flight f{a.callsign, a.type, FlightIntegrator(*t.perf, scaling), options.noise ? ft_to_m(25.0) : a.alt_quantum_m, {}, {}, 0};
+      Flight f{a.callsign, a.type, FlightIntegrator(*t.perf, scaling), options.noise ? ft_to_m(25.0) : a.alt_quantum_m, {}, {}};
       f.integrator.reset(0.0, flown.state, flown.intent);
       flights.push_back(std::move(f));
     }

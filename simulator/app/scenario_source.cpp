@@ -1,6 +1,7 @@
 // Loading or generating scenarios for atc-sim.
 #include "scenario_source.hpp"
 
+#include <cstdio>
 #include <stdexcept>
 
 #include "atc/simulator/navdata_reader.hpp"
@@ -35,12 +36,18 @@ std::vector<Scenario> load_scenarios(const ScenarioSource& source, std::vector<S
   }
   if (!source.generate) throw InputError("give --scenarios FILE or --generate N --seed S");
   ScenarioGenerator generator = make_generator(source);
+  return generate_scenarios(generator, *source.generate, facts);
+}
+
+std::vector<Scenario> generate_scenarios(ScenarioGenerator& generator, std::size_t n,
+                                         std::vector<ScenarioFacts>* facts) {
   std::vector<Scenario> out;
-  out.reserve(*source.generate);
-  for (std::size_t i = 0; i < *source.generate; ++i) {
+  out.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
     ScenarioFacts f;
     out.push_back(generator.generate(i, &f));
     if (facts != nullptr) facts->push_back(f);
+    if (n >= 50 && (i + 1) % 50 == 0) std::fprintf(stderr, "atc-sim: %zu / %zu scenarios\n", i + 1, n);
   }
   return out;
 }

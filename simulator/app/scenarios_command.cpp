@@ -16,15 +16,8 @@ int run_scenarios(const ScenariosOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (!options.source.generate) throw InputError("scenarios: --generate N is required");
   ScenarioGenerator generator = make_generator(options.source);
-  std::vector<Scenario> scenarios;
   std::vector<ScenarioFacts> facts;
-  const std::size_t n = *options.source.generate;
-  for (std::size_t i = 0; i < n; ++i) {
-    ScenarioFacts f;
-    scenarios.push_back(generator.generate(i, &f));
-    facts.push_back(f);
-    if (n >= 50 && (i + 1) % 50 == 0) std::fprintf(stderr, "atc-sim: %zu / %zu scenarios\n", i + 1, n);
-  }
+  const std::vector<Scenario> scenarios = generate_scenarios(generator, *options.source.generate, &facts);
   if (!options.out.empty()) {
     try {
       write_scenarios(options.out, scenarios);

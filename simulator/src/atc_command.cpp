@@ -23,6 +23,19 @@ std::string format(const char* fmt, Args... args) {
 
 CommandOutcome refuse(std::string reason) { return {std::nullopt, std::move(reason)}; }
 
+// The sign a kind's change must have: + climb, faster, right; - descend, slower, left.
+std::optional<bool> positive_change(CommandKind kind) {
+  switch (kind) {
+    case CommandKind::kClimb:
+    case CommandKind::kSpeedUp:
+    case CommandKind::kOffsetRight: return true;
+    case CommandKind::kDescend:
+    case CommandKind::kSlowDown:
+    case CommandKind::kOffsetLeft: return false;
+    default: return std::nullopt;
+  }
+}
+
 }  // namespace
 
 std::string_view to_string(CommandKind kind) {
@@ -51,16 +64,16 @@ CommandOutcome apply_command(const AtcCommand& command, const FlightIntent& inte
                              LevelBand band) {
   FlightIntent next = intent;
   const double change = command.change;
+  if (const std::optional<bool> positive = positive_change(command.kind);
+      positive && (change == 0.0 || (change > 0.0) != *positive)) {
+    return refuse(std::string(to_string(command.kind)) + " needs a " +
+                  (*positive ? "positive" : "negative") + " change, got " + format("%g", change));
+  }
   switch (command.kind) {
     case CommandKind::kNone:
       return {next, {}};
     case CommandKind::kClimb:
     case CommandKind::kDescend: {
-      const bool climb = command.kind == CommandKind::kClimb;
-      if (change == 0.0 || (change > 0.0) != climb) {
-        return refuse(std::string(climb ? "a climb" : "a descent") +
-                      " needs a change of the matching sign, got " + format("%.1f m", change));
-      }
       const double target = intent.cleared_alt_m + change;
       if (target > perf.ceiling_m) {
         return refuse(format("%.0f m is above the type's ceiling of %.0f m", target, perf.ceiling_m));
@@ -78,11 +91,6 @@ CommandOutcome apply_command(const AtcCommand& command, const FlightIntent& inte
     }
     case CommandKind::kSpeedUp:
     case CommandKind::kSlowDown: {
-      const bool faster = command.kind == CommandKind::kSpeedUp;
-      if (change == 0.0 || (change > 0.0) != faster) {
-        return refuse(std::string(faster ? "a speed increase" : "a speed reduction") +
-                      " needs a change of the matching sign, got " + format("%.2f m/s", change));
-      }
       const double cas = current_cas_target_mps(intent, perf, state.alt_m) + change;
       if (cas < perf.v_min_cas_mps) {
         return refuse(format("CAS %.0f kt is below the type's minimum clean speed %.0f kt",
@@ -109,11 +117,6 @@ CommandOutcome apply_command(const AtcCommand& command, const FlightIntent& inte
       return {next, {}};
     case CommandKind::kOffsetLeft:
     case CommandKind::kOffsetRight: {
-      const bool right = command.kind == CommandKind::kOffsetRight;
-      if (change == 0.0 || (change > 0.0) != right) {
-        return refuse(std::string(right ? "a right offset" : "a left offset") +
-                      " needs a change of the matching sign, got " + format("%.0f m", change));
-      }
       if (std::abs(change) > nm_to_m(20.0)) {
         return refuse(format("an offset of %.1f NM is more than 20 NM", m_to_nm(std::abs(change))));
       }

@@ -39,7 +39,8 @@ double AircraftPerformance::drag_n(double tas_mps, const Atmosphere& atm, double
 namespace {
 
 // The thrust factor that lets the type climb at its WRAP constant-Mach mean rate at FL330
-// (typical mass, climb Mach, ISA, wings level): T_needed = D + m g0 ROC / (V f).
+// (typical mass, climb Mach, ISA, wings level): T_needed = D + m g0 ROC / (V f). Called on the
+// freshly parsed figures, whose factor is still 1.
 double climb_calibration(const AircraftPerformance& p) {
   const double h = fl_to_m(330);
   const double v = mach_to_tas(p.climb_mach, h);
@@ -47,12 +48,7 @@ double climb_calibration(const AircraftPerformance& p) {
   const double gamma = std::asin(p.climb_rate_mach_mps / v);
   const double needed = p.drag_n(v, h, p.typical_mass_kg, gamma, 0.0) +
                         p.typical_mass_kg * kG0 * p.climb_rate_mach_mps / (v * f);
-  const AircraftPerformance uncalibrated = [&] {
-    AircraftPerformance u = p;
-    u.climb_thrust_calibration = 1.0;
-    return u;
-  }();
-  return std::max(1.0, needed / uncalibrated.max_climb_thrust_n(h));
+  return std::max(1.0, needed / p.max_climb_thrust_n(h));
 }
 
 std::vector<std::string_view> split(std::string_view line, char sep) {

@@ -165,6 +165,7 @@ TEST(AtcCommand, OutsideTheEnvelopeIsRefusedWithAReason) {
   EXPECT_NE(fast.refusal.find("M_MO"), std::string::npos) << fast.refusal;
   const CommandOutcome sign = fi.apply({CommandKind::kDescend, 300.0});
   EXPECT_FALSE(sign.accepted());
+  EXPECT_NE(sign.refusal.find("negative"), std::string::npos) << sign.refusal;
   EXPECT_DOUBLE_EQ(fi.intent().cleared_alt_m, 11900.0);  // refused commands change nothing
 }
 
