@@ -126,7 +126,8 @@ int run_run(const RunOptions& options) {
                       std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)), s.heading_deg, vs};
         if (options.noise) {
           // ADS-B-like error: position sigma 40 m, altitude in 25 ft steps, gs 1 m/s, track 0.5 deg.
-          r.position = destination(r.position, uniform(noise_rng, 0.0, 360.0), std::abs(normal(noise_rng, 0.0, 40.0)));
+          const double east_m = normal(noise_rng, 0.0, 40.0), north_m = normal(noise_rng, 0.0, 40.0);
+          r.position = destination(r.position, rad_to_deg(std::atan2(east_m, north_m)), std::hypot(east_m, north_m));
           r.alt_m = std::round(r.alt_m / ft_to_m(25.0)) * ft_to_m(25.0);
           r.gs_mps += normal(noise_rng, 0.0, 1.0);
           r.track_deg = wrap_360(r.track_deg + normal(noise_rng, 0.0, 0.5));
