@@ -23,6 +23,9 @@ inline Vec3 cross(const Vec3& a, const Vec3& b) noexcept {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 inline double norm(const Vec3& a) noexcept { return std::sqrt(dot(a, a)); }
-inline Vec3 normalized(const Vec3& a) noexcept { return a * (1.0 / norm(a)); }
+inline Vec3 normalized(const Vec3& a) noexcept {
+  const double n = norm(a);
+  return {a[0] / n, a[1] / n, a[2] / n};
+}
 
 }  // namespace atc::simulator
