@@ -30,8 +30,9 @@ struct Placement {
 
 class Builder {
  public:
-  Builder(const RouteNetwork& network, const ScenarioGeneratorConfig& config, Rng& rng)
-      : network_(network), config_(config), rng_(rng),
+  Builder(const RouteNetwork& network, const std::vector<std::size_t>& crossings,
+          const ScenarioGeneratorConfig& config, Rng& rng)
+      : network_(network), crossings_(crossings), config_(config), rng_(rng),
         table_(PerformanceTable::builtin()),
         levels_(metric_flight_levels(config.level_min_m, config.level_max_m)) {}
 
@@ -39,6 +40,34 @@ class Builder {
                                 bool level_change, ScenarioFacts* facts);
 
  private:
+  /// The designated pair, placed and predicted, with its first loss on target.
+  struct Pair {
+    const AircraftPerformance* type_a = nullptr;
+    const AircraftPerformance* type_b = nullptr;
+    double level = 0.0;   ///< the conflict level (a's, and b's cleared level)
+    double alt_b0 = 0.0;  ///< b's starting altitude (another level if it is changing level)
+    Placement pa{}, pb{};
+    AircraftInit a, b;
+    Trajectory ta, tb;
+    LossOfSeparation loss;
+  };
+  /// The scenario's aircraft so far (the pair first) and their predictions.
+  struct Traffic {
+    std::vector<AircraftInit> aircraft;
+    std::vector<Trajectory> trajectories;
+  };
+
+  std::optional<Pair> place_pair(Category category, bool level_change);
+  /// Separation window of the scenario: to 5 min after the pair's first loss.
+  static double window_end(const Pair& pair) { return std::min(kHorizon_s, pair.loss.los_t_s + 300.0); }
+  /// In the box at the conflict time and never in loss with the pair in the window.
+  bool neighbour_fits(const Trajectory& t, const Pair& pair) const;
+  void add_if_fits(std::optional<AircraftInit> n, const Pair& pair, Traffic& traffic);
+  void add_blocker(const Pair& pair, bool level_change, Traffic& traffic);
+  void add_neighbours(const Pair& pair, std::size_t total, Traffic& traffic);
+  /// Whether a +-300 m level change of either pair aircraft would lose separation with a neighbour.
+  bool blocks_smallest_level_change(const Pair& pair, const Traffic& traffic);
+
   const AircraftPerformance& random_type() {
     const auto& types = table_.types();
     return types[static_cast<std::size_t>(uniform_int(rng_, 0, static_cast<std::int64_t>(types.size()) - 1))];
@@ -96,6 +125,7 @@ class Builder {
   }
 
   const RouteNetwork& network_;
+  const std::vector<std::size_t>& crossings_;  ///< crossings steep enough for a crossing pair
   const ScenarioGeneratorConfig& config_;
   Rng& rng_;
   const PerformanceTable& table_;
@@ -104,173 +134,177 @@ class Builder {
   TrajectoryPredictor predictor_;
 };
 
-std::optional<Scenario> Builder::build(std::size_t index, std::uint64_t seed, Category category,
-                                       bool level_change, ScenarioFacts* facts) {
-  used_.clear();
+std::optional<Builder::Pair> Builder::place_pair(Category category, bool level_change) {
   const double t_target = config_.t_los_target_s + uniform(rng_, -0.6, 0.6) * config_.t_los_tolerance_s;
-
-  // Geometry of the pair: where and when each passes its point on the airways.
-  Placement pa{}, pb{};
-  const AircraftPerformance* type_a = &random_type();
-  const AircraftPerformance* type_b = &random_type();
-  const double level = random_level();
-  double alt_b0 = level;
+  Pair pair;
+  pair.type_a = &random_type();
+  pair.type_b = &random_type();
+  pair.level = random_level();
+  pair.alt_b0 = pair.level;
   if (level_change) {
     const double change = 300.0 * static_cast<double>(uniform_int(rng_, 2, 4));
-    alt_b0 = level + (uniform(rng_, 0.0, 1.0) < 0.5 ? change : -change);
-    if (alt_b0 < config_.level_min_m || alt_b0 > config_.level_max_m) alt_b0 = 2.0 * level - alt_b0;
-    if (alt_b0 < config_.level_min_m || alt_b0 > config_.level_max_m) return std::nullopt;
+    pair.alt_b0 = pair.level + (uniform(rng_, 0.0, 1.0) < 0.5 ? change : -change);
+    if (pair.alt_b0 < config_.level_min_m || pair.alt_b0 > config_.level_max_m) pair.alt_b0 = 2.0 * pair.level - pair.alt_b0;
+    if (pair.alt_b0 < config_.level_min_m || pair.alt_b0 > config_.level_max_m) return std::nullopt;
   }
-  const double va = schedule_tas(*type_a, level);
-  double vb = schedule_tas(*type_b, alt_b0);
-  // Seconds between the first loss and the closest approach, a first guess refined below.
-  double lead_s = 0.0;
+  const double va = schedule_tas(*pair.type_a, pair.level);
+  double vb = schedule_tas(*pair.type_b, pair.alt_b0);
+
+  // Where and when each passes its point on the airways, from a first guess of the time
+  // between the first loss and the closest approach (refined below).
   if (category == Category::kCrossing) {
-    const std::vector<std::size_t> candidates =
-        network_.crossings_near(network_.fixes()[0].position, 1e9, 55.0, 125.0);
-    if (candidates.empty()) return std::nullopt;
-    const Crossing& c = network_.crossings()[candidates[static_cast<std::size_t>(
-        uniform_int(rng_, 0, static_cast<std::int64_t>(candidates.size()) - 1))]];
+    if (crossings_.empty()) return std::nullopt;
+    const Crossing& c = network_.crossings()[crossings_[static_cast<std::size_t>(
+        uniform_int(rng_, 0, static_cast<std::int64_t>(crossings_.size()) - 1))]];
     const Direction da = uniform(rng_, 0.0, 1.0) < 0.5 ? Direction::kForward : Direction::kBackward;
     const Direction db = uniform(rng_, 0.0, 1.0) < 0.5 ? Direction::kForward : Direction::kBackward;
     const double angle = deg_to_rad(encounter_angle_deg(c, da, db));
     const double closure = std::sqrt(va * va + vb * vb - 2.0 * va * vb * std::cos(angle));
-    lead_s = 10000.0 / closure;
+    const double lead_s = 10000.0 / closure;
     const double miss_s = uniform(rng_, -15.0, 15.0);
-    pa = {c.a, da, t_target + lead_s};
-    pb = {c.b, db, t_target + lead_s + miss_s};
+    pair.pa = {c.a, da, t_target + lead_s};
+    pair.pb = {c.b, db, t_target + lead_s + miss_s};
   } else {
     const std::optional<AirwayPoint> at = network_.random_point(rng_, 250000.0);
     if (!at) return std::nullopt;
     if (category == Category::kReciprocal) {
-      lead_s = 10000.0 / (va + vb);
-      pa = {*at, Direction::kForward, t_target + lead_s};
-      pb = {*at, Direction::kBackward, t_target + lead_s + uniform(rng_, -5.0, 5.0)};
+      const double lead_s = 10000.0 / (va + vb);
+      pair.pa = {*at, Direction::kForward, t_target + lead_s};
+      pair.pb = {*at, Direction::kBackward, t_target + lead_s + uniform(rng_, -5.0, 5.0)};
     } else {
       // Same track: the faster one overtakes; find types whose speeds differ enough.
       for (int i = 0; i < 20 && std::abs(va - vb) < 10.0; ++i) {
-        type_b = &random_type();
-        vb = schedule_tas(*type_b, alt_b0);
+        pair.type_b = &random_type();
+        vb = schedule_tas(*pair.type_b, pair.alt_b0);
       }
       if (std::abs(va - vb) < 10.0) return std::nullopt;
-      // Both pass `at` (the slower first) so that the gap closes to 10 km at t_target.
-      const double dv = std::abs(va - vb);
-      const double t_catch = t_target + 10000.0 / dv;
-      pa = {*at, Direction::kForward, t_catch};
-      pb = {*at, Direction::kForward, t_catch};
+      // Both pass `at` together (the catch-up point), so the gap closes to 10 km at t_target.
+      const double t_catch = t_target + 10000.0 / std::abs(va - vb);
+      pair.pa = {*at, Direction::kForward, t_catch};
+      pair.pb = {*at, Direction::kForward, t_catch};
     }
   }
 
-  // Place, predict, and shift the meeting time until the first loss is on target.
-  std::optional<AircraftInit> a, b;
-  std::optional<Trajectory> ta, tb;
+  // Place, predict, and shift the passages until the first loss is on target.
   std::optional<LossOfSeparation> loss;
   for (int iteration = 0; iteration < 4; ++iteration) {
     used_.clear();
-    a = place(pa, *type_a, level, level);
-    b = place(pb, *type_b, alt_b0, level);
+    std::optional<AircraftInit> a = place(pair.pa, *pair.type_a, pair.level, pair.level);
+    std::optional<AircraftInit> b = place(pair.pb, *pair.type_b, pair.alt_b0, pair.level);
     if (!a || !b) return std::nullopt;
-    ta = predict(*a);
-    tb = predict(*b);
+    std::optional<Trajectory> ta = predict(*a), tb = predict(*b);
     if (!ta || !tb) return std::nullopt;
     const PairSeparation sep = analyze_pair(*ta, *tb, 0.0, kHorizon_s);
     if (!sep.loss) return std::nullopt;
     loss = sep.loss;
+    pair.a = std::move(*a);
+    pair.b = std::move(*b);
+    pair.ta = std::move(*ta);
+    pair.tb = std::move(*tb);
     const double error = loss->los_t_s - t_target;
     if (std::abs(error) < 3.0) break;
     if (category == Category::kSame) {
-      // Overtaking: move the faster aircraft's passage, which moves the catch-up time 1:1 in gap.
-      Placement& faster = va > vb ? pa : pb;
+      // Overtaking: the initial gap sets the loss time (gap - 10 km = dv t_los). Moving the
+      // faster aircraft's passage by -error dv / v_fast shortens its gap by error dv.
+      Placement& faster = va > vb ? pair.pa : pair.pb;
       faster.t_s -= error * std::abs(va - vb) / std::max(va, vb);
-      // Keep the slower one unchanged; the loss moves by about `error`.
     } else {
-      pa.t_s -= error;
-      pb.t_s -= error;
+      pair.pa.t_s -= error;
+      pair.pb.t_s -= error;
     }
   }
   if (!loss || std::abs(loss->los_t_s - config_.t_los_target_s) > config_.t_los_tolerance_s) return std::nullopt;
   if (loss->category != category) return std::nullopt;
-  const double window_end = std::min(kHorizon_s, loss->los_t_s + 300.0);
-  const LatLon centre = loss->los_position;
-  const double t_conflict = loss->los_t_s;
+  pair.loss = *loss;
+  return pair;
+}
 
-  Scenario scenario;
-  char id[48];
-  std::snprintf(id, sizeof id, "g%llu_%06zu", static_cast<unsigned long long>(seed), index);
-  scenario.id = id;
-  scenario.start_time_ns = config_.start_time_ns;
-  scenario.conflict = ScenarioConflict{a->callsign, b->callsign, loss->los_t_s, category};
-  scenario.aircraft = {*a, *b};
-  std::vector<Trajectory> trajectories{*ta, *tb};
+bool Builder::neighbour_fits(const Trajectory& t, const Pair& pair) const {
+  if (!in_box(t, pair.loss.los_t_s, pair.loss.los_position)) return false;
+  // The neighbour is the one subject, so the pair is not tested against itself.
+  const std::array<const Trajectory*, 1> subject{&t};
+  const std::array<const Trajectory*, 2> both{&pair.ta, &pair.tb};
+  return !any_loss(subject, both, 0.0, window_end(pair));
+}
 
-  const auto neighbour_fits = [&](const Trajectory& t) {
-    if (!in_box(t, t_conflict, centre)) return false;
-    // The neighbour is the one subject, so the pair is not tested against itself.
-    const std::array<const Trajectory*, 1> subject{&t};
-    const std::array<const Trajectory*, 2> pair{&trajectories[0], &trajectories[1]};
-    return !any_loss(subject, pair, 0.0, window_end);
-  };
-
-  const auto total_aircraft = static_cast<std::size_t>(uniform_int(rng_, config_.aircraft_min, config_.aircraft_max));
-  // A blocker: flies with a level pair aircraft 300 m above or below it, close alongside.
-  if (uniform(rng_, 0.0, 1.0) < config_.blocked_share) {
-    const bool use_a = !level_change || uniform(rng_, 0.0, 1.0) < 0.5;
-    const Placement& p = use_a ? pa : pb;
-    const AircraftInit& x = use_a ? *a : *b;
-    const double up = uniform(rng_, 0.0, 1.0) < 0.5 ? 300.0 : -300.0;
-    double alt = x.cleared_alt_m + up;
-    if (alt > config_.level_max_m || alt < config_.level_min_m) alt = x.cleared_alt_m - up;
-    const AircraftPerformance& perf = table_.find_or_fallback(x.type);
-    Placement q = p;
-    q.t_s += uniform(rng_, -20.0, 20.0);
-    if (auto n = place(q, perf, alt, alt)) {
-      if (auto tn = predict(*n); tn && neighbour_fits(*tn)) {
-        scenario.aircraft.push_back(*n);
-        trajectories.push_back(std::move(*tn));
-      }
-    }
+void Builder::add_if_fits(std::optional<AircraftInit> n, const Pair& pair, Traffic& traffic) {
+  if (!n) return;
+  if (std::optional<Trajectory> t = predict(*n); t && neighbour_fits(*t, pair)) {
+    traffic.aircraft.push_back(std::move(*n));
+    traffic.trajectories.push_back(std::move(*t));
   }
-  // Neighbours: anywhere on the airways within 1.5 box half-widths, several per airway at other
-  // levels as on a busy trunk route, passing their point at a random time before the conflict.
-  const std::vector<std::size_t> legs = network_.legs_near(centre, 1.5 * config_.box_half_width_m);
-  for (int tries = 0; scenario.aircraft.size() < total_aircraft && tries < 300 && !legs.empty(); ++tries) {
+}
+
+void Builder::add_blocker(const Pair& pair, bool level_change, Traffic& traffic) {
+  // Flies with a level pair aircraft, 300 m above or below it, close alongside.
+  const bool use_a = !level_change || uniform(rng_, 0.0, 1.0) < 0.5;
+  const AircraftInit& x = use_a ? pair.a : pair.b;
+  const double up = uniform(rng_, 0.0, 1.0) < 0.5 ? 300.0 : -300.0;
+  double alt = x.cleared_alt_m + up;
+  if (alt > config_.level_max_m || alt < config_.level_min_m) alt = x.cleared_alt_m - up;
+  Placement q = use_a ? pair.pa : pair.pb;
+  q.t_s += uniform(rng_, -20.0, 20.0);
+  add_if_fits(place(q, table_.find_or_fallback(x.type), alt, alt), pair, traffic);
+}
+
+void Builder::add_neighbours(const Pair& pair, std::size_t total, Traffic& traffic) {
+  // Anywhere on the airways within 1.5 box half-widths, several per airway at other levels as
+  // on a busy trunk route, passing their point at a random time before the conflict.
+  const std::vector<std::size_t> legs =
+      network_.legs_near(pair.loss.los_position, 1.5 * config_.box_half_width_m);
+  for (int tries = 0; traffic.aircraft.size() < total && tries < 300 && !legs.empty(); ++tries) {
     const Leg& leg = network_.all_legs()[legs[static_cast<std::size_t>(
         uniform_int(rng_, 0, static_cast<std::int64_t>(legs.size()) - 1))]];
     const AirwayPoint point{leg.airway, leg.start_along_m + uniform(rng_, 0.0, leg.length_m)};
     const Direction dir = uniform(rng_, 0.0, 1.0) < 0.5 ? Direction::kForward : Direction::kBackward;
     const AircraftPerformance& perf = random_type();
     const double alt = random_level();
-    std::optional<AircraftInit> n = place({point, dir, uniform(rng_, 0.0, t_conflict)}, perf, alt, alt, 1000.0);
+    std::optional<AircraftInit> n =
+        place({point, dir, uniform(rng_, 0.0, pair.loss.los_t_s)}, perf, alt, alt, 1000.0);
     if (!n) n = place({point, dir, 0.0}, perf, alt, alt, 1000.0);  // near the airway's start
-    if (n) {
-      if (auto tn = predict(*n); tn && neighbour_fits(*tn)) {
-        scenario.aircraft.push_back(*n);
-        trajectories.push_back(std::move(*tn));
-      }
+    add_if_fits(std::move(n), pair, traffic);
+  }
+}
+
+bool Builder::blocks_smallest_level_change(const Pair& pair, const Traffic& traffic) {
+  std::vector<const Trajectory*> neighbours;
+  for (std::size_t i = 2; i < traffic.trajectories.size(); ++i) neighbours.push_back(&traffic.trajectories[i]);
+  for (std::size_t x = 0; x < 2; ++x) {
+    for (const double change : {300.0, -300.0}) {
+      const std::optional<Trajectory> what_if = predictor_.what_if(
+          traffic_of(traffic.aircraft[x], table_),
+          {change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change}, 0.0, {kHorizon_s, 5.0});
+      if (!what_if) continue;
+      const std::array<const Trajectory*, 1> subject{&*what_if};
+      if (any_loss(subject, neighbours, 0.0, window_end(pair))) return true;
     }
   }
-  if (scenario.aircraft.size() < static_cast<std::size_t>(config_.aircraft_min)) return std::nullopt;
+  return false;
+}
+
+std::optional<Scenario> Builder::build(std::size_t index, std::uint64_t seed, Category category,
+                                       bool level_change, ScenarioFacts* facts) {
+  used_.clear();
+  std::optional<Pair> pair = place_pair(category, level_change);
+  if (!pair) return std::nullopt;
+
+  Traffic traffic{{pair->a, pair->b}, {pair->ta, pair->tb}};
+  const auto total = static_cast<std::size_t>(uniform_int(rng_, config_.aircraft_min, config_.aircraft_max));
+  if (uniform(rng_, 0.0, 1.0) < config_.blocked_share) add_blocker(*pair, level_change, traffic);
+  add_neighbours(*pair, total, traffic);
+  if (traffic.aircraft.size() < static_cast<std::size_t>(config_.aircraft_min)) return std::nullopt;
 
   if (facts != nullptr) {
     facts->level_change = level_change;
-    facts->blocked = false;
-    std::vector<const Trajectory*> neighbours;
-    for (std::size_t i = 2; i < trajectories.size(); ++i) neighbours.push_back(&trajectories[i]);
-    for (std::size_t x = 0; x < 2 && !facts->blocked; ++x) {
-      for (const double change : {300.0, -300.0}) {
-        const TrafficAircraft t = traffic_of(scenario.aircraft[x], table_);
-        const auto what_if = predictor_.what_if(
-            t, {change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change}, 0.0,
-            {kHorizon_s, 5.0});
-        if (!what_if) continue;
-        const std::array<const Trajectory*, 1> subject{&*what_if};
-        if (any_loss(subject, neighbours, 0.0, window_end)) {
-          facts->blocked = true;
-          break;
-        }
-      }
-    }
+    facts->blocked = blocks_smallest_level_change(*pair, traffic);
   }
+  Scenario scenario;
+  char id[48];
+  std::snprintf(id, sizeof id, "g%llu_%06zu", static_cast<unsigned long long>(seed), index);
+  scenario.id = id;
+  scenario.start_time_ns = config_.start_time_ns;
+  scenario.conflict = ScenarioConflict{pair->a.callsign, pair->b.callsign, pair->loss.los_t_s, category};
+  scenario.aircraft = std::move(traffic.aircraft);
   return scenario;
 }
 
@@ -294,7 +328,13 @@ ScenarioGenerator::ScenarioGenerator(std::uint64_t seed, ScenarioGeneratorConfig
 
 ScenarioGenerator::ScenarioGenerator(std::uint64_t seed, RouteNetwork network,
                                      ScenarioGeneratorConfig config)
-    : seed_(seed), config_(config), network_(std::move(network)) {}
+    : seed_(seed), config_(config), network_(std::move(network)) {
+  // Airways meeting at 55 degrees or more (line angle, 0..90): flown either way they give a
+  // crossing encounter (45..135 degrees between the tracks) with a margin.
+  for (std::size_t i = 0; i < network_.crossings().size(); ++i) {
+    if (network_.crossings()[i].angle_deg >= 55.0) crossings_.push_back(i);
+  }
+}
 
 Scenario ScenarioGenerator::generate(std::size_t index, ScenarioFacts* facts) {
   Rng rng(derive_seed(derive_seed(seed_, "scenario") + index, "index"));
@@ -306,7 +346,7 @@ Scenario ScenarioGenerator::generate(std::size_t index, ScenarioFacts* facts) {
                                 ? Category::kReciprocal
                                 : Category::kCrossing;
   const bool level_change = uniform(rng, 0.0, 1.0) < config_.level_change_share;
-  Builder builder(network_, config_, rng);
+  Builder builder(network_, crossings_, config_, rng);
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     if (std::optional<Scenario> s = builder.build(index, seed_, category, level_change, facts)) return *s;
   }

@@ -54,6 +54,7 @@ class ScenarioGenerator {
   std::uint64_t seed_;
   ScenarioGeneratorConfig config_;
   RouteNetwork network_;
+  std::vector<std::size_t> crossings_;  ///< indices of network_.crossings() used for crossing pairs
 };
 
 /// China's metric flight levels within [min, max]: 300 m steps to 8400 m, then the RVSM levels
