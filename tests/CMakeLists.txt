@@ -78,3 +78,8 @@ gtest_discover_tests(atm_dds_tests PROPERTIES LABELS integration FIXTURES_REQUIR
                      TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 add_subdirectory(interop)
 # --- end DDS
+
+# Programs on bad input: exit code 2 and a message naming the line and the key.
+add_test(NAME atc_sim_bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input_test.sh
+                                        $<TARGET_FILE:atc-sim>)
+set_tests_properties(atc_sim_bad_input PROPERTIES LABELS integration TIMEOUT 60)
