@@ -78,17 +78,25 @@ int run_bench(const BenchOptions& options) {
     cached = predictor.predict_all(traffic, 0.0, {600.0, 5.0});
   });
 
-  std::vector<Trajectory> cached_720 = predictor.predict_all(traffic, 0.0, {720.0, 5.0});
-  std::vector<const Trajectory*> neighbours;
-  for (std::size_t i = 1; i < cached_720.size(); ++i) neighbours.push_back(&cached_720[i]);
-  constexpr int kWhatIfs = 50;
-  bool sink = false;
+  // What-if: each aircraft in turn re-predicted under a 300 m climb (a descent where the climb
+  // leaves the level band) and checked against the other 29 cached predictions; the figure is
+  // the mean over the 30 aircraft.
+  const std::vector<Trajectory> cached_720 = predictor.predict_all(traffic, 0.0, {720.0, 5.0});
+  std::vector<std::vector<const Trajectory*>> others(traffic.size());
+  for (std::size_t i = 0; i < traffic.size(); ++i) {
+    for (std::size_t j = 0; j < traffic.size(); ++j) {
+      if (j != i) others[i].push_back(&cached_720[j]);
+    }
+  }
+  std::size_t whatif_losses = 0;
   const double whatif_s = median_s(options.repeats, [&] {
-    for (int i = 0; i < kWhatIfs; ++i) {
-      const auto t = predictor.what_if(traffic[0], {CommandKind::kClimb, 300.0}, 0.0, {720.0, 5.0});
+    whatif_losses = 0;
+    for (std::size_t i = 0; i < traffic.size(); ++i) {
+      auto t = predictor.what_if(traffic[i], {CommandKind::kClimb, 300.0}, 0.0, {720.0, 5.0});
+      if (!t) t = predictor.what_if(traffic[i], {CommandKind::kDescend, -300.0}, 0.0, {720.0, 5.0});
       if (!t) std::abort();
       const std::array<const Trajectory*, 1> subject{&*t};
-      sink ^= any_loss(subject, neighbours, 0.0, 720.0);
+      if (any_loss(subject, others[i], 0.0, 720.0)) ++whatif_losses;
     }
   });
 
@@ -101,12 +109,12 @@ int run_bench(const BenchOptions& options) {
 
   nlohmann::json j{{"realtime_factor_30ac", kSimulated_s / sim_s},
                    {"predict_30ac_600s_ms", predict_s * 1e3},
-                   {"whatif_us", whatif_s / kWhatIfs * 1e6},
+                   {"whatif_us", whatif_s / static_cast<double>(traffic.size()) * 1e6},
+                   {"whatif_with_loss", whatif_losses},
                    {"state_detect_5000ac_ms", state_s * 1e3},
                    {"state_detect_5000ac_conflicts", found},
                    {"aircraft", traffic.size()},
-                   {"repeats", options.repeats},
-                   {"whatif_loss", sink}};
+                   {"repeats", options.repeats}};
   if (options.json) {
     std::cout << j.dump() << std::endl;
   } else {
