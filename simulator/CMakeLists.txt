@@ -16,7 +16,8 @@ target_include_directories(atm_sim PUBLIC include)
 target_compile_features(atm_sim PUBLIC cxx_std_20)
 target_link_libraries(atm_sim
   PUBLIC Eigen3::Eigen
-  PRIVATE atc_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunnonlinsolfixedpoint)
+  PRIVATE atc_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
+          SUNDIALS::sunmatrixdense)
 
 # World: units, atmosphere, geodesy, categories, trajectories.
 target_sources(atm_sim PRIVATE

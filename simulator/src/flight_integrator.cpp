@@ -4,7 +4,8 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
 #include <cstdio>
@@ -37,7 +38,9 @@ struct FlightIntegrator::Impl {
   void* cvode = nullptr;
   N_Vector y = nullptr;
   N_Vector abstol = nullptr;
-  SUNNonlinearSolver nls = nullptr;
+  N_Vector dky = nullptr;  ///< scratch for interpolated derivatives
+  SUNMatrix jacobian = nullptr;
+  SUNLinearSolver linear_solver = nullptr;
   bool initialised = false;
 
   double t = 0.0;
@@ -47,12 +50,14 @@ struct FlightIntegrator::Impl {
   std::optional<OpenLoopControls> open_loop;
   int waypoint_events = 0;
   int level_off_events = 0;
+  IntegratorStats finished;  ///< work of the runs before the current restart
 
   Impl(const AircraftPerformance& p, PerformanceScaling s, IntegratorTolerances tl)
       : perf(&p), scaling(s), tol(tl) {
     check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
     y = N_VNew_Serial(kStates, ctx);
     abstol = N_VNew_Serial(kStates, ctx);
+    dky = N_VNew_Serial(kStates, ctx);
     double* a = N_VGetArrayPointer(abstol);
     a[kDLat] = tol.position_rad;
     a[kDLon] = tol.position_rad;
@@ -61,15 +66,17 @@ struct FlightIntegrator::Impl {
     a[kHeading] = tol.heading_rad;
     a[kMass] = tol.mass_kg;
     N_VConst(0.0, y);
-    cvode = CVodeCreate(CV_ADAMS, ctx);
+    cvode = CVodeCreate(CV_BDF, ctx);
     if (cvode == nullptr) check(-1, "CVodeCreate");
   }
 
   ~Impl() {
     if (cvode != nullptr) CVodeFree(&cvode);
-    if (nls != nullptr) SUNNonlinSolFree(nls);
+    if (linear_solver != nullptr) SUNLinSolFree(linear_solver);
+    if (jacobian != nullptr) SUNMatDestroy(jacobian);
     if (y != nullptr) N_VDestroy(y);
     if (abstol != nullptr) N_VDestroy(abstol);
+    if (dky != nullptr) N_VDestroy(dky);
     if (ctx != nullptr) SUNContext_Free(&ctx);
   }
 
@@ -111,19 +118,33 @@ struct FlightIntegrator::Impl {
     if (self->open_loop) return 0;
     const LegGeometry& leg = self->plan.leg;
     if (leg.has_next_leg) {
-      const LegPosition pos = leg_position(leg, self->lat0_rad + v[kDLat], self->lon0_rad + v[kDLon]);
-      g[0] = pos.to_go_m - leg.turn_anticipation_m;
+      g[0] = leg_to_go_m(leg, self->lat0_rad + v[kDLat], self->lon0_rad + v[kDLon]) -
+             leg.turn_anticipation_m;
     }
     if (self->plan.mode != VerticalMode::kLevel) g[1] = v[kAlt] - self->plan.cleared_alt_m;
     return 0;
   }
 
+  // CVODE's counters of the current run (since the last CVodeInit / CVodeReInit).
+  IntegratorStats current() const {
+    IntegratorStats s;
+    if (!initialised) return s;
+    CVodeGetNumSteps(cvode, &s.steps);
+    CVodeGetNumRhsEvals(cvode, &s.rhs_evaluations);
+    return s;
+  }
+
   void restart() {
+    const IntegratorStats run = current();
+    finished.steps += run.steps;
+    finished.rhs_evaluations += run.rhs_evaluations;
+    ++finished.restarts;
     if (!initialised) {
       check(CVodeInit(cvode, rhs, t, y), "CVodeInit");
       check(CVodeSVtolerances(cvode, tol.relative, abstol), "CVodeSVtolerances");
-      nls = SUNNonlinSol_FixedPoint(y, 0, ctx);
-      check(CVodeSetNonlinearSolver(cvode, nls), "CVodeSetNonlinearSolver");
+      jacobian = SUNDenseMatrix(kStates, kStates, ctx);
+      linear_solver = SUNLinSol_Dense(y, jacobian, ctx);
+      check(CVodeSetLinearSolver(cvode, linear_solver, jacobian), "CVodeSetLinearSolver");
       check(CVodeSetUserData(cvode, this), "CVodeSetUserData");
       check(CVodeRootInit(cvode, 2, roots), "CVodeRootInit");
       check(CVodeSetMaxNumSteps(cvode, 20000), "CVodeSetMaxNumSteps");
@@ -192,6 +213,7 @@ void FlightIntegrator::reset(double t_s, const AircraftState& state, const Fligh
   m.level_off_events = 0;
   m.make_plan();
   m.restart();
+  m.finished = {};  // the counters start with this aircraft
 }
 
 void FlightIntegrator::set_performance(const AircraftPerformance& perf, PerformanceScaling scaling) {
@@ -234,8 +256,20 @@ AircraftState FlightIntegrator::state() const { return impl_->state_from(N_VGetA
 const FlightIntent& FlightIntegrator::intent() const { return impl_->intent; }
 VerticalMode FlightIntegrator::vertical_mode() const { return impl_->plan.mode; }
 Controls FlightIntegrator::controls() const { return impl_->controls_at(N_VGetArrayPointer(impl_->y)); }
+
+double FlightIntegrator::vertical_speed_mps() const {
+  Impl& m = *impl_;
+  if (m.current().steps == 0) return controls().vs_mps;
+  if (CVodeGetDky(m.cvode, m.t, 1, m.dky) < 0) return controls().vs_mps;
+  return N_VGetArrayPointer(m.dky)[kAlt];
+}
 const AircraftPerformance& FlightIntegrator::performance() const { return *impl_->perf; }
 int FlightIntegrator::waypoint_events() const { return impl_->waypoint_events; }
 int FlightIntegrator::level_off_events() const { return impl_->level_off_events; }
+IntegratorStats FlightIntegrator::stats() const {
+  const IntegratorStats run = impl_->current();
+  return {impl_->finished.steps + run.steps, impl_->finished.rhs_evaluations + run.rhs_evaluations,
+          impl_->finished.restarts};
+}
 
 }  // namespace atc::simulator

@@ -53,13 +53,25 @@ LegGeometry make_leg(const FlightIntent& intent, const AircraftState& state,
   return leg;
 }
 
-LegPosition leg_position(const LegGeometry& leg, double lat_rad, double lon_rad) {
+namespace {
+Vec3 unit_vector_rad(double lat_rad, double lon_rad) {
   const double cos_lat = std::cos(lat_rad);
-  const Vec3 p{cos_lat * std::cos(lon_rad), cos_lat * std::sin(lon_rad), std::sin(lat_rad)};
+  return {cos_lat * std::cos(lon_rad), cos_lat * std::sin(lon_rad), std::sin(lat_rad)};
+}
+// Along-track distance from unit point p to the leg's TO point, m (negative once past it).
+double to_go_m(const LegGeometry& leg, const Vec3& p) {
+  return std::atan2(dot(cross(p, leg.to), leg.normal), dot(p, leg.to)) * kMeanEarthRadius;
+}
+}  // namespace
+
+LegPosition leg_position(const LegGeometry& leg, double lat_rad, double lon_rad) {
+  const Vec3 p = unit_vector_rad(lat_rad, lon_rad);
   const double off_plane = std::clamp(dot(p, leg.normal), -1.0, 1.0);
-  const double to_go = std::atan2(dot(cross(p, leg.to), leg.normal), dot(p, leg.to));
-  return {-std::asin(off_plane) * kMeanEarthRadius, to_go * kMeanEarthRadius,
-          course_at(leg.normal, p)};
+  return {-std::asin(off_plane) * kMeanEarthRadius, to_go_m(leg, p), course_at(leg.normal, p)};
+}
+
+double leg_to_go_m(const LegGeometry& leg, double lat_rad, double lon_rad) {
+  return to_go_m(leg, unit_vector_rad(lat_rad, lon_rad));
 }
 
 VerticalMode vertical_mode_for(double alt_m, double cleared_alt_m) {

@@ -7,12 +7,13 @@ namespace atc::simulator {
 
 TrajectorySample sample_of(const FlightIntegrator& integrator, double t_s) {
   const AircraftState s = integrator.state();
-  const double vs = integrator.controls().vs_mps;
+  const double vs = integrator.vertical_speed_mps();
   const double gs = std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs));
   return make_sample(t_s, s.position, s.alt_m, gs, s.heading_deg, vs);
 }
 
-TrajectoryPredictor::TrajectoryPredictor() : integrator_(PerformanceTable::builtin().fallback()) {}
+TrajectoryPredictor::TrajectoryPredictor()
+    : integrator_(PerformanceTable::builtin().fallback(), {}, kPredictionTolerances) {}
 
 std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircraft, double t0_s,
                                                    const PredictionSettings& settings) {

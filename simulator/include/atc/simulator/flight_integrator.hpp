@@ -18,7 +18,9 @@ struct OpenLoopControls {
   double accel_mps2 = 0.0;
 };
 
-/// Integrator tolerances (CVODE Adams-Moulton, fixed-point iteration, no Jacobian).
+/// Integrator tolerances (CVODE BDF, Newton iteration with a dense difference-quotient Jacobian:
+/// the guidance loops, time constants of 5 to 20 s, make the problem stiff enough that Adams with
+/// fixed-point iteration needed 185 steps per 720 s prediction against BDF's 65).
 struct IntegratorTolerances {
   double relative = 1e-6;
   double position_rad = 1e-8;  ///< ~6 cm
@@ -26,11 +28,23 @@ struct IntegratorTolerances {
   double tas_mps = 1e-4;
   double heading_rad = 1e-6;
   double mass_kg = 1e-2;
-  double max_step_s = 30.0;
+  double max_step_s = 60.0;
   double initial_step_s = 1.0;  ///< after each (re)start: skips CVODE's tiny first steps
 };
 
+/// Tolerances of fast-time prediction: within 0.5 m horizontally and 0.15 m vertically of a
+/// 1e-10 reference over 720 s (30 aircraft, 3 generated scenarios, under a climb), measured.
+inline constexpr IntegratorTolerances kPredictionTolerances{.relative = 1e-5};
+
 enum class IntegrationStatus { kOk, kFailed };
+
+/// CVODE's work since reset(), for benchmarks: steps, right-hand sides, and the re-initialisations
+/// that events and commands caused.
+struct IntegratorStats {
+  long steps = 0;
+  long rhs_evaluations = 0;
+  long restarts = 0;
+};
 
 /// An aircraft in flight. Waypoint passage (fly-by) and level-off are CVODE root events; a
 /// command or event re-initialises the integrator at that instant. Not thread-safe: use one
@@ -65,10 +79,14 @@ class FlightIntegrator {
   VerticalMode vertical_mode() const;
   /// The controls in effect now and the vertical speed they give, for reporting tracks.
   Controls controls() const;
+  /// dh/dt now: CVODE's interpolated derivative once a step has been taken since the last
+  /// restart (cheap), else the guidance's vertical speed.
+  double vertical_speed_mps() const;
   const AircraftPerformance& performance() const;
   /// Root events handled since reset (waypoint passages and level-offs), for tests.
   int waypoint_events() const;
   int level_off_events() const;
+  IntegratorStats stats() const;
 
  private:
   struct Impl;

@@ -50,6 +50,8 @@ struct LegPosition {
   double course_rad;  ///< the leg's true course at the aircraft's abeam point
 };
 LegPosition leg_position(const LegGeometry& leg, double lat_rad, double lon_rad);
+/// LegPosition::to_go_m alone (the waypoint-passage root function), cheaper.
+double leg_to_go_m(const LegGeometry& leg, double lat_rad, double lon_rad);
 
 /// The vertical mode that brings the aircraft from alt_m to its cleared level.
 VerticalMode vertical_mode_for(double alt_m, double cleared_alt_m);

@@ -46,6 +46,9 @@ class TrajectoryPredictor {
   std::vector<Trajectory> predict_all(std::span<const TrafficAircraft> traffic, double t0_s,
                                       const PredictionSettings& settings = {});
 
+  /// CVODE's work for the last prediction.
+  IntegratorStats last_stats() const { return integrator_.stats(); }
+
  private:
   std::optional<Trajectory> fly(const TrafficAircraft& aircraft, double t0_s,
                                 const PredictionSettings& settings);
