@@ -83,3 +83,7 @@ add_subdirectory(interop)
 add_test(NAME atc_sim_bad_input COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/bad_input_test.sh
                                         $<TARGET_FILE:atc-sim>)
 set_tests_properties(atc_sim_bad_input PROPERTIES LABELS integration TIMEOUT 60)
+
+# The sources follow .clang-format.
+add_test(NAME format_check COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(format_check PROPERTIES LABELS format TIMEOUT 120)

@@ -11,10 +11,9 @@ bool BoundCheck::check_size(std::size_t size, std::size_t bound, std::string_vie
   return true;
 }
 
-void BoundCheck::add(std::string_view name, std::size_t bound, std::size_t length,
-                     bool sequence) {
-  violations_.push_back(BoundViolation{.field = std::string(name), .bound = bound,
-                                       .length = length, .sequence = sequence});
+void BoundCheck::add(std::string_view name, std::size_t bound, std::size_t length, bool sequence) {
+  violations_.push_back(BoundViolation{
+      .field = std::string(name), .bound = bound, .length = length, .sequence = sequence});
 }
 
 std::string BoundCheck::message() const {

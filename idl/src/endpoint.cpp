@@ -2,10 +2,6 @@
 #include "atc/dds/endpoint.hpp"
 
 #include <atomic>
-#include <mutex>
-#include <vector>
-#include <thread>
-
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -15,6 +11,9 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 #include "atc/dds/error.hpp"
 #include "atc/dds/participant.hpp"
@@ -43,13 +42,13 @@ void check_sequences(Topic topic, const void* sample, BoundCheck& check) {
                        "Advisory.ranked");
       break;
     case Topic::kHealth:
-      check.check_size(
-          static_cast<const atm::ServiceHealth*>(sample)->rejected_by_reason().size(),
-          kReasonsBound, "ServiceHealth.rejected_by_reason");
+      check.check_size(static_cast<const atm::ServiceHealth*>(sample)->rejected_by_reason().size(),
+                       kReasonsBound, "ServiceHealth.rejected_by_reason");
       break;
     case Topic::kTracks:
     case Topic::kClearances:
-    case Topic::kConflicts: break;
+    case Topic::kConflicts:
+      break;
   }
 }
 
@@ -242,8 +241,8 @@ ReaderCore::ReaderCore(const Participant& participant, Topic topic)
     std::lock_guard lock(p.mutex);
     fdds::DataReaderQos qos = p.subscriber->get_default_datareader_qos();
     apply_icd_qos(qos, topic);
-    impl_->reader = p.subscriber->create_datareader(
-        t, qos, impl_.get(), fdds::StatusMask::subscription_matched());
+    impl_->reader = p.subscriber->create_datareader(t, qos, impl_.get(),
+                                                    fdds::StatusMask::subscription_matched());
   }
   if (impl_->reader == nullptr) {
     throw DdsError("cannot create a DDS reader on " + std::string(topic_name(topic)));

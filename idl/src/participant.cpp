@@ -19,12 +19,18 @@ namespace {
 
 fdds::TopicDataType* new_type(Topic topic) {
   switch (topic) {
-    case Topic::kTracks: return new atm::TrackPubSubType();
-    case Topic::kFlightPlans: return new atm::FlightPlanPubSubType();
-    case Topic::kClearances: return new atm::ClearancePubSubType();
-    case Topic::kConflicts: return new atm::ConflictPubSubType();
-    case Topic::kAdvisories: return new atm::AdvisoryPubSubType();
-    case Topic::kHealth: return new atm::ServiceHealthPubSubType();
+    case Topic::kTracks:
+      return new atm::TrackPubSubType();
+    case Topic::kFlightPlans:
+      return new atm::FlightPlanPubSubType();
+    case Topic::kClearances:
+      return new atm::ClearancePubSubType();
+    case Topic::kConflicts:
+      return new atm::ConflictPubSubType();
+    case Topic::kAdvisories:
+      return new atm::AdvisoryPubSubType();
+    case Topic::kHealth:
+      return new atm::ServiceHealthPubSubType();
   }
   return nullptr;
 }
@@ -50,9 +56,9 @@ fdds::Topic* ParticipantImpl::topic(Topic topic) {
   if (type.register_type(participant) != ReturnCode_t::RETCODE_OK) {
     throw DdsError("cannot register DDS type " + std::string(type_name(topic)));
   }
-  fdds::Topic* t = participant->create_topic(std::string(topic_name(topic)),
-                                             std::string(type_name(topic)),
-                                             participant->get_default_topic_qos());
+  fdds::Topic* t =
+      participant->create_topic(std::string(topic_name(topic)), std::string(type_name(topic)),
+                                participant->get_default_topic_qos());
   if (t == nullptr) {
     throw DdsError("cannot create DDS topic " + std::string(topic_name(topic)));
   }
@@ -81,8 +87,8 @@ Participant::Participant(const ParticipantOptions& options)
     if (loaded != ReturnCode_t::RETCODE_OK) {
       throw ConfigError("cannot load DDS profile file " + impl_->profile_file.string());
     }
-    throw ConfigError("cannot create a DDS participant from profile '" + options.profile +
-                      "' of " + impl_->profile_file.string() + " on domain " +
+    throw ConfigError("cannot create a DDS participant from profile '" + options.profile + "' of " +
+                      impl_->profile_file.string() + " on domain " +
                       std::to_string(options.domain_id));
   }
   impl_->publisher = impl_->participant->create_publisher(fdds::PUBLISHER_QOS_DEFAULT);

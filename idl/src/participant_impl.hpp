@@ -1,15 +1,14 @@
 // The Fast DDS side of a Participant, shared by the endpoints (private to atm_dds).
 #pragma once
 
-#include <filesystem>
-#include <map>
-#include <mutex>
-#include <string>
-
 #include <fastdds/dds/domain/DomainParticipant.hpp>
 #include <fastdds/dds/publisher/Publisher.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <string>
 
 #include "atc/dds/topics.hpp"
 

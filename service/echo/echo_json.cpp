@@ -2,10 +2,9 @@
 #include "echo_json.hpp"
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "atc/dds/reader.hpp"
 #include "atm.h"
@@ -20,77 +19,113 @@ std::string str(const auto& fixed) { return std::string(fixed.c_str()); }
 
 const char* name(atm::TrackSource v) {
   switch (v) {
-    case atm::SOURCE_SIMULATED: return "SOURCE_SIMULATED";
-    case atm::SOURCE_ADSB: return "SOURCE_ADSB";
-    case atm::SOURCE_RADAR: return "SOURCE_RADAR";
-    case atm::SOURCE_FUSED: return "SOURCE_FUSED";
+    case atm::SOURCE_SIMULATED:
+      return "SOURCE_SIMULATED";
+    case atm::SOURCE_ADSB:
+      return "SOURCE_ADSB";
+    case atm::SOURCE_RADAR:
+      return "SOURCE_RADAR";
+    case atm::SOURCE_FUSED:
+      return "SOURCE_FUSED";
   }
   return "UNKNOWN";
 }
 const char* name(atm::Category v) {
   switch (v) {
-    case atm::CATEGORY_SAME: return "CATEGORY_SAME";
-    case atm::CATEGORY_RECIPROCAL: return "CATEGORY_RECIPROCAL";
-    case atm::CATEGORY_CROSSING: return "CATEGORY_CROSSING";
+    case atm::CATEGORY_SAME:
+      return "CATEGORY_SAME";
+    case atm::CATEGORY_RECIPROCAL:
+      return "CATEGORY_RECIPROCAL";
+    case atm::CATEGORY_CROSSING:
+      return "CATEGORY_CROSSING";
   }
   return "UNKNOWN";
 }
 const char* name(atm::Method v) {
   switch (v) {
-    case atm::METHOD_INTENT: return "METHOD_INTENT";
-    case atm::METHOD_STATE: return "METHOD_STATE";
+    case atm::METHOD_INTENT:
+      return "METHOD_INTENT";
+    case atm::METHOD_STATE:
+      return "METHOD_STATE";
   }
   return "UNKNOWN";
 }
 const char* name(atm::ConflictState v) {
   switch (v) {
-    case atm::CONFLICT_PREDICTED: return "CONFLICT_PREDICTED";
-    case atm::CONFLICT_RESOLVING: return "CONFLICT_RESOLVING";
-    case atm::CONFLICT_ENDED: return "CONFLICT_ENDED";
+    case atm::CONFLICT_PREDICTED:
+      return "CONFLICT_PREDICTED";
+    case atm::CONFLICT_RESOLVING:
+      return "CONFLICT_RESOLVING";
+    case atm::CONFLICT_ENDED:
+      return "CONFLICT_ENDED";
   }
   return "UNKNOWN";
 }
 const char* name(atm::CommandKind v) {
   switch (v) {
-    case atm::CMD_NONE: return "CMD_NONE";
-    case atm::CMD_CLIMB: return "CMD_CLIMB";
-    case atm::CMD_DESCEND: return "CMD_DESCEND";
-    case atm::CMD_SPEED_UP: return "CMD_SPEED_UP";
-    case atm::CMD_SLOW_DOWN: return "CMD_SLOW_DOWN";
-    case atm::CMD_DIRECT_TO: return "CMD_DIRECT_TO";
-    case atm::CMD_OFFSET_LEFT: return "CMD_OFFSET_LEFT";
-    case atm::CMD_OFFSET_RIGHT: return "CMD_OFFSET_RIGHT";
-    case atm::CMD_RESUME: return "CMD_RESUME";
+    case atm::CMD_NONE:
+      return "CMD_NONE";
+    case atm::CMD_CLIMB:
+      return "CMD_CLIMB";
+    case atm::CMD_DESCEND:
+      return "CMD_DESCEND";
+    case atm::CMD_SPEED_UP:
+      return "CMD_SPEED_UP";
+    case atm::CMD_SLOW_DOWN:
+      return "CMD_SLOW_DOWN";
+    case atm::CMD_DIRECT_TO:
+      return "CMD_DIRECT_TO";
+    case atm::CMD_OFFSET_LEFT:
+      return "CMD_OFFSET_LEFT";
+    case atm::CMD_OFFSET_RIGHT:
+      return "CMD_OFFSET_RIGHT";
+    case atm::CMD_RESUME:
+      return "CMD_RESUME";
   }
   return "UNKNOWN";
 }
 const char* name(atm::Basis v) {
   switch (v) {
-    case atm::BASIS_DQN: return "BASIS_DQN";
-    case atm::BASIS_SEARCH: return "BASIS_SEARCH";
-    case atm::BASIS_URGENT: return "BASIS_URGENT";
-    case atm::BASIS_CLUSTER: return "BASIS_CLUSTER";
-    case atm::BASIS_PENDING: return "BASIS_PENDING";
-    case atm::BASIS_RESUME: return "BASIS_RESUME";
+    case atm::BASIS_DQN:
+      return "BASIS_DQN";
+    case atm::BASIS_SEARCH:
+      return "BASIS_SEARCH";
+    case atm::BASIS_URGENT:
+      return "BASIS_URGENT";
+    case atm::BASIS_CLUSTER:
+      return "BASIS_CLUSTER";
+    case atm::BASIS_PENDING:
+      return "BASIS_PENDING";
+    case atm::BASIS_RESUME:
+      return "BASIS_RESUME";
   }
   return "UNKNOWN";
 }
 const char* name(atm::HealthState v) {
   switch (v) {
-    case atm::HEALTH_STARTING: return "HEALTH_STARTING";
-    case atm::HEALTH_RUNNING: return "HEALTH_RUNNING";
-    case atm::HEALTH_DEGRADED: return "HEALTH_DEGRADED";
+    case atm::HEALTH_STARTING:
+      return "HEALTH_STARTING";
+    case atm::HEALTH_RUNNING:
+      return "HEALTH_RUNNING";
+    case atm::HEALTH_DEGRADED:
+      return "HEALTH_DEGRADED";
   }
   return "UNKNOWN";
 }
 
 json to_json(const atm::Track& s) {
-  return {{"track_id", str(s.track_id())}, {"callsign", str(s.callsign())},
-          {"icao24", s.icao24()},          {"aircraft_type", str(s.aircraft_type())},
-          {"time_ns", s.time_ns()},        {"lat_deg", s.lat_deg()},
-          {"lon_deg", s.lon_deg()},        {"alt_m", s.alt_m()},
-          {"alt_quantum_m", s.alt_quantum_m()}, {"gs_mps", s.gs_mps()},
-          {"track_deg", s.track_deg()},    {"vs_mps", s.vs_mps()},
+  return {{"track_id", str(s.track_id())},
+          {"callsign", str(s.callsign())},
+          {"icao24", s.icao24()},
+          {"aircraft_type", str(s.aircraft_type())},
+          {"time_ns", s.time_ns()},
+          {"lat_deg", s.lat_deg()},
+          {"lon_deg", s.lon_deg()},
+          {"alt_m", s.alt_m()},
+          {"alt_quantum_m", s.alt_quantum_m()},
+          {"gs_mps", s.gs_mps()},
+          {"track_deg", s.track_deg()},
+          {"vs_mps", s.vs_mps()},
           {"source", name(s.source())}};
 }
 
@@ -99,14 +134,10 @@ json to_json(const atm::FlightPlan& s) {
   for (const atm::Waypoint& w : s.route()) {
     route.push_back({{"name", str(w.name())}, {"lat_deg", w.lat_deg()}, {"lon_deg", w.lon_deg()}});
   }
-  return {{"callsign", str(s.callsign())},
-          {"aircraft_type", str(s.aircraft_type())},
-          {"route", std::move(route)},
-          {"active_waypoint", s.active_waypoint()},
-          {"cleared_alt_m", s.cleared_alt_m()},
-          {"cleared_cas_mps", s.cleared_cas_mps()},
-          {"offset_m", s.offset_m()},
-          {"time_ns", s.time_ns()}};
+  return {{"callsign", str(s.callsign())},      {"aircraft_type", str(s.aircraft_type())},
+          {"route", std::move(route)},          {"active_waypoint", s.active_waypoint()},
+          {"cleared_alt_m", s.cleared_alt_m()}, {"cleared_cas_mps", s.cleared_cas_mps()},
+          {"offset_m", s.offset_m()},           {"time_ns", s.time_ns()}};
 }
 
 json to_json(const atm::Conflict& s) {
@@ -238,12 +269,18 @@ std::uint64_t echo(const dds::Participant& participant, const EchoLimits& limits
 std::uint64_t run_echo(const dds::Participant& participant, dds::Topic topic,
                        const EchoLimits& limits, const std::atomic<bool>& stop, std::ostream& out) {
   switch (topic) {
-    case dds::Topic::kTracks: return echo<atm::Track>(participant, limits, stop, out);
-    case dds::Topic::kFlightPlans: return echo<atm::FlightPlan>(participant, limits, stop, out);
-    case dds::Topic::kClearances: return echo<atm::Clearance>(participant, limits, stop, out);
-    case dds::Topic::kConflicts: return echo<atm::Conflict>(participant, limits, stop, out);
-    case dds::Topic::kAdvisories: return echo<atm::Advisory>(participant, limits, stop, out);
-    case dds::Topic::kHealth: return echo<atm::ServiceHealth>(participant, limits, stop, out);
+    case dds::Topic::kTracks:
+      return echo<atm::Track>(participant, limits, stop, out);
+    case dds::Topic::kFlightPlans:
+      return echo<atm::FlightPlan>(participant, limits, stop, out);
+    case dds::Topic::kClearances:
+      return echo<atm::Clearance>(participant, limits, stop, out);
+    case dds::Topic::kConflicts:
+      return echo<atm::Conflict>(participant, limits, stop, out);
+    case dds::Topic::kAdvisories:
+      return echo<atm::Advisory>(participant, limits, stop, out);
+    case dds::Topic::kHealth:
+      return echo<atm::ServiceHealth>(participant, limits, stop, out);
   }
   return 0;
 }

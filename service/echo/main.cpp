@@ -1,12 +1,11 @@
 // atc-echo: prints the samples of one ICD topic as JSON lines (thin main).
+#include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
 #include <cstdint>
 #include <iostream>
 #include <optional>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "atc/dds/domain.hpp"
 #include "atc/dds/error.hpp"
@@ -34,11 +33,12 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
-  CLI::App app{"Prints the samples of one ICD topic as JSON lines (one object per sample, field "
-               "names as in atm.idl, enums by their IDL names, 64-bit integers as integers), "
-               "reading the topic with its ICD QoS. Ends after --count samples, after "
-               "--duration wall seconds, or on SIGINT/SIGTERM.",
-               "atc-echo"};
+  CLI::App app{
+      "Prints the samples of one ICD topic as JSON lines (one object per sample, field "
+      "names as in atm.idl, enums by their IDL names, 64-bit integers as integers), "
+      "reading the topic with its ICD QoS. Ends after --count samples, after "
+      "--duration wall seconds, or on SIGINT/SIGTERM.",
+      "atc-echo"};
   std::string topic_arg;
   std::optional<std::int64_t> domain;
   std::string profile = atc::dds::kDefaultProfile;
@@ -54,8 +54,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration_s, "stop after S wall seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.set_version_flag("--version", std::string("atc-echo ") + ATC_VERSION + " (" +
-                                        ATC_GIT_REVISION + ")");
+  app.set_version_flag("--version",
+                       std::string("atc-echo ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -76,8 +76,8 @@ int main(int argc, char** argv) {
   try {
     const atc::dds::Participant participant(atc::dds::ParticipantOptions{
         .domain_id = atc::dds::resolve_domain(domain), .profile = profile, .profile_file = {}});
-    atc::service::echo::run_echo(participant, *topic,
-                                 {.count = count, .duration_s = duration_s}, g_stop, std::cout);
+    atc::service::echo::run_echo(participant, *topic, {.count = count, .duration_s = duration_s},
+                                 g_stop, std::cout);
   } catch (const atc::dds::ConfigError& e) {
     std::cerr << "atc-echo: " << e.what() << '\n';
     return 2;

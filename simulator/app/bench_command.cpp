@@ -103,9 +103,8 @@ int run_bench(const BenchOptions& options) {
   Rng rng(derive_seed(7, "bench"));
   const std::vector<StateVector> states = random_states(5000, rng);
   std::size_t found = 0;
-  const double state_s = median_s(options.repeats, [&] {
-    found = detect_state_conflicts(states, 0.0, 600.0).size();
-  });
+  const double state_s =
+      median_s(options.repeats, [&] { found = detect_state_conflicts(states, 0.0, 600.0).size(); });
 
   nlohmann::json j{{"realtime_factor_30ac", kSimulated_s / sim_s},
                    {"predict_30ac_600s_ms", predict_s * 1e3},

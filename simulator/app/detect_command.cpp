@@ -32,7 +32,8 @@ int run_detect(const DetectOptions& options) {
     } else {
       std::vector<StateVector> states;
       for (const AircraftInit& a : s.aircraft) {
-        states.push_back({0.0, a.position, a.alt_m, a.alt_quantum_m, a.tas_mps, a.heading_deg, a.vs_mps});
+        states.push_back(
+            {0.0, a.position, a.alt_m, a.alt_quantum_m, a.tas_mps, a.heading_deg, a.vs_mps});
       }
       conflicts = detect_state_conflicts(states, 0.0, options.horizon_s);
     }

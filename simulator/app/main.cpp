@@ -20,55 +20,68 @@ void add_source(CLI::App* cmd, atc::simulator::app::ScenarioSource& source, bool
   if (allow_file) cmd->add_option("--scenarios", source.file, "scenario file (JSON Lines, ICD)");
   cmd->add_option("--generate", source.generate, "generate N conflict scenarios");
   cmd->add_option("--seed", source.seed, "seed of the generated scenarios (ids g<seed>_<index>)");
-  cmd->add_option("--airways", source.airways_file,
-                  "build scenarios on real airways (earth_awy.dat format) instead of the synthetic network");
-  cmd->add_option("--region", source.region, "box of the real airways: lat_min,lat_max,lon_min,lon_max");
+  cmd->add_option(
+      "--airways", source.airways_file,
+      "build scenarios on real airways (earth_awy.dat format) instead of the synthetic network");
+  cmd->add_option("--region", source.region,
+                  "box of the real airways: lat_min,lat_max,lon_min,lon_max");
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace atc::simulator::app;
-  CLI::App app{"atc-sim: the point-mass flight model (CVODE), conflict scenarios, the pseudo-pilot"};
-  app.set_version_flag("--version", std::string("atc-sim ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+  CLI::App app{
+      "atc-sim: the point-mass flight model (CVODE), conflict scenarios, the pseudo-pilot"};
+  app.set_version_flag("--version",
+                       std::string("atc-sim ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
   app.require_subcommand(1);
 
   ScenariosOptions scen;
   scen.shared_dir = default_shared_dir(argv[0]);
   CLI::App* scenarios = app.add_subcommand("scenarios", "generate conflict scenarios (JSON Lines)");
   add_source(scenarios, scen.source, false);
-  scenarios->add_option("--out", scen.out, "scenario file to write (default: stdout unless --json)");
+  scenarios->add_option("--out", scen.out,
+                        "scenario file to write (default: stdout unless --json)");
   scenarios->add_flag("--stats", scen.stats, "report the set's statistics");
   scenarios->add_flag("--json", scen.json, "statistics as one JSON object on the last stdout line");
-  scenarios->add_option("--shared-dir", scen.shared_dir, "folder with realdata/ for the real-airway figures");
+  scenarios->add_option("--shared-dir", scen.shared_dir,
+                        "folder with realdata/ for the real-airway figures");
 
   DetectOptions det;
-  CLI::App* detect = app.add_subcommand("detect", "conflict probe over each scenario (no commands)");
+  CLI::App* detect =
+      app.add_subcommand("detect", "conflict probe over each scenario (no commands)");
   detect->add_option("--scenarios", det.scenarios, "scenario file")->required();
-  detect->add_option("--method", det.method, "intent (fly the flight plans) or state (straight lines)");
+  detect->add_option("--method", det.method,
+                     "intent (fly the flight plans) or state (straight lines)");
   detect->add_option("--horizon", det.horizon_s, "look-ahead, s (default 600)");
 
   BenchOptions bench;
   CLI::App* bench_cmd = app.add_subcommand("bench", "measure the flight model on one core");
   bench_cmd->add_flag("--json", bench.json, "one JSON object on the last stdout line");
-  bench_cmd->add_option("--repeats", bench.repeats, "repeats per figure (median)")->check(CLI::Range(1, 1000));
+  bench_cmd->add_option("--repeats", bench.repeats, "repeats per figure (median)")
+      ->check(CLI::Range(1, 1000));
 
   RunOptions run;
   CLI::App* run_cmd = app.add_subcommand(
       "run", "fly scenarios, publish atm/tracks and atm/flight_plans, obey atm/clearances");
   add_source(run_cmd, run.source, true);
-  run_cmd->add_option("--rate", run.rate, "R times real time (default 1)")->check(CLI::PositiveNumber);
+  run_cmd->add_option("--rate", run.rate, "R times real time (default 1)")
+      ->check(CLI::PositiveNumber);
   run_cmd->add_flag("--fast", run.fast, "as fast as possible");
   run_cmd->add_option("--duration", run.duration_s, "data seconds per scenario (default 600)")
       ->check(CLI::PositiveNumber);
-  run_cmd->add_flag("--noise", run.noise,
-                    "surveillance error: position sigma 40 m, altitude in 25 ft steps, ground speed sigma "
-                    "1 m/s, track sigma 0.5 deg");
+  run_cmd->add_flag(
+      "--noise", run.noise,
+      "surveillance error: position sigma 40 m, altitude in 25 ft steps, ground speed sigma "
+      "1 m/s, track sigma 0.5 deg");
   run_cmd->add_flag("--perturb", run.perturb,
-                    "performance error of the flown aircraft: mass +-10 %, climb/descent rates +-20 %, speed +-2 %");
+                    "performance error of the flown aircraft: mass +-10 %, climb/descent rates "
+                    "+-20 %, speed +-2 %");
   run_cmd->add_option("--domain", run.domain, "DDS domain (else ATC_DOMAIN, else 0)");
   run_cmd->add_option("--profile", run.profile, "Fast DDS XML profile (local, local-udp, ...)");
-  run_cmd->add_option("--reaction-delay", run.reaction_delay_s, "pilot reaction to a clearance, s (default 5)");
+  run_cmd->add_option("--reaction-delay", run.reaction_delay_s,
+                      "pilot reaction to a clearance, s (default 5)");
 
   try {
     app.parse(argc, argv);

@@ -26,7 +26,8 @@ constexpr std::int64_t kNsPerS = 1000000000LL;
 
 std::int64_t wall_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch()).count();
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
 }
 
 struct Flight {
@@ -39,8 +40,8 @@ struct Flight {
 
 PlanReport plan_of(const Flight& f, std::int64_t time_ns) {
   const FlightIntent& in = f.integrator.intent();
-  return {f.callsign, f.type, in.route, in.active_waypoint, in.cleared_alt_m, in.cleared_cas_mps,
-          in.offset_m, time_ns};
+  return {f.callsign,         f.type,      in.route, in.active_waypoint, in.cleared_alt_m,
+          in.cleared_cas_mps, in.offset_m, time_ns};
 }
 
 }  // namespace
@@ -74,13 +75,18 @@ int run_run(const RunOptions& options) {
                    uniform(perturb_rng, 0.8, 1.2), uniform(perturb_rng, 0.98, 1.02)};
         flown.state.mass_kg *= scaling.mass;
       }
-      Flight f{a.callsign, a.type, FlightIntegrator(*t.perf, scaling), options.noise ? ft_to_m(25.0) : a.alt_quantum_m, {}, {}};
+      Flight f{a.callsign,
+               a.type,
+               FlightIntegrator(*t.perf, scaling),
+               options.noise ? ft_to_m(25.0) : a.alt_quantum_m,
+               {},
+               {}};
       f.integrator.reset(0.0, flown.state, flown.intent);
       flights.push_back(std::move(f));
     }
     for (const Flight& f : flights) dds.publish(plan_of(f, clock_ns));
-    std::fprintf(stderr, "atc-sim: scenario %s, %zu aircraft, %g s of data time\n", scenario.id.c_str(),
-                 flights.size(), options.duration_s);
+    std::fprintf(stderr, "atc-sim: scenario %s, %zu aircraft, %g s of data time\n",
+                 scenario.id.c_str(), flights.size(), options.duration_s);
 
     const auto n = static_cast<double>(flights.size());
     for (double second = 0.0; second < options.duration_s && !g_stop; second += 1.0) {
@@ -102,7 +108,8 @@ int run_run(const RunOptions& options) {
             ++it;
             continue;
           }
-          if (f.integrator.advance_to(it->first) != IntegrationStatus::kOk) throw std::runtime_error("integration failed");
+          if (f.integrator.advance_to(it->first) != IntegrationStatus::kOk)
+            throw std::runtime_error("integration failed");
           const CommandOutcome outcome = f.integrator.apply(it->second);
           if (outcome.accepted()) {
             ++clearances_obeyed;
@@ -110,24 +117,33 @@ int run_run(const RunOptions& options) {
             std::fprintf(stderr, "atc-sim: %s %s %.1f\n", f.callsign.c_str(),
                          std::string(to_string(it->second.kind)).c_str(), it->second.change);
           } else {
-            std::fprintf(stderr, "atc-sim: %s unable: %s\n", f.callsign.c_str(), outcome.refusal.c_str());
+            std::fprintf(stderr, "atc-sim: %s unable: %s\n", f.callsign.c_str(),
+                         outcome.refusal.c_str());
           }
           it = f.pending.erase(it);
         }
         const std::size_t active_before = f.integrator.intent().active_waypoint;
-        if (f.integrator.advance_to(t) != IntegrationStatus::kOk) throw std::runtime_error("integration failed");
+        if (f.integrator.advance_to(t) != IntegrationStatus::kOk)
+          throw std::runtime_error("integration failed");
         if (f.integrator.intent().active_waypoint != active_before) plan_changed = true;
-        const std::int64_t time_ns = scenario_start_ns + static_cast<std::int64_t>(std::llround(t * 1e9));
+        const std::int64_t time_ns =
+            scenario_start_ns + static_cast<std::int64_t>(std::llround(t * 1e9));
         if (plan_changed) dds.publish(plan_of(f, time_ns));
 
         const AircraftState s = f.integrator.state();
         const double vs = f.integrator.controls().vs_mps;
-        TrackReport r{f.callsign, f.callsign, f.type, time_ns, s.position, s.alt_m, f.alt_quantum_m,
-                      std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)), s.heading_deg, vs};
+        TrackReport r{f.callsign,      f.callsign,
+                      f.type,          time_ns,
+                      s.position,      s.alt_m,
+                      f.alt_quantum_m, std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
+                      s.heading_deg,   vs};
         if (options.noise) {
-          // ADS-B-like error: position sigma 40 m, altitude in 25 ft steps, gs 1 m/s, track 0.5 deg.
-          const double east_m = normal(noise_rng, 0.0, 40.0), north_m = normal(noise_rng, 0.0, 40.0);
-          r.position = destination(r.position, rad_to_deg(std::atan2(east_m, north_m)), std::hypot(east_m, north_m));
+          // ADS-B-like error: position sigma 40 m, altitude in 25 ft steps, gs 1 m/s, track 0.5
+          // deg.
+          const double east_m = normal(noise_rng, 0.0, 40.0),
+                       north_m = normal(noise_rng, 0.0, 40.0);
+          r.position = destination(r.position, rad_to_deg(std::atan2(east_m, north_m)),
+                                   std::hypot(east_m, north_m));
           r.alt_m = std::round(r.alt_m / ft_to_m(25.0)) * ft_to_m(25.0);
           r.gs_mps += normal(noise_rng, 0.0, 1.0);
           r.track_deg = wrap_360(r.track_deg + normal(noise_rng, 0.0, 0.5));
@@ -138,8 +154,9 @@ int run_run(const RunOptions& options) {
       clock_ns = scenario_start_ns + static_cast<std::int64_t>((second + 1.0) * 1e9);
       if (!options.fast) {
         const double data_elapsed_s = static_cast<double>(clock_ns - data_start_ns) / 1e9;
-        std::this_thread::sleep_until(wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                       std::chrono::duration<double>(data_elapsed_s / options.rate)));
+        std::this_thread::sleep_until(
+            wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(data_elapsed_s / options.rate)));
       }
     }
     // The scenario is over: its tracks and plans end (written, disposed, unregistered).
@@ -147,9 +164,11 @@ int run_run(const RunOptions& options) {
       dds.end_track(f.last_track);
       dds.end_plan(plan_of(f, clock_ns));
     }
-    clock_ns = scenario_start_ns + static_cast<std::int64_t>(std::llround(options.duration_s * 1e9));
+    clock_ns =
+        scenario_start_ns + static_cast<std::int64_t>(std::llround(options.duration_s * 1e9));
   }
-  std::fprintf(stderr, "atc-sim: %zu tracks published, %zu clearances obeyed, %llu samples refused\n",
+  std::fprintf(stderr,
+               "atc-sim: %zu tracks published, %zu clearances obeyed, %llu samples refused\n",
                tracks_published, clearances_obeyed, static_cast<unsigned long long>(dds.refused()));
   return 0;
 }

@@ -25,7 +25,8 @@ ScenarioGenerator make_generator(const ScenarioSource& source) {
   }
 }
 
-std::vector<Scenario> load_scenarios(const ScenarioSource& source, std::vector<ScenarioFacts>* facts) {
+std::vector<Scenario> load_scenarios(const ScenarioSource& source,
+                                     std::vector<ScenarioFacts>* facts) {
   if (!source.file.empty()) {
     try {
       const PerformanceTable& table = PerformanceTable::builtin();
@@ -47,7 +48,8 @@ std::vector<Scenario> generate_scenarios(ScenarioGenerator& generator, std::size
     ScenarioFacts f;
     out.push_back(generator.generate(i, &f));
     if (facts != nullptr) facts->push_back(f);
-    if (n >= 50 && (i + 1) % 50 == 0) std::fprintf(stderr, "atc-sim: %zu / %zu scenarios\n", i + 1, n);
+    if (n >= 50 && (i + 1) % 50 == 0)
+      std::fprintf(stderr, "atc-sim: %zu / %zu scenarios\n", i + 1, n);
   }
   return out;
 }

@@ -15,6 +15,7 @@ ScenarioGenerator make_generator(const ScenarioSource& source);
 std::vector<Scenario> generate_scenarios(ScenarioGenerator& generator, std::size_t n,
                                          std::vector<ScenarioFacts>* facts = nullptr);
 /// Reads the file or generates the scenarios; InputError on bad input (file:line: key: ...).
-std::vector<Scenario> load_scenarios(const ScenarioSource& source, std::vector<ScenarioFacts>* facts = nullptr);
+std::vector<Scenario> load_scenarios(const ScenarioSource& source,
+                                     std::vector<ScenarioFacts>* facts = nullptr);
 
 }  // namespace atc::simulator::app

@@ -17,7 +17,8 @@ int run_scenarios(const ScenariosOptions& options) {
   if (!options.source.generate) throw InputError("scenarios: --generate N is required");
   ScenarioGenerator generator = make_generator(options.source);
   std::vector<ScenarioFacts> facts;
-  const std::vector<Scenario> scenarios = generate_scenarios(generator, *options.source.generate, &facts);
+  const std::vector<Scenario> scenarios =
+      generate_scenarios(generator, *options.source.generate, &facts);
   if (!options.out.empty()) {
     try {
       write_scenarios(options.out, scenarios);
@@ -31,7 +32,8 @@ int run_scenarios(const ScenariosOptions& options) {
 
   nlohmann::json j;
   j["count"] = scenarios.size();
-  std::size_t amin = SIZE_MAX, amax = 0, same = 0, reciprocal = 0, crossing = 0, changes = 0, blocked = 0;
+  std::size_t amin = SIZE_MAX, amax = 0, same = 0, reciprocal = 0, crossing = 0, changes = 0,
+              blocked = 0;
   double tmin = 1e300, tmax = -1e300;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& s = scenarios[i];
@@ -40,9 +42,15 @@ int run_scenarios(const ScenariosOptions& options) {
     tmin = std::min(tmin, s.conflict->t_los_s);
     tmax = std::max(tmax, s.conflict->t_los_s);
     switch (s.conflict->category) {
-      case Category::kSame: ++same; break;
-      case Category::kReciprocal: ++reciprocal; break;
-      case Category::kCrossing: ++crossing; break;
+      case Category::kSame:
+        ++same;
+        break;
+      case Category::kReciprocal:
+        ++reciprocal;
+        break;
+      case Category::kCrossing:
+        ++crossing;
+        break;
     }
     if (facts[i].level_change) ++changes;
     if (facts[i].blocked) ++blocked;
@@ -64,8 +72,10 @@ int run_scenarios(const ScenariosOptions& options) {
   } else {
     j["real_china_leg_km_median"] = nullptr;
     j["real_china_crossing_deg_median"] = nullptr;
-    std::fprintf(stderr, "atc-sim: %s/realdata/airways_traffic/earth_awy.dat not found: no real-airway figures\n",
-                 options.shared_dir.c_str());
+    std::fprintf(
+        stderr,
+        "atc-sim: %s/realdata/airways_traffic/earth_awy.dat not found: no real-airway figures\n",
+        options.shared_dir.c_str());
   }
   j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.json) {

@@ -21,7 +21,9 @@ struct SimDds::Impl {
 
   Impl(int domain, const std::string& profile)
       : participant(dds::ParticipantOptions{domain, profile, {}}),
-        tracks(participant), plans(participant), clearances(participant) {}
+        tracks(participant),
+        plans(participant),
+        clearances(participant) {}
 
   bool report(const dds::WriteResult& r, const char* what) {
     if (r.ok()) return true;
@@ -71,21 +73,31 @@ struct SimDds::Impl {
 
   static CommandKind kind_of(atm::CommandKind k) {
     switch (k) {
-      case atm::CMD_CLIMB: return CommandKind::kClimb;
-      case atm::CMD_DESCEND: return CommandKind::kDescend;
-      case atm::CMD_SPEED_UP: return CommandKind::kSpeedUp;
-      case atm::CMD_SLOW_DOWN: return CommandKind::kSlowDown;
-      case atm::CMD_DIRECT_TO: return CommandKind::kDirectTo;
-      case atm::CMD_OFFSET_LEFT: return CommandKind::kOffsetLeft;
-      case atm::CMD_OFFSET_RIGHT: return CommandKind::kOffsetRight;
-      case atm::CMD_RESUME: return CommandKind::kResume;
-      case atm::CMD_NONE: break;
+      case atm::CMD_CLIMB:
+        return CommandKind::kClimb;
+      case atm::CMD_DESCEND:
+        return CommandKind::kDescend;
+      case atm::CMD_SPEED_UP:
+        return CommandKind::kSpeedUp;
+      case atm::CMD_SLOW_DOWN:
+        return CommandKind::kSlowDown;
+      case atm::CMD_DIRECT_TO:
+        return CommandKind::kDirectTo;
+      case atm::CMD_OFFSET_LEFT:
+        return CommandKind::kOffsetLeft;
+      case atm::CMD_OFFSET_RIGHT:
+        return CommandKind::kOffsetRight;
+      case atm::CMD_RESUME:
+        return CommandKind::kResume;
+      case atm::CMD_NONE:
+        break;
     }
     return CommandKind::kNone;
   }
 };
 
-SimDds::SimDds(int domain, const std::string& profile) : impl_(std::make_unique<Impl>(domain, profile)) {}
+SimDds::SimDds(int domain, const std::string& profile)
+    : impl_(std::make_unique<Impl>(domain, profile)) {}
 SimDds::~SimDds() = default;
 
 bool SimDds::publish(const TrackReport& track) {

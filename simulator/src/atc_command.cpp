@@ -28,11 +28,14 @@ std::optional<bool> positive_change(CommandKind kind) {
   switch (kind) {
     case CommandKind::kClimb:
     case CommandKind::kSpeedUp:
-    case CommandKind::kOffsetRight: return true;
+    case CommandKind::kOffsetRight:
+      return true;
     case CommandKind::kDescend:
     case CommandKind::kSlowDown:
-    case CommandKind::kOffsetLeft: return false;
-    default: return std::nullopt;
+    case CommandKind::kOffsetLeft:
+      return false;
+    default:
+      return std::nullopt;
   }
 }
 
@@ -40,15 +43,24 @@ std::optional<bool> positive_change(CommandKind kind) {
 
 std::string_view to_string(CommandKind kind) {
   switch (kind) {
-    case CommandKind::kNone: return "none";
-    case CommandKind::kClimb: return "climb";
-    case CommandKind::kDescend: return "descend";
-    case CommandKind::kSpeedUp: return "speed_up";
-    case CommandKind::kSlowDown: return "slow_down";
-    case CommandKind::kDirectTo: return "direct_to";
-    case CommandKind::kOffsetLeft: return "offset_left";
-    case CommandKind::kOffsetRight: return "offset_right";
-    case CommandKind::kResume: return "resume";
+    case CommandKind::kNone:
+      return "none";
+    case CommandKind::kClimb:
+      return "climb";
+    case CommandKind::kDescend:
+      return "descend";
+    case CommandKind::kSpeedUp:
+      return "speed_up";
+    case CommandKind::kSlowDown:
+      return "slow_down";
+    case CommandKind::kDirectTo:
+      return "direct_to";
+    case CommandKind::kOffsetLeft:
+      return "offset_left";
+    case CommandKind::kOffsetRight:
+      return "offset_right";
+    case CommandKind::kResume:
+      return "resume";
   }
   return "none";
 }
@@ -76,7 +88,8 @@ CommandOutcome apply_command(const AtcCommand& command, const FlightIntent& inte
     case CommandKind::kDescend: {
       const double target = intent.cleared_alt_m + change;
       if (target > perf.ceiling_m) {
-        return refuse(format("%.0f m is above the type's ceiling of %.0f m", target, perf.ceiling_m));
+        return refuse(
+            format("%.0f m is above the type's ceiling of %.0f m", target, perf.ceiling_m));
       }
       if (target < band.min_m || target > band.max_m) {
         return refuse(format("%.0f m is outside the level band %.0f m", target, band.min_m) +

@@ -16,9 +16,12 @@ Category categorize(double track_a_deg, double track_b_deg) {
 
 std::string_view to_string(Category c) {
   switch (c) {
-    case Category::kSame: return "same";
-    case Category::kReciprocal: return "reciprocal";
-    case Category::kCrossing: return "crossing";
+    case Category::kSame:
+      return "same";
+    case Category::kReciprocal:
+      return "reciprocal";
+    case Category::kCrossing:
+      return "crossing";
   }
   return "crossing";
 }

@@ -82,15 +82,18 @@ struct FlightIntegrator::Impl {
 
   AircraftState state_from(const double* v) const {
     return {{rad_to_deg(lat0_rad + v[kDLat]), wrap_180(rad_to_deg(lon0_rad + v[kDLon]))},
-            v[kAlt], v[kTas], wrap_360(rad_to_deg(v[kHeading])), v[kMass]};
+            v[kAlt],
+            v[kTas],
+            wrap_360(rad_to_deg(v[kHeading])),
+            v[kMass]};
   }
 
   Controls controls_at(const double* v) const {
     if (open_loop) {
       return {open_loop->bank_rad, open_loop->vs_mps, open_loop->accel_mps2, SpeedHold::kCas};
     }
-    return guidance_controls(lat0_rad + v[kDLat], lon0_rad + v[kDLon], v[kAlt], v[kTas], v[kHeading],
-                             v[kMass], plan, *perf, scaling);
+    return guidance_controls(lat0_rad + v[kDLat], lon0_rad + v[kDLon], v[kAlt], v[kTas],
+                             v[kHeading], v[kMass], plan, *perf, scaling);
   }
 
   static int rhs(sunrealtype, N_Vector yv, N_Vector ydot, void* user) {
@@ -167,7 +170,9 @@ struct FlightIntegrator::Impl {
     restart();
   }
 
-  void make_plan() { plan = make_guidance_plan(intent, state_from(N_VGetArrayPointer(y)), *perf, scaling); }
+  void make_plan() {
+    plan = make_guidance_plan(intent, state_from(N_VGetArrayPointer(y)), *perf, scaling);
+  }
 
   void handle_roots() {
     int found[2] = {0, 0};
@@ -216,7 +221,8 @@ void FlightIntegrator::reset(double t_s, const AircraftState& state, const Fligh
   m.finished = {};  // the counters start with this aircraft
 }
 
-void FlightIntegrator::set_performance(const AircraftPerformance& perf, PerformanceScaling scaling) {
+void FlightIntegrator::set_performance(const AircraftPerformance& perf,
+                                       PerformanceScaling scaling) {
   impl_->perf = &perf;
   impl_->scaling = scaling;
   if (!impl_->intent.route.empty()) impl_->make_plan();
@@ -252,10 +258,14 @@ IntegrationStatus FlightIntegrator::advance_to(double t_s) noexcept {
 }
 
 double FlightIntegrator::t_s() const { return impl_->t; }
-AircraftState FlightIntegrator::state() const { return impl_->state_from(N_VGetArrayPointer(impl_->y)); }
+AircraftState FlightIntegrator::state() const {
+  return impl_->state_from(N_VGetArrayPointer(impl_->y));
+}
 const FlightIntent& FlightIntegrator::intent() const { return impl_->intent; }
 VerticalMode FlightIntegrator::vertical_mode() const { return impl_->plan.mode; }
-Controls FlightIntegrator::controls() const { return impl_->controls_at(N_VGetArrayPointer(impl_->y)); }
+Controls FlightIntegrator::controls() const {
+  return impl_->controls_at(N_VGetArrayPointer(impl_->y));
+}
 
 double FlightIntegrator::vertical_speed_mps() const {
   Impl& m = *impl_;

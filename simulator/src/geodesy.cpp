@@ -26,8 +26,9 @@ double haversine_rad(LatLon a, LatLon b) {
 double spherical_bearing_rad(LatLon a, LatLon b) {
   const double lat1 = deg_to_rad(a.lat_deg), lat2 = deg_to_rad(b.lat_deg);
   const double dlon = deg_to_rad(b.lon_deg - a.lon_deg);
-  return std::atan2(std::sin(dlon) * std::cos(lat2),
-                    std::cos(lat1) * std::sin(lat2) - std::sin(lat1) * std::cos(lat2) * std::cos(dlon));
+  return std::atan2(
+      std::sin(dlon) * std::cos(lat2),
+      std::cos(lat1) * std::sin(lat2) - std::sin(lat1) * std::cos(lat2) * std::cos(dlon));
 }
 
 Inverse vincenty_inverse(LatLon p1, LatLon p2) {
@@ -56,8 +57,9 @@ Inverse vincenty_inverse(LatLon p1, LatLon p2) {
     const double c = f / 16 * cos2_alpha * (4 + f * (4 - 3 * cos2_alpha));
     const double previous = lambda;
     lambda = l + (1 - c) * f * sin_alpha *
-                     (sigma + c * sin_sigma *
-                                  (cos_2sigma_m + c * cos_sigma * (-1 + 2 * cos_2sigma_m * cos_2sigma_m)));
+                     (sigma +
+                      c * sin_sigma *
+                          (cos_2sigma_m + c * cos_sigma * (-1 + 2 * cos_2sigma_m * cos_2sigma_m)));
     if (std::abs(lambda - previous) < 1e-12) {
       converged = true;
       break;
@@ -130,9 +132,10 @@ LatLon destination(LatLon from, double bearing, double distance) {
       std::atan2(sin_sigma * sin_alpha1, cos_u1 * cos_sigma - sin_u1 * sin_sigma * cos_alpha1);
   const double c = f / 16 * cos2_alpha * (4 + f * (4 - 3 * cos2_alpha));
   const double l =
-      lambda - (1 - c) * f * sin_alpha *
-                   (sigma + c * sin_sigma *
-                                (cos_2sigma_m + c * cos_sigma * (-1 + 2 * cos_2sigma_m * cos_2sigma_m)));
+      lambda -
+      (1 - c) * f * sin_alpha *
+          (sigma +
+           c * sin_sigma * (cos_2sigma_m + c * cos_sigma * (-1 + 2 * cos_2sigma_m * cos_2sigma_m)));
   return {rad_to_deg(lat2), wrap_180(from.lon_deg + rad_to_deg(l))};
 }
 
@@ -149,7 +152,8 @@ double along_track_m(LatLon start, LatLon end, LatLon p) {
   const double theta12 = spherical_bearing_rad(start, end);
   const double dxt = std::asin(std::sin(d13) * std::sin(theta13 - theta12));
   const double cos_dxt = std::cos(dxt);
-  const double dat = std::acos(std::clamp(std::cos(d13) / (cos_dxt == 0.0 ? 1.0 : cos_dxt), -1.0, 1.0));
+  const double dat =
+      std::acos(std::clamp(std::cos(d13) / (cos_dxt == 0.0 ? 1.0 : cos_dxt), -1.0, 1.0));
   return (std::cos(theta13 - theta12) < 0.0 ? -dat : dat) * kMeanEarthRadius;
 }
 
@@ -200,7 +204,8 @@ LocalFrame::LocalFrame(LatLon origin, double origin_h_m)
 
 Enu LocalFrame::to_enu(LatLon p, double h_m) const {
   const Ecef e = to_ecef(p, h_m);
-  const double dx = e[0] - origin_ecef_[0], dy = e[1] - origin_ecef_[1], dz = e[2] - origin_ecef_[2];
+  const double dx = e[0] - origin_ecef_[0], dy = e[1] - origin_ecef_[1],
+               dz = e[2] - origin_ecef_[2];
   return {-sin_lon_ * dx + cos_lon_ * dy,
           -sin_lat_ * cos_lon_ * dx - sin_lat_ * sin_lon_ * dy + cos_lat_ * dz,
           cos_lat_ * cos_lon_ * dx + cos_lat_ * sin_lon_ * dy + sin_lat_ * dz};
@@ -208,9 +213,10 @@ Enu LocalFrame::to_enu(LatLon p, double h_m) const {
 
 LatLon LocalFrame::to_geodetic(const Enu& enu, double* h_m) const {
   const double e = enu[0], n = enu[1], u = enu[2];
-  const Ecef ecef{origin_ecef_[0] - sin_lon_ * e - sin_lat_ * cos_lon_ * n + cos_lat_ * cos_lon_ * u,
-                  origin_ecef_[1] + cos_lon_ * e - sin_lat_ * sin_lon_ * n + cos_lat_ * sin_lon_ * u,
-                  origin_ecef_[2] + cos_lat_ * n + sin_lat_ * u};
+  const Ecef ecef{
+      origin_ecef_[0] - sin_lon_ * e - sin_lat_ * cos_lon_ * n + cos_lat_ * cos_lon_ * u,
+      origin_ecef_[1] + cos_lon_ * e - sin_lat_ * sin_lon_ * n + cos_lat_ * sin_lon_ * u,
+      origin_ecef_[2] + cos_lat_ * n + sin_lat_ * u};
   return atc::simulator::to_geodetic(ecef, h_m);
 }
 

@@ -13,7 +13,8 @@ namespace {
 double course_at(const Vec3& normal, const Vec3& p) {
   const Vec3 t = cross(normal, p);
   const double sin_lat = p[2], cos_lat = std::hypot(p[0], p[1]);
-  const double cos_lon = cos_lat > 0 ? p[0] / cos_lat : 1.0, sin_lon = cos_lat > 0 ? p[1] / cos_lat : 0.0;
+  const double cos_lon = cos_lat > 0 ? p[0] / cos_lat : 1.0,
+               sin_lon = cos_lat > 0 ? p[1] / cos_lat : 0.0;
   const double east = -sin_lon * t[0] + cos_lon * t[1];
   const double north = -sin_lat * cos_lon * t[0] - sin_lat * sin_lon * t[1] + cos_lat * t[2];
   return std::atan2(east, north);
@@ -46,7 +47,8 @@ LegGeometry make_leg(const FlightIntent& intent, const AircraftState& state,
   leg.has_next_leg = to + 1 < intent.route.size();
   if (leg.has_next_leg) {
     const Vec3 next_normal = normalized(cross(leg.to, unit_vector(intent.route[to + 1].position)));
-    const double turn = std::abs(wrap_pi(course_at(next_normal, leg.to) - course_at(leg.normal, leg.to)));
+    const double turn =
+        std::abs(wrap_pi(course_at(next_normal, leg.to) - course_at(leg.normal, leg.to)));
     const double radius = state.tas_mps * state.tas_mps / (kG0 * std::tan(limits.bank_max_rad));
     leg.turn_anticipation_m = radius * std::tan(std::min(turn, deg_to_rad(120.0)) / 2.0);
   }
@@ -150,7 +152,8 @@ Controls guidance_controls(double lat_rad, double lon_rad, double h, double v, d
                                       -limits.intercept_max_rad, limits.intercept_max_rad);
   const double heading_error = wrap_pi(pos.course_rad - intercept - heading_rad);
   const double gain = v / (kG0 * limits.heading_time_constant_s);
-  c.bank_rad = std::clamp(std::atan(gain * heading_error), -limits.bank_max_rad, limits.bank_max_rad);
+  c.bank_rad =
+      std::clamp(std::atan(gain * heading_error), -limits.bank_max_rad, limits.bank_max_rad);
 
   // Speed target first: the held speed decides which WRAP rate applies and the energy share.
   const SpeedTarget target = speed_target(plan.speed, h, atm, plan.mode != VerticalMode::kLevel);
@@ -161,23 +164,24 @@ Controls guidance_controls(double lat_rad, double lon_rad, double h, double v, d
   if (plan.mode == VerticalMode::kLevel) {
     c.vs_mps = std::clamp((plan.cleared_alt_m - h) / limits.level_hold_time_constant_s, -1.0, 1.0);
   } else if (plan.mode == VerticalMode::kClimb) {
-    const double rate = (target.hold == SpeedHold::kMach ? perf.climb_rate_mach_mps
-                                                         : perf.climb_rate_cas_mps) *
-                        scaling.climb_rate;
+    const double rate =
+        (target.hold == SpeedHold::kMach ? perf.climb_rate_mach_mps : perf.climb_rate_cas_mps) *
+        scaling.climb_rate;
     thrust_max = perf.max_climb_thrust_n(atm);
     const double f = 1.0 / (1.0 + v / kG0 * target.dtas_dh_per_s);
-    const double tem_max = (thrust_max - perf.drag_n(v, atm, m, 0.0, c.bank_rad)) * v / (m * kG0) * f;
+    const double tem_max =
+        (thrust_max - perf.drag_n(v, atm, m, 0.0, c.bank_rad)) * v / (m * kG0) * f;
     c.vs_mps = std::max(0.0, std::min(rate, tem_max));
   } else {
-    const double rate = (target.hold == SpeedHold::kMach ? perf.descent_rate_mach_mps
-                                                         : perf.descent_rate_cas_mps) *
-                        scaling.descent_rate;
+    const double rate =
+        (target.hold == SpeedHold::kMach ? perf.descent_rate_mach_mps : perf.descent_rate_cas_mps) *
+        scaling.descent_rate;
     c.vs_mps = -rate;
   }
 
   // Speed: follow the held speed's change with altitude, close the error, within thrust.
-  const double wanted = target.dtas_dh_per_s * c.vs_mps +
-                        (target.tas_mps - v) / limits.speed_time_constant_s;
+  const double wanted =
+      target.dtas_dh_per_s * c.vs_mps + (target.tas_mps - v) / limits.speed_time_constant_s;
   double upper = limits.accel_max_mps2;
   if (wanted > 0.0) {
     if (thrust_max < 0.0) thrust_max = perf.max_climb_thrust_n(atm);

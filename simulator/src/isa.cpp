@@ -36,13 +36,17 @@ double cas_to_tas(double cas_mps, const Atmosphere& a) {
                    (std::pow(1.0 + qc / a.pressure_pa, 2.0 / 7.0) - 1.0));
 }
 
-double tas_to_cas(double tas_mps, double h_m) { return mach_to_cas(tas_to_mach(tas_mps, h_m), h_m); }
+double tas_to_cas(double tas_mps, double h_m) {
+  return mach_to_cas(tas_to_mach(tas_mps, h_m), h_m);
+}
 
 double mach_to_tas(double mach, double h_m) { return mach * isa(h_m).speed_of_sound_mps; }
 
 double tas_to_mach(double tas_mps, double h_m) { return tas_mps / isa(h_m).speed_of_sound_mps; }
 
-double cas_to_mach(double cas_mps, double h_m) { return tas_to_mach(cas_to_tas(cas_mps, h_m), h_m); }
+double cas_to_mach(double cas_mps, double h_m) {
+  return tas_to_mach(cas_to_tas(cas_mps, h_m), h_m);
+}
 
 double mach_to_cas(double mach, double h_m) {
   const double p = isa(h_m).pressure_pa;

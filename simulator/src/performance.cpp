@@ -101,7 +101,8 @@ PerformanceTable PerformanceTable::parse(std::string_view csv, std::string_view 
       double v = 0.0;
       const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
       if (ec != std::errc() || ptr != s.data() + s.size() || !std::isfinite(v) || v < 0.0) {
-        throw std::runtime_error(where(column) + ": '" + std::string(s) + "' is not a non-negative number");
+        throw std::runtime_error(where(column) + ": '" + std::string(s) +
+                                 "' is not a non-negative number");
       }
       return v;
     };
@@ -134,14 +135,16 @@ PerformanceTable PerformanceTable::parse(std::string_view csv, std::string_view 
     p.ff_c2 = number("ff_c2");
     p.ff_c3 = number("ff_c3");
     p.ff_scale = number("ff_scale");
-    if (p.icao_type.empty() || p.icao_type.size() > 4 || p.engine_count < 1 || p.wing_area_m2 <= 0.0 ||
-        p.typical_mass_kg <= 0.0 || p.v_min_cas_mps >= p.v_mo_cas_mps) {
-      throw std::runtime_error(where("row") + ": implausible figures for type '" + p.icao_type + "'");
+    if (p.icao_type.empty() || p.icao_type.size() > 4 || p.engine_count < 1 ||
+        p.wing_area_m2 <= 0.0 || p.typical_mass_kg <= 0.0 || p.v_min_cas_mps >= p.v_mo_cas_mps) {
+      throw std::runtime_error(where("row") + ": implausible figures for type '" + p.icao_type +
+                               "'");
     }
     p.climb_thrust_calibration = climb_calibration(p);
     table.types_.push_back(std::move(p));
   }
-  if (table.types_.empty()) throw std::runtime_error(std::string(source_name) + ": no aircraft types");
+  if (table.types_.empty())
+    throw std::runtime_error(std::string(source_name) + ": no aircraft types");
   const auto it = std::find_if(table.types_.begin(), table.types_.end(),
                                [](const auto& p) { return p.icao_type == kFallbackType; });
   if (it == table.types_.end()) {

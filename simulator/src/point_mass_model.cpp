@@ -19,7 +19,8 @@ EnergyBalance energy_balance(double alt_m, double tas_mps, double mass_kg, const
 }
 
 StateRates point_mass_rates(double lat_rad, double alt_m, double tas_mps, double heading_rad,
-                            double mass_kg, const Controls& controls, const AircraftPerformance& perf) {
+                            double mass_kg, const Controls& controls,
+                            const AircraftPerformance& perf) {
   const EnergyBalance e = energy_balance(alt_m, tas_mps, mass_kg, controls, perf);
   const double sin_lat = std::sin(lat_rad), cos_lat = std::cos(lat_rad);
   const double w = std::sqrt(1.0 - kWgs84E2 * sin_lat * sin_lat);
@@ -28,8 +29,7 @@ StateRates point_mass_rates(double lat_rad, double alt_m, double tas_mps, double
   const double ground_speed = tas_mps * std::cos(e.gamma_rad);
   return {ground_speed * std::cos(heading_rad) / (meridian_radius + alt_m),
           ground_speed * std::sin(heading_rad) / ((normal_radius + alt_m) * cos_lat),
-          tas_mps * std::sin(e.gamma_rad),
-          controls.accel_mps2,
+          tas_mps * std::sin(e.gamma_rad), controls.accel_mps2,
           // Turn rate plus the transport rate that keeps wings-level flight on a great circle.
           kG0 * std::tan(controls.bank_rad) / tas_mps +
               ground_speed * std::sin(heading_rad) * sin_lat / ((normal_radius + alt_m) * cos_lat),

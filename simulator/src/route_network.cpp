@@ -15,7 +15,6 @@
 namespace atc::simulator {
 namespace {
 
-
 /// Tolerance of the along-airway bounds of route_along, m.
 constexpr double kAlongTolerance_m = 1e-6;
 /// Two intersections of one airway pair closer than this are one crossing (a fix on a leg).
@@ -40,8 +39,7 @@ std::optional<LatLon> arc_intersection(LatLon a0, LatLon a1, LatLon b0, LatLon b
   }
   constexpr double kEps = -1e-15;
   const auto on_arc = [&](const Vec3& p0, const Vec3& p1, const Vec3& n) {
-    return dot(cross(p0, x), n) >= kEps && dot(cross(x, p1), n) >= kEps &&
-           dot(x, p0 + p1) > 0.0;
+    return dot(cross(p0, x), n) >= kEps && dot(cross(x, p1), n) >= kEps && dot(x, p0 + p1) > 0.0;
   };
   if (!on_arc(pa0, pa1, na) || !on_arc(pb0, pb1, nb)) return std::nullopt;
   return from_unit_vector(x);

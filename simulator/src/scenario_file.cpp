@@ -61,8 +61,12 @@ class PathTracker {
  public:
   bool on_event(Json::parse_event_t event, const Json& parsed) {
     switch (event) {
-      case Json::parse_event_t::object_start: open(false); break;
-      case Json::parse_event_t::array_start: open(true); break;
+      case Json::parse_event_t::object_start:
+        open(false);
+        break;
+      case Json::parse_event_t::array_start:
+        open(true);
+        break;
       case Json::parse_event_t::key:
         frames_.back().key = parsed.get<std::string>();
         frames_.back().has_key = true;
@@ -72,7 +76,9 @@ class PathTracker {
         frames_.pop_back();
         element_done();
         break;
-      case Json::parse_event_t::value: element_done(); break;
+      case Json::parse_event_t::value:
+        element_done();
+        break;
     }
     return true;
   }

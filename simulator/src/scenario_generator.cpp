@@ -25,14 +25,17 @@ constexpr std::array<const char*, 10> kAirlines{"CCA", "CES", "CSN", "CHH", "CXA
 struct Placement {
   AirwayPoint point;  ///< where the aircraft is at t_s
   Direction dir;
-  double t_s;         ///< seconds after the start at which it passes `point`
+  double t_s;  ///< seconds after the start at which it passes `point`
 };
 
 class Builder {
  public:
   Builder(const RouteNetwork& network, const std::vector<std::size_t>& crossings,
           const ScenarioGeneratorConfig& config, Rng& rng)
-      : network_(network), crossings_(crossings), config_(config), rng_(rng),
+      : network_(network),
+        crossings_(crossings),
+        config_(config),
+        rng_(rng),
         table_(PerformanceTable::builtin()),
         levels_(metric_flight_levels(config.level_min_m, config.level_max_m)) {}
 
@@ -59,7 +62,9 @@ class Builder {
 
   std::optional<Pair> place_pair(Category category, bool level_change);
   /// Separation window of the scenario: to 5 min after the pair's first loss.
-  static double window_end(const Pair& pair) { return std::min(kHorizon_s, pair.loss.los_t_s + 300.0); }
+  static double window_end(const Pair& pair) {
+    return std::min(kHorizon_s, pair.loss.los_t_s + 300.0);
+  }
   /// In the box at the conflict time and never in loss with the pair in the window.
   bool neighbour_fits(const Trajectory& t, const Pair& pair) const;
   void add_if_fits(std::optional<AircraftInit> n, const Pair& pair, Traffic& traffic);
@@ -70,15 +75,18 @@ class Builder {
 
   const AircraftPerformance& random_type() {
     const auto& types = table_.types();
-    return types[static_cast<std::size_t>(uniform_int(rng_, 0, static_cast<std::int64_t>(types.size()) - 1))];
+    return types[static_cast<std::size_t>(
+        uniform_int(rng_, 0, static_cast<std::int64_t>(types.size()) - 1))];
   }
   double random_level() {
-    return levels_[static_cast<std::size_t>(uniform_int(rng_, 0, static_cast<std::int64_t>(levels_.size()) - 1))];
+    return levels_[static_cast<std::size_t>(
+        uniform_int(rng_, 0, static_cast<std::int64_t>(levels_.size()) - 1))];
   }
   std::string callsign() {
     for (;;) {
       char buf[16];
-      std::snprintf(buf, sizeof buf, "%s%04d", kAirlines[static_cast<std::size_t>(uniform_int(rng_, 0, 9))],
+      std::snprintf(buf, sizeof buf, "%s%04d",
+                    kAirlines[static_cast<std::size_t>(uniform_int(rng_, 0, 9))],
                     static_cast<int>(uniform_int(rng_, 100, 9999)));
       if (used_.insert(buf).second) return buf;
     }
@@ -90,8 +98,8 @@ class Builder {
 
   // The aircraft placed so that it passes `p.point` at p.t_s (flying at its level's TAS), on a
   // route reaching at least `beyond_m` past the point (past its last fix it holds the last course).
-  std::optional<AircraftInit> place(const Placement& p, const AircraftPerformance& perf, double alt_m,
-                                    double cleared_alt_m, double beyond_m = 50000.0) {
+  std::optional<AircraftInit> place(const Placement& p, const AircraftPerformance& perf,
+                                    double alt_m, double cleared_alt_m, double beyond_m = 50000.0) {
     const double v = schedule_tas(perf, alt_m);
     const auto route = network_.route_along(p.point, p.dir, -v * p.t_s, v * p.t_s + beyond_m);
     if (!route || route->waypoints.size() > 128) return std::nullopt;
@@ -135,7 +143,8 @@ class Builder {
 };
 
 std::optional<Builder::Pair> Builder::place_pair(Category category, bool level_change) {
-  const double t_target = config_.t_los_target_s + uniform(rng_, -0.6, 0.6) * config_.t_los_tolerance_s;
+  const double t_target =
+      config_.t_los_target_s + uniform(rng_, -0.6, 0.6) * config_.t_los_tolerance_s;
   Pair pair;
   pair.type_a = &random_type();
   pair.type_b = &random_type();
@@ -144,7 +153,8 @@ std::optional<Builder::Pair> Builder::place_pair(Category category, bool level_c
   if (level_change) {
     const double change = 300.0 * static_cast<double>(uniform_int(rng_, 2, 4));
     pair.alt_b0 = pair.level + (uniform(rng_, 0.0, 1.0) < 0.5 ? change : -change);
-    if (pair.alt_b0 < config_.level_min_m || pair.alt_b0 > config_.level_max_m) pair.alt_b0 = 2.0 * pair.level - pair.alt_b0;
+    if (pair.alt_b0 < config_.level_min_m || pair.alt_b0 > config_.level_max_m)
+      pair.alt_b0 = 2.0 * pair.level - pair.alt_b0;
     if (pair.alt_b0 < config_.level_min_m || pair.alt_b0 > config_.level_max_m) return std::nullopt;
   }
   const double va = schedule_tas(*pair.type_a, pair.level);
@@ -213,7 +223,8 @@ std::optional<Builder::Pair> Builder::place_pair(Category category, bool level_c
       pair.pb.t_s -= error;
     }
   }
-  if (!loss || std::abs(loss->los_t_s - config_.t_los_target_s) > config_.t_los_tolerance_s) return std::nullopt;
+  if (!loss || std::abs(loss->los_t_s - config_.t_los_target_s) > config_.t_los_tolerance_s)
+    return std::nullopt;
   if (loss->category != category) return std::nullopt;
   pair.loss = *loss;
   return pair;
@@ -256,7 +267,8 @@ void Builder::add_neighbours(const Pair& pair, std::size_t total, Traffic& traff
     const Leg& leg = network_.all_legs()[legs[static_cast<std::size_t>(
         uniform_int(rng_, 0, static_cast<std::int64_t>(legs.size()) - 1))]];
     const AirwayPoint point{leg.airway, leg.start_along_m + uniform(rng_, 0.0, leg.length_m)};
-    const Direction dir = uniform(rng_, 0.0, 1.0) < 0.5 ? Direction::kForward : Direction::kBackward;
+    const Direction dir =
+        uniform(rng_, 0.0, 1.0) < 0.5 ? Direction::kForward : Direction::kBackward;
     const AircraftPerformance& perf = random_type();
     const double alt = random_level();
     std::optional<AircraftInit> n =
@@ -268,12 +280,14 @@ void Builder::add_neighbours(const Pair& pair, std::size_t total, Traffic& traff
 
 bool Builder::blocks_smallest_level_change(const Pair& pair, const Traffic& traffic) {
   std::vector<const Trajectory*> neighbours;
-  for (std::size_t i = 2; i < traffic.trajectories.size(); ++i) neighbours.push_back(&traffic.trajectories[i]);
+  for (std::size_t i = 2; i < traffic.trajectories.size(); ++i)
+    neighbours.push_back(&traffic.trajectories[i]);
   for (std::size_t x = 0; x < 2; ++x) {
     for (const double change : {300.0, -300.0}) {
-      const std::optional<Trajectory> what_if = predictor_.what_if(
-          traffic_of(traffic.aircraft[x], table_),
-          {change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change}, 0.0, {kHorizon_s, 5.0});
+      const std::optional<Trajectory> what_if =
+          predictor_.what_if(traffic_of(traffic.aircraft[x], table_),
+                             {change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change},
+                             0.0, {kHorizon_s, 5.0});
       if (!what_if) continue;
       const std::array<const Trajectory*, 1> subject{&*what_if};
       if (any_loss(subject, neighbours, 0.0, window_end(pair))) return true;
@@ -289,7 +303,8 @@ std::optional<Scenario> Builder::build(std::size_t index, std::uint64_t seed, Ca
   if (!pair) return std::nullopt;
 
   Traffic traffic{{pair->a, pair->b}, {pair->ta, pair->tb}};
-  const auto total = static_cast<std::size_t>(uniform_int(rng_, config_.aircraft_min, config_.aircraft_max));
+  const auto total =
+      static_cast<std::size_t>(uniform_int(rng_, config_.aircraft_min, config_.aircraft_max));
   if (uniform(rng_, 0.0, 1.0) < config_.blocked_share) add_blocker(*pair, level_change, traffic);
   add_neighbours(*pair, total, traffic);
   if (traffic.aircraft.size() < static_cast<std::size_t>(config_.aircraft_min)) return std::nullopt;
@@ -303,7 +318,8 @@ std::optional<Scenario> Builder::build(std::size_t index, std::uint64_t seed, Ca
   std::snprintf(id, sizeof id, "g%llu_%06zu", static_cast<unsigned long long>(seed), index);
   scenario.id = id;
   scenario.start_time_ns = config_.start_time_ns;
-  scenario.conflict = ScenarioConflict{pair->a.callsign, pair->b.callsign, pair->loss.los_t_s, category};
+  scenario.conflict =
+      ScenarioConflict{pair->a.callsign, pair->b.callsign, pair->loss.los_t_s, category};
   scenario.aircraft = std::move(traffic.aircraft);
   return scenario;
 }
@@ -348,10 +364,12 @@ Scenario ScenarioGenerator::generate(std::size_t index, ScenarioFacts* facts) {
   const bool level_change = uniform(rng, 0.0, 1.0) < config_.level_change_share;
   Builder builder(network_, crossings_, config_, rng);
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
-    if (std::optional<Scenario> s = builder.build(index, seed_, category, level_change, facts)) return *s;
+    if (std::optional<Scenario> s = builder.build(index, seed_, category, level_change, facts))
+      return *s;
   }
   throw std::runtime_error("scenario generator: no scenario met the constraints after " +
-                           std::to_string(kAttempts) + " attempts (index " + std::to_string(index) + ")");
+                           std::to_string(kAttempts) + " attempts (index " + std::to_string(index) +
+                           ")");
 }
 
 }  // namespace atc::simulator

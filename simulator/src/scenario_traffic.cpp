@@ -7,7 +7,8 @@ TrafficAircraft traffic_of(const AircraftInit& a, const PerformanceTable& table)
   TrafficAircraft t;
   t.id = a.callsign;
   t.perf = &table.find_or_fallback(a.type);
-  t.state = {a.position, a.alt_m, a.tas_mps, a.heading_deg, a.mass_kg.value_or(t.perf->typical_mass_kg)};
+  t.state = {a.position, a.alt_m, a.tas_mps, a.heading_deg,
+             a.mass_kg.value_or(t.perf->typical_mass_kg)};
   t.intent.route = a.route;
   t.intent.active_waypoint = a.active_waypoint;
   t.intent.filed_alt_m = a.cleared_alt_m;

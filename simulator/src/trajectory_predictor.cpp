@@ -22,7 +22,8 @@ std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircra
   trajectory.alt_quantum_m = aircraft.alt_quantum_m;
   trajectory.t0_s = t0_s;
   trajectory.dt_s = settings.dt_s;
-  const auto n = static_cast<std::size_t>(std::floor(settings.horizon_s / settings.dt_s + 1e-9)) + 1;
+  const auto n =
+      static_cast<std::size_t>(std::floor(settings.horizon_s / settings.dt_s + 1e-9)) + 1;
   trajectory.samples.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     const double t = t0_s + settings.dt_s * static_cast<double>(k);

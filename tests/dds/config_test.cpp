@@ -60,8 +60,7 @@ TEST(DdsTopics, NamesAndQosFollowTheIcd) {
   EXPECT_FALSE(topic_from_name("atm/track").has_value());
   EXPECT_FALSE(topic_qos(Topic::kTracks).reliable);
   EXPECT_FALSE(topic_qos(Topic::kHealth).transient_local);
-  for (Topic t : {Topic::kFlightPlans, Topic::kClearances, Topic::kConflicts,
-                  Topic::kAdvisories}) {
+  for (Topic t : {Topic::kFlightPlans, Topic::kClearances, Topic::kConflicts, Topic::kAdvisories}) {
     EXPECT_TRUE(topic_qos(t).reliable) << topic_name(t);
     EXPECT_TRUE(topic_qos(t).transient_local) << topic_name(t);
   }

@@ -3,10 +3,9 @@
 
 #include <chrono>
 #include <csignal>
-#include <thread>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
 
 #include "atc/dds/writer.hpp"
 #include "samples.hpp"

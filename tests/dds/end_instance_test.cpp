@@ -1,4 +1,5 @@
-// The end of an instance (final sample, dispose, unregister) and a vanished writer, as readers see them.
+// The end of an instance (final sample, dispose, unregister) and a vanished writer, as readers see
+// them.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -23,9 +24,9 @@ using namespace std::chrono_literals;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 // On the wire: the final sample (state ENDED) comes first, then the dispose, then the
-// unregistration; seen by a deep (keep-last 10) reader that keeps every change. Our keep-last-1 reader
-// (the ICD's QoS) sees the instance disposed and forgets it; its ENDED data may be replaced by
-// the dispose in a keep-last-1 history, which is why Reader<T> hands back the last data it saw.
+// unregistration; seen by a deep (keep-last 10) reader that keeps every change. Our keep-last-1
+// reader (the ICD's QoS) sees the instance disposed and forgets it; its ENDED data may be replaced
+// by the dispose in a keep-last-1 history, which is why Reader<T> hands back the last data it saw.
 TEST(DdsEndInstance, FinalSampleThenDisposeThenUnregister) {
   namespace f = eprosima::fastdds::dds;
   const int domain = domain_id(kEndInstance);
@@ -34,8 +35,7 @@ TEST(DdsEndInstance, FinalSampleThenDisposeThenUnregister) {
   Writer<atm::Conflict> writer(a);
   Reader<atm::Conflict> reader(b);
   RawProbe probe(domain);
-  f::DataReader* deep = probe.deep_reader(
-      probe.topic<atm::ConflictPubSubType>(Topic::kConflicts));
+  f::DataReader* deep = probe.deep_reader(probe.topic<atm::ConflictPubSubType>(Topic::kConflicts));
   ASSERT_TRUE(writer.wait_for_readers(2, 5s));
   ASSERT_TRUE(reader.wait_for_writers(1, 5s));
   ASSERT_TRUE(eventually([&] { return RawProbe::matched(deep) == 1; }));
@@ -126,16 +126,18 @@ TEST(DdsEndInstance, ReaderSeesItsWriterGone) {
     }));
   }  // the writer and its participant go away
   bool gone_seen = false;
-  EXPECT_TRUE(eventually([&] {
-    for (const auto& r : reader.take(10ms)) {
-      if (!r.meta.valid_data && r.meta.state != InstanceState::kAlive) {
-        gone_seen = true;
-        EXPECT_TRUE(r.known);
-        EXPECT_STREQ(r.data.callsign().c_str(), "CCA1234");
-      }
-    }
-    return gone_seen;
-  }, 10s));
+  EXPECT_TRUE(eventually(
+      [&] {
+        for (const auto& r : reader.take(10ms)) {
+          if (!r.meta.valid_data && r.meta.state != InstanceState::kAlive) {
+            gone_seen = true;
+            EXPECT_TRUE(r.known);
+            EXPECT_STREQ(r.data.callsign().c_str(), "CCA1234");
+          }
+        }
+        return gone_seen;
+      },
+      10s));
   EXPECT_EQ(reader.known_instances(), 0U) << "instances of a gone writer are forgotten";
 }
 

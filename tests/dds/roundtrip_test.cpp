@@ -1,7 +1,6 @@
 // Writer -> reader round trips on every topic, and the ICD's QoS actually in effect.
 #include <gtest/gtest.h>
 
-
 #include <chrono>
 #include <memory>
 #include <optional>

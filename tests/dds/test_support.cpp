@@ -24,10 +24,10 @@ namespace atc::dds::test {
 int domain_id(DomainOffset offset) { return ATC_TEST_DOMAIN_BASE + static_cast<int>(offset); }
 
 ParticipantOptions local_options(int domain, const std::string& profile) {
-  return ParticipantOptions{.domain_id = domain,
-                            .profile = profile,
-                            .profile_file = std::string(ATC_DDS_PROFILE_DIR) + "/" + profile +
-                                            ".xml"};
+  return ParticipantOptions{
+      .domain_id = domain,
+      .profile = profile,
+      .profile_file = std::string(ATC_DDS_PROFILE_DIR) + "/" + profile + ".xml"};
 }
 
 bool eventually(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
@@ -104,8 +104,8 @@ bool Child::read_line(std::string& line, std::chrono::milliseconds timeout) {
       out_buffer_.erase(0, nl + 1);
       return true;
     }
-    const auto left = std::chrono::ceil<std::chrono::milliseconds>(
-        deadline - std::chrono::steady_clock::now());
+    const auto left =
+        std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd pfd{out_fd_, POLLIN, 0};
     if (poll(&pfd, 1, static_cast<int>(std::max<std::int64_t>(left.count(), 0))) <= 0) {
       if (left.count() <= 0) {

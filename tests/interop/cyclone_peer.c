@@ -19,8 +19,8 @@ static dds_qos_t* icd_qos(int reliable, int transient_local) {
   } else {
     dds_qset_reliability(qos, DDS_RELIABILITY_BEST_EFFORT, 0);
   }
-  dds_qset_durability(qos, transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL
-                                           : DDS_DURABILITY_VOLATILE);
+  dds_qset_durability(qos,
+                      transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
   dds_qset_resource_limits(qos, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, 1);
   return qos;
@@ -28,10 +28,14 @@ static dds_qos_t* icd_qos(int reliable, int transient_local) {
 
 static const char* source_name(atm_TrackSource s) {
   switch (s) {
-    case atm_SOURCE_SIMULATED: return "SOURCE_SIMULATED";
-    case atm_SOURCE_ADSB: return "SOURCE_ADSB";
-    case atm_SOURCE_RADAR: return "SOURCE_RADAR";
-    case atm_SOURCE_FUSED: return "SOURCE_FUSED";
+    case atm_SOURCE_SIMULATED:
+      return "SOURCE_SIMULATED";
+    case atm_SOURCE_ADSB:
+      return "SOURCE_ADSB";
+    case atm_SOURCE_RADAR:
+      return "SOURCE_RADAR";
+    case atm_SOURCE_FUSED:
+      return "SOURCE_FUSED";
   }
   return "UNKNOWN";
 }
@@ -46,8 +50,7 @@ int main(int argc, char** argv) {
 
   const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
   if (participant < 0) {
-    fprintf(stderr, "atm_cyclone_peer: dds_create_participant: %s\n",
-            dds_strretcode(-participant));
+    fprintf(stderr, "atm_cyclone_peer: dds_create_participant: %s\n", dds_strretcode(-participant));
     return 1;
   }
   const dds_entity_t track_topic =
@@ -111,8 +114,8 @@ int main(int argc, char** argv) {
       const atm_Track* t = (const atm_Track*)tracks[i];
       if (infos[i].valid_data && !have_track && strcmp(t->track_id, "FASTDDS1") == 0) {
         printf("track %s %s %s %u %lld %.6f %.6f %.3f %.3f %s\n", t->track_id, t->callsign,
-               t->aircraft_type, t->icao24, (long long)t->time_ns, t->lat_deg, t->lon_deg,
-               t->alt_m, t->vs_mps, source_name(t->source));
+               t->aircraft_type, t->icao24, (long long)t->time_ns, t->lat_deg, t->lon_deg, t->alt_m,
+               t->vs_mps, source_name(t->source));
         fflush(stdout);
         have_track = 1;
       }

@@ -1,4 +1,5 @@
-// Fast DDS (our layer, local-udp profile) <-> Cyclone DDS 0.10 (atm_cyclone_peer) over UDP loopback.
+// Fast DDS (our layer, local-udp profile) <-> Cyclone DDS 0.10 (atm_cyclone_peer) over UDP
+// loopback.
 #include <gtest/gtest.h>
 
 #include <chrono>

@@ -60,8 +60,9 @@ TEST(AtcCommand, LevelChangesAtTheTypesMeanRate) {
       const double start = change > 0 ? 10100.0 : 10700.0;
       FlightIntegrator fi = flying(perf, start);
       const double rate = change > 0 ? perf.climb_rate_mach_mps : perf.descent_rate_mach_mps;
-      ASSERT_TRUE(fi.apply({change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change})
-                      .accepted()) << perf.icao_type;
+      ASSERT_TRUE(
+          fi.apply({change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change}).accepted())
+          << perf.icao_type;
       const double target = start + change;
       const double t = fly_until(fi, 600.0, [&](const FlightIntegrator& f) {
         return f.vertical_mode() == VerticalMode::kLevel;
@@ -85,7 +86,8 @@ TEST(AtcCommand, SpeedChangeReachesAndHoldsTheNewCas) {
   const double cas = tas_to_cas(fi.state().tas_mps, fi.state().alt_m);
   EXPECT_NEAR(mps_to_kt(cas), mps_to_kt(cas0) - 20.0, 1.0);  // within 1 kt (AIM: pilots hold 10 kt)
   ASSERT_EQ(fi.advance_to(400.0), IntegrationStatus::kOk);
-  EXPECT_NEAR(mps_to_kt(tas_to_cas(fi.state().tas_mps, fi.state().alt_m)), mps_to_kt(cas0) - 20.0, 0.1);
+  EXPECT_NEAR(mps_to_kt(tas_to_cas(fi.state().tas_mps, fi.state().alt_m)), mps_to_kt(cas0) - 20.0,
+              0.1);
 }
 
 TEST(AtcCommand, LateralOffsetOfSixNauticalMiles) {
@@ -134,12 +136,14 @@ TEST(AtcCommand, ResumeReturnsToRouteLevelAndSpeed) {
   ASSERT_EQ(fi.advance_to(1000.0), IntegrationStatus::kOk);
   EXPECT_LT(m_to_nm(std::abs(cross_track(fi))), 0.1);
   EXPECT_DOUBLE_EQ(fi.state().alt_m, 9800.0);
-  EXPECT_NEAR(mps_to_kt(tas_to_cas(fi.state().tas_mps, fi.state().alt_m)), mps_to_kt(schedule_cas), 1.0);
+  EXPECT_NEAR(mps_to_kt(tas_to_cas(fi.state().tas_mps, fi.state().alt_m)), mps_to_kt(schedule_cas),
+              1.0);
 }
 
 TEST(AtcCommand, FlyByTurnAtTheWaypointWithinBankLimits) {
   const AircraftPerformance& perf = *PerformanceTable::builtin().find("A320");
-  FlightIntegrator fi = flying(perf, 9800.0, {30.0, 115.0});  // 96 km before the 90 degree turn at WPB
+  FlightIntegrator fi =
+      flying(perf, 9800.0, {30.0, 115.0});  // 96 km before the 90 degree turn at WPB
   double max_bank = 0.0;
   for (double t = 1.0; t <= 900.0; t += 1.0) {
     ASSERT_EQ(fi.advance_to(t), IntegrationStatus::kOk);

@@ -110,7 +110,8 @@ TEST(PointMass, EnergyBalanceResidualOfAGuidedClimb) {
     previous = now;
   }
   const AircraftState s1 = fi.state();
-  const double de = kG0 * (s1.alt_m - s0.alt_m) + 0.5 * (s1.tas_mps * s1.tas_mps - s0.tas_mps * s0.tas_mps);
+  const double de =
+      kG0 * (s1.alt_m - s0.alt_m) + 0.5 * (s1.tas_mps * s1.tas_mps - s0.tas_mps * s0.tas_mps);
   ASSERT_GT(std::abs(de), 1000.0);
   EXPECT_NEAR(work / de, 1.0, 1e-3);
 }

@@ -67,7 +67,8 @@ TEST(Isa, EnergyShareFactor) {
   const double h = 8000.0, cas = 150.0, dh = 0.5;
   const double v = cas_to_tas(cas, h);
   const double dv_dh = (cas_to_tas(cas, h + dh) - cas_to_tas(cas, h - dh)) / (2 * dh);
-  EXPECT_NEAR(energy_share_factor(SpeedHold::kCas, tas_to_mach(v, h), h), 1.0 / (1.0 + v / kG0 * dv_dh), 1e-5);
+  EXPECT_NEAR(energy_share_factor(SpeedHold::kCas, tas_to_mach(v, h), h),
+              1.0 / (1.0 + v / kG0 * dv_dh), 1e-5);
 }
 
 TEST(Performance, TableHasTenTypesAndCalibratesWeakClimbers) {

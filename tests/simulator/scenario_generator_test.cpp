@@ -43,7 +43,8 @@ TEST(ScenarioGenerator, ThousandSeededScenariosMeetTheSpecification) {
     std::snprintf(id, sizeof id, "g2024_%06d", i);
     ASSERT_EQ(s.id, id);
     // The designated pair's first predicted loss lies 270..330 s ahead.
-    const std::vector<Trajectory> t = predictor.predict_all(traffic_of(s, table), 0.0, {720.0, 5.0});
+    const std::vector<Trajectory> t =
+        predictor.predict_all(traffic_of(s, table), 0.0, {720.0, 5.0});
     const std::size_t a = index_of(s, s.conflict->a), b = index_of(s, s.conflict->b);
     const PairSeparation pair = analyze_pair(t[a], t[b], 0.0, 720.0);
     ASSERT_TRUE(pair.loss.has_value()) << s.id;
@@ -90,13 +91,15 @@ TEST(SeparationCheck, NoCommandFailsAndTheRightLevelChangeSolves) {
     }
     const double window_end = s.conflict->t_los_s + 300.0;
     // Without a command the designated loss happens: the check must say so.
-    EXPECT_FALSE(check_pair_separation(predictor, traffic[a], traffic[b], neighbours, 0.0, 0.0, window_end).separated)
+    EXPECT_FALSE(
+        check_pair_separation(predictor, traffic[a], traffic[b], neighbours, 0.0, 0.0, window_end)
+            .separated)
         << s.id;
     // Some vertical manoeuvre of aircraft a separates the pair in most scenarios.
     for (const double change : {600.0, -600.0, 900.0, -900.0}) {
-      const CommandOutcome outcome = apply_command(
-          {change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change}, traffic[a].intent,
-          traffic[a].state, *traffic[a].perf);
+      const CommandOutcome outcome =
+          apply_command({change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change},
+                        traffic[a].intent, traffic[a].state, *traffic[a].perf);
       if (!outcome.accepted()) continue;
       TrafficAircraft commanded = traffic[a];
       commanded.intent = *outcome.intent;
@@ -114,7 +117,8 @@ TEST(SeparationCheck, NoCommandFailsAndTheRightLevelChangeSolves) {
 
 TEST(ScenarioGenerator, ScenariosOnRealAirways) {
   const std::string path = std::string(ATC_SHARED_DIR) + "/realdata/airways_traffic/earth_awy.dat";
-  if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent: real-airway scenarios not tested";
+  if (!std::filesystem::exists(path))
+    GTEST_SKIP() << path << " is absent: real-airway scenarios not tested";
   // Central and eastern China, where the real network is densest.
   ScenarioGenerator generator(5, read_earth_awy(path, Region{22.0, 42.0, 105.0, 123.0}));
   for (std::size_t i = 0; i < 10; ++i) {

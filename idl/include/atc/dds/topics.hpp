@@ -19,7 +19,7 @@ namespace atc::dds {
 /// Every topic of the ICD.
 enum class Topic { kTracks, kFlightPlans, kClearances, kConflicts, kAdvisories, kHealth };
 
-inline constexpr std::array<Topic, 6> kAllTopics = {Topic::kTracks,    Topic::kFlightPlans,
+inline constexpr std::array<Topic, 6> kAllTopics = {Topic::kTracks,     Topic::kFlightPlans,
                                                     Topic::kClearances, Topic::kConflicts,
                                                     Topic::kAdvisories, Topic::kHealth};
 

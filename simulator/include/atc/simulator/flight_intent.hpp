@@ -13,7 +13,7 @@ namespace atc::simulator {
 /// The point-mass state (no wind: ground speed = TAS cos(gamma), track = heading).
 struct AircraftState {
   LatLon position;
-  double alt_m = 0.0;        ///< pressure altitude = geopotential altitude in ISA
+  double alt_m = 0.0;  ///< pressure altitude = geopotential altitude in ISA
   double tas_mps = 0.0;
   double heading_deg = 0.0;  ///< true heading, [0, 360)
   double mass_kg = 0.0;
@@ -21,13 +21,13 @@ struct AircraftState {
 
 /// The flight plan with the ATC commands in force: what guidance flies.
 struct FlightIntent {
-  std::vector<Waypoint> route;         ///< at least 2 points
-  std::size_t active_waypoint = 1;     ///< 0-based index of the TO waypoint
-  std::optional<LatLon> direct_from;   ///< start of a direct leg to the active waypoint
-  double filed_alt_m = 0.0;            ///< the plan's own level, restored by resume
-  double cleared_alt_m = 0.0;          ///< the level cleared now
-  double cleared_cas_mps = 0.0;        ///< 0 = the type's own speed schedule
-  double offset_m = 0.0;               ///< lateral offset in force, + right of track
+  std::vector<Waypoint> route;        ///< at least 2 points
+  std::size_t active_waypoint = 1;    ///< 0-based index of the TO waypoint
+  std::optional<LatLon> direct_from;  ///< start of a direct leg to the active waypoint
+  double filed_alt_m = 0.0;           ///< the plan's own level, restored by resume
+  double cleared_alt_m = 0.0;         ///< the level cleared now
+  double cleared_cas_mps = 0.0;       ///< 0 = the type's own speed schedule
+  double offset_m = 0.0;              ///< lateral offset in force, + right of track
 };
 
 /// Performance error of the flown aircraft against the predictor's model (--perturb); identity

@@ -6,10 +6,10 @@
 namespace atc::simulator {
 
 /// WGS-84 ellipsoid.
-inline constexpr double kWgs84A = 6378137.0;                  ///< semi-major axis, m
-inline constexpr double kWgs84F = 1.0 / 298.257223563;        ///< flattening
-inline constexpr double kWgs84B = kWgs84A * (1.0 - kWgs84F);  ///< semi-minor axis, m
-inline constexpr double kWgs84E2 = kWgs84F * (2.0 - kWgs84F); ///< first eccentricity squared
+inline constexpr double kWgs84A = 6378137.0;                   ///< semi-major axis, m
+inline constexpr double kWgs84F = 1.0 / 298.257223563;         ///< flattening
+inline constexpr double kWgs84B = kWgs84A * (1.0 - kWgs84F);   ///< semi-minor axis, m
+inline constexpr double kWgs84E2 = kWgs84F * (2.0 - kWgs84F);  ///< first eccentricity squared
 /// Mean earth radius (IUGG R1), m: used by the spherical formulas (cross-track).
 inline constexpr double kMeanEarthRadius = 6371008.8;
 

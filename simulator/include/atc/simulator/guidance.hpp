@@ -23,8 +23,8 @@ inline constexpr GuidanceLimits kGuidanceLimits{};
 
 /// The great-circle leg being flown, precomputed as unit vectors on the sphere.
 struct LegGeometry {
-  Vec3 to{};      ///< unit vector of the TO point
-  Vec3 normal{};  ///< unit normal of the leg's great circle (left of travel)
+  Vec3 to{};                         ///< unit vector of the TO point
+  Vec3 normal{};                     ///< unit normal of the leg's great circle (left of travel)
   double turn_anticipation_m = 0.0;  ///< fly-by: switch legs this far before the TO point
   bool has_next_leg = false;
 };

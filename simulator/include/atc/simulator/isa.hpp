@@ -3,16 +3,16 @@
 
 namespace atc::simulator {
 
-inline constexpr double kIsaT0 = 288.15;          ///< K
-inline constexpr double kIsaP0 = 101325.0;        ///< Pa
-inline constexpr double kIsaRho0 = 1.225;         ///< kg/m^3
-inline constexpr double kIsaA0 = 340.294;         ///< m/s
-inline constexpr double kIsaR = 287.05287;        ///< J/(kg K)
+inline constexpr double kIsaT0 = 288.15;    ///< K
+inline constexpr double kIsaP0 = 101325.0;  ///< Pa
+inline constexpr double kIsaRho0 = 1.225;   ///< kg/m^3
+inline constexpr double kIsaA0 = 340.294;   ///< m/s
+inline constexpr double kIsaR = 287.05287;  ///< J/(kg K)
 inline constexpr double kIsaKappa = 1.4;
-inline constexpr double kIsaLapse = -0.0065;      ///< K/m, troposphere
-inline constexpr double kTropopauseM = 11000.0;   ///< m
-inline constexpr double kIsaT11 = 216.65;         ///< K
-inline constexpr double kIsaP11 = 22632.04;       ///< Pa
+inline constexpr double kIsaLapse = -0.0065;     ///< K/m, troposphere
+inline constexpr double kTropopauseM = 11000.0;  ///< m
+inline constexpr double kIsaT11 = 216.65;        ///< K
+inline constexpr double kIsaP11 = 22632.04;      ///< Pa
 
 /// The atmosphere at one pressure altitude.
 struct Atmosphere {

@@ -32,7 +32,8 @@ struct AircraftPerformance {
   /// Fuel flow for total thrust T at this type's engines (OpenAP curve), kg/s.
   double fuel_flow_kgps(double thrust_n) const;
   /// Clean drag at TAS V, altitude h, mass m, flight path angle gamma, bank phi, N.
-  double drag_n(double tas_mps, double h_m, double mass_kg, double gamma_rad, double bank_rad) const {
+  double drag_n(double tas_mps, double h_m, double mass_kg, double gamma_rad,
+                double bank_rad) const {
     return drag_n(tas_mps, isa(h_m), mass_kg, gamma_rad, bank_rad);
   }
   double drag_n(double tas_mps, const Atmosphere& atm, double mass_kg, double gamma_rad,

@@ -23,6 +23,7 @@ struct StateRates {
   double lat_rad_s, lon_rad_s, h_mps, tas_mps2, heading_rad_s, mass_kgps;
 };
 StateRates point_mass_rates(double lat_rad, double alt_m, double tas_mps, double heading_rad,
-                            double mass_kg, const Controls& controls, const AircraftPerformance& perf);
+                            double mass_kg, const Controls& controls,
+                            const AircraftPerformance& perf);
 
 }  // namespace atc::simulator

@@ -34,7 +34,8 @@ inline double normal(Rng& rng, double mean, double sigma) {
 /// seed mixed with a FNV-1a hash of the name): every stream of a run follows from one --seed.
 inline std::uint64_t derive_seed(std::uint64_t seed, const char* stream) {
   std::uint64_t h = 1469598103934665603ull;
-  for (const char* c = stream; *c != '\0'; ++c) h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
+  for (const char* c = stream; *c != '\0'; ++c)
+    h = (h ^ static_cast<unsigned char>(*c)) * 1099511628211ull;
   std::uint64_t z = seed + 0x9e3779b97f4a7c15ull * (h | 1u);
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;

@@ -1,4 +1,5 @@
-// A conflict scenario: the traffic at its start and the designated conflicting pair (ICD scenario file).
+// A conflict scenario: the traffic at its start and the designated conflicting pair (ICD scenario
+// file).
 #pragma once
 
 #include <cstdint>
@@ -20,17 +21,17 @@ struct Waypoint {
 /// One aircraft at the scenario start and its flight plan.
 struct AircraftInit {
   std::string callsign;
-  std::string type;                ///< ICAO designator, known to the performance table
+  std::string type;  ///< ICAO designator, known to the performance table
   LatLon position;
   double alt_m = 0.0;
   double tas_mps = 0.0;
   double heading_deg = 0.0;
   double vs_mps = 0.0;
-  double cleared_alt_m = 0.0;      ///< defaults to alt_m when absent in a file
-  std::optional<double> mass_kg;   ///< the type's typical mass when absent
-  double alt_quantum_m = 0.0;      ///< reporting resolution of its altitude (0 = exact)
-  std::vector<Waypoint> route;     ///< at least 2 points
-  std::size_t active_waypoint = 1; ///< 0-based index of the TO waypoint
+  double cleared_alt_m = 0.0;       ///< defaults to alt_m when absent in a file
+  std::optional<double> mass_kg;    ///< the type's typical mass when absent
+  double alt_quantum_m = 0.0;       ///< reporting resolution of its altitude (0 = exact)
+  std::vector<Waypoint> route;      ///< at least 2 points
+  std::size_t active_waypoint = 1;  ///< 0-based index of the TO waypoint
 };
 
 /// The designated pair and its predicted first loss of separation.

@@ -16,17 +16,17 @@ namespace atc::simulator {
 struct ScenarioGeneratorConfig {
   int aircraft_min = 10;
   int aircraft_max = 30;
-  double t_los_target_s = 300.0;   ///< the pair's first loss lies in target +- tolerance
+  double t_los_target_s = 300.0;  ///< the pair's first loss lies in target +- tolerance
   double t_los_tolerance_s = 30.0;
-  double share_same = 0.30;        ///< category shares (normalised)
+  double share_same = 0.30;  ///< category shares (normalised)
   double share_reciprocal = 0.35;
   double share_crossing = 0.35;
-  double level_change_share = 0.35;  ///< pairs where one aircraft is changing level (>= 20 %)
-  double blocked_share = 0.35;       ///< scenarios with a neighbour blocking a +-300 m change
+  double level_change_share = 0.35;    ///< pairs where one aircraft is changing level (>= 20 %)
+  double blocked_share = 0.35;         ///< scenarios with a neighbour blocking a +-300 m change
   double box_half_width_m = 100000.0;  ///< 200 km x 200 km around the conflict point
   double level_min_m = 6000.0;
   double level_max_m = 12000.0;
-  double alt_quantum_m = 0.0;        ///< reporting resolution written into every aircraft
+  double alt_quantum_m = 0.0;  ///< reporting resolution written into every aircraft
   std::int64_t start_time_ns = 1527840000LL * 1000000000LL;  ///< 2018-06-01T08:00:00Z
 };
 

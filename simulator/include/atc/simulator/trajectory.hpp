@@ -12,13 +12,13 @@ namespace atc::simulator {
 /// directly below the aircraft (height 0): horizontal distances are chords between surface points
 /// (differing from the geodesic by < 1 mm at 10 km), so detection works anywhere on earth.
 struct TrajectorySample {
-  double t_s = 0.0;          ///< data time relative to the prediction's epoch, s
-  LatLon position;           ///< degrees
-  double alt_m = 0.0;        ///< pressure altitude, m
-  Ecef surface{};            ///< ECEF of `position` at height 0, m
-  double gs_mps = 0.0;       ///< ground speed (no wind: TAS x cos(flight path angle)), m/s
-  double track_deg = 0.0;    ///< true track, degrees [0, 360)
-  double vs_mps = 0.0;       ///< vertical speed, m/s, + up
+  double t_s = 0.0;        ///< data time relative to the prediction's epoch, s
+  LatLon position;         ///< degrees
+  double alt_m = 0.0;      ///< pressure altitude, m
+  Ecef surface{};          ///< ECEF of `position` at height 0, m
+  double gs_mps = 0.0;     ///< ground speed (no wind: TAS x cos(flight path angle)), m/s
+  double track_deg = 0.0;  ///< true track, degrees [0, 360)
+  double vs_mps = 0.0;     ///< vertical speed, m/s, + up
 };
 
 /// Samples of one aircraft at t0_s + k * dt_s, k = 0..n-1, with linear motion assumed between
