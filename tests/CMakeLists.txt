@@ -6,7 +6,8 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
   set(ATC_TEST_DOMAIN_BASE $ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
-  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 20) * 10 + 10")
+  # Multiples of 20 from 10 to 190: each run owns 20 ids (offsets 0..19), all <= 232.
+  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 10) * 20 + 10")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 

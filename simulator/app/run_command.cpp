@@ -60,7 +60,7 @@ int run_run(const RunOptions& options) {
   std::int64_t clock_ns = scenarios.front().start_time_ns.value_or(wall_now_ns());
   const auto wall_start = std::chrono::steady_clock::now();
   const std::int64_t data_start_ns = clock_ns;
-  std::size_t tracks_published = 0, clearances_obeyed = 0;
+  std::size_t aircraft_flown = 0, tracks_published = 0, clearances_obeyed = 0;
 
   for (const Scenario& scenario : scenarios) {
     if (g_stop) break;
@@ -84,6 +84,7 @@ int run_run(const RunOptions& options) {
       f.integrator.reset(0.0, flown.state, flown.intent);
       flights.push_back(std::move(f));
     }
+    aircraft_flown += flights.size();
     for (const Flight& f : flights) dds.publish(plan_of(f, clock_ns));
     std::fprintf(stderr, "atc-sim: scenario %s, %zu aircraft, %g s of data time\n",
                  scenario.id.c_str(), flights.size(), options.duration_s);
@@ -168,8 +169,10 @@ int run_run(const RunOptions& options) {
         scenario_start_ns + static_cast<std::int64_t>(std::llround(options.duration_s * 1e9));
   }
   std::fprintf(stderr,
-               "atc-sim: %zu tracks published, %zu clearances obeyed, %llu samples refused\n",
-               tracks_published, clearances_obeyed, static_cast<unsigned long long>(dds.refused()));
+               "atc-sim: %zu aircraft flown, %zu tracks published, %zu clearances obeyed, %llu "
+               "samples refused\n",
+               aircraft_flown, tracks_published, clearances_obeyed,
+               static_cast<unsigned long long>(dds.refused()));
   return 0;
 }
 

@@ -1,9 +1,14 @@
-// atc-sim run over loopback DDS: it publishes tracks and flight plans, and obeys a clearance.
+// atc-sim run over loopback DDS: tracks and flight plans published, clearances obeyed (stale ones
+// ignored), --noise and --perturb in effect, and 12,000 aircraft flown without running out of
+// instances.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <csignal>
 #include <map>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
@@ -13,18 +18,62 @@
 namespace atc::dds {
 namespace {
 
-TEST(SimRun, PublishesTracksAndPlansAndObeysAClearance) {
+constexpr std::int64_t kNsPerS = 1000000000LL;
+
+test::Child start_sim(int domain, std::vector<std::string> args) {
+  std::vector<std::string> argv{ATC_SIM_PATH,           "run",       "--domain",
+                                std::to_string(domain), "--profile", "local"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  return test::Child(argv, {std::string("ATC_DDS_PROFILES=") + ATC_DDS_PROFILE_DIR});
+}
+
+atm::Clearance clearance(const std::string& callsign, atm::CommandKind kind, double change,
+                         double target, std::int64_t issued_ns, BoundCheck& check) {
+  atm::Clearance c;
+  check.set(c.callsign(), callsign, "Clearance.callsign");
+  check.set(c.track_id(), callsign, "Clearance.track_id");
+  check.set(c.issued_by(), "test", "Clearance.issued_by");
+  c.kind(kind);
+  c.change(change);
+  c.target(target);
+  c.issued_time_ns(issued_ns);
+  return c;
+}
+
+// The last track sample of every aircraft until the run ends (tracks are best effort: the
+// reader may miss samples, never the last one before an instance ends).
+std::map<std::string, atm::Track> last_tracks(Reader<atm::Track>& tracks, test::Child& sim) {
+  std::map<std::string, atm::Track> last;
+  std::string line;
+  const auto drain = [&] {
+    for (const auto& t : tracks.take(std::chrono::milliseconds(20))) {
+      if (t.meta.valid_data) last[t.data.track_id().to_string()] = t.data;
+    }
+  };
+  while (sim.read_line(line, std::chrono::milliseconds(1))) {
+  }
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        drain();
+        return sim.poll().has_value();
+      },
+      std::chrono::seconds(30)))
+      << sim.stderr_text();
+  drain();
+  EXPECT_EQ(sim.wait(std::chrono::seconds(1)), 0) << sim.stderr_text();
+  return last;
+}
+
+TEST(SimRun, PublishesTracksAndPlansAndObeysAClearanceButNotAStaleOne) {
   const int domain = test::domain_id(test::kSimRun);
   Participant participant(test::local_options(domain));
   Reader<atm::Track> tracks(participant);
   Reader<atm::FlightPlan> plans(participant);
   Writer<atm::Clearance> clearances(participant);
-  test::Child sim(
-      {ATC_SIM_PATH, "run", "--generate", "1", "--seed", "3", "--rate", "10", "--duration", "120",
-       "--domain", std::to_string(domain), "--profile", "local", "--reaction-delay", "2"},
-      {std::string("ATC_DDS_PROFILES=") + ATC_DDS_PROFILE_DIR});
+  test::Child sim = start_sim(domain, {"--generate", "1", "--seed", "3", "--rate", "10",
+                                       "--duration", "120", "--reaction-delay", "2"});
 
-  // The first flight plan names an aircraft and its cleared level.
+  // The first flight plans name the aircraft and their cleared levels.
   std::map<std::string, double> cleared;
   std::int64_t plan_time_ns = 0;
   ASSERT_TRUE(test::eventually(
@@ -34,7 +83,7 @@ TEST(SimRun, PublishesTracksAndPlansAndObeysAClearance) {
           cleared[p.data.callsign().to_string()] = p.data.cleared_alt_m();
           plan_time_ns = std::max(plan_time_ns, p.data.time_ns());
         }
-        return !cleared.empty();
+        return cleared.size() >= 2;
       },
       std::chrono::seconds(10)));
   std::size_t track_samples = 0;
@@ -45,36 +94,127 @@ TEST(SimRun, PublishesTracksAndPlansAndObeysAClearance) {
       },
       std::chrono::seconds(10)));
 
-  // Clear the first aircraft 600 m below its level, as a controller would.
-  const std::string callsign = cleared.begin()->first;
-  const double level = cleared.begin()->second;
-  atm::Clearance c;
+  // The first aircraft is cleared 600 m down now; the second was "cleared" an hour before its
+  // scenario began, which the pseudo-pilot must ignore (ICD, Time and identity).
+  const auto first = cleared.begin();
+  const auto second = std::next(first);
   BoundCheck check;
-  check.set(c.callsign(), callsign, "Clearance.callsign");
-  check.set(c.track_id(), callsign, "Clearance.track_id");
-  check.set(c.issued_by(), "test", "Clearance.issued_by");
-  c.kind(atm::CMD_DESCEND);
-  c.change(-600.0);
-  c.target(level - 600.0);
-  c.issued_time_ns(plan_time_ns);
+  const atm::Clearance now =
+      clearance(first->first, atm::CMD_DESCEND, -600.0, first->second - 600.0, plan_time_ns, check);
+  const atm::Clearance stale =
+      clearance(second->first, atm::CMD_CLIMB, 600.0, second->second + 600.0,
+                plan_time_ns - 3600 * kNsPerS, check);
   ASSERT_TRUE(clearances.wait_for_readers(1, std::chrono::seconds(5)));
-  ASSERT_TRUE(clearances.write(c, check).ok());
+  ASSERT_TRUE(clearances.write(stale, check).ok());
+  ASSERT_TRUE(clearances.write(now, check).ok());
 
-  // The next flight plan of that aircraft shows the command in force.
-  bool obeyed = false;
+  // The next flight plan of the first aircraft shows the command in force; the second's never
+  // changes level.
+  bool obeyed = false, stale_obeyed = false;
   ASSERT_TRUE(test::eventually(
       [&] {
         for (const auto& p : plans.take(std::chrono::milliseconds(20))) {
-          if (p.meta.valid_data && p.data.callsign().to_string() == callsign &&
-              std::abs(p.data.cleared_alt_m() - (level - 600.0)) < 1e-6) {
+          if (!p.meta.valid_data) continue;
+          const std::string cs = p.data.callsign().to_string();
+          if (cs == first->first &&
+              std::abs(p.data.cleared_alt_m() - (first->second - 600.0)) < 1e-6) {
             obeyed = true;
+          }
+          if (cs == second->first && std::abs(p.data.cleared_alt_m() - second->second) > 1e-6) {
+            stale_obeyed = true;
           }
         }
         return obeyed;
       },
       std::chrono::seconds(10)));
+  EXPECT_FALSE(stale_obeyed);
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(std::chrono::seconds(5)), 0) << sim.stderr_text();
+  EXPECT_EQ(sim.stderr_text().find(second->first + " climb"), std::string::npos)
+      << sim.stderr_text();
+}
+
+TEST(SimRun, NoiseReportsAltitudesInTwentyFiveFootSteps) {
+  const int domain = test::domain_id(test::kSimRunNoise);
+  Participant participant(test::local_options(domain));
+  Reader<atm::Track> tracks(participant);
+  test::Child sim = start_sim(
+      domain, {"--generate", "1", "--seed", "3", "--rate", "50", "--duration", "20", "--noise"});
+  const std::map<std::string, atm::Track> last = last_tracks(tracks, sim);
+  ASSERT_GE(last.size(), 10u);
+  for (const auto& [id, t] : last) {
+    EXPECT_DOUBLE_EQ(t.alt_quantum_m(), 7.62) << id;
+    const double steps = t.alt_m() / 7.62;
+    EXPECT_NEAR(steps, std::round(steps), 1e-6) << id << " " << t.alt_m();
+  }
+}
+
+TEST(SimRun, PerturbedAircraftFlySlightlyDifferentSpeeds) {
+  const std::vector<std::string> args{"--generate", "1",  "--seed",     "3",
+                                      "--rate",     "50", "--duration", "100"};
+  std::map<std::string, atm::Track> plain, perturbed;
+  {
+    const int domain = test::domain_id(test::kSimRunPlain);
+    Participant participant(test::local_options(domain));
+    Reader<atm::Track> tracks(participant);
+    test::Child sim = start_sim(domain, args);
+    plain = last_tracks(tracks, sim);
+  }
+  {
+    const int domain = test::domain_id(test::kSimRunPerturbed);
+    Participant participant(test::local_options(domain));
+    Reader<atm::Track> tracks(participant);
+    std::vector<std::string> with = args;
+    with.push_back("--perturb");
+    test::Child sim = start_sim(domain, with);
+    perturbed = last_tracks(tracks, sim);
+  }
+  ASSERT_GE(plain.size(), 10u);
+  ASSERT_EQ(plain.size(), perturbed.size());
+  // Speeds +-2 % (closed with a 20 s time constant: after 99 s within 0.7 % of the factor).
+  int differing = 0;
+  for (const auto& [id, p] : plain) {
+    const atm::Track& q = perturbed.at(id);
+    ASSERT_EQ(p.time_ns(), q.time_ns()) << id;
+    const double ratio = q.gs_mps() / p.gs_mps();
+    EXPECT_LT(std::abs(ratio - 1.0), 0.03) << id;
+    if (std::abs(ratio - 1.0) > 0.002) ++differing;
+  }
+  EXPECT_GE(differing, static_cast<int>(plain.size()) / 2);
+}
+
+TEST(SimRun, TwelveThousandAircraftDoNotExhaustTheInstanceLimits) {
+  const int domain = test::domain_id(test::kSimRunMany);
+  Participant participant(test::local_options(domain));
+  Reader<atm::FlightPlan> plans(participant);
+  test::Child sim =
+      start_sim(domain, {"--generate", "620", "--seed", "9", "--rate", "300", "--duration", "2"});
+  // Instances seen, with data or only ended: a reader that falls behind a keep-last-1 topic
+  // may get an instance's dispose in place of its data.
+  std::set<InstanceKey> instances;
+  std::string line;
+  EXPECT_TRUE(test::eventually(
+      [&] {
+        for (const auto& p : plans.take(std::chrono::milliseconds(20)))
+          instances.insert(p.meta.instance);
+        while (sim.read_line(line, std::chrono::milliseconds(1))) {
+        }
+        return sim.poll().has_value();
+      },
+      std::chrono::seconds(50)));
+  EXPECT_EQ(sim.wait(std::chrono::seconds(1)), 0);
+  const std::string summary = sim.stderr_text();
+  const std::size_t at = summary.find(" aircraft flown");
+  ASSERT_NE(at, std::string::npos) << summary;
+  const std::size_t start = summary.rfind("atc-sim: ", at) + 9;
+  EXPECT_GE(std::stoul(summary.substr(start, at - start)), 12000u) << summary;
+  EXPECT_NE(summary.find(" 0 samples refused"), std::string::npos) << summary;
+  // The writer side is the requirement: every aircraft's plan and track written and ended with
+  // no refusal (checked above). The reader sees fewer instances: call signs repeat across
+  // scenarios, and a keep-last-1 reader that falls behind loses ended instances it has not taken
+  // (measured 6,500 to 9,000 of about 11,700 distinct under ctest -j2); far more than Fast
+  // DDS's default of 10 instances per reader must still come through.
+  EXPECT_GT(instances.size(), 1000u) << instances.size();
 }
 
 }  // namespace

@@ -107,7 +107,7 @@ bool Child::read_line(std::string& line, std::chrono::milliseconds timeout) {
     const auto left =
         std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
     pollfd pfd{out_fd_, POLLIN, 0};
-    if (poll(&pfd, 1, static_cast<int>(std::max<std::int64_t>(left.count(), 0))) <= 0) {
+    if (::poll(&pfd, 1, static_cast<int>(std::max<std::int64_t>(left.count(), 0))) <= 0) {
       if (left.count() <= 0) {
         return false;
       }
@@ -120,6 +120,16 @@ bool Child::read_line(std::string& line, std::chrono::milliseconds timeout) {
     }
     out_buffer_.append(buf, static_cast<std::size_t>(n));
   }
+}
+
+std::optional<int> Child::poll() {
+  if (!exited_) {
+    int status = 0;
+    if (waitpid(pid_, &status, WNOHANG) != pid_) return std::nullopt;
+    exited_ = true;
+    exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  }
+  return exit_code_;
 }
 
 int Child::wait(std::chrono::milliseconds timeout) {

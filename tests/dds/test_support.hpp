@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -26,6 +27,11 @@ enum DomainOffset : int {
   kInterop = 9,
   kEchoSignal = 10,
   kSimRun = 11,
+  kSimRunNoise = 12,
+  kSimRunPlain = 13,
+  kSimRunPerturbed = 14,
+  kSimRunMany = 15,
+  kOffsetsEnd = 20,  ///< a run's base owns 20 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.
@@ -53,6 +59,8 @@ class Child {
   /// Waits for the child to exit (kills it after `timeout`); returns its exit code, or -1 when
   /// it was killed or died of a signal.
   int wait(std::chrono::milliseconds timeout);
+  /// The exit code if the child has exited (-1 for a signal), without waiting or killing it.
+  std::optional<int> poll();
   /// Everything the child wrote on stderr (call after wait()).
   std::string stderr_text();
   /// Sends a signal.
