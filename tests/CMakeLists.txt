@@ -88,3 +88,8 @@ set_tests_properties(atc_sim_bad_input PROPERTIES LABELS integration TIMEOUT 60)
 # The sources follow .clang-format.
 add_test(NAME format_check COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/format_check.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(format_check PROPERTIES LABELS format TIMEOUT 120)
+
+# clang-tidy on the files the change touches (its own label: a full run is too slow for CI).
+add_test(NAME tidy_changed COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tidy_changed.sh
+                                   ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(tidy_changed PROPERTIES LABELS tidy TIMEOUT 900 SKIP_RETURN_CODE 77)

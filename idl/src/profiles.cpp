@@ -36,7 +36,7 @@ fs::path find_profile_file(const std::string& profile, const fs::path& explicit_
   }
   std::string tried;
   for (const fs::path& dir : profile_search_dirs()) {
-    const fs::path candidate = dir / (profile + ".xml");
+    fs::path candidate = dir / (profile + ".xml");
     if (fs::is_regular_file(candidate, ec)) {
       return candidate;
     }

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstdint>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -29,7 +30,10 @@ std::string known_topics() {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+// The program; main only turns an escaping exception into exit code 1.
+int run(int argc, char** argv) {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
 
@@ -86,4 +90,17 @@ int main(int argc, char** argv) {
     return 1;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "atc-echo: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "atc-echo: unknown error\n");
+  }
+  return 1;
 }

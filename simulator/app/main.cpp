@@ -29,7 +29,10 @@ void add_source(CLI::App* cmd, atc::simulator::app::ScenarioSource& source, bool
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+// The program; main only turns an escaping exception into exit code 1.
+int run(int argc, char** argv) {
   using namespace atc::simulator::app;
   CLI::App app{
       "atc-sim: the point-mass flight model (CVODE), conflict scenarios, the pseudo-pilot"};
@@ -100,6 +103,19 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     std::fprintf(stderr, "atc-sim: %s\n", e.what());
     return 1;
+  }
+  return 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "atc-sim: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "atc-sim: unknown error\n");
   }
   return 1;
 }

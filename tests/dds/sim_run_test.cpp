@@ -165,7 +165,7 @@ TEST(SimRun, PerturbedAircraftFlySlightlyDifferentSpeeds) {
     Participant participant(test::local_options(domain));
     Reader<atm::Track> tracks(participant);
     std::vector<std::string> with = args;
-    with.push_back("--perturb");
+    with.emplace_back("--perturb");
     test::Child sim = start_sim(domain, with);
     perturbed = last_tracks(tracks, sim);
   }

@@ -3,12 +3,12 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <csignal>
 #include <cstdint>
 #include <cstring>
 #include <stdexcept>
@@ -53,11 +53,13 @@ Child::Child(const std::vector<std::string>& argv, const std::vector<std::string
   }
   env_strings.insert(env_strings.end(), env.begin(), env.end());
   std::vector<char*> c_argv;
+  c_argv.reserve(argv.size() + 1);
   for (const std::string& a : argv) {
     c_argv.push_back(const_cast<char*>(a.c_str()));
   }
   c_argv.push_back(nullptr);
   std::vector<char*> c_env;
+  c_env.reserve(env_strings.size() + 1);
   for (const std::string& e : env_strings) {
     c_env.push_back(const_cast<char*>(e.c_str()));
   }

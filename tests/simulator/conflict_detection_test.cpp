@@ -403,6 +403,7 @@ TEST(ConflictDetection, AnyLossInvolvingSubjectsAgreesWithBruteForce) {
     EXPECT_EQ(any_loss_involving(traffic, subjects, from, to), brute) << s;
     const Trajectory* subject_ptrs[] = {&traffic[s], &traffic[s + 1]};
     std::vector<const Trajectory*> all;
+    all.reserve(traffic.size());
     for (const Trajectory& t : traffic) all.push_back(&t);  // includes the subjects themselves
     EXPECT_EQ(any_loss(subject_ptrs, all, from, to), brute) << s;
     positives += brute ? 1 : 0;

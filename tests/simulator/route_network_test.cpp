@@ -325,7 +325,7 @@ std::string navdata_error(F&& f, const std::string& file, std::size_t line) {
   } catch (const NavdataError& e) {
     EXPECT_EQ(e.file(), file);
     EXPECT_EQ(e.line(), line);
-    const std::string what = e.what();
+    std::string what = e.what();
     EXPECT_NE(what.find(file + ":" + std::to_string(line) + ": "), std::string::npos) << what;
     return what;
   }
