@@ -67,9 +67,8 @@ int run_run(const RunOptions& options) {
     const std::int64_t scenario_start_ns = clock_ns;
     std::vector<Flight> flights;
     for (const AircraftInit& a : scenario.aircraft) {
-      const TrafficAircraft t = traffic_of(a, table);
+      TrafficAircraft flown = traffic_of(a, table);
       PerformanceScaling scaling;
-      TrafficAircraft flown = t;
       if (options.perturb) {
         scaling = {uniform(perturb_rng, 0.9, 1.1), uniform(perturb_rng, 0.8, 1.2),
                    uniform(perturb_rng, 0.8, 1.2), uniform(perturb_rng, 0.98, 1.02)};
@@ -77,7 +76,7 @@ int run_run(const RunOptions& options) {
       }
       Flight f{a.callsign,
                a.type,
-               FlightIntegrator(*t.perf, scaling),
+               FlightIntegrator(*flown.perf, scaling),
                options.noise ? ft_to_m(25.0) : a.alt_quantum_m,
                {},
                {}};
