@@ -93,3 +93,8 @@ set_tests_properties(format_check PROPERTIES LABELS format TIMEOUT 120)
 add_test(NAME tidy_changed COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tidy_changed.sh
                                    ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(tidy_changed PROPERTIES LABELS tidy TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# atc-sim scenarios: the --stats --json report, the written file, scenarios on real airways.
+add_test(NAME atc_sim_scenarios_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/scenarios_cli_test.sh
+                                            $<TARGET_FILE:atc-sim> ${ATC_SHARED_DIR})
+set_tests_properties(atc_sim_scenarios_cli PROPERTIES LABELS integration TIMEOUT 120)
