@@ -11,7 +11,11 @@ add_custom_command(
   DEPENDS ${ATC_PERFORMANCE_CSV} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the aircraft performance table")
 
-add_library(atm_sim STATIC)
+# Generated code builds without the project's warning set.
+add_library(atm_sim_data OBJECT ${ATC_PERFORMANCE_CPP})
+target_compile_features(atm_sim_data PRIVATE cxx_std_20)
+
+add_library(atm_sim STATIC $<TARGET_OBJECTS:atm_sim_data>)
 target_include_directories(atm_sim PUBLIC include)
 target_compile_features(atm_sim PUBLIC cxx_std_20)
 target_link_libraries(atm_sim
@@ -34,7 +38,6 @@ target_link_libraries(atm_sim PRIVATE nlohmann_json::nlohmann_json)
 
 # Flight model: performance, point-mass ODE, guidance, commands, CVODE integration.
 target_sources(atm_sim PRIVATE
-  ${ATC_PERFORMANCE_CPP}
   src/performance.cpp
   src/guidance.cpp
   src/point_mass_model.cpp
