@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "all_pairs.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/spatial_index.hpp"
 #include "atc/simulator/units.hpp"
@@ -415,23 +416,11 @@ TEST(ConflictDetection, AnyLossInvolvingSubjectsAgreesWithBruteForce) {
 TEST(ConflictDetection, SpatialIndexFindsTheSameConflictsAsAllPairs) {
   Rng rng(23);
   const std::vector<Trajectory> traffic = random_traffic(rng, 300);
-  const std::vector<PairConflict> found = detect_conflicts(traffic, 10, 700);
-  std::vector<PairConflict> brute;
-  for (std::size_t i = 0; i < traffic.size(); ++i) {
-    for (std::size_t j = i + 1; j < traffic.size(); ++j) {
-      const PairSeparation r = analyze_pair(traffic[i], traffic[j], 10, 700);
-      if (r.loss) brute.push_back({i, j, *r.loss, *r.min_h_m, *r.min_v_m});
-    }
-  }
+  const std::vector<PairConflict> brute = test::all_pairs_in_loss(
+      traffic.size(),
+      [&](std::size_t i, std::size_t j) { return analyze_pair(traffic[i], traffic[j], 10, 700); });
   EXPECT_GT(brute.size(), 20u);
-  ASSERT_EQ(found.size(), brute.size());
-  for (std::size_t k = 0; k < brute.size(); ++k) {
-    EXPECT_EQ(found[k].a, brute[k].a);
-    EXPECT_EQ(found[k].b, brute[k].b);
-    EXPECT_NEAR(found[k].loss.los_t_s, brute[k].loss.los_t_s, 1e-9);
-    EXPECT_NEAR(found[k].loss.cpa_h_m, brute[k].loss.cpa_h_m, 1e-9);
-    EXPECT_NEAR(found[k].min_v_m, brute[k].min_v_m, 1e-9);
-  }
+  test::expect_same_conflicts(detect_conflicts(traffic, 10, 700), brute);
 }
 
 TEST(SpatialIndex, OverlappingPairsEqualAllPairsBoxTest) {

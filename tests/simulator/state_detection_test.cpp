@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <vector>
 
+#include "all_pairs.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/units.hpp"
 
@@ -252,23 +253,11 @@ TEST(StateDetection, SymmetricInTheTwoAircraft) {
 TEST(StateDetection, SpatialIndexFindsTheSameConflictsAsAllPairs) {
   Rng rng(43);
   const std::vector<StateVector> states = random_states(rng, 600, 400000);
-  const std::vector<PairConflict> found = detect_state_conflicts(states, 0.0);
-  std::vector<PairConflict> brute;
-  for (std::size_t i = 0; i < states.size(); ++i) {
-    for (std::size_t j = i + 1; j < states.size(); ++j) {
-      const PairSeparation r = analyze_state_pair(states[i], states[j], 0.0);
-      if (r.loss) brute.push_back({i, j, *r.loss, *r.min_h_m, *r.min_v_m});
-    }
-  }
+  const std::vector<PairConflict> brute = test::all_pairs_in_loss(
+      states.size(),
+      [&](std::size_t i, std::size_t j) { return analyze_state_pair(states[i], states[j], 0.0); });
   EXPECT_GT(brute.size(), 50u);
-  ASSERT_EQ(found.size(), brute.size());
-  for (std::size_t k = 0; k < brute.size(); ++k) {
-    EXPECT_EQ(found[k].a, brute[k].a);
-    EXPECT_EQ(found[k].b, brute[k].b);
-    EXPECT_NEAR(found[k].loss.los_t_s, brute[k].loss.los_t_s, 1e-9);
-    EXPECT_NEAR(found[k].loss.cpa_h_m, brute[k].loss.cpa_h_m, 1e-9);
-    EXPECT_NEAR(found[k].min_h_m, brute[k].min_h_m, 1e-9);
-  }
+  test::expect_same_conflicts(detect_state_conflicts(states, 0.0), brute);
 }
 
 }  // namespace
