@@ -34,6 +34,7 @@ endif()
 
 add_subdirectory(idl)
 add_subdirectory(simulator)
+add_subdirectory(trainer)
 add_subdirectory(service)
 
 enable_testing()

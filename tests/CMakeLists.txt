@@ -98,3 +98,11 @@ set_tests_properties(tidy_changed PROPERTIES LABELS tidy TIMEOUT 900 SKIP_RETURN
 add_test(NAME atc_sim_scenarios_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/scenarios_cli_test.sh
                                             $<TARGET_FILE:atc-sim> ${ATC_SHARED_DIR})
 set_tests_properties(atc_sim_scenarios_cli PROPERTIES LABELS integration TIMEOUT 120)
+
+# Policy library (trainer/atm_policy).
+add_executable(atm_policy_tests)
+target_sources(atm_policy_tests PRIVATE
+  trainer/action_table_test.cpp
+  trainer/grid_encoder_test.cpp)
+target_link_libraries(atm_policy_tests PRIVATE atm_policy atc_warnings GTest::gtest_main)
+gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

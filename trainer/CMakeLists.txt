@@ -1,0 +1,10 @@
+# atm_policy: what the service needs to use a policy (action table, state encoder, Q-network, model file).
+add_library(atm_policy STATIC)
+target_include_directories(atm_policy PUBLIC include)
+target_compile_features(atm_policy PUBLIC cxx_std_20)
+target_link_libraries(atm_policy PUBLIC atm_sim Eigen3::Eigen PRIVATE atc_warnings)
+
+# Actions and the grid state encoder.
+target_sources(atm_policy PRIVATE
+  src/action_table.cpp
+  src/grid_encoder.cpp)
