@@ -40,8 +40,8 @@ atm::Clearance clearance(const std::string& callsign, atm::CommandKind kind, dou
   return c;
 }
 
-// The last track sample of every aircraft until the run ends (tracks are best effort: the
-// reader may miss samples, never the last one before an instance ends).
+// The latest track sample of every aircraft received until the run ends (best effort: the
+// reader may miss samples, the last one included).
 std::map<std::string, atm::Track> last_tracks(Reader<atm::Track>& tracks, test::Child& sim) {
   std::map<std::string, atm::Track> last;
   std::string line;
@@ -139,7 +139,7 @@ TEST(SimRun, NoiseReportsAltitudesInTwentyFiveFootSteps) {
   Participant participant(test::local_options(domain));
   Reader<atm::Track> tracks(participant);
   test::Child sim = start_sim(
-      domain, {"--generate", "1", "--seed", "3", "--rate", "50", "--duration", "20", "--noise"});
+      domain, {"--generate", "1", "--seed", "3", "--rate", "20", "--duration", "60", "--noise"});
   const std::map<std::string, atm::Track> last = last_tracks(tracks, sim);
   ASSERT_GE(last.size(), 10u);
   for (const auto& [id, t] : last) {
@@ -151,7 +151,7 @@ TEST(SimRun, NoiseReportsAltitudesInTwentyFiveFootSteps) {
 
 TEST(SimRun, PerturbedAircraftFlySlightlyDifferentSpeeds) {
   const std::vector<std::string> args{"--generate", "1",  "--seed",     "3",
-                                      "--rate",     "50", "--duration", "100"};
+                                      "--rate",     "40", "--duration", "100"};
   std::map<std::string, atm::Track> plain, perturbed;
   {
     const int domain = test::domain_id(test::kSimRunPlain);
@@ -169,18 +169,24 @@ TEST(SimRun, PerturbedAircraftFlySlightlyDifferentSpeeds) {
     test::Child sim = start_sim(domain, with);
     perturbed = last_tracks(tracks, sim);
   }
-  ASSERT_GE(plain.size(), 10u);
-  ASSERT_EQ(plain.size(), perturbed.size());
-  // Speeds +-2 % (closed with a 20 s time constant: after 99 s within 0.7 % of the factor).
-  int differing = 0;
+  // Speeds +-2 %, closed with a 20 s time constant: compare each aircraft's latest level
+  // sample at the same altitude from the second half of the run (the schedule's TAS depends on
+  // the altitude only), whichever second the best-effort reader caught last.
+  constexpr std::int64_t kSettled_ns = (1527840000LL + 60) * kNsPerS;  // 60 s after the start
+  int compared = 0, differing = 0;
   for (const auto& [id, p] : plain) {
-    const atm::Track& q = perturbed.at(id);
-    ASSERT_EQ(p.time_ns(), q.time_ns()) << id;
-    const double ratio = q.gs_mps() / p.gs_mps();
+    const auto q = perturbed.find(id);
+    if (q == perturbed.end() || p.time_ns() < kSettled_ns || q->second.time_ns() < kSettled_ns)
+      continue;
+    if (std::abs(p.vs_mps()) > 0.05 || std::abs(q->second.vs_mps()) > 0.05) continue;
+    if (std::abs(p.alt_m() - q->second.alt_m()) > 1.0) continue;
+    ++compared;
+    const double ratio = q->second.gs_mps() / p.gs_mps();
     EXPECT_LT(std::abs(ratio - 1.0), 0.03) << id;
     if (std::abs(ratio - 1.0) > 0.002) ++differing;
   }
-  EXPECT_GE(differing, static_cast<int>(plain.size()) / 2);
+  EXPECT_GE(compared, 8);
+  EXPECT_GE(differing, compared / 2);
 }
 
 TEST(SimRun, TwelveThousandAircraftDoNotExhaustTheInstanceLimits) {

@@ -49,7 +49,7 @@ TEST(GridEncoder, PairCellsAndFeaturesAsSpecified) {
   const std::vector<float>& b = c.at(cell(10, 10, 10));
   EXPECT_FLOAT_EQ(a[0], 1.0f);         // role A
   EXPECT_FLOAT_EQ(b[0], 2.0f / 3.0f);  // role B
-  const double types = static_cast<double>(simulator::PerformanceTable::builtin().types().size());
+  const auto types = static_cast<double>(simulator::PerformanceTable::builtin().types().size());
   EXPECT_FLOAT_EQ(a[1], static_cast<float>(2.0 / (types + 1)));  // A320 is the 2nd type
   EXPECT_NEAR(a[2], 0.475, 1e-4);                                // x: (-5 km + 100 km) / 200 km
   EXPECT_NEAR(a[3], 0.5, 1e-4);                                  // y
@@ -90,7 +90,7 @@ TEST(GridEncoder, CollisionsKeepThePairMemberThenTheNearerAircraft) {
   EXPECT_EQ(s.outside, 1);
   const auto c = cells(s);
   EXPECT_FLOAT_EQ(c.at(cell(9, 10, 10))[0], 1.0f);
-  const double types = static_cast<double>(simulator::PerformanceTable::builtin().types().size());
+  const auto types = static_cast<double>(simulator::PerformanceTable::builtin().types().size());
   const std::size_t a333 = simulator::PerformanceTable::builtin().index_of("A333");
   EXPECT_FLOAT_EQ(c.at(cell(14, 14, 10))[1],
                   static_cast<float>(static_cast<double>(a333 + 1) / (types + 1)));
@@ -105,6 +105,7 @@ TEST(GridEncoder, CollisionsKeepThePairMemberThenTheNearerAircraft) {
 TEST(GridEncoder, ThirtyAircraftGiveAtMost240NonZerosOf64000) {
   const GridEncoder encoder;
   std::vector<Observation> traffic;
+  traffic.reserve(30);
   for (int i = 0; i < 30; ++i)
     traffic.push_back(at(-90000 + 6000.0 * i, 3000.0 * (i % 7), 6000.0 + 200.0 * i));
   const SparseState s = encoder.encode(traffic, 0, 1);
