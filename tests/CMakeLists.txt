@@ -101,6 +101,10 @@ set_tests_properties(atc_sim_scenarios_cli PROPERTIES LABELS integration TIMEOUT
 
 # Policy library (trainer/atm_policy).
 add_executable(atm_policy_tests)
+# Checksums and the model file.
+target_sources(atm_policy_tests PRIVATE
+  trainer/model_file_test.cpp
+  trainer/checksums_test.cpp)
 target_sources(atm_policy_tests PRIVATE
   trainer/action_table_test.cpp
   trainer/grid_encoder_test.cpp)

@@ -8,3 +8,9 @@ target_link_libraries(atm_policy PUBLIC atm_sim Eigen3::Eigen PRIVATE atc_warnin
 target_sources(atm_policy PRIVATE
   src/action_table.cpp
   src/grid_encoder.cpp)
+
+# Checksums and the model file.
+target_sources(atm_policy PRIVATE
+  src/checksums.cpp
+  src/model_file.cpp)
+target_link_libraries(atm_policy PUBLIC nlohmann_json::nlohmann_json)
