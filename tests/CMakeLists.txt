@@ -48,6 +48,10 @@ gtest_discover_tests(atm_sim_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 add_executable(atm_sim_bench bench/detection_bench.cpp)
 target_link_libraries(atm_sim_bench PRIVATE atm_sim atc_warnings benchmark::benchmark_main)
 
+# Decision-time benchmarks of the policy (Google Benchmark; not a ctest test).
+add_executable(atm_policy_bench bench/policy_bench.cpp)
+target_link_libraries(atm_policy_bench PRIVATE atm_policy atc_warnings benchmark::benchmark_main)
+
 # --- DDS layer (atm_dds), atc-echo and Cyclone DDS interoperability: integration tests on
 # loopback, each on its own domain id ATC_TEST_DOMAIN_BASE + offset (tests/dds/test_support.hpp).
 # Fixture `dds_shm`: stale Fast DDS shared-memory files are removed before and after; every
@@ -107,6 +111,7 @@ target_sources(atm_policy_tests PRIVATE
   trainer/checksums_test.cpp)
 target_sources(atm_policy_tests PRIVATE
   trainer/action_table_test.cpp
-  trainer/grid_encoder_test.cpp)
+  trainer/grid_encoder_test.cpp
+  trainer/q_network_test.cpp)
 target_link_libraries(atm_policy_tests PRIVATE atm_policy atc_warnings GTest::gtest_main)
 gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

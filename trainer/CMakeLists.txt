@@ -14,3 +14,7 @@ target_sources(atm_policy PRIVATE
   src/checksums.cpp
   src/model_file.cpp)
 target_link_libraries(atm_policy PUBLIC nlohmann_json::nlohmann_json)
+
+# The Q-network (inference).
+target_sources(atm_policy PRIVATE
+  src/q_network.cpp)

@@ -17,6 +17,7 @@ float clamp01(double v) { return static_cast<float>(std::clamp(v, 0.0, 1.0)); }
 struct Placed {
   std::size_t aircraft;
   std::uint32_t cell;
+  simulator::Enu enu;
   double centre_distance_m;
   bool pair_member;
 };
@@ -53,7 +54,7 @@ SparseState GridEncoder::encode(std::span<const Observation> traffic, std::size_
       continue;
     }
     const auto cell = static_cast<std::uint32_t>((level * kRows + row) * kColumns + column);
-    placed.push_back({i, cell, std::hypot(e[0], e[1]), i == a || i == b});
+    placed.push_back({i, cell, e, std::hypot(e[0], e[1]), i == a || i == b});
   }
   // One aircraft per cell: pair members first, then nearer the centre.
   std::sort(placed.begin(), placed.end(), [](const Placed& x, const Placed& y) {
@@ -69,7 +70,7 @@ SparseState GridEncoder::encode(std::span<const Observation> traffic, std::size_
     }
     const std::size_t i = placed[k].aircraft;
     const Observation& o = traffic[i];
-    const simulator::Enu e = frame.to_enu(o.position, 0.0);
+    const simulator::Enu& e = placed[k].enu;
     const double role = i == a ? kRoleA : i == b ? kRoleB : kRoleNeighbour;
     const std::size_t type_index = types_->index_of(o.type);  // size() when unknown: feature 1
     const float features[kFeatures] = {

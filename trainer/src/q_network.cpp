@@ -1,0 +1,140 @@
+// The Q-network: parameters, initialisation, the sparse forward pass, tensors for the model file.
+#include "atc/trainer/q_network.hpp"
+
+#include <cmath>
+
+namespace atc::trainer {
+namespace {
+
+DenseLayer make_layer(std::size_t in, std::size_t out) {
+  return {RowMatrix::Zero(static_cast<Eigen::Index>(in), static_cast<Eigen::Index>(out)),
+          Eigen::VectorXf::Zero(static_cast<Eigen::Index>(out))};
+}
+
+void glorot(DenseLayer& layer, simulator::Rng& rng) {
+  const double limit =
+      std::sqrt(6.0 / static_cast<double>(layer.weights.rows() + layer.weights.cols()));
+  for (Eigen::Index r = 0; r < layer.weights.rows(); ++r) {
+    for (Eigen::Index c = 0; c < layer.weights.cols(); ++c) {
+      layer.weights(r, c) = static_cast<float>(simulator::uniform(rng, -limit, limit));
+    }
+  }
+  layer.bias.setZero();
+}
+
+// h = relu(b + sum_k v_k W.row(i_k)): the first layer on a sparse input.
+void sparse_relu(const DenseLayer& layer, const SparseState& s, Eigen::VectorXf& h) {
+  h = layer.bias;
+  for (std::size_t k = 0; k < s.index.size(); ++k) {
+    h.noalias() +=
+        s.value[k] * layer.weights.row(static_cast<Eigen::Index>(s.index[k])).transpose();
+  }
+  h = h.cwiseMax(0.0f);
+}
+
+void dense(const DenseLayer& layer, const Eigen::VectorXf& x, Eigen::VectorXf& y) {
+  y.noalias() = layer.weights.transpose() * x;
+  y += layer.bias;
+}
+
+const char* const kNames[] = {"dense1", "dense2", "dense3", "value1", "value2", "value3"};
+
+}  // namespace
+
+QNetwork::QNetwork(const QNetworkShape& shape)
+    : shape_(shape),
+      dense1_(make_layer(shape.inputs, shape.hidden1)),
+      dense2_(make_layer(shape.hidden1, shape.hidden2)),
+      dense3_(make_layer(shape.hidden2, shape.outputs)) {
+  if (shape.dueling) {
+    value1_ = make_layer(shape.inputs, shape.hidden1);
+    value2_ = make_layer(shape.hidden1, shape.hidden2);
+    value3_ = make_layer(shape.hidden2, 1);
+  }
+}
+
+std::vector<DenseLayer*> QNetwork::layers() {
+  std::vector<DenseLayer*> out{&dense1_, &dense2_, &dense3_};
+  if (shape_.dueling) out.insert(out.end(), {&value1_, &value2_, &value3_});
+  return out;
+}
+
+std::vector<const DenseLayer*> QNetwork::layers() const {
+  std::vector<const DenseLayer*> out{&dense1_, &dense2_, &dense3_};
+  if (shape_.dueling) out.insert(out.end(), {&value1_, &value2_, &value3_});
+  return out;
+}
+
+void QNetwork::initialise(simulator::Rng& rng) {
+  for (DenseLayer* layer : layers()) glorot(*layer, rng);
+}
+
+void QNetwork::forward(const SparseState& state, Activations& act) const {
+  sparse_relu(dense1_, state, act.h1);
+  dense(dense2_, act.h1, act.h2);
+  act.h2 = act.h2.cwiseMax(0.0f);
+  dense(dense3_, act.h2, act.q);
+  if (!shape_.dueling) return;
+  sparse_relu(value1_, state, act.v1);
+  dense(value2_, act.v1, act.v2);
+  act.v2 = act.v2.cwiseMax(0.0f);
+  const float value = value3_.weights.col(0).dot(act.v2) + value3_.bias(0);
+  act.q.array() += value - act.q.mean();
+}
+
+std::vector<Tensor> QNetwork::to_tensors() const {
+  std::vector<Tensor> out;
+  const std::vector<const DenseLayer*> all = layers();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const DenseLayer& l = *all[i];
+    const auto rows = static_cast<std::size_t>(l.weights.rows());
+    const auto cols = static_cast<std::size_t>(l.weights.cols());
+    out.push_back({std::string(kNames[i]) + "/w",
+                   {rows, cols},
+                   std::vector<float>(l.weights.data(), l.weights.data() + rows * cols)});
+    out.push_back({std::string(kNames[i]) + "/b",
+                   {cols},
+                   std::vector<float>(l.bias.data(), l.bias.data() + cols)});
+  }
+  return out;
+}
+
+QNetwork QNetwork::from_tensors(const QNetworkShape& shape, const std::vector<Tensor>& tensors,
+                                const std::string& source) {
+  QNetwork net(shape);
+  const std::vector<DenseLayer*> all = net.layers();
+  if (tensors.size() != 2 * all.size()) {
+    throw ModelFileError(source, "the network needs " + std::to_string(2 * all.size()) +
+                                     " tensors, the file has " + std::to_string(tensors.size()));
+  }
+  const auto shape_text = [](const std::vector<std::size_t>& s) {
+    std::string t = "[";
+    for (std::size_t i = 0; i < s.size(); ++i) t += (i ? ", " : "") + std::to_string(s[i]);
+    return t + "]";
+  };
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    DenseLayer& l = *all[i];
+    const auto rows = static_cast<std::size_t>(l.weights.rows());
+    const auto cols = static_cast<std::size_t>(l.weights.cols());
+    const Tensor& w = tensors[2 * i];
+    const Tensor& b = tensors[2 * i + 1];
+    const std::string wn = std::string(kNames[i]) + "/w", bn = std::string(kNames[i]) + "/b";
+    if (w.name != wn || b.name != bn) {
+      throw ModelFileError(source, "tensors " + std::to_string(2 * i) + " and " +
+                                       std::to_string(2 * i + 1) + " are '" + w.name + "' and '" +
+                                       b.name + "', expected '" + wn + "' and '" + bn + "'");
+    }
+    if (w.shape != std::vector<std::size_t>{rows, cols} ||
+        b.shape != std::vector<std::size_t>{cols}) {
+      throw ModelFileError(
+          source, "tensor '" + wn + "' has shape " + shape_text(w.shape) + " and '" + bn + "' " +
+                      shape_text(b.shape) + ", the network needs [" + std::to_string(rows) + ", " +
+                      std::to_string(cols) + "] and [" + std::to_string(cols) + "]");
+    }
+    std::copy(w.values.begin(), w.values.end(), l.weights.data());
+    std::copy(b.values.begin(), b.values.end(), l.bias.data());
+  }
+  return net;
+}
+
+}  // namespace atc::trainer
