@@ -18,3 +18,7 @@ target_link_libraries(atm_policy PUBLIC nlohmann_json::nlohmann_json)
 # The Q-network (inference).
 target_sources(atm_policy PRIVATE
   src/q_network.cpp)
+
+# The policy: model file, encoder, action table and network together.
+target_sources(atm_policy PRIVATE
+  src/policy.cpp)

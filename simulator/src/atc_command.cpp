@@ -65,6 +65,16 @@ std::string_view to_string(CommandKind kind) {
   return "none";
 }
 
+std::optional<CommandKind> command_kind_from_string(std::string_view name) {
+  for (const CommandKind k :
+       {CommandKind::kNone, CommandKind::kClimb, CommandKind::kDescend, CommandKind::kSpeedUp,
+        CommandKind::kSlowDown, CommandKind::kDirectTo, CommandKind::kOffsetLeft,
+        CommandKind::kOffsetRight, CommandKind::kResume}) {
+    if (to_string(k) == name) return k;
+  }
+  return std::nullopt;
+}
+
 double current_cas_target_mps(const FlightIntent& intent, const AircraftPerformance& perf,
                               double alt_m) {
   if (intent.cleared_cas_mps > 0.0) return intent.cleared_cas_mps;

@@ -29,6 +29,8 @@ struct AtcCommand {
 };
 
 std::string_view to_string(CommandKind kind);
+/// Inverse of to_string ("climb", "speed_up", ...); nullopt for an unknown name.
+std::optional<CommandKind> command_kind_from_string(std::string_view name);
 
 /// The airspace band commands may lead into (PAPER_NOTES: 6000..12000 m).
 struct LevelBand {
