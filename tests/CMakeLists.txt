@@ -113,6 +113,7 @@ target_sources(atm_policy_tests PRIVATE
   trainer/action_table_test.cpp
   trainer/grid_encoder_test.cpp
   trainer/q_network_test.cpp
-  trainer/policy_test.cpp)
+  trainer/policy_test.cpp
+  trainer/gradient_check_test.cpp)
 target_link_libraries(atm_policy_tests PRIVATE atm_policy atc_warnings GTest::gtest_main)
 gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

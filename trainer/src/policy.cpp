@@ -17,7 +17,7 @@ nlohmann::json to_json(const ActionTable& table) {
 ActionTable action_table_from_json(const nlohmann::json& j, const std::string& source) {
   if (!j.is_object() || !j.contains("name") || !j["name"].is_string() || !j.contains("commands") ||
       !j["commands"].is_array()) {
-    throw ModelFileError(source, "action_table needs a string \"name\" and an array \"commands\"");
+    throw ModelFileError(source, R"(action_table needs a string "name" and an array "commands")");
   }
   std::vector<simulator::AtcCommand> commands;
   for (std::size_t i = 0; i < j["commands"].size(); ++i) {
@@ -25,7 +25,7 @@ ActionTable action_table_from_json(const nlohmann::json& j, const std::string& s
     const std::string where = "action_table.commands[" + std::to_string(i) + "]";
     if (!c.is_object() || !c.contains("kind") || !c["kind"].is_string() || !c.contains("change") ||
         !c["change"].is_number()) {
-      throw ModelFileError(source, where + " needs a string \"kind\" and a number \"change\"");
+      throw ModelFileError(source, where + R"( needs a string "kind" and a number "change")");
     }
     const auto kind = simulator::command_kind_from_string(c["kind"].get<std::string>());
     if (!kind)

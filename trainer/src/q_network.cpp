@@ -82,6 +82,79 @@ void QNetwork::forward(const SparseState& state, Activations& act) const {
   act.q.array() += value - act.q.mean();
 }
 
+QNetwork::Gradients QNetwork::zero_gradients() const {
+  Gradients g;
+  const std::vector<const DenseLayer*> all = layers();
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    Gradients::Layer l;
+    const bool first = i % 3 == 0;
+    if (!first) l.weights = RowMatrix::Zero(all[i]->weights.rows(), all[i]->weights.cols());
+    l.bias = Eigen::VectorXf::Zero(all[i]->bias.size());
+    g.layers.push_back(std::move(l));
+  }
+  return g;
+}
+
+float QNetwork::Gradients::weight(std::size_t layer, std::size_t row, std::size_t column) const {
+  const Layer& l = layers[layer];
+  if (l.weights.size() > 0) {
+    return l.weights(static_cast<Eigen::Index>(row), static_cast<Eigen::Index>(column));
+  }
+  for (std::size_t k = 0; k < l.rows.size(); ++k) {
+    if (l.rows[k] == row) return l.row_values[k](static_cast<Eigen::Index>(column));
+  }
+  return 0.0f;
+}
+
+namespace {
+
+// Adds v * g to the sparse first-layer gradient row `row`.
+void add_row(QNetwork::Gradients::Layer& l, std::uint32_t row, float v, const Eigen::VectorXf& g) {
+  for (std::size_t k = 0; k < l.rows.size(); ++k) {
+    if (l.rows[k] == row) {
+      l.row_values[k] += v * g;
+      return;
+    }
+  }
+  l.rows.push_back(row);
+  l.row_values.emplace_back(v * g);
+}
+
+// Back-propagates the gradient g_out at a tower's output through layers first..first+2.
+void backward_tower(const std::vector<const DenseLayer*>& net, std::size_t first,
+                    const SparseState& s, const Eigen::VectorXf& h1, const Eigen::VectorXf& h2,
+                    const Eigen::VectorXf& g_out, QNetwork::Gradients& grads) {
+  QNetwork::Gradients::Layer& l3 = grads.layers[first + 2];
+  l3.weights.noalias() += h2 * g_out.transpose();
+  l3.bias += g_out;
+  const Eigen::VectorXf g2 =
+      (net[first + 2]->weights * g_out).cwiseProduct((h2.array() > 0.0f).cast<float>().matrix());
+  QNetwork::Gradients::Layer& l2 = grads.layers[first + 1];
+  l2.weights.noalias() += h1 * g2.transpose();
+  l2.bias += g2;
+  const Eigen::VectorXf g1 =
+      (net[first + 1]->weights * g2).cwiseProduct((h1.array() > 0.0f).cast<float>().matrix());
+  QNetwork::Gradients::Layer& l1 = grads.layers[first];
+  for (std::size_t k = 0; k < s.index.size(); ++k) add_row(l1, s.index[k], s.value[k], g1);
+  l1.bias += g1;
+}
+
+}  // namespace
+
+void QNetwork::backward(const SparseState& state, const Activations& act,
+                        const Eigen::VectorXf& dloss_dq, Gradients& grads) const {
+  const std::vector<const DenseLayer*> net = layers();
+  if (!shape_.dueling) {
+    backward_tower(net, 0, state, act.h1, act.h2, dloss_dq, grads);
+    return;
+  }
+  // q = V + A - mean(A): dL/dA = dL/dq - mean(dL/dq), dL/dV = sum(dL/dq).
+  const Eigen::VectorXf d_advantage = dloss_dq.array() - dloss_dq.mean();
+  const Eigen::VectorXf d_value = Eigen::VectorXf::Constant(1, dloss_dq.sum());
+  backward_tower(net, 0, state, act.h1, act.h2, d_advantage, grads);
+  backward_tower(net, 3, state, act.v1, act.v2, d_value, grads);
+}
+
 std::vector<Tensor> QNetwork::to_tensors() const {
   std::vector<Tensor> out;
   const std::vector<const DenseLayer*> all = layers();

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,27 @@ class QNetwork {
   };
   /// Q-values of the sparse state into act.q (size outputs); indices must be < inputs.
   void forward(const SparseState& state, Activations& act) const;
+
+  /// Gradient of a loss with respect to the parameters, laid out like layers(). The first layer
+  /// of each tower is sparse: only the input rows a state touched are held (`rows`, one row of
+  /// `row_values` each), so that a step costs what the state's non-zeros cost, not 4 M floats.
+  struct Gradients {
+    struct Layer {
+      RowMatrix weights;  ///< dense layers (empty for a first layer)
+      Eigen::VectorXf bias;
+      std::vector<std::uint32_t> rows;  ///< first layers: the input rows touched
+      std::vector<Eigen::VectorXf> row_values;
+    };
+    std::vector<Layer> layers;
+    /// The gradient of weight (row, column) of layer `layer` (0 for untouched first-layer rows).
+    float weight(std::size_t layer, std::size_t row, std::size_t column) const;
+  };
+  /// Empty gradients shaped for this network.
+  Gradients zero_gradients() const;
+  /// Adds to `grads` the gradient of a loss whose derivative with respect to the Q-values of
+  /// the forward pass in `act` (on `state`) is `dloss_dq`. `act` must come from forward(state).
+  void backward(const SparseState& state, const Activations& act, const Eigen::VectorXf& dloss_dq,
+                Gradients& grads) const;
 
   const QNetworkShape& shape() const { return shape_; }
   /// The layers in file order: dense1..3, then (dueling) value1..3.
