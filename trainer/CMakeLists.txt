@@ -22,3 +22,10 @@ target_sources(atm_policy PRIVATE
 # The policy: model file, encoder, action table and network together.
 target_sources(atm_policy PRIVATE
   src/policy.cpp)
+
+# Training code (not needed by the service): the reward so far.
+add_library(atm_training STATIC)
+target_compile_features(atm_training PUBLIC cxx_std_20)
+target_link_libraries(atm_training PUBLIC atm_policy PRIVATE atc_warnings)
+target_sources(atm_training PRIVATE
+  src/reward.cpp)
