@@ -23,9 +23,10 @@ target_sources(atm_policy PRIVATE
 target_sources(atm_policy PRIVATE
   src/policy.cpp)
 
-# Training code (not needed by the service): the reward so far.
+# Training code (not needed by the service): the reward, the learner's numerics.
 add_library(atm_training STATIC)
 target_compile_features(atm_training PUBLIC cxx_std_20)
 target_link_libraries(atm_training PUBLIC atm_policy PRIVATE atc_warnings)
 target_sources(atm_training PRIVATE
-  src/reward.cpp)
+  src/reward.cpp
+  src/optimisation.cpp)

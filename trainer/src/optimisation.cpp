@@ -1,0 +1,77 @@
+// Huber loss, per-tensor clipping and Adam.
+#include "atc/trainer/optimisation.hpp"
+
+#include <cmath>
+
+namespace atc::trainer {
+
+double huber(double x, double delta) {
+  const double a = std::abs(x);
+  return a <= delta ? 0.5 * x * x : delta * (a - 0.5 * delta);
+}
+
+double huber_derivative(double x, double delta) {
+  return std::abs(x) <= delta ? x : (x > 0 ? delta : -delta);
+}
+
+void clip_each_tensor(QNetwork::Gradients& g, double max_norm) {
+  const auto clip = [&](double norm_squared, auto&& scale) {
+    const double norm = std::sqrt(norm_squared);
+    if (norm > max_norm) scale(static_cast<float>(max_norm / norm));
+  };
+  for (QNetwork::Gradients::Layer& l : g.layers) {
+    double w = 0.0;
+    if (l.weights.size() > 0) {
+      w = static_cast<double>(l.weights.squaredNorm());
+    } else {
+      for (const Eigen::VectorXf& r : l.row_values) w += static_cast<double>(r.squaredNorm());
+    }
+    clip(w, [&](float f) {
+      l.weights *= f;
+      for (Eigen::VectorXf& r : l.row_values) r *= f;
+    });
+    clip(static_cast<double>(l.bias.squaredNorm()), [&](float f) { l.bias *= f; });
+  }
+}
+
+Adam::Adam(const QNetwork& net, Settings settings) : s_(settings) {
+  for (const DenseLayer* l : net.layers()) {
+    m_w_.push_back(RowMatrix::Zero(l->weights.rows(), l->weights.cols()));
+    v_w_.push_back(RowMatrix::Zero(l->weights.rows(), l->weights.cols()));
+    m_b_.push_back(Eigen::VectorXf::Zero(l->bias.size()));
+    v_b_.push_back(Eigen::VectorXf::Zero(l->bias.size()));
+  }
+}
+
+void Adam::step(QNetwork& net, const QNetwork::Gradients& g) {
+  ++t_;
+  const auto b1 = static_cast<float>(s_.beta1), b2 = static_cast<float>(s_.beta2);
+  const double t = static_cast<double>(t_);
+  const auto lr_t = static_cast<float>(s_.learning_rate * std::sqrt(1.0 - std::pow(s_.beta2, t)) /
+                                       (1.0 - std::pow(s_.beta1, t)));
+  const auto eps = static_cast<float>(s_.epsilon);
+  const std::vector<DenseLayer*> layers = net.layers();
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    const QNetwork::Gradients::Layer& gl = g.layers[i];
+    RowMatrix& m = m_w_[i];
+    RowMatrix& v = v_w_[i];
+    if (gl.weights.size() > 0) {
+      m = b1 * m + (1.0f - b1) * gl.weights;
+      v = b2 * v + (1.0f - b2) * gl.weights.cwiseAbs2();
+    } else {  // sparse first layer: every moment decays, the touched rows get their gradient
+      m *= b1;
+      v *= b2;
+      for (std::size_t k = 0; k < gl.rows.size(); ++k) {
+        const auto r = static_cast<Eigen::Index>(gl.rows[k]);
+        m.row(r) += (1.0f - b1) * gl.row_values[k].transpose();
+        v.row(r) += (1.0f - b2) * gl.row_values[k].cwiseAbs2().transpose();
+      }
+    }
+    layers[i]->weights.array() -= lr_t * m.array() / (v.array().sqrt() + eps);
+    m_b_[i] = b1 * m_b_[i] + (1.0f - b1) * gl.bias;
+    v_b_[i] = b2 * v_b_[i] + (1.0f - b2) * gl.bias.cwiseAbs2();
+    layers[i]->bias.array() -= lr_t * m_b_[i].array() / (v_b_[i].array().sqrt() + eps);
+  }
+}
+
+}  // namespace atc::trainer
