@@ -29,4 +29,5 @@ target_compile_features(atm_training PUBLIC cxx_std_20)
 target_link_libraries(atm_training PUBLIC atm_policy PRIVATE atc_warnings)
 target_sources(atm_training PRIVATE
   src/reward.cpp
-  src/optimisation.cpp)
+  src/optimisation.cpp
+  src/replay_buffer.cpp)

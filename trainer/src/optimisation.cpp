@@ -36,17 +36,17 @@ void clip_each_tensor(QNetwork::Gradients& g, double max_norm) {
 
 Adam::Adam(const QNetwork& net, Settings settings) : s_(settings) {
   for (const DenseLayer* l : net.layers()) {
-    m_w_.push_back(RowMatrix::Zero(l->weights.rows(), l->weights.cols()));
-    v_w_.push_back(RowMatrix::Zero(l->weights.rows(), l->weights.cols()));
-    m_b_.push_back(Eigen::VectorXf::Zero(l->bias.size()));
-    v_b_.push_back(Eigen::VectorXf::Zero(l->bias.size()));
+    m_w_.emplace_back(RowMatrix::Zero(l->weights.rows(), l->weights.cols()));
+    v_w_.emplace_back(RowMatrix::Zero(l->weights.rows(), l->weights.cols()));
+    m_b_.emplace_back(Eigen::VectorXf::Zero(l->bias.size()));
+    v_b_.emplace_back(Eigen::VectorXf::Zero(l->bias.size()));
   }
 }
 
 void Adam::step(QNetwork& net, const QNetwork::Gradients& g) {
   ++t_;
   const auto b1 = static_cast<float>(s_.beta1), b2 = static_cast<float>(s_.beta2);
-  const double t = static_cast<double>(t_);
+  const auto t = static_cast<double>(t_);
   const auto lr_t = static_cast<float>(s_.learning_rate * std::sqrt(1.0 - std::pow(s_.beta2, t)) /
                                        (1.0 - std::pow(s_.beta1, t)));
   const auto eps = static_cast<float>(s_.epsilon);

@@ -1,0 +1,44 @@
+// Experience replay holding sparse states, sampled uniformly with replacement (SB2's ReplayBuffer).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "atc/simulator/random.hpp"
+#include "atc/trainer/grid_encoder.hpp"
+
+namespace atc::trainer {
+
+/// One transition of the decision process.
+struct Transition {
+  SparseState state;
+  std::size_t action = 0;
+  double reward = 0.0;
+  SparseState next_state;
+  std::vector<bool> next_mask;  ///< feasible actions in next_state (for the masked max)
+  bool done = false;
+};
+
+/// A ring of at most `capacity` transitions (the oldest overwritten), states kept sparse: a
+/// 64,000-cell state of 30 aircraft costs ~2 KB instead of 256 KB.
+class ReplayBuffer {
+ public:
+  explicit ReplayBuffer(std::size_t capacity);
+
+  void push(Transition t);
+  std::size_t size() const { return items_.size(); }
+  std::size_t capacity() const { return capacity_; }
+  const Transition& operator[](std::size_t i) const { return items_[i]; }
+
+  /// `batch` indices drawn uniformly with replacement from [0, size()) with the replay stream.
+  std::vector<std::size_t> sample(std::size_t batch, simulator::Rng& rng) const;
+  /// Bytes held by the stored states (for the memory report).
+  std::size_t state_bytes() const;
+
+ private:
+  std::size_t capacity_;
+  std::size_t next_ = 0;
+  std::vector<Transition> items_;
+};
+
+}  // namespace atc::trainer
