@@ -7,6 +7,7 @@ set(ATC_PERFORMANCE_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/performance_data.c
 add_custom_command(
   OUTPUT ${ATC_PERFORMANCE_CPP}
   COMMAND ${CMAKE_COMMAND} -DINPUT=${ATC_PERFORMANCE_CSV} -DOUTPUT=${ATC_PERFORMANCE_CPP}
+          -DNAMESPACE=atc::simulator::detail -DSYMBOL=kEmbeddedPerformanceCsv
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${ATC_PERFORMANCE_CSV} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding the aircraft performance table")
@@ -49,7 +50,9 @@ target_sources(atm_sim PRIVATE
   src/trajectory_predictor.cpp
   src/separation_check.cpp
   src/scenario_traffic.cpp
-  src/scenario_generator.cpp)
+  src/uncertainty.cpp
+  src/scenario_generator.cpp
+  src/encounter.cpp)
 
 # Route network: airways and fixes, the synthetic generator, the real navigation data reader.
 target_sources(atm_sim PRIVATE

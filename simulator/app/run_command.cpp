@@ -11,6 +11,7 @@
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
+#include "atc/simulator/uncertainty.hpp"
 #include "atc/simulator/units.hpp"
 #include "scenario_source.hpp"
 #include "sim_commands.hpp"
@@ -70,8 +71,7 @@ int run_run(const RunOptions& options) {
       TrafficAircraft flown = traffic_of(a, table);
       PerformanceScaling scaling;
       if (options.perturb) {
-        scaling = {uniform(perturb_rng, 0.9, 1.1), uniform(perturb_rng, 0.8, 1.2),
-                   uniform(perturb_rng, 0.8, 1.2), uniform(perturb_rng, 0.98, 1.02)};
+        scaling = draw_performance_perturbation(perturb_rng);
         flown.state.mass_kg *= scaling.mass;
       }
       Flight f{a.callsign,
@@ -138,15 +138,12 @@ int run_run(const RunOptions& options) {
                       f.alt_quantum_m, std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
                       s.heading_deg,   vs};
         if (options.noise) {
-          // ADS-B-like error: position sigma 40 m, altitude in 25 ft steps, gs 1 m/s, track 0.5
-          // deg.
-          const double east_m = normal(noise_rng, 0.0, 40.0),
-                       north_m = normal(noise_rng, 0.0, 40.0);
-          r.position = destination(r.position, rad_to_deg(std::atan2(east_m, north_m)),
-                                   std::hypot(east_m, north_m));
-          r.alt_m = std::round(r.alt_m / ft_to_m(25.0)) * ft_to_m(25.0);
-          r.gs_mps += normal(noise_rng, 0.0, 1.0);
-          r.track_deg = wrap_360(r.track_deg + normal(noise_rng, 0.0, 0.5));
+          const SurveilledState seen =
+              add_surveillance_error({r.position, r.alt_m, r.gs_mps, r.track_deg}, noise_rng);
+          r.position = seen.position;
+          r.alt_m = seen.alt_m;
+          r.gs_mps = seen.gs_mps;
+          r.track_deg = seen.track_deg;
         }
         if (dds.publish(r)) ++tracks_published;
         f.last_track = r;

@@ -1,0 +1,30 @@
+// Surveillance and performance error as the ICD defines --noise and --perturb.
+#include "atc/simulator/uncertainty.hpp"
+
+#include <cmath>
+
+#include "atc/simulator/units.hpp"
+
+namespace atc::simulator {
+
+PerformanceScaling draw_performance_perturbation(Rng& rng) {
+  PerformanceScaling s;
+  s.mass = uniform(rng, 0.9, 1.1);
+  s.climb_rate = uniform(rng, 0.8, 1.2);
+  s.descent_rate = uniform(rng, 0.8, 1.2);
+  s.speed = uniform(rng, 0.98, 1.02);
+  return s;
+}
+
+SurveilledState add_surveillance_error(const SurveilledState& truth, Rng& rng) {
+  SurveilledState r = truth;
+  const double east_m = normal(rng, 0.0, 40.0), north_m = normal(rng, 0.0, 40.0);
+  r.position = destination(truth.position, rad_to_deg(std::atan2(east_m, north_m)),
+                           std::hypot(east_m, north_m));
+  r.alt_m = std::round(truth.alt_m / ft_to_m(25.0)) * ft_to_m(25.0);
+  r.gs_mps = truth.gs_mps + normal(rng, 0.0, 1.0);
+  r.track_deg = wrap_360(truth.track_deg + normal(rng, 0.0, 0.5));
+  return r;
+}
+
+}  // namespace atc::simulator

@@ -1,0 +1,95 @@
+// The training configuration: the reference profile, overlays, errors naming line and key, hash.
+#include "atc/trainer/training_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include "atc/simulator/units.hpp"
+
+namespace atc::trainer {
+namespace {
+
+std::string error_of(std::string_view text) {
+  try {
+    parse_training_config(text, "t.toml", reference_config());
+  } catch (const TrainingConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrainingConfig, TheReferenceProfileIsTheStableBaselines2ReadingOfTable3) {
+  const TrainingConfig c = reference_config();
+  EXPECT_EQ(c.learner.steps, 30000);
+  EXPECT_DOUBLE_EQ(c.learner.learning_rate, 5e-4);
+  EXPECT_DOUBLE_EQ(c.learner.adam.learning_rate, 5e-4);
+  EXPECT_EQ(c.learner.buffer_size, 50000);
+  EXPECT_EQ(c.learner.batch_size, 16);
+  EXPECT_DOUBLE_EQ(c.learner.gamma, 0.99);
+  EXPECT_EQ(c.learner.learning_starts, 1000);
+  EXPECT_EQ(c.learner.target_update_interval, 500);
+  EXPECT_DOUBLE_EQ(c.learner.exploration_fraction, 0.1);
+  EXPECT_DOUBLE_EQ(c.learner.exploration_final_eps, 0.02);
+  EXPECT_DOUBLE_EQ(c.learner.grad_norm_clipping, 10.0);
+  EXPECT_TRUE(c.learner.double_q);
+  EXPECT_FALSE(c.learner.prioritized_replay.enabled);
+  EXPECT_EQ(c.learner.n_step, 1);
+  EXPECT_FALSE(c.dueling);
+  EXPECT_EQ(c.hidden1, 64);
+  EXPECT_EQ(c.environment.max_periods, 5);
+  EXPECT_DOUBLE_EQ(c.environment.period_s, 60.0);
+  EXPECT_DOUBLE_EQ(c.environment.reward.p_fail, -100.0);
+  EXPECT_NEAR(c.environment.reward.v_max_mps, simulator::kt_to_mps(30.0), 1e-12);
+  EXPECT_EQ(network_shape_of(c).outputs, 40u);
+}
+
+TEST(TrainingConfig, AFileChangesOnlyTheKeysItSets) {
+  const TrainingConfig c = parse_training_config(
+      "[learner]\nlearning_rate = 1e-3\n[reward]\np_fail = -50\n", "t.toml", reference_config());
+  EXPECT_DOUBLE_EQ(c.learner.learning_rate, 1e-3);
+  EXPECT_DOUBLE_EQ(c.learner.adam.learning_rate, 1e-3);
+  EXPECT_DOUBLE_EQ(c.environment.reward.p_fail, -50.0);  // an integer is a number
+  EXPECT_EQ(c.learner.batch_size, 16);
+  EXPECT_NE(config_hash(c), config_hash(reference_config()));
+  EXPECT_EQ(config_hash(reference_config()), config_hash(reference_config()));
+  EXPECT_EQ(config_hash(reference_config()).size(), 64u);
+}
+
+TEST(TrainingConfig, ErrorsNameTheLineAndTheKey) {
+  EXPECT_EQ(error_of("[learner]\nlearning_rat = 1e-3\n"),
+            "t.toml:2: learner.learning_rat: unknown key");
+  EXPECT_EQ(error_of("[learnr]\nsteps = 1\n"), "t.toml:1: learnr: unknown table or key");
+  EXPECT_EQ(error_of("\n[learner]\nsteps = \"many\"\n"),
+            "t.toml:3: learner.steps: expected an integer");
+  EXPECT_EQ(error_of("[learner]\ngamma = 1.5\n"),
+            "t.toml:2: learner.gamma: must be in [0, 1.000000]");
+  EXPECT_EQ(error_of("[learner]\ndouble_q = 1\n"),
+            "t.toml:2: learner.double_q: expected true or false");
+  EXPECT_EQ(error_of("[network]\nhidden = [64]\n"),
+            "network.hidden: the paper's network has two hidden layers, got 1");
+  EXPECT_EQ(error_of("[learner]\ncheckpoints = [5, 3]\n"),
+            "t.toml: learner.checkpoints must be increasing");
+  EXPECT_EQ(error_of("[environment]\naction_table = \"mine\"\n"),
+            "t.toml: environment.action_table: unknown table \"mine\" (known: paper)");
+  EXPECT_NE(error_of("[learner\nsteps = 1\n").find("t.toml:1: "), std::string::npos);
+  EXPECT_EQ(error_of("[learner.prioritized_replay]\nalpha = -1\n"),
+            "t.toml:2: learner.prioritized_replay.alpha: must be in [0, 1.000000]");
+}
+
+TEST(TrainingConfig, AMissingFileIsNamed) {
+  try {
+    read_training_config("/nonexistent/x.toml");
+    FAIL();
+  } catch (const TrainingConfigError& e) {
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/x.toml: cannot open the configuration file");
+  }
+}
+
+TEST(TrainingConfig, TheJsonFormRoundTripsThroughTheHash) {
+  const nlohmann::json j = to_json(reference_config());
+  EXPECT_EQ(j.at("learner").at("steps"), 30000);
+  EXPECT_EQ(j.at("network").at("hidden"), nlohmann::json::array({64, 64}));
+  EXPECT_EQ(j.at("environment").at("action_table"), "paper");
+}
+
+}  // namespace
+}  // namespace atc::trainer

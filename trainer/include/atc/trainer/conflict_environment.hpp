@@ -1,0 +1,148 @@
+// The decision process of PAPER_NOTES on top of atm_sim: one scenario's designated pair, 60 s
+// periods, one command (or none) to one aircraft of the pair per period, the neighbours flying
+// their plans, success and failure by the simulator's one separation check.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+#include "atc/simulator/conflict_detection.hpp"
+#include "atc/simulator/flight_integrator.hpp"
+#include "atc/simulator/random.hpp"
+#include "atc/simulator/scenario.hpp"
+#include "atc/simulator/separation_check.hpp"
+#include "atc/simulator/trajectory_predictor.hpp"
+#include "atc/trainer/action_table.hpp"
+#include "atc/trainer/environment_settings.hpp"
+#include "atc/trainer/grid_encoder.hpp"
+
+namespace atc::trainer {
+
+/// A scenario the environment cannot fly: no pair, an unknown call sign, a pair not in conflict.
+class EnvironmentError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// How an episode is flown. Without uncertainty (training) the flight is the model's: the
+/// neighbours are predicted once per episode and that prediction is their flight. With --noise
+/// and/or --perturb (the ICD's figures) every aircraft is flown with its own perturbed
+/// performance while the success check predicts with the nominal model, from surveilled states.
+struct Uncertainty {
+  bool noise = false;
+  bool perturb = false;
+  std::uint64_t seed = 0;  ///< streams "surveillance-noise" and "performance-perturbation"
+  bool any() const { return noise || perturb; }
+};
+
+/// One command given in an episode.
+struct GivenCommand {
+  int period = 0;  ///< 0-based: given at period * period_s
+  std::size_t index = 0;
+  PolicyAction action;
+};
+
+/// What one period gave.
+struct StepResult {
+  double reward = 0.0;  ///< the period's points / scale
+  PeriodOutcome outcome = PeriodOutcome::kContinue;
+  bool done = false;
+};
+
+/// The decision process. Not thread-safe (one CVODE predictor and integrators per instance): one
+/// environment per thread.
+class ConflictEnvironment {
+ public:
+  ConflictEnvironment(ActionTable actions, EnvironmentSettings settings);
+  ~ConflictEnvironment();
+  ConflictEnvironment(const ConflictEnvironment&) = delete;
+  ConflictEnvironment& operator=(const ConflictEnvironment&) = delete;
+
+  /// Starts an episode at the scenario's start. The pair is the scenario's conflict, or, when the
+  /// scenario names none, the pair of the first predicted loss of separation (ICD).
+  /// @throws EnvironmentError naming the scenario when there is no pair to resolve.
+  void reset(const simulator::Scenario& scenario, const Uncertainty& uncertainty = {});
+  /// Gives action `index` (a masked action is refused: std::invalid_argument) and flies one period.
+  StepResult step(std::size_t index);
+
+  /// The encoded state now and which actions are feasible now.
+  const SparseState& state() const { return state_; }
+  const std::vector<bool>& mask() const { return mask_; }
+  bool done() const { return outcome_ != PeriodOutcome::kContinue; }
+  PeriodOutcome outcome() const { return outcome_; }
+  int period() const { return period_; }
+  double time_s() const { return period_ * settings_.period_s; }
+  /// End of the success window: the first predicted loss + window_after_los_s.
+  double window_end_s() const { return window_end_s_; }
+  double first_loss_s() const { return first_loss_s_; }
+  double episode_reward() const { return episode_reward_; }
+  const std::vector<GivenCommand>& commands() const { return commands_; }
+  const ActionTable& actions() const { return actions_; }
+  const EnvironmentSettings& settings() const { return settings_; }
+  const simulator::Scenario& scenario() const { return *scenario_; }
+  /// Indices of the pair in the scenario's aircraft.
+  std::size_t pair_index(PairMember m) const { return m == PairMember::kA ? a_ : b_; }
+
+  /// The pair aircraft as flown now (state and intent with the commands in force).
+  simulator::TrafficAircraft pair_aircraft(PairMember m) const;
+  /// Whether giving action `index` now would be judged a success at once, i.e. the pair under it
+  /// (and the commands already in force) keeps separation to the window end by the separation
+  /// check, from the state now. Changes nothing.
+  simulator::SeparationVerdict verdict_if(std::size_t index);
+
+  /// After success: the pair's closest approach over [success time, window end] by the check
+  /// that accepted it; empty otherwise.
+  const std::optional<simulator::PairSeparation>& resolved_separation() const { return resolved_; }
+  /// The pair as flown so far from the start (5 s samples), and the neighbours as flown. After
+  /// fly_to_window_end() the pair's trajectories reach the window end.
+  const simulator::Trajectory& flown(PairMember m) const;
+  std::vector<const simulator::Trajectory*> flown_neighbours() const;
+  /// Flies the pair on, commands in force, to the window end (for the figures of atc-eval).
+  void fly_to_window_end();
+
+  /// The pair's dynamic state, to return to it (search). Restoring re-initialises the
+  /// integrators at the saved state: equal to the flight from there within CVODE's tolerances.
+  struct Snapshot;
+  std::shared_ptr<const Snapshot> snapshot() const;
+  void restore(const Snapshot& s);
+
+ private:
+  struct Flight;
+  void start_pair_and_neighbours(const Uncertainty& u);
+  void fly_period(double t_to_s);
+  void observe();
+  std::vector<const simulator::Trajectory*> predicted_neighbours() const;
+  simulator::TrafficAircraft observed(const Flight& f);  // draws noise in --noise mode
+
+  ActionTable actions_;
+  EnvironmentSettings settings_;
+  GridEncoder encoder_;
+  simulator::TrajectoryPredictor predictor_;
+  simulator::Rng noise_rng_;
+
+  const simulator::Scenario* scenario_ = nullptr;
+  std::size_t a_ = 0, b_ = 1;
+  double first_loss_s_ = 0.0, window_end_s_ = 0.0;
+  bool uncertain_ = false, noise_ = false;
+
+  std::vector<Flight> pair_;    // A, B: flown period by period
+  std::vector<Flight> flying_;  // neighbours flown period by period (uncertain mode only)
+  std::vector<std::size_t> neighbour_index_;                 // scenario index of each neighbour
+  std::vector<simulator::Trajectory> neighbours_flown_;      // from t = 0
+  std::vector<simulator::Trajectory> neighbours_predicted_;  // on the grid from some t0
+
+  int period_ = 0;
+  PeriodOutcome outcome_ = PeriodOutcome::kContinue;
+  double episode_reward_ = 0.0;
+  std::vector<GivenCommand> commands_;
+  std::optional<simulator::AtcCommand> previous_command_;
+  std::optional<simulator::PairSeparation> resolved_;
+  SparseState state_;
+  std::vector<bool> mask_;
+  std::vector<simulator::TrafficAircraft> observed_pair_;  // A, B as surveillance sees them
+};
+
+}  // namespace atc::trainer

@@ -1,0 +1,84 @@
+// The training configuration: the reference profile (trainer/profiles/reference.toml, compiled in)
+// overlaid by an optional TOML file, checked key by key, and its hash.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "atc/trainer/action_table.hpp"
+#include "atc/trainer/environment_settings.hpp"
+#include "atc/trainer/optimisation.hpp"
+#include "atc/trainer/q_network.hpp"
+
+namespace atc::trainer {
+
+/// A configuration file that cannot be used: names the file, the line and the key.
+class TrainingConfigError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Stable-Baselines 2's prioritised replay (Schaul et al.): priorities |TD error| + epsilon
+/// raised to alpha, importance weights with an exponent rising linearly from beta0 to 1.
+struct PrioritizedReplaySettings {
+  bool enabled = false;
+  double alpha = 0.6;
+  double beta0 = 0.4;
+  double epsilon = 1e-6;
+};
+
+/// The learner (PAPER_NOTES, Learner; names as in Stable-Baselines 2's DQN).
+struct LearnerSettings {
+  long steps = 30000;
+  double learning_rate = 5e-4;
+  long buffer_size = 50000;
+  long batch_size = 16;
+  double gamma = 0.99;
+  long learning_starts = 1000;
+  long train_freq = 1;
+  long target_update_interval = 500;
+  double exploration_fraction = 0.1;
+  double exploration_initial_eps = 1.0;
+  double exploration_final_eps = 0.02;
+  double grad_norm_clipping = 10.0;
+  double huber_delta = 1.0;
+  Adam::Settings adam;  ///< learning_rate is copied from above
+  bool double_q = true;
+  long n_step = 1;
+  std::vector<long> checkpoints;
+  PrioritizedReplaySettings prioritized_replay;
+};
+
+/// Everything a training run depends on besides its seed and its scenarios.
+struct TrainingConfig {
+  LearnerSettings learner;
+  long hidden1 = 64, hidden2 = 64;
+  bool dueling = false;
+  EnvironmentSettings environment;
+  std::string action_table = "paper";
+};
+
+/// The reference profile: the compiled-in trainer/profiles/reference.toml.
+TrainingConfig reference_config();
+/// The reference profile overlaid by the TOML file at `path` (only the keys it sets change).
+/// @throws TrainingConfigError naming the file, line and key: unreadable or malformed file,
+/// unknown key, wrong type, or a value out of range.
+TrainingConfig read_training_config(const std::string& path);
+/// The same from text; `source` names it in errors.
+TrainingConfig parse_training_config(std::string_view toml_text, const std::string& source,
+                                     const TrainingConfig& base);
+
+/// The resolved configuration as JSON (the keys of the TOML file, tables as objects).
+nlohmann::json to_json(const TrainingConfig& config);
+/// SHA-256 (hex) of to_json(config).dump(): equal configurations, equal hashes.
+std::string config_hash(const TrainingConfig& config);
+
+/// The action table the configuration names ("paper").
+ActionTable action_table_of(const TrainingConfig& config);
+/// The network shape the configuration gives for that table and the grid encoder.
+QNetworkShape network_shape_of(const TrainingConfig& config);
+
+}  // namespace atc::trainer
