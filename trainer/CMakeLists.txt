@@ -49,4 +49,5 @@ target_link_libraries(atm_training PRIVATE tomlplusplus::tomlplusplus)
 
 # The decision process on the simulator.
 target_sources(atm_training PRIVATE
-  src/conflict_environment.cpp)
+  src/conflict_environment.cpp
+  src/scenario_pool.cpp)

@@ -45,6 +45,7 @@ struct ConflictEnvironment::Snapshot {
   std::optional<simulator::AtcCommand> previous_command;
   std::optional<simulator::PairSeparation> resolved;
   std::vector<TrafficAircraft> observed_pair;
+  std::vector<Observation> observations;
   SparseState state;
   std::vector<bool> mask;
   simulator::Rng noise_rng;
@@ -177,7 +178,8 @@ TrafficAircraft ConflictEnvironment::observed(const Flight& f) {
 
 void ConflictEnvironment::observe() {
   const double t = time_s();
-  std::vector<Observation> traffic;
+  std::vector<Observation>& traffic = observations_;
+  traffic.clear();
   traffic.reserve(scenario_->aircraft.size());
   const auto observation_of = [](const TrafficAircraft& a, const std::string& type, double vs) {
     const double gs = std::sqrt(std::max(0.0, a.state.tas_mps * a.state.tas_mps - vs * vs));
@@ -319,6 +321,7 @@ std::shared_ptr<const ConflictEnvironment::Snapshot> ConflictEnvironment::snapsh
   s->previous_command = previous_command_;
   s->resolved = resolved_;
   s->observed_pair = observed_pair_;
+  s->observations = observations_;
   s->state = state_;
   s->mask = mask_;
   s->noise_rng = noise_rng_;
@@ -340,6 +343,7 @@ void ConflictEnvironment::restore(const Snapshot& s) {
   previous_command_ = s.previous_command;
   resolved_ = s.resolved;
   observed_pair_ = s.observed_pair;
+  observations_ = s.observations;
   state_ = s.state;
   mask_ = s.mask;
   noise_rng_ = s.noise_rng;

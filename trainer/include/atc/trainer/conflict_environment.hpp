@@ -70,6 +70,8 @@ class ConflictEnvironment {
 
   /// The encoded state now and which actions are feasible now.
   const SparseState& state() const { return state_; }
+  /// What the state encodes: every aircraft as surveillance sees it now, the pair first (A, B).
+  const std::vector<Observation>& observations() const { return observations_; }
   const std::vector<bool>& mask() const { return mask_; }
   bool done() const { return outcome_ != PeriodOutcome::kContinue; }
   PeriodOutcome outcome() const { return outcome_; }
@@ -140,6 +142,7 @@ class ConflictEnvironment {
   std::vector<GivenCommand> commands_;
   std::optional<simulator::AtcCommand> previous_command_;
   std::optional<simulator::PairSeparation> resolved_;
+  std::vector<Observation> observations_;
   SparseState state_;
   std::vector<bool> mask_;
   std::vector<simulator::TrafficAircraft> observed_pair_;  // A, B as surveillance sees them

@@ -1,0 +1,93 @@
+// Scenario pools: generated or read, with a digest of what they hold.
+#include "atc/trainer/scenario_pool.hpp"
+
+#include <cstdio>
+
+#include "atc/simulator/performance.hpp"
+#include "atc/simulator/scenario_file.hpp"
+#include "atc/simulator/scenario_generator.hpp"
+#include "atc/trainer/checksums.hpp"
+
+namespace atc::trainer {
+
+ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string& program) {
+  ScenarioPool pool;
+  pool.source = "generate";
+  pool.seed = seed;
+  simulator::ScenarioGenerator generator(seed);
+  pool.scenarios.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    pool.scenarios.push_back(generator.generate(i));
+    if (n >= 500 && (i + 1) % 500 == 0)
+      std::fprintf(stderr, "%s: %zu / %zu scenarios generated\n", program.c_str(), i + 1, n);
+  }
+  pool.digest = pool_digest(pool.scenarios);
+  return pool;
+}
+
+ScenarioPool read_pool(const std::string& path) {
+  ScenarioPool pool;
+  pool.source = "file";
+  pool.file = path;
+  try {
+    const simulator::PerformanceTable& table = simulator::PerformanceTable::builtin();
+    pool.scenarios =
+        simulator::read_scenarios(path, [&](std::string_view t) { return table.contains(t); });
+  } catch (const simulator::ScenarioFileError& e) {
+    throw ScenarioPoolError(e.what());
+  }
+  if (pool.scenarios.empty()) throw ScenarioPoolError(path + ": holds no scenario");
+  pool.digest = pool_digest(pool.scenarios);
+  return pool;
+}
+
+std::string pool_digest(const std::vector<simulator::Scenario>& scenarios) {
+  std::string text;
+  for (const simulator::Scenario& s : scenarios) {
+    text += s.id;
+    text += '\n';
+    text += simulator::to_json_line(s);
+    text += '\n';
+  }
+  return to_hex(sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}));
+}
+
+nlohmann::json describe(const ScenarioPool& pool) {
+  nlohmann::json j{
+      {"source", pool.source}, {"count", pool.scenarios.size()}, {"digest", pool.digest}};
+  if (pool.seed) j["seed"] = *pool.seed;
+  if (pool.source == "file") {
+    j["file"] = pool.file;
+    nlohmann::json ids = nlohmann::json::array();
+    for (const simulator::Scenario& s : pool.scenarios) ids.push_back(s.id);
+    j["ids"] = std::move(ids);
+  }
+  return j;
+}
+
+std::vector<std::string> overlap(const nlohmann::json& pool_description,
+                                 const std::vector<simulator::Scenario>& candidates) {
+  std::set<std::string> held;
+  const std::string source = pool_description.value("source", "");
+  if (source == "generate") {
+    const auto seed = pool_description.at("seed").get<std::uint64_t>();
+    const auto count = pool_description.at("count").get<std::size_t>();
+    const std::string prefix = "g" + std::to_string(seed) + "_";
+    for (const simulator::Scenario& s : candidates) {
+      if (s.id.rfind(prefix, 0) != 0) continue;
+      const std::string index = s.id.substr(prefix.size());
+      if (!index.empty() && index.find_first_not_of("0123456789") == std::string::npos &&
+          std::stoull(index) < count)
+        held.insert(s.id);
+    }
+  } else {
+    std::set<std::string> ids;
+    for (const auto& id : pool_description.value("ids", nlohmann::json::array()))
+      ids.insert(id.get<std::string>());
+    for (const simulator::Scenario& s : candidates)
+      if (ids.contains(s.id)) held.insert(s.id);
+  }
+  return {held.begin(), held.end()};
+}
+
+}  // namespace atc::trainer
