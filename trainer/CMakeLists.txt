@@ -51,3 +51,9 @@ target_link_libraries(atm_training PRIVATE tomlplusplus::tomlplusplus)
 target_sources(atm_training PRIVATE
   src/conflict_environment.cpp
   src/scenario_pool.cpp)
+
+# The learner: prioritised replay and the DQN loop.
+target_sources(atm_training PRIVATE
+  src/prioritized_replay.cpp
+  src/dqn_learner.cpp)
+

@@ -12,8 +12,15 @@ using simulator::CommandKind;
 using simulator::kt_to_mps;
 using simulator::nm_to_m;
 
+/// Table 4 with every command paid in its own period (PAPER_NOTES read literally).
+RewardParameters every_period() {
+  RewardParameters p;
+  p.every_period_commands = true;
+  return p;
+}
+
 double command_points(const AtcCommand& c) {
-  return period_points(RewardParameters{}, c, std::nullopt, PeriodOutcome::kContinue, 1);
+  return period_points(every_period(), c, std::nullopt, PeriodOutcome::kContinue, 1);
 }
 
 TEST(Reward, ThreeHundredMetresSolvingInTheFirstMinuteEarnsOnePointFour) {
@@ -45,7 +52,7 @@ TEST(Reward, PerCommandValuesFollowThePaperNotesOrder) {
 }
 
 TEST(Reward, ChangingAnEarlierCommandOfTheSameKindCostsItsDifference) {
-  const RewardParameters p;
+  const RewardParameters p = every_period();
   // 600 m up after 300 m up: r2 30, r5 -(300 / 1200) x 10 = -2.5.
   EXPECT_NEAR(period_points(p, {CommandKind::kClimb, 600.0}, AtcCommand{CommandKind::kClimb, 300.0},
                             PeriodOutcome::kContinue, 2),
@@ -64,6 +71,30 @@ TEST(Reward, ChangingAnEarlierCommandOfTheSameKindCostsItsDifference) {
                             AtcCommand{CommandKind::kSpeedUp, kt_to_mps(10.0)},
                             PeriodOutcome::kContinue, 2),
               40.0, 1e-9);
+}
+
+TEST(Reward, ByDefaultOnlyTheCommandOfTheLastPeriodEarnsPoints) {
+  const RewardParameters p;  // command_reward = "final_period"
+  EXPECT_EQ(period_points(p, {CommandKind::kSpeedUp, kt_to_mps(10.0)}, std::nullopt,
+                          PeriodOutcome::kContinue, 1),
+            0.0);
+  // The same command ending the episode: its r3 with r1 or r7.
+  EXPECT_NEAR(period_points(p, {CommandKind::kSpeedUp, kt_to_mps(10.0)}, std::nullopt,
+                            PeriodOutcome::kSuccess, 2),
+              30.0 + 80.0, 1e-9);
+  EXPECT_NEAR(period_points(p, {CommandKind::kSpeedUp, kt_to_mps(30.0)}, std::nullopt,
+                            PeriodOutcome::kFailure, 5),
+              -10.0 - 100.0, 1e-9);
+  // Read literally, four useless 10 kt commands and a 300 m change in minute 5 earn more than
+  // the 300 m change in minute 1 (1.40): the exploit the default closes.
+  const RewardParameters literal = every_period();
+  const AtcCommand faster{CommandKind::kSpeedUp, kt_to_mps(10.0)};
+  double farmed = period_points(literal, faster, std::nullopt, PeriodOutcome::kContinue, 1);
+  for (int minute = 2; minute <= 4; ++minute)
+    farmed += period_points(literal, faster, faster, PeriodOutcome::kContinue, minute);
+  farmed +=
+      period_points(literal, {CommandKind::kClimb, 300.0}, faster, PeriodOutcome::kSuccess, 5);
+  EXPECT_NEAR(farmed / literal.scale, 1.80, 1e-9);
 }
 
 }  // namespace

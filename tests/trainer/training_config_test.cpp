@@ -71,6 +71,8 @@ TEST(TrainingConfig, ErrorsNameTheLineAndTheKey) {
   EXPECT_EQ(error_of("[environment]\naction_table = \"mine\"\n"),
             "t.toml: environment.action_table: unknown table \"mine\" (known: paper)");
   EXPECT_NE(error_of("[learner\nsteps = 1\n").find("t.toml:1: "), std::string::npos);
+  EXPECT_EQ(error_of("[reward]\ncommand_reward = \"always\"\n"),
+            R"(reward.command_reward: "always" is neither "final_period" nor "every_period")");
   EXPECT_EQ(error_of("[learner.prioritized_replay]\nalpha = -1\n"),
             "t.toml:2: learner.prioritized_replay.alpha: must be in [0, 1.000000]");
 }

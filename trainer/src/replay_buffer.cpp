@@ -11,13 +11,15 @@ ReplayBuffer::ReplayBuffer(std::size_t capacity) : capacity_(capacity) {
   items_.reserve(std::min<std::size_t>(capacity, 4096));
 }
 
-void ReplayBuffer::push(Transition t) {
+std::size_t ReplayBuffer::push(Transition t) {
+  const std::size_t slot = next_;
   if (items_.size() < capacity_) {
     items_.push_back(std::move(t));
   } else {
-    items_[next_] = std::move(t);
+    items_[slot] = std::move(t);
   }
   next_ = (next_ + 1) % capacity_;
+  return slot;
 }
 
 std::vector<std::size_t> ReplayBuffer::sample(std::size_t batch, simulator::Rng& rng) const {

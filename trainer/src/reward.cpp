@@ -17,7 +17,9 @@ double period_points(const RewardParameters& p, const simulator::AtcCommand& com
                      const std::optional<simulator::AtcCommand>& previous, PeriodOutcome outcome,
                      int minute) {
   double points = 0.0;
-  const CommandKind k = command.kind;
+  const CommandKind k = outcome == PeriodOutcome::kContinue && !p.every_period_commands
+                            ? CommandKind::kNone
+                            : command.kind;
   const double change = command.change;
   if (is_altitude(k)) {
     points += p.p_altitude - std::abs(change) / p.h_max_m * p.q_altitude;  // r2

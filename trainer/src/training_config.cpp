@@ -197,6 +197,12 @@ void overlay(Overlay& o, TrainingConfig& c) {
   o.number(rt, "q_spd_change", r.q_spd_change, -kInf, kInf);
   o.number(rt, "p_fail", r.p_fail, -kInf, kInf);
   o.number(rt, "scale", r.scale, 1e-12, kInf);
+  std::string command_reward = r.every_period_commands ? "every_period" : "final_period";
+  o.string(rt, "command_reward", command_reward);
+  if (command_reward != "every_period" && command_reward != "final_period")
+    throw TrainingConfigError("reward.command_reward: \"" + command_reward +
+                              R"(" is neither "final_period" nor "every_period")");
+  r.every_period_commands = command_reward == "every_period";
   o.finish();
 }
 
@@ -311,7 +317,8 @@ nlohmann::json to_json(const TrainingConfig& c) {
                 {"p_spd_change", r.p_spd_change},
                 {"q_spd_change", r.q_spd_change},
                 {"p_fail", r.p_fail},
-                {"scale", r.scale}}}};
+                {"scale", r.scale},
+                {"command_reward", r.every_period_commands ? "every_period" : "final_period"}}}};
 }
 
 std::string config_hash(const TrainingConfig& config) {

@@ -17,6 +17,8 @@ struct Transition {
   SparseState next_state;
   std::vector<bool> next_mask;  ///< feasible actions in next_state (for the masked max)
   bool done = false;
+  int horizon =
+      1;  ///< environment steps the reward spans (n-step): the target discounts by gamma^horizon
 };
 
 /// A ring of at most `capacity` transitions (the oldest overwritten), states kept sparse: a
@@ -25,7 +27,8 @@ class ReplayBuffer {
  public:
   explicit ReplayBuffer(std::size_t capacity);
 
-  void push(Transition t);
+  /// Stores a transition; returns its slot (the index operator[] reaches it by).
+  std::size_t push(Transition t);
   std::size_t size() const { return items_.size(); }
   std::size_t capacity() const { return capacity_; }
   const Transition& operator[](std::size_t i) const { return items_[i]; }

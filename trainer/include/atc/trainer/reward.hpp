@@ -21,6 +21,12 @@ struct RewardParameters {
   double p_spd_change = 0.0, q_spd_change = 10.0;  ///< r6: p - |(V - V_prev) / (V_max - V_min)| q
   double p_fail = -100.0;                          ///< r7 on failure
   double scale = 100.0;                            ///< R = (sum of components) / scale
+  /// Which commands earn r2..r6: those of every period (PAPER_NOTES read literally), or only the
+  /// command of the period that ends the episode. Read literally, a command that resolves
+  /// nothing still earns its points (+30 for 10 kt) while waiting a minute costs only q_time
+  /// (20): giving useless commands for four minutes and resolving in the fifth then pays more
+  /// than resolving at once (trainer/README.md, measured).
+  bool every_period_commands = false;
 };
 
 /// How a period ended.
@@ -30,6 +36,8 @@ enum class PeriodOutcome { kContinue, kSuccess, kFailure };
 /// for no command), `previous` being the command given before it in the episode (if any; r5
 /// and r6 compare with it when both are of the same kind), ending with `outcome` at `minute`
 /// (1..5). Pure.
+/// With p.every_period_commands false a period that does not end the episode earns no command
+/// points.
 double period_points(const RewardParameters& p, const simulator::AtcCommand& command,
                      const std::optional<simulator::AtcCommand>& previous, PeriodOutcome outcome,
                      int minute);
