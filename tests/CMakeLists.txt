@@ -130,3 +130,8 @@ target_link_libraries(atm_training_tests PRIVATE atm_training atc_warnings GTest
 gtest_discover_tests(atm_training_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# atc-train: usage errors, a small run's outputs, the same model bit for bit from the same seed.
+add_test(NAME atc_train_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/train_cli_test.sh
+                                    $<TARGET_FILE:atc-train>)
+set_tests_properties(atc_train_cli PROPERTIES LABELS integration TIMEOUT 180)
+

@@ -57,3 +57,8 @@ target_sources(atm_training PRIVATE
   src/prioritized_replay.cpp
   src/dqn_learner.cpp)
 
+
+# atc-train: trains a policy (thin main; the log, curves and plots in their own file).
+add_executable(atc-train app/train_main.cpp app/training_outputs.cpp)
+target_link_libraries(atc-train PRIVATE atm_training atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(atc-train PRIVATE ATC_VERSION="${PROJECT_VERSION}" ATC_GIT_REVISION="${ATC_GIT_REVISION}")

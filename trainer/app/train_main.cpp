@@ -1,0 +1,184 @@
+// atc-train: trains the paper's DQN on a scenario pool, writing the model, the log and the plots.
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+
+#include "atc/trainer/dqn_learner.hpp"
+#include "atc/trainer/model_file.hpp"
+#include "atc/trainer/scenario_pool.hpp"
+#include "atc/trainer/training_config.hpp"
+#include "training_outputs.hpp"
+
+namespace {
+
+using namespace atc::trainer;
+using atc::trainer::app::TrainingLog;
+using atc::trainer::app::write_curves;
+using Clock = std::chrono::steady_clock;
+
+/// The paper's training pool: 17,865 samples less the 1,000 held out.
+constexpr std::size_t kPaperPool = 16865;
+
+struct Options {
+  std::string config;
+  std::string scenarios;
+  std::optional<std::size_t> generate;
+  std::uint64_t seed = 0;
+  std::optional<long> steps;
+  std::string out;
+  std::vector<long> checkpoints;
+  bool no_plots = false;
+};
+
+/// A bad option or input: exit 2 with its message.
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::string format_duration(double s) {
+  char text[32];
+  if (s >= 3600.0)
+    std::snprintf(text, sizeof text, "%.0f h %02.0f min", s / 3600.0, std::fmod(s, 3600.0) / 60.0);
+  else if (s >= 60.0)
+    std::snprintf(text, sizeof text, "%.0f min %02.0f s", std::floor(s / 60.0), std::fmod(s, 60.0));
+  else
+    std::snprintf(text, sizeof text, "%.0f s", s);
+  return text;
+}
+
+int train(const Options& o) {
+  TrainingConfig config;
+  try {
+    config = o.config.empty() ? reference_config() : read_training_config(o.config);
+  } catch (const TrainingConfigError& e) {
+    throw UsageError(e.what());
+  }
+  if (o.steps) config.learner.steps = *o.steps;
+  if (!o.checkpoints.empty()) config.learner.checkpoints = o.checkpoints;
+  std::error_code ec;
+  std::filesystem::create_directories(o.out + "/checkpoints", ec);
+  if (ec) throw UsageError("--out " + o.out + ": cannot create the directory: " + ec.message());
+
+  ScenarioPool pool;
+  try {
+    pool = o.scenarios.empty() ? generate_pool(o.generate.value_or(kPaperPool), o.seed, "atc-train")
+                               : read_pool(o.scenarios);
+  } catch (const ScenarioPoolError& e) {
+    throw UsageError(e.what());
+  }
+
+  DqnLearner learner(config, o.seed);
+  nlohmann::json training{{"config", to_json(config)},
+                          {"config_hash", config_hash(config)},
+                          {"seeds", learner.seeds().to_json()},
+                          {"steps", config.learner.steps},
+                          {"git_revision", ATC_GIT_REVISION},
+                          {"program", std::string("atc-train ") + ATC_VERSION},
+                          {"pool", describe(pool)}};
+  {
+    // The resolved configuration, seeds and revision, written before training starts.
+    std::ofstream run(o.out + "/run.json");
+    run << training.dump(2) << '\n';
+    if (!run) throw std::runtime_error(o.out + "/run.json: cannot write");
+  }
+  std::fprintf(stderr, "atc-train: %zu scenarios (%s), %ld steps, configuration %s\n",
+               pool.scenarios.size(), pool.source.c_str(), config.learner.steps,
+               config_hash(config).substr(0, 12).c_str());
+
+  TrainingLog log(o.out + "/train.csv");
+  const auto start = Clock::now();
+  auto last_report = start;
+  std::size_t next_checkpoint = 0;
+  const auto& checkpoints = config.learner.checkpoints;
+  DqnLearner::Callbacks callbacks;
+  callbacks.on_episode = [&](const EpisodeRecord& e) { log.add(e); };
+  callbacks.on_step = [&](long step, const DqnLearner& l) {
+    while (next_checkpoint < checkpoints.size() && checkpoints[next_checkpoint] < step)
+      ++next_checkpoint;
+    if (next_checkpoint < checkpoints.size() && checkpoints[next_checkpoint] == step) {
+      nlohmann::json at = training;
+      at["steps"] = step;
+      l.policy(at).save(o.out + "/checkpoints/model-" + std::to_string(step) + ".bin");
+    }
+    const auto now = Clock::now();
+    if (now - last_report < std::chrono::seconds(5) && step != config.learner.steps) return;
+    last_report = now;
+    const double elapsed = std::chrono::duration<double>(now - start).count();
+    const double rate = static_cast<double>(step) / elapsed;
+    std::fprintf(stderr,
+                 "atc-train: step %ld/%ld, %.0f steps/s, epsilon %.3f, last 100 episodes: mean "
+                 "reward %.3f, success %.1f %%, ETA %s\n",
+                 step, config.learner.steps, rate, l.epsilon_at(step), l.recent_mean_reward(),
+                 100.0 * l.recent_success_rate(),
+                 format_duration(static_cast<double>(config.learner.steps - step) / rate).c_str());
+  };
+  learner.train(pool.scenarios, callbacks);
+  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  learner.policy(training).save(o.out + "/model.bin");
+  std::fprintf(stderr, "atc-train: %ld steps in %s (%.0f steps/s); model %s/model.bin (%s)\n",
+               config.learner.steps, format_duration(elapsed).c_str(),
+               static_cast<double>(config.learner.steps) / elapsed, o.out.c_str(),
+               model_id_of_file(o.out + "/model.bin").c_str());
+  if (!o.no_plots) write_curves(log.episodes(), o.out);
+  return 0;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"atc-train: trains the paper's DQN conflict-resolution policy (CPU)"};
+  app.set_version_flag("--version",
+                       std::string("atc-train ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+  Options o;
+  app.add_option("--config", o.config,
+                 "TOML file overlaying the reference profile (trainer/profiles/reference.toml)")
+      ->check(CLI::ExistingFile);
+  auto* scenarios = app.add_option("--scenarios", o.scenarios, "training pool: a scenario file");
+  auto* generate = app.add_option(
+      "--generate", o.generate,
+      "training pool: N generated scenarios, the same as atc-sim scenarios --generate N --seed S "
+      "(default without --scenarios: 16,865)");
+  scenarios->excludes(generate);
+  app.add_option("--seed", o.seed,
+                 "the run's one seed: the generated pool's, and by name (derive_seed) the "
+                 "network-init, exploration, replay and scenario-order streams")
+      ->required();
+  app.add_option("--steps", o.steps, "training steps (default: the configuration's, 30,000)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--out", o.out,
+                 "directory for model.bin, train.csv, run.json, checkpoints/, curves and plots")
+      ->required();
+  app.add_option("--checkpoints", o.checkpoints,
+                 "steps at which checkpoints/model-<step>.bin is written (default: the "
+                 "configuration's)")
+      ->delimiter(',');
+  app.add_flag("--no-plots", o.no_plots, "do not run gnuplot");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    return train(o);
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "atc-train: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "atc-train: %s\n", e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    std::fprintf(stderr, "atc-train: unexpected failure\n");
+  }
+  return 1;
+}
