@@ -125,7 +125,8 @@ target_sources(atm_training_tests PRIVATE
   trainer/replay_buffer_test.cpp
   trainer/training_config_test.cpp
   trainer/conflict_environment_test.cpp
-  trainer/dqn_learner_test.cpp)
+  trainer/dqn_learner_test.cpp
+  trainer/scenario_pool_test.cpp)
 target_link_libraries(atm_training_tests PRIVATE atm_training atc_warnings GTest::gtest_main)
 gtest_discover_tests(atm_training_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

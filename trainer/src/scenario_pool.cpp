@@ -1,7 +1,10 @@
 // Scenario pools: generated or read, with a digest of what they hold.
 #include "atc/trainer/scenario_pool.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <cstdio>
+#include <thread>
 
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/scenario_file.hpp"
@@ -14,13 +17,25 @@ ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string&
   ScenarioPool pool;
   pool.source = "generate";
   pool.seed = seed;
-  simulator::ScenarioGenerator generator(seed);
-  pool.scenarios.reserve(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    pool.scenarios.push_back(generator.generate(i));
-    if (n >= 500 && (i + 1) % 500 == 0)
-      std::fprintf(stderr, "%s: %zu / %zu scenarios generated\n", program.c_str(), i + 1, n);
-  }
+  pool.scenarios.resize(n);
+  // Scenario i depends only on (seed, i): threads that each take every k-th index with their own
+  // generator give the same pool as one thread, in the same order.
+  const std::size_t threads = std::clamp<std::size_t>(std::thread::hardware_concurrency(), 1,
+                                                      std::max<std::size_t>(n / 64, 1));
+  std::atomic<std::size_t> done{0};
+  const auto work = [&](std::size_t first) {
+    simulator::ScenarioGenerator generator(seed);
+    for (std::size_t i = first; i < n; i += threads) {
+      pool.scenarios[i] = generator.generate(i);
+      const std::size_t count = ++done;
+      if (n >= 500 && count % 500 == 0)
+        std::fprintf(stderr, "%s: %zu / %zu scenarios generated\n", program.c_str(), count, n);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t t = 1; t < threads; ++t) workers.emplace_back(work, t);
+  work(0);
+  for (std::thread& w : workers) w.join();
   pool.digest = pool_digest(pool.scenarios);
   return pool;
 }
