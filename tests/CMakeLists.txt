@@ -13,7 +13,8 @@ set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
 add_executable(atm_sim_tests)
 target_link_libraries(atm_sim_tests PRIVATE atm_sim atc_warnings GTest::gtest_main)
-target_compile_definitions(atm_sim_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}")
+target_compile_definitions(atm_sim_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}"
+                           ATC_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
 # World.
 target_sources(atm_sim_tests PRIVATE

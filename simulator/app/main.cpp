@@ -48,6 +48,22 @@ int run(int argc, char** argv) {
                         "scenario file to write (default: stdout unless --json)");
   scenarios->add_flag("--stats", scen.stats, "report the set's statistics");
   scenarios->add_flag("--json", scen.json, "statistics as one JSON object on the last stdout line");
+  // A differently configured generator, for evaluation sets (each absent option: the default).
+  GeneratorOptions& gen = scen.source.generator;
+  scenarios->add_option("--mix", gen.mix,
+                        "same:A,reciprocal:B,crossing:C: exactly A, B and C pairs of each category "
+                        "in an interleaved order (A+B+C scenarios; --generate, if given, must "
+                        "equal the sum); default: drawn with shares 0.30/0.35/0.35");
+  scenarios->add_option("--aircraft", gen.aircraft,
+                        "MIN-MAX aircraft in the 200 km box at the conflict time, pair included, "
+                        "2 <= MIN <= MAX <= 60 (default 10-30; 25-30 for a dense set)");
+  scenarios->add_option("--blocked-share", gen.blocked_share,
+                        "share 0..1 of scenarios given a neighbour 300 m above or below a pair "
+                        "aircraft that blocks a +-300 m level change (retried until it does); "
+                        "others may be blocked by chance. 1 for a blocked set. Default: 0.35 "
+                        "given such a neighbour, not retried");
+  scenarios->add_option("--level-change-share", gen.level_change_share,
+                        "share 0..1 of pairs with one aircraft changing level (default 0.35)");
   scenarios->add_option("--shared-dir", scen.shared_dir,
                         "folder with realdata/ for the real-airway figures");
 

@@ -14,11 +14,12 @@ namespace atc::simulator::app {
 
 int run_scenarios(const ScenariosOptions& options) {
   const auto start = std::chrono::steady_clock::now();
-  if (!options.source.generate) throw InputError("scenarios: --generate N is required");
+  const std::optional<std::size_t> n = scenario_count(options.source);
+  if (!n) throw InputError("scenarios: --generate N (or --mix) is required");
   ScenarioGenerator generator = make_generator(options.source);
   std::vector<ScenarioFacts> facts;
   const std::vector<Scenario> scenarios =
-      generate_scenarios(generator, *options.source.generate, &facts);
+      generate_scenarios(generator, *n, &facts, mix_categories(options.source.generator.mix));
   if (!options.out.empty()) {
     try {
       write_scenarios(options.out, scenarios);

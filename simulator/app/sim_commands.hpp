@@ -8,6 +8,15 @@
 
 namespace atc::simulator::app {
 
+/// How the generator is configured for an evaluation set (atc-sim scenarios); each option left
+/// empty keeps the generator's default, so that --generate N --seed S alone is unchanged.
+struct GeneratorOptions {
+  std::string mix;       ///< "same:A,reciprocal:B,crossing:C": exact counts, interleaved
+  std::string aircraft;  ///< "MIN-MAX": aircraft in the box at the conflict time, 2..60
+  std::optional<double> blocked_share;       ///< 0..1: scenarios given a blocking neighbour
+  std::optional<double> level_change_share;  ///< 0..1: pairs with one aircraft changing level
+};
+
 /// Where scenarios come from: a file, or N generated from a seed (on real airways if given).
 struct ScenarioSource {
   std::string file;
@@ -15,6 +24,7 @@ struct ScenarioSource {
   std::uint64_t seed = 0;
   std::string airways_file;  ///< earth_awy.dat: build scenarios on real routes
   std::string region;        ///< "lat_min,lat_max,lon_min,lon_max" for the real airways
+  GeneratorOptions generator;
 };
 
 struct ScenariosOptions {

@@ -305,13 +305,21 @@ std::optional<Scenario> Builder::build(std::size_t index, std::uint64_t seed, Ca
   Traffic traffic{{pair->a, pair->b}, {pair->ta, pair->tb}};
   const auto total =
       static_cast<std::size_t>(uniform_int(rng_, config_.aircraft_min, config_.aircraft_max));
-  if (uniform(rng_, 0.0, 1.0) < config_.blocked_share) add_blocker(*pair, level_change, traffic);
+  // Drawn first, so that the stream does not depend on the room left (none only when max is 2).
+  const bool blocker = uniform(rng_, 0.0, 1.0) < config_.blocked_share &&
+                       traffic.aircraft.size() < static_cast<std::size_t>(config_.aircraft_max);
+  if (blocker) add_blocker(*pair, level_change, traffic);
   add_neighbours(*pair, total, traffic);
   if (traffic.aircraft.size() < static_cast<std::size_t>(config_.aircraft_min)) return std::nullopt;
 
+  // The check draws nothing from rng_, so asking for it leaves the scenario as it is.
+  const bool must_block = blocker && config_.blocker_must_block;
+  const bool blocked =
+      (facts != nullptr || must_block) && blocks_smallest_level_change(*pair, traffic);
+  if (must_block && !blocked) return std::nullopt;
   if (facts != nullptr) {
     facts->level_change = level_change;
-    facts->blocked = blocks_smallest_level_change(*pair, traffic);
+    facts->blocked = blocked;
   }
   Scenario scenario;
   char id[48];
@@ -353,11 +361,22 @@ ScenarioGenerator::ScenarioGenerator(std::uint64_t seed, RouteNetwork network,
 }
 
 Scenario ScenarioGenerator::generate(std::size_t index, ScenarioFacts* facts) {
+  return generate(index, std::optional<Category>{}, facts);
+}
+
+Scenario ScenarioGenerator::generate(std::size_t index, Category category, ScenarioFacts* facts) {
+  return generate(index, std::optional<Category>{category}, facts);
+}
+
+Scenario ScenarioGenerator::generate(std::size_t index, std::optional<Category> given,
+                                     ScenarioFacts* facts) {
   Rng rng(derive_seed(derive_seed(seed_, "scenario") + index, "index"));
-  // Category and level change are drawn once, so that retries keep the configured shares.
+  // Category and level change are drawn once, so that retries keep the configured shares. The
+  // category is drawn even when it is given, so that the rest of the stream stays the same.
   const double total = config_.share_same + config_.share_reciprocal + config_.share_crossing;
   const double draw = uniform(rng, 0.0, total);
-  const Category category = draw < config_.share_same ? Category::kSame
+  const Category category = given                       ? *given
+                            : draw < config_.share_same ? Category::kSame
                             : draw < config_.share_same + config_.share_reciprocal
                                 ? Category::kReciprocal
                                 : Category::kCrossing;
@@ -370,6 +389,35 @@ Scenario ScenarioGenerator::generate(std::size_t index, ScenarioFacts* facts) {
   throw std::runtime_error("scenario generator: no scenario met the constraints after " +
                            std::to_string(kAttempts) + " attempts (index " + std::to_string(index) +
                            ")");
+}
+
+std::vector<Category> interleaved_categories(std::size_t same, std::size_t reciprocal,
+                                             std::size_t crossing) {
+  constexpr std::array<Category, 3> kOrder{Category::kSame, Category::kReciprocal,
+                                           Category::kCrossing};
+  const std::array<std::int64_t, 3> count{static_cast<std::int64_t>(same),
+                                          static_cast<std::int64_t>(reciprocal),
+                                          static_cast<std::int64_t>(crossing)};
+  const std::int64_t n = count[0] + count[1] + count[2];
+  std::array<std::int64_t, 3> placed{0, 0, 0};
+  std::vector<Category> out;
+  out.reserve(static_cast<std::size_t>(n));
+  for (std::int64_t i = 0; i < n; ++i) {
+    // Deficit of category k over the first i + 1 positions, times n: (i + 1) count_k - n placed_k.
+    std::size_t best = kOrder.size();
+    std::int64_t best_deficit = 0;
+    for (std::size_t k = 0; k < kOrder.size(); ++k) {
+      if (placed[k] == count[k]) continue;
+      const std::int64_t deficit = (i + 1) * count[k] - n * placed[k];
+      if (best == kOrder.size() || deficit > best_deficit) {
+        best = k;
+        best_deficit = deficit;
+      }
+    }
+    ++placed[best];
+    out.push_back(kOrder[best]);
+  }
+  return out;
 }
 
 }  // namespace atc::simulator

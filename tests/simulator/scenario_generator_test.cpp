@@ -3,10 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <string_view>
 
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/navdata_reader.hpp"
+#include "atc/simulator/scenario_file.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
 #include "atc/simulator/separation_check.hpp"
 
@@ -73,6 +78,106 @@ TEST(ScenarioGenerator, DeterministicFromTheSeedAndIndex) {
     EXPECT_EQ(a.aircraft[i].position.lat_deg, b.aircraft[i].position.lat_deg);
   }
   EXPECT_NE(a.id, c.id);
+}
+
+// Scenario g7_000003 as generate(3) gave it before generate(index, category) and the
+// configurable blocker existed: the default sets must stay bit for bit the same.
+TEST(ScenarioGenerator, DefaultScenarioIsUnchanged) {
+  ScenarioGenerator generator(7);
+  const Scenario s = generator.generate(3);
+  EXPECT_EQ(s.id, "g7_000003");
+  ASSERT_TRUE(s.conflict.has_value());
+  EXPECT_EQ(s.conflict->a, "CES6278");
+  EXPECT_EQ(s.conflict->b, "CSN5216");
+  EXPECT_EQ(s.conflict->category, Category::kCrossing);
+  EXPECT_NEAR(s.conflict->t_los_s, 290.0861335528343, 1e-9);  // s
+  ASSERT_EQ(s.aircraft.size(), 12u);
+  EXPECT_NEAR(s.aircraft[0].position.lat_deg, 48.557280703118536, 1e-12);  // about 0.1 um
+  EXPECT_NEAR(s.aircraft[0].position.lon_deg, 115.16871107252655, 1e-12);
+}
+
+TEST(ScenarioGenerator, GivenCategoryIsTheCategoryOfThePair) {
+  ScenarioGenerator generator(31);
+  for (std::size_t i = 0; i < 8; ++i) {
+    for (const Category c : {Category::kSame, Category::kReciprocal, Category::kCrossing}) {
+      ScenarioFacts facts;
+      const Scenario s = generator.generate(i, c, &facts);
+      ASSERT_TRUE(s.conflict.has_value());
+      EXPECT_EQ(s.conflict->category, c) << s.id;
+      EXPECT_GE(s.conflict->t_los_s, 270.0) << s.id;
+      EXPECT_LE(s.conflict->t_los_s, 330.0) << s.id;
+      EXPECT_GE(s.aircraft.size(), 10u) << s.id;
+      EXPECT_LE(s.aircraft.size(), 30u) << s.id;
+      char id[32];
+      std::snprintf(id, sizeof id, "g31_%06zu", i);
+      EXPECT_EQ(s.id, id);
+    }
+  }
+}
+
+TEST(ScenarioGenerator, GivenTheDrawnCategoryTheScenarioIsTheDefaultOne) {
+  ScenarioGenerator generator(7);
+  for (std::size_t i = 0; i < 6; ++i) {
+    const Scenario drawn = generator.generate(i);
+    const Scenario given = generator.generate(i, drawn.conflict->category);
+    EXPECT_EQ(to_json_line(given), to_json_line(drawn)) << drawn.id;
+  }
+}
+
+TEST(ScenarioGenerator, ConfiguredAircraftCountAndBlockedShare) {
+  ScenarioGeneratorConfig dense;
+  dense.aircraft_min = 25;
+  dense.aircraft_max = 30;
+  ScenarioGeneratorConfig blocked;
+  blocked.blocked_share = 1.0;
+  blocked.blocker_must_block = true;
+  ScenarioGenerator dense_generator(41, dense), blocked_generator(41, blocked);
+  for (std::size_t i = 0; i < 10; ++i) {
+    const Scenario s = dense_generator.generate(i);
+    EXPECT_GE(s.aircraft.size(), 25u) << s.id;
+    EXPECT_LE(s.aircraft.size(), 30u) << s.id;
+    ScenarioFacts facts;
+    const Scenario b = blocked_generator.generate(i, &facts);
+    EXPECT_TRUE(facts.blocked) << b.id;
+  }
+}
+
+TEST(ScenarioGenerator, InterleavedCategoriesHaveExactCountsSpreadOverTheSet) {
+  const std::vector<Category> order = interleaved_categories(15, 50, 35);
+  ASSERT_EQ(order.size(), 100u);
+  std::array<int, 3> seen{0, 0, 0};
+  const std::array<double, 3> share{0.15, 0.50, 0.35};
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    ++seen[static_cast<std::size_t>(order[i])];
+    // Every prefix holds each category within one scenario of its share.
+    for (std::size_t k = 0; k < 3; ++k)
+      EXPECT_LE(std::abs(seen[k] - share[k] * static_cast<double>(i + 1)), 1.0) << i << " " << k;
+  }
+  EXPECT_EQ(seen, (std::array<int, 3>{15, 50, 35}));
+  EXPECT_EQ(interleaved_categories(0, 0, 3),
+            (std::vector<Category>{Category::kCrossing, Category::kCrossing, Category::kCrossing}));
+  EXPECT_TRUE(interleaved_categories(0, 0, 0).empty());
+}
+
+// The committed designed set (tests/data/README.md) reads back with its 15 / 50 / 35 pairs.
+TEST(DesignedScenarioSet, ReadsBackWithItsCategories) {
+  const PerformanceTable& table = PerformanceTable::builtin();
+  const std::vector<Scenario> set =
+      read_scenarios(std::string(ATC_TEST_DATA_DIR) + "/designed_100.jsonl",
+                     [&](std::string_view t) { return table.contains(t); });
+  ASSERT_EQ(set.size(), 100u);
+  std::array<int, 3> categories{0, 0, 0};
+  for (std::size_t i = 0; i < set.size(); ++i) {
+    const Scenario& s = set[i];
+    char id[32];
+    std::snprintf(id, sizeof id, "g900100_%06zu", i);
+    EXPECT_EQ(s.id, id);
+    ASSERT_TRUE(s.conflict.has_value()) << s.id;
+    ++categories[static_cast<std::size_t>(s.conflict->category)];
+    EXPECT_GE(s.aircraft.size(), 12u) << s.id;
+    EXPECT_LE(s.aircraft.size(), 30u) << s.id;
+  }
+  EXPECT_EQ(categories, (std::array<int, 3>{15, 50, 35}));
 }
 
 TEST(SeparationCheck, NoCommandFailsAndTheRightLevelChangeSolves) {

@@ -21,8 +21,12 @@ struct ScenarioGeneratorConfig {
   double share_same = 0.30;  ///< category shares (normalised)
   double share_reciprocal = 0.35;
   double share_crossing = 0.35;
-  double level_change_share = 0.35;    ///< pairs where one aircraft is changing level (>= 20 %)
-  double blocked_share = 0.35;         ///< scenarios with a neighbour blocking a +-300 m change
+  double level_change_share = 0.35;  ///< pairs where one aircraft is changing level (>= 20 %)
+  double blocked_share = 0.35;       ///< scenarios with a neighbour blocking a +-300 m change
+  /// Whether a scenario given a blocking neighbour (blocked_share) is retried until a +-300 m
+  /// change of a pair aircraft does lose separation with a neighbour; otherwise the blocker is
+  /// only placed, and a few of them end up not blocking. False keeps the default sets unchanged.
+  bool blocker_must_block = false;
   double box_half_width_m = 100000.0;  ///< 200 km x 200 km around the conflict point
   double level_min_m = 6000.0;
   double level_max_m = 12000.0;
@@ -47,15 +51,29 @@ class ScenarioGenerator {
   ScenarioGenerator(std::uint64_t seed, RouteNetwork network, ScenarioGeneratorConfig config = {});
 
   /// Scenario number `index`; retries internally until one meets every constraint.
+  /// @throws std::runtime_error when no attempt meets them (a config that cannot be met).
   Scenario generate(std::size_t index, ScenarioFacts* facts = nullptr);
+  /// Scenario number `index` with its designated pair in `category` (a designed mix of
+  /// categories); the config's category shares are then not used. It draws the same random
+  /// stream as generate(index), so it gives the same scenario when `category` is the one that
+  /// generate(index) draws. Same id (g<seed>_<index>) and errors as generate(index).
+  Scenario generate(std::size_t index, Category category, ScenarioFacts* facts = nullptr);
   const RouteNetwork& network() const { return network_; }
 
  private:
+  Scenario generate(std::size_t index, std::optional<Category> category, ScenarioFacts* facts);
+
   std::uint64_t seed_;
   ScenarioGeneratorConfig config_;
   RouteNetwork network_;
   std::vector<std::size_t> crossings_;  ///< indices of network_.crossings() used for crossing pairs
 };
+
+/// A deterministic interleaving of exact counts of each category, for a designed set: position i
+/// takes, of the categories not yet used up, the one furthest behind its share of the first i + 1
+/// positions (ties in the order same, reciprocal, crossing). Its size is the sum of the counts.
+std::vector<Category> interleaved_categories(std::size_t same, std::size_t reciprocal,
+                                             std::size_t crossing);
 
 /// China's metric flight levels within [min, max]: 300 m steps to 8400 m, then the RVSM levels
 /// 8900 m to 12500 m in 300 m steps.
