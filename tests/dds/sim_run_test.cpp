@@ -150,8 +150,10 @@ TEST(SimRun, NoiseReportsAltitudesInTwentyFiveFootSteps) {
 }
 
 TEST(SimRun, PerturbedAircraftFlySlightlyDifferentSpeeds) {
+  // 10 s of wall time per run: at 40x (2.5 s) a loaded machine could end the run before the
+  // reader had matched the writer, leaving nothing to compare.
   const std::vector<std::string> args{"--generate", "1",  "--seed",     "3",
-                                      "--rate",     "40", "--duration", "100"};
+                                      "--rate",     "10", "--duration", "100"};
   std::map<std::string, atm::Track> plain, perturbed;
   {
     const int domain = test::domain_id(test::kSimRunPlain);
