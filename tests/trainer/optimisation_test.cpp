@@ -65,7 +65,12 @@ TEST(Adam, FirstStepMovesEachParameterByTheLearningRateAgainstItsGradient) {
   // Step 2 without gradient on row 4: TF's dense Adam keeps moving it with its momentum.
   const float after_one = net.layers()[0]->weights(4, 0);
   adam.step(net, net.zero_gradients());
-  EXPECT_GT(net.layers()[0]->weights(4, 0), after_one);
+  // m2 = b1 m1 = 0.9 x 0.1 x -3, v2 = b2 v1 = 0.999 x 0.001 x 9, lr_t = lr sqrt(1 - b2^2) / (1 -
+  // b1^2).
+  const double m2 = 0.9 * 0.1 * -3.0, v2 = 0.999 * 0.001 * 9.0;
+  const double lr_t = 5e-4 * std::sqrt(1.0 - 0.999 * 0.999) / (1.0 - 0.9 * 0.9);
+  EXPECT_NEAR(net.layers()[0]->weights(4, 0) - after_one, -lr_t * m2 / (std::sqrt(v2) + 1e-8),
+              1e-8);
   EXPECT_EQ(adam.steps(), 2);
 }
 

@@ -55,19 +55,32 @@ void Adam::step(QNetwork& net, const QNetwork::Gradients& g) {
     const QNetwork::Gradients::Layer& gl = g.layers[i];
     RowMatrix& m = m_w_[i];
     RowMatrix& v = v_w_[i];
+    RowMatrix& w = layers[i]->weights;
     if (gl.weights.size() > 0) {
       m = b1 * m + (1.0f - b1) * gl.weights;
       v = b2 * v + (1.0f - b2) * gl.weights.cwiseAbs2();
-    } else {  // sparse first layer: every moment decays, the touched rows get their gradient
-      m *= b1;
-      v *= b2;
-      for (std::size_t k = 0; k < gl.rows.size(); ++k) {
-        const auto r = static_cast<Eigen::Index>(gl.rows[k]);
-        m.row(r) += (1.0f - b1) * gl.row_values[k].transpose();
-        v.row(r) += (1.0f - b2) * gl.row_values[k].cwiseAbs2().transpose();
+      w.array() -= lr_t * m.array() / (v.array().sqrt() + eps);
+    } else {
+      // Sparse first layer: every moment decays, the touched rows get their gradient. One pass
+      // over the rows, each row's moments and weights updated while in cache (the same
+      // arithmetic as three whole-matrix passes, element by element).
+      touched_.assign(static_cast<std::size_t>(m.rows()), -1);
+      for (std::size_t k = 0; k < gl.rows.size(); ++k) touched_[gl.rows[k]] = static_cast<int>(k);
+      for (Eigen::Index r = 0; r < m.rows(); ++r) {
+        auto mr = m.row(r);
+        auto vr = v.row(r);
+        const int k = touched_[static_cast<std::size_t>(r)];
+        if (k >= 0) {
+          const Eigen::VectorXf& grad = gl.row_values[static_cast<std::size_t>(k)];
+          mr = b1 * mr + (1.0f - b1) * grad.transpose();
+          vr = b2 * vr + (1.0f - b2) * grad.cwiseAbs2().transpose();
+        } else {
+          mr *= b1;
+          vr *= b2;
+        }
+        w.row(r).array() -= lr_t * mr.array() / (vr.array().sqrt() + eps);
       }
     }
-    layers[i]->weights.array() -= lr_t * m.array() / (v.array().sqrt() + eps);
     m_b_[i] = b1 * m_b_[i] + (1.0f - b1) * gl.bias;
     v_b_[i] = b2 * v_b_[i] + (1.0f - b2) * gl.bias.cwiseAbs2();
     layers[i]->bias.array() -= lr_t * m_b_[i].array() / (v_b_[i].array().sqrt() + eps);

@@ -41,6 +41,7 @@ class Adam {
   long t_ = 0;
   std::vector<RowMatrix> m_w_, v_w_;
   std::vector<Eigen::VectorXf> m_b_, v_b_;
+  std::vector<int> touched_;  // per first-layer row: its index in the sparse gradient, or -1
 };
 
 }  // namespace atc::trainer
