@@ -137,3 +137,18 @@ add_test(NAME atc_train_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/trai
                                     $<TARGET_FILE:atc-train>)
 set_tests_properties(atc_train_cli PROPERTIES LABELS integration TIMEOUT 180)
 
+# Evaluation (trainer/atm_training): the deciders, the report, atc-eval's refusal of a
+# model's training pool (the test runs the program).
+add_executable(atm_evaluation_tests)
+target_sources(atm_evaluation_tests PRIVATE
+  trainer/baselines_test.cpp
+  trainer/evaluation_test.cpp)
+target_link_libraries(atm_evaluation_tests PRIVATE atm_training atc_warnings GTest::gtest_main)
+target_compile_definitions(atm_evaluation_tests PRIVATE ATC_EVAL_PATH="$<TARGET_FILE:atc-eval>")
+add_dependencies(atm_evaluation_tests atc-eval)
+gtest_discover_tests(atm_evaluation_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# atc-eval: --help, --version, bad flags, a --json report, a missing or broken model file.
+add_test(NAME atc_eval_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/eval_cli_test.sh
+                                   $<TARGET_FILE:atc-eval>)
+set_tests_properties(atc_eval_cli PROPERTIES LABELS integration TIMEOUT 120)

@@ -57,6 +57,15 @@ target_sources(atm_training PRIVATE
   src/prioritized_replay.cpp
   src/dqn_learner.cpp)
 
+# Evaluation: the deciders (model and baselines) and the report.
+target_sources(atm_training PRIVATE
+  src/baselines.cpp
+  src/evaluation.cpp)
+
+# atc-eval: evaluates a policy or a baseline on scenarios (thin main over atm_training).
+add_executable(atc-eval app/eval_main.cpp)
+target_link_libraries(atc-eval PRIVATE atm_training atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(atc-eval PRIVATE ATC_VERSION="${PROJECT_VERSION}" ATC_GIT_REVISION="${ATC_GIT_REVISION}")
 
 # atc-train: trains a policy (thin main; the log, curves and plots in their own file).
 add_executable(atc-train app/train_main.cpp app/training_outputs.cpp)

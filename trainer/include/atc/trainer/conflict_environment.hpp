@@ -80,6 +80,7 @@ class ConflictEnvironment {
   /// End of the success window: the first predicted loss + window_after_los_s.
   double window_end_s() const { return window_end_s_; }
   double first_loss_s() const { return first_loss_s_; }
+  bool uncertain() const { return uncertain_; }  ///< reset with --noise and/or --perturb
   double episode_reward() const { return episode_reward_; }
   const std::vector<GivenCommand>& commands() const { return commands_; }
   const ActionTable& actions() const { return actions_; }

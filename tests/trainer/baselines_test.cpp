@@ -1,0 +1,187 @@
+// The deciders of atc-eval on real episodes: rules, no command, random, search, the model.
+#include "atc/trainer/baselines.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "atc/simulator/encounter.hpp"
+#include "atc/simulator/scenario_generator.hpp"
+#include "atc/simulator/units.hpp"
+#include "atc/trainer/training_config.hpp"
+
+namespace atc::trainer {
+namespace {
+
+using simulator::CommandKind;
+
+ActionTable reference_table() { return action_table_of(reference_config()); }
+
+ConflictEnvironment reference_environment(const ActionTable& table) {
+  return ConflictEnvironment(table, reference_config().environment);
+}
+
+const std::vector<simulator::Scenario>& generated() {
+  static const std::vector<simulator::Scenario> scenarios = [] {
+    simulator::ScenarioGenerator generator(7);
+    std::vector<simulator::Scenario> out;
+    for (std::size_t i = 0; i < 3; ++i) out.push_back(generator.generate(i));
+    return out;
+  }();
+  return scenarios;
+}
+
+// Flies one episode, checking that every decision is feasible; returns the outputs chosen.
+std::vector<std::size_t> fly(ConflictEnvironment& env, Decider& decider,
+                             const simulator::Scenario& s) {
+  env.reset(s);
+  std::vector<std::size_t> chosen;
+  while (!env.done()) {
+    const std::size_t a = decider.decide(env);
+    EXPECT_LT(a, env.mask().size());
+    EXPECT_TRUE(env.mask().at(a)) << decider.name() << " chose infeasible output " << a;
+    chosen.push_back(a);
+    env.step(a);
+  }
+  return chosen;
+}
+
+TEST(Baselines, RulesTryTheSmallestLevelChangeFirstAndSpeedLast) {
+  const RulesDecider rules(reference_table());
+  const ActionTable& t = rules.actions();
+  const std::vector<std::size_t>& order = rules.preference();
+  ASSERT_EQ(order.size(), t.size() - 2);  // every command but the two "no command" outputs
+  const auto at = [&](std::size_t k) { return t.action(order.at(k)); };
+  EXPECT_EQ(at(0).member, PairMember::kA);
+  EXPECT_EQ(at(0).command.kind, CommandKind::kClimb);
+  EXPECT_DOUBLE_EQ(at(0).command.change, 300.0);
+  EXPECT_EQ(at(1).command.kind, CommandKind::kDescend);
+  EXPECT_DOUBLE_EQ(at(1).command.change, -300.0);
+  EXPECT_EQ(at(2).member, PairMember::kB);
+  EXPECT_EQ(at(2).command.kind, CommandKind::kClimb);
+  EXPECT_EQ(at(3).member, PairMember::kB);
+  EXPECT_DOUBLE_EQ(at(4).command.change, 600.0);
+  // 5 sizes x 2 directions x 2 aircraft of level changes, then 4 offsets, then 2 direct-to.
+  EXPECT_EQ(at(20).command.kind, CommandKind::kOffsetLeft);
+  EXPECT_EQ(at(24).command.kind, CommandKind::kDirectTo);
+  EXPECT_EQ(at(26).command.kind, CommandKind::kSpeedUp);
+  EXPECT_NEAR(at(26).command.change, simulator::kt_to_mps(10.0), 1e-9);
+  EXPECT_NEAR(std::abs(at(order.size() - 1).command.change), simulator::kt_to_mps(30.0), 1e-9);
+}
+
+TEST(Baselines, RulesSolveAHeadOnEncounterWithA300mLevelChange) {
+  const simulator::Scenario s = simulator::make_encounter({});
+  RulesDecider rules(reference_table());
+  ConflictEnvironment env = reference_environment(rules.actions());
+  fly(env, rules, s);
+  EXPECT_EQ(env.outcome(), PeriodOutcome::kSuccess);
+  ASSERT_FALSE(env.commands().empty());
+  const GivenCommand& first = env.commands().front();
+  EXPECT_EQ(first.period, 0);
+  EXPECT_TRUE(first.action.command.kind == CommandKind::kClimb ||
+              first.action.command.kind == CommandKind::kDescend);
+  EXPECT_NEAR(std::abs(first.action.command.change), 300.0, 1e-9);
+  EXPECT_NEAR(env.episode_reward(), 1.40, 1e-9);
+}
+
+TEST(Baselines, NoCommandSolvesNoGeneratedConflict) {
+  NoopDecider noop(reference_table());
+  ConflictEnvironment env = reference_environment(noop.actions());
+  for (const simulator::Scenario& s : generated()) {
+    const std::vector<std::size_t> chosen = fly(env, noop, s);
+    EXPECT_EQ(env.outcome(), PeriodOutcome::kFailure) << s.id;
+    EXPECT_TRUE(env.commands().empty()) << s.id;
+    for (const std::size_t a : chosen) EXPECT_EQ(a, 0u);
+  }
+}
+
+TEST(Baselines, RandomIsReproducibleBySeed) {
+  const auto decisions = [](std::uint64_t seed) {
+    RandomDecider random(reference_table(), seed);
+    ConflictEnvironment env = reference_environment(random.actions());
+    std::vector<std::size_t> all;
+    for (const simulator::Scenario& s : generated()) {
+      const std::vector<std::size_t> chosen = fly(env, random, s);
+      all.insert(all.end(), chosen.begin(), chosen.end());
+    }
+    return all;
+  };
+  const std::vector<std::size_t> first = decisions(11);
+  EXPECT_EQ(first, decisions(11));
+  EXPECT_NE(first, decisions(12));
+}
+
+TEST(Baselines, SearchSolvesWhatRulesSolveWithAtLeastTheirReward) {
+  RulesDecider rules(reference_table());
+  SearchDecider search(reference_table(), 0.05);
+  ConflictEnvironment env = reference_environment(rules.actions());
+  for (const simulator::Scenario& s : generated()) {
+    fly(env, rules, s);
+    const bool rules_solved = env.outcome() == PeriodOutcome::kSuccess;
+    const double rules_reward = env.episode_reward();
+    fly(env, search, s);
+    EXPECT_GE(search.levels_completed(), 1) << s.id;
+    // The replay of the plan earns what the search found.
+    EXPECT_EQ(search.plan().size(), static_cast<std::size_t>(env.period())) << s.id;
+    EXPECT_NEAR(env.episode_reward(), search.best_reward(), 1e-9) << s.id;
+    if (rules_solved) {
+      EXPECT_EQ(env.outcome(), PeriodOutcome::kSuccess) << s.id;
+    }
+    EXPECT_GE(env.episode_reward(), rules_reward - 1e-9) << s.id;
+  }
+}
+
+TEST(Baselines, SearchCountsTheSearchesItsBudgetCutShort) {
+  // A 1 ms budget cannot finish level 2 of a 5-period search; level 1 still runs to the end.
+  const simulator::Scenario s = simulator::make_encounter({});
+  SearchDecider search(reference_table(), 0.001);
+  ConflictEnvironment env = reference_environment(search.actions());
+  fly(env, search, s);
+  EXPECT_EQ(search.budget_hits(), 1u);
+  EXPECT_EQ(search.levels_completed(), 1);
+  EXPECT_EQ(env.outcome(), PeriodOutcome::kSuccess);
+  EXPECT_GE(env.episode_reward(), 1.40 - 1e-9);  // at least the best one-command resolution
+}
+
+TEST(Baselines, SearchReplaysItsNominalPlanUnderUncertainty) {
+  // Searching an uncertain environment would fly the true, perturbed aircraft (an oracle); the
+  // re-flight of a scenario already searched replays the nominal plan.
+  const simulator::Scenario s = simulator::make_encounter({});
+  SearchDecider search(reference_table(), 0.01);
+  ConflictEnvironment env = reference_environment(search.actions());
+  const std::vector<std::size_t> nominal = fly(env, search, s);
+  const std::size_t steps = search.steps_flown();
+  env.reset(s, Uncertainty{false, true, 3});
+  std::vector<std::size_t> reflown;
+  while (!env.done()) {
+    reflown.push_back(search.decide(env));
+    env.step(reflown.back());
+  }
+  EXPECT_EQ(search.steps_flown(), steps);  // no search the second time
+  ASSERT_FALSE(reflown.empty());
+  for (std::size_t k = 0; k < reflown.size(); ++k)
+    EXPECT_EQ(reflown[k], k < nominal.size() ? nominal[k] : 0u) << "period " << k;
+}
+
+TEST(Baselines, TheModelRanksFeasibleActionsAndTimesEachDecision) {
+  QNetworkShape shape;
+  shape.hidden1 = 4;
+  shape.hidden2 = 4;
+  QNetwork net(shape);
+  simulator::Rng rng(3);
+  net.initialise(rng);
+  const Policy policy(ActionTable::paper(), std::move(net));
+  ModelDecider model(policy);
+  ConflictEnvironment env = reference_environment(model.actions());
+  const std::vector<std::size_t> chosen = fly(env, model, simulator::make_encounter({}));
+  ASSERT_EQ(model.decision_us().size(), chosen.size());
+  for (const double us : model.decision_us()) {
+    EXPECT_GT(us, 0.0);
+    EXPECT_LT(us, 1e6);
+  }
+  EXPECT_TRUE(NoopDecider(reference_table()).decision_us().empty());
+}
+
+}  // namespace
+}  // namespace atc::trainer

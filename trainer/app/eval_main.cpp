@@ -1,0 +1,304 @@
+// atc-eval: evaluates a trained policy or a baseline on conflict scenarios (ICD, Programs).
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "atc/trainer/baselines.hpp"
+#include "atc/trainer/evaluation.hpp"
+#include "atc/trainer/model_file.hpp"
+#include "atc/trainer/policy.hpp"
+#include "atc/trainer/scenario_pool.hpp"
+#include "atc/trainer/training_config.hpp"
+
+namespace {
+
+using namespace atc::trainer;
+
+constexpr const char* kProgram = "atc-eval";
+
+/// A usage or input error: exit code 2.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  std::string model;
+  std::string policy;
+  std::string scenarios;
+  std::optional<std::size_t> generate;
+  std::optional<std::uint64_t> seed;
+  bool json = false;
+  bool noise = false;
+  bool perturb = false;
+  bool solvable = false;
+  std::uint64_t seed_uncertainty = 0;
+  std::uint64_t policy_seed = 1;
+  double search_budget_s = 1.0;
+  std::string out;
+};
+
+// The shipped model next to the build or the installation.
+std::string default_model() {
+  std::vector<std::filesystem::path> candidates;
+  std::error_code ec;
+  const auto exe = std::filesystem::canonical("/proc/self/exe", ec);
+  if (!ec)
+    candidates.push_back(
+        (exe.parent_path() / "../../deploy/models/atc-dqn.bin").lexically_normal());
+  candidates.emplace_back("/usr/share/atc/models/atc-dqn.bin");
+  std::string looked;
+  for (const auto& c : candidates) {
+    if (std::filesystem::is_regular_file(c, ec)) return c.string();
+    looked += (looked.empty() ? "" : " and ") + c.string();
+  }
+  throw InputError("no --model or --policy given and no model at " + looked);
+}
+
+ScenarioPool load_scenarios(const Options& o) {
+  try {
+    if (!o.scenarios.empty()) return read_pool(o.scenarios);
+    if (o.generate) return generate_pool(*o.generate, *o.seed, kProgram);
+  } catch (const ScenarioPoolError& e) {
+    throw InputError(e.what());
+  }
+  throw InputError("give --scenarios FILE or --generate N --seed S");
+}
+
+void print_progress(const EvaluationProgress& p) {
+  if (p.done % 50 != 0 && p.done != p.total) return;
+  if (p.total < 50 && p.done != p.total) return;
+  const double rate = p.done == 0 ? 0.0 : p.elapsed_s / static_cast<double>(p.done);
+  const double eta_s = rate * static_cast<double>(p.total - p.done);
+  std::fprintf(
+      stderr, "%s: %s %zu / %zu scenarios, %zu solved (%.1f %%), ETA %.0f s\n", kProgram,
+      p.phase.c_str(), p.done, p.total, p.solved,
+      p.done == 0 ? 0.0 : 100.0 * static_cast<double>(p.solved) / static_cast<double>(p.done),
+      eta_s);
+}
+
+std::string figure(const nlohmann::json& v, int decimals) {
+  if (v.is_null()) return "-";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, v.get<double>());
+  return buf;
+}
+
+void print_summary(const nlohmann::json& j) {
+  const auto line = [](const std::string& name, const std::string& value) {
+    std::printf("  %-20s %s\n", name.c_str(), value.c_str());
+  };
+  const std::string model =
+      j["model_id"].is_null() ? "" : " (model " + j["model_id"].get<std::string>() + ")";
+  std::printf("%s: policy %s%s on %s scenarios\n", kProgram, j["policy"].get<std::string>().c_str(),
+              model.c_str(), j["scenarios"].dump().c_str());
+  line("success", j["solved"].dump() + " / " + j["scenarios"].dump() + " (" +
+                      figure(100.0 * j["success_rate"].get<double>(), 1) + " %), 95 % CI " +
+                      figure(100.0 * j["success_ci95"][0].get<double>(), 1) + " .. " +
+                      figure(100.0 * j["success_ci95"][1].get<double>(), 1) + " %");
+  line("solvable (search)", j["solvable"].is_null() ? "-" : j["solvable"].dump());
+  line("mean reward", figure(j["mean_reward"], 3));
+  std::string categories;
+  for (const auto& [name, c] : j["by_category"].items())
+    categories += name + " " + c["solved"].dump() + "/" + c["count"].dump() + "  ";
+  line("by category", categories);
+  const nlohmann::json& a = j["actions"];
+  line("first command", "altitude " + a["altitude"].dump() + ", speed " + a["speed"].dump() +
+                            ", heading " + a["heading"].dump() + " (offset " + a["offset"].dump() +
+                            ", direct " + a["direct"].dump() + "), none " + a["none"].dump());
+  std::string levels, speeds;
+  for (const auto& [value, count] : a["altitude_m"].items())
+    levels += value + ": " + count.dump() + "  ";
+  for (const auto& [value, count] : a["speed_kt"].items())
+    speeds += value + ": " + count.dump() + "  ";
+  line("level changes, m", levels.empty() ? "-" : levels);
+  line("speed changes, kt", speeds.empty() ? "-" : speeds);
+  for (const char* key : {"min_h_m", "min_v_m"}) {
+    const nlohmann::json& d = j["min_sep"][key];
+    line(std::string("closest ") + key,
+         "min " + figure(d["min"], 0) + ", p5 " + figure(d["p5"], 0) + ", median " +
+             figure(d["median"], 0) + " (" + d["count"].dump() + " episodes)");
+  }
+  line("neighbour losses", j["neighbour_losses"].dump() + " caused by the commands (in " +
+                               j["neighbour_loss_scenarios"].dump() + " episodes)");
+  line("decision time", "p50 " + figure(j["decision_p50_us"], 1) + " us, p99 " +
+                            figure(j["decision_p99_us"], 1) + " us");
+  std::string periods;
+  for (const auto& [k, count] : j["periods_used"].items())
+    periods += k + ": " + count.dump() + "  ";
+  line("periods used", periods);
+  if (!j["search_budget_hits"].is_null())
+    line("search budget hits", j["search_budget_hits"].dump());
+  if (!j["reflown"].is_null())
+    line("re-flown", j["reflown"].dump() + " solved episodes, " + j["reflown_losses"].dump() +
+                         " with a loss of separation, " + j["reflown_solved"].dump() +
+                         " solved again");
+  line("wall time, s", figure(j["wall_s"], 1));
+}
+
+int evaluate_command(const Options& o) {
+  const TrainingConfig reference = reference_config();
+  std::unique_ptr<Decider> decider;
+  std::optional<Policy> policy;
+  std::optional<std::string> model_id;
+  if (!o.policy.empty()) {
+    const ActionTable table = action_table_of(reference);
+    if (o.policy == "noop") decider = std::make_unique<NoopDecider>(table);
+    if (o.policy == "random") decider = std::make_unique<RandomDecider>(table, o.policy_seed);
+    if (o.policy == "rules") decider = std::make_unique<RulesDecider>(table);
+    if (o.policy == "search") decider = std::make_unique<SearchDecider>(table, o.search_budget_s);
+    if (!decider) throw InputError("--policy: unknown policy '" + o.policy + "'");
+  } else {
+    const std::string path = o.model.empty() ? default_model() : o.model;
+    try {
+      policy = Policy::load(path);
+      model_id = model_id_of_file(path);
+    } catch (const ModelFileError& e) {
+      throw InputError(e.what());
+    }
+    decider = std::make_unique<ModelDecider>(*policy);
+  }
+
+  std::ofstream out;
+  if (!o.out.empty()) {
+    out.open(o.out);
+    if (!out) throw InputError("--out " + o.out + ": cannot be written");
+  }
+
+  const ScenarioPool pool = load_scenarios(o);
+  if (policy) {
+    const nlohmann::json& training = policy->training();
+    if (!training.is_object() || !training.contains("pool")) {
+      std::fprintf(stderr,
+                   "%s: the model header records no training pool: cannot check that the test "
+                   "scenarios were held out\n",
+                   kProgram);
+    } else {
+      std::vector<std::string> held;
+      try {
+        held = overlap(training.at("pool"), pool.scenarios);
+      } catch (const nlohmann::json::exception& e) {
+        throw InputError("the model's training.pool cannot be read: " + std::string(e.what()));
+      }
+      if (!held.empty())
+        throw InputError(
+            std::to_string(held.size()) + " of the " + std::to_string(pool.scenarios.size()) +
+            " test scenarios were in the model's training pool (first: " + held.front() +
+            "); test on scenarios it was not trained on");
+    }
+  }
+
+  EvaluationOptions options;
+  options.settings = reference.environment;
+  options.noise = o.noise;
+  options.perturb = o.perturb;
+  options.uncertainty_seed = o.seed_uncertainty;
+  options.solvable = o.solvable;
+  options.search_budget_s = o.search_budget_s;
+  options.progress = print_progress;
+  EvaluationReport report = evaluate(pool.scenarios, *decider, options);
+  report.model_id = model_id;
+
+  const nlohmann::json j = to_json(report);
+  if (out.is_open()) {
+    out << to_json(report, true).dump(2) << '\n';
+    if (!out.flush()) throw std::runtime_error("--out " + o.out + ": write failed");
+  }
+  if (o.json) {
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    print_summary(j);
+  }
+  std::fflush(stdout);
+  return 0;
+}
+
+// The program; main only turns an escaping exception into exit code 1.
+int run(int argc, char** argv) {
+  CLI::App app{
+      "atc-eval: evaluates a trained policy (model file) or a baseline on conflict scenarios and "
+      "reports the figures of PAPER_NOTES: success and its 95 % interval, mean reward, the "
+      "command mix, the pair's closest approach, neighbour losses the commands cause, decision "
+      "time"};
+  app.set_version_flag("--version",
+                       std::string(kProgram) + " " + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+  Options o;
+  CLI::Option* model =
+      app.add_option("--model", o.model,
+                     "model file (default: deploy/models/atc-dqn.bin beside the build, else "
+                     "/usr/share/atc/models/atc-dqn.bin)");
+  CLI::Option* policy =
+      app.add_option("--policy", o.policy,
+                     "a baseline instead of a model: noop, random, rules or search")
+          ->check(CLI::IsMember({"noop", "random", "rules", "search"}));
+  model->excludes(policy);
+  CLI::Option* scenarios =
+      app.add_option("--scenarios", o.scenarios, "scenario file (JSON Lines, ICD)");
+  CLI::Option* generate = app.add_option("--generate", o.generate, "generate N conflict scenarios")
+                              ->check(CLI::Range(std::size_t{1}, std::size_t{10000000}));
+  CLI::Option* seed =
+      app.add_option("--seed", o.seed, "seed of the generated scenarios (ids g<seed>_<index>)");
+  generate->needs(seed);
+  scenarios->excludes(generate);
+  app.add_flag("--json", o.json, "one JSON object on the last stdout line");
+  app.add_flag("--noise", o.noise,
+               "re-fly each solved episode with surveillance error: position sigma 40 m, altitude "
+               "in 25 ft steps, ground speed sigma 1 m/s, track sigma 0.5 deg");
+  app.add_flag("--perturb", o.perturb,
+               "re-fly each solved episode with performance error of the flown aircraft: mass "
+               "+-10 %, climb/descent rates +-20 %, speed +-2 %");
+  app.add_option("--seed-uncertainty", o.seed_uncertainty,
+                 "seed of the --noise / --perturb draws (default 0)");
+  app.add_flag("--solvable", o.solvable,
+               "also run the search baseline to count the scenarios it solves");
+  app.add_option("--search-budget-s", o.search_budget_s,
+                 "wall seconds of the search per scenario beyond its first level (default 1)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--policy-seed", o.policy_seed, "seed of the random baseline (default 1)");
+  app.add_option("--out", o.out, "also write the report with every episode (JSON) to this file");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, e.what());
+    return 2;
+  }
+  try {
+    return evaluate_command(o);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+    return 2;
+  } catch (const EnvironmentError& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: unknown error\n", kProgram);
+  }
+  return 1;
+}

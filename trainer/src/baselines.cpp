@@ -1,0 +1,227 @@
+// The deciders of atc-eval: the model, no command, random, a controller's rules, a search.
+#include "atc/trainer/baselines.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+#include "atc/trainer/reward.hpp"
+
+namespace atc::trainer {
+
+using simulator::CommandKind;
+
+const std::vector<double>& Decider::decision_us() const {
+  static const std::vector<double> kNone;
+  return kNone;
+}
+
+ModelDecider::ModelDecider(const Policy& policy) : policy_(&policy) {}
+
+std::size_t ModelDecider::decide(ConflictEnvironment& env) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const SparseState state = policy_->encoder().encode(env.observations(), 0, 1);
+  const std::vector<RankedAction> ranked = policy_->rank(state, env.mask(), scratch_);
+  const auto t1 = std::chrono::steady_clock::now();
+  decision_us_.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+  return ranked.empty() ? 0 : ranked.front().index;
+}
+
+NoopDecider::NoopDecider(ActionTable actions) : actions_(std::move(actions)) {}
+
+std::size_t NoopDecider::decide(ConflictEnvironment& /*env*/) { return 0; }
+
+RandomDecider::RandomDecider(ActionTable actions, std::uint64_t seed)
+    : actions_(std::move(actions)), rng_(simulator::derive_seed(seed, "random-policy")) {}
+
+std::size_t RandomDecider::decide(ConflictEnvironment& env) {
+  std::vector<std::size_t> feasible;
+  const std::vector<bool>& mask = env.mask();
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i]) feasible.push_back(i);
+  if (feasible.empty()) return 0;
+  const auto k = simulator::uniform_int(rng_, 0, static_cast<std::int64_t>(feasible.size()) - 1);
+  return feasible[static_cast<std::size_t>(k)];
+}
+
+namespace {
+
+// The rules' order of preference as a sortable key: (group, size, member, direction, index).
+std::tuple<int, double, int, int, std::size_t> preference_key(const PolicyAction& a,
+                                                              std::size_t index) {
+  const int member = a.member == PairMember::kA ? 0 : 1;
+  const double size = std::abs(a.command.change);
+  switch (a.command.kind) {
+    case CommandKind::kClimb:
+      return {0, size, member, 0, index};
+    case CommandKind::kDescend:
+      return {0, size, member, 1, index};
+    case CommandKind::kOffsetLeft:
+      return {1, size, member, 0, index};
+    case CommandKind::kOffsetRight:
+      return {1, size, member, 1, index};
+    case CommandKind::kDirectTo:
+      return {2, 0.0, member, 0, index};
+    case CommandKind::kSpeedUp:
+      return {3, size, member, 0, index};
+    case CommandKind::kSlowDown:
+      return {3, size, member, 1, index};
+    default:
+      return {4, 0.0, 0, 0, index};
+  }
+}
+
+}  // namespace
+
+RulesDecider::RulesDecider(ActionTable actions) : actions_(std::move(actions)) {
+  for (std::size_t i = 0; i < actions_.size(); ++i)
+    if (actions_.action(i).command.kind != CommandKind::kNone) preference_.push_back(i);
+  std::stable_sort(preference_.begin(), preference_.end(), [&](std::size_t x, std::size_t y) {
+    return preference_key(actions_.action(x), x) < preference_key(actions_.action(y), y);
+  });
+}
+
+std::size_t RulesDecider::decide(ConflictEnvironment& env) {
+  const std::vector<bool>& mask = env.mask();
+  for (const std::size_t i : preference_)
+    if (i < mask.size() && mask[i] && env.verdict_if(i).separated) return i;
+  return 0;
+}
+
+SearchDecider::SearchDecider(ActionTable actions, double budget_s)
+    : actions_(std::move(actions)), budget_s_(budget_s) {}
+
+std::size_t SearchDecider::decide(ConflictEnvironment& env) {
+  if (env.period() == 0) {
+    const auto known = nominal_plans_.find(env.scenario().id);
+    if (env.uncertain() && known != nominal_plans_.end()) {
+      plan_ = known->second;
+    } else {
+      search(env);
+      if (!env.uncertain()) nominal_plans_[env.scenario().id] = plan_;
+    }
+  }
+  const auto k = static_cast<std::size_t>(env.period());
+  if (k >= plan_.size()) return 0;
+  const std::size_t a = plan_[k];
+  return a < env.mask().size() && env.mask()[a] ? a : 0;
+}
+
+bool SearchDecider::out_of_time() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >=
+         budget_s_;
+}
+
+std::vector<std::size_t> SearchDecider::choices(const ConflictEnvironment& env) const {
+  const std::vector<bool>& mask = env.mask();
+  const std::optional<simulator::AtcCommand> previous =
+      env.commands().empty()
+          ? std::nullopt
+          : std::optional<simulator::AtcCommand>(env.commands().back().action.command);
+  std::vector<std::pair<double, std::size_t>> scored;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    const PolicyAction a = actions_.action(i);
+    if (a.command.kind == CommandKind::kNone && i != 0) continue;
+    scored.emplace_back(period_points(env.settings().reward, a.command, previous,
+                                      PeriodOutcome::kSuccess, env.period() + 1),
+                        i);
+  }
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::vector<std::size_t> out;
+  out.reserve(scored.size());
+  for (const auto& s : scored) out.push_back(s.second);
+  return out;
+}
+
+void SearchDecider::record(const ConflictEnvironment& env) {
+  if (!have_best_ || env.episode_reward() > best_reward_) {
+    have_best_ = true;
+    best_reward_ = env.episode_reward();
+    plan_ = path_;
+  }
+}
+
+bool SearchDecider::greedy(ConflictEnvironment& env) {
+  while (!env.done()) {
+    const std::shared_ptr<const ConflictEnvironment::Snapshot> here = env.snapshot();
+    bool succeeded = false;
+    for (const std::size_t c : choices(env)) {
+      if (limited_ && out_of_time()) return false;
+      env.restore(*here);
+      ++steps_;
+      if (env.step(c).outcome == PeriodOutcome::kSuccess) {
+        path_.push_back(c);
+        succeeded = true;
+        break;
+      }
+    }
+    if (succeeded) break;
+    if (limited_ && out_of_time()) return false;
+    env.restore(*here);
+    ++steps_;
+    env.step(0);
+    path_.push_back(0);
+  }
+  return true;
+}
+
+bool SearchDecider::explore(ConflictEnvironment& env, int depth, int level, bool& outlived) {
+  if (env.done()) {
+    record(env);
+    return true;
+  }
+  if (depth >= level) {
+    const std::size_t length = path_.size();
+    const bool finished = greedy(env);
+    if (finished) record(env);
+    path_.resize(length);
+    return finished;
+  }
+  const std::shared_ptr<const ConflictEnvironment::Snapshot> here = env.snapshot();
+  for (const std::size_t c : choices(env)) {
+    if (limited_ && out_of_time()) return false;
+    env.restore(*here);
+    ++steps_;
+    env.step(c);
+    if (depth + 1 == level && !env.done()) outlived = true;
+    path_.push_back(c);
+    const bool finished = explore(env, depth + 1, level, outlived);
+    path_.pop_back();
+    if (!finished) return false;
+  }
+  return true;
+}
+
+void SearchDecider::search(ConflictEnvironment& env) {
+  started_ = std::chrono::steady_clock::now();
+  plan_.clear();
+  path_.clear();
+  have_best_ = false;
+  best_reward_ = 0.0;
+  levels_completed_ = 0;
+  steps_ = 0;
+  const std::shared_ptr<const ConflictEnvironment::Snapshot> root = env.snapshot();
+  const int max_level = env.settings().max_periods;
+  for (int level = 1; level <= max_level; ++level) {
+    limited_ = level > 1;
+    bool outlived = false;
+    env.restore(*root);
+    if (!explore(env, 0, level, outlived)) {
+      ++budget_hits_;
+      break;
+    }
+    levels_completed_ = level;
+    if (!outlived || level == max_level) break;  // exhaustive
+    if (out_of_time()) {
+      ++budget_hits_;
+      break;
+    }
+  }
+  limited_ = false;
+  env.restore(*root);
+}
+
+}  // namespace atc::trainer
