@@ -25,12 +25,17 @@ find_package(Threads REQUIRED)
 
 include(cmake/warnings.cmake)
 
-# Version string and git revision for --version and model headers.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE ATC_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT ATC_GIT_REVISION)
-  set(ATC_GIT_REVISION unknown)
-endif()
+# The git revision for --version and model headers, refreshed at every build (a header, so that
+# only the programs that print it recompile when it changes): target atc_git_revision.
+set(ATC_GIT_REVISION_HEADER ${CMAKE_BINARY_DIR}/generated/revision/atc/git_revision.hpp)
+add_custom_target(atc_git_revision_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${ATC_GIT_REVISION_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_revision.cmake
+  BYPRODUCTS ${ATC_GIT_REVISION_HEADER}
+  COMMENT "Reading the git revision")
+add_library(atc_git_revision INTERFACE)
+target_include_directories(atc_git_revision INTERFACE ${CMAKE_BINARY_DIR}/generated/revision)
+add_dependencies(atc_git_revision atc_git_revision_header)
 
 add_subdirectory(idl)
 add_subdirectory(simulator)

@@ -7,8 +7,8 @@ target_sources(atc-echo PRIVATE
   echo/main.cpp
   echo/echo_json.cpp)
 target_link_libraries(atc-echo PRIVATE atm_dds atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(atc-echo PRIVATE
-  ATC_VERSION="${PROJECT_VERSION}" ATC_GIT_REVISION="${ATC_GIT_REVISION}")
+target_compile_definitions(atc-echo PRIVATE ATC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(atc-echo PRIVATE atc_git_revision)
 # GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
 set_source_files_properties(echo/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-echo

@@ -76,4 +76,5 @@ add_executable(atc-sim
   app/run_command.cpp
   app/sim_dds.cpp)
 target_link_libraries(atc-sim PRIVATE atm_sim atm_dds atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(atc-sim PRIVATE ATC_VERSION="${PROJECT_VERSION}" ATC_GIT_REVISION="${ATC_GIT_REVISION}")
+target_compile_definitions(atc-sim PRIVATE ATC_VERSION="${PROJECT_VERSION}")
+target_link_libraries(atc-sim PRIVATE atc_git_revision)

@@ -12,6 +12,7 @@
 #include "atc/dds/error.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/topics.hpp"
+#include "atc/git_revision.hpp"
 #include "echo_json.hpp"
 
 namespace {

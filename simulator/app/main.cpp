@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "atc/git_revision.hpp"
 #include "sim_commands.hpp"
 
 namespace {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "atc/git_revision.hpp"
 #include "atc/trainer/baselines.hpp"
 #include "atc/trainer/evaluation.hpp"
 #include "atc/trainer/model_file.hpp"

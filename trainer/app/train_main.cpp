@@ -7,6 +7,7 @@
 #include <fstream>
 #include <optional>
 
+#include "atc/git_revision.hpp"
 #include "atc/trainer/dqn_learner.hpp"
 #include "atc/trainer/model_file.hpp"
 #include "atc/trainer/scenario_pool.hpp"
