@@ -129,6 +129,8 @@ target_sources(atm_training_tests PRIVATE
   trainer/dqn_learner_test.cpp
   trainer/scenario_pool_test.cpp)
 target_link_libraries(atm_training_tests PRIVATE atm_training atc_warnings GTest::gtest_main)
+target_compile_definitions(atm_training_tests PRIVATE
+  ATC_PROFILES_DIR="${PROJECT_SOURCE_DIR}/trainer/profiles")
 gtest_discover_tests(atm_training_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

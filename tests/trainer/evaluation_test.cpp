@@ -103,7 +103,7 @@ TEST(Evaluation, TheReportsCountsAreConsistent) {
   EXPECT_EQ(periods, r.scenarios);
 
   double reward = 0.0;
-  for (const EpisodeRecord& e : r.episodes) reward += e.reward;
+  for (const EvaluatedEpisode& e : r.episodes) reward += e.reward;
   EXPECT_NEAR(j["mean_reward"].get<double>(), reward / static_cast<double>(r.scenarios), 1e-12);
   // Solved episodes keep separation: their closest approach respects the minima.
   EXPECT_LE(j["min_sep"]["min_v_m"]["count"].get<std::size_t>(), r.solved);
@@ -151,7 +151,7 @@ TEST(Evaluation, ReflownRunsFlyEverySolvedEpisodeAgain) {
   EXPECT_LE(j["reflown_losses"].get<std::size_t>(), r.solved);
   EXPECT_TRUE(j["perturb"].get<bool>());
   std::size_t marked = 0;
-  for (const EpisodeRecord& e : r.episodes) {
+  for (const EvaluatedEpisode& e : r.episodes) {
     EXPECT_EQ(e.reflown_loss.has_value(), e.solved) << e.id;
     if (e.reflown_loss && *e.reflown_loss) ++marked;
   }

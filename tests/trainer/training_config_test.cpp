@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "atc/simulator/units.hpp"
 
 namespace atc::trainer {
@@ -91,6 +93,21 @@ TEST(TrainingConfig, TheJsonFormRoundTripsThroughTheHash) {
   EXPECT_EQ(j.at("learner").at("steps"), 30000);
   EXPECT_EQ(j.at("network").at("hidden"), nlohmann::json::array({64, 64}));
   EXPECT_EQ(j.at("environment").at("action_table"), "paper");
+}
+
+TEST(TrainingConfig, EverySensitivityProfileChangesOneThingOfTheReference) {
+  // trainer/profiles/sensitivity/*.toml, the runs of the paper's figures 5 and 6 (reproduce.sh).
+  const nlohmann::json reference = to_json(reference_config());
+  int profiles = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::string(ATC_PROFILES_DIR) + "/sensitivity")) {
+    if (entry.path().extension() != ".toml") continue;
+    ++profiles;
+    const nlohmann::json c = to_json(read_training_config(entry.path().string()));
+    const nlohmann::json diff = nlohmann::json::diff(reference, c);
+    EXPECT_EQ(diff.size(), 1u) << entry.path() << ": " << diff.dump();
+  }
+  EXPECT_EQ(profiles, 6);
 }
 
 }  // namespace

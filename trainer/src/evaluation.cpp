@@ -46,7 +46,7 @@ std::vector<std::pair<int, std::size_t>> neighbour_losses_flown(const ConflictEn
   return out;
 }
 
-void count_first_command(const EpisodeRecord& e, ActionFigures& f) {
+void count_first_command(const EvaluatedEpisode& e, ActionFigures& f) {
   if (e.commands.empty()) {
     ++f.none;
     return;
@@ -134,7 +134,7 @@ EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Dec
   double reward_sum = 0.0;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const simulator::Scenario& s = scenarios[i];
-    EpisodeRecord e;
+    EvaluatedEpisode e;
     e.id = s.id;
 
     // The same scenario without commands: the losses that happen anyway, and the category.
@@ -173,6 +173,8 @@ EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Dec
           env.flown(PairMember::kA), env.flown(PairMember::kB), 0.0, env.window_end_s());
       if (p.min_h_m) r.min_h_m.push_back(*p.min_h_m);
       if (p.min_v_m) r.min_v_m.push_back(*p.min_v_m);
+      e.min_h_m = p.min_h_m;
+      e.min_v_m = p.min_v_m;
     }
     r.episodes.push_back(std::move(e));
     report_progress("evaluate", i + 1, scenarios.size(), r.solved, t0);
@@ -201,7 +203,7 @@ EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Dec
     const Clock::time_point since = Clock::now();
     std::size_t reflown = 0, losses = 0, solved = 0;
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
-      EpisodeRecord& e = r.episodes[i];
+      EvaluatedEpisode& e = r.episodes[i];
       if (!e.solved) continue;
       const simulator::Scenario& s = scenarios[i];
       env.reset(s, Uncertainty{options.noise, options.perturb,
@@ -278,7 +280,7 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
 
   if (with_episodes) {
     nlohmann::json episodes = nlohmann::json::array();
-    for (const EpisodeRecord& e : r.episodes) {
+    for (const EvaluatedEpisode& e : r.episodes) {
       nlohmann::json commands = nlohmann::json::array();
       for (const GivenCommand& c : e.commands)
         commands.push_back({{"period", c.period},
@@ -292,6 +294,8 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
                           {"periods", e.periods},
                           {"commands", std::move(commands)},
                           {"neighbour_losses", e.neighbour_losses},
+                          {"min_h_m", or_null(e.min_h_m)},
+                          {"min_v_m", or_null(e.min_v_m)},
                           {"reflown_loss", or_null(e.reflown_loss)}});
     }
     j["episodes"] = std::move(episodes);

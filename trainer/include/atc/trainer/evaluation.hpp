@@ -48,7 +48,7 @@ struct EvaluationOptions {
 };
 
 /// One scenario's episode.
-struct EpisodeRecord {
+struct EvaluatedEpisode {
   std::string id;
   simulator::Category category = simulator::Category::kCrossing;
   bool solved = false;
@@ -57,6 +57,8 @@ struct EpisodeRecord {
   std::vector<GivenCommand> commands;
   std::size_t neighbour_losses = 0;  ///< (pair member, neighbour) losses the commands caused
   std::optional<bool> reflown_loss;  ///< re-flown under uncertainty: any loss involving the pair
+  /// Solved: the pair's closest approach over [0, window end] (as EvaluationReport::min_h_m).
+  std::optional<double> min_h_m, min_v_m;
 };
 
 /// The command mix of the first command of each solved episode.
@@ -92,7 +94,7 @@ struct EvaluationReport {
   std::optional<std::size_t> reflown_solved;  ///< re-flown episodes that succeeded again
   bool noise = false, perturb = false;
   double wall_s = 0.0;
-  std::vector<EpisodeRecord> episodes;  ///< in the scenarios' order
+  std::vector<EvaluatedEpisode> episodes;  ///< in the scenarios' order
 };
 
 /// Flies every scenario with `decider` (one environment on the decider's action table and
