@@ -154,3 +154,8 @@ gtest_discover_tests(atm_evaluation_tests PROPERTIES LABELS unit DISCOVERY_TIMEO
 add_test(NAME atc_eval_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/eval_cli_test.sh
                                    $<TARGET_FILE:atc-eval>)
 set_tests_properties(atc_eval_cli PROPERTIES LABELS integration TIMEOUT 120)
+
+# trainer/reproduce.sh's figures and summary from real (small) atc-eval and atc-train outputs.
+add_test(NAME reproduce_plots COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/reproduce_plots_test.sh
+                                      $<TARGET_FILE:atc-eval> $<TARGET_FILE:atc-train> ${PROJECT_SOURCE_DIR})
+set_tests_properties(reproduce_plots PROPERTIES LABELS integration TIMEOUT 120)

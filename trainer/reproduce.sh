@@ -25,6 +25,17 @@ fi
 stages="${*:-reference table5 baselines designed sensitivity sets summary}"
 mkdir -p "$out"
 log() { echo "reproduce: $(date -u +%H:%M:%S) $*" >&2; }
+# claim NAME: true if this process may produce NAME. Two processes may run the script at once
+# (one per core, each with its own stages): a lock directory keeps them off each other's work.
+# An interrupted run leaves OUT/NAME.lock behind; remove it to redo that step.
+claim() {
+  mkdir -p "$(dirname "$out/$1")"
+  if mkdir "$out/$1.lock" 2> /dev/null; then
+    return 0
+  fi
+  log "$1: $out/$1.lock exists (another run has it, or remove it): skipped"
+  return 1
+}
 
 held_out="--generate 1000 --seed 1001"  # never trained on: the training pools use seed 1
 model="$out/reference/model.bin"
@@ -37,11 +48,12 @@ evaluate() {
     log "$name: done before"
     return
   fi
+  claim "$name" || return 0
   log "$name: atc-eval $*"
-  mkdir -p "$(dirname "$out/$name")"
   start=$(date +%s)
   "$bin/atc-eval" "$@" --json --out "$out/$name-episodes.json" > "$out/$name.out" 2> "$out/$name.err"
   tail -n 1 "$out/$name.out" > "$out/$name.json"
+  rmdir "$out/$name.lock"
   log "$name: $(($(date +%s) - start)) s"
 }
 
@@ -53,9 +65,11 @@ train() {
     log "$name: trained before"
     return
   fi
+  claim "$name" || return 0
   log "$name: atc-train $*"
   start=$(date +%s)
   "$bin/atc-train" "$@" --out "$out/$name" 2> "$out/$name.log"
+  rmdir "$out/$name.lock"
   log "$name: $(($(date +%s) - start)) s"
 }
 

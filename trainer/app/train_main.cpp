@@ -124,7 +124,7 @@ int train(const Options& o) {
                config.learner.steps, format_duration(elapsed).c_str(),
                static_cast<double>(config.learner.steps) / elapsed, o.out.c_str(),
                model_id_of_file(o.out + "/model.bin").c_str());
-  if (!o.no_plots) write_curves(log.episodes(), o.out);
+  write_curves(log.episodes(), o.out, !o.no_plots);
   return 0;
 }
 
@@ -155,7 +155,8 @@ int run(int argc, char** argv) {
                  "steps at which checkpoints/model-<step>.bin is written (default: the "
                  "configuration's)")
       ->delimiter(',');
-  app.add_flag("--no-plots", o.no_plots, "do not run gnuplot");
+  app.add_flag("--no-plots", o.no_plots,
+               "do not run gnuplot (curves.csv and curves.gp are still written)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -28,7 +28,7 @@ void TrainingLog::add(const EpisodeRecord& e) {
   if (!out_) throw std::runtime_error(path_ + ": cannot write the training log");
 }
 
-bool write_curves(const std::vector<EpisodeRecord>& episodes, const std::string& dir,
+bool write_curves(const std::vector<EpisodeRecord>& episodes, const std::string& dir, bool plot,
                   std::size_t window) {
   const std::string csv = dir + "/curves.csv", script = dir + "/curves.gp";
   {
@@ -65,6 +65,7 @@ bool write_curves(const std::vector<EpisodeRecord>& episodes, const std::string&
         << "plot '" << csv << "' using 1:3 with lines title 'average max Q'\n";
     if (!out) throw std::runtime_error(script + ": cannot write the plot script");
   }
+  if (!plot) return true;
   const std::string command = "gnuplot '" + script + "' 2>&1";
   if (std::system(command.c_str()) != 0) {
     std::fprintf(stderr, "atc-train: gnuplot failed or is missing: no PNG plots (%s)\n",

@@ -26,9 +26,10 @@ class TrainingLog {
 
 /// DIR/curves.csv: step and the averages over the last `window` episodes of reward, max Q and
 /// success, one line per episode; DIR/curves.gp the gnuplot script that draws DIR/reward.png and
-/// DIR/max_q.png from it (the paper's figures 5 and 6). Runs gnuplot; returns false (with a line
-/// on stderr) if gnuplot is not there or fails, the CSV and script being written regardless.
-bool write_curves(const std::vector<EpisodeRecord>& episodes, const std::string& dir,
+/// DIR/max_q.png from it (the paper's figures 5 and 6). With `plot`, runs gnuplot; returns false
+/// (with a line on stderr) if gnuplot is not there or fails, the CSV and script being written
+/// regardless.
+bool write_curves(const std::vector<EpisodeRecord>& episodes, const std::string& dir, bool plot,
                   std::size_t window = 100);
 
 }  // namespace atc::trainer::app

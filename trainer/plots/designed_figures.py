@@ -45,45 +45,43 @@ def main():
                  [(k, kinds[k]) for k in ("altitude", "heading (offset)", "heading (direct-to)", "speed")])
     write_counts(f"{out}/altitude_values.dat", sorted(altitude.items()))
     write_counts(f"{out}/speed_values.dat", sorted(speed.items()))
-    with open(f"{out}/closest_approach.dat", "w") as f:
-        for e in report["episodes"]:
-            if e["solved"]:
-                h = e.get("min_h_m")
-                v = e.get("min_v_m")
-                f.write(f'{h / 1000 if h is not None else "NaN"} {v if v is not None else "NaN"}\n')
-    script = f"""
+    solved = [e for e in report["episodes"] if e["solved"]]
+    horizontal = [e["min_h_m"] / 1000 for e in solved if e.get("min_h_m") is not None]
+    vertical = [e["min_v_m"] for e in solved if e.get("min_v_m") is not None]
+    with open(f"{out}/closest_approach_h_km.dat", "w") as f:
+        f.writelines(f"{x}\n" for x in horizontal)
+    with open(f"{out}/closest_approach_v_m.dat", "w") as f:
+        f.writelines(f"{x}\n" for x in vertical)
+    plots = [("command_mix", "command mix (paper: 57 altitude, 27 heading, 16 speed)", kinds),
+             ("altitude_values", "altitude changes, m", altitude),
+             ("speed_values", "speed changes, kt", speed)]
+    script = """
 set terminal pngcairo size 800,480
 set style fill solid 0.6
 set boxwidth 0.6
 set grid ytics
 set ylabel 'solved scenarios (first command)'
-set output '{out}/command_mix.png'
-set title 'command mix (paper: 57 altitude, 27 heading, 16 speed)'
-plot '{out}/command_mix.dat' using 0:2:xtic(1) with boxes notitle
-set output '{out}/altitude_values.png'
-set title 'altitude changes, m'
-plot '{out}/altitude_values.dat' using 0:2:xtic(1) with boxes notitle
-set output '{out}/speed_values.png'
-set title 'speed changes, kt'
-plot '{out}/speed_values.dat' using 0:2:xtic(1) with boxes notitle
-set output '{out}/closest_approach.png'
-set title "pair's closest approach after resolution (paper's figure 7)"
-set xlabel 'horizontal, km (when within 300 m vertically)'
-set ylabel 'vertical, m (when within 10 km horizontally)'
-set multiplot layout 1,2
-set title 'horizontal'
-set xlabel 'km'
-set ylabel 'scenarios'
-binwidth = 2.5
-set boxwidth binwidth * 0.9
-bin(x) = binwidth * floor(x / binwidth) + binwidth / 2
-plot '{out}/closest_approach.dat' using (bin($1)):(1) smooth frequency with boxes notitle
-set title 'vertical'
-set xlabel 'm'
-binwidth = 50
-set boxwidth binwidth * 0.9
-plot '{out}/closest_approach.dat' using (bin($2)):(1) smooth frequency with boxes notitle
-unset multiplot
+"""
+    for name, title, counts in plots:
+        if not counts:  # gnuplot cannot plot an empty file
+            print(f"designed_figures: no {name} to plot", file=sys.stderr)
+            continue
+        script += f"""set output '{out}/{name}.png'
+set title '{title}'
+plot '{out}/{name}.dat' using 0:2:xtic(1) with boxes notitle
+"""
+    # The paper's figure 7: the pair's closest approach after resolution, horizontal when within
+    # 300 m vertically, vertical when within 10 km horizontally.
+    for values, name, unit, width in ((horizontal, "h_km", "km", 2.5), (vertical, "v_m", "m", 50)):
+        if not values:
+            print(f"designed_figures: no closest approach ({name}) to plot", file=sys.stderr)
+            continue
+        script += f"""set output '{out}/closest_approach_{name}.png'
+set title "pair's closest approach after resolution, {unit}"
+set xlabel '{unit}'
+set ylabel 'solved scenarios'
+set boxwidth {width * 0.9}
+plot '{out}/closest_approach_{name}.dat' using ({width} * floor($1 / {width}) + {width / 2}):(1) smooth frequency with boxes notitle
 """
     subprocess.run(["gnuplot"], input=script, text=True, check=True)
 
