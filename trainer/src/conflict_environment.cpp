@@ -8,6 +8,7 @@
 #include "atc/simulator/scenario_traffic.hpp"
 #include "atc/simulator/separation_check.hpp"
 #include "atc/simulator/uncertainty.hpp"
+#include "atc/simulator/units.hpp"
 
 namespace atc::trainer {
 
@@ -164,8 +165,13 @@ TrafficAircraft ConflictEnvironment::observed(const Flight& f) {
   simulator::SurveilledState seen{s.position, s.alt_m,
                                   std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
                                   s.heading_deg};
-  if (noise_) seen = simulator::add_surveillance_error(seen, noise_rng_);
   TrafficAircraft t = f.nominal;
+  if (noise_) {
+    seen = simulator::add_surveillance_error(seen, noise_rng_);
+    // Reported in 25 ft steps: the separation check's vertical threshold allows for it, so that
+    // aircraft on adjacent 300 m levels are not judged in conflict by their rounded reports.
+    t.alt_quantum_m = simulator::ft_to_m(25.0);
+  }
   t.state.position = seen.position;
   t.state.alt_m = seen.alt_m;
   t.state.tas_mps = std::hypot(seen.gs_mps, vs);
