@@ -95,7 +95,7 @@ nlohmann::json or_null(const std::optional<T>& v) {
 
 std::pair<double, double> wilson_interval(std::size_t successes, std::size_t n, double z) {
   if (n == 0) return {0.0, 1.0};
-  const double nn = static_cast<double>(n);
+  const auto nn = static_cast<double>(n);
   const double p = static_cast<double>(successes) / nn;
   const double z2 = z * z;
   const double denominator = 1.0 + z2 / nn;
