@@ -10,6 +10,7 @@
 #include "atc/simulator/scenario_generator.hpp"
 #include "atc/simulator/units.hpp"
 #include "atc/trainer/training_config.hpp"
+#include "tiny_policy.hpp"
 
 namespace atc::trainer {
 namespace {
@@ -165,13 +166,7 @@ TEST(Baselines, SearchReplaysItsNominalPlanUnderUncertainty) {
 }
 
 TEST(Baselines, TheModelRanksFeasibleActionsAndTimesEachDecision) {
-  QNetworkShape shape;
-  shape.hidden1 = 4;
-  shape.hidden2 = 4;
-  QNetwork net(shape);
-  simulator::Rng rng(3);
-  net.initialise(rng);
-  const Policy policy(ActionTable::paper(), std::move(net));
+  const Policy policy = test::tiny_policy();
   ModelDecider model(policy);
   ConflictEnvironment env = reference_environment(model.actions());
   const std::vector<std::size_t> chosen = fly(env, model, simulator::make_encounter({}));

@@ -16,6 +16,7 @@
 #include "atc/simulator/scenario_generator.hpp"
 #include "atc/trainer/scenario_pool.hpp"
 #include "atc/trainer/training_config.hpp"
+#include "tiny_policy.hpp"
 
 namespace atc::trainer {
 namespace {
@@ -34,15 +35,7 @@ const std::vector<simulator::Scenario>& scenarios() {
   return out;
 }
 
-Policy tiny_policy(nlohmann::json training) {
-  QNetworkShape shape;
-  shape.hidden1 = 4;
-  shape.hidden2 = 4;
-  QNetwork net(shape);
-  simulator::Rng rng(5);
-  net.initialise(rng);
-  return Policy(ActionTable::paper(), std::move(net), std::move(training));
-}
+using test::tiny_policy;
 
 TEST(Evaluation, WilsonIntervalMatchesTheHandComputedValue) {
   // 8 of 10, z = 1.96: centre (0.8 + z^2/20) / (1 + z^2/10) = 0.716740, half width
