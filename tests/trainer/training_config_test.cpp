@@ -88,7 +88,7 @@ TEST(TrainingConfig, AMissingFileIsNamed) {
   }
 }
 
-TEST(TrainingConfig, TheJsonFormRoundTripsThroughTheHash) {
+TEST(TrainingConfig, TheJsonFormHasTheTomlFilesKeys) {
   const nlohmann::json j = to_json(reference_config());
   EXPECT_EQ(j.at("learner").at("steps"), 30000);
   EXPECT_EQ(j.at("network").at("hidden"), nlohmann::json::array({64, 64}));

@@ -106,7 +106,7 @@ void DqnLearner::store(Transition t) {
     replay_->prioritized->push(std::move(t));
 }
 
-std::optional<double> DqnLearner::update(long step) {
+double DqnLearner::update(long step) {
   const LearnerSettings& l = config_.learner;
   const auto batch = static_cast<std::size_t>(l.batch_size);
   std::vector<std::size_t> slots;
@@ -218,10 +218,8 @@ void DqnLearner::train(const std::vector<simulator::Scenario>& pool, const Callb
     // SB2: learn once the buffer holds a batch and learning_starts steps have passed.
     const bool can_sample = replay_->size() >= static_cast<std::size_t>(l.batch_size);
     if (can_sample && step > l.learning_starts && step % l.train_freq == 0) {
-      if (const std::optional<double> loss = update(step)) {
-        loss_sum += *loss;
-        ++losses;
-      }
+      loss_sum += update(step);
+      ++losses;
     }
     if (can_sample && step > l.learning_starts && step % l.target_update_interval == 0)
       target_ = online_;

@@ -73,7 +73,7 @@ class DqnLearner {
 
  private:
   struct Replay;
-  std::optional<double> update(long step);
+  double update(long step);  // one gradient step; returns the batch's mean Huber loss
   std::size_t act(const SparseState& state, const std::vector<bool>& mask, double epsilon,
                   double* max_q);
   void store(Transition t);
