@@ -39,16 +39,7 @@ struct ConflictEnvironment::Snapshot {
   };
   std::vector<FlightState> pair, flying;
   std::vector<Trajectory> neighbours_predicted;
-  int period;
-  PeriodOutcome outcome;
-  double episode_reward;
-  std::vector<GivenCommand> commands;
-  std::optional<simulator::AtcCommand> previous_command;
-  std::optional<simulator::PairSeparation> resolved;
-  std::vector<TrafficAircraft> observed_pair;
-  std::vector<Observation> observations;
-  SparseState state;
-  std::vector<bool> mask;
+  Episode episode;
   simulator::Rng noise_rng;
 };
 
@@ -92,12 +83,7 @@ void ConflictEnvironment::reset(const simulator::Scenario& scenario,
   uncertain_ = uncertainty.any();
   noise_ = uncertainty.noise;
   noise_rng_.seed(simulator::derive_seed(uncertainty.seed, "surveillance-noise"));
-  period_ = 0;
-  outcome_ = PeriodOutcome::kContinue;
-  episode_reward_ = 0.0;
-  commands_.clear();
-  previous_command_.reset();
-  resolved_.reset();
+  episode_ = Episode{};
   start_pair_and_neighbours(uncertainty);
   observe();
 }
@@ -184,18 +170,18 @@ TrafficAircraft ConflictEnvironment::observed(const Flight& f) {
 
 void ConflictEnvironment::observe() {
   const double t = time_s();
-  std::vector<Observation>& traffic = observations_;
+  std::vector<Observation>& traffic = episode_.observations;
   traffic.clear();
   traffic.reserve(scenario_->aircraft.size());
   const auto observation_of = [](const TrafficAircraft& a, const std::string& type, double vs) {
     const double gs = std::sqrt(std::max(0.0, a.state.tas_mps * a.state.tas_mps - vs * vs));
     return Observation{a.state.position, a.state.alt_m, gs, a.state.heading_deg, vs, type};
   };
-  observed_pair_.clear();
+  episode_.observed_pair.clear();
   for (const Flight& f : pair_) {
-    observed_pair_.push_back(observed(f));
+    episode_.observed_pair.push_back(observed(f));
     traffic.push_back(
-        observation_of(observed_pair_.back(), f.type, f.integrator.vertical_speed_mps()));
+        observation_of(episode_.observed_pair.back(), f.type, f.integrator.vertical_speed_mps()));
   }
   if (uncertain_) {
     neighbours_predicted_.clear();
@@ -217,8 +203,9 @@ void ConflictEnvironment::observe() {
                                     scenario_->aircraft[neighbour_index_[n]].type});
     }
   }
-  state_ = encoder_.encode(traffic, 0, 1);
-  mask_ = actions_.feasible(observed_pair_[0], observed_pair_[1], settings_.band);
+  episode_.state = encoder_.encode(traffic, 0, 1);
+  episode_.mask =
+      actions_.feasible(episode_.observed_pair[0], episode_.observed_pair[1], settings_.band);
 }
 
 std::vector<const Trajectory*> ConflictEnvironment::predicted_neighbours() const {
@@ -243,12 +230,12 @@ const Trajectory& ConflictEnvironment::flown(PairMember m) const {
 }
 
 TrafficAircraft ConflictEnvironment::pair_aircraft(PairMember m) const {
-  return observed_pair_[m == PairMember::kA ? 0 : 1];
+  return episode_.observed_pair[m == PairMember::kA ? 0 : 1];
 }
 
 StepResult ConflictEnvironment::step(std::size_t index) {
   if (done()) throw std::logic_error("ConflictEnvironment::step after the episode ended");
-  if (index >= mask_.size() || !mask_[index])
+  if (index >= episode_.mask.size() || !episode_.mask[index])
     throw std::invalid_argument("action " + std::to_string(index) + " is not feasible now");
   const PolicyAction act = actions_.action(index);
   const double t0 = time_s(), t1 = t0 + settings_.period_s;
@@ -256,10 +243,10 @@ StepResult ConflictEnvironment::step(std::size_t index) {
     // In uncertain mode the pilot may still be unable (the mask saw a surveilled state): the
     // period is then flown without it, and the command still counts as given.
     pair_[act.member == PairMember::kA ? 0 : 1].integrator.apply(act.command, settings_.band);
-    commands_.push_back({period_, index, act});
+    episode_.commands.push_back({episode_.period, index, act});
   }
   fly_period(t1);
-  ++period_;
+  ++episode_.period;
   const std::vector<const Trajectory*> flown_others = flown_neighbours();
   const bool flown_loss =
       !simulator::check_pair_separation(pair_[0].flown, pair_[1].flown, flown_others, t0, t1)
@@ -268,24 +255,25 @@ StepResult ConflictEnvironment::step(std::size_t index) {
   PeriodOutcome outcome = PeriodOutcome::kFailure;
   if (!flown_loss) {
     const std::vector<const Trajectory*> others = predicted_neighbours();
-    const simulator::SeparationVerdict v = simulator::check_pair_separation(
-        predictor_, observed_pair_[0], observed_pair_[1], others, t1, t1, window_end_s_);
+    const simulator::SeparationVerdict v =
+        simulator::check_pair_separation(predictor_, episode_.observed_pair[0],
+                                         episode_.observed_pair[1], others, t1, t1, window_end_s_);
     if (v.separated) {
       outcome = PeriodOutcome::kSuccess;
-      resolved_ = v.pair;
-    } else if (period_ < settings_.max_periods) {
+      episode_.resolved = v.pair;
+    } else if (episode_.period < settings_.max_periods) {
       outcome = PeriodOutcome::kContinue;
     }
   }
-  const double points =
-      period_points(settings_.reward, act.command, previous_command_, outcome, period_);
-  if (act.command.kind != simulator::CommandKind::kNone) previous_command_ = act.command;
+  const double points = period_points(settings_.reward, act.command, episode_.previous_command,
+                                      outcome, episode_.period);
+  if (act.command.kind != simulator::CommandKind::kNone) episode_.previous_command = act.command;
   StepResult r;
   r.reward = points / settings_.reward.scale;
   r.outcome = outcome;
   r.done = outcome != PeriodOutcome::kContinue;
-  episode_reward_ += r.reward;
-  outcome_ = outcome;
+  episode_.reward += r.reward;
+  episode_.outcome = outcome;
   return r;
 }
 
@@ -298,9 +286,9 @@ simulator::SeparationVerdict ConflictEnvironment::verdict_if(std::size_t index) 
   for (std::size_t m = 0; m < 2; ++m) {
     const bool commanded = act.command.kind != simulator::CommandKind::kNone &&
                            (act.member == PairMember::kA) == (m == 0);
-    traj[m] = commanded ? predictor_.what_if(observed_pair_[m], act.command, t, ps, nullptr,
+    traj[m] = commanded ? predictor_.what_if(episode_.observed_pair[m], act.command, t, ps, nullptr,
                                              settings_.band)
-                        : predictor_.predict(observed_pair_[m], t, ps);
+                        : predictor_.predict(episode_.observed_pair[m], t, ps);
   }
   if (!traj[0] || !traj[1]) return simulator::SeparationVerdict{false, false, {}};
   return simulator::check_pair_separation(*traj[0], *traj[1], others, t, window_end_s_);
@@ -320,16 +308,7 @@ std::shared_ptr<const ConflictEnvironment::Snapshot> ConflictEnvironment::snapsh
   for (const Flight& f : pair_) s->pair.push_back(save(f));
   for (const Flight& f : flying_) s->flying.push_back(save(f));
   s->neighbours_predicted = neighbours_predicted_;
-  s->period = period_;
-  s->outcome = outcome_;
-  s->episode_reward = episode_reward_;
-  s->commands = commands_;
-  s->previous_command = previous_command_;
-  s->resolved = resolved_;
-  s->observed_pair = observed_pair_;
-  s->observations = observations_;
-  s->state = state_;
-  s->mask = mask_;
+  s->episode = episode_;
   s->noise_rng = noise_rng_;
   return s;
 }
@@ -342,16 +321,7 @@ void ConflictEnvironment::restore(const Snapshot& s) {
   for (std::size_t i = 0; i < pair_.size(); ++i) load(pair_[i], s.pair[i]);
   for (std::size_t i = 0; i < flying_.size(); ++i) load(flying_[i], s.flying[i]);
   neighbours_predicted_ = s.neighbours_predicted;
-  period_ = s.period;
-  outcome_ = s.outcome;
-  episode_reward_ = s.episode_reward;
-  commands_ = s.commands;
-  previous_command_ = s.previous_command;
-  resolved_ = s.resolved;
-  observed_pair_ = s.observed_pair;
-  observations_ = s.observations;
-  state_ = s.state;
-  mask_ = s.mask;
+  episode_ = s.episode;
   noise_rng_ = s.noise_rng;
 }
 

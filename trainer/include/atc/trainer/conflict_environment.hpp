@@ -69,20 +69,20 @@ class ConflictEnvironment {
   StepResult step(std::size_t index);
 
   /// The encoded state now and which actions are feasible now.
-  const SparseState& state() const { return state_; }
+  const SparseState& state() const { return episode_.state; }
   /// What the state encodes: every aircraft as surveillance sees it now, the pair first (A, B).
-  const std::vector<Observation>& observations() const { return observations_; }
-  const std::vector<bool>& mask() const { return mask_; }
-  bool done() const { return outcome_ != PeriodOutcome::kContinue; }
-  PeriodOutcome outcome() const { return outcome_; }
-  int period() const { return period_; }
-  double time_s() const { return period_ * settings_.period_s; }
+  const std::vector<Observation>& observations() const { return episode_.observations; }
+  const std::vector<bool>& mask() const { return episode_.mask; }
+  bool done() const { return episode_.outcome != PeriodOutcome::kContinue; }
+  PeriodOutcome outcome() const { return episode_.outcome; }
+  int period() const { return episode_.period; }
+  double time_s() const { return episode_.period * settings_.period_s; }
   /// End of the success window: the first predicted loss + window_after_los_s.
   double window_end_s() const { return window_end_s_; }
   double first_loss_s() const { return first_loss_s_; }
   bool uncertain() const { return uncertain_; }  ///< reset with --noise and/or --perturb
-  double episode_reward() const { return episode_reward_; }
-  const std::vector<GivenCommand>& commands() const { return commands_; }
+  double episode_reward() const { return episode_.reward; }
+  const std::vector<GivenCommand>& commands() const { return episode_.commands; }
   const ActionTable& actions() const { return actions_; }
   const EnvironmentSettings& settings() const { return settings_; }
   const simulator::Scenario& scenario() const { return *scenario_; }
@@ -98,7 +98,9 @@ class ConflictEnvironment {
 
   /// After success: the pair's closest approach over [success time, window end] by the check
   /// that accepted it; empty otherwise.
-  const std::optional<simulator::PairSeparation>& resolved_separation() const { return resolved_; }
+  const std::optional<simulator::PairSeparation>& resolved_separation() const {
+    return episode_.resolved;
+  }
   /// The pair as flown so far from the start (5 s samples), and the neighbours as flown. After
   /// fly_to_window_end() the pair's trajectories reach the window end.
   const simulator::Trajectory& flown(PairMember m) const;
@@ -137,16 +139,20 @@ class ConflictEnvironment {
   std::vector<simulator::Trajectory> neighbours_flown_;      // from t = 0
   std::vector<simulator::Trajectory> neighbours_predicted_;  // on the grid from some t0
 
-  int period_ = 0;
-  PeriodOutcome outcome_ = PeriodOutcome::kContinue;
-  double episode_reward_ = 0.0;
-  std::vector<GivenCommand> commands_;
-  std::optional<simulator::AtcCommand> previous_command_;
-  std::optional<simulator::PairSeparation> resolved_;
-  std::vector<Observation> observations_;
-  SparseState state_;
-  std::vector<bool> mask_;
-  std::vector<simulator::TrafficAircraft> observed_pair_;  // A, B as surveillance sees them
+  /// What an episode has done so far and what it sees now (saved whole by snapshot()).
+  struct Episode {
+    int period = 0;
+    PeriodOutcome outcome = PeriodOutcome::kContinue;
+    double reward = 0.0;
+    std::vector<GivenCommand> commands;
+    std::optional<simulator::AtcCommand> previous_command;
+    std::optional<simulator::PairSeparation> resolved;
+    std::vector<Observation> observations;
+    SparseState state;
+    std::vector<bool> mask;
+    std::vector<simulator::TrafficAircraft> observed_pair;  // A, B as surveillance sees them
+  };
+  Episode episode_;
 };
 
 }  // namespace atc::trainer
