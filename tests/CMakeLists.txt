@@ -30,9 +30,10 @@ target_sources(atm_sim_tests PRIVATE
   simulator/flight_model_test.cpp
   simulator/atc_command_test.cpp)
 
-# Scenarios and the separation check.
+# Scenarios, prediction and the separation check.
 target_sources(atm_sim_tests PRIVATE
-  simulator/scenario_generator_test.cpp)
+  simulator/scenario_generator_test.cpp
+  simulator/trajectory_predictor_test.cpp)
 
 # Route network.
 target_sources(atm_sim_tests PRIVATE

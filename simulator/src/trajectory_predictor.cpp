@@ -12,6 +12,17 @@ TrajectorySample sample_of(const FlightIntegrator& integrator, double t_s) {
   return make_sample(t_s, s.position, s.alt_m, gs, s.heading_deg, vs);
 }
 
+namespace {
+
+// The state the prediction starts from: the aircraft's, at the mass its assumed performance says.
+AircraftState assumed_state(const TrafficAircraft& aircraft) {
+  AircraftState s = aircraft.state;
+  s.mass_kg *= aircraft.performance.mass;
+  return s;
+}
+
+}  // namespace
+
 TrajectoryPredictor::TrajectoryPredictor()
     : integrator_(PerformanceTable::builtin().fallback(), {}, kPredictionTolerances) {}
 
@@ -35,8 +46,8 @@ std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircra
 
 std::optional<Trajectory> TrajectoryPredictor::predict(const TrafficAircraft& aircraft, double t0_s,
                                                        const PredictionSettings& settings) {
-  integrator_.set_performance(*aircraft.perf);
-  integrator_.reset(t0_s, aircraft.state, aircraft.intent);
+  integrator_.set_performance(*aircraft.perf, aircraft.performance);
+  integrator_.reset(t0_s, assumed_state(aircraft), aircraft.intent);
   return fly(aircraft, t0_s, settings);
 }
 
@@ -50,8 +61,8 @@ std::optional<Trajectory> TrajectoryPredictor::what_if(const TrafficAircraft& ai
     if (refusal != nullptr) *refusal = outcome.refusal;
     return std::nullopt;
   }
-  integrator_.set_performance(*aircraft.perf);
-  integrator_.reset(t0_s, aircraft.state, *outcome.intent);
+  integrator_.set_performance(*aircraft.perf, aircraft.performance);
+  integrator_.reset(t0_s, assumed_state(aircraft), *outcome.intent);
   return fly(aircraft, t0_s, settings);
 }
 

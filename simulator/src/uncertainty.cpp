@@ -9,10 +9,10 @@ namespace atc::simulator {
 
 PerformanceScaling draw_performance_perturbation(Rng& rng) {
   PerformanceScaling s;
-  s.mass = uniform(rng, 0.9, 1.1);
-  s.climb_rate = uniform(rng, 0.8, 1.2);
-  s.descent_rate = uniform(rng, 0.8, 1.2);
-  s.speed = uniform(rng, 0.98, 1.02);
+  s.mass = uniform(rng, kFastestPerformance.mass, kSlowestPerformance.mass);
+  s.climb_rate = uniform(rng, kSlowestPerformance.climb_rate, kFastestPerformance.climb_rate);
+  s.descent_rate = uniform(rng, kSlowestPerformance.descent_rate, kFastestPerformance.descent_rate);
+  s.speed = uniform(rng, kSlowestPerformance.speed, kFastestPerformance.speed);
   return s;
 }
 

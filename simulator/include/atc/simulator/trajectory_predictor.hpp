@@ -21,6 +21,10 @@ struct TrafficAircraft {
   AircraftState state;
   FlightIntent intent;
   double alt_quantum_m = 0.0;
+  /// The performance the prediction assumes: the type's model (identity), or a bound of the
+  /// performance error that a robust check also predicts with (its mass factor scales
+  /// state.mass_kg).
+  PerformanceScaling performance{};
 };
 
 /// Horizon and sampling (DESIGN.md Horizons: 720 s, samples at most 5 s apart).

@@ -11,6 +11,11 @@ namespace atc::simulator {
 /// +-10 %, climb and descent rates +-20 %, speed +-2 %.
 PerformanceScaling draw_performance_perturbation(Rng& rng);
 
+/// The bounds of that error: the slowest aircraft it allows (mass +10 %, rates -20 %, speed
+/// -2 %) and the fastest (mass -10 %, rates +20 %, speed +2 %).
+inline constexpr PerformanceScaling kSlowestPerformance{1.1, 0.8, 0.8, 0.98};
+inline constexpr PerformanceScaling kFastestPerformance{0.9, 1.2, 1.2, 1.02};
+
 /// What surveillance reports of an aircraft.
 struct SurveilledState {
   LatLon position;
