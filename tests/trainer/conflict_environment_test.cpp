@@ -183,5 +183,27 @@ TEST(ConflictEnvironment, PerturbedFlightDiffersFromTheNominalOne) {
   EXPECT_GT(simulator::distance_m(nominal.position, perturbed.position), 10.0);
 }
 
+// In g1001_000239 B is climbing through A's level; climbing 300 m more, B is clear on the
+// predictor's model but not when it climbs 20 % slower (and is 10 % heavier): the check at the
+// performance bounds is the stricter one, and never accepts what the nominal check refuses.
+TEST(ConflictEnvironment, TheCheckAtThePerformanceBoundsIsStricter) {
+  simulator::ScenarioGenerator generator(1001);
+  const simulator::Scenario s = generator.generate(239);
+  ConflictEnvironment env = paper_environment();
+  env.reset(s);
+  const std::size_t climb = index_of(env.actions(), PairMember::kB, CommandKind::kClimb, 300.0);
+  EXPECT_TRUE(env.verdict_if(climb).separated);
+  EXPECT_FALSE(env.verdict_if(climb, Verification::kPerformanceBounds).separated);
+  std::size_t robust = 0;
+  for (std::size_t a = 0; a < env.actions().size(); ++a) {
+    if (!env.mask()[a]) continue;
+    const bool nominal = env.verdict_if(a).separated;
+    const bool bounded = env.verdict_if(a, Verification::kPerformanceBounds).separated;
+    EXPECT_TRUE(nominal || !bounded) << "action " << a;
+    robust += bounded ? 1 : 0;
+  }
+  EXPECT_GT(robust, 0u);  // some command is clear at the bounds too
+}
+
 }  // namespace
 }  // namespace atc::trainer

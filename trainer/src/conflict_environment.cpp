@@ -96,13 +96,18 @@ void ConflictEnvironment::start_pair_and_neighbours(const Uncertainty& u) {
   neighbour_index_.clear();
   neighbours_flown_.clear();
   neighbours_predicted_.clear();
+  neighbours_start_.clear();
+  neighbour_bounds_ = NeighbourBounds{};
   const double horizon_s = on_grid_after(window_end_s_);
 
   for (std::size_t i = 0; i < scenario_->aircraft.size(); ++i) {
     const simulator::AircraftInit& init = scenario_->aircraft[i];
     TrafficAircraft nominal = simulator::traffic_of(init, table);
     const bool in_pair = i == a_ || i == b_;
-    if (!in_pair) neighbour_index_.push_back(i);
+    if (!in_pair) {
+      neighbour_index_.push_back(i);
+      neighbours_start_.push_back(nominal);
+    }
     if (!in_pair && !uncertain_) {
       // Training: the neighbours' flight is their prediction, made once per episode.
       std::optional<Trajectory> t = predictor_.predict(nominal, 0.0, {horizon_s, kSampleDt_s});
@@ -185,9 +190,10 @@ void ConflictEnvironment::observe() {
   }
   if (uncertain_) {
     neighbours_predicted_.clear();
+    episode_.observed_neighbours.clear();
     const double horizon_s = on_grid_after(window_end_s_ - t);
     for (const Flight& f : flying_) {
-      const TrafficAircraft seen = observed(f);
+      const TrafficAircraft& seen = episode_.observed_neighbours.emplace_back(observed(f));
       traffic.push_back(observation_of(seen, f.type, f.integrator.vertical_speed_mps()));
       std::optional<Trajectory> p = predictor_.predict(seen, t, {horizon_s, kSampleDt_s});
       if (!p)
@@ -277,21 +283,75 @@ StepResult ConflictEnvironment::step(std::size_t index) {
   return r;
 }
 
-simulator::SeparationVerdict ConflictEnvironment::verdict_if(std::size_t index) {
+const ConflictEnvironment::NeighbourBounds& ConflictEnvironment::neighbours_at_bounds() {
+  if (neighbour_bounds_.period == episode_.period) return neighbour_bounds_;
+  const double t = uncertain_ ? time_s() : 0.0;
+  const std::vector<TrafficAircraft>& from =
+      uncertain_ ? episode_.observed_neighbours : neighbours_start_;
+  const simulator::PredictionSettings ps{on_grid_after(window_end_s_ - t), kSampleDt_s};
+  const auto predict_at = [&](const simulator::PerformanceScaling& performance) {
+    std::vector<Trajectory> out;
+    out.reserve(from.size());
+    for (TrafficAircraft n : from) {
+      n.performance = performance;
+      std::optional<Trajectory> p = predictor_.predict(n, t, ps);
+      if (!p)
+        throw EnvironmentError("scenario " + scenario_->id + ": " + n.id +
+                               " cannot be predicted at its performance bounds");
+      out.push_back(std::move(*p));
+    }
+    return out;
+  };
+  neighbour_bounds_.slowest = predict_at(simulator::kSlowestPerformance);
+  neighbour_bounds_.fastest = predict_at(simulator::kFastestPerformance);
+  neighbour_bounds_.period = episode_.period;
+  return neighbour_bounds_;
+}
+
+simulator::SeparationVerdict ConflictEnvironment::verdict_if(std::size_t index,
+                                                             Verification verification) {
   const PolicyAction act = actions_.action(index);
   const double t = time_s();
   const simulator::PredictionSettings ps{on_grid_after(window_end_s_ - t), kSampleDt_s};
-  const std::vector<const Trajectory*> others = predicted_neighbours();
-  std::array<std::optional<Trajectory>, 2> traj;
-  for (std::size_t m = 0; m < 2; ++m) {
+  // The pair member m predicted with `performance`, under the action when it is m's.
+  const auto predict = [&](std::size_t m, const simulator::PerformanceScaling& performance) {
+    TrafficAircraft aircraft = episode_.observed_pair[m];
+    aircraft.performance = performance;
     const bool commanded = act.command.kind != simulator::CommandKind::kNone &&
                            (act.member == PairMember::kA) == (m == 0);
-    traj[m] = commanded ? predictor_.what_if(episode_.observed_pair[m], act.command, t, ps, nullptr,
-                                             settings_.band)
-                        : predictor_.predict(episode_.observed_pair[m], t, ps);
+    return commanded ? predictor_.what_if(aircraft, act.command, t, ps, nullptr, settings_.band)
+                     : predictor_.predict(aircraft, t, ps);
+  };
+  const std::optional<Trajectory> a = predict(0, {}), b = predict(1, {});
+  if (!a || !b) return simulator::SeparationVerdict{false, false, {}};
+  simulator::SeparationVerdict verdict =
+      simulator::check_pair_separation(*a, *b, predicted_neighbours(), t, window_end_s_);
+  if (verification == Verification::kNominal || !verdict.separated) return verdict;
+
+  const std::array<std::optional<Trajectory>, 2> slowest{
+      predict(0, simulator::kSlowestPerformance), predict(1, simulator::kSlowestPerformance)};
+  const std::array<std::optional<Trajectory>, 2> fastest{
+      predict(0, simulator::kFastestPerformance), predict(1, simulator::kFastestPerformance)};
+  if (!slowest[0] || !slowest[1] || !fastest[0] || !fastest[1]) {
+    verdict.separated = false;
+    verdict.prediction_ok = false;
+    return verdict;
   }
-  if (!traj[0] || !traj[1]) return simulator::SeparationVerdict{false, false, {}};
-  return simulator::check_pair_separation(*traj[0], *traj[1], others, t, window_end_s_);
+  const NeighbourBounds& bounds = neighbours_at_bounds();
+  for (const std::vector<Trajectory>* neighbours : {&bounds.slowest, &bounds.fastest}) {
+    std::vector<const Trajectory*> others;
+    others.reserve(neighbours->size());
+    for (const Trajectory& n : *neighbours) others.push_back(&n);
+    for (const Trajectory* at_a : {&*slowest[0], &*fastest[0]}) {
+      for (const Trajectory* at_b : {&*slowest[1], &*fastest[1]}) {
+        if (!simulator::check_pair_separation(*at_a, *at_b, others, t, window_end_s_).separated) {
+          verdict.separated = false;
+          return verdict;
+        }
+      }
+    }
+  }
+  return verdict;
 }
 
 void ConflictEnvironment::fly_to_window_end() {
@@ -321,6 +381,7 @@ void ConflictEnvironment::restore(const Snapshot& s) {
   for (std::size_t i = 0; i < pair_.size(); ++i) load(pair_[i], s.pair[i]);
   for (std::size_t i = 0; i < flying_.size(); ++i) load(flying_[i], s.flying[i]);
   neighbours_predicted_ = s.neighbours_predicted;
+  neighbour_bounds_ = NeighbourBounds{};
   episode_ = s.episode;
   noise_rng_ = s.noise_rng;
 }

@@ -38,6 +38,12 @@ struct Uncertainty {
   bool any() const { return noise || perturb; }
 };
 
+/// How a command is checked before it is given (ConflictEnvironment::verdict_if).
+enum class Verification {
+  kNominal,            ///< the separation check on the predictor's model
+  kPerformanceBounds,  ///< also at the bounds of the performance error the ICD's --perturb draws
+};
+
 /// One command given in an episode.
 struct GivenCommand {
   int period = 0;  ///< 0-based: given at period * period_s
@@ -93,8 +99,16 @@ class ConflictEnvironment {
   simulator::TrafficAircraft pair_aircraft(PairMember m) const;
   /// Whether giving action `index` now would be judged a success at once, i.e. the pair under it
   /// (and the commands already in force) keeps separation to the window end by the separation
-  /// check, from the state now. Changes nothing.
-  simulator::SeparationVerdict verdict_if(std::size_t index);
+  /// check, from the state now. With Verification::kPerformanceBounds it must also keep
+  /// separation when the traffic is predicted at the bounds of --perturb's performance error
+  /// (uncertainty.hpp): each pair aircraft at its slowest or fastest, the neighbours all at their
+  /// slowest or all at their fastest, the eight combinations, so that each (pair aircraft,
+  /// neighbour) pair meets all four of its own. The neighbours at the bounds are predicted once
+  /// per period: from their surveilled states under uncertainty, else from the scenario's start
+  /// (their flight is then their prediction from there). The verdict's `pair` is the nominal
+  /// prediction's. Changes nothing that can be seen.
+  simulator::SeparationVerdict verdict_if(std::size_t index,
+                                          Verification verification = Verification::kNominal);
 
   /// After success: the pair's closest approach over [success time, window end] by the check
   /// that accepted it; empty otherwise.
@@ -135,9 +149,17 @@ class ConflictEnvironment {
 
   std::vector<Flight> pair_;    // A, B: flown period by period
   std::vector<Flight> flying_;  // neighbours flown period by period (uncertain mode only)
-  std::vector<std::size_t> neighbour_index_;                 // scenario index of each neighbour
-  std::vector<simulator::Trajectory> neighbours_flown_;      // from t = 0
-  std::vector<simulator::Trajectory> neighbours_predicted_;  // on the grid from some t0
+  std::vector<std::size_t> neighbour_index_;                  // scenario index of each neighbour
+  std::vector<simulator::Trajectory> neighbours_flown_;       // from t = 0
+  std::vector<simulator::Trajectory> neighbours_predicted_;   // on the grid from some t0
+  std::vector<simulator::TrafficAircraft> neighbours_start_;  // as filed, at t = 0
+  /// The neighbours predicted at the performance bounds (verdict_if), for one period.
+  struct NeighbourBounds {
+    int period = -1;  // -1: none yet (reset, restore)
+    std::vector<simulator::Trajectory> slowest, fastest;
+  };
+  NeighbourBounds neighbour_bounds_;
+  const NeighbourBounds& neighbours_at_bounds();
 
   /// What an episode has done so far and what it sees now (saved whole by snapshot()).
   struct Episode {
@@ -150,7 +172,8 @@ class ConflictEnvironment {
     std::vector<Observation> observations;
     SparseState state;
     std::vector<bool> mask;
-    std::vector<simulator::TrafficAircraft> observed_pair;  // A, B as surveillance sees them
+    std::vector<simulator::TrafficAircraft> observed_pair;        // A, B as surveillance sees them
+    std::vector<simulator::TrafficAircraft> observed_neighbours;  // under uncertainty only
   };
   Episode episode_;
 };
