@@ -23,7 +23,7 @@ expect_usage_error() {
 
 "$eval_bin" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
 for flag in --model --policy --scenarios --generate --seed --json --noise --perturb \
-            --seed-uncertainty --search-budget-s --out; do
+            --seed-uncertainty --search-budget-s --out --verify-top --verify-bounds; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
 done
 grep -q "sigma 40 m" "$dir/help.out" || fail "--help does not state the --noise figures"
@@ -39,6 +39,9 @@ expect_usage_error "missing model file" "$dir/absent.bin" --model "$dir/absent.b
 printf 'not a model file at all, just some text\n' > "$dir/broken.bin"
 expect_usage_error "broken model file" "$dir/broken.bin" --model "$dir/broken.bin" --generate 1 --seed 1
 expect_usage_error "missing scenario file" "$dir/absent.jsonl" --policy rules --scenarios "$dir/absent.jsonl"
+expect_usage_error "--verify-top with --policy" "--policy" --policy rules --verify-top 3 --generate 1 --seed 1
+expect_usage_error "--verify-top 0" "--verify-top" --verify-top 0 --generate 1 --seed 1
+expect_usage_error "--verify-bounds alone" "--verify-top" --verify-bounds --generate 1 --seed 1
 printf '{"id": "x", "aircraft": 3}\n' > "$dir/bad.jsonl"
 expect_usage_error "bad scenario line" "bad.jsonl" --policy rules --scenarios "$dir/bad.jsonl"
 
@@ -48,6 +51,22 @@ if [ ! -f "$shipped" ] && [ ! -f /usr/share/atc/models/atc-dqn.bin ]; then
   expect_usage_error "no model found" "deploy/models/atc-dqn.bin" --generate 1 --seed 1
 else
   echo "skip the no-model case: a model is installed"
+fi
+
+# The shipped model verified as the service verifies: named so, with its verification figures.
+if [ -f "$shipped" ]; then
+  "$eval_bin" --model "$shipped" --verify-top 3 --verify-bounds --generate 2 --seed 5 --json \
+    > "$dir/verified.out" 2> "$dir/verified.err" ||
+    fail "verified model exited $?: $(cat "$dir/verified.err")"
+  python3 -c '
+import json, sys
+j = json.loads(open(sys.argv[1]).read().splitlines()[-1])
+ok = (j["policy"] == "model-verified" and j["verify_top"] == 3 and j["verify_bounds"] is True
+      and all(isinstance(j[k], int)
+              for k in ("verified_beyond_top", "verified_nominal_only", "none_verified")))
+sys.exit(0 if ok else 1)' "$dir/verified.out" || fail "verified report: $(cat "$dir/verified.out")"
+else
+  echo "skip the verified-model run: no shipped model at $shipped"
 fi
 
 # A baseline's report: the last stdout line is the JSON object, and nothing else is on stdout.

@@ -178,5 +178,40 @@ TEST(Baselines, TheModelRanksFeasibleActionsAndTimesEachDecision) {
   EXPECT_TRUE(NoopDecider(reference_table()).decision_us().empty());
 }
 
+// The untrained tiny network fails the generated conflicts on its own; verified as the service
+// verifies, every command it gives keeps separation, so each episode ends in the first period,
+// and the first-ranked command is given whenever it verifies.
+TEST(Baselines, TheVerifiedModelGivesTheBestRankedCommandThatKeepsSeparation) {
+  const Policy policy = test::tiny_policy();
+  ModelDecider verified(policy, 3, Verification::kPerformanceBounds);
+  EXPECT_EQ(verified.name(), "model-verified");
+  ConflictEnvironment env = reference_environment(verified.actions());
+  QNetwork::Activations scratch;
+  for (const simulator::Scenario& s : generated()) {
+    env.reset(s);
+    const std::vector<RankedAction> ranked =
+        policy.rank(policy.encoder().encode(env.observations(), 0, 1), env.mask(), scratch);
+    const std::size_t chosen = verified.decide(env);
+    ASSERT_FALSE(ranked.empty());
+    EXPECT_TRUE(env.verdict_if(chosen, Verification::kPerformanceBounds).separated) << s.id;
+    for (const RankedAction& r : ranked) {
+      if (r.index == chosen) break;
+      EXPECT_FALSE(env.verdict_if(r.index, Verification::kPerformanceBounds).separated)
+          << s.id << ": a better-ranked command " << r.index << " keeps separation";
+    }
+    EXPECT_EQ(env.step(chosen).outcome, PeriodOutcome::kSuccess) << s.id;
+  }
+  EXPECT_EQ(verified.none_verified(), 0u);
+
+  ModelDecider raw(policy);
+  EXPECT_EQ(raw.name(), "model");
+  std::size_t raw_solved = 0;
+  for (const simulator::Scenario& s : generated()) {
+    fly(env, raw, s);
+    raw_solved += env.outcome() == PeriodOutcome::kSuccess ? 1 : 0;
+  }
+  EXPECT_LT(raw_solved, generated().size());
+}
+
 }  // namespace
 }  // namespace atc::trainer

@@ -44,6 +44,8 @@ struct Options {
   std::uint64_t seed_uncertainty = 0;
   std::uint64_t policy_seed = 1;
   double search_budget_s = 1.0;
+  std::size_t verify_top = 0;
+  bool verify_bounds = false;
   std::string out;
 };
 
@@ -138,6 +140,13 @@ void print_summary(const nlohmann::json& j) {
   line("periods used", periods);
   if (!j["search_budget_hits"].is_null())
     line("search budget hits", j["search_budget_hits"].dump());
+  if (!j["verify_top"].is_null())
+    line("verified", "top " + j["verify_top"].dump() +
+                         (j["verify_bounds"].get<bool>() ? " at the performance bounds" : "") +
+                         "; " + j["verified_beyond_top"].dump() + " decisions found beyond them, " +
+                         j["verified_nominal_only"].dump() +
+                         " verified on the nominal model only, " + j["none_verified"].dump() +
+                         " with none verified");
   if (!j["reflown"].is_null())
     line("re-flown", j["reflown"].dump() + " solved episodes, " + j["reflown_losses"].dump() +
                          " with a loss of separation, " + j["reflown_solved"].dump() +
@@ -150,6 +159,7 @@ int evaluate_command(const Options& o) {
   std::unique_ptr<Decider> decider;
   std::optional<Policy> policy;
   std::optional<std::string> model_id;
+  const ModelDecider* verified = nullptr;  // the model's decider, for its verification figures
   if (!o.policy.empty()) {
     const ActionTable table = action_table_of(reference);
     if (o.policy == "noop") decider = std::make_unique<NoopDecider>(table);
@@ -165,7 +175,11 @@ int evaluate_command(const Options& o) {
     } catch (const ModelFileError& e) {
       throw InputError(e.what());
     }
-    decider = std::make_unique<ModelDecider>(*policy);
+    auto model_decider = std::make_unique<ModelDecider>(
+        *policy, o.verify_top,
+        o.verify_bounds ? Verification::kPerformanceBounds : Verification::kNominal);
+    verified = model_decider.get();
+    decider = std::move(model_decider);
   }
 
   std::ofstream out;
@@ -207,6 +221,13 @@ int evaluate_command(const Options& o) {
   options.progress = print_progress;
   EvaluationReport report = evaluate(pool.scenarios, *decider, options);
   report.model_id = model_id;
+  if (verified != nullptr && o.verify_top > 0) {
+    report.verify_top = o.verify_top;
+    report.verify_bounds = o.verify_bounds;
+    report.verified_beyond_top = verified->beyond_top();
+    report.verified_nominal_only = verified->nominal_only();
+    report.none_verified = verified->none_verified();
+  }
 
   const nlohmann::json j = to_json(report);
   if (out.is_open()) {
@@ -264,6 +285,18 @@ int run(int argc, char** argv) {
                  "wall seconds of the search per scenario beyond its first level (default 1)")
       ->check(CLI::PositiveNumber);
   app.add_option("--policy-seed", o.policy_seed, "seed of the random baseline (default 1)");
+  CLI::Option* verify_top =
+      app.add_option("--verify-top", o.verify_top,
+                     "with a model: the service's procedure, the K best commands by Q checked with "
+                     "the separation check, then the rest in Q order; the first that keeps "
+                     "separation is given (default 0: the network's best, unchecked)")
+          ->check(CLI::Range(std::size_t{1}, std::size_t{1000}))
+          ->excludes(policy);
+  app.add_flag("--verify-bounds", o.verify_bounds,
+               "with --verify-top: a command is verified only if it also keeps separation when "
+               "the pair flies at the bounds of --perturb's performance error (rates +-20 %, "
+               "speed +-2 %)")
+      ->needs(verify_top);
   app.add_option("--out", o.out, "also write the report with every episode (JSON) to this file");
 
   try {

@@ -17,7 +17,8 @@ const std::vector<double>& Decider::decision_us() const {
   return kNone;
 }
 
-ModelDecider::ModelDecider(const Policy& policy) : policy_(&policy) {}
+ModelDecider::ModelDecider(const Policy& policy, std::size_t verify_top, Verification verification)
+    : policy_(&policy), verify_top_(verify_top), verification_(verification) {}
 
 std::size_t ModelDecider::decide(ConflictEnvironment& env) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -25,7 +26,24 @@ std::size_t ModelDecider::decide(ConflictEnvironment& env) {
   const std::vector<RankedAction> ranked = policy_->rank(state, env.mask(), scratch_);
   const auto t1 = std::chrono::steady_clock::now();
   decision_us_.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
-  return ranked.empty() ? 0 : ranked.front().index;
+  if (ranked.empty()) return 0;
+  if (verify_top_ == 0) return ranked.front().index;
+  const auto first_verified = [&](Verification v) -> std::optional<std::size_t> {
+    for (std::size_t r = 0; r < ranked.size(); ++r) {
+      if (!env.verdict_if(ranked[r].index, v).separated) continue;
+      if (r >= verify_top_) ++beyond_top_;
+      return ranked[r].index;
+    }
+    return std::nullopt;
+  };
+  std::optional<std::size_t> chosen = first_verified(verification_);
+  if (!chosen && verification_ != Verification::kNominal) {
+    chosen = first_verified(Verification::kNominal);
+    if (chosen) ++nominal_only_;
+  }
+  if (chosen) return *chosen;
+  ++none_verified_;
+  return ranked.front().index;
 }
 
 NoopDecider::NoopDecider(ActionTable actions) : actions_(std::move(actions)) {}

@@ -46,6 +46,37 @@ std::vector<std::pair<int, std::size_t>> neighbour_losses_flown(const ConflictEn
   return out;
 }
 
+// The earliest loss of separation of a pair member, with the other member or with a neighbour
+// (except the (member, neighbour) pairs in `anyway`), over [0, window end] as flown (after
+// fly_to_window_end).
+std::optional<EvaluatedEpisode::ReflownLoss> first_loss(
+    const ConflictEnvironment& env, const std::vector<std::pair<int, std::size_t>>& anyway) {
+  std::optional<EvaluatedEpisode::ReflownLoss> first;
+  const auto consider = [&](PairMember m, const simulator::Trajectory& other) {
+    const simulator::PairSeparation s =
+        simulator::analyze_pair(env.flown(m), other, 0.0, env.window_end_s());
+    if (s.loss && (!first || s.loss->los_t_s < first->loss.los_t_s))
+      first = EvaluatedEpisode::ReflownLoss{m, other.id, *s.loss};
+  };
+  consider(PairMember::kA, env.flown(PairMember::kB));
+  const std::vector<const simulator::Trajectory*> neighbours = env.flown_neighbours();
+  for (int m = 0; m < 2; ++m)
+    for (std::size_t n = 0; n < neighbours.size(); ++n)
+      if (std::find(anyway.begin(), anyway.end(), std::pair{m, n}) == anyway.end())
+        consider(m == 0 ? PairMember::kA : PairMember::kB, *neighbours[n]);
+  return first;
+}
+
+nlohmann::json commands_json(const std::vector<GivenCommand>& commands) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const GivenCommand& c : commands)
+    out.push_back({{"period", c.period},
+                   {"aircraft", c.action.member == PairMember::kA ? "A" : "B"},
+                   {"kind", std::string(simulator::to_string(c.action.command.kind))},
+                   {"change", c.action.command.change}});
+  return out;
+}
+
 void count_first_command(const EvaluatedEpisode& e, ActionFigures& f) {
   if (e.commands.empty()) {
     ++f.none;
@@ -201,27 +232,39 @@ EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Dec
 
   if (options.noise || options.perturb) {
     const Clock::time_point since = Clock::now();
-    std::size_t reflown = 0, losses = 0, solved = 0;
+    std::size_t reflown = 0, losses = 0, solved = 0, inherent = 0;
     for (std::size_t i = 0; i < scenarios.size(); ++i) {
       EvaluatedEpisode& e = r.episodes[i];
       if (!e.solved) continue;
       const simulator::Scenario& s = scenarios[i];
-      env.reset(s, Uncertainty{options.noise, options.perturb,
-                               simulator::derive_seed(options.uncertainty_seed, s.id.c_str())});
+      const Uncertainty uncertainty{options.noise, options.perturb,
+                                    simulator::derive_seed(options.uncertainty_seed, s.id.c_str())};
+      // The same uncertain traffic without commands: the neighbour losses that happen anyway.
+      env.reset(s, uncertainty);
+      while (!env.done()) env.step(0);
+      env.fly_to_window_end();
+      const std::vector<std::pair<int, std::size_t>> anyway = neighbour_losses_flown(env);
+
+      env.reset(s, uncertainty);
       run_episode(env, decider);
       if (env.outcome() == PeriodOutcome::kSuccess) ++solved;
       env.fly_to_window_end();
-      const std::array<const simulator::Trajectory*, 2> pair{&env.flown(PairMember::kA),
-                                                             &env.flown(PairMember::kB)};
-      const std::vector<const simulator::Trajectory*> others = env.flown_neighbours();
-      e.reflown_loss = simulator::any_loss(pair, others, 0.0, env.window_end_s());
+      e.reflown_commands = env.commands();
+      bool neighbour_loss_anyway = false;
+      for (const auto& loss : neighbour_losses_flown(env))
+        if (std::find(anyway.begin(), anyway.end(), loss) != anyway.end())
+          neighbour_loss_anyway = true;
+      e.reflown_first_loss = first_loss(env, anyway);
+      e.reflown_loss = e.reflown_first_loss.has_value();
       ++reflown;
       if (*e.reflown_loss) ++losses;
+      if (neighbour_loss_anyway) ++inherent;
       report_progress("reflown", reflown, r.solved, solved, since);
     }
     r.reflown = reflown;
     r.reflown_losses = losses;
     r.reflown_solved = solved;
+    r.reflown_losses_anyway = inherent;
   }
   r.wall_s = seconds_since(t0);
   return r;
@@ -273,30 +316,41 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
   j["search_budget_hits"] = or_null(r.search_budget_hits);
   j["noise"] = r.noise;
   j["perturb"] = r.perturb;
+  j["verify_top"] = or_null(r.verify_top);
+  j["verified_beyond_top"] = or_null(r.verified_beyond_top);
+  j["verified_nominal_only"] = or_null(r.verified_nominal_only);
+  j["none_verified"] = or_null(r.none_verified);
+  j["verify_bounds"] = r.verify_bounds;
   j["reflown"] = or_null(r.reflown);
   j["reflown_losses"] = or_null(r.reflown_losses);
   j["reflown_solved"] = or_null(r.reflown_solved);
+  j["reflown_losses_anyway"] = or_null(r.reflown_losses_anyway);
   j["wall_s"] = r.wall_s;
 
   if (with_episodes) {
     nlohmann::json episodes = nlohmann::json::array();
     for (const EvaluatedEpisode& e : r.episodes) {
-      nlohmann::json commands = nlohmann::json::array();
-      for (const GivenCommand& c : e.commands)
-        commands.push_back({{"period", c.period},
-                            {"aircraft", c.action.member == PairMember::kA ? "A" : "B"},
-                            {"kind", std::string(simulator::to_string(c.action.command.kind))},
-                            {"change", c.action.command.change}});
       episodes.push_back({{"id", e.id},
                           {"category", std::string(simulator::to_string(e.category))},
                           {"solved", e.solved},
                           {"reward", e.reward},
                           {"periods", e.periods},
-                          {"commands", std::move(commands)},
+                          {"commands", commands_json(e.commands)},
                           {"neighbour_losses", e.neighbour_losses},
                           {"min_h_m", or_null(e.min_h_m)},
                           {"min_v_m", or_null(e.min_v_m)},
                           {"reflown_loss", or_null(e.reflown_loss)}});
+      if (e.reflown_loss) episodes.back()["reflown_commands"] = commands_json(e.reflown_commands);
+      if (e.reflown_first_loss) {
+        const EvaluatedEpisode::ReflownLoss& l = *e.reflown_first_loss;
+        episodes.back()["reflown_first_loss"] = {
+            {"aircraft", l.member == PairMember::kA ? "A" : "B"},
+            {"other", l.other},
+            {"t_s", l.loss.los_t_s},
+            {"cpa_t_s", l.loss.cpa_t_s},
+            {"cpa_h_m", l.loss.cpa_h_m},
+            {"cpa_v_m", l.loss.cpa_v_m}};
+      }
     }
     j["episodes"] = std::move(episodes);
   }

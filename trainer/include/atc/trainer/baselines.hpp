@@ -35,22 +35,41 @@ class Decider {
   virtual const std::vector<double>& decision_us() const;
 };
 
-/// The trained policy: the feasible action with the highest Q-value. Each decision re-encodes
-/// env.observations() with the policy's encoder (aircraft 0 and 1 the pair) and runs the
-/// network, and the time of both (steady_clock) is kept as one sample of decision_us().
+/// The trained policy. Each decision re-encodes env.observations() with the policy's encoder
+/// (aircraft 0 and 1 the pair) and ranks the feasible actions by the network's Q-values; the
+/// time of both (steady_clock) is kept as one sample of decision_us().
+///
+/// With verify_top = 0 (the paper's policy, "model") the decision is the action with the highest
+/// Q-value. With verify_top = k > 0 ("model-verified") it is the service's advisory procedure
+/// (DESIGN.md, Decisions): the k best commands by Q-value are checked with the separation check
+/// (env.verdict_if), then, if none of them keeps separation, the remaining ones in Q order; the
+/// first that keeps separation is given, and the best by Q-value if none does. "No command" is
+/// ranked like any other action, so it is given when the network prefers it and it is already
+/// separated. `verification` says how a command is checked; when no command verifies at the
+/// performance bounds, the first that verifies on the nominal model is given.
 class ModelDecider : public Decider {
  public:
   /// `policy` must outlive the decider.
-  explicit ModelDecider(const Policy& policy);
-  std::string name() const override { return "model"; }
+  explicit ModelDecider(const Policy& policy, std::size_t verify_top = 0,
+                        Verification verification = Verification::kNominal);
+  std::string name() const override { return verify_top_ == 0 ? "model" : "model-verified"; }
   const ActionTable& actions() const override { return policy_->actions(); }
   std::size_t decide(ConflictEnvironment& env) override;
   const std::vector<double>& decision_us() const override { return decision_us_; }
+  /// Verified mode: decisions whose command was not among the k best (found by the fallback
+  /// search), decisions verified on the nominal model only (none at the bounds), and decisions
+  /// where no command verified.
+  std::size_t beyond_top() const { return beyond_top_; }
+  std::size_t nominal_only() const { return nominal_only_; }
+  std::size_t none_verified() const { return none_verified_; }
 
  private:
   const Policy* policy_;
+  std::size_t verify_top_;
+  Verification verification_;
   QNetwork::Activations scratch_;
   std::vector<double> decision_us_;
+  std::size_t beyond_top_ = 0, nominal_only_ = 0, none_verified_ = 0;
 };
 
 /// Never gives a command (output 0, A's "no command").

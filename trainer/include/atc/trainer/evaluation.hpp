@@ -57,6 +57,15 @@ struct EvaluatedEpisode {
   std::vector<GivenCommand> commands;
   std::size_t neighbour_losses = 0;  ///< (pair member, neighbour) losses the commands caused
   std::optional<bool> reflown_loss;  ///< re-flown under uncertainty: any loss involving the pair
+  /// Re-flown: the commands given in the re-flight, and its first loss involving the pair (the
+  /// pair member, the other aircraft's call sign, the loss), if any.
+  std::vector<GivenCommand> reflown_commands;
+  struct ReflownLoss {
+    PairMember member = PairMember::kA;
+    std::string other;
+    simulator::LossOfSeparation loss;
+  };
+  std::optional<ReflownLoss> reflown_first_loss;
   /// Solved: the pair's closest approach over [0, window end] (as EvaluationReport::min_h_m).
   std::optional<double> min_h_m, min_v_m;
 };
@@ -77,6 +86,10 @@ struct CategoryFigures {
 struct EvaluationReport {
   std::string policy;                   ///< the decider's name
   std::optional<std::string> model_id;  ///< set by the caller for a model
+  /// Set by the caller for a model-verified decider (ModelDecider): its k, the decisions found
+  /// beyond the k best, verified on the nominal model only, with none verified; how it verifies.
+  std::optional<std::size_t> verify_top, verified_beyond_top, verified_nominal_only, none_verified;
+  bool verify_bounds = false;  ///< verified at the performance bounds (Verification)
   std::size_t scenarios = 0, solved = 0;
   double mean_reward = 0.0;
   std::optional<std::size_t> solvable;         ///< solved by the search, when known
@@ -92,6 +105,9 @@ struct EvaluationReport {
   std::optional<std::size_t> search_budget_hits;  ///< the search decider only
   std::optional<std::size_t> reflown, reflown_losses;
   std::optional<std::size_t> reflown_solved;  ///< re-flown episodes that succeeded again
+  /// Re-flown episodes with a loss between a pair member and a neighbour that the same uncertain
+  /// traffic also has without any command (not counted in reflown_losses).
+  std::optional<std::size_t> reflown_losses_anyway;
   bool noise = false, perturb = false;
   double wall_s = 0.0;
   std::vector<EvaluatedEpisode> episodes;  ///< in the scenarios' order
@@ -102,8 +118,10 @@ struct EvaluationReport {
 /// the window end (closest approach of the pair; each (pair member, neighbour) pair in loss
 /// over [0, window end] that is not in loss in the same scenario flown without commands counts
 /// as a neighbour loss); with noise or perturb, a solved episode is flown again by the decider
-/// under uncertainty and counted in reflown_losses if the pair loses separation with each other
-/// or anyone over [0, window end] as actually flown.
+/// under uncertainty and counted in reflown_losses if, over [0, window end] as actually flown,
+/// the pair loses separation with each other, or a pair member with a neighbour while the same
+/// uncertain traffic (the same draws) flown without commands keeps that pair separated: like
+/// neighbour_losses, what the commands do not cause is not theirs (reflown_losses_anyway).
 /// @throws EnvironmentError from a scenario the environment cannot fly; std::logic_error if the
 /// decider returns an infeasible action.
 EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Decider& decider,
@@ -111,7 +129,8 @@ EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Dec
 
 /// The report as JSON (keys of docs: scenarios, success_rate, success_ci95, solvable,
 /// mean_reward, by_category, actions, min_sep, neighbour_losses, decision_p50_us,
-/// decision_p99_us, periods_used, search_budget_hits, reflown, reflown_losses, policy,
+/// decision_p99_us, periods_used, search_budget_hits, reflown, reflown_losses,
+/// reflown_losses_anyway, policy,
 /// model_id, ...). Unknown figures are null. Episodes are left out unless `with_episodes`.
 nlohmann::json to_json(const EvaluationReport& report, bool with_episodes = false);
 
