@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 #include "atc/simulator/encounter.hpp"
 #include "atc/simulator/scenario_generator.hpp"
 #include "atc/simulator/units.hpp"
@@ -203,6 +205,30 @@ TEST(ConflictEnvironment, TheCheckAtThePerformanceBoundsIsStricter) {
     robust += bounded ? 1 : 0;
   }
   EXPECT_GT(robust, 0u);  // some command is clear at the bounds too
+}
+
+// verdict_if holds the predictions without a new command for the period: the verdicts do not
+// depend on the order of the checks, nor on the checks of the period before.
+TEST(ConflictEnvironment, ChecksDoNotDependOnEachOther) {
+  simulator::ScenarioGenerator generator(1001);
+  const simulator::Scenario s = generator.generate(239);
+  ConflictEnvironment env = paper_environment();
+  env.reset(s);
+  const std::size_t n = env.actions().size();
+  std::vector<double> forward(n, -1.0), backward(n, -1.0);
+  for (std::size_t a = 0; a < n; ++a)
+    if (env.mask()[a]) forward[a] = env.verdict_if(a).pair.min_h_m.value_or(0.0);
+  env.reset(s);
+  for (std::size_t a = n; a-- > 0;)
+    if (env.mask()[a]) backward[a] = env.verdict_if(a).pair.min_h_m.value_or(0.0);
+  EXPECT_EQ(forward, backward);
+  env.step(0);
+  ConflictEnvironment fresh = paper_environment();
+  fresh.reset(s);
+  fresh.step(0);
+  for (std::size_t a = 0; a < n; ++a)
+    if (env.mask()[a])
+      EXPECT_EQ(env.verdict_if(a).pair.min_h_m, fresh.verdict_if(a).pair.min_h_m) << a;
 }
 
 }  // namespace

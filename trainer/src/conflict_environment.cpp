@@ -98,6 +98,7 @@ void ConflictEnvironment::start_pair_and_neighbours(const Uncertainty& u) {
   neighbours_predicted_.clear();
   neighbours_start_.clear();
   neighbour_bounds_ = NeighbourBounds{};
+  held_ = HeldPredictions{};
   const double horizon_s = on_grid_after(window_end_s_);
 
   for (std::size_t i = 0; i < scenario_->aircraft.size(); ++i) {
@@ -313,26 +314,37 @@ simulator::SeparationVerdict ConflictEnvironment::verdict_if(std::size_t index,
   const PolicyAction act = actions_.action(index);
   const double t = time_s();
   const simulator::PredictionSettings ps{on_grid_after(window_end_s_ - t), kSampleDt_s};
-  // The pair member m predicted with `performance`, under the action when it is m's.
-  const auto predict = [&](std::size_t m, const simulator::PerformanceScaling& performance) {
+  // The pair member m predicted at performance p (0 nominal, 1 slowest, 2 fastest), under the
+  // action when it is m's; null if the prediction failed. Without the action the prediction is
+  // the same for every action of the period: made once (held_).
+  constexpr std::array<simulator::PerformanceScaling, 3> kPerformance{
+      simulator::PerformanceScaling{}, simulator::kSlowestPerformance,
+      simulator::kFastestPerformance};
+  std::array<std::optional<Trajectory>, 3> commanded;
+  if (held_.period != episode_.period) held_ = HeldPredictions{episode_.period, {}};
+  const auto predict = [&](std::size_t m, std::size_t p) -> const Trajectory* {
     TrafficAircraft aircraft = episode_.observed_pair[m];
-    aircraft.performance = performance;
-    const bool commanded = act.command.kind != simulator::CommandKind::kNone &&
-                           (act.member == PairMember::kA) == (m == 0);
-    return commanded ? predictor_.what_if(aircraft, act.command, t, ps, nullptr, settings_.band)
-                     : predictor_.predict(aircraft, t, ps);
+    aircraft.performance = kPerformance.at(p);
+    if (act.command.kind != simulator::CommandKind::kNone &&
+        (act.member == PairMember::kA) == (m == 0)) {
+      commanded.at(p) = predictor_.what_if(aircraft, act.command, t, ps, nullptr, settings_.band);
+      return commanded.at(p) ? &*commanded.at(p) : nullptr;
+    }
+    HeldPredictions::Slot& slot = held_.slots.at(m).at(p);
+    if (!slot.made) slot = {true, predictor_.predict(aircraft, t, ps)};
+    return slot.trajectory ? &*slot.trajectory : nullptr;
   };
-  const std::optional<Trajectory> a = predict(0, {}), b = predict(1, {});
-  if (!a || !b) return simulator::SeparationVerdict{false, false, {}};
+  const Trajectory* a = predict(0, 0);
+  const Trajectory* b = predict(1, 0);
+  if (a == nullptr || b == nullptr) return simulator::SeparationVerdict{false, false, {}};
   simulator::SeparationVerdict verdict =
       simulator::check_pair_separation(*a, *b, predicted_neighbours(), t, window_end_s_);
   if (verification == Verification::kNominal || !verdict.separated) return verdict;
 
-  const std::array<std::optional<Trajectory>, 2> slowest{
-      predict(0, simulator::kSlowestPerformance), predict(1, simulator::kSlowestPerformance)};
-  const std::array<std::optional<Trajectory>, 2> fastest{
-      predict(0, simulator::kFastestPerformance), predict(1, simulator::kFastestPerformance)};
-  if (!slowest[0] || !slowest[1] || !fastest[0] || !fastest[1]) {
+  const std::array<const Trajectory*, 2> slowest{predict(0, 1), predict(1, 1)};
+  const std::array<const Trajectory*, 2> fastest{predict(0, 2), predict(1, 2)};
+  if (slowest[0] == nullptr || slowest[1] == nullptr || fastest[0] == nullptr ||
+      fastest[1] == nullptr) {
     verdict.separated = false;
     verdict.prediction_ok = false;
     return verdict;
@@ -342,8 +354,8 @@ simulator::SeparationVerdict ConflictEnvironment::verdict_if(std::size_t index,
     std::vector<const Trajectory*> others;
     others.reserve(neighbours->size());
     for (const Trajectory& n : *neighbours) others.push_back(&n);
-    for (const Trajectory* at_a : {&*slowest[0], &*fastest[0]}) {
-      for (const Trajectory* at_b : {&*slowest[1], &*fastest[1]}) {
+    for (const Trajectory* at_a : {slowest[0], fastest[0]}) {
+      for (const Trajectory* at_b : {slowest[1], fastest[1]}) {
         if (!simulator::check_pair_separation(*at_a, *at_b, others, t, window_end_s_).separated) {
           verdict.separated = false;
           return verdict;
@@ -382,6 +394,7 @@ void ConflictEnvironment::restore(const Snapshot& s) {
   for (std::size_t i = 0; i < flying_.size(); ++i) load(flying_[i], s.flying[i]);
   neighbours_predicted_ = s.neighbours_predicted;
   neighbour_bounds_ = NeighbourBounds{};
+  held_ = HeldPredictions{};
   episode_ = s.episode;
   noise_rng_ = s.noise_rng;
 }

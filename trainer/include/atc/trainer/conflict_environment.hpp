@@ -3,6 +3,7 @@
 // their plans, success and failure by the simulator's one separation check.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <memory>
 #include <optional>
@@ -160,6 +161,17 @@ class ConflictEnvironment {
   };
   NeighbourBounds neighbour_bounds_;
   const NeighbourBounds& neighbours_at_bounds();
+  /// Each pair member predicted without a new command (verdict_if), nominal and at the two
+  /// performance bounds, for one period.
+  struct HeldPredictions {
+    int period = -1;  // -1: none yet (reset, restore)
+    struct Slot {
+      bool made = false;
+      std::optional<simulator::Trajectory> trajectory;  // empty if the prediction failed
+    };
+    std::array<std::array<Slot, 3>, 2> slots;  // [member][nominal, slowest, fastest]
+  };
+  HeldPredictions held_;
 
   /// What an episode has done so far and what it sees now (saved whole by snapshot()).
   struct Episode {
