@@ -146,7 +146,8 @@ void print_summary(const nlohmann::json& j) {
                          "; " + j["verified_beyond_top"].dump() + " decisions found beyond them, " +
                          j["verified_nominal_only"].dump() +
                          " verified on the nominal model only, " + j["none_verified"].dump() +
-                         " with none verified");
+                         " with none verified; a check p50 " + figure(j["verification_p50_us"], 0) +
+                         " us, p99 " + figure(j["verification_p99_us"], 0) + " us");
   if (!j["reflown"].is_null())
     line("re-flown", j["reflown"].dump() + " solved episodes, " + j["reflown_losses"].dump() +
                          " with a loss of separation, " + j["reflown_solved"].dump() +
@@ -227,6 +228,7 @@ int evaluate_command(const Options& o) {
     report.verified_beyond_top = verified->beyond_top();
     report.verified_nominal_only = verified->nominal_only();
     report.none_verified = verified->none_verified();
+    report.verification_us = verified->verification_us();
   }
 
   const nlohmann::json j = to_json(report);

@@ -30,7 +30,12 @@ std::size_t ModelDecider::decide(ConflictEnvironment& env) {
   if (verify_top_ == 0) return ranked.front().index;
   const auto first_verified = [&](Verification v) -> std::optional<std::size_t> {
     for (std::size_t r = 0; r < ranked.size(); ++r) {
-      if (!env.verdict_if(ranked[r].index, v).separated) continue;
+      const auto started = std::chrono::steady_clock::now();
+      const bool separated = env.verdict_if(ranked[r].index, v).separated;
+      verification_us_.push_back(
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - started)
+              .count());
+      if (!separated) continue;
       if (r >= verify_top_) ++beyond_top_;
       return ranked[r].index;
     }

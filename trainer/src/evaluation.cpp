@@ -321,6 +321,8 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
   j["verified_nominal_only"] = or_null(r.verified_nominal_only);
   j["none_verified"] = or_null(r.none_verified);
   j["verify_bounds"] = r.verify_bounds;
+  j["verification_p50_us"] = or_null(quantile(r.verification_us, 0.5));
+  j["verification_p99_us"] = or_null(quantile(r.verification_us, 0.99));
   j["reflown"] = or_null(r.reflown);
   j["reflown_losses"] = or_null(r.reflown_losses);
   j["reflown_solved"] = or_null(r.reflown_solved);

@@ -60,6 +60,8 @@ class ModelDecider : public Decider {
   /// search), decisions verified on the nominal model only (none at the bounds), and decisions
   /// where no command verified.
   std::size_t beyond_top() const { return beyond_top_; }
+  /// Wall time of each command's check (verdict_if), microseconds.
+  const std::vector<double>& verification_us() const { return verification_us_; }
   std::size_t nominal_only() const { return nominal_only_; }
   std::size_t none_verified() const { return none_verified_; }
 
@@ -68,7 +70,7 @@ class ModelDecider : public Decider {
   std::size_t verify_top_;
   Verification verification_;
   QNetwork::Activations scratch_;
-  std::vector<double> decision_us_;
+  std::vector<double> decision_us_, verification_us_;
   std::size_t beyond_top_ = 0, nominal_only_ = 0, none_verified_ = 0;
 };
 

@@ -89,7 +89,8 @@ struct EvaluationReport {
   /// Set by the caller for a model-verified decider (ModelDecider): its k, the decisions found
   /// beyond the k best, verified on the nominal model only, with none verified; how it verifies.
   std::optional<std::size_t> verify_top, verified_beyond_top, verified_nominal_only, none_verified;
-  bool verify_bounds = false;  ///< verified at the performance bounds (Verification)
+  bool verify_bounds = false;           ///< verified at the performance bounds (Verification)
+  std::vector<double> verification_us;  ///< each command's check, microseconds
   std::size_t scenarios = 0, solved = 0;
   double mean_reward = 0.0;
   std::optional<std::size_t> solvable;         ///< solved by the search, when known
