@@ -7,10 +7,13 @@
 # Stages (all, in this order, when none is named):
 #   reference    atc-train with the reference profile, seed 1, 16,865 generated scenarios
 #   table5       the reference run's checkpoints on the held-out 1,000 (seed 1001)
-#   baselines    noop, random, rules and search on the same 1,000
-#   designed     the model on tests/data/designed_100.jsonl, with the distribution plots
+#   baselines    the model verified as the service verifies it, noop, random, rules and search
+#                on the same 1,000
+#   designed     the model (alone and verified) on tests/data/designed_100.jsonl, with the
+#                distribution plots
 #   sensitivity  full runs varying the learning rate, the discount and p_fail (figures 5, 6)
-#   sets         the model and the baselines on a dense and a blocked set (other generator settings)
+#   sets         the model (alone and verified) and the baselines on a dense and a blocked set
+#                (other generator settings)
 #   summary      OUT/summary.md from everything above
 # Binaries come from build/bin (run `make` first). Needs python3 and gnuplot for the summary and
 # the plots.
@@ -39,6 +42,7 @@ claim() {
 
 held_out="--generate 1000 --seed 1001"  # never trained on: the training pools use seed 1
 model="$out/reference/model.bin"
+verified="--verify-top 3 --verify-bounds"  # the model as the service uses it ("model-verified")
 
 # eval NAME ARGS...: atc-eval --json into OUT/NAME.json (the report) and NAME-episodes.json.
 evaluate() {
@@ -85,12 +89,15 @@ for stage in $stages; do
       ;;
     baselines)
       evaluate baselines/model --model "$model" $held_out --noise --perturb
+      evaluate baselines/model-verified --model "$model" $verified $held_out --noise --perturb
       for p in noop random rules search; do
         evaluate "baselines/$p" --policy "$p" $held_out
       done
       ;;
     designed)
       evaluate designed/model --model "$model" --scenarios "$root/tests/data/designed_100.jsonl"
+      evaluate designed/model-verified --model "$model" $verified \
+        --scenarios "$root/tests/data/designed_100.jsonl"
       python3 "$root/trainer/plots/designed_figures.py" "$out/designed/model-episodes.json" \
         "$out/designed"
       ;;
@@ -111,6 +118,8 @@ for stage in $stages; do
       fi
       for set in dense blocked; do
         evaluate "sets/$set-model" --model "$model" --scenarios "$out/sets/$set.jsonl"
+        evaluate "sets/$set-model-verified" --model "$model" $verified \
+          --scenarios "$out/sets/$set.jsonl"
         for p in noop random rules search; do
           evaluate "sets/$set-$p" --policy "$p" --scenarios "$out/sets/$set.jsonl"
         done

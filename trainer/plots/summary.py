@@ -8,6 +8,8 @@ import os
 import sys
 
 PAPER_TABLE5 = {1000: 51.0, 5000: 97.9, 10000: 99.2, 20000: 100.0, 30000: 100.0}
+# "model-verified": the model as the service uses it (atc-eval --verify-top 3 --verify-bounds).
+POLICIES = ("model", "model-verified", "noop", "random", "rules", "search")
 
 
 def load(path):
@@ -50,12 +52,11 @@ def main():
     print("\n".join(t5) + "\n")
     print(table("Baselines on the held-out 1,000",
                 [(p, load(f"{out}/baselines/{p}.json"))
-                 for p in ("model", "noop", "random", "rules", "search")]))
+                 for p in POLICIES]))
     print(table("Designed set (tests/data/designed_100.jsonl)",
-                [("model", load(f"{out}/designed/model.json"))]))
+                [(p, load(f"{out}/designed/{p}.json")) for p in ("model", "model-verified")]))
     for s in ("dense", "blocked"):
-        print(table(f"{s} set", [(p, load(f"{out}/sets/{s}-{p}.json"))
-                                 for p in ("model", "noop", "random", "rules", "search")]))
+        print(table(f"{s} set", [(p, load(f"{out}/sets/{s}-{p}.json")) for p in POLICIES]))
 
 
 if __name__ == "__main__":
