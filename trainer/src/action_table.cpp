@@ -1,7 +1,10 @@
 // The action table: Table 1 of the paper, other tables, and the feasibility mask.
 #include "atc/trainer/action_table.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include "atc/simulator/units.hpp"
 
@@ -14,6 +17,32 @@ namespace {
 bool same(const AtcCommand& x, const AtcCommand& y) {
   return x.kind == y.kind && x.change == y.change;
 }
+
+// A controller's order of preference as a sortable key: (group, size, member, direction, index).
+std::tuple<int, double, int, int, std::size_t> preference_key(const PolicyAction& a,
+                                                              std::size_t index) {
+  const int member = a.member == PairMember::kA ? 0 : 1;
+  const double size = std::abs(a.command.change);
+  switch (a.command.kind) {
+    case CommandKind::kClimb:
+      return {0, size, member, 0, index};
+    case CommandKind::kDescend:
+      return {0, size, member, 1, index};
+    case CommandKind::kOffsetLeft:
+      return {1, size, member, 0, index};
+    case CommandKind::kOffsetRight:
+      return {1, size, member, 1, index};
+    case CommandKind::kDirectTo:
+      return {2, 0.0, member, 0, index};
+    case CommandKind::kSpeedUp:
+      return {3, size, member, 0, index};
+    case CommandKind::kSlowDown:
+      return {3, size, member, 1, index};
+    default:
+      return {4, 0.0, 0, 0, index};
+  }
+}
+
 }  // namespace
 
 ActionTable::ActionTable(std::string name, std::vector<AtcCommand> per_aircraft)
@@ -74,6 +103,16 @@ std::vector<bool> ActionTable::feasible(const simulator::TrafficAircraft& a,
     }
   }
   return mask;
+}
+
+std::vector<std::size_t> ActionTable::controller_order() const {
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < size(); ++i)
+    if (action(i).command.kind != CommandKind::kNone) order.push_back(i);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+    return preference_key(action(x), x) < preference_key(action(y), y);
+  });
+  return order;
 }
 
 }  // namespace atc::trainer

@@ -2,9 +2,7 @@
 #include "atc/trainer/baselines.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <stdexcept>
-#include <tuple>
 
 #include "atc/trainer/reward.hpp"
 
@@ -68,42 +66,8 @@ std::size_t RandomDecider::decide(ConflictEnvironment& env) {
   return feasible[static_cast<std::size_t>(k)];
 }
 
-namespace {
-
-// The rules' order of preference as a sortable key: (group, size, member, direction, index).
-std::tuple<int, double, int, int, std::size_t> preference_key(const PolicyAction& a,
-                                                              std::size_t index) {
-  const int member = a.member == PairMember::kA ? 0 : 1;
-  const double size = std::abs(a.command.change);
-  switch (a.command.kind) {
-    case CommandKind::kClimb:
-      return {0, size, member, 0, index};
-    case CommandKind::kDescend:
-      return {0, size, member, 1, index};
-    case CommandKind::kOffsetLeft:
-      return {1, size, member, 0, index};
-    case CommandKind::kOffsetRight:
-      return {1, size, member, 1, index};
-    case CommandKind::kDirectTo:
-      return {2, 0.0, member, 0, index};
-    case CommandKind::kSpeedUp:
-      return {3, size, member, 0, index};
-    case CommandKind::kSlowDown:
-      return {3, size, member, 1, index};
-    default:
-      return {4, 0.0, 0, 0, index};
-  }
-}
-
-}  // namespace
-
-RulesDecider::RulesDecider(ActionTable actions) : actions_(std::move(actions)) {
-  for (std::size_t i = 0; i < actions_.size(); ++i)
-    if (actions_.action(i).command.kind != CommandKind::kNone) preference_.push_back(i);
-  std::stable_sort(preference_.begin(), preference_.end(), [&](std::size_t x, std::size_t y) {
-    return preference_key(actions_.action(x), x) < preference_key(actions_.action(y), y);
-  });
-}
+RulesDecider::RulesDecider(ActionTable actions)
+    : actions_(std::move(actions)), preference_(actions_.controller_order()) {}
 
 std::size_t RulesDecider::decide(ConflictEnvironment& env) {
   const std::vector<bool>& mask = env.mask();

@@ -48,6 +48,13 @@ class ActionTable {
                              const simulator::TrafficAircraft& b,
                              simulator::LevelBand band = {}) const;
 
+  /// The outputs with a command (no "no command"), in a controller's order of preference: level
+  /// changes by size (300 m, then 600 m, ...; for each size climb A, descend A, climb B, descend
+  /// B), then lateral offsets (A left, A right, B left, B right; smaller first), then direct-to
+  /// (A, B), then speed changes by size (10 kt first; for each size faster A, slower A, faster B,
+  /// slower B), then any other kind in table order.
+  std::vector<std::size_t> controller_order() const;
+
  private:
   std::string name_;
   std::vector<simulator::AtcCommand> per_aircraft_;

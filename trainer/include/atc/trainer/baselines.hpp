@@ -101,12 +101,9 @@ class RandomDecider : public Decider {
   simulator::Rng rng_;
 };
 
-/// A controller's habit: the commands in a fixed order of preference, and each period the first
-/// feasible one that env.verdict_if() judges separated (no command if none is). The order, for
-/// any table: level changes by size (300 m, then 600 m, ...; for each size climb A, descend A,
-/// climb B, descend B), then lateral offsets (A left, A right, B left, B right; smaller offsets
-/// first), then direct-to (A, B), then speed changes by size (10 kt first; for each size faster
-/// A, slower A, faster B, slower B), then any other kind in table order.
+/// A controller's habit: the commands in a controller's order of preference
+/// (ActionTable::controller_order), and each period the first feasible one that
+/// env.verdict_if() judges separated (no command if none is).
 class RulesDecider : public Decider {
  public:
   explicit RulesDecider(ActionTable actions);
