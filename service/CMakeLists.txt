@@ -1,5 +1,14 @@
 # The advisory service and the tools around it.
 
+# --- atm_service: the daemon's logic, without DDS (the programs convert at their edge).
+add_library(atm_service STATIC)
+target_include_directories(atm_service PUBLIC include)
+target_sources(atm_service PRIVATE
+  src/phraseology.cpp
+  src/resolution_advisor.cpp)
+target_link_libraries(atm_service PUBLIC atm_sim atm_policy PRIVATE atc_warnings)
+# --- end atm_service
+
 # --- atc-echo: prints any ICD topic as JSON lines (main.cpp thin; echo_json.cpp the one file
 # that includes the generated types).
 add_executable(atc-echo)

@@ -135,6 +135,15 @@ target_compile_definitions(atm_training_tests PRIVATE
 gtest_discover_tests(atm_training_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The service's logic (service/atm_service).
+add_executable(atm_service_tests)
+target_sources(atm_service_tests PRIVATE
+  service/phraseology_test.cpp
+  service/resolution_advisor_test.cpp)
+target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::gtest_main)
+target_compile_definitions(atm_service_tests PRIVATE ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 # atc-train: usage errors, a small run's outputs, the same model bit for bit from the same seed.
 add_test(NAME atc_train_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/train_cli_test.sh
                                     $<TARGET_FILE:atc-train>)

@@ -1,0 +1,126 @@
+// The advice for one conflict: the network's commands ranked by Q-value, each verified in fast
+// time against the neighbours, a time-boxed search when none of the best verifies (DESIGN.md,
+// "What gets advised, and when" and "Every advisory is checked before it is published").
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "atc/service/phraseology.hpp"
+#include "atc/simulator/atc_command.hpp"
+#include "atc/simulator/separation_minima.hpp"
+#include "atc/simulator/trajectory.hpp"
+#include "atc/simulator/trajectory_predictor.hpp"
+#include "atc/trainer/action_table.hpp"
+#include "atc/trainer/grid_encoder.hpp"
+#include "atc/trainer/policy.hpp"
+#include "atc/trainer/q_network.hpp"
+
+namespace atc::service {
+
+/// How a ranking was found (the IDL's Basis).
+enum class Basis { kDqn, kSearch, kUrgent, kCluster, kPending, kResume };
+
+struct AdviceSettings {
+  std::size_t k = 3;                 ///< resolutions per advisory
+  std::size_t top_verified = 3;      ///< the network's best commands verified before searching
+  double urgent_below_s = 60.0;      ///< loss nearer than this: search alone (basis kUrgent)
+  double search_budget_us = 3000.0;  ///< time box of a search (at least one check per call)
+  LevelSystem level_system = LevelSystem::kMetric;
+  simulator::LevelBand band;
+  simulator::SeparationMinima minima;
+};
+
+/// One aircraft of the conflict's pair.
+struct PairAircraft {
+  std::string track_id;
+  std::string callsign;
+  /// The state at the picture's time and the intent with the clearances in force.
+  simulator::TrafficAircraft traffic;
+  /// Its prediction without a new command, from the picture's time on the neighbours' time grid,
+  /// reaching the window end. Not owned.
+  const simulator::Trajectory* prediction = nullptr;
+};
+
+/// What one conflict's advice is computed from. Times are data seconds on the service's clock.
+struct ConflictPicture {
+  std::array<PairAircraft, 2> pair;  ///< A (the conflict's track_a), B
+  double t_s = 0.0;                  ///< time of the pair's states
+  double t_los_s = 0.0;              ///< the predicted first loss of separation
+  double window_end_s = 0.0;         ///< verified to here: the first loss + 300 s
+  /// Every other aircraft as predicted (flight-plan intent with the clearances in force, earlier
+  /// conflicts' first-ranked resolutions taken as flown), on one time grid. Not owned.
+  std::vector<const simulator::Trajectory*> neighbours;
+  /// What the network's encoder sees: the pair first (A, B), then every other aircraft.
+  std::vector<trainer::Observation> observations;
+};
+
+/// One ranked resolution.
+struct Resolution {
+  trainer::PairMember member = trainer::PairMember::kA;
+  std::size_t action_index = 0;    ///< the network output it is (the policy's action table)
+  simulator::AtcCommand command;   ///< as flown (in feet, level changes of 1000 ft steps)
+  double target = 0.0;             ///< the level (m) or CAS (m/s) it leads to; 0 otherwise
+  std::string waypoint;            ///< direct-to: the fix to fly to
+  std::size_t waypoint_index = 0;  ///< its index in the route
+  float q_value = 0.0F;            ///< the network's value; 0 for search results
+  bool verified = false;           ///< no loss involving the pair until the window end
+  bool prediction_ok = true;       ///< false: the what-if could not be flown (not verified)
+  std::optional<double> min_h_m;   ///< the pair's predicted closest approach with it
+  std::optional<double> min_v_m;
+  std::string text;  ///< the instruction as a controller says it
+};
+
+struct Advice {
+  Basis basis = Basis::kDqn;
+  std::vector<Resolution> ranked;  ///< verified first, at most k
+  std::size_t checks = 0;          ///< what-ifs flown for it
+  /// kPending: the search's budget ran out before it found a verified command; continue() goes
+  /// on from here.
+  std::size_t search_next = 0;
+  bool verified_found() const { return !ranked.empty() && ranked.front().verified; }
+};
+
+/// Not thread-safe (one predictor and network scratch per instance): one per thread.
+class ResolutionAdvisor {
+ public:
+  /// `policy` may be null: search only. It must outlive the advisor.
+  ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings);
+
+  /// The advice now. With a policy and the loss at least urgent_below_s ahead: the feasible
+  /// commands by Q (no "no command"), the top_verified best checked; if none of them keeps
+  /// separation, the rest in Q order are searched until k verify, within the budget (basis
+  /// kSearch when the first verified one comes from there, kPending when the budget ran out
+  /// first). Otherwise the feasible commands in a controller's order
+  /// (ActionTable::controller_order) are searched the same way (basis kUrgent below
+  /// urgent_below_s, kSearch without a policy). Ranked: the verified ones in that order, then
+  /// the unverified ones checked, at most k; with no verified one, the advisory still has them.
+  Advice advise(const ConflictPicture& picture);
+  /// Goes on with a search that `pending` (basis kPending, from advise or continue_search on
+  /// the same picture) left, for another budget.
+  Advice continue_search(const ConflictPicture& picture, const Advice& pending);
+
+  const trainer::ActionTable& actions() const { return actions_; }
+
+ private:
+  struct Candidate {
+    std::size_t index;
+    float q;
+  };
+  std::vector<Candidate> candidates(const ConflictPicture& picture, Basis& basis);
+  Resolution check(const ConflictPicture& picture, const Candidate& c);
+  Advice search(const ConflictPicture& picture, Advice advice, std::vector<Resolution> checked,
+                const std::vector<Candidate>& order, std::size_t from);
+  Advice ranked(Advice advice, std::vector<Resolution> checked) const;
+
+  const trainer::Policy* policy_;
+  AdviceSettings settings_;
+  trainer::ActionTable actions_;
+  simulator::TrajectoryPredictor predictor_;
+  trainer::QNetwork::Activations scratch_;
+};
+
+}  // namespace atc::service

@@ -1,0 +1,155 @@
+// The advice for one conflict: ranking by the network, verification, time-boxed search.
+#include "atc/service/resolution_advisor.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <utility>
+
+#include "atc/simulator/separation_check.hpp"
+
+namespace atc::service {
+
+using simulator::CommandKind;
+using simulator::Trajectory;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// The level or CAS a command leads to, and the fix of a direct-to.
+void describe_target(const simulator::TrafficAircraft& a, Resolution& r) {
+  const simulator::FlightIntent& intent = a.intent;
+  switch (r.command.kind) {
+    case CommandKind::kClimb:
+    case CommandKind::kDescend:
+      r.target = intent.cleared_alt_m + r.command.change;
+      break;
+    case CommandKind::kSpeedUp:
+    case CommandKind::kSlowDown:
+      r.target =
+          simulator::current_cas_target_mps(intent, *a.perf, a.state.alt_m) + r.command.change;
+      break;
+    case CommandKind::kDirectTo:
+      r.waypoint_index = intent.active_waypoint + 1;
+      if (r.waypoint_index < intent.route.size()) r.waypoint = intent.route[r.waypoint_index].name;
+      break;
+    default:
+      break;
+  }
+}
+
+}  // namespace
+
+ResolutionAdvisor::ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings)
+    : policy_(policy),
+      settings_(settings),
+      actions_(policy != nullptr ? policy->actions() : trainer::ActionTable::paper()) {}
+
+std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
+    const ConflictPicture& picture, Basis& basis) {
+  const std::vector<bool> mask =
+      actions_.feasible(picture.pair[0].traffic, picture.pair[1].traffic, settings_.band);
+  std::vector<Candidate> out;
+  const bool urgent = picture.t_los_s - picture.t_s < settings_.urgent_below_s;
+  if (policy_ != nullptr && !urgent) {
+    basis = Basis::kDqn;
+    const trainer::SparseState state = policy_->encoder().encode(picture.observations, 0, 1);
+    for (const trainer::RankedAction& r : policy_->rank(state, mask, scratch_))
+      if (r.action.command.kind != CommandKind::kNone) out.push_back({r.index, r.q});
+    return out;
+  }
+  basis = urgent ? Basis::kUrgent : Basis::kSearch;
+  for (const std::size_t i : actions_.controller_order())
+    if (mask.at(i)) out.push_back({i, 0.0F});
+  return out;
+}
+
+Resolution ResolutionAdvisor::check(const ConflictPicture& picture, const Candidate& c) {
+  const trainer::PolicyAction act = actions_.action(c.index);
+  const std::size_t m = act.member == trainer::PairMember::kA ? 0 : 1;
+  const PairAircraft& own = picture.pair.at(m);
+  const PairAircraft& other = picture.pair.at(1 - m);
+  Resolution r;
+  r.member = act.member;
+  r.action_index = c.index;
+  r.command = flown_command(act.command, settings_.level_system);
+  r.q_value = c.q;
+  describe_target(own.traffic, r);
+  r.text = instruction_text(own.callsign, r.command, r.target, r.waypoint, settings_.level_system);
+
+  const double horizon_s = picture.window_end_s - picture.t_s;
+  const simulator::PredictionSettings ps{
+      other.prediction != nullptr ? std::max(horizon_s, 0.0) : 0.0,
+      other.prediction != nullptr ? other.prediction->dt_s : 5.0};
+  const std::optional<Trajectory> commanded =
+      predictor_.what_if(own.traffic, r.command, picture.t_s, ps, nullptr, settings_.band);
+  if (!commanded || other.prediction == nullptr) {
+    r.prediction_ok = false;
+    return r;
+  }
+  const simulator::SeparationVerdict v = simulator::check_pair_separation(
+      m == 0 ? *commanded : *other.prediction, m == 0 ? *other.prediction : *commanded,
+      picture.neighbours, picture.t_s, picture.window_end_s, settings_.minima);
+  r.verified = v.separated;
+  r.prediction_ok = v.prediction_ok;
+  r.min_h_m = v.pair.min_h_m;
+  r.min_v_m = v.pair.min_v_m;
+  return r;
+}
+
+Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
+  Advice advice;
+  const std::vector<Candidate> order = candidates(picture, advice.basis);
+  std::vector<Resolution> checked;
+  if (advice.basis != Basis::kDqn) return search(picture, advice, std::move(checked), order, 0);
+
+  const std::size_t top = std::min(settings_.top_verified, order.size());
+  for (std::size_t i = 0; i < top; ++i) {
+    checked.push_back(check(picture, order[i]));
+    ++advice.checks;
+  }
+  for (const Resolution& r : checked)
+    if (r.verified) return ranked(advice, std::move(checked));
+  advice.basis = Basis::kSearch;
+  return search(picture, advice, std::move(checked), order, top);
+}
+
+Advice ResolutionAdvisor::continue_search(const ConflictPicture& picture, const Advice& pending) {
+  Advice advice;
+  const std::vector<Candidate> order = candidates(picture, advice.basis);
+  if (advice.basis == Basis::kDqn) advice.basis = Basis::kSearch;
+  advice.checks = pending.checks;
+  return search(picture, advice, pending.ranked, order, pending.search_next);
+}
+
+Advice ResolutionAdvisor::search(const ConflictPicture& picture, Advice advice,
+                                 std::vector<Resolution> checked,
+                                 const std::vector<Candidate>& order, std::size_t from) {
+  const Basis basis = advice.basis;
+  const Clock::time_point started = Clock::now();
+  std::size_t verified = 0;
+  for (const Resolution& r : checked)
+    if (r.verified) ++verified;
+  std::size_t i = from;
+  for (; i < order.size() && verified < settings_.k; ++i) {
+    const double spent_us =
+        std::chrono::duration<double, std::micro>(Clock::now() - started).count();
+    if (i > from && spent_us >= settings_.search_budget_us) break;
+    checked.push_back(check(picture, order[i]));
+    ++advice.checks;
+    if (checked.back().verified) ++verified;
+  }
+  advice.search_next = i;
+  advice.basis = verified == 0 && i < order.size() ? Basis::kPending : basis;
+  return ranked(std::move(advice), std::move(checked));
+}
+
+Advice ResolutionAdvisor::ranked(Advice advice, std::vector<Resolution> checked) const {
+  std::stable_partition(checked.begin(), checked.end(),
+                        [](const Resolution& r) { return r.verified; });
+  if (checked.size() > settings_.k) checked.resize(settings_.k);
+  advice.ranked = std::move(checked);
+  return advice;
+}
+
+}  // namespace atc::service

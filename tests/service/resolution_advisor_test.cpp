@@ -1,0 +1,208 @@
+// The advice for one conflict: the shipped network's ranking verified, search without a model,
+// urgent conflicts, blocked levels, a budget that stops the search and its continuation.
+#include "atc/service/resolution_advisor.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "atc/simulator/encounter.hpp"
+#include "atc/simulator/scenario_traffic.hpp"
+#include "atc/simulator/units.hpp"
+
+namespace atc::service {
+namespace {
+
+using simulator::CommandKind;
+using trainer::PairMember;
+
+// A scenario's traffic predicted from t = 0, and the picture of its conflict at t = 0.
+struct Traffic {
+  explicit Traffic(simulator::Scenario s) : scenario(std::move(s)) {
+    traffic = simulator::traffic_of(scenario, simulator::PerformanceTable::builtin());
+    predictions = simulator::TrajectoryPredictor().predict_all(traffic, 0.0, {720.0, 5.0});
+  }
+  ConflictPicture picture() const {
+    ConflictPicture p;
+    const simulator::ScenarioConflict& c = scenario.conflict.value();
+    p.t_s = 0.0;
+    p.t_los_s = c.t_los_s;
+    p.window_end_s = c.t_los_s + 300.0;
+    std::vector<std::size_t> others;
+    for (std::size_t i = 0; i < traffic.size(); ++i) {
+      const std::string& id = traffic[i].id;
+      const int m = id == c.a ? 0 : id == c.b ? 1 : -1;
+      if (m < 0) {
+        others.push_back(i);
+        continue;
+      }
+      p.pair.at(static_cast<std::size_t>(m)) = PairAircraft{id, id, traffic[i], &predictions[i]};
+    }
+    const auto observe = [&](std::size_t i) {
+      const simulator::AircraftState& st = traffic[i].state;
+      return trainer::Observation{st.position,    st.alt_m, st.tas_mps,
+                                  st.heading_deg, 0.0,      scenario.aircraft[i].type};
+    };
+    for (const PairAircraft& a : p.pair)
+      for (std::size_t i = 0; i < traffic.size(); ++i)
+        if (traffic[i].id == a.track_id) p.observations.push_back(observe(i));
+    for (const std::size_t i : others) {
+      p.neighbours.push_back(&predictions[i]);
+      p.observations.push_back(observe(i));
+    }
+    return p;
+  }
+  simulator::Scenario scenario;
+  std::vector<simulator::TrafficAircraft> traffic;
+  std::vector<simulator::Trajectory> predictions;
+};
+
+// The head-on encounter at 9200 m, with neighbours flying A's route at the given levels.
+simulator::Scenario head_on(const std::vector<double>& blocking_levels_m = {}) {
+  simulator::Scenario s = simulator::make_encounter({});
+  const simulator::AircraftInit a = s.aircraft.at(0);
+  for (std::size_t i = 0; i < blocking_levels_m.size(); ++i) {
+    simulator::AircraftInit n = a;
+    n.callsign = "NBR" + std::to_string(i);
+    n.alt_m = n.cleared_alt_m = blocking_levels_m[i];
+    s.aircraft.push_back(n);
+  }
+  return s;
+}
+
+AdviceSettings unlimited() {
+  AdviceSettings s;
+  s.search_budget_us = 1e12;
+  return s;
+}
+
+const trainer::Policy& shipped_policy() {
+  static const trainer::Policy policy =
+      trainer::Policy::load(std::string(ATC_PROJECT_DIR) + "/deploy/models/atc-dqn.bin");
+  return policy;
+}
+
+TEST(ResolutionAdvisor, TheShippedNetworksBestVerifiedCommandComesFirst) {
+  const Traffic t(head_on());
+  const ConflictPicture p = t.picture();
+  ResolutionAdvisor advisor(&shipped_policy(), unlimited());
+  const Advice advice = advisor.advise(p);
+  EXPECT_EQ(advice.basis, Basis::kDqn);
+  ASSERT_FALSE(advice.ranked.empty());
+  EXPECT_LE(advice.ranked.size(), 3U);
+  EXPECT_TRUE(advice.verified_found());
+  bool seen_unverified = false;
+  for (std::size_t i = 0; i < advice.ranked.size(); ++i) {
+    const Resolution& r = advice.ranked[i];
+    EXPECT_NE(r.command.kind, CommandKind::kNone);
+    EXPECT_FALSE(seen_unverified && r.verified) << "verified after unverified at " << i;
+    seen_unverified = seen_unverified || !r.verified;
+    if (i > 0 && r.verified == advice.ranked[i - 1].verified) {
+      EXPECT_LE(r.q_value, advice.ranked[i - 1].q_value) << "not by Q at " << i;
+    }
+    const std::string& callsign = p.pair.at(r.member == PairMember::kA ? 0 : 1).callsign;
+    EXPECT_EQ(r.text.rfind(callsign + " ", 0), 0U) << r.text;
+    if (r.verified) {
+      ASSERT_TRUE(r.min_h_m || r.min_v_m);
+      EXPECT_TRUE(r.min_h_m.value_or(1e9) >= 10000.0 || r.min_v_m.value_or(1e9) >= 300.0);
+    }
+  }
+}
+
+TEST(ResolutionAdvisor, WithoutAModelTheSearchGivesTheControllersFirstChoice) {
+  const Traffic t(head_on());
+  ResolutionAdvisor advisor(nullptr, unlimited());
+  const Advice advice = advisor.advise(t.picture());
+  EXPECT_EQ(advice.basis, Basis::kSearch);
+  ASSERT_EQ(advice.ranked.size(), 3U);
+  const Resolution& first = advice.ranked.front();
+  EXPECT_TRUE(first.verified);
+  EXPECT_EQ(first.member, PairMember::kA);
+  EXPECT_EQ(first.command.kind, CommandKind::kClimb);
+  EXPECT_DOUBLE_EQ(first.command.change, 300.0);
+  EXPECT_DOUBLE_EQ(first.target, 9500.0);
+  EXPECT_EQ(first.text, "encounterA climb to 9500 m");
+  EXPECT_FLOAT_EQ(first.q_value, 0.0F);
+}
+
+TEST(ResolutionAdvisor, ALossUnderAMinuteAheadIsSearchedAlone) {
+  const Traffic t(head_on());
+  ConflictPicture p = t.picture();
+  p.t_los_s = 45.0;
+  ResolutionAdvisor advisor(&shipped_policy(), unlimited());
+  EXPECT_EQ(advisor.advise(p).basis, Basis::kUrgent);
+}
+
+TEST(ResolutionAdvisor, ALevelTakenByANeighbourIsNotAdvised) {
+  const Traffic t(head_on({9500.0}));
+  ResolutionAdvisor advisor(nullptr, unlimited());
+  const Advice advice = advisor.advise(t.picture());
+  ASSERT_TRUE(advice.verified_found());
+  const Resolution& first = advice.ranked.front();
+  EXPECT_EQ(first.member, PairMember::kA);
+  EXPECT_EQ(first.command.kind, CommandKind::kDescend);  // the controller's next choice
+  for (const Resolution& r : advice.ranked)
+    EXPECT_FALSE(r.member == PairMember::kA && r.command.kind == CommandKind::kClimb &&
+                 r.command.change == 300.0 && r.verified);
+}
+
+TEST(ResolutionAdvisor, WhenNothingVerifiesTheAdvisoryStillHasResolutions) {
+  const Traffic t(head_on());
+  AdviceSettings s = unlimited();
+  s.minima.horizontal_m = 1e6;  // everything is in conflict with everything
+  ResolutionAdvisor advisor(&shipped_policy(), s);
+  const ConflictPicture p = t.picture();
+  const Advice advice = advisor.advise(p);
+  EXPECT_FALSE(advice.verified_found());
+  EXPECT_EQ(advice.basis, Basis::kSearch);  // searched to the end: not pending
+  EXPECT_EQ(advice.ranked.size(), 3U);
+  const std::vector<bool> mask = advisor.actions().feasible(p.pair[0].traffic, p.pair[1].traffic);
+  std::size_t commands = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i)
+    if (mask[i] && advisor.actions().action(i).command.kind != CommandKind::kNone) ++commands;
+  EXPECT_EQ(advice.checks, commands);  // every feasible command was flown
+}
+
+TEST(ResolutionAdvisor, ABudgetStopsTheSearchAndItGoesOnLater) {
+  const Traffic t(head_on({9500.0, 8900.0}));
+  AdviceSettings s;
+  s.search_budget_us = 0.0;  // one check per call
+  ResolutionAdvisor advisor(nullptr, s);
+  const ConflictPicture p = t.picture();
+  Advice advice = advisor.advise(p);
+  EXPECT_EQ(advice.basis, Basis::kPending);
+  EXPECT_EQ(advice.checks, 1U);
+  int calls = 1;
+  while (advice.basis == Basis::kPending && calls < 40) {
+    advice = advisor.continue_search(p, advice);
+    ++calls;
+  }
+  EXPECT_EQ(advice.basis, Basis::kSearch);
+  ASSERT_TRUE(advice.verified_found());
+  // The neighbours on 9500 and 8900 m fly A's route: A's and B's 300 m changes meet one of them,
+  // and so does A's 600 m climb or descent on the way through; B's 600 m climb passes 9500 m
+  // while the neighbour is still far: the controller's seventh choice, found by the seventh call.
+  const Resolution& first = advice.ranked.front();
+  EXPECT_EQ(first.member, PairMember::kB);
+  EXPECT_EQ(first.command.kind, CommandKind::kClimb);
+  EXPECT_DOUBLE_EQ(first.command.change, 600.0);
+  EXPECT_EQ(calls, 7);
+  EXPECT_EQ(advice.checks, 7U);
+}
+
+TEST(ResolutionAdvisor, FeetDeploymentsAdviseThousandFootChanges) {
+  const Traffic t(head_on());
+  AdviceSettings s = unlimited();
+  s.level_system = LevelSystem::kFeet;
+  ResolutionAdvisor advisor(nullptr, s);
+  const Advice advice = advisor.advise(t.picture());
+  ASSERT_TRUE(advice.verified_found());
+  const Resolution& first = advice.ranked.front();
+  EXPECT_DOUBLE_EQ(first.command.change, simulator::ft_to_m(1000.0));
+  EXPECT_DOUBLE_EQ(first.target, 9200.0 + simulator::ft_to_m(1000.0));
+  EXPECT_EQ(first.text, "encounterA climb to FL312");
+}
+
+}  // namespace
+}  // namespace atc::service
