@@ -4,6 +4,7 @@
 add_library(atm_service STATIC)
 target_include_directories(atm_service PUBLIC include)
 target_sources(atm_service PRIVATE
+  src/advisory_stability.cpp
   src/phraseology.cpp
   src/resolution_advisor.cpp)
 target_link_libraries(atm_service PUBLIC atm_sim atm_policy PRIVATE atc_warnings)

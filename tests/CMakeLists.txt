@@ -138,6 +138,7 @@ gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 # The service's logic (service/atm_service).
 add_executable(atm_service_tests)
 target_sources(atm_service_tests PRIVATE
+  service/advisory_stability_test.cpp
   service/phraseology_test.cpp
   service/resolution_advisor_test.cpp)
 target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::gtest_main)
