@@ -4,10 +4,12 @@
 add_library(atm_service STATIC)
 target_include_directories(atm_service PUBLIC include)
 target_sources(atm_service PRIVATE
+  src/advisor_config.cpp
   src/advisory_stability.cpp
   src/phraseology.cpp
   src/resolution_advisor.cpp)
-target_link_libraries(atm_service PUBLIC atm_sim atm_policy PRIVATE atc_warnings)
+target_link_libraries(atm_service PUBLIC atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json
+                      PRIVATE atc_warnings tomlplusplus::tomlplusplus)
 # --- end atm_service
 
 # --- atc-echo: prints any ICD topic as JSON lines (main.cpp thin; echo_json.cpp the one file

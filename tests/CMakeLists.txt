@@ -138,10 +138,12 @@ gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 # The service's logic (service/atm_service).
 add_executable(atm_service_tests)
 target_sources(atm_service_tests PRIVATE
+  service/advisor_config_test.cpp
   service/advisory_stability_test.cpp
   service/phraseology_test.cpp
   service/resolution_advisor_test.cpp)
-target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::gtest_main)
+target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::gtest_main
+                      tomlplusplus::tomlplusplus)
 target_compile_definitions(atm_service_tests PRIVATE ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
