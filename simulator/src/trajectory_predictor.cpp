@@ -1,6 +1,7 @@
 // Fast-time trajectory prediction with one re-used integrator.
 #include "atc/simulator/trajectory_predictor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace atc::simulator {
@@ -31,13 +32,18 @@ std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircra
   Trajectory trajectory;
   trajectory.id = aircraft.id;
   trajectory.alt_quantum_m = aircraft.alt_quantum_m;
-  trajectory.t0_s = t0_s;
+  // On the grid: the first sample at the first multiple of dt_s at or after t0_s (to 1 us).
+  const double first_s =
+      settings.on_grid ? std::ceil(t0_s / settings.dt_s - 1e-6 / settings.dt_s) * settings.dt_s
+                       : t0_s;
+  trajectory.t0_s = first_s;
   trajectory.dt_s = settings.dt_s;
+  const double span_s = settings.on_grid ? t0_s + settings.horizon_s - first_s : settings.horizon_s;
   const auto n =
-      static_cast<std::size_t>(std::floor(settings.horizon_s / settings.dt_s + 1e-9)) + 1;
+      static_cast<std::size_t>(std::floor(std::max(0.0, span_s) / settings.dt_s + 1e-9)) + 1;
   trajectory.samples.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
-    const double t = t0_s + settings.dt_s * static_cast<double>(k);
+    const double t = first_s + settings.dt_s * static_cast<double>(k);
     if (integrator_.advance_to(t) != IntegrationStatus::kOk) return std::nullopt;
     trajectory.samples.push_back(sample_of(integrator_, t));
   }

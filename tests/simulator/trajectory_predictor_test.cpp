@@ -47,5 +47,24 @@ TEST(TrajectoryPredictor, TheIdentityPerformanceIsTheNominalPrediction) {
   }
 }
 
+TEST(TrajectoryPredictor, OnTheGridSamplesFallOnMultiplesOfTheStep) {
+  const Scenario s = make_encounter({});
+  const TrafficAircraft a = traffic_of(s.aircraft.at(0), PerformanceTable::builtin());
+  TrajectoryPredictor predictor;
+  const std::optional<Trajectory> plain = predictor.predict(a, 12.3, {60.0, 5.0});
+  const std::optional<Trajectory> grid = predictor.predict(a, 12.3, {60.0, 5.0, true});
+  ASSERT_TRUE(plain && grid);
+  EXPECT_DOUBLE_EQ(plain->t0_s, 12.3);
+  EXPECT_DOUBLE_EQ(grid->t0_s, 15.0);
+  EXPECT_DOUBLE_EQ(grid->t_end_s(), 70.0);  // the last multiple of 5 s within 12.3 + 60 s
+  // Both fly the same aircraft: at 15 s the grid's first sample lies between the plain ones.
+  const double d = distance_m(plain->samples[0].position, grid->samples[0].position);
+  EXPECT_NEAR(d, 2.7 * a.state.tas_mps, 0.02 * d);
+  const std::optional<Trajectory> exact = predictor.predict(a, 10.0, {60.0, 5.0, true});
+  ASSERT_TRUE(exact);
+  EXPECT_DOUBLE_EQ(exact->t0_s, 10.0);  // already on the grid
+  EXPECT_EQ(exact->samples.size(), 13U);
+}
+
 }  // namespace
 }  // namespace atc::simulator

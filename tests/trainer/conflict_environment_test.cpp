@@ -226,9 +226,11 @@ TEST(ConflictEnvironment, ChecksDoNotDependOnEachOther) {
   ConflictEnvironment fresh = paper_environment();
   fresh.reset(s);
   fresh.step(0);
-  for (std::size_t a = 0; a < n; ++a)
-    if (env.mask()[a])
+  for (std::size_t a = 0; a < n; ++a) {
+    if (env.mask()[a]) {
       EXPECT_EQ(env.verdict_if(a).pair.min_h_m, fresh.verdict_if(a).pair.min_h_m) << a;
+    }
+  }
 }
 
 }  // namespace

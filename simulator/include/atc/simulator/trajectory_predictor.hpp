@@ -29,8 +29,12 @@ struct TrafficAircraft {
 
 /// Horizon and sampling (DESIGN.md Horizons: 720 s, samples at most 5 s apart).
 struct PredictionSettings {
-  double horizon_s = 720.0;
+  double horizon_s = 720.0;  ///< from the state's time t0_s
   double dt_s = 5.0;
+  /// false: samples at t0_s + k dt_s. true: at the multiples of dt_s from the first at or after
+  /// t0_s (the state is flown to it), so that predictions made from states of different times
+  /// share one time grid (what detection and the separation check need).
+  bool on_grid = false;
 };
 
 /// Predicts trajectories with one re-used CVODE integrator. Not thread-safe: one per thread.
