@@ -6,6 +6,7 @@ target_include_directories(atm_service PUBLIC include)
 target_sources(atm_service PRIVATE
   src/advisor_config.cpp
   src/advisory_stability.cpp
+  src/conflict_monitor.cpp
   src/phraseology.cpp
   src/resolution_advisor.cpp)
 target_link_libraries(atm_service PUBLIC atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json
