@@ -6,9 +6,11 @@ target_include_directories(atm_service PUBLIC include)
 target_sources(atm_service PRIVATE
   src/advisor_config.cpp
   src/advisory_stability.cpp
+  src/alpha_beta_filter.cpp
   src/conflict_monitor.cpp
   src/phraseology.cpp
-  src/resolution_advisor.cpp)
+  src/resolution_advisor.cpp
+  src/track_picture.cpp)
 target_link_libraries(atm_service PUBLIC atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json
                       PRIVATE atc_warnings tomlplusplus::tomlplusplus)
 # --- end atm_service
