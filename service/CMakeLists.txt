@@ -7,6 +7,7 @@ target_sources(atm_service PRIVATE
   src/advisor_config.cpp
   src/advisory_stability.cpp
   src/alpha_beta_filter.cpp
+  src/conflict_book.cpp
   src/conflict_monitor.cpp
   src/phraseology.cpp
   src/resolution_advisor.cpp

@@ -141,6 +141,7 @@ target_sources(atm_service_tests PRIVATE
   service/advisor_config_test.cpp
   service/advisory_stability_test.cpp
   service/alpha_beta_filter_test.cpp
+  service/conflict_book_test.cpp
   service/conflict_monitor_test.cpp
   service/phraseology_test.cpp
   service/resolution_advisor_test.cpp

@@ -1,0 +1,78 @@
+// The life of each conflict as the controller sees it (DESIGN.md, "A conflict's life"):
+// PREDICTED while its loss is predicted; RESOLVING once a clearance for it is in force and the
+// prediction with it is clear; a resume is due once the closest approach has passed; ENDED once
+// the resume is cleared, 300 s after the closest approach, or when its aircraft or the input
+// are gone.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "atc/service/conflict_monitor.hpp"
+#include "atc/simulator/atc_command.hpp"
+
+namespace atc::service {
+
+/// The IDL's ConflictState.
+enum class ConflictState { kPredicted, kResolving, kEnded };
+
+/// A clearance in force (ICD Clearance), as the book needs it.
+struct ClearanceInForce {
+  std::string callsign;
+  std::string track_id;
+  simulator::CommandKind kind = simulator::CommandKind::kNone;
+  std::string conflict_id;  ///< the advisory it answers; "" if none
+  double issued_t_s = 0.0;  ///< data time it was issued
+};
+
+/// One conflict in the book.
+struct TrackedConflict {
+  DetectedConflict detected;  ///< as last predicted (kept while resolving)
+  ConflictState state = ConflictState::kPredicted;
+  /// The clearance that resolves it (RESOLVING), when known.
+  std::optional<ClearanceInForce> clearance;
+  bool resume_due = false;  ///< RESOLVING and past the closest approach: advise a resume
+};
+
+/// What a call did to a conflict: it is to be published (new, or its state or content
+/// changed), or it ended (to be written once with CONFLICT_ENDED, then disposed and
+/// unregistered, with its advisory).
+struct BookEvent {
+  enum class Kind { kPublish, kEnd } kind = Kind::kPublish;
+  TrackedConflict conflict;
+};
+
+/// Not thread-safe.
+class ConflictBook {
+ public:
+  /// A conflict is resumed (ended) this long after its closest approach at the latest.
+  static constexpr double kEndAfterCpaS = 300.0;
+
+  /// The monitor's events. Appeared or changed: published (PREDICTED; a RESOLVING conflict
+  /// whose loss is predicted again goes back to PREDICTED). Cleared: RESOLVING if a clearance
+  /// for it is in force (one naming its id, or one to either of its aircraft issued since it
+  /// was detected), else ENDED.
+  std::vector<BookEvent> on_detection(const std::vector<ConflictEvent>& events);
+  /// A clearance given (or changed). A resume to an aircraft of a conflict whose resume is due
+  /// ends that conflict.
+  std::vector<BookEvent> on_clearance(const ClearanceInForce& clearance);
+  /// A clearance withdrawn (disposed, or its aircraft's flight plan gone).
+  void on_clearance_ended(const std::string& callsign);
+  /// Time passes: a RESOLVING conflict past its closest approach has its resume due (published);
+  /// any conflict kEndAfterCpaS past its closest approach ends.
+  std::vector<BookEvent> advance(double t_now_s);
+  /// Every conflict ends (the input stopped: no stale advice may stand).
+  std::vector<BookEvent> end_all();
+
+  const std::map<std::string, TrackedConflict>& conflicts() const { return conflicts_; }
+
+ private:
+  std::optional<ClearanceInForce> clearance_for(const DetectedConflict& c) const;
+
+  std::map<std::string, TrackedConflict> conflicts_;
+  std::map<std::string, ClearanceInForce> clearances_;  ///< in force, by call sign
+};
+
+}  // namespace atc::service

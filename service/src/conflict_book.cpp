@@ -1,0 +1,98 @@
+// The life of each conflict: predicted, resolving, resume due, ended.
+#include "atc/service/conflict_book.hpp"
+
+#include <utility>
+
+namespace atc::service {
+
+std::optional<ClearanceInForce> ConflictBook::clearance_for(const DetectedConflict& c) const {
+  for (const auto& [callsign, clearance] : clearances_) {
+    if (clearance.kind == simulator::CommandKind::kResume) continue;
+    if (clearance.conflict_id == c.id) return clearance;
+    const bool to_the_pair = clearance.track_id == c.a || clearance.track_id == c.b;
+    if (clearance.conflict_id.empty() && to_the_pair && clearance.issued_t_s >= c.detected_t_s)
+      return clearance;
+  }
+  return std::nullopt;
+}
+
+std::vector<BookEvent> ConflictBook::on_detection(const std::vector<ConflictEvent>& events) {
+  std::vector<BookEvent> out;
+  for (const ConflictEvent& e : events) {
+    const auto known = conflicts_.find(e.conflict.id);
+    if (e.change != ConflictChange::kCleared) {
+      TrackedConflict& c = conflicts_[e.conflict.id];
+      c.detected = e.conflict;
+      c.state = ConflictState::kPredicted;
+      c.clearance.reset();
+      c.resume_due = false;
+      out.push_back({BookEvent::Kind::kPublish, c});
+      continue;
+    }
+    if (known == conflicts_.end()) continue;
+    TrackedConflict& c = known->second;
+    if (c.state == ConflictState::kResolving) continue;  // cleared by its own resolution
+    c.clearance = clearance_for(c.detected);
+    if (c.clearance) {
+      c.state = ConflictState::kResolving;
+      out.push_back({BookEvent::Kind::kPublish, c});
+      continue;
+    }
+    c.state = ConflictState::kEnded;
+    out.push_back({BookEvent::Kind::kEnd, c});
+    conflicts_.erase(known);
+  }
+  return out;
+}
+
+std::vector<BookEvent> ConflictBook::on_clearance(const ClearanceInForce& clearance) {
+  clearances_[clearance.callsign] = clearance;
+  std::vector<BookEvent> out;
+  if (clearance.kind != simulator::CommandKind::kResume) return out;
+  for (auto it = conflicts_.begin(); it != conflicts_.end();) {
+    TrackedConflict& c = it->second;
+    const bool ours = c.clearance && c.clearance->callsign == clearance.callsign;
+    if (c.resume_due && ours) {
+      c.state = ConflictState::kEnded;
+      out.push_back({BookEvent::Kind::kEnd, c});
+      it = conflicts_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  return out;
+}
+
+void ConflictBook::on_clearance_ended(const std::string& callsign) { clearances_.erase(callsign); }
+
+std::vector<BookEvent> ConflictBook::advance(double t_now_s) {
+  std::vector<BookEvent> out;
+  for (auto it = conflicts_.begin(); it != conflicts_.end();) {
+    TrackedConflict& c = it->second;
+    const double cpa_t_s = c.detected.loss.cpa_t_s;
+    if (t_now_s >= cpa_t_s + kEndAfterCpaS) {
+      c.state = ConflictState::kEnded;
+      out.push_back({BookEvent::Kind::kEnd, c});
+      it = conflicts_.erase(it);
+      continue;
+    }
+    if (c.state == ConflictState::kResolving && !c.resume_due && t_now_s > cpa_t_s) {
+      c.resume_due = true;
+      out.push_back({BookEvent::Kind::kPublish, c});
+    }
+    ++it;
+  }
+  return out;
+}
+
+std::vector<BookEvent> ConflictBook::end_all() {
+  std::vector<BookEvent> out;
+  for (auto& [id, c] : conflicts_) {
+    c.state = ConflictState::kEnded;
+    out.push_back({BookEvent::Kind::kEnd, std::move(c)});
+  }
+  conflicts_.clear();
+  return out;
+}
+
+}  // namespace atc::service
