@@ -145,7 +145,8 @@ target_sources(atm_service_tests PRIVATE
   service/conflict_monitor_test.cpp
   service/phraseology_test.cpp
   service/resolution_advisor_test.cpp
-  service/track_picture_test.cpp)
+  service/track_picture_test.cpp
+  service/track_prediction_test.cpp)
 target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::gtest_main
                       tomlplusplus::tomlplusplus)
 target_compile_definitions(atm_service_tests PRIVATE ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")

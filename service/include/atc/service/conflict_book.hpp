@@ -23,6 +23,7 @@ struct ClearanceInForce {
   std::string callsign;
   std::string track_id;
   simulator::CommandKind kind = simulator::CommandKind::kNone;
+  double change = 0.0;      ///< SI, signed as simulator::AtcCommand::change
   std::string conflict_id;  ///< the advisory it answers; "" if none
   double issued_t_s = 0.0;  ///< data time it was issued
 };

@@ -1,0 +1,41 @@
+// What the service predicts for a track: the flight plan's intent flown from the track's state
+// (with a clearance newer than the plan applied), or a straight line where no plan is known; and
+// whether a new sample still conforms to the prediction it has.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "atc/service/conflict_book.hpp"
+#include "atc/service/track_picture.hpp"
+#include "atc/simulator/trajectory.hpp"
+#include "atc/simulator/trajectory_predictor.hpp"
+
+namespace atc::service {
+
+/// Data time on the service's clock: seconds since `epoch_ns` (a multiple of the prediction
+/// step, so that the predictions' grid falls on whole multiples of it in data time too).
+double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns);
+
+/// The aircraft as the predictor flies it: the state of the track's newest sample (position,
+/// altitude, TAS from ground and vertical speed, as there is no wind; heading = track; the
+/// type's typical mass) and the plan's route, active waypoint, cleared level, CAS and offset,
+/// with `clearance` (given after the plan's time) applied on top. nullopt with the reason in
+/// *refusal when the clearance cannot be applied to this aircraft.
+std::optional<simulator::TrafficAircraft> intent_aircraft(
+    const TrackState& track, const FlightPlanData& plan, const ClearanceInForce* clearance,
+    const simulator::AircraftPerformance& performance, std::string* refusal = nullptr);
+
+/// The straight-line fallback: from the track's smoothed position and velocity (its alpha-beta
+/// filter) at data time t_s, ground track and climb held, sampled on the grid of dt_s from the
+/// first multiple at or after t_s to t_s + horizon_s.
+simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
+                                    double dt_s);
+
+/// Whether the track's smoothed position at data time t_s lies within h_m horizontally and v_m
+/// vertically of `prediction` at t_s (linear between its samples); false outside its span.
+bool conforms(const simulator::Trajectory& prediction, const TrackState& track, double t_s,
+              double h_m, double v_m);
+
+}  // namespace atc::service

@@ -1,0 +1,90 @@
+// Intent and straight-line predictions of a track, and the conformance test.
+#include "atc/service/track_prediction.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "atc/simulator/atc_command.hpp"
+#include "atc/simulator/geodesy.hpp"
+
+namespace atc::service {
+
+double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns) {
+  return static_cast<double>(time_ns - epoch_ns) * 1e-9;
+}
+
+std::optional<simulator::TrafficAircraft> intent_aircraft(
+    const TrackState& track, const FlightPlanData& plan, const ClearanceInForce* clearance,
+    const simulator::AircraftPerformance& performance, std::string* refusal) {
+  const TrackSample& s = track.sample;
+  simulator::TrafficAircraft a;
+  a.id = s.track_id;
+  a.perf = &performance;
+  a.alt_quantum_m = s.alt_quantum_m;
+  a.state = {{s.lat_deg, s.lon_deg},
+             s.alt_m,
+             std::hypot(s.gs_mps, s.vs_mps),
+             s.track_deg,
+             performance.typical_mass_kg};
+  for (const PlanWaypoint& w : plan.route)
+    a.intent.route.push_back({w.name, {w.lat_deg, w.lon_deg}});
+  a.intent.active_waypoint = plan.active_waypoint;
+  a.intent.filed_alt_m = plan.cleared_alt_m;
+  a.intent.cleared_alt_m = plan.cleared_alt_m;
+  a.intent.cleared_cas_mps = plan.cleared_cas_mps;
+  a.intent.offset_m = plan.offset_m;
+  if (clearance == nullptr) return a;
+  const simulator::CommandOutcome applied = simulator::apply_command(
+      {clearance->kind, clearance->change}, a.intent, a.state, performance);
+  if (!applied.accepted()) {
+    if (refusal != nullptr) *refusal = applied.refusal;
+    return std::nullopt;
+  }
+  a.intent = *applied.intent;
+  return a;
+}
+
+simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
+                                    double dt_s) {
+  simulator::Trajectory t;
+  t.id = track.sample.track_id;
+  t.alt_quantum_m = track.sample.alt_quantum_m;
+  t.dt_s = dt_s;
+  t.t0_s = std::ceil(t_s / dt_s - 1e-6 / dt_s) * dt_s;
+  const AlphaBetaFilter& f = track.filter;
+  const double gs = f.gs_mps(), course = f.track_deg(), vs = f.velocity_enu_mps()[2];
+  const auto n = static_cast<std::size_t>(
+      std::floor(std::max(0.0, t_s + horizon_s - t.t0_s) / dt_s + 1e-9) + 1.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double ts = t.t0_s + dt_s * static_cast<double>(k);
+    const double ahead_s = ts - t_s;
+    t.samples.push_back(
+        simulator::make_sample(ts, simulator::destination(f.position(), course, gs * ahead_s),
+                               f.alt_m() + vs * ahead_s, gs, course, vs));
+  }
+  return t;
+}
+
+bool conforms(const simulator::Trajectory& prediction, const TrackState& track, double t_s,
+              double h_m, double v_m) {
+  if (prediction.samples.empty() || t_s < prediction.t0_s || t_s > prediction.t_end_s())
+    return false;
+  const double k = (t_s - prediction.t0_s) / prediction.dt_s;
+  const auto i = static_cast<std::size_t>(std::floor(k));
+  const simulator::TrajectorySample& a = prediction.samples[i];
+  const simulator::TrajectorySample& b =
+      prediction.samples[std::min(i + 1, prediction.samples.size() - 1)];
+  const double w = k - static_cast<double>(i);
+  const double alt_m = a.alt_m + w * (b.alt_m - a.alt_m);
+  // Between two samples 5 s apart the great-circle interpolation and the chord differ by
+  // millimetres: interpolate along the segment from a's position.
+  const double seg_m = simulator::distance_m(a.position, b.position);
+  const simulator::LatLon at =
+      seg_m > 0.0 ? simulator::destination(
+                        a.position, simulator::bearing_deg(a.position, b.position), w * seg_m)
+                  : a.position;
+  return simulator::distance_m(at, track.filter.position()) <= h_m &&
+         std::abs(track.filter.alt_m() - alt_m) <= v_m;
+}
+
+}  // namespace atc::service

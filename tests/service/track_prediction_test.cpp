@@ -1,0 +1,109 @@
+// A track's prediction: its plan's intent with a newer clearance, the straight-line fallback,
+// and the conformance test.
+#include "atc/service/track_prediction.hpp"
+
+#include <gtest/gtest.h>
+
+#include "atc/simulator/geodesy.hpp"
+
+namespace atc::service {
+namespace {
+
+constexpr std::int64_t kT0 = 1'750'000'000'000'000'000;  // a data time, ns
+constexpr std::int64_t kWall = kT0;
+
+TrackSample sample(std::int64_t t_ns, simulator::LatLon at, double alt_m = 9200.0) {
+  TrackSample s;
+  s.track_id = s.callsign = "CCA1234";
+  s.aircraft_type = "A320";
+  s.time_ns = t_ns;
+  s.lat_deg = at.lat_deg;
+  s.lon_deg = at.lon_deg;
+  s.alt_m = alt_m;
+  s.gs_mps = 230.0;
+  s.track_deg = 90.0;
+  return s;
+}
+
+FlightPlanData plan() {
+  FlightPlanData p;
+  p.callsign = "CCA1234";
+  p.aircraft_type = "A320";
+  p.route = {{"WEST", 30.0, 113.0}, {"EAST", 30.0, 116.0}};
+  p.active_waypoint = 1;
+  p.cleared_alt_m = 9200.0;
+  p.time_ns = kT0;
+  return p;
+}
+
+TEST(TrackPrediction, TheIntentIsThePlansWithANewerClearanceOnTop) {
+  TrackPicture picture;
+  const TrackState& track = picture.offer(sample(kT0, {30.0, 114.0}), kWall).track();
+  const simulator::AircraftPerformance& a320 = picture.performance_of(track).performance;
+  const std::optional<simulator::TrafficAircraft> a = intent_aircraft(track, plan(), nullptr, a320);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->id, "CCA1234");
+  EXPECT_DOUBLE_EQ(a->state.alt_m, 9200.0);
+  EXPECT_DOUBLE_EQ(a->state.tas_mps, 230.0);
+  EXPECT_DOUBLE_EQ(a->state.mass_kg, a320.typical_mass_kg);
+  ASSERT_EQ(a->intent.route.size(), 2U);
+  EXPECT_EQ(a->intent.route[1].name, "EAST");
+  EXPECT_DOUBLE_EQ(a->intent.cleared_alt_m, 9200.0);
+
+  ClearanceInForce climb{"CCA1234", "CCA1234", simulator::CommandKind::kClimb, 600.0, "", 10.0};
+  const std::optional<simulator::TrafficAircraft> cleared =
+      intent_aircraft(track, plan(), &climb, a320);
+  ASSERT_TRUE(cleared);
+  EXPECT_DOUBLE_EQ(cleared->intent.cleared_alt_m, 9800.0);
+
+  ClearanceInForce too_high = climb;
+  too_high.change = 6000.0;  // 15,200 m: above the band and the A320's ceiling
+  std::string refusal;
+  EXPECT_FALSE(intent_aircraft(track, plan(), &too_high, a320, &refusal));
+  EXPECT_FALSE(refusal.empty());
+}
+
+TEST(TrackPrediction, TheStraightLineHoldsTrackAndClimbOnTheGrid) {
+  TrackPicture picture;
+  TrackSample s = sample(kT0, {30.0, 114.0});
+  s.vs_mps = 5.0;
+  const TrackState& track = picture.offer(s, kWall).track();
+  const simulator::Trajectory t = straight_line(track, 12.5, 120.0, 5.0);
+  EXPECT_DOUBLE_EQ(t.t0_s, 15.0);
+  EXPECT_DOUBLE_EQ(t.t_end_s(), 130.0);
+  const simulator::TrajectorySample& last = t.samples.back();
+  EXPECT_NEAR(simulator::distance_m({30.0, 114.0}, last.position), 230.0 * 117.5, 1.0);
+  EXPECT_NEAR(simulator::bearing_deg({30.0, 114.0}, last.position), 90.0, 0.5);
+  EXPECT_NEAR(last.alt_m, 9200.0 + 5.0 * 117.5, 1e-6);
+}
+
+TEST(TrackPrediction, ASampleOnItsPredictionConformsAndOneOffItDoesNot) {
+  TrackPicture picture;
+  const TrackState& first = picture.offer(sample(kT0, {30.0, 114.0}), kWall).track();
+  const simulator::Trajectory line = straight_line(first, 0.0, 720.0, 5.0);
+  // 7 s later, where the line says, and then 2 km north of it.
+  const simulator::LatLon on = simulator::destination({30.0, 114.0}, 90.0, 230.0 * 7.0);
+  const TrackState& later =
+      picture.offer(sample(kT0 + 7'000'000'000, on), kWall + 7'000'000'000).track();
+  EXPECT_TRUE(conforms(line, later, 7.0, 500.0, 60.0));
+  EXPECT_FALSE(conforms(line, later, 800.0, 500.0, 60.0));  // beyond the prediction
+
+  TrackPicture other;
+  other.offer(sample(kT0, {30.0, 114.0}), kWall);
+  const TrackState& off =
+      other
+          .offer(sample(kT0 + 7'000'000'000, simulator::destination(on, 0.0, 2000.0)),
+                 kWall + 7'000'000'000)
+          .track();
+  EXPECT_FALSE(conforms(line, off, 7.0, 500.0, 60.0));
+
+  TrackPicture higher;
+  higher.offer(sample(kT0, {30.0, 114.0}), kWall);
+  const TrackState& up =
+      higher.offer(sample(kT0 + 7'000'000'000, on, 9300.0), kWall + 7'000'000'000).track();
+  EXPECT_FALSE(conforms(line, up, 7.0, 500.0, 60.0));  // 100 m above it (smoothed: over 60 m)
+  EXPECT_TRUE(conforms(line, up, 7.0, 500.0, 150.0));
+}
+
+}  // namespace
+}  // namespace atc::service
