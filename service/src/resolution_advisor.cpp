@@ -77,13 +77,16 @@ Resolution ResolutionAdvisor::check(const ConflictPicture& picture, const Candid
   describe_target(own.traffic, r);
   r.text = instruction_text(own.callsign, r.command, r.target, r.waypoint, settings_.level_system);
 
-  const double horizon_s = picture.window_end_s - picture.t_s;
-  const simulator::PredictionSettings ps{
-      other.prediction != nullptr ? std::max(horizon_s, 0.0) : 0.0,
-      other.prediction != nullptr ? other.prediction->dt_s : 5.0};
+  if (other.prediction == nullptr) {
+    r.prediction_ok = false;
+    return r;
+  }
+  // From the aircraft's own state time, onto the grid the other predictions share.
+  const simulator::PredictionSettings ps{std::max(picture.window_end_s - own.state_t_s, 0.0),
+                                         other.prediction->dt_s, true};
   const std::optional<Trajectory> commanded =
-      predictor_.what_if(own.traffic, r.command, picture.t_s, ps, nullptr, settings_.band);
-  if (!commanded || other.prediction == nullptr) {
+      predictor_.what_if(own.traffic, r.command, own.state_t_s, ps, nullptr, settings_.band);
+  if (!commanded) {
     r.prediction_ok = false;
     return r;
   }

@@ -21,7 +21,7 @@ using trainer::PairMember;
 struct Traffic {
   explicit Traffic(simulator::Scenario s) : scenario(std::move(s)) {
     traffic = simulator::traffic_of(scenario, simulator::PerformanceTable::builtin());
-    predictions = simulator::TrajectoryPredictor().predict_all(traffic, 0.0, {720.0, 5.0});
+    predictions = simulator::TrajectoryPredictor().predict_all(traffic, 0.0, {720.0, 5.0, true});
   }
   ConflictPicture picture() const {
     ConflictPicture p;
@@ -37,7 +37,8 @@ struct Traffic {
         others.push_back(i);
         continue;
       }
-      p.pair.at(static_cast<std::size_t>(m)) = PairAircraft{id, id, traffic[i], &predictions[i]};
+      p.pair.at(static_cast<std::size_t>(m)) =
+          PairAircraft{id, id, traffic[i], 0.0, &predictions[i]};
     }
     const auto observe = [&](std::size_t i) {
       const simulator::AircraftState& st = traffic[i].state;
@@ -202,6 +203,31 @@ TEST(ResolutionAdvisor, FeetDeploymentsAdviseThousandFootChanges) {
   EXPECT_DOUBLE_EQ(first.command.change, simulator::ft_to_m(1000.0));
   EXPECT_DOUBLE_EQ(first.target, 9200.0 + simulator::ft_to_m(1000.0));
   EXPECT_EQ(first.text, "encounterA climb to FL312");
+}
+
+// Tracks report between grid times: each what-if starts at its aircraft's own state time and
+// lands on the grid the other predictions share (off it, the check would abort).
+TEST(ResolutionAdvisor, StatesBetweenGridTimesArePredictedOntoTheGrid) {
+  const simulator::Scenario s = head_on({9500.0});
+  const std::vector<simulator::TrafficAircraft> traffic =
+      simulator::traffic_of(s, simulator::PerformanceTable::builtin());
+  simulator::TrajectoryPredictor predictor;
+  std::vector<simulator::Trajectory> predictions;
+  const std::vector<double> state_t_s{2.5, 3.7, 1.2};
+  for (std::size_t i = 0; i < traffic.size(); ++i)
+    predictions.push_back(*predictor.predict(traffic[i], state_t_s[i], {720.0, 5.0, true}));
+  ConflictPicture p;
+  p.t_s = 3.7;
+  p.t_los_s = s.conflict->t_los_s;
+  p.window_end_s = p.t_los_s + 300.0;
+  for (std::size_t m = 0; m < 2; ++m)
+    p.pair.at(m) =
+        PairAircraft{traffic[m].id, traffic[m].id, traffic[m], state_t_s[m], &predictions[m]};
+  p.neighbours = {&predictions[2]};
+  ResolutionAdvisor advisor(nullptr, unlimited());
+  const Advice advice = advisor.advise(p);
+  ASSERT_TRUE(advice.verified_found());
+  EXPECT_EQ(advice.ranked.front().command.kind, CommandKind::kDescend);  // 9500 m is taken
 }
 
 }  // namespace

@@ -38,17 +38,18 @@ struct AdviceSettings {
 struct PairAircraft {
   std::string track_id;
   std::string callsign;
-  /// The state at the picture's time and the intent with the clearances in force.
+  /// Its state (at state_t_s) and the intent with the clearances in force.
   simulator::TrafficAircraft traffic;
-  /// Its prediction without a new command, from the picture's time on the neighbours' time grid,
-  /// reaching the window end. Not owned.
+  double state_t_s = 0.0;  ///< data time of the state (its track's newest sample)
+  /// Its prediction without a new command from state_t_s, on the neighbours' time grid
+  /// (PredictionSettings::on_grid), reaching the window end. Not owned.
   const simulator::Trajectory* prediction = nullptr;
 };
 
 /// What one conflict's advice is computed from. Times are data seconds on the service's clock.
 struct ConflictPicture {
   std::array<PairAircraft, 2> pair;  ///< A (the conflict's track_a), B
-  double t_s = 0.0;                  ///< time of the pair's states
+  double t_s = 0.0;                  ///< the picture's time: verified from here
   double t_los_s = 0.0;              ///< the predicted first loss of separation
   double window_end_s = 0.0;         ///< verified to here: the first loss + 300 s
   /// Every other aircraft as predicted (flight-plan intent with the clearances in force, earlier
