@@ -5,6 +5,7 @@ add_library(atm_service STATIC)
 target_include_directories(atm_service PUBLIC include)
 target_sources(atm_service PRIVATE
   src/advisor_config.cpp
+  src/advisory_engine.cpp
   src/advisory_stability.cpp
   src/alpha_beta_filter.cpp
   src/conflict_book.cpp

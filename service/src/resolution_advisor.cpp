@@ -66,14 +66,21 @@ std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
 
 Resolution ResolutionAdvisor::check(const ConflictPicture& picture, const Candidate& c) {
   const trainer::PolicyAction act = actions_.action(c.index);
-  const std::size_t m = act.member == trainer::PairMember::kA ? 0 : 1;
+  Resolution r =
+      verify(picture, act.member, flown_command(act.command, settings_.level_system), c.q);
+  r.action_index = c.index;
+  return r;
+}
+
+Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::PairMember member,
+                                     const simulator::AtcCommand& command, float q_value) {
+  const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
   const PairAircraft& own = picture.pair.at(m);
   const PairAircraft& other = picture.pair.at(1 - m);
   Resolution r;
-  r.member = act.member;
-  r.action_index = c.index;
-  r.command = flown_command(act.command, settings_.level_system);
-  r.q_value = c.q;
+  r.member = member;
+  r.command = command;
+  r.q_value = q_value;
   describe_target(own.traffic, r);
   r.text = instruction_text(own.callsign, r.command, r.target, r.waypoint, settings_.level_system);
 

@@ -104,6 +104,10 @@ class ResolutionAdvisor {
   /// the same picture) left, for another budget.
   Advice continue_search(const ConflictPicture& picture, const Advice& pending);
 
+  /// One command for one aircraft of the pair checked the same way (e.g. a resume).
+  Resolution verify(const ConflictPicture& picture, trainer::PairMember member,
+                    const simulator::AtcCommand& command, float q_value = 0.0F);
+
   const trainer::ActionTable& actions() const { return actions_; }
 
  private:

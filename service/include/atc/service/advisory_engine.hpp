@@ -1,0 +1,152 @@
+// The advisory service without its DDS edge: each input (a track sample, a flight plan, a
+// clearance, the passing of time) in, the conflicts and advisories to publish out.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "atc/service/advisor_config.hpp"
+#include "atc/service/conflict_book.hpp"
+#include "atc/service/conflict_monitor.hpp"
+#include "atc/service/resolution_advisor.hpp"
+#include "atc/service/track_picture.hpp"
+#include "atc/simulator/trajectory_predictor.hpp"
+#include "atc/trainer/policy.hpp"
+
+namespace atc::service {
+
+struct EngineSettings {
+  PictureSettings picture;
+  MonitorSettings monitor;
+  AdviceSettings advice;
+  double predict_horizon_s = 720.0;
+  double dt_s = 5.0;  ///< the predictions' time grid
+  double advise_before_s = 330.0;
+  double reask_interval_s = 60.0;
+  double conformance_h_m = 500.0;
+  double conformance_v_m = 60.0;
+  /// A conforming prediction is made again once it is this old, so that it keeps reaching the
+  /// verification horizon (DESIGN.md, Horizons: 720 s for a loss advised 330 s ahead, verified
+  /// to 300 s after it, "even from a prediction a few seconds old").
+  double max_prediction_age_s = 30.0;
+  double input_timeout_s = 10.0;  ///< wall seconds without an accepted sample: all advice ends
+  double hysteresis_q = 0.05;
+
+  /// The settings of a resolved configuration.
+  static EngineSettings from(const AdvisorConfig& config);
+};
+
+/// A resolution as published: which aircraft, and the resolution.
+struct PublishedResolution {
+  std::string track_id;
+  std::string callsign;
+  Resolution resolution;
+};
+
+/// A conflict to publish (or end: written once with state ENDED, then disposed).
+struct ConflictUpdate {
+  TrackedConflict conflict;
+  std::string callsign_a, callsign_b;
+  bool ended = false;
+};
+
+/// An advisory to publish (or end).
+struct AdvisoryUpdate {
+  std::string conflict_id, track_a, track_b;
+  double t_s = 0.0;      ///< data time of the picture it was computed from (service clock)
+  double los_t_s = 0.0;  ///< the conflict's predicted first loss (service clock)
+  simulator::Category category = simulator::Category::kCrossing;
+  ConflictState state = ConflictState::kPredicted;
+  Basis basis = Basis::kDqn;
+  std::string trigger_track_id;  ///< the sample that caused it (kept by republications)
+  std::int64_t trigger_time_ns = 0;
+  std::int64_t trigger_arrival_ns = 0;  ///< that sample's reception time (compute_us from it)
+  std::vector<PublishedResolution> ranked;
+  bool republication = false;  ///< a later result for the same trigger (a finished search)
+  bool ended = false;
+};
+
+struct EngineOutput {
+  std::vector<ConflictUpdate> conflicts;
+  std::vector<AdvisoryUpdate> advisories;
+  bool empty() const { return conflicts.empty() && advisories.empty(); }
+};
+
+/// Counters for health.
+struct EngineCounters {
+  std::uint64_t predictions = 0;          ///< predictions made
+  std::uint64_t conforming_samples = 0;   ///< accepted samples that needed no new prediction
+  std::uint64_t advisories_computed = 0;  ///< advice computations (network or search)
+  std::uint64_t unpredictable = 0;        ///< samples whose aircraft could not be predicted
+};
+
+/// Not thread-safe: the service's loop owns it. `policy` may be null (search only) and must
+/// outlive the engine.
+class AdvisoryEngine {
+ public:
+  AdvisoryEngine(EngineSettings settings, const trainer::Policy* policy);
+
+  /// A track sample (arrival_ns set): validated; if accepted, its aircraft predicted again
+  /// unless the sample conforms to its current prediction, checked against its neighbours, and
+  /// the advice of its conflicts brought up to date.
+  EngineOutput on_track(const TrackSample& sample, std::int64_t wall_now_ns);
+  /// A flight plan: nullopt if taken, else why it was refused (the field). Its track is
+  /// predicted again at its next sample.
+  std::optional<std::string> on_flight_plan(const FlightPlanData& plan);
+  void on_flight_plan_ended(const std::string& callsign);
+  /// A clearance given (issued_time_ns in data time) or withdrawn.
+  EngineOutput on_clearance(const ClearanceInForce& clearance, std::int64_t issued_time_ns);
+  void on_clearance_ended(const std::string& callsign);
+  /// Time passes (call at least once a second): no input for input_timeout_s of wall time ends
+  /// every conflict and advisory; stale tracks are dropped; conflicts advance their life.
+  EngineOutput tick(std::int64_t wall_now_ns);
+
+  const TrackPicture& picture() const { return picture_; }
+  const ConflictBook& book() const { return book_; }
+  const EngineCounters& counters() const { return counters_; }
+  /// The published advisories, by conflict id.
+  const std::map<std::string, AdvisoryUpdate>& advisories() const { return published_; }
+  /// Data time of the service clock's zero (ns since the Unix epoch), once an input set it.
+  std::optional<std::int64_t> epoch_ns() const { return epoch_ns_; }
+  bool input_timed_out() const { return timed_out_; }
+
+ private:
+  double clock_s(std::int64_t time_ns);
+  std::optional<simulator::TrafficAircraft> aircraft_of(const TrackState& track);
+  void predict(const TrackState& track, EngineOutput& out);
+  void apply(const std::vector<BookEvent>& events, EngineOutput& out,
+             const TrackSample* trigger = nullptr);
+  void advise(const TrackedConflict& c, double t_now_s, const TrackSample* trigger,
+              EngineOutput& out);
+  void publish(AdvisoryUpdate update, EngineOutput& out);
+  void end_advisory(const std::string& conflict_id, EngineOutput& out);
+  std::optional<ConflictPicture> picture_of(const TrackedConflict& c, double t_now_s);
+  trainer::Observation observation_of(const TrackState& track) const;
+  double now_s() const;
+
+  EngineSettings settings_;
+  const trainer::Policy* policy_;
+  TrackPicture picture_;
+  ConflictMonitor monitor_;
+  ConflictBook book_;
+  ResolutionAdvisor advisor_;
+  simulator::TrajectoryPredictor predictor_;
+  std::optional<std::int64_t> epoch_ns_;
+  std::int64_t last_accepted_wall_ns_ = 0;
+  bool timed_out_ = false;
+  struct Predicted {
+    double made_t_s = 0.0;
+    bool stale_intent = false;  ///< its plan or clearance changed: predict at the next sample
+  };
+  std::map<std::string, Predicted> predicted_;          ///< by track id
+  std::map<std::string, ClearanceInForce> clearances_;  ///< in force, by call sign
+  std::map<std::string, AdvisoryUpdate> published_;     ///< by conflict id
+  std::map<std::string, double> asked_t_s_;             ///< last advice computation
+  std::map<std::string, Advice> pending_;               ///< searches to go on with
+  EngineCounters counters_;
+};
+
+}  // namespace atc::service

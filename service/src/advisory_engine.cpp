@@ -1,0 +1,375 @@
+// The advisory service's logic: picture, predictions, detection, the conflicts' life, advice.
+#include "atc/service/advisory_engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "atc/service/advisory_stability.hpp"
+#include "atc/service/track_prediction.hpp"
+
+namespace atc::service {
+
+using simulator::Trajectory;
+
+EngineSettings EngineSettings::from(const AdvisorConfig& c) {
+  EngineSettings s;
+  s.picture.max_ahead_s = c.max_ahead_s;
+  s.picture.max_wall_ahead_s = c.max_wall_ahead_s;
+  s.picture.track_timeout_s = c.track_timeout_s;
+  s.monitor.detect_horizon_s = c.detect_horizon_s;
+  s.monitor.minima = {c.separation_h_m, c.separation_v_m};
+  s.advice.k = static_cast<std::size_t>(c.k);
+  s.advice.top_verified = static_cast<std::size_t>(c.top_verified);
+  s.advice.urgent_below_s = c.urgent_below_s;
+  s.advice.search_budget_us = static_cast<double>(c.search_budget_us);
+  s.advice.level_system = c.level_system;
+  s.advice.minima = s.monitor.minima;
+  s.predict_horizon_s = c.predict_horizon_s;
+  s.advise_before_s = c.advise_before_s;
+  s.reask_interval_s = c.reask_interval_s;
+  s.conformance_h_m = c.conformance_h_m;
+  s.conformance_v_m = c.conformance_v_m;
+  s.input_timeout_s = c.input_timeout_s;
+  s.hysteresis_q = c.hysteresis_q;
+  return s;
+}
+
+AdvisoryEngine::AdvisoryEngine(EngineSettings settings, const trainer::Policy* policy)
+    : settings_(settings),
+      policy_(policy),
+      picture_(settings.picture),
+      monitor_(settings.monitor),
+      advisor_(policy, settings.advice) {}
+
+double AdvisoryEngine::clock_s(std::int64_t time_ns) {
+  if (!epoch_ns_) {
+    const auto step_ns = static_cast<std::int64_t>(std::llround(settings_.dt_s * 1e9));
+    epoch_ns_ = time_ns - ((time_ns % step_ns) + step_ns) % step_ns;
+  }
+  return seconds_since(*epoch_ns_, time_ns);
+}
+
+double AdvisoryEngine::now_s() const {
+  const std::optional<std::int64_t> t = picture_.data_time_ns();
+  return t && epoch_ns_ ? seconds_since(*epoch_ns_, *t) : 0.0;
+}
+
+std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const TrackState& track) {
+  const FlightPlanData* plan = picture_.flight_plan_of(track);
+  if (plan == nullptr) return std::nullopt;
+  const ClearanceInForce* clearance = nullptr;
+  const auto c = clearances_.find(track.sample.callsign);
+  // A clearance the plan does not hold yet: issued after the plan's time.
+  if (c != clearances_.end() && c->second.issued_t_s > clock_s(plan->time_ns))
+    clearance = &c->second;
+  return intent_aircraft(track, *plan, clearance, picture_.performance_of(track).performance);
+}
+
+EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wall_now_ns) {
+  EngineOutput out;
+  const OfferResult offered = picture_.offer(sample, wall_now_ns);
+  if (!offered.is_accepted()) return out;
+  last_accepted_wall_ns_ = wall_now_ns;
+  timed_out_ = false;
+  const TrackState& track = offered.track();
+  predict(track, out);
+
+  // The conflicts of this aircraft that have come within the advice horizon, or are due to be
+  // asked again.
+  const double t_now = now_s();
+  std::vector<TrackedConflict> due;
+  for (const auto& [id, c] : book_.conflicts()) {
+    if (c.state != ConflictState::kPredicted) continue;
+    if (c.detected.a != sample.track_id && c.detected.b != sample.track_id) continue;
+    if (c.detected.loss.los_t_s - t_now > settings_.advise_before_s) continue;
+    const auto asked = asked_t_s_.find(id);
+    if (asked != asked_t_s_.end() && t_now - asked->second < settings_.reask_interval_s) continue;
+    due.push_back(c);
+  }
+  for (const TrackedConflict& c : due) advise(c, t_now, &sample, out);
+  return out;
+}
+
+void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
+  const std::string& id = track.sample.track_id;
+  const double t = clock_s(track.sample.time_ns);
+  const Trajectory* current = monitor_.prediction_of(id);
+  Predicted& p = predicted_[id];
+  if (current != nullptr && !p.stale_intent && t - p.made_t_s < settings_.max_prediction_age_s &&
+      conforms(*current, track, t, settings_.conformance_h_m, settings_.conformance_v_m)) {
+    ++counters_.conforming_samples;
+    return;
+  }
+  std::optional<Trajectory> prediction;
+  DetectionMethod method = DetectionMethod::kIntent;
+  if (const std::optional<simulator::TrafficAircraft> a = aircraft_of(track)) {
+    prediction = predictor_.predict(*a, t, {settings_.predict_horizon_s, settings_.dt_s, true});
+  } else {
+    method = DetectionMethod::kState;
+    prediction = straight_line(track, t, settings_.predict_horizon_s, settings_.dt_s);
+  }
+  if (!prediction || prediction->samples.empty()) {
+    ++counters_.unpredictable;
+    return;
+  }
+  ++counters_.predictions;
+  p = Predicted{t, false};
+  const std::vector<ConflictEvent> events = monitor_.update(id, std::move(*prediction), method, t);
+  apply(book_.on_detection(events), out, &track.sample);
+}
+
+void AdvisoryEngine::apply(const std::vector<BookEvent>& events, EngineOutput& out,
+                           const TrackSample* trigger) {
+  const double t_now = now_s();
+  for (const BookEvent& e : events) {
+    const TrackedConflict& c = e.conflict;
+    ConflictUpdate u{c, {}, {}, e.kind == BookEvent::Kind::kEnd};
+    if (const TrackState* a = picture_.find(c.detected.a)) u.callsign_a = a->sample.callsign;
+    if (const TrackState* b = picture_.find(c.detected.b)) u.callsign_b = b->sample.callsign;
+    out.conflicts.push_back(std::move(u));
+    if (e.kind == BookEvent::Kind::kEnd) {
+      end_advisory(c.detected.id, out);
+      continue;
+    }
+    const auto published = published_.find(c.detected.id);
+    if (c.state == ConflictState::kPredicted) {
+      // Asked again at once: the book publishes a conflict only when it is new or changed
+      // materially.
+      if (c.detected.loss.los_t_s - t_now <= settings_.advise_before_s)
+        advise(c, t_now, trigger, out);
+      continue;
+    }
+    if (c.resume_due) {
+      advise(c, t_now, trigger, out);
+    } else if (published != published_.end()) {
+      AdvisoryUpdate resolving = published->second;
+      resolving.state = c.state;
+      resolving.republication = false;
+      publish(std::move(resolving), out);
+    }
+  }
+}
+
+trainer::Observation AdvisoryEngine::observation_of(const TrackState& track) const {
+  const TrackSample& s = track.sample;
+  // The type as reported (the track's, else its plan's): the encoder marks an unknown one.
+  std::string type = s.aircraft_type;
+  if (const FlightPlanData* plan = picture_.flight_plan_of(track); type.empty() && plan != nullptr)
+    type = plan->aircraft_type;
+  return {{s.lat_deg, s.lon_deg}, s.alt_m, s.gs_mps, s.track_deg, s.vs_mps, std::move(type)};
+}
+
+std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict& c,
+                                                          double t_now_s) {
+  ConflictPicture p;
+  p.t_s = t_now_s;
+  p.t_los_s = c.detected.loss.los_t_s;
+  p.window_end_s = p.t_los_s + ConflictBook::kEndAfterCpaS;
+  const std::array<std::string, 2> ids{c.detected.a, c.detected.b};
+  for (std::size_t m = 0; m < 2; ++m) {
+    const TrackState* track = picture_.find(ids.at(m));
+    const Trajectory* prediction = monitor_.prediction_of(ids.at(m));
+    if (track == nullptr || prediction == nullptr) return std::nullopt;
+    std::optional<simulator::TrafficAircraft> a = aircraft_of(*track);
+    if (!a) return std::nullopt;  // no flight plan: no command can be flown in fast time
+    p.pair.at(m) = PairAircraft{ids.at(m), track->sample.callsign, *a,
+                                clock_s(track->sample.time_ns), prediction};
+    p.observations.push_back(observation_of(*track));
+  }
+  std::vector<const Trajectory*> near;
+  for (std::size_t m = 0; m < 2; ++m)
+    for (const Trajectory* t :
+         monitor_.near(*p.pair.at(m).prediction, t_now_s, p.window_end_s, {ids[0], ids[1]}))
+      if (std::find(near.begin(), near.end(), t) == near.end()) near.push_back(t);
+  for (const Trajectory* t : near) {
+    p.neighbours.push_back(t);
+    if (const TrackState* n = picture_.find(t->id)) p.observations.push_back(observation_of(*n));
+  }
+  return p;
+}
+
+void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const TrackSample* trigger,
+                            EngineOutput& out) {
+  const std::string& id = c.detected.id;
+  asked_t_s_[id] = t_now_s;
+  ++counters_.advisories_computed;
+  AdvisoryUpdate u;
+  u.conflict_id = id;
+  u.track_a = c.detected.a;
+  u.track_b = c.detected.b;
+  u.t_s = t_now_s;
+  u.los_t_s = c.detected.loss.los_t_s;
+  u.category = c.detected.loss.category;
+  u.state = c.state;
+  if (trigger != nullptr) {
+    u.trigger_track_id = trigger->track_id;
+    u.trigger_time_ns = trigger->time_ns;
+    u.trigger_arrival_ns = trigger->arrival_ns;
+  }
+  const std::optional<ConflictPicture> p = picture_of(c, t_now_s);
+  if (!p) {
+    u.basis = Basis::kSearch;  // nothing can be verified without both aircraft's intent
+    publish(std::move(u), out);
+    return;
+  }
+  std::vector<Resolution> ranked;
+  if (c.resume_due && c.clearance) {
+    const trainer::PairMember member =
+        c.clearance->track_id == c.detected.a ? trainer::PairMember::kA : trainer::PairMember::kB;
+    ranked.push_back(advisor_.verify(*p, member, {simulator::CommandKind::kResume, 0.0}));
+    u.basis = Basis::kResume;
+  } else {
+    Advice advice = advisor_.advise(*p);
+    u.basis = advice.basis;
+    if (advice.basis == Basis::kPending) pending_[id] = advice;
+    ranked = std::move(advice.ranked);
+    const auto published = published_.find(id);
+    if (published != published_.end()) {
+      std::vector<Resolution> before;
+      for (const PublishedResolution& r : published->second.ranked) before.push_back(r.resolution);
+      ranked = keep_published_order(before, std::move(ranked), settings_.hysteresis_q);
+    }
+  }
+  for (Resolution& r : ranked) {
+    const PairAircraft& who = p->pair.at(r.member == trainer::PairMember::kA ? 0 : 1);
+    u.ranked.push_back({who.track_id, who.callsign, std::move(r)});
+  }
+  publish(std::move(u), out);
+}
+
+void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
+  const auto known = published_.find(update.conflict_id);
+  if (known != published_.end()) {
+    const AdvisoryUpdate& before = known->second;
+    std::vector<Resolution> a, b;
+    for (const PublishedResolution& r : before.ranked) a.push_back(r.resolution);
+    for (const PublishedResolution& r : update.ranked) b.push_back(r.resolution);
+    if (same_content(a, b) && before.state == update.state && before.basis == update.basis)
+      return;                               // nothing a controller would see has changed
+    if (update.trigger_track_id.empty()) {  // a time-driven update keeps the original trigger
+      update.trigger_track_id = before.trigger_track_id;
+      update.trigger_time_ns = before.trigger_time_ns;
+      update.trigger_arrival_ns = before.trigger_arrival_ns;
+      update.republication = !update.trigger_track_id.empty();
+    }
+  }
+  published_[update.conflict_id] = update;
+  out.advisories.push_back(std::move(update));
+}
+
+void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& out) {
+  asked_t_s_.erase(conflict_id);
+  pending_.erase(conflict_id);
+  const auto known = published_.find(conflict_id);
+  if (known == published_.end()) return;
+  AdvisoryUpdate ended = std::move(known->second);
+  ended.state = ConflictState::kEnded;
+  ended.ended = true;
+  published_.erase(known);
+  out.advisories.push_back(std::move(ended));
+}
+
+namespace {
+
+// Whether two plans give the predictor the same intent (their times may differ).
+bool same_intent(const FlightPlanData& a, const FlightPlanData& b) {
+  if (a.route.size() != b.route.size()) return false;
+  for (std::size_t i = 0; i < a.route.size(); ++i)
+    if (a.route[i].name != b.route[i].name || a.route[i].lat_deg != b.route[i].lat_deg ||
+        a.route[i].lon_deg != b.route[i].lon_deg)
+      return false;
+  return a.aircraft_type == b.aircraft_type && a.active_waypoint == b.active_waypoint &&
+         a.cleared_alt_m == b.cleared_alt_m && a.cleared_cas_mps == b.cleared_cas_mps &&
+         a.offset_m == b.offset_m;
+}
+
+}  // namespace
+
+std::optional<std::string> AdvisoryEngine::on_flight_plan(const FlightPlanData& plan) {
+  std::vector<std::string> changed;  // the tracks whose intent this plan changes
+  for (const auto& [id, p] : predicted_) {
+    const TrackState* t = picture_.find(id);
+    if (t == nullptr || t->sample.callsign != plan.callsign) continue;
+    const FlightPlanData* before = picture_.flight_plan_of(*t);
+    if (before == nullptr || !same_intent(*before, plan)) changed.push_back(id);
+  }
+  if (std::optional<std::string> refused = picture_.set_flight_plan(plan)) return refused;
+  clock_s(plan.time_ns);
+  for (const std::string& id : changed) predicted_[id].stale_intent = true;
+  return std::nullopt;
+}
+
+void AdvisoryEngine::on_flight_plan_ended(const std::string& callsign) {
+  picture_.remove_flight_plan(callsign);
+  for (auto& [id, p] : predicted_)
+    if (const TrackState* t = picture_.find(id); t != nullptr && t->sample.callsign == callsign)
+      p.stale_intent = true;
+}
+
+EngineOutput AdvisoryEngine::on_clearance(const ClearanceInForce& clearance,
+                                          std::int64_t issued_time_ns) {
+  ClearanceInForce c = clearance;
+  c.issued_t_s = clock_s(issued_time_ns);
+  clearances_[c.callsign] = c;
+  if (auto p = predicted_.find(c.track_id); p != predicted_.end()) p->second.stale_intent = true;
+  EngineOutput out;
+  apply(book_.on_clearance(c), out);
+  return out;
+}
+
+void AdvisoryEngine::on_clearance_ended(const std::string& callsign) {
+  clearances_.erase(callsign);
+  book_.on_clearance_ended(callsign);
+}
+
+EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
+  EngineOutput out;
+  const double silent_s = static_cast<double>(wall_now_ns - last_accepted_wall_ns_) * 1e-9;
+  if (last_accepted_wall_ns_ != 0 && silent_s >= settings_.input_timeout_s) {
+    if (!timed_out_) {
+      timed_out_ = true;
+      apply(book_.end_all(), out);
+      for (auto it = published_.begin(); it != published_.end();) end_advisory((it++)->first, out);
+    }
+    return out;
+  }
+  for (const std::string& id : picture_.drop_stale()) {
+    predicted_.erase(id);
+    apply(book_.on_detection(monitor_.remove(id)), out);
+  }
+  apply(book_.advance(now_s()), out);
+  // Searches the budget cut short go on (their advisory is republished with its trigger).
+  const double t_now = now_s();
+  for (auto it = pending_.begin(); it != pending_.end();) {
+    const auto conflict = book_.conflicts().find(it->first);
+    const auto published = published_.find(it->first);
+    const std::optional<ConflictPicture> p =
+        conflict == book_.conflicts().end() || published == published_.end()
+            ? std::nullopt
+            : picture_of(conflict->second, t_now);
+    if (!p) {
+      it = pending_.erase(it);
+      continue;
+    }
+    const Advice advice = advisor_.continue_search(*p, it->second);
+    if (advice.basis == Basis::kPending) {
+      it->second = advice;
+      ++it;
+    } else {
+      it = pending_.erase(it);
+    }
+    AdvisoryUpdate u = published->second;
+    u.basis = advice.basis;
+    u.ranked.clear();
+    for (const Resolution& r : advice.ranked) {
+      const PairAircraft& who = p->pair.at(r.member == trainer::PairMember::kA ? 0 : 1);
+      u.ranked.push_back({who.track_id, who.callsign, r});
+    }
+    u.republication = true;
+    publish(std::move(u), out);
+  }
+  return out;
+}
+
+}  // namespace atc::service

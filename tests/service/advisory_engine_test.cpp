@@ -1,0 +1,229 @@
+// The engine on a real flight: the head-on encounter flown by CVODE integrators, reported once a
+// second like atc-sim does; the conflict, its verified advisory, the clearance, the resume, the
+// end; a stopped feed; bad samples.
+#include "atc/service/advisory_engine.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "atc/simulator/encounter.hpp"
+#include "atc/simulator/flight_integrator.hpp"
+#include "atc/simulator/geodesy.hpp"
+#include "atc/simulator/scenario_traffic.hpp"
+
+namespace atc::service {
+namespace {
+
+constexpr std::int64_t kT0 = 1'750'000'000'000'000'000;  // data time of t = 0 s, ns
+constexpr std::int64_t kSecond = 1'000'000'000;
+
+const trainer::Policy& shipped_policy() {
+  static const trainer::Policy policy =
+      trainer::Policy::load(std::string(ATC_PROJECT_DIR) + "/deploy/models/atc-dqn.bin");
+  return policy;
+}
+
+// The encounter flown by the simulator's integrators: the pseudo-pilot obeys clearances.
+class Flight {
+ public:
+  Flight() : scenario_(simulator::make_encounter({})) {
+    for (const simulator::AircraftInit& init : scenario_.aircraft) {
+      const simulator::TrafficAircraft a =
+          simulator::traffic_of(init, simulator::PerformanceTable::builtin());
+      aircraft_.emplace_back(*a.perf);
+      aircraft_.back().reset(0.0, a.state, a.intent);
+      ids_.push_back(init.callsign);
+      types_.push_back(init.type);
+    }
+  }
+  void fly_to(double t_s) {
+    for (simulator::FlightIntegrator& f : aircraft_)
+      ASSERT_EQ(f.advance_to(t_s), simulator::IntegrationStatus::kOk);
+    t_s_ = t_s;
+  }
+  TrackSample sample(std::size_t i) const {
+    const simulator::AircraftState s = aircraft_[i].state();
+    const double vs = aircraft_[i].vertical_speed_mps();
+    TrackSample out;
+    out.track_id = out.callsign = ids_[i];
+    out.aircraft_type = types_[i];
+    out.time_ns = kT0 + std::llround(t_s_ * 1e9);
+    out.arrival_ns = out.time_ns;
+    out.lat_deg = s.position.lat_deg;
+    out.lon_deg = s.position.lon_deg;
+    out.alt_m = s.alt_m;
+    out.gs_mps = std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs));
+    out.track_deg = s.heading_deg;
+    out.vs_mps = vs;
+    return out;
+  }
+  FlightPlanData plan(std::size_t i) const {
+    const simulator::FlightIntent& intent = aircraft_[i].intent();
+    FlightPlanData p;
+    p.callsign = ids_[i];
+    p.aircraft_type = types_[i];
+    for (const simulator::Waypoint& w : intent.route)
+      p.route.push_back({w.name, w.position.lat_deg, w.position.lon_deg});
+    p.active_waypoint = static_cast<std::uint16_t>(intent.active_waypoint);
+    p.cleared_alt_m = intent.cleared_alt_m;
+    p.cleared_cas_mps = intent.cleared_cas_mps;
+    p.offset_m = intent.offset_m;
+    p.time_ns = kT0 + std::llround(t_s_ * 1e9);
+    return p;
+  }
+  void obey(const std::string& callsign, const simulator::AtcCommand& command) {
+    for (std::size_t i = 0; i < ids_.size(); ++i) {
+      if (ids_[i] != callsign) continue;
+      const simulator::CommandOutcome o = simulator::apply_command(
+          command, aircraft_[i].intent(), aircraft_[i].state(),
+          simulator::PerformanceTable::builtin().find_or_fallback(types_[i]));
+      ASSERT_TRUE(o.accepted()) << o.refusal;
+      aircraft_[i].set_intent(*o.intent);
+    }
+  }
+  /// Whether the pair is in loss of separation now.
+  bool in_loss() const {
+    const simulator::AircraftState a = aircraft_[0].state(), b = aircraft_[1].state();
+    return simulator::distance_m(a.position, b.position) < 10000.0 &&
+           std::abs(a.alt_m - b.alt_m) < 300.0;
+  }
+  std::size_t size() const { return ids_.size(); }
+  std::int64_t now_ns() const { return kT0 + std::llround(t_s_ * 1e9); }
+
+ private:
+  simulator::Scenario scenario_;
+  std::vector<simulator::FlightIntegrator> aircraft_;
+  std::vector<std::string> ids_, types_;
+  double t_s_ = 0.0;
+};
+
+// One second of the feed: every aircraft's plan and track, then the engine's tick.
+EngineOutput feed(AdvisoryEngine& engine, Flight& flight, double t_s) {
+  flight.fly_to(t_s);
+  EngineOutput all;
+  for (std::size_t i = 0; i < flight.size(); ++i) {
+    EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+    EngineOutput o = engine.on_track(flight.sample(i), flight.now_ns());
+    all.conflicts.insert(all.conflicts.end(), o.conflicts.begin(), o.conflicts.end());
+    all.advisories.insert(all.advisories.end(), o.advisories.begin(), o.advisories.end());
+  }
+  EngineOutput o = engine.tick(flight.now_ns());
+  all.conflicts.insert(all.conflicts.end(), o.conflicts.begin(), o.conflicts.end());
+  all.advisories.insert(all.advisories.end(), o.advisories.begin(), o.advisories.end());
+  return all;
+}
+
+TEST(AdvisoryEngine, AHeadOnConflictGetsAVerifiedAdvisoryAtOnce) {
+  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  Flight flight;
+  const EngineOutput out = feed(engine, flight, 0.0);
+  ASSERT_EQ(out.conflicts.size(), 1U);
+  const ConflictUpdate& c = out.conflicts[0];
+  EXPECT_FALSE(c.ended);
+  EXPECT_EQ(c.conflict.state, ConflictState::kPredicted);
+  EXPECT_EQ(c.conflict.detected.id, "encounterA~encounterB");
+  EXPECT_EQ(c.callsign_a, "encounterA");
+  ASSERT_EQ(out.advisories.size(), 1U);
+  const AdvisoryUpdate& a = out.advisories[0];
+  EXPECT_EQ(a.basis, Basis::kDqn);
+  ASSERT_FALSE(a.ranked.empty());
+  EXPECT_TRUE(a.ranked[0].resolution.verified);
+  EXPECT_EQ(a.trigger_track_id, "encounterB");  // its sample revealed the conflict
+  EXPECT_EQ(a.trigger_time_ns, kT0);
+  // The next second changes nothing a controller would see: nothing is republished.
+  const EngineOutput next = feed(engine, flight, 1.0);
+  EXPECT_TRUE(next.advisories.empty());
+  EXPECT_GT(engine.counters().conforming_samples, 0U);
+}
+
+TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
+  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  Flight flight;
+  const EngineOutput first = feed(engine, flight, 0.0);
+  ASSERT_EQ(first.advisories.size(), 1U);
+  const PublishedResolution cleared = first.advisories[0].ranked.at(0);
+  ASSERT_TRUE(cleared.resolution.verified);
+  flight.obey(cleared.callsign, cleared.resolution.command);
+  engine.on_clearance({cleared.callsign, cleared.track_id, cleared.resolution.command.kind,
+                       cleared.resolution.command.change, "encounterA~encounterB", 0.0},
+                      flight.now_ns());
+
+  bool resolving = false, resume = false, ended = false, loss = false;
+  for (int t = 1; t <= 900 && !ended; ++t) {
+    const EngineOutput out = feed(engine, flight, t);
+    loss = loss || flight.in_loss();
+    for (const AdvisoryUpdate& a : out.advisories) {
+      if (a.state == ConflictState::kResolving && !a.ended) resolving = true;
+      if (a.basis == Basis::kResume && !a.ended && !resume) {
+        resume = true;
+        ASSERT_EQ(a.ranked.size(), 1U);
+        EXPECT_EQ(a.ranked[0].resolution.command.kind, simulator::CommandKind::kResume);
+        EXPECT_TRUE(a.ranked[0].resolution.verified);
+        EXPECT_EQ(a.ranked[0].resolution.text, cleared.callsign + " resume own navigation");
+        flight.obey(cleared.callsign, {simulator::CommandKind::kResume, 0.0});
+        const EngineOutput after = engine.on_clearance(
+            {cleared.callsign, cleared.track_id, simulator::CommandKind::kResume, 0.0,
+             "encounterA~encounterB", 0.0},
+            flight.now_ns());
+        ASSERT_EQ(after.conflicts.size(), 1U);
+        EXPECT_TRUE(after.conflicts[0].ended);
+        ASSERT_EQ(after.advisories.size(), 1U);
+        EXPECT_TRUE(after.advisories[0].ended);
+        ended = true;
+      }
+    }
+  }
+  EXPECT_TRUE(resolving);
+  EXPECT_TRUE(resume);
+  EXPECT_TRUE(ended);
+  EXPECT_FALSE(loss);
+  EXPECT_TRUE(engine.book().conflicts().empty());
+  EXPECT_TRUE(engine.advisories().empty());
+}
+
+TEST(AdvisoryEngine, AStoppedFeedEndsEveryConflictAndAdvisory) {
+  EngineSettings settings;
+  settings.input_timeout_s = 10.0;
+  AdvisoryEngine engine(settings, &shipped_policy());
+  Flight flight;
+  feed(engine, flight, 0.0);
+  ASSERT_EQ(engine.book().conflicts().size(), 1U);
+  EXPECT_TRUE(engine.tick(flight.now_ns() + 9 * kSecond).empty());
+  const EngineOutput out = engine.tick(flight.now_ns() + 10 * kSecond);
+  ASSERT_EQ(out.conflicts.size(), 1U);
+  EXPECT_TRUE(out.conflicts[0].ended);
+  EXPECT_EQ(out.conflicts[0].conflict.state, ConflictState::kEnded);
+  ASSERT_EQ(out.advisories.size(), 1U);
+  EXPECT_TRUE(out.advisories[0].ended);
+  EXPECT_TRUE(engine.input_timed_out());
+  EXPECT_TRUE(engine.tick(flight.now_ns() + 11 * kSecond).empty());  // ended once
+}
+
+TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {
+  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  Flight flight;
+  feed(engine, flight, 0.0);
+  TrackSample bad = flight.sample(0);
+  bad.time_ns += kSecond;
+  bad.alt_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(engine.on_track(bad, bad.time_ns).empty());
+  EXPECT_EQ(engine.picture().rejected_by_reason()[static_cast<std::size_t>(RejectReason::kNan)],
+            1U);
+  EXPECT_EQ(engine.picture().find("encounterA")->sample.time_ns, kT0);
+}
+
+TEST(AdvisoryEngine, WithoutAModelTheAdviceIsSearched) {
+  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  Flight flight;
+  const EngineOutput out = feed(engine, flight, 0.0);
+  ASSERT_EQ(out.advisories.size(), 1U);
+  EXPECT_EQ(out.advisories[0].basis, Basis::kSearch);
+  EXPECT_TRUE(out.advisories[0].ranked.at(0).resolution.verified);
+}
+
+}  // namespace
+}  // namespace atc::service
