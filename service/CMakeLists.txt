@@ -12,6 +12,7 @@ target_sources(atm_service PRIVATE
   src/conflict_monitor.cpp
   src/phraseology.cpp
   src/resolution_advisor.cpp
+  src/service_health.cpp
   src/track_picture.cpp
   src/track_prediction.cpp)
 target_link_libraries(atm_service PUBLIC atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json

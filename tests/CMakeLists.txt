@@ -146,6 +146,7 @@ target_sources(atm_service_tests PRIVATE
   service/conflict_monitor_test.cpp
   service/phraseology_test.cpp
   service/resolution_advisor_test.cpp
+  service/service_health_test.cpp
   service/track_picture_test.cpp
   service/track_prediction_test.cpp)
 target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::gtest_main
