@@ -8,6 +8,7 @@ target_sources(atm_service PRIVATE
   src/advisory_engine.cpp
   src/advisory_stability.cpp
   src/alpha_beta_filter.cpp
+  src/clearance_scheduler.cpp
   src/conflict_book.cpp
   src/conflict_monitor.cpp
   src/phraseology.cpp
@@ -31,3 +32,16 @@ target_link_libraries(atc-echo PRIVATE atc_git_revision)
 # GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
 set_source_files_properties(echo/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-echo
+
+# --- atc-controller: a scripted controller that clears verified advice after a delay (main.cpp
+# thin; controller_dds.cpp the one file that includes the generated types).
+add_executable(atc-controller)
+target_sources(atc-controller PRIVATE
+  controller/main.cpp
+  controller/controller_dds.cpp)
+target_link_libraries(atc-controller PRIVATE atm_service atm_dds atc_warnings CLI11::CLI11
+                      atc_git_revision)
+target_compile_definitions(atc-controller PRIVATE ATC_VERSION="${PROJECT_VERSION}")
+# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
+set_source_files_properties(controller/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+# --- end atc-controller

@@ -72,15 +72,17 @@ target_sources(atm_dds_tests PRIVATE
   dds/bounds_test.cpp
   dds/end_instance_test.cpp
   dds/echo_test.cpp
-  dds/sim_run_test.cpp)
+  dds/sim_run_test.cpp
+  dds/controller_test.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atc_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(atm_dds_tests PRIVATE
   ATC_TEST_DOMAIN_BASE=${ATC_TEST_DOMAIN_BASE}
   ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds"
   ATC_ECHO_PATH="$<TARGET_FILE:atc-echo>"
-  ATC_SIM_PATH="$<TARGET_FILE:atc-sim>")
-add_dependencies(atm_dds_tests atc-echo atc-sim)
+  ATC_SIM_PATH="$<TARGET_FILE:atc-sim>"
+  ATC_CONTROLLER_PATH="$<TARGET_FILE:atc-controller>")
+add_dependencies(atm_dds_tests atc-echo atc-sim atc-controller)
 gtest_discover_tests(atm_dds_tests PROPERTIES LABELS integration FIXTURES_REQUIRED dds_shm
                      TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 add_subdirectory(interop)
@@ -142,6 +144,7 @@ target_sources(atm_service_tests PRIVATE
   service/advisory_engine_test.cpp
   service/advisory_stability_test.cpp
   service/alpha_beta_filter_test.cpp
+  service/clearance_scheduler_test.cpp
   service/conflict_book_test.cpp
   service/conflict_monitor_test.cpp
   service/phraseology_test.cpp

@@ -31,6 +31,8 @@ enum DomainOffset : int {
   kSimRunPlain = 13,
   kSimRunPerturbed = 14,
   kSimRunMany = 15,
+  kController = 16,
+  kControllerEnd = 17,
   kOffsetsEnd = 20,  ///< a run's base owns 20 ids (tests/CMakeLists.txt)
 };
 

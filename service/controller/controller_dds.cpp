@@ -1,0 +1,268 @@
+// atc-controller's one conversion file between the scheduler's structs and the generated DDS
+// types, and its loop on the program's own thread.
+#include "controller_dds.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "atc/dds/bound_check.hpp"
+#include "atc/dds/error.hpp"
+#include "atc/dds/participant.hpp"
+#include "atc/dds/reader.hpp"
+#include "atc/dds/writer.hpp"
+#include "atc/service/clearance_scheduler.hpp"
+#include "atm.h"
+
+namespace atc::service::controller {
+
+namespace {
+
+using simulator::CommandKind;
+
+constexpr auto kTakeTimeout = std::chrono::milliseconds(100);
+constexpr std::size_t kMaxTracksPerTake = 16384;
+constexpr std::int64_t kNsPerSecond = 1'000'000'000;
+/// ICD: a time more than this ahead of the wall clock is not data time.
+constexpr std::int64_t kMaxWallAhead_ns = kNsPerSecond * 3600 * 24;
+constexpr std::int64_t kLogInterval_ns = 60 * kNsPerSecond;
+
+std::int64_t wall_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+CommandKind kind_of(atm::CommandKind k) {
+  switch (k) {
+    case atm::CMD_CLIMB:
+      return CommandKind::kClimb;
+    case atm::CMD_DESCEND:
+      return CommandKind::kDescend;
+    case atm::CMD_SPEED_UP:
+      return CommandKind::kSpeedUp;
+    case atm::CMD_SLOW_DOWN:
+      return CommandKind::kSlowDown;
+    case atm::CMD_DIRECT_TO:
+      return CommandKind::kDirectTo;
+    case atm::CMD_OFFSET_LEFT:
+      return CommandKind::kOffsetLeft;
+    case atm::CMD_OFFSET_RIGHT:
+      return CommandKind::kOffsetRight;
+    case atm::CMD_RESUME:
+      return CommandKind::kResume;
+    case atm::CMD_NONE:
+      break;
+  }
+  return CommandKind::kNone;
+}
+
+atm::CommandKind idl_kind(CommandKind k) {
+  switch (k) {
+    case CommandKind::kClimb:
+      return atm::CMD_CLIMB;
+    case CommandKind::kDescend:
+      return atm::CMD_DESCEND;
+    case CommandKind::kSpeedUp:
+      return atm::CMD_SPEED_UP;
+    case CommandKind::kSlowDown:
+      return atm::CMD_SLOW_DOWN;
+    case CommandKind::kDirectTo:
+      return atm::CMD_DIRECT_TO;
+    case CommandKind::kOffsetLeft:
+      return atm::CMD_OFFSET_LEFT;
+    case CommandKind::kOffsetRight:
+      return atm::CMD_OFFSET_RIGHT;
+    case CommandKind::kResume:
+      return atm::CMD_RESUME;
+    case CommandKind::kNone:
+      break;
+  }
+  return atm::CMD_NONE;
+}
+
+AdvisoryState state_of(atm::ConflictState s) {
+  switch (s) {
+    case atm::CONFLICT_RESOLVING:
+      return AdvisoryState::kResolving;
+    case atm::CONFLICT_ENDED:
+      return AdvisoryState::kEnded;
+    case atm::CONFLICT_PREDICTED:
+      break;
+  }
+  return AdvisoryState::kPredicted;
+}
+
+ResolutionView view_of(const atm::Resolution& r) {
+  return {r.track_id().to_string(),
+          r.callsign().to_string(),
+          kind_of(r.kind()),
+          r.change(),
+          r.target(),
+          r.waypoint().to_string(),
+          r.waypoint_index(),
+          r.verified(),
+          r.text().to_string()};
+}
+
+AdvisoryView view_of(const atm::Advisory& a) {
+  AdvisoryView v{a.conflict_id().to_string(), state_of(a.state()), a.time_ns(), std::nullopt};
+  if (!a.ranked().empty()) v.first = view_of(a.ranked().front());
+  return v;
+}
+
+atm::Clearance to_idl(const ClearanceOrder& c, dds::BoundCheck& check) {
+  atm::Clearance s;
+  check.set(s.callsign(), c.callsign, "Clearance.callsign");
+  check.set(s.track_id(), c.track_id, "Clearance.track_id");
+  s.kind(idl_kind(c.kind));
+  s.change(c.change);
+  s.target(c.target);
+  check.set(s.waypoint(), c.waypoint, "Clearance.waypoint");
+  s.waypoint_index(c.waypoint_index);
+  s.issued_time_ns(c.issued_time_ns);
+  check.set(s.conflict_id(), c.conflict_id, "Clearance.conflict_id");
+  check.set(s.issued_by(), c.issued_by, "Clearance.issued_by");
+  return s;
+}
+
+/// What one pass over the readers brought.
+struct Input {
+  /// In arrival order; a disposed advisory (or one whose writer is gone) comes as state kEnded.
+  std::vector<AdvisoryView> advisories;
+  std::vector<std::pair<std::string, std::int64_t>> ended_plans;  ///< call sign, last time_ns
+  std::optional<std::int64_t> newest_ns;  ///< the newest data time seen (bounded by the wall)
+};
+
+/// The participant, the three readers and the clearance writer.
+class ControllerDds {
+ public:
+  ControllerDds(int domain_id, const std::string& profile)
+      : participant_(dds::ParticipantOptions{domain_id, profile, {}}),
+        advisories_(participant_),
+        plans_(participant_),
+        tracks_(participant_),
+        clearances_(participant_) {}
+
+  /// Everything waiting; blocks up to `timeout` for advisories when none is waiting.
+  Input take(std::chrono::nanoseconds timeout) {
+    Input in;
+    for (const auto& r : advisories_.take(timeout)) {
+      if (r.meta.valid_data) {
+        note_time(in, r.data.time_ns());
+        in.advisories.push_back(view_of(r.data));
+      } else if (r.known) {  // disposed, or its writer gone: the advisory is over
+        in.advisories.push_back(
+            {r.data.conflict_id().to_string(), AdvisoryState::kEnded, r.data.time_ns(), {}});
+      }
+    }
+    for (const auto& r : plans_.take(std::chrono::nanoseconds(0))) {
+      if (r.meta.valid_data) {
+        note_time(in, r.data.time_ns());
+      } else if (r.known) {  // disposed, or its writer gone: the aircraft is no longer planned
+        in.ended_plans.emplace_back(r.data.callsign().to_string(), r.data.time_ns());
+      }
+    }
+    for (const auto& r : tracks_.take(std::chrono::nanoseconds(0), kMaxTracksPerTake)) {
+      if (r.meta.valid_data) note_time(in, r.data.time_ns());
+    }
+    return in;
+  }
+
+  bool publish(const ClearanceOrder& c) {
+    dds::BoundCheck check;
+    const atm::Clearance s = to_idl(c, check);
+    return report(clearances_.write(s, check), "clearance", c.callsign);
+  }
+
+  bool end(const ClearanceOrder& c) {
+    dds::BoundCheck check;
+    const atm::Clearance s = to_idl(c, check);
+    return report(clearances_.end_instance(s, check), "clearance end", c.callsign);
+  }
+
+ private:
+  void note_time(Input& in, std::int64_t time_ns) {
+    const std::int64_t wall_ns = wall_now_ns();
+    if (time_ns > wall_ns + kMaxWallAhead_ns) {
+      ++wall_ahead_;
+      if (wall_ns - last_wall_ahead_log_ns_ >= kLogInterval_ns) {
+        last_wall_ahead_log_ns_ = wall_ns;
+        std::fprintf(stderr,
+                     "atc-controller: ignoring data times more than 24 h ahead of the wall clock "
+                     "(%llu so far)\n",
+                     static_cast<unsigned long long>(wall_ahead_));
+      }
+      return;
+    }
+    in.newest_ns = std::max(in.newest_ns.value_or(time_ns), time_ns);
+  }
+
+  static bool report(const dds::WriteResult& r, const char* what, const std::string& callsign) {
+    if (r.ok()) return true;
+    std::fprintf(stderr, "atc-controller: %s for %s not written: %s\n", what, callsign.c_str(),
+                 r.message.c_str());
+    return false;
+  }
+
+  dds::Participant participant_;
+  dds::Reader<atm::Advisory> advisories_;
+  dds::Reader<atm::FlightPlan> plans_;
+  dds::Reader<atm::Track> tracks_;
+  dds::Writer<atm::Clearance> clearances_;
+  std::uint64_t wall_ahead_ = 0;
+  std::int64_t last_wall_ahead_log_ns_ = -kLogInterval_ns;
+};
+
+void check_issued_by(const std::string& issued_by) {
+  dds::BoundCheck check;
+  atm::Clearance probe;
+  if (!check.set(probe.issued_by(), issued_by, "--issued-by")) {
+    throw dds::ConfigError(check.message());
+  }
+}
+
+}  // namespace
+
+void run_controller(const ControllerOptions& options, const std::atomic<bool>& stop,
+                    std::ostream& out) {
+  check_issued_by(options.issued_by);
+  ClearanceScheduler scheduler(options.delay_s, options.issued_by);
+  ControllerDds dds(options.domain_id, options.profile);
+  std::fprintf(stderr,
+               "atc-controller: domain %d, profile %s: clearing the first verified resolution of "
+               "each advisory %g data s after it, as %s\n",
+               options.domain_id, options.profile.c_str(), options.delay_s,
+               options.issued_by.c_str());
+
+  std::int64_t clock_ns = 0;
+  std::size_t given = 0, ended = 0;
+  while (!stop.load()) {
+    const Input in = dds.take(kTakeTimeout);
+    if (in.newest_ns) clock_ns = std::max(clock_ns, *in.newest_ns);
+    for (const AdvisoryView& a : in.advisories) scheduler.on_advisory(a);
+    for (const auto& [callsign, end_ns] : in.ended_plans) {
+      if (const std::optional<ClearanceOrder> c = scheduler.on_flight_plan_ended(callsign, end_ns);
+          c && dds.end(*c)) {
+        ++ended;
+        out << ended_line(*c, clock_ns) << std::endl;
+      }
+    }
+    for (const ClearanceOrder& c : scheduler.advance(clock_ns)) {
+      if (!dds.publish(c)) continue;
+      ++given;
+      out << cleared_line(c) << std::endl;
+    }
+  }
+  std::fprintf(stderr,
+               "atc-controller: %zu clearances given, %zu ended; those in force stay in force\n",
+               given, ended);
+}
+
+}  // namespace atc::service::controller

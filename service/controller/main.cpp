@@ -1,0 +1,100 @@
+// atc-controller: a scripted controller that clears verified advice after a delay (thin main).
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cmath>
+#include <csignal>
+#include <cstdint>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "atc/dds/domain.hpp"
+#include "atc/dds/error.hpp"
+#include "atc/git_revision.hpp"
+#include "controller_dds.hpp"
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int /*signal*/) { g_stop.store(true); }
+
+// The program; main only turns an escaping exception into exit code 1.
+int run(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+
+  CLI::App app{
+      "A scripted controller for demos and tests. For each advisory on atm/advisories whose "
+      "first resolution is verified and new for its conflict (resume included), it publishes "
+      "that resolution on atm/clearances after --delay data seconds (the data clock: the newest "
+      "time on atm/tracks, atm/flight_plans and atm/advisories), as a controller accepting the "
+      "advice would; a pending one is dropped if the conflict ends or the advice changes first. "
+      "One clearance per call sign: a new one replaces the one in force. When an aircraft's "
+      "flight plan is disposed (or its writer is gone), its clearance is disposed and "
+      "unregistered. Stopping (SIGINT, SIGTERM) does not withdraw clearances already given: "
+      "they are instructions in force. Prints one line per clearance on stdout, "
+      "\"HH:MM:SS clear <instruction> (conflict <id>)\", and one per clearance ended, "
+      "\"HH:MM:SS end <instruction> (flight plan ended)\", in data time (UTC).",
+      "atc-controller"};
+  double delay_s = 10.0;
+  std::optional<std::int64_t> domain;
+  std::string profile = atc::dds::kDefaultProfile;
+  std::string issued_by = "atc-controller";
+  app.add_option("--delay", delay_s, "data seconds from an advisory to its clearance (>= 0)")
+      ->capture_default_str();
+  app.add_option("--domain", domain, "DDS domain id 0..232 (default: $ATC_DOMAIN, else 0)");
+  app.add_option("--profile", profile,
+                 "Fast DDS XML participant profile (deploy/dds/NAME.xml; $ATC_DDS_PROFILES "
+                 "names their directory)")
+      ->capture_default_str();
+  app.add_option("--issued-by", issued_by, "name written into each clearance (at most 16 chars)")
+      ->capture_default_str();
+  app.set_version_flag(
+      "--version", std::string("atc-controller ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "atc-controller: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  if (!std::isfinite(delay_s) || delay_s < 0.0) {
+    std::cerr << "atc-controller: --delay: " << delay_s
+              << " is not a finite number of seconds >= 0 (see --help)\n";
+    return 2;
+  }
+
+  try {
+    const atc::service::controller::ControllerOptions options{
+        .domain_id = atc::dds::resolve_domain(domain),
+        .profile = profile,
+        .delay_s = delay_s,
+        .issued_by = issued_by};
+    atc::service::controller::run_controller(options, g_stop, std::cout);
+  } catch (const atc::dds::ConfigError& e) {
+    std::cerr << "atc-controller: " << e.what() << '\n';
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "atc-controller: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "atc-controller: %s\n", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "atc-controller: unknown error\n");
+  }
+  return 1;
+}
