@@ -39,6 +39,7 @@ add_executable(atc-controller)
 target_sources(atc-controller PRIVATE
   controller/main.cpp
   controller/controller_dds.cpp)
+target_include_directories(atc-controller PRIVATE edge)
 target_link_libraries(atc-controller PRIVATE atm_service atm_dds atc_warnings CLI11::CLI11
                       atc_git_revision)
 target_compile_definitions(atc-controller PRIVATE ATC_VERSION="${PROJECT_VERSION}")

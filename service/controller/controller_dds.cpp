@@ -19,6 +19,7 @@
 #include "atc/dds/writer.hpp"
 #include "atc/service/clearance_scheduler.hpp"
 #include "atm.h"
+#include "command_kind_idl.hpp"
 
 namespace atc::service::controller {
 
@@ -39,54 +40,6 @@ std::int64_t wall_now_ns() {
       .count();
 }
 
-CommandKind kind_of(atm::CommandKind k) {
-  switch (k) {
-    case atm::CMD_CLIMB:
-      return CommandKind::kClimb;
-    case atm::CMD_DESCEND:
-      return CommandKind::kDescend;
-    case atm::CMD_SPEED_UP:
-      return CommandKind::kSpeedUp;
-    case atm::CMD_SLOW_DOWN:
-      return CommandKind::kSlowDown;
-    case atm::CMD_DIRECT_TO:
-      return CommandKind::kDirectTo;
-    case atm::CMD_OFFSET_LEFT:
-      return CommandKind::kOffsetLeft;
-    case atm::CMD_OFFSET_RIGHT:
-      return CommandKind::kOffsetRight;
-    case atm::CMD_RESUME:
-      return CommandKind::kResume;
-    case atm::CMD_NONE:
-      break;
-  }
-  return CommandKind::kNone;
-}
-
-atm::CommandKind idl_kind(CommandKind k) {
-  switch (k) {
-    case CommandKind::kClimb:
-      return atm::CMD_CLIMB;
-    case CommandKind::kDescend:
-      return atm::CMD_DESCEND;
-    case CommandKind::kSpeedUp:
-      return atm::CMD_SPEED_UP;
-    case CommandKind::kSlowDown:
-      return atm::CMD_SLOW_DOWN;
-    case CommandKind::kDirectTo:
-      return atm::CMD_DIRECT_TO;
-    case CommandKind::kOffsetLeft:
-      return atm::CMD_OFFSET_LEFT;
-    case CommandKind::kOffsetRight:
-      return atm::CMD_OFFSET_RIGHT;
-    case CommandKind::kResume:
-      return atm::CMD_RESUME;
-    case CommandKind::kNone:
-      break;
-  }
-  return atm::CMD_NONE;
-}
-
 AdvisoryState state_of(atm::ConflictState s) {
   switch (s) {
     case atm::CONFLICT_RESOLVING:
@@ -102,7 +55,7 @@ AdvisoryState state_of(atm::ConflictState s) {
 ResolutionView view_of(const atm::Resolution& r) {
   return {r.track_id().to_string(),
           r.callsign().to_string(),
-          kind_of(r.kind()),
+          edge::kind_of(r.kind()),
           r.change(),
           r.target(),
           r.waypoint().to_string(),
@@ -121,7 +74,7 @@ atm::Clearance to_idl(const ClearanceOrder& c, dds::BoundCheck& check) {
   atm::Clearance s;
   check.set(s.callsign(), c.callsign, "Clearance.callsign");
   check.set(s.track_id(), c.track_id, "Clearance.track_id");
-  s.kind(idl_kind(c.kind));
+  s.kind(edge::idl_kind(c.kind));
   s.change(c.change);
   s.target(c.target);
   check.set(s.waypoint(), c.waypoint, "Clearance.waypoint");
