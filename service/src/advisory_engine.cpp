@@ -286,6 +286,14 @@ bool same_intent(const FlightPlanData& a, const FlightPlanData& b) {
 
 }  // namespace
 
+EngineOutput AdvisoryEngine::on_track_ended(const std::string& track_id) {
+  EngineOutput out;
+  picture_.remove_track(track_id);
+  predicted_.erase(track_id);
+  apply(book_.on_detection(monitor_.remove(track_id)), out);
+  return out;
+}
+
 std::optional<std::string> AdvisoryEngine::on_flight_plan(const FlightPlanData& plan) {
   std::vector<std::string> changed;  // the tracks whose intent this plan changes
   for (const auto& [id, p] : predicted_) {

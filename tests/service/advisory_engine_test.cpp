@@ -203,6 +203,19 @@ TEST(AdvisoryEngine, AStoppedFeedEndsEveryConflictAndAdvisory) {
   EXPECT_TRUE(engine.tick(flight.now_ns() + 11 * kSecond).empty());  // ended once
 }
 
+TEST(AdvisoryEngine, AnEndedTrackEndsItsConflicts) {
+  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  Flight flight;
+  feed(engine, flight, 0.0);
+  ASSERT_EQ(engine.book().conflicts().size(), 1U);
+  const EngineOutput out = engine.on_track_ended("encounterB");
+  ASSERT_EQ(out.conflicts.size(), 1U);
+  EXPECT_TRUE(out.conflicts[0].ended);
+  ASSERT_EQ(out.advisories.size(), 1U);
+  EXPECT_TRUE(out.advisories[0].ended);
+  EXPECT_EQ(engine.picture().find("encounterB"), nullptr);
+}
+
 TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {
   AdvisoryEngine engine(EngineSettings{}, nullptr);
   Flight flight;

@@ -93,6 +93,8 @@ class AdvisoryEngine {
   /// unless the sample conforms to its current prediction, checked against its neighbours, and
   /// the advice of its conflicts brought up to date.
   EngineOutput on_track(const TrackSample& sample, std::int64_t wall_now_ns);
+  /// A track that ended (disposed, or its writer gone): its conflicts end.
+  EngineOutput on_track_ended(const std::string& track_id);
   /// A flight plan: nullopt if taken, else why it was refused (the field). Its track is
   /// predicted again at its next sample.
   std::optional<std::string> on_flight_plan(const FlightPlanData& plan);
