@@ -46,3 +46,18 @@ target_compile_definitions(atc-controller PRIVATE ATC_VERSION="${PROJECT_VERSION
 # GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
 set_source_files_properties(controller/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-controller
+
+# --- atc-advisor: the daemon (main.cpp thin; advisor_loop.cpp its loop; advisor_dds.cpp the one
+# file that includes the generated types).
+add_executable(atc-advisor)
+target_sources(atc-advisor PRIVATE
+  advisor/main.cpp
+  advisor/advisor_loop.cpp
+  advisor/advisor_dds.cpp)
+target_include_directories(atc-advisor PRIVATE edge)
+target_link_libraries(atc-advisor PRIVATE atm_service atm_dds atc_warnings CLI11::CLI11
+                      atc_git_revision)
+target_compile_definitions(atc-advisor PRIVATE ATC_VERSION="${PROJECT_VERSION}")
+# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
+set_source_files_properties(advisor/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+# --- end atc-advisor

@@ -157,6 +157,11 @@ target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::
 target_compile_definitions(atm_service_tests PRIVATE ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# atc-advisor: --check-config of the shipped configuration; bad configuration, garbage model.
+add_test(NAME atc_advisor_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/advisor_cli_test.sh
+                                      $<TARGET_FILE:atc-advisor> ${PROJECT_SOURCE_DIR})
+set_tests_properties(atc_advisor_cli PROPERTIES LABELS integration TIMEOUT 60)
+
 # atc-train: usage errors, a small run's outputs, the same model bit for bit from the same seed.
 add_test(NAME atc_train_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/train_cli_test.sh
                                     $<TARGET_FILE:atc-train>)

@@ -114,6 +114,8 @@ class AdvisoryEngine {
   /// Data time of the service clock's zero (ns since the Unix epoch), once an input set it.
   std::optional<std::int64_t> epoch_ns() const { return epoch_ns_; }
   bool input_timed_out() const { return timed_out_; }
+  /// Wall time of the last accepted sample (ns), 0 before the first.
+  std::int64_t last_accepted_wall_ns() const { return last_accepted_wall_ns_; }
 
  private:
   double clock_s(std::int64_t time_ns);

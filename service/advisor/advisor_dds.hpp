@@ -1,0 +1,71 @@
+// The DDS edge of atc-advisor: tracks, flight plans and clearances in; conflicts, advisories and
+// health out (no DDS types here; advisor_dds.cpp is the one file that includes them).
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "atc/dds/participant.hpp"
+#include "atc/service/advisory_engine.hpp"
+#include "atc/service/service_health.hpp"
+#include "atc/service/track_picture.hpp"
+
+namespace atc::service::advisor {
+
+/// What the readers had waiting.
+struct InputBatch {
+  std::vector<TrackSample> tracks;
+  std::vector<std::string> tracks_ended;  ///< disposed, or their writer gone
+  std::vector<FlightPlanData> plans;
+  std::vector<std::string> plans_ended;
+  std::vector<std::pair<ClearanceInForce, std::int64_t>> clearances;  ///< with issued_time_ns
+  std::vector<std::string> clearances_ended;
+};
+
+/// One atm/health sample.
+struct HealthReport {
+  std::string instance;
+  std::int64_t time_ns = 0;
+  std::int64_t data_time_ns = 0;
+  std::uint32_t tracks = 0, conflicts = 0;
+  std::uint64_t samples_received = 0, samples_processed = 0, rejected_samples = 0;
+  RejectionCounts rejected_by_reason{};
+  std::uint64_t advisories_published = 0;
+  std::uint32_t p50_compute_us = 0, p99_compute_us = 0;
+  std::string model_id;
+  HealthState state = HealthState::kStarting;
+  std::string state_reason;
+};
+
+/// Readers and writers on one participant. Nothing runs on DDS threads: take() waits on the
+/// track reader's wait-set from the caller's thread. Not thread-safe except wake().
+class AdvisorDds {
+ public:
+  /// Throws dds::DdsError.
+  explicit AdvisorDds(const dds::ParticipantOptions& options);
+  ~AdvisorDds();
+  AdvisorDds(const AdvisorDds&) = delete;
+  AdvisorDds& operator=(const AdvisorDds&) = delete;
+
+  /// Waits up to `timeout` for a track sample, then takes what waits on all three topics.
+  InputBatch take(std::chrono::milliseconds timeout);
+  void wake();
+
+  /// Writes (or ends: written ENDED, then disposed and unregistered) one conflict or advisory.
+  /// Times on the service clock become data time with `epoch_ns`. False, with the reason on
+  /// stderr, when a sample is refused (a string over its bound).
+  bool publish(const ConflictUpdate& update, std::int64_t epoch_ns);
+  bool publish(const AdvisoryUpdate& update, std::int64_t epoch_ns, const std::string& model_id,
+               std::uint32_t compute_us);
+  bool publish(const HealthReport& report);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace atc::service::advisor

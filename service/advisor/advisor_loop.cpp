@@ -1,0 +1,132 @@
+// atc-advisor's loop: take, process, publish; tick and health on the wall clock.
+#include "advisor_loop.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <map>
+
+#include "advisor_dds.hpp"
+#include "atc/service/advisory_engine.hpp"
+#include "atc/service/service_health.hpp"
+
+namespace atc::service::advisor {
+
+namespace {
+
+constexpr auto kTakeTimeout = std::chrono::milliseconds(50);
+constexpr std::int64_t kTickNs = 200'000'000;
+constexpr std::int64_t kHealthNs = 1'000'000'000;
+constexpr std::int64_t kLogIntervalNs = 60'000'000'000;
+
+std::int64_t wall_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+bool logs(LogLevel config, LogLevel message) {
+  return static_cast<int>(message) <= static_cast<int>(config);
+}
+
+}  // namespace
+
+int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy>& policy,
+                const std::string& model_id, const std::atomic<bool>& stop) {
+  AdvisorDds dds(participant_options(config));
+  AdvisoryEngine engine(EngineSettings::from(config), policy ? &*policy : nullptr);
+  ComputeTimes times;
+  HealthMonitor health(policy.has_value(), config.input_timeout_s,
+                       static_cast<std::uint32_t>(config.compute_budget_us));
+  std::uint64_t processed = 0, advisories = 0;
+  std::map<RejectReason, std::int64_t> logged_ns;  // last log line per rejection reason
+  RejectionCounts reported{};
+  std::int64_t last_tick_ns = 0, last_health_ns = 0;
+
+  const auto publish = [&](const EngineOutput& out) {
+    const std::int64_t epoch = engine.epoch_ns().value_or(0);
+    for (const ConflictUpdate& c : out.conflicts) dds.publish(c, epoch);
+    for (const AdvisoryUpdate& a : out.advisories) {
+      const std::int64_t now = wall_now_ns();
+      const std::int64_t us = a.trigger_arrival_ns > 0 ? (now - a.trigger_arrival_ns) / 1000 : 0;
+      if (dds.publish(a, epoch, model_id,
+                      static_cast<std::uint32_t>(std::max<std::int64_t>(0, us))))
+        ++advisories;
+    }
+  };
+  const auto log_rejections = [&](std::int64_t now) {
+    const RejectionCounts& counts = engine.picture().rejected_by_reason();
+    for (const RejectReason reason : kAllRejectReasons) {
+      const auto i = static_cast<std::size_t>(reason);
+      if (counts.at(i) == reported.at(i)) continue;
+      const auto last = logged_ns.find(reason);
+      if (last != logged_ns.end() && now - last->second < kLogIntervalNs) continue;
+      if (logs(config.log_level, LogLevel::kWarn))
+        std::fprintf(stderr, "atc-advisor: %llu track samples rejected (%s)\n",
+                     static_cast<unsigned long long>(counts.at(i) - reported.at(i)),
+                     std::string(to_string(reason)).c_str());
+      reported.at(i) = counts.at(i);
+      logged_ns[reason] = now;
+    }
+  };
+
+  if (logs(config.log_level, LogLevel::kInfo))
+    std::fprintf(stderr, "atc-advisor: running on domain %d, profile %s, %s\n", config.domain,
+                 config.profile.c_str(),
+                 policy ? ("model " + model_id).c_str() : "no model (search only)");
+  while (!stop.load()) {
+    InputBatch in = dds.take(kTakeTimeout);
+    for (const FlightPlanData& p : in.plans)
+      if (const std::optional<std::string> refused = engine.on_flight_plan(p);
+          refused && logs(config.log_level, LogLevel::kWarn))
+        std::fprintf(stderr, "atc-advisor: flight plan %s refused: %s\n", p.callsign.c_str(),
+                     refused->c_str());
+    for (const std::string& c : in.plans_ended) engine.on_flight_plan_ended(c);
+    for (const auto& [clearance, issued_ns] : in.clearances)
+      publish(engine.on_clearance(clearance, issued_ns));
+    for (const std::string& c : in.clearances_ended) engine.on_clearance_ended(c);
+    for (const TrackSample& s : in.tracks) {
+      publish(engine.on_track(s, wall_now_ns()));
+      ++processed;
+      const std::int64_t done = wall_now_ns();
+      times.add(done, static_cast<std::uint32_t>(
+                          std::max<std::int64_t>(0, (done - s.arrival_ns) / 1000)));
+    }
+    for (const std::string& t : in.tracks_ended) publish(engine.on_track_ended(t));
+
+    const std::int64_t now = wall_now_ns();
+    if (now - last_tick_ns >= kTickNs) {
+      publish(engine.tick(now));
+      log_rejections(now);
+      last_tick_ns = now;
+    }
+    if (now - last_health_ns >= kHealthNs) {
+      HealthReport h;
+      h.instance = config.instance;
+      h.time_ns = now;
+      if (engine.picture().data_time_ns()) h.data_time_ns = *engine.picture().data_time_ns();
+      h.tracks = static_cast<std::uint32_t>(engine.picture().size());
+      h.conflicts = static_cast<std::uint32_t>(engine.book().conflicts().size());
+      h.samples_received = engine.picture().received();
+      h.samples_processed = processed;
+      h.rejected_samples = engine.picture().rejected();
+      h.rejected_by_reason = engine.picture().rejected_by_reason();
+      h.advisories_published = advisories;
+      h.p50_compute_us = times.quantile(0.5, now).value_or(0);
+      const std::optional<std::uint32_t> p99 = times.quantile(0.99, now);
+      h.p99_compute_us = p99.value_or(0);
+      h.model_id = model_id;
+      const HealthVerdict v = health.evaluate(now, engine.last_accepted_wall_ns(), p99);
+      h.state = v.state;
+      h.state_reason = v.reason;
+      dds.publish(h);
+      last_health_ns = now;
+    }
+  }
+  if (logs(config.log_level, LogLevel::kInfo))
+    std::fprintf(stderr, "atc-advisor: stopped after %llu samples, %llu advisories\n",
+                 static_cast<unsigned long long>(processed),
+                 static_cast<unsigned long long>(advisories));
+  return 0;
+}
+
+}  // namespace atc::service::advisor

@@ -1,0 +1,20 @@
+// atc-advisor's loop on its own thread: DDS input to the engine, the engine's output to DDS,
+// health once a second, until stopped.
+#pragma once
+
+#include <atomic>
+#include <optional>
+#include <string>
+
+#include "atc/service/advisor_config.hpp"
+#include "atc/trainer/policy.hpp"
+
+namespace atc::service::advisor {
+
+/// Runs until `stop` is set (checked at least every 100 ms); returns the exit code. `policy`
+/// may be empty (search only, health degraded "no model"). Throws dds::DdsError when the
+/// participant or an endpoint cannot be created.
+int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy>& policy,
+                const std::string& model_id, const std::atomic<bool>& stop);
+
+}  // namespace atc::service::advisor

@@ -1,0 +1,109 @@
+// atc-advisor: the conflict advisory daemon (thin main: options, configuration, model, loop).
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+#include "advisor_loop.hpp"
+#include "atc/dds/error.hpp"
+#include "atc/git_revision.hpp"
+#include "atc/service/advisor_config.hpp"
+#include "atc/trainer/model_file.hpp"
+#include "atc/trainer/policy.hpp"
+
+namespace {
+
+constexpr const char* kProgram = "atc-advisor";
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_signal(int /*signal*/) { g_stop.store(true); }
+
+int run(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  CLI::App app{
+      "atc-advisor: subscribes atm/tracks, atm/flight_plans and atm/clearances; detects "
+      "conflicts up to the detection horizon; publishes them on atm/conflicts, ranked and "
+      "verified resolution advisories on atm/advisories, and atm/health once a second. The "
+      "controller decides; the service advises. Configuration: --config, $ATC_CONFIG, "
+      "./deploy/config/advisor.toml, /etc/atc/advisor.toml (flags over environment over file). "
+      "SIGINT or SIGTERM stop it.",
+      kProgram};
+  atc::service::ConfigOverrides o;
+  bool check_config = false;
+  app.add_option("--config", o.config_path, "configuration file (TOML)");
+  app.add_option("--domain", o.domain, "DDS domain id 0..232 (over $ATC_DOMAIN and the file)");
+  app.add_option("--profile", o.profile, "Fast DDS XML profile name or file");
+  app.add_option("--model", o.model_path, "model file (\"\": search only)");
+  app.add_flag("--no-model", o.no_model, "search only, whatever the configuration says");
+  app.add_option("--log-level", o.log_level, "error, warn, info or debug");
+  app.add_flag("--check-config", check_config,
+               "validate the configuration (and the model file), print it as JSON, exit");
+  app.set_version_flag("--version",
+                       std::string(kProgram) + " " + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, e.what());
+    return 2;
+  }
+
+  atc::service::AdvisorConfig config;
+  try {
+    config = atc::service::resolve_advisor_config(o);
+  } catch (const atc::service::ConfigError& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+    return 2;
+  }
+  // The model: none configured, or absent, is search only (said in health); a file that is
+  // there but cannot be used is an error.
+  std::optional<atc::trainer::Policy> policy;
+  std::string model_id;
+  if (!config.model_path.empty()) {
+    if (!std::filesystem::exists(config.model_path)) {
+      std::fprintf(stderr, "%s: no model file at %s: search only\n", kProgram,
+                   config.model_path.c_str());
+    } else {
+      try {
+        policy = atc::trainer::Policy::load(config.model_path);
+        model_id = atc::trainer::model_id_of_file(config.model_path);
+      } catch (const atc::trainer::ModelFileError& e) {
+        std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+        return 2;
+      }
+    }
+  }
+  if (check_config) {
+    nlohmann::json j = atc::service::to_json(config);
+    j["model_id"] = model_id.empty() ? nlohmann::json(nullptr) : nlohmann::json(model_id);
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  try {
+    return atc::service::advisor::run_advisor(config, policy, model_id, g_stop);
+  } catch (const atc::dds::DdsError& e) {
+    std::fprintf(stderr, "%s: DDS: %s\n", kProgram, e.what());
+    return 1;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: unknown error\n", kProgram);
+  }
+  return 1;
+}
