@@ -73,7 +73,8 @@ target_sources(atm_dds_tests PRIVATE
   dds/end_instance_test.cpp
   dds/echo_test.cpp
   dds/sim_run_test.cpp
-  dds/controller_test.cpp)
+  dds/controller_test.cpp
+  dds/advisor_test.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atc_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(atm_dds_tests PRIVATE
@@ -81,8 +82,10 @@ target_compile_definitions(atm_dds_tests PRIVATE
   ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds"
   ATC_ECHO_PATH="$<TARGET_FILE:atc-echo>"
   ATC_SIM_PATH="$<TARGET_FILE:atc-sim>"
-  ATC_CONTROLLER_PATH="$<TARGET_FILE:atc-controller>")
-add_dependencies(atm_dds_tests atc-echo atc-sim atc-controller)
+  ATC_CONTROLLER_PATH="$<TARGET_FILE:atc-controller>"
+  ATC_ADVISOR_PATH="$<TARGET_FILE:atc-advisor>"
+  ATC_MODEL_PATH="${PROJECT_SOURCE_DIR}/deploy/models/atc-dqn.bin")
+add_dependencies(atm_dds_tests atc-echo atc-sim atc-controller atc-advisor)
 gtest_discover_tests(atm_dds_tests PROPERTIES LABELS integration FIXTURES_REQUIRED dds_shm
                      TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 add_subdirectory(interop)

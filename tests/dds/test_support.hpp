@@ -33,6 +33,7 @@ enum DomainOffset : int {
   kSimRunMany = 15,
   kController = 16,
   kControllerEnd = 17,
+  kAdvisor = 18,
   kOffsetsEnd = 20,  ///< a run's base owns 20 ids (tests/CMakeLists.txt)
 };
 

@@ -1,0 +1,80 @@
+// The main job over real loopback DDS: atc-sim flies generated conflict scenarios, atc-advisor
+// (the shipped model) advises, atc-controller clears the verified advice; the test reads
+// atm/conflicts and atm/advisories as a display would.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <csignal>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "atc/dds/reader.hpp"
+#include "atm.h"
+#include "test_support.hpp"
+
+namespace atc::dds::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+TEST(Advisor, ConflictsAreAdvisedClearedResolvedAndEnded) {
+  const int domain = domain_id(kAdvisor);
+  Participant display(local_options(domain));
+  Reader<atm::Conflict> conflicts(display);
+  Reader<atm::Advisory> advisories(display);
+  Reader<atm::ServiceHealth> health(display);
+  const std::vector<std::string> env{"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR};
+  const std::string d = std::to_string(domain);
+  Child advisor({ATC_ADVISOR_PATH, "--domain", d, "--profile", "local", "--model", ATC_MODEL_PATH,
+                 "--log-level", "warn"},
+                env);
+  Child controller({ATC_CONTROLLER_PATH, "--domain", d, "--profile", "local", "--delay", "5"}, env);
+  ASSERT_TRUE(conflicts.wait_for_writers(1, 20s)) << "atc-advisor did not come up";
+  Child sim({ATC_SIM_PATH, "run", "--generate", "2", "--seed", "5", "--rate", "40", "--domain", d,
+             "--profile", "local"},
+            env);
+
+  std::set<std::string> predicted, resolving, ended, disposed, verified_first, resumed;
+  std::size_t health_samples = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (std::chrono::steady_clock::now() < deadline) {
+    for (const auto& r : conflicts.take(20ms)) {
+      const std::string id = r.data.conflict_id().to_string();
+      if (!r.meta.valid_data) {
+        if (r.meta.state == InstanceState::kDisposed) disposed.insert(id);
+        continue;
+      }
+      if (r.data.state() == atm::CONFLICT_PREDICTED) predicted.insert(id);
+      if (r.data.state() == atm::CONFLICT_RESOLVING) resolving.insert(id);
+      if (r.data.state() == atm::CONFLICT_ENDED) ended.insert(id);
+    }
+    for (const auto& r : advisories.take(0ms)) {
+      if (!r.meta.valid_data || r.data.ranked().empty()) continue;
+      const std::string id = r.data.conflict_id().to_string();
+      if (r.data.ranked()[0].verified()) verified_first.insert(id);
+      if (r.data.basis() == atm::BASIS_RESUME) resumed.insert(id);
+      EXPECT_FALSE(r.data.ranked()[0].text().to_string().empty());
+    }
+    health_samples += health.take(0ms).size();
+    if (sim.poll()) break;
+  }
+  EXPECT_EQ(sim.wait(10s), 0) << sim.stderr_text();
+  advisor.signal(SIGTERM);
+  controller.signal(SIGTERM);
+  EXPECT_EQ(advisor.wait(5s), 0) << advisor.stderr_text();
+  EXPECT_EQ(controller.wait(5s), 0) << controller.stderr_text();
+
+  EXPECT_FALSE(predicted.empty());
+  EXPECT_FALSE(verified_first.empty());
+  EXPECT_FALSE(resolving.empty()) << "no cleared resolution took effect";
+  EXPECT_FALSE(resumed.empty()) << "no resume advised";
+  EXPECT_FALSE(ended.empty());
+  for (const std::string& id : ended)
+    EXPECT_TRUE(disposed.count(id)) << id << " ended, not disposed";
+  EXPECT_GT(health_samples, 0U);
+}
+
+}  // namespace
+}  // namespace atc::dds::test
