@@ -145,7 +145,12 @@ void AdvisoryEngine::apply(const std::vector<BookEvent>& events, EngineOutput& o
     } else if (published != published_.end()) {
       AdvisoryUpdate resolving = published->second;
       resolving.state = c.state;
-      resolving.republication = false;
+      resolving.republication = trigger == nullptr;
+      if (trigger != nullptr) {
+        resolving.trigger_track_id = trigger->track_id;
+        resolving.trigger_time_ns = trigger->time_ns;
+        resolving.trigger_arrival_ns = trigger->arrival_ns;
+      }
       publish(std::move(resolving), out);
     }
   }
