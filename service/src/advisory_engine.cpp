@@ -351,6 +351,18 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
     predicted_.erase(id);
     apply(book_.on_detection(monitor_.remove(id)), out);
   }
+  // A track silent for input_timeout_s of wall time is gone too, whatever the data clock says:
+  // the median clock would otherwise stand still once most tracks fell silent.
+  std::vector<std::string> silent;
+  for (const auto& [id, track] : picture_.tracks())
+    if (static_cast<double>(wall_now_ns - track.sample.arrival_ns) * 1e-9 >=
+        settings_.input_timeout_s)
+      silent.push_back(id);
+  for (const std::string& id : silent) {
+    EngineOutput gone = on_track_ended(id);
+    out.conflicts.insert(out.conflicts.end(), gone.conflicts.begin(), gone.conflicts.end());
+    out.advisories.insert(out.advisories.end(), gone.advisories.begin(), gone.advisories.end());
+  }
   apply(book_.advance(now_s()), out);
   // Searches the budget cut short go on (their advisory is republished with its trigger).
   const double t_now = now_s();

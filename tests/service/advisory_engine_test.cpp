@@ -216,6 +216,27 @@ TEST(AdvisoryEngine, AnEndedTrackEndsItsConflicts) {
   EXPECT_EQ(engine.picture().find("encounterB"), nullptr);
 }
 
+TEST(AdvisoryEngine, ATrackSilentForTheInputTimeoutIsDropped) {
+  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  Flight flight;
+  feed(engine, flight, 0.0);
+  ASSERT_EQ(engine.book().conflicts().size(), 1U);
+  // Only A reports from now on: B's last sample arrived at t = 0.
+  EngineOutput out;
+  for (int t = 1; t <= 10; ++t) {
+    flight.fly_to(t);
+    engine.on_track(flight.sample(0), flight.now_ns());
+    out = engine.tick(flight.now_ns());
+    if (t < 10) {
+      EXPECT_NE(engine.picture().find("encounterB"), nullptr) << t;
+    }
+  }
+  EXPECT_EQ(engine.picture().find("encounterB"), nullptr);
+  ASSERT_EQ(out.conflicts.size(), 1U);
+  EXPECT_TRUE(out.conflicts[0].ended);
+  EXPECT_FALSE(engine.input_timed_out());  // A still reports
+}
+
 TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {
   AdvisoryEngine engine(EngineSettings{}, nullptr);
   Flight flight;

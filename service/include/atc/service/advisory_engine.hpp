@@ -103,7 +103,9 @@ class AdvisoryEngine {
   EngineOutput on_clearance(const ClearanceInForce& clearance, std::int64_t issued_time_ns);
   void on_clearance_ended(const std::string& callsign);
   /// Time passes (call at least once a second): no input for input_timeout_s of wall time ends
-  /// every conflict and advisory; stale tracks are dropped; conflicts advance their life.
+  /// every conflict and advisory; stale tracks (track_timeout_s data seconds behind the data
+  /// clock, or silent for input_timeout_s of wall time) are dropped; conflicts advance their
+  /// life.
   EngineOutput tick(std::int64_t wall_now_ns);
 
   const TrackPicture& picture() const { return picture_; }
