@@ -191,6 +191,11 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
     p.neighbours.push_back(t);
     if (const TrackState* n = picture_.find(t->id)) p.observations.push_back(observation_of(*n));
   }
+  const std::vector<std::string> pair{ids[0], ids[1]};
+  const double window_end_s = p.window_end_s;
+  p.neighbours_of = [this, pair, t_now_s, window_end_s](const Trajectory& what_if) {
+    return monitor_.near(what_if, t_now_s, window_end_s, pair);
+  };
   return p;
 }
 

@@ -64,6 +64,15 @@ std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
   return out;
 }
 
+std::vector<const Trajectory*> ResolutionAdvisor::neighbours_for(const ConflictPicture& picture,
+                                                                 const Trajectory& what_if) const {
+  if (!picture.neighbours_of) return picture.neighbours;
+  std::vector<const Trajectory*> all = picture.neighbours;
+  for (const Trajectory* t : picture.neighbours_of(what_if))
+    if (std::find(all.begin(), all.end(), t) == all.end()) all.push_back(t);
+  return all;
+}
+
 Resolution ResolutionAdvisor::check(const ConflictPicture& picture, const Candidate& c) {
   const trainer::PolicyAction act = actions_.action(c.index);
   Resolution r =
@@ -99,7 +108,7 @@ Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::Pa
   }
   const simulator::SeparationVerdict v = simulator::check_pair_separation(
       m == 0 ? *commanded : *other.prediction, m == 0 ? *other.prediction : *commanded,
-      picture.neighbours, picture.t_s, picture.window_end_s, settings_.minima);
+      neighbours_for(picture, *commanded), picture.t_s, picture.window_end_s, settings_.minima);
   r.verified = v.separated;
   r.prediction_ok = v.prediction_ok;
   r.min_h_m = v.pair.min_h_m;

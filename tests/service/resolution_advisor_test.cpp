@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "atc/simulator/encounter.hpp"
+#include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
 #include "atc/simulator/units.hpp"
 
@@ -228,6 +230,33 @@ TEST(ResolutionAdvisor, StatesBetweenGridTimesArePredictedOntoTheGrid) {
   const Advice advice = advisor.advise(p);
   ASSERT_TRUE(advice.verified_found());
   EXPECT_EQ(advice.ranked.front().command.kind, CommandKind::kDescend);  // 9500 m is taken
+}
+
+// A neighbour 16 km to the right of A's route is not near A's plain prediction, but a 6 NM
+// offset to the right takes A within 10 km of it: the what-if's own neighbours are asked for.
+TEST(ResolutionAdvisor, EachWhatIfIsCheckedAgainstTheNeighboursOfItsOwnPath) {
+  simulator::Scenario s = head_on();
+  simulator::AircraftInit n = s.aircraft.at(0);
+  n.callsign = "RIGHT";
+  const double right_deg = std::fmod(n.heading_deg + 90.0, 360.0);
+  n.position = simulator::destination(n.position, right_deg, 16000.0);
+  for (simulator::Waypoint& w : n.route)
+    w.position = simulator::destination(w.position, right_deg, 16000.0);
+  s.aircraft.push_back(n);
+  const Traffic t(s);
+  ConflictPicture p = t.picture();
+  const simulator::Trajectory* right = p.neighbours.at(0);
+  ResolutionAdvisor advisor(nullptr, unlimited());
+  p.neighbours.clear();  // as if the plain predictions' neighbours did not include it
+  EXPECT_TRUE(
+      advisor.verify(p, PairMember::kA, {CommandKind::kOffsetRight, simulator::nm_to_m(6.0)})
+          .verified);
+  p.neighbours_of = [right](const simulator::Trajectory&) {
+    return std::vector<const simulator::Trajectory*>{right};
+  };
+  EXPECT_FALSE(
+      advisor.verify(p, PairMember::kA, {CommandKind::kOffsetRight, simulator::nm_to_m(6.0)})
+          .verified);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -55,6 +56,11 @@ struct ConflictPicture {
   /// Every other aircraft as predicted (flight-plan intent with the clearances in force, earlier
   /// conflicts' first-ranked resolutions taken as flown), on one time grid. Not owned.
   std::vector<const simulator::Trajectory*> neighbours;
+  /// If set, each what-if is checked against the aircraft this gives for it (e.g. those a
+  /// spatial index finds near the what-if's own path: an offset or a direct-to can take the
+  /// pair where the neighbours of its plain predictions are not), together with `neighbours`.
+  std::function<std::vector<const simulator::Trajectory*>(const simulator::Trajectory& what_if)>
+      neighbours_of;
   /// What the network's encoder sees: the pair first (A, B), then every other aircraft.
   std::vector<trainer::Observation> observations;
 };
@@ -117,6 +123,8 @@ class ResolutionAdvisor {
   };
   std::vector<Candidate> candidates(const ConflictPicture& picture, Basis& basis);
   Resolution check(const ConflictPicture& picture, const Candidate& c);
+  std::vector<const simulator::Trajectory*> neighbours_for(
+      const ConflictPicture& picture, const simulator::Trajectory& what_if) const;
   Advice search(const ConflictPicture& picture, Advice advice, std::vector<Resolution> checked,
                 const std::vector<Candidate>& order, std::size_t from);
   Advice ranked(Advice advice, std::vector<Resolution> checked) const;
