@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -74,6 +75,68 @@ TEST(Advisor, ConflictsAreAdvisedClearedResolvedAndEnded) {
   for (const std::string& id : ended)
     EXPECT_TRUE(disposed.count(id)) << id << " ended, not disposed";
   EXPECT_GT(health_samples, 0U);
+}
+
+// A stopped feed (the simulator frozen, its writers still there): after input_timeout_s every
+// conflict and advisory has ended and health says degraded, "no input for 3 s".
+TEST(Advisor, AStoppedFeedEndsAllAdviceAndDegradesHealth) {
+  const int domain = domain_id(kAdvisorStoppedFeed);
+  const std::string config = testing::TempDir() + "advisor_stopped_feed.toml";
+  {
+    std::FILE* f = std::fopen(config.c_str(), "w");
+    ASSERT_NE(f, nullptr);
+    std::fputs("[input]\ninput_timeout_s = 3\n", f);
+    std::fclose(f);
+  }
+  Participant display(local_options(domain));
+  Reader<atm::Conflict> conflicts(display);
+  Reader<atm::ServiceHealth> health(display);
+  const std::vector<std::string> env{"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR};
+  const std::string d = std::to_string(domain);
+  Child advisor({ATC_ADVISOR_PATH, "--config", config, "--domain", d, "--profile", "local",
+                 "--model", ATC_MODEL_PATH, "--log-level", "warn"},
+                env);
+  ASSERT_TRUE(conflicts.wait_for_writers(1, 20s)) << "atc-advisor did not come up";
+  Child sim({ATC_SIM_PATH, "run", "--generate", "1", "--seed", "5", "--rate", "10", "--domain", d,
+             "--profile", "local"},
+            env);
+
+  std::set<std::string> open;  // conflicts published and not ended
+  bool stopped = false;
+  std::string reason;
+  const auto deadline = std::chrono::steady_clock::now() + 40s;
+  auto stopped_at = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() < deadline) {
+    for (const auto& r : conflicts.take(20ms)) {
+      const std::string id = r.data.conflict_id().to_string();
+      // Ended: written ENDED, then disposed (keep-last-1 may leave only the dispose).
+      const bool ended = r.meta.valid_data ? r.data.state() == atm::CONFLICT_ENDED
+                                           : r.meta.state == InstanceState::kDisposed;
+      if (ended) {
+        open.erase(id);
+      } else if (r.meta.valid_data) {
+        open.insert(id);
+      }
+    }
+    for (const auto& r : health.take(0ms))
+      if (r.meta.valid_data && r.data.state() == atm::HEALTH_DEGRADED)
+        reason = r.data.state_reason().to_string();
+    if (!stopped && !open.empty()) {
+      sim.signal(SIGSTOP);  // the feed stops; its writers stay
+      stopped = true;
+      stopped_at = std::chrono::steady_clock::now();
+      reason.clear();
+    }
+    if (stopped && std::chrono::steady_clock::now() - stopped_at > 6s) break;
+  }
+  sim.signal(SIGCONT);
+  sim.signal(SIGTERM);
+  sim.wait(10s);
+  advisor.signal(SIGTERM);
+  EXPECT_EQ(advisor.wait(5s), 0) << advisor.stderr_text();
+  ASSERT_TRUE(stopped) << "no conflict was published before the feed stopped";
+  EXPECT_TRUE(open.empty()) << open.size() << " conflicts still open, e.g. " << *open.begin();
+  EXPECT_EQ(reason, "no input for 3 s");
 }
 
 }  // namespace

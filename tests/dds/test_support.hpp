@@ -34,6 +34,7 @@ enum DomainOffset : int {
   kController = 16,
   kControllerEnd = 17,
   kAdvisor = 18,
+  kAdvisorStoppedFeed = 19,
   kOffsetsEnd = 20,  ///< a run's base owns 20 ids (tests/CMakeLists.txt)
 };
 
