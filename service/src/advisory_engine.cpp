@@ -165,12 +165,45 @@ trainer::Observation AdvisoryEngine::observation_of(const TrackState& track) con
   return {{s.lat_deg, s.lon_deg}, s.alt_m, s.gs_mps, s.track_deg, s.vs_mps, std::move(type)};
 }
 
-std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict& c,
-                                                          double t_now_s) {
+std::map<std::string, simulator::AtcCommand> AdvisoryEngine::instructions_before(
+    const TrackedConflict& c) const {
+  std::map<std::string, simulator::AtcCommand> out;
+  for (const auto& [id, a] : published_) {
+    if (id == c.detected.id || a.ended || a.ranked.empty()) continue;
+    if (a.los_t_s >= c.detected.loss.los_t_s) continue;  // solved in order of their loss time
+    const PublishedResolution& first = a.ranked.front();
+    if (first.resolution.verified) out[first.track_id] = first.resolution.command;
+  }
+  return out;
+}
+
+std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict& c, double t_now_s,
+                                                          Flown& flown) {
   ConflictPicture p;
   p.t_s = t_now_s;
   p.t_los_s = c.detected.loss.los_t_s;
   p.window_end_s = p.t_los_s + ConflictBook::kEndAfterCpaS;
+  // An aircraft an earlier conflict's first-ranked resolution instructs flies that resolution
+  // here, as a pair member or as a neighbour.
+  const std::map<std::string, simulator::AtcCommand> instructed = instructions_before(c);
+  std::map<std::string, const Trajectory*> substitute;
+  for (const auto& [id, command] : instructed) {
+    const TrackState* track = picture_.find(id);
+    if (track == nullptr) continue;
+    std::optional<simulator::TrafficAircraft> a = aircraft_of(*track);
+    if (!a) continue;
+    const simulator::CommandOutcome o =
+        simulator::apply_command(command, a->intent, a->state, *a->perf, settings_.advice.band);
+    if (!o.accepted()) continue;
+    a->intent = *o.intent;
+    std::optional<Trajectory> t = predictor_.predict(
+        *a, clock_s(track->sample.time_ns), {settings_.predict_horizon_s, settings_.dt_s, true});
+    if (!t) continue;
+    flown.trajectories.push_back(std::move(*t));
+    flown.aircraft[id] = *a;
+    substitute[id] = &flown.trajectories.back();
+  }
+
   const std::array<std::string, 2> ids{c.detected.a, c.detected.b};
   for (std::size_t m = 0; m < 2; ++m) {
     const TrackState* track = picture_.find(ids.at(m));
@@ -178,23 +211,36 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
     if (track == nullptr || prediction == nullptr) return std::nullopt;
     std::optional<simulator::TrafficAircraft> a = aircraft_of(*track);
     if (!a) return std::nullopt;  // no flight plan: no command can be flown in fast time
-    p.pair.at(m) = PairAircraft{ids.at(m), track->sample.callsign, *a,
-                                clock_s(track->sample.time_ns), prediction};
+    const auto own = substitute.find(ids.at(m));
+    const bool is_instructed = own != substitute.end();
+    p.pair.at(m) = PairAircraft{ids.at(m),
+                                track->sample.callsign,
+                                is_instructed ? flown.aircraft[ids.at(m)] : *a,
+                                clock_s(track->sample.time_ns),
+                                is_instructed ? own->second : prediction,
+                                is_instructed};
     p.observations.push_back(observation_of(*track));
   }
+  const auto as_flown = [substitute](const Trajectory* t) {
+    const auto s = substitute.find(t->id);
+    return s == substitute.end() ? t : s->second;
+  };
   std::vector<const Trajectory*> near;
   for (std::size_t m = 0; m < 2; ++m)
     for (const Trajectory* t :
          monitor_.near(*p.pair.at(m).prediction, t_now_s, p.window_end_s, {ids[0], ids[1]}))
-      if (std::find(near.begin(), near.end(), t) == near.end()) near.push_back(t);
+      if (std::find(near.begin(), near.end(), as_flown(t)) == near.end())
+        near.push_back(as_flown(t));
   for (const Trajectory* t : near) {
     p.neighbours.push_back(t);
     if (const TrackState* n = picture_.find(t->id)) p.observations.push_back(observation_of(*n));
   }
   const std::vector<std::string> pair{ids[0], ids[1]};
   const double window_end_s = p.window_end_s;
-  p.neighbours_of = [this, pair, t_now_s, window_end_s](const Trajectory& what_if) {
-    return monitor_.near(what_if, t_now_s, window_end_s, pair);
+  p.neighbours_of = [this, pair, t_now_s, window_end_s, as_flown](const Trajectory& what_if) {
+    std::vector<const Trajectory*> out = monitor_.near(what_if, t_now_s, window_end_s, pair);
+    for (const Trajectory*& t : out) t = as_flown(t);
+    return out;
   };
   return p;
 }
@@ -217,7 +263,8 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     u.trigger_time_ns = trigger->time_ns;
     u.trigger_arrival_ns = trigger->arrival_ns;
   }
-  const std::optional<ConflictPicture> p = picture_of(c, t_now_s);
+  Flown flown;
+  const std::optional<ConflictPicture> p = picture_of(c, t_now_s, flown);
   if (!p) {
     u.basis = Basis::kSearch;  // nothing can be verified without both aircraft's intent
     publish(std::move(u), out);
@@ -374,10 +421,11 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
   for (auto it = pending_.begin(); it != pending_.end();) {
     const auto conflict = book_.conflicts().find(it->first);
     const auto published = published_.find(it->first);
+    Flown flown;
     const std::optional<ConflictPicture> p =
         conflict == book_.conflicts().end() || published == published_.end()
             ? std::nullopt
-            : picture_of(conflict->second, t_now);
+            : picture_of(conflict->second, t_now, flown);
     if (!p) {
       it = pending_.erase(it);
       continue;

@@ -47,8 +47,13 @@ ResolutionAdvisor::ResolutionAdvisor(const trainer::Policy* policy, AdviceSettin
 
 std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
     const ConflictPicture& picture, Basis& basis) {
-  const std::vector<bool> mask =
+  std::vector<bool> mask =
       actions_.feasible(picture.pair[0].traffic, picture.pair[1].traffic, settings_.band);
+  // One instruction per aircraft: none for a member already instructed by an earlier conflict.
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    const std::size_t m = actions_.action(i).member == trainer::PairMember::kA ? 0 : 1;
+    if (picture.pair.at(m).instructed) mask[i] = false;
+  }
   std::vector<Candidate> out;
   const bool urgent = picture.t_los_s - picture.t_s < settings_.urgent_below_s;
   if (policy_ != nullptr && !urgent) {

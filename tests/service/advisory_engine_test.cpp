@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,7 @@ const trainer::Policy& shipped_policy() {
 // The encounter flown by the simulator's integrators: the pseudo-pilot obeys clearances.
 class Flight {
  public:
-  Flight() : scenario_(simulator::make_encounter({})) {
+  explicit Flight(simulator::Scenario s = simulator::make_encounter({})) : scenario_(std::move(s)) {
     for (const simulator::AircraftInit& init : scenario_.aircraft) {
       const simulator::TrafficAircraft a =
           simulator::traffic_of(init, simulator::PerformanceTable::builtin());
@@ -235,6 +236,39 @@ TEST(AdvisoryEngine, ATrackSilentForTheInputTimeoutIsDropped) {
   ASSERT_EQ(out.conflicts.size(), 1U);
   EXPECT_TRUE(out.conflicts[0].ended);
   EXPECT_FALSE(engine.input_timed_out());  // A still reports
+}
+
+// B and then C, 40 km behind B on B's route, meet A head-on: two conflicts sharing A. Solved in
+// the order of their losses, the second is verified with the first's first-ranked resolution
+// as flown, and no aircraft is given two different first-ranked instructions.
+TEST(AdvisoryEngine, TwoConflictsSharingAnAircraftGetConsistentAdvice) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit c = s.aircraft.at(1);
+  c.callsign = "encounterC";
+  c.position = simulator::destination(c.position, std::fmod(c.heading_deg + 180.0, 360.0), 40e3);
+  s.aircraft.push_back(c);
+  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  Flight flight(s);
+  for (int t = 0; t <= 90; ++t) feed(engine, flight, t);
+  const std::map<std::string, AdvisoryUpdate>& advisories = engine.advisories();
+  ASSERT_EQ(advisories.count("encounterA~encounterB"), 1U);
+  ASSERT_EQ(advisories.count("encounterA~encounterC"), 1U);
+  const AdvisoryUpdate& first = advisories.at("encounterA~encounterB");
+  const AdvisoryUpdate& second = advisories.at("encounterA~encounterC");
+  ASSERT_LT(first.los_t_s, second.los_t_s);
+  ASSERT_FALSE(first.ranked.empty());
+  ASSERT_TRUE(first.ranked[0].resolution.verified);
+  const std::string& instructed = first.ranked[0].track_id;
+  for (const PublishedResolution& r : second.ranked) {
+    const bool same_aircraft = r.track_id == instructed;
+    const bool same_command =
+        r.resolution.command.kind == first.ranked[0].resolution.command.kind &&
+        r.resolution.command.change == first.ranked[0].resolution.command.change;
+    EXPECT_TRUE(!same_aircraft || same_command) << instructed << " would get " << r.resolution.text
+                                                << " after " << first.ranked[0].resolution.text;
+  }
+  ASSERT_FALSE(second.ranked.empty());
+  EXPECT_TRUE(second.ranked[0].resolution.verified);
 }
 
 TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {

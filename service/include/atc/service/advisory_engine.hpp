@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <deque>
 #include <map>
 #include <optional>
 #include <string>
@@ -129,7 +130,15 @@ class AdvisoryEngine {
               EngineOutput& out);
   void publish(AdvisoryUpdate update, EngineOutput& out);
   void end_advisory(const std::string& conflict_id, EngineOutput& out);
-  std::optional<ConflictPicture> picture_of(const TrackedConflict& c, double t_now_s);
+  /// Earlier conflicts' first-ranked resolutions as flown, kept alive while a picture is used.
+  struct Flown {
+    std::deque<simulator::Trajectory> trajectories;
+    std::map<std::string, simulator::TrafficAircraft> aircraft;
+  };
+  /// The first-ranked verified command of each advisory whose loss comes before c's, by the
+  /// track it instructs.
+  std::map<std::string, simulator::AtcCommand> instructions_before(const TrackedConflict& c) const;
+  std::optional<ConflictPicture> picture_of(const TrackedConflict& c, double t_now_s, Flown& flown);
   trainer::Observation observation_of(const TrackState& track) const;
   double now_s() const;
 

@@ -45,6 +45,9 @@ struct PairAircraft {
   /// Its prediction without a new command from state_t_s, on the neighbours' time grid
   /// (PredictionSettings::on_grid), reaching the window end. Not owned.
   const simulator::Trajectory* prediction = nullptr;
+  /// An earlier conflict's first-ranked resolution instructs it (already in `traffic` and
+  /// `prediction`): it gets no other command here (one instruction per aircraft).
+  bool instructed = false;
 };
 
 /// What one conflict's advice is computed from. Times are data seconds on the service's clock.
