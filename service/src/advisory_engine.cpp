@@ -95,8 +95,9 @@ void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
   const std::string& id = track.sample.track_id;
   const double t = clock_s(track.sample.time_ns);
   const Trajectory* current = monitor_.prediction_of(id);
-  Predicted& p = predicted_[id];
-  if (current != nullptr && !p.stale_intent && t - p.made_t_s < settings_.max_prediction_age_s &&
+  double& made_t_s = prediction_made_t_s_[id];
+  const bool intent_changed = intent_changed_.erase(track.sample.callsign) > 0;
+  if (current != nullptr && !intent_changed && t - made_t_s < settings_.max_prediction_age_s &&
       conforms(*current, track, t, settings_.conformance_h_m, settings_.conformance_v_m)) {
     ++counters_.conforming_samples;
     return;
@@ -114,7 +115,7 @@ void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
     return;
   }
   ++counters_.predictions;
-  p = Predicted{t, false};
+  made_t_s = t;
   const std::vector<ConflictEvent> events = monitor_.update(id, std::move(*prediction), method, t);
   apply(book_.on_detection(events), out, &track.sample);
 }
@@ -346,30 +347,23 @@ bool same_intent(const FlightPlanData& a, const FlightPlanData& b) {
 EngineOutput AdvisoryEngine::on_track_ended(const std::string& track_id) {
   EngineOutput out;
   picture_.remove_track(track_id);
-  predicted_.erase(track_id);
+  prediction_made_t_s_.erase(track_id);
   apply(book_.on_detection(monitor_.remove(track_id)), out);
   return out;
 }
 
 std::optional<std::string> AdvisoryEngine::on_flight_plan(const FlightPlanData& plan) {
-  std::vector<std::string> changed;  // the tracks whose intent this plan changes
-  for (const auto& [id, p] : predicted_) {
-    const TrackState* t = picture_.find(id);
-    if (t == nullptr || t->sample.callsign != plan.callsign) continue;
-    const FlightPlanData* before = picture_.flight_plan_of(*t);
-    if (before == nullptr || !same_intent(*before, plan)) changed.push_back(id);
-  }
+  const FlightPlanData* before = picture_.flight_plan(plan.callsign);
+  const bool changed = before == nullptr || !same_intent(*before, plan);
   if (std::optional<std::string> refused = picture_.set_flight_plan(plan)) return refused;
   clock_s(plan.time_ns);
-  for (const std::string& id : changed) predicted_[id].stale_intent = true;
+  if (changed) intent_changed_.insert(plan.callsign);
   return std::nullopt;
 }
 
 void AdvisoryEngine::on_flight_plan_ended(const std::string& callsign) {
   picture_.remove_flight_plan(callsign);
-  for (auto& [id, p] : predicted_)
-    if (const TrackState* t = picture_.find(id); t != nullptr && t->sample.callsign == callsign)
-      p.stale_intent = true;
+  intent_changed_.insert(callsign);
 }
 
 EngineOutput AdvisoryEngine::on_clearance(const ClearanceInForce& clearance,
@@ -377,7 +371,7 @@ EngineOutput AdvisoryEngine::on_clearance(const ClearanceInForce& clearance,
   ClearanceInForce c = clearance;
   c.issued_t_s = clock_s(issued_time_ns);
   clearances_[c.callsign] = c;
-  if (auto p = predicted_.find(c.track_id); p != predicted_.end()) p->second.stale_intent = true;
+  intent_changed_.insert(c.callsign);
   EngineOutput out;
   apply(book_.on_clearance(c), out);
   return out;
@@ -400,7 +394,7 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
     return out;
   }
   for (const std::string& id : picture_.drop_stale()) {
-    predicted_.erase(id);
+    prediction_made_t_s_.erase(id);
     apply(book_.on_detection(monitor_.remove(id)), out);
   }
   // A track silent for input_timeout_s of wall time is gone too, whatever the data clock says:
@@ -410,11 +404,7 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
     if (static_cast<double>(wall_now_ns - track.sample.arrival_ns) * 1e-9 >=
         settings_.input_timeout_s)
       silent.push_back(id);
-  for (const std::string& id : silent) {
-    EngineOutput gone = on_track_ended(id);
-    out.conflicts.insert(out.conflicts.end(), gone.conflicts.begin(), gone.conflicts.end());
-    out.advisories.insert(out.advisories.end(), gone.advisories.begin(), gone.advisories.end());
-  }
+  for (const std::string& id : silent) out.append(on_track_ended(id));
   apply(book_.advance(now_s()), out);
   // Searches the budget cut short go on (their advisory is republished with its trigger).
   const double t_now = now_s();

@@ -267,10 +267,13 @@ bool TrackPicture::remove_flight_plan(std::string_view callsign) {
   return true;
 }
 
-const FlightPlanData* TrackPicture::flight_plan_of(const TrackState& track) const noexcept {
-  if (track.sample.callsign.empty()) return nullptr;
-  const auto it = plans_.find(track.sample.callsign);
+const FlightPlanData* TrackPicture::flight_plan(std::string_view callsign) const noexcept {
+  const auto it = plans_.find(callsign);
   return it == plans_.end() ? nullptr : &it->second;
+}
+
+const FlightPlanData* TrackPicture::flight_plan_of(const TrackState& track) const noexcept {
+  return track.sample.callsign.empty() ? nullptr : flight_plan(track.sample.callsign);
 }
 
 TrackPerformance TrackPicture::performance_of(const TrackState& track) const noexcept {

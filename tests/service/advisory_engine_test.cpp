@@ -108,13 +108,9 @@ EngineOutput feed(AdvisoryEngine& engine, Flight& flight, double t_s) {
   EngineOutput all;
   for (std::size_t i = 0; i < flight.size(); ++i) {
     EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
-    EngineOutput o = engine.on_track(flight.sample(i), flight.now_ns());
-    all.conflicts.insert(all.conflicts.end(), o.conflicts.begin(), o.conflicts.end());
-    all.advisories.insert(all.advisories.end(), o.advisories.begin(), o.advisories.end());
+    all.append(engine.on_track(flight.sample(i), flight.now_ns()));
   }
-  EngineOutput o = engine.tick(flight.now_ns());
-  all.conflicts.insert(all.conflicts.end(), o.conflicts.begin(), o.conflicts.end());
-  all.advisories.insert(all.advisories.end(), o.advisories.begin(), o.advisories.end());
+  all.append(engine.tick(flight.now_ns()));
   return all;
 }
 

@@ -4,8 +4,10 @@
 
 #include <cstdint>
 #include <deque>
+#include <iterator>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -74,6 +76,13 @@ struct EngineOutput {
   std::vector<ConflictUpdate> conflicts;
   std::vector<AdvisoryUpdate> advisories;
   bool empty() const { return conflicts.empty() && advisories.empty(); }
+  /// Adds `more` after what is here.
+  void append(EngineOutput more) {
+    conflicts.insert(conflicts.end(), std::make_move_iterator(more.conflicts.begin()),
+                     std::make_move_iterator(more.conflicts.end()));
+    advisories.insert(advisories.end(), std::make_move_iterator(more.advisories.begin()),
+                      std::make_move_iterator(more.advisories.end()));
+  }
 };
 
 /// Counters for health.
@@ -152,11 +161,9 @@ class AdvisoryEngine {
   std::optional<std::int64_t> epoch_ns_;
   std::int64_t last_accepted_wall_ns_ = 0;
   bool timed_out_ = false;
-  struct Predicted {
-    double made_t_s = 0.0;
-    bool stale_intent = false;  ///< its plan or clearance changed: predict at the next sample
-  };
-  std::map<std::string, Predicted> predicted_;          ///< by track id
+  std::map<std::string, double> prediction_made_t_s_;  ///< by track id
+  /// Call signs whose plan or clearance changed: their tracks are predicted at the next sample.
+  std::set<std::string> intent_changed_;
   std::map<std::string, ClearanceInForce> clearances_;  ///< in force, by call sign
   std::map<std::string, AdvisoryUpdate> published_;     ///< by conflict id
   std::map<std::string, double> asked_t_s_;             ///< last advice computation

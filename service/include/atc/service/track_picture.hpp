@@ -238,6 +238,8 @@ class TrackPicture {
   /// Removes the plan of a call sign (disposed); false if there was none.
   bool remove_flight_plan(std::string_view callsign);
   /// The plan joined to the track by call sign; nullptr when none or the call sign is empty.
+  /// The plan filed under `callsign`, if any.
+  const FlightPlanData* flight_plan(std::string_view callsign) const noexcept;
   const FlightPlanData* flight_plan_of(const TrackState& track) const noexcept;
   std::size_t flight_plan_count() const noexcept { return plans_.size(); }
   std::uint64_t rejected_plans() const noexcept { return rejected_plans_; }
