@@ -61,3 +61,24 @@ target_compile_definitions(atc-advisor PRIVATE ATC_VERSION="${PROJECT_VERSION}")
 # GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
 set_source_files_properties(advisor/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-advisor
+
+# --- atc-latency: sample-to-advisory latency over real DDS under load (main.cpp thin; the
+# traffic and the bookkeeping in atc_latency_core, which the tests link; latency_dds.cpp the one
+# file that includes the generated types; tracks and plans go out through atm_traffic_dds).
+add_library(atc_latency_core STATIC
+  latency/load_traffic.cpp
+  latency/latency_record.cpp)
+target_include_directories(atc_latency_core PUBLIC latency)
+target_link_libraries(atc_latency_core PUBLIC atm_sim atm_traffic_dds PRIVATE atc_warnings)
+add_executable(atc-latency)
+target_sources(atc-latency PRIVATE
+  latency/main.cpp
+  latency/advisor_process.cpp
+  latency/latency_dds.cpp)
+target_link_libraries(atc-latency PRIVATE atc_latency_core atm_traffic_dds atm_dds atc_warnings
+                      CLI11::CLI11 nlohmann_json::nlohmann_json atc_git_revision)
+target_compile_definitions(atc-latency PRIVATE ATC_VERSION="${PROJECT_VERSION}")
+add_dependencies(atc-latency atc-advisor)
+# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
+set_source_files_properties(latency/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+# --- end atc-latency

@@ -66,15 +66,20 @@ target_sources(atm_sim PRIVATE
   src/state_detection.cpp
   src/spatial_index.cpp)
 
-# atc-sim: thin main, one subcommand per file, one DDS conversion file (sim_dds.cpp).
+# The traffic side of the DDS contract (tracks and flight plans out, clearances in), the one
+# conversion file of atc-sim and atc-latency.
+add_library(atm_traffic_dds STATIC edge/traffic_dds.cpp)
+target_include_directories(atm_traffic_dds PUBLIC edge)
+target_link_libraries(atm_traffic_dds PUBLIC atm_sim PRIVATE atm_dds atc_warnings)
+
+# atc-sim: thin main, one subcommand per file; DDS through atm_traffic_dds.
 add_executable(atc-sim
   app/main.cpp
   app/scenario_source.cpp
   app/scenarios_command.cpp
   app/detect_command.cpp
   app/bench_command.cpp
-  app/run_command.cpp
-  app/sim_dds.cpp)
-target_link_libraries(atc-sim PRIVATE atm_sim atm_dds atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
+  app/run_command.cpp)
+target_link_libraries(atc-sim PRIVATE atm_sim atm_traffic_dds atm_dds atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(atc-sim PRIVATE ATC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(atc-sim PRIVATE atc_git_revision)

@@ -6,8 +6,8 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
   set(ATC_TEST_DOMAIN_BASE $ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
-  # Multiples of 20 from 10 to 190: each run owns 20 ids (offsets 0..19), all <= 232.
-  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 10) * 20 + 10")
+  # Multiples of 30 from 10 to 190: each run owns 30 ids (offsets 0..29), all <= 232.
+  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 7) * 30 + 10")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
@@ -74,7 +74,8 @@ target_sources(atm_dds_tests PRIVATE
   dds/echo_test.cpp
   dds/sim_run_test.cpp
   dds/controller_test.cpp
-  dds/advisor_test.cpp)
+  dds/advisor_test.cpp
+  dds/advisor_input_test.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atc_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(atm_dds_tests PRIVATE
@@ -159,6 +160,22 @@ target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::
                       tomlplusplus::tomlplusplus)
 target_compile_definitions(atm_service_tests PRIVATE ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# atc-latency: its traffic and bookkeeping (atc_latency_core); the program on the command line
+# and in a short real run on its own domain.
+add_executable(atc_latency_tests)
+target_sources(atc_latency_tests PRIVATE
+  service/load_traffic_test.cpp
+  service/latency_record_test.cpp)
+target_link_libraries(atc_latency_tests PRIVATE atc_latency_core atm_sim atc_warnings
+                      GTest::gtest_main)
+gtest_discover_tests(atc_latency_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+math(EXPR ATC_LATENCY_TEST_DOMAIN "${ATC_TEST_DOMAIN_BASE} + 23")  # kLatency in test_support.hpp
+add_test(NAME atc_latency_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/latency_cli_test.sh
+                                      $<TARGET_FILE:atc-latency> ${PROJECT_SOURCE_DIR}
+                                      ${ATC_LATENCY_TEST_DOMAIN})
+set_tests_properties(atc_latency_cli PROPERTIES LABELS integration TIMEOUT 90
+                     FIXTURES_REQUIRED dds_shm)
 
 # atc-advisor: --check-config of the shipped configuration; bad configuration, garbage model.
 add_test(NAME atc_advisor_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/advisor_cli_test.sh

@@ -161,11 +161,19 @@ WriteResult WriterCore::end_instance(const void* sample, const BoundCheck& check
   if (WriteResult refused = impl_->refuse_if_too_long(sample, check); !refused.ok()) {
     return refused;
   }
-  void* data = const_cast<void*>(sample);
-  fdds::DataWriter& w = *impl_->writer;
-  if (const ReturnCode_t rc = w.write(data, fdds::HANDLE_NIL); rc != ReturnCode_t::RETCODE_OK) {
+  if (const ReturnCode_t rc = impl_->writer->write(const_cast<void*>(sample), fdds::HANDLE_NIL);
+      rc != ReturnCode_t::RETCODE_OK) {
     return impl_->fail("write of the final sample", rc);
   }
+  return dispose_instance(sample, check);
+}
+
+WriteResult WriterCore::dispose_instance(const void* sample, const BoundCheck& check) {
+  if (WriteResult refused = impl_->refuse_if_too_long(sample, check); !refused.ok()) {
+    return refused;
+  }
+  void* data = const_cast<void*>(sample);
+  fdds::DataWriter& w = *impl_->writer;
   if (const ReturnCode_t rc = w.dispose(data, fdds::HANDLE_NIL); rc != ReturnCode_t::RETCODE_OK) {
     return impl_->fail("dispose", rc);
   }

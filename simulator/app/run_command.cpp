@@ -15,10 +15,15 @@
 #include "atc/simulator/units.hpp"
 #include "scenario_source.hpp"
 #include "sim_commands.hpp"
-#include "sim_dds.hpp"
+#include "traffic_dds.hpp"
 
 namespace atc::simulator::app {
 namespace {
+
+using edge::ClearanceReport;
+using edge::PlanReport;
+using edge::TrackReport;
+using edge::TrafficDds;
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop = true; }
@@ -53,7 +58,7 @@ int run_run(const RunOptions& options) {
   if (scenarios.empty()) throw InputError("no scenarios to fly");
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  SimDds dds(domain, options.profile);
+  TrafficDds dds(domain, options.profile, "atc-sim");
   const PerformanceTable& table = PerformanceTable::builtin();
   Rng noise_rng(derive_seed(options.source.seed, "surveillance-noise"));
   Rng perturb_rng(derive_seed(options.source.seed, "performance-perturbation"));

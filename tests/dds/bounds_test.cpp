@@ -30,6 +30,18 @@ TEST(DdsBounds, BoundCheckAcceptsTheBoundAndRefusesOneMore) {
   EXPECT_STREQ(t.callsign().c_str(), "") << "never a truncated value";
 }
 
+// A shorter value over a longer one leaves nothing of the old one.
+TEST(DdsBounds, AShorterValueReplacesALongerOneWhole) {
+  BoundCheck check;
+  atm::Track t;
+  ASSERT_TRUE(check.set(t.callsign(), "CCA1234", "Track.callsign"));
+  ASSERT_TRUE(check.set(t.callsign(), "CES56", "Track.callsign"));
+  EXPECT_STREQ(t.callsign().c_str(), "CES56");
+  EXPECT_EQ(t.callsign().to_string(), "CES56");
+  ASSERT_TRUE(check.set(t.callsign(), "", "Track.callsign"));
+  EXPECT_STREQ(t.callsign().c_str(), "");
+}
+
 TEST(DdsBounds, OverlongValuesAreRefusedAndCountedNotWritten) {
   const int domain = domain_id(kBounds);
   Participant a(local_options(domain));

@@ -110,6 +110,42 @@ TEST(DdsEndInstance, FinalSampleThenDisposeThenUnregister) {
   }));
 }
 
+// A track or a flight plan cannot say "ended" in its data: dispose_instance() disposes and
+// unregisters it without repeating its last sample (a repeated track report would reach the
+// service as a sample out of time order). Shown on flight plans (reliable, like the deep reader).
+TEST(DdsEndInstance, DisposeInstanceWritesNoSample) {
+  namespace f = eprosima::fastdds::dds;
+  const int domain = domain_id(kDisposeInstance);
+  Participant a(local_options(domain));
+  Writer<atm::FlightPlan> writer(a);
+  RawProbe probe(domain);
+  f::DataReader* deep =
+      probe.deep_reader(probe.topic<atm::FlightPlanPubSubType>(Topic::kFlightPlans));
+  ASSERT_TRUE(eventually([&] { return RawProbe::matched(deep) == 1; }));
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+
+  ASSERT_TRUE(writer.write(make_flight_plan("CCA1234")).ok());
+  ASSERT_TRUE(writer.dispose_instance(make_flight_plan("CCA1234")).ok());
+  std::vector<std::string> events;
+  EXPECT_TRUE(eventually([&] {
+    atm::FlightPlan p;
+    f::SampleInfo info;
+    while (deep->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK)
+      events.emplace_back(info.valid_data ? "sample" : "not alive");
+    return events.size() >= 2;
+  }));
+  std::this_thread::sleep_for(100ms);  // anything late would show now
+  atm::FlightPlan p;
+  f::SampleInfo info;
+  while (deep->take_next_sample(&p, &info) == ReturnCode_t::RETCODE_OK)
+    events.emplace_back(info.valid_data ? "sample" : "not alive");
+  // The sample, then the dispose and the unregistration (states without data): no second sample.
+  ASSERT_GE(events.size(), 2U);
+  EXPECT_EQ(events.front(), "sample");
+  EXPECT_EQ(std::count(events.begin(), events.end(), "sample"), 1)
+      << testing::PrintToString(events);
+}
+
 TEST(DdsEndInstance, ReaderSeesItsWriterGone) {
   const int domain = domain_id(kWriterGone);
   Participant b(local_options(domain));

@@ -35,7 +35,12 @@ enum DomainOffset : int {
   kControllerEnd = 17,
   kAdvisor = 18,
   kAdvisorStoppedFeed = 19,
-  kOffsetsEnd = 20,  ///< a run's base owns 20 ids (tests/CMakeLists.txt)
+  kAdvisorBadInput = 20,
+  kAdvisorRestart = 21,
+  kInteropAdvisorEnd = 22,
+  kLatency = 23,
+  kDisposeInstance = 24,
+  kOffsetsEnd = 30,  ///< a run's base owns 30 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

@@ -33,7 +33,9 @@ class BoundCheck {
       field = "";
       return false;
     }
-    field.assign(value.data(), value.size());
+    // Not fixed_string::assign(ptr, n): Fast DDS 2.9's leaves no terminator, so a shorter value
+    // over a longer one would keep the old tail ("CES56" over "CCA1234" read "CES5634").
+    field = std::string(value);
     return true;
   }
 

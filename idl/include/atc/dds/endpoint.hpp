@@ -61,6 +61,7 @@ class WriterCore {
   /// `sample` points to the generated type of `topic`.
   WriteResult write(const void* sample, const BoundCheck& check);
   WriteResult end_instance(const void* sample, const BoundCheck& check);
+  WriteResult dispose_instance(const void* sample, const BoundCheck& check);
   std::size_t matched_readers() const;
   bool wait_for_readers(std::size_t count, std::chrono::milliseconds timeout) const;
   std::uint64_t refused_too_long() const noexcept;

@@ -36,6 +36,13 @@ class Writer {
     return core_.end_instance(&final_sample, check);
   }
 
+  /// Ends an instance whose type cannot say so in its data (a track, a flight plan): disposes
+  /// and unregisters it without writing a sample (a repeated last report would reach readers as
+  /// a sample out of time order). Only the key fields of `key_sample` matter. Never throws.
+  WriteResult dispose_instance(const T& key_sample, const BoundCheck& check = {}) {
+    return core_.dispose_instance(&key_sample, check);
+  }
+
   /// Readers currently matched.
   std::size_t matched_readers() const { return core_.matched_readers(); }
   /// Waits up to `timeout` for at least `count` matched readers; returns whether they came.

@@ -1,34 +1,38 @@
-// atc-sim's one conversion file between the model's structs and the generated DDS types.
-#include "sim_dds.hpp"
+// The traffic side's one conversion file between the model's structs and the generated DDS types.
+#include "traffic_dds.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <utility>
 
 #include "atc/dds/participant.hpp"
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
 #include "atm.h"
 
-namespace atc::simulator::app {
+namespace atc::simulator::edge {
 
-struct SimDds::Impl {
+struct TrafficDds::Impl {
   dds::Participant participant;
   dds::Writer<atm::Track> tracks;
   dds::Writer<atm::FlightPlan> plans;
   dds::Reader<atm::Clearance> clearances;
   std::atomic<std::uint64_t> refused{0};
+  std::string program;
 
-  Impl(int domain, const std::string& profile)
+  Impl(int domain, const std::string& profile, std::string program_name)
       : participant(dds::ParticipantOptions{domain, profile, {}}),
         tracks(participant),
         plans(participant),
-        clearances(participant) {}
+        clearances(participant),
+        program(std::move(program_name)) {}
 
   bool report(const dds::WriteResult& r, const char* what) {
     if (r.ok()) return true;
     ++refused;
-    std::fprintf(stderr, "atc-sim: %s not written: %s\n", what, r.message.c_str());
+    std::fprintf(stderr, "%s: %s not written: %s\n", program.c_str(), what, r.message.c_str());
     return false;
   }
 
@@ -96,35 +100,43 @@ struct SimDds::Impl {
   }
 };
 
-SimDds::SimDds(int domain, const std::string& profile)
-    : impl_(std::make_unique<Impl>(domain, profile)) {}
-SimDds::~SimDds() = default;
+TrafficDds::TrafficDds(int domain, const std::string& profile, std::string program)
+    : impl_(std::make_unique<Impl>(domain, profile, std::move(program))) {}
+TrafficDds::~TrafficDds() = default;
 
-bool SimDds::publish(const TrackReport& track) {
+bool TrafficDds::publish(const TrackReport& track) {
   dds::BoundCheck check;
   const atm::Track s = Impl::to_idl(track, check);
   return impl_->report(impl_->tracks.write(s, check), "track");
 }
 
-bool SimDds::publish(const PlanReport& plan) {
+bool TrafficDds::wait_for_readers(std::chrono::milliseconds timeout) const {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  if (!impl_->tracks.wait_for_readers(1, timeout)) return false;
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+      until - std::chrono::steady_clock::now());
+  return impl_->plans.wait_for_readers(1, std::max(left, std::chrono::milliseconds(0)));
+}
+
+bool TrafficDds::publish(const PlanReport& plan) {
   dds::BoundCheck check;
   const atm::FlightPlan s = Impl::to_idl(plan, check);
   return impl_->report(impl_->plans.write(s, check), "flight plan");
 }
 
-void SimDds::end_track(const TrackReport& last) {
+void TrafficDds::end_track(const TrackReport& last) {
   dds::BoundCheck check;
   const atm::Track s = Impl::to_idl(last, check);
-  impl_->report(impl_->tracks.end_instance(s, check), "track end");
+  impl_->report(impl_->tracks.dispose_instance(s, check), "track end");
 }
 
-void SimDds::end_plan(const PlanReport& last) {
+void TrafficDds::end_plan(const PlanReport& last) {
   dds::BoundCheck check;
   const atm::FlightPlan s = Impl::to_idl(last, check);
-  impl_->report(impl_->plans.end_instance(s, check), "flight plan end");
+  impl_->report(impl_->plans.dispose_instance(s, check), "flight plan end");
 }
 
-std::vector<ClearanceReport> SimDds::take_clearances() {
+std::vector<ClearanceReport> TrafficDds::take_clearances() {
   std::vector<ClearanceReport> out;
   for (const auto& r : impl_->clearances.take(std::chrono::nanoseconds(0))) {
     ClearanceReport c;
@@ -141,6 +153,6 @@ std::vector<ClearanceReport> SimDds::take_clearances() {
   return out;
 }
 
-std::uint64_t SimDds::refused() const { return impl_->refused; }
+std::uint64_t TrafficDds::refused() const { return impl_->refused; }
 
-}  // namespace atc::simulator::app
+}  // namespace atc::simulator::edge

@@ -1,6 +1,8 @@
-// The DDS edge of atc-sim run: tracks and flight plans out, clearances in (no DDS types here).
+// The traffic side of the DDS contract: tracks and flight plans out, clearances in (no DDS types
+// here). atc-sim run and atc-latency publish through it.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -10,7 +12,7 @@
 #include "atc/simulator/atc_command.hpp"
 #include "atc/simulator/scenario.hpp"
 
-namespace atc::simulator::app {
+namespace atc::simulator::edge {
 
 struct TrackReport {
   std::string track_id, callsign, type;
@@ -36,14 +38,18 @@ struct ClearanceReport {
   bool disposed = false;  ///< the clearance was withdrawn (disposed or its writer gone)
 };
 
-/// One participant with the track and flight-plan writers and the clearance reader.
-class SimDds {
+/// One participant with the track and flight-plan writers and the clearance reader; refusals
+/// are logged on stderr under the `program` name.
+class TrafficDds {
  public:
-  SimDds(int domain, const std::string& profile);
-  ~SimDds();
+  TrafficDds(int domain, const std::string& profile, std::string program);
+  ~TrafficDds();
   /// Each returns false (with the reason on stderr, counted) when the sample is refused.
   bool publish(const TrackReport& track);
+  /// Waits up to `timeout` for a reader of tracks and one of flight plans to match.
+  bool wait_for_readers(std::chrono::milliseconds timeout) const;
   bool publish(const PlanReport& plan);
+  /// Ends the aircraft's track or flight plan: disposed and unregistered, no sample written.
   void end_track(const TrackReport& last);
   void end_plan(const PlanReport& last);
   /// Clearances received since the last call (non-blocking).
@@ -55,4 +61,4 @@ class SimDds {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace atc::simulator::app
+}  // namespace atc::simulator::edge
