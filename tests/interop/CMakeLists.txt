@@ -1,4 +1,4 @@
-# Cyclone DDS 0.10 peer built from the same idl/atm.idl, and the Fast DDS <-> Cyclone test.
+# Cyclone DDS 0.10 peer built from the same idl/atm.idl, and the Fast DDS <-> Cyclone tests.
 find_package(CycloneDDS REQUIRED)
 
 idlc_generate(TARGET atm_cyclone_types FILES ${ATM_IDL_FILE})
@@ -16,7 +16,11 @@ target_link_libraries(atm_interop_tests PRIVATE atm_dds atc_warnings GTest::gtes
 target_compile_definitions(atm_interop_tests PRIVATE
   ATC_TEST_DOMAIN_BASE=${ATC_TEST_DOMAIN_BASE}
   ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds"
-  ATC_CYCLONE_PEER_PATH="$<TARGET_FILE:atm_cyclone_peer>")
-add_dependencies(atm_interop_tests atm_cyclone_peer)
+  ATC_CYCLONE_PEER_PATH="$<TARGET_FILE:atm_cyclone_peer>"
+  ATC_SIM_PATH="$<TARGET_FILE:atc-sim>"
+  ATC_CONTROLLER_PATH="$<TARGET_FILE:atc-controller>"
+  ATC_ADVISOR_PATH="$<TARGET_FILE:atc-advisor>"
+  ATC_MODEL_PATH="${PROJECT_SOURCE_DIR}/deploy/models/atc-dqn.bin")
+add_dependencies(atm_interop_tests atm_cyclone_peer atc-sim atc-controller atc-advisor)
 gtest_discover_tests(atm_interop_tests PROPERTIES LABELS integration FIXTURES_REQUIRED dds_shm
                      TIMEOUT 60 DISCOVERY_TIMEOUT 60)

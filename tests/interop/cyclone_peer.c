@@ -1,8 +1,14 @@
-/* Cyclone DDS 0.10 peer for the interoperability test: reads a Fast DDS track and flight plan,
- * publishes a track of its own. Usage: atm_cyclone_peer DOMAIN [TIMEOUT_S]. Prints one line per
- * received sample ("track ..." / "plan ..."), keeps publishing its own track "CYCLONE1" every
- * 20 ms, and exits 0 one second after it has both; 1 on timeout or error. QoS as in the ICD,
- * set explicitly (Cyclone's defaults differ from Fast DDS's). */
+/* Cyclone DDS 0.10 peer for the interoperability tests. Usage: atm_cyclone_peer [--advice] DOMAIN
+ * [TIMEOUT_S]. Default mode: reads a Fast DDS track and flight plan, publishes a track of its own;
+ * prints one line per received sample ("track ..." / "plan ..."), keeps publishing its own track
+ * "CYCLONE1" every 20 ms, and exits 0 one second after it has both. --advice: reads atm/conflicts
+ * and atm/advisories as a display would; prints "ready" once both have a writer, then one line
+ * per sample ("conflict ID STATE" / "advisory ID STATE", STATE an IDL ConflictState name, or
+ * DISPOSED / NO_WRITERS for an instance state change without data), and exits 0 once both have
+ * lost their writers. Either mode exits 1 on timeout or error. QoS as in the ICD, set explicitly
+ * (Cyclone's defaults differ from Fast DDS's). */
+#include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,19 +46,8 @@ static const char* source_name(atm_TrackSource s) {
   return "UNKNOWN";
 }
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    fprintf(stderr, "usage: atm_cyclone_peer DOMAIN [TIMEOUT_S]\n");
-    return 2;
-  }
-  const dds_domainid_t domain = (dds_domainid_t)strtoul(argv[1], NULL, 10);
-  const int timeout_s = argc > 2 ? atoi(argv[2]) : 15;
-
-  const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
-  if (participant < 0) {
-    fprintf(stderr, "atm_cyclone_peer: dds_create_participant: %s\n", dds_strretcode(-participant));
-    return 1;
-  }
+/* Default mode: tracks and flight plans both ways. */
+static int run_tracks(dds_entity_t participant, int timeout_s) {
   const dds_entity_t track_topic =
       dds_create_topic(participant, &atm_Track_desc, "atm/tracks", NULL, NULL);
   const dds_entity_t plan_topic =
@@ -67,7 +62,6 @@ int main(int argc, char** argv) {
   if (track_topic < 0 || plan_topic < 0 || track_reader < 0 || plan_reader < 0 ||
       track_writer < 0) {
     fprintf(stderr, "atm_cyclone_peer: cannot create topics, readers or writers\n");
-    dds_delete(participant);
     return 1;
   }
 
@@ -143,6 +137,109 @@ int main(int argc, char** argv) {
     }
     dds_sleepfor(DDS_MSECS(20));
   }
+  return rc;
+}
+
+static const char* conflict_state_name(atm_ConflictState s) {
+  switch (s) {
+    case atm_CONFLICT_PREDICTED:
+      return "CONFLICT_PREDICTED";
+    case atm_CONFLICT_RESOLVING:
+      return "CONFLICT_RESOLVING";
+    case atm_CONFLICT_ENDED:
+      return "CONFLICT_ENDED";
+  }
+  return "UNKNOWN";
+}
+
+/* Takes all that `reader` holds and prints one line per sample, "KIND ID STATE". Conflict and
+ * Advisory share the two fields printed: `id_at` and `state_at` are their offsets in the sample. */
+static void print_advice(dds_entity_t reader, const char* kind, size_t id_at, size_t state_at) {
+  void* samples[MAX_SAMPLES] = {NULL};
+  dds_sample_info_t infos[MAX_SAMPLES];
+  int n;
+  do {
+    n = dds_take(reader, samples, infos, MAX_SAMPLES, MAX_SAMPLES);
+    for (int i = 0; i < n; ++i) {
+      const char* sample = (const char*)samples[i];
+      const char* state = "NO_WRITERS";
+      if (infos[i].valid_data) {
+        state = conflict_state_name(*(const atm_ConflictState*)(sample + state_at));
+      } else if (infos[i].instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
+        state = "DISPOSED";
+      }
+      printf("%s %s %s\n", kind, sample + id_at, state);
+    }
+    if (n > 0) {
+      dds_return_loan(reader, samples, n);
+    }
+  } while (n == MAX_SAMPLES);
+  fflush(stdout);
+}
+
+static uint32_t matched_writers(dds_entity_t reader) {
+  dds_subscription_matched_status_t status;
+  return dds_get_subscription_matched_status(reader, &status) == DDS_RETCODE_OK
+             ? status.current_count
+             : 0;
+}
+
+/* --advice: atm/conflicts and atm/advisories from their writers' start to their end. */
+static int run_advice(dds_entity_t participant, int timeout_s) {
+  const dds_entity_t conflict_topic =
+      dds_create_topic(participant, &atm_Conflict_desc, "atm/conflicts", NULL, NULL);
+  const dds_entity_t advisory_topic =
+      dds_create_topic(participant, &atm_Advisory_desc, "atm/advisories", NULL, NULL);
+  dds_qos_t* qos = icd_qos(1, 1);
+  const dds_entity_t conflict_reader = dds_create_reader(participant, conflict_topic, qos, NULL);
+  const dds_entity_t advisory_reader = dds_create_reader(participant, advisory_topic, qos, NULL);
+  dds_delete_qos(qos);
+  if (conflict_topic < 0 || advisory_topic < 0 || conflict_reader < 0 || advisory_reader < 0) {
+    fprintf(stderr, "atm_cyclone_peer: cannot create topics or readers\n");
+    return 1;
+  }
+
+  const dds_time_t start = dds_time();
+  int ready = 0;
+  for (;;) {
+    if (dds_time() - start > DDS_SECS(timeout_s)) {
+      fprintf(stderr, "atm_cyclone_peer: timeout (%s)\n",
+              ready ? "the writers did not go away" : "no writers");
+      return 1;
+    }
+    /* Counted before the take, so that everything received before the writers left is printed. */
+    const uint32_t conflict_writers = matched_writers(conflict_reader);
+    const uint32_t advisory_writers = matched_writers(advisory_reader);
+    print_advice(conflict_reader, "conflict", offsetof(atm_Conflict, conflict_id),
+                 offsetof(atm_Conflict, state));
+    print_advice(advisory_reader, "advisory", offsetof(atm_Advisory, conflict_id),
+                 offsetof(atm_Advisory, state));
+    if (!ready && conflict_writers > 0 && advisory_writers > 0) {
+      printf("ready\n");
+      fflush(stdout);
+      ready = 1;
+    } else if (ready && conflict_writers == 0 && advisory_writers == 0) {
+      return 0;
+    }
+    dds_sleepfor(DDS_MSECS(10));
+  }
+}
+
+int main(int argc, char** argv) {
+  const int advice = argc > 1 && strcmp(argv[1], "--advice") == 0;
+  if (argc < 2 + advice) {
+    fprintf(stderr, "usage: atm_cyclone_peer [--advice] DOMAIN [TIMEOUT_S]\n");
+    return 2;
+  }
+  const dds_domainid_t domain = (dds_domainid_t)strtoul(argv[1 + advice], NULL, 10);
+  const int timeout_s = argc > 2 + advice ? atoi(argv[2 + advice]) : 15;
+
+  const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
+  if (participant < 0) {
+    fprintf(stderr, "atm_cyclone_peer: dds_create_participant: %s\n", dds_strretcode(-participant));
+    return 1;
+  }
+  const int rc = advice ? run_advice(participant, timeout_s) : run_tracks(participant, timeout_s);
   dds_delete(participant);
   return rc;
 }

@@ -1,8 +1,11 @@
-// Fast DDS (our layer, local-udp profile) <-> Cyclone DDS 0.10 (atm_cyclone_peer) over UDP
-// loopback.
+// Fast DDS (our layer and the real programs, local-udp profile) <-> Cyclone DDS 0.10
+// (atm_cyclone_peer) over UDP loopback.
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <csignal>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -33,6 +36,33 @@ std::vector<std::string> words(const std::string& line) {
     out.push_back(w);
   }
   return out;
+}
+
+const char* state_name(atm::ConflictState s) {
+  switch (s) {
+    case atm::CONFLICT_PREDICTED:
+      return "CONFLICT_PREDICTED";
+    case atm::CONFLICT_RESOLVING:
+      return "CONFLICT_RESOLVING";
+    case atm::CONFLICT_ENDED:
+      return "CONFLICT_ENDED";
+  }
+  return "UNKNOWN";
+}
+
+// How many times a story of states went from open (predicted or resolving) to one of `end_marks`.
+std::size_t ends(const std::vector<std::string>& story, const std::set<std::string>& end_marks) {
+  std::size_t n = 0;
+  bool open = false;
+  for (const std::string& s : story) {
+    if (s == "CONFLICT_PREDICTED" || s == "CONFLICT_RESOLVING") {
+      open = true;
+    } else if (open && end_marks.count(s) != 0) {
+      open = false;
+      ++n;
+    }
+  }
+  return n;
 }
 
 TEST(CycloneInterop, TracksAndFlightPlansFlowBothWays) {
@@ -130,6 +160,94 @@ TEST(CycloneInterop, TracksAndFlightPlansFlowBothWays) {
   EXPECT_DOUBLE_EQ(from_cyclone.alt_quantum_m(), 30.48);
   EXPECT_DOUBLE_EQ(from_cyclone.vs_mps(), 1.5);
   EXPECT_EQ(from_cyclone.source(), atm::SOURCE_ADSB);
+}
+
+// The main job over UDP (Cyclone cannot use Fast DDS shared memory): atc-sim flies a conflict
+// scenario, atc-advisor advises, atc-controller clears. A Cyclone reader cannot apply the
+// advisor's disposes (keys over 16 bytes, ICD), so it must see each end in the data: every
+// conflict and advisory that the advisor ended (as our reader saw it) is CONFLICT_ENDED after
+// CONFLICT_PREDICTED or CONFLICT_RESOLVING, as often as it ended.
+TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
+  const int domain = domain_id(kInteropAdvisorEnd);
+  Participant display(local_options(domain, "local-udp"));
+  Reader<atm::Conflict> conflicts(display);
+  Reader<atm::Advisory> advisories(display);
+  const std::vector<std::string> env{"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR};
+  const std::string d = std::to_string(domain);
+  Child advisor({ATC_ADVISOR_PATH, "--domain", d, "--profile", "local-udp", "--model",
+                 ATC_MODEL_PATH, "--log-level", "warn"},
+                env);
+  Child controller({ATC_CONTROLLER_PATH, "--domain", d, "--profile", "local-udp", "--delay", "5"},
+                   env);
+  Child peer({ATC_CYCLONE_PEER_PATH, "--advice", d, "40"},
+             {std::string("CYCLONEDDS_URI=") + kCycloneConfig});
+  ASSERT_TRUE(conflicts.wait_for_writers(1, 20s)) << "atc-advisor did not come up";
+  std::string line;
+  ASSERT_TRUE(peer.read_line(line, 20s)) << peer.stderr_text();
+  ASSERT_EQ(line, "ready");
+  Child sim({ATC_SIM_PATH, "run", "--generate", "1", "--seed", "5", "--rate", "40", "--domain", d,
+             "--profile", "local-udp"},
+            env);
+
+  // The states of each "conflict ID" and "advisory ID" in the order read: ours with DISPOSED for
+  // the dispose of an instance seen with data (keep-last-1 may replace the ENDED data by it),
+  // Cyclone's as the peer printed them.
+  std::map<std::string, std::vector<std::string>> ours;
+  std::map<std::string, std::vector<std::string>> cyclone;
+  const auto record = [&ours](const std::string& key, const auto& r) {
+    if (r.meta.valid_data) {
+      ours[key].emplace_back(state_name(r.data.state()));
+    } else if (r.known && r.meta.state == InstanceState::kDisposed) {
+      ours[key].emplace_back("DISPOSED");
+    }
+  };
+  const auto read_all = [&] {
+    for (const auto& r : conflicts.take(10ms)) {
+      record("conflict " + r.data.conflict_id().to_string(), r);
+    }
+    for (const auto& r : advisories.take(0ms)) {
+      record("advisory " + r.data.conflict_id().to_string(), r);
+    }
+    while (peer.read_line(line, 1ms)) {
+      const std::vector<std::string> w = words(line);
+      if (w.size() != 3) {
+        ADD_FAILURE() << "unexpected line from the peer: '" << line << "'";
+        continue;
+      }
+      cyclone[w[0] + " " + w[1]].push_back(w[2]);
+    }
+  };
+  const auto deadline = std::chrono::steady_clock::now() + 35s;
+  while (!sim.poll() && std::chrono::steady_clock::now() < deadline) {
+    read_all();
+  }
+  EXPECT_EQ(sim.wait(1s), 0) << sim.stderr_text();
+  advisor.signal(SIGTERM);
+  controller.signal(SIGTERM);
+  EXPECT_EQ(advisor.wait(5s), 0) << advisor.stderr_text();
+  EXPECT_EQ(controller.wait(5s), 0) << controller.stderr_text();
+  // The peer exits once the advisor's writers are gone, after printing all it read.
+  while (!peer.poll() && std::chrono::steady_clock::now() < deadline + 5s) {
+    read_all();
+  }
+  read_all();
+  EXPECT_EQ(peer.wait(1s), 0) << peer.stderr_text();
+
+  const std::set<std::string> ours_end{"CONFLICT_ENDED", "DISPOSED"};
+  const std::set<std::string> cyclone_end{"CONFLICT_ENDED"};
+  std::size_t conflicts_ended = 0;
+  for (const auto& [key, story] : ours) {
+    if (key.rfind("conflict ", 0) == 0) conflicts_ended += ends(story, ours_end);
+    const auto theirs = cyclone.find(key);
+    ASSERT_NE(theirs, cyclone.end()) << "Cyclone did not read " << key;
+    EXPECT_EQ(ends(theirs->second, cyclone_end), ends(story, ours_end))
+        << key << ": ours " << testing::PrintToString(story) << ", Cyclone's "
+        << testing::PrintToString(theirs->second);
+  }
+  EXPECT_GT(conflicts_ended, 0U) << "the advisor ended no conflict";
+  for (const auto& [key, story] : cyclone) {
+    EXPECT_EQ(ours.count(key), 1U) << "Cyclone read " << key << ", we did not";
+  }
 }
 
 }  // namespace
