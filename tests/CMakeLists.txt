@@ -54,6 +54,13 @@ target_link_libraries(atm_sim_bench PRIVATE atm_sim atc_warnings benchmark::benc
 add_executable(atm_policy_bench bench/policy_bench.cpp)
 target_link_libraries(atm_policy_bench PRIVATE atm_policy atc_warnings benchmark::benchmark_main)
 
+# One command verified as the service verifies it (Google Benchmark; not a ctest test).
+add_executable(atm_verification_bench bench/verification_bench.cpp)
+target_link_libraries(atm_verification_bench PRIVATE atm_service atc_warnings
+                      benchmark::benchmark_main)
+target_compile_definitions(atm_verification_bench PRIVATE
+                           ATC_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+
 # --- DDS layer (atm_dds), atc-echo and Cyclone DDS interoperability: integration tests on
 # loopback, each on its own domain id ATC_TEST_DOMAIN_BASE + offset (tests/dds/test_support.hpp).
 # Fixture `dds_shm`: stale Fast DDS shared-memory files are removed before and after; every

@@ -43,7 +43,8 @@ void describe_target(const simulator::TrafficAircraft& a, Resolution& r) {
 ResolutionAdvisor::ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings)
     : policy_(policy),
       settings_(settings),
-      actions_(policy != nullptr ? policy->actions() : trainer::ActionTable::paper()) {}
+      actions_(policy != nullptr ? policy->actions() : trainer::ActionTable::paper()),
+      predictor_(simulator::kVerificationTolerances) {}
 
 std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
     const ConflictPicture& picture, Basis& basis) {

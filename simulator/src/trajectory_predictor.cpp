@@ -24,8 +24,8 @@ AircraftState assumed_state(const TrafficAircraft& aircraft) {
 
 }  // namespace
 
-TrajectoryPredictor::TrajectoryPredictor()
-    : integrator_(PerformanceTable::builtin().fallback(), {}, kPredictionTolerances) {}
+TrajectoryPredictor::TrajectoryPredictor(const IntegratorTolerances& tolerances)
+    : integrator_(PerformanceTable::builtin().fallback(), {}, tolerances) {}
 
 std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircraft, double t0_s,
                                                    const PredictionSettings& settings) {

@@ -35,6 +35,12 @@ struct IntegratorTolerances {
 /// Tolerances of fast-time prediction: within 0.5 m horizontally and 0.15 m vertically of a
 /// 1e-10 reference over 720 s (30 aircraft, 3 generated scenarios, under a climb), measured.
 inline constexpr IntegratorTolerances kPredictionTolerances{.relative = 1e-5};
+/// Tolerances of a what-if that verifies a command (atc-advisor): within 47 m horizontally and
+/// 12 m vertically of a 1e-10 reference over 630 s, against 3.2 m and 2.3 m with
+/// kPredictionTolerances, for a quarter fewer steps (100 against 131; the 100 designed
+/// conflicts, both aircraft, climb/descend 600 m, speed +-10 m/s, offsets of 5 NM), measured.
+/// Small beside the 10 km and 300 m minima.
+inline constexpr IntegratorTolerances kVerificationTolerances{.relative = 1e-4};
 
 enum class IntegrationStatus { kOk, kFailed };
 

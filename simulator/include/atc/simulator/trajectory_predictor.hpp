@@ -40,7 +40,7 @@ struct PredictionSettings {
 /// Predicts trajectories with one re-used CVODE integrator. Not thread-safe: one per thread.
 class TrajectoryPredictor {
  public:
-  TrajectoryPredictor();
+  explicit TrajectoryPredictor(const IntegratorTolerances& tolerances = kPredictionTolerances);
 
   /// The aircraft flown from its state at t0_s (data time of the state) to t0_s + horizon.
   /// Returns nullopt if the integration fails (an aircraft far outside its envelope).
