@@ -178,6 +178,31 @@ std::map<std::string, simulator::AtcCommand> AdvisoryEngine::instructions_before
   return out;
 }
 
+const Trajectory* AdvisoryEngine::flown_with_instruction(const std::string& id, Flown& flown) {
+  const auto known = flown.substitute.find(id);
+  if (known != flown.substitute.end()) return known->second;
+  const Trajectory* out = nullptr;
+  const auto instruction = flown.instructed.find(id);
+  const TrackState* track = instruction == flown.instructed.end() ? nullptr : picture_.find(id);
+  if (std::optional<simulator::TrafficAircraft> a =
+          track == nullptr ? std::nullopt : aircraft_of(*track)) {
+    const simulator::CommandOutcome o = simulator::apply_command(
+        instruction->second, a->intent, a->state, *a->perf, settings_.advice.band);
+    if (o.accepted()) {
+      a->intent = *o.intent;
+      if (std::optional<Trajectory> t =
+              predictor_.predict(*a, clock_s(track->sample.time_ns),
+                                 {settings_.predict_horizon_s, settings_.dt_s, true})) {
+        flown.trajectories.push_back(std::move(*t));
+        flown.aircraft[id] = *a;
+        out = &flown.trajectories.back();
+      }
+    }
+  }
+  flown.substitute[id] = out;
+  return out;
+}
+
 std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict& c, double t_now_s,
                                                           Flown& flown) {
   ConflictPicture p;
@@ -185,25 +210,9 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   p.t_los_s = c.detected.loss.los_t_s;
   p.window_end_s = p.t_los_s + ConflictBook::kEndAfterCpaS;
   // An aircraft an earlier conflict's first-ranked resolution instructs flies that resolution
-  // here, as a pair member or as a neighbour.
-  const std::map<std::string, simulator::AtcCommand> instructed = instructions_before(c);
-  std::map<std::string, const Trajectory*> substitute;
-  for (const auto& [id, command] : instructed) {
-    const TrackState* track = picture_.find(id);
-    if (track == nullptr) continue;
-    std::optional<simulator::TrafficAircraft> a = aircraft_of(*track);
-    if (!a) continue;
-    const simulator::CommandOutcome o =
-        simulator::apply_command(command, a->intent, a->state, *a->perf, settings_.advice.band);
-    if (!o.accepted()) continue;
-    a->intent = *o.intent;
-    std::optional<Trajectory> t = predictor_.predict(
-        *a, clock_s(track->sample.time_ns), {settings_.predict_horizon_s, settings_.dt_s, true});
-    if (!t) continue;
-    flown.trajectories.push_back(std::move(*t));
-    flown.aircraft[id] = *a;
-    substitute[id] = &flown.trajectories.back();
-  }
+  // here, as a pair member or as a neighbour; it is flown with it only when this conflict's
+  // check meets it (there may be many earlier advisories far away).
+  flown.instructed = instructions_before(c);
 
   const std::array<std::string, 2> ids{c.detected.a, c.detected.b};
   for (std::size_t m = 0; m < 2; ++m) {
@@ -212,19 +221,18 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
     if (track == nullptr || prediction == nullptr) return std::nullopt;
     std::optional<simulator::TrafficAircraft> a = aircraft_of(*track);
     if (!a) return std::nullopt;  // no flight plan: no command can be flown in fast time
-    const auto own = substitute.find(ids.at(m));
-    const bool is_instructed = own != substitute.end();
+    const Trajectory* own = flown_with_instruction(ids.at(m), flown);
     p.pair.at(m) = PairAircraft{ids.at(m),
                                 track->sample.callsign,
-                                is_instructed ? flown.aircraft[ids.at(m)] : *a,
+                                own != nullptr ? flown.aircraft[ids.at(m)] : *a,
                                 clock_s(track->sample.time_ns),
-                                is_instructed ? own->second : prediction,
-                                is_instructed};
+                                own != nullptr ? own : prediction,
+                                own != nullptr};
     p.observations.push_back(observation_of(*track));
   }
-  const auto as_flown = [substitute](const Trajectory* t) {
-    const auto s = substitute.find(t->id);
-    return s == substitute.end() ? t : s->second;
+  const auto as_flown = [this, &flown](const Trajectory* t) {
+    const Trajectory* instructed = flown_with_instruction(t->id, flown);
+    return instructed != nullptr ? instructed : t;
   };
   std::vector<const Trajectory*> near;
   for (std::size_t m = 0; m < 2; ++m)

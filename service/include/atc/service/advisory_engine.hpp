@@ -140,10 +140,16 @@ class AdvisoryEngine {
   void publish(AdvisoryUpdate update, EngineOutput& out);
   void end_advisory(const std::string& conflict_id, EngineOutput& out);
   /// Earlier conflicts' first-ranked resolutions as flown, kept alive while a picture is used.
+  /// Earlier conflicts' instructions and the aircraft flown with them so far (a picture's).
   struct Flown {
+    std::map<std::string, simulator::AtcCommand> instructed;  ///< by track id
     std::deque<simulator::Trajectory> trajectories;
     std::map<std::string, simulator::TrafficAircraft> aircraft;
+    std::map<std::string, const simulator::Trajectory*> substitute;  ///< null: not flown
   };
+  /// The aircraft `id` flying its instruction in `flown` (flown on first need), or nullptr when
+  /// it has none or it cannot be flown.
+  const simulator::Trajectory* flown_with_instruction(const std::string& id, Flown& flown);
   /// The first-ranked verified command of each advisory whose loss comes before c's, by the
   /// track it instructs.
   std::map<std::string, simulator::AtcCommand> instructions_before(const TrackedConflict& c) const;
