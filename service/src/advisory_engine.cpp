@@ -304,8 +304,28 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
   publish(std::move(u), out);
 }
 
+namespace {
+
+// The track and command of an advisory's first-ranked verified resolution, if it has one.
+std::optional<std::pair<std::string, simulator::AtcCommand>> first_instruction(
+    const AdvisoryUpdate& a) {
+  if (a.ranked.empty() || !a.ranked.front().resolution.verified) return std::nullopt;
+  return std::make_pair(a.ranked.front().track_id, a.ranked.front().resolution.command);
+}
+
+bool same_instruction(const std::optional<std::pair<std::string, simulator::AtcCommand>>& x,
+                      const std::optional<std::pair<std::string, simulator::AtcCommand>>& y) {
+  if (!x || !y) return x.has_value() == y.has_value();
+  return x->first == y->first && x->second.kind == y->second.kind &&
+         x->second.change == y->second.change;
+}
+
+}  // namespace
+
 void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
   const auto known = published_.find(update.conflict_id);
+  std::optional<std::pair<std::string, simulator::AtcCommand>> instruction_before;
+  if (known != published_.end()) instruction_before = first_instruction(known->second);
   if (known != published_.end()) {
     const AdvisoryUpdate& before = known->second;
     std::vector<Resolution> a, b;
@@ -321,7 +341,47 @@ void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
     }
   }
   published_[update.conflict_id] = update;
-  out.advisories.push_back(std::move(update));
+  const bool instruction_changed = !same_instruction(instruction_before, first_instruction(update));
+  out.advisories.push_back(update);
+  if (instruction_changed) {
+    // Whom it instructed before matters as much as whom it instructs now.
+    std::set<std::string> instructed;
+    if (instruction_before) instructed.insert(instruction_before->first);
+    if (const auto now = first_instruction(update)) instructed.insert(now->first);
+    TrackSample trigger;
+    trigger.track_id = update.trigger_track_id;
+    trigger.time_ns = update.trigger_time_ns;
+    trigger.arrival_ns = update.trigger_arrival_ns;
+    reverify_dependants(update.conflict_id, update.los_t_s, instructed,
+                        trigger.track_id.empty() ? nullptr : &trigger, out);
+  }
+}
+
+void AdvisoryEngine::reverify_dependants(const std::string& conflict_id, double los_t_s,
+                                         const std::set<std::string>& instructed,
+                                         const TrackSample* trigger, EngineOutput& out) {
+  const double t_now = now_s();
+  std::set<std::string> involved = instructed;
+  for (const std::string& id : instructed)
+    if (const Trajectory* p = monitor_.prediction_of(id))
+      for (const Trajectory* t :
+           monitor_.near(*p, t_now, t_now + settings_.predict_horizon_s, {id}))
+        involved.insert(t->id);
+  std::vector<std::string> dependants;
+  for (const auto& [id, a] : published_) {
+    if (id == conflict_id || a.ended || a.los_t_s <= los_t_s) continue;
+    if (involved.count(a.track_a) == 0 && involved.count(a.track_b) == 0) continue;
+    dependants.push_back(id);
+  }
+  for (const std::string& id : dependants) {
+    const auto c = book_.conflicts().find(id);
+    if (c == book_.conflicts().end() || c->second.state != ConflictState::kPredicted ||
+        c->second.resume_due)
+      continue;
+    ++counters_.dependants_reverified;
+    const TrackedConflict conflict = c->second;  // advise() may change the book's entry
+    advise(conflict, t_now, trigger, out);
+  }
 }
 
 void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& out) {
@@ -333,7 +393,9 @@ void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& 
   ended.state = ConflictState::kEnded;
   ended.ended = true;
   published_.erase(known);
-  out.advisories.push_back(std::move(ended));
+  out.advisories.push_back(ended);
+  if (const auto i = first_instruction(ended))  // its instruction no longer holds for them
+    reverify_dependants(ended.conflict_id, ended.los_t_s, {i->first}, nullptr, out);
 }
 
 namespace {

@@ -267,6 +267,37 @@ TEST(AdvisoryEngine, TwoConflictsSharingAnAircraftGetConsistentAdvice) {
   EXPECT_TRUE(second.ranked[0].resolution.verified);
 }
 
+// The same two conflicts: when the earlier one's advisory goes (B's track ends), the later one,
+// verified with that advisory's instruction as flown, is verified again without it.
+TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit c = s.aircraft.at(1);
+  c.callsign = "encounterC";
+  c.position = simulator::destination(c.position, std::fmod(c.heading_deg + 180.0, 360.0), 40e3);
+  s.aircraft.push_back(c);
+  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  Flight flight(s);
+  for (int t = 0; t <= 90; ++t) feed(engine, flight, t);
+  ASSERT_EQ(engine.advisories().count("encounterA~encounterB"), 1U);
+  ASSERT_EQ(engine.advisories().count("encounterA~encounterC"), 1U);
+  ASSERT_TRUE(engine.advisories().at("encounterA~encounterB").ranked.at(0).resolution.verified);
+  const EngineCounters before = engine.counters();
+
+  engine.on_track_ended("encounterB");
+  EXPECT_EQ(engine.advisories().count("encounterA~encounterB"), 0U);
+  EXPECT_EQ(engine.counters().dependants_reverified, before.dependants_reverified + 1);
+  EXPECT_EQ(engine.counters().advisories_computed, before.advisories_computed + 1);
+  ASSERT_EQ(engine.advisories().count("encounterA~encounterC"), 1U);
+  const AdvisoryUpdate& later = engine.advisories().at("encounterA~encounterC");
+  ASSERT_FALSE(later.ranked.empty());
+  EXPECT_TRUE(later.ranked[0].resolution.verified);
+
+  // An advisory with no instruction before or after changes nothing for the others.
+  const EngineCounters after = engine.counters();
+  engine.on_track_ended("encounterNobody");
+  EXPECT_EQ(engine.counters().dependants_reverified, after.dependants_reverified);
+}
+
 TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {
   AdvisoryEngine engine(EngineSettings{}, nullptr);
   Flight flight;

@@ -87,10 +87,11 @@ struct EngineOutput {
 
 /// Counters for health.
 struct EngineCounters {
-  std::uint64_t predictions = 0;          ///< predictions made
-  std::uint64_t conforming_samples = 0;   ///< accepted samples that needed no new prediction
-  std::uint64_t advisories_computed = 0;  ///< advice computations (network or search)
-  std::uint64_t unpredictable = 0;        ///< samples whose aircraft could not be predicted
+  std::uint64_t predictions = 0;            ///< predictions made
+  std::uint64_t conforming_samples = 0;     ///< accepted samples that needed no new prediction
+  std::uint64_t advisories_computed = 0;    ///< advice computations (network or search)
+  std::uint64_t dependants_reverified = 0;  ///< of them, because an earlier advisory changed
+  std::uint64_t unpredictable = 0;          ///< samples whose aircraft could not be predicted
 };
 
 /// Not thread-safe: the service's loop owns it. `policy` may be null (search only) and must
@@ -139,6 +140,13 @@ class AdvisoryEngine {
               EngineOutput& out);
   void publish(AdvisoryUpdate update, EngineOutput& out);
   void end_advisory(const std::string& conflict_id, EngineOutput& out);
+  /// Advises again the conflicts verified with an earlier conflict's first-ranked instruction
+  /// that has changed or gone (the earlier one `conflict_id`, its loss at `los_t_s`): those
+  /// still predicted and advised, with a later loss, and a pair member that is one of the
+  /// `instructed` aircraft or near its prediction. `trigger`: the sample that changed it.
+  void reverify_dependants(const std::string& conflict_id, double los_t_s,
+                           const std::set<std::string>& instructed, const TrackSample* trigger,
+                           EngineOutput& out);
   /// Earlier conflicts' first-ranked resolutions as flown, kept alive while a picture is used.
   /// Earlier conflicts' instructions and the aircraft flown with them so far (a picture's).
   struct Flown {
