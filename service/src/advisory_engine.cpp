@@ -178,6 +178,18 @@ std::map<std::string, simulator::AtcCommand> AdvisoryEngine::instructions_before
   return out;
 }
 
+bool AdvisoryEngine::in_cluster(const TrackedConflict& c) const {
+  std::map<std::string, int> partners;  // aircraft in a predicted conflict with a (1), b (2), both
+  for (const auto& [id, other] : book_.conflicts()) {
+    if (id == c.detected.id || other.state != ConflictState::kPredicted) continue;
+    for (const auto& [member, bit] : {std::pair{&c.detected.a, 1}, std::pair{&c.detected.b, 2}}) {
+      if (other.detected.a == *member) partners[other.detected.b] |= bit;
+      if (other.detected.b == *member) partners[other.detected.a] |= bit;
+    }
+  }
+  return std::any_of(partners.begin(), partners.end(), [](const auto& p) { return p.second == 3; });
+}
+
 const Trajectory* AdvisoryEngine::flown_with_instruction(const std::string& id, Flown& flown) {
   const auto known = flown.substitute.find(id);
   if (known != flown.substitute.end()) return known->second;
@@ -213,6 +225,7 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   // here, as a pair member or as a neighbour; it is flown with it only when this conflict's
   // check meets it (there may be many earlier advisories far away).
   flown.instructed = instructions_before(c);
+  p.cluster = in_cluster(c);
 
   const std::array<std::string, 2> ids{c.detected.a, c.detected.b};
   for (std::size_t m = 0; m < 2; ++m) {
@@ -302,6 +315,26 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     u.ranked.push_back({who.track_id, who.callsign, std::move(r)});
   }
   publish(std::move(u), out);
+  if (p->cluster) search_cluster(c, t_now_s, trigger, out);
+}
+
+void AdvisoryEngine::search_cluster(const TrackedConflict& c, double t_now_s,
+                                    const TrackSample* trigger, EngineOutput& out) {
+  const bool outermost = clustering_.empty();
+  clustering_.insert(c.detected.id);
+  std::vector<TrackedConflict> others;
+  const std::set<std::string> pair{c.detected.a, c.detected.b};
+  for (const auto& [id, other] : book_.conflicts()) {
+    if (other.state != ConflictState::kPredicted || other.resume_due) continue;
+    if (published_.count(id) == 0 || clustering_.count(id) != 0) continue;
+    if (pair.count(other.detected.a) != 0 || pair.count(other.detected.b) != 0)
+      others.push_back(other);
+  }
+  for (const TrackedConflict& o : others) {
+    if (!clustering_.insert(o.detected.id).second) continue;  // done further down already
+    advise(o, t_now_s, trigger, out);
+  }
+  if (outermost) clustering_.clear();
 }
 
 namespace {

@@ -57,14 +57,14 @@ std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
   }
   std::vector<Candidate> out;
   const bool urgent = picture.t_los_s - picture.t_s < settings_.urgent_below_s;
-  if (policy_ != nullptr && !urgent) {
+  if (policy_ != nullptr && !urgent && !picture.cluster) {
     basis = Basis::kDqn;
     const trainer::SparseState state = policy_->encoder().encode(picture.observations, 0, 1);
     for (const trainer::RankedAction& r : policy_->rank(state, mask, scratch_))
       if (r.action.command.kind != CommandKind::kNone) out.push_back({r.index, r.q});
     return out;
   }
-  basis = urgent ? Basis::kUrgent : Basis::kSearch;
+  basis = picture.cluster ? Basis::kCluster : urgent ? Basis::kUrgent : Basis::kSearch;
   for (const std::size_t i : actions_.controller_order())
     if (mask.at(i)) out.push_back({i, 0.0F});
   return out;

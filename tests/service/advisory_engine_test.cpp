@@ -298,6 +298,27 @@ TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
   EXPECT_EQ(engine.counters().dependants_reverified, after.dependants_reverified);
 }
 
+// Three aircraft converging on one point 120 degrees apart: three conflicts in mutual conflict,
+// a cluster. The network, trained on pairs, is not asked: each is searched and says so.
+TEST(AdvisoryEngine, AClusterOfThreeIsSolvedBySearchAndSaysSo) {
+  simulator::EncounterSpec spec;
+  spec.angle_deg = 120.0;
+  simulator::Scenario s = simulator::make_encounter(spec);
+  spec.angle_deg = 240.0;
+  simulator::AircraftInit c = simulator::make_encounter(spec).aircraft.at(1);
+  c.callsign = "encounterC";
+  s.aircraft.push_back(c);
+  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  Flight flight(s);
+  for (int t = 0; t <= 5; ++t) feed(engine, flight, t);
+  ASSERT_EQ(engine.advisories().size(), 3U) << "A~B, A~C and B~C";
+  for (const auto& [id, a] : engine.advisories()) {
+    EXPECT_EQ(a.basis, Basis::kCluster) << id << " asked at " << a.t_s;
+    ASSERT_FALSE(a.ranked.empty()) << id;
+    EXPECT_FLOAT_EQ(a.ranked[0].resolution.q_value, 0.0F) << id << ": a search result";
+  }
+}
+
 TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {
   AdvisoryEngine engine(EngineSettings{}, nullptr);
   Flight flight;

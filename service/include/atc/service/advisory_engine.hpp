@@ -162,6 +162,12 @@ class AdvisoryEngine {
   /// track it instructs.
   std::map<std::string, simulator::AtcCommand> instructions_before(const TrackedConflict& c) const;
   std::optional<ConflictPicture> picture_of(const TrackedConflict& c, double t_now_s, Flown& flown);
+  /// Whether c's pair and a third aircraft are all in predicted conflict with each other.
+  bool in_cluster(const TrackedConflict& c) const;
+  /// c's pair is in a cluster: the other advised conflicts of its aircraft are advised again
+  /// now (those advised before the cluster formed were asked of the network), each once.
+  void search_cluster(const TrackedConflict& c, double t_now_s, const TrackSample* trigger,
+                      EngineOutput& out);
   trainer::Observation observation_of(const TrackState& track) const;
   double now_s() const;
 
@@ -182,6 +188,7 @@ class AdvisoryEngine {
   std::map<std::string, AdvisoryUpdate> published_;     ///< by conflict id
   std::map<std::string, double> asked_t_s_;             ///< last advice computation
   std::map<std::string, Advice> pending_;               ///< searches to go on with
+  std::set<std::string> clustering_;  ///< conflicts advised in the cluster pass under way
   EngineCounters counters_;
 };
 

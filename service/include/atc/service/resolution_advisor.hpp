@@ -66,6 +66,9 @@ struct ConflictPicture {
       neighbours_of;
   /// What the network's encoder sees: the pair first (A, B), then every other aircraft.
   std::vector<trainer::Observation> observations;
+  /// The pair is part of a cluster of more than two aircraft in mutual conflict: the network
+  /// (trained on pairs) is not asked; the commands are searched (basis kCluster).
+  bool cluster = false;
 };
 
 /// One ranked resolution.
@@ -105,9 +108,10 @@ class ResolutionAdvisor {
   /// separation, the rest in Q order are searched until k verify, within the budget (basis
   /// kSearch when the first verified one comes from there, kPending when the budget ran out
   /// first). Otherwise the feasible commands in a controller's order
-  /// (ActionTable::controller_order) are searched the same way (basis kUrgent below
-  /// urgent_below_s, kSearch without a policy). Ranked: the verified ones in that order, then
-  /// the unverified ones checked, at most k; with no verified one, the advisory still has them.
+  /// (ActionTable::controller_order) are searched the same way (basis kCluster for a cluster,
+  /// kUrgent below urgent_below_s, kSearch without a policy). Ranked: the verified ones in that
+  /// order, then the unverified ones checked, at most k; with no verified one, the advisory still
+  /// has them.
   Advice advise(const ConflictPicture& picture);
   /// Goes on with a search that `pending` (basis kPending, from advise or continue_search on
   /// the same picture) left, for another budget.
