@@ -58,12 +58,11 @@ double AdvisoryEngine::now_s() const {
 std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const TrackState& track) {
   const FlightPlanData* plan = picture_.flight_plan_of(track);
   if (plan == nullptr) return std::nullopt;
-  const ClearanceInForce* clearance = nullptr;
   const auto c = clearances_.find(track.sample.callsign);
-  // A clearance the plan does not hold yet: issued after the plan's time.
-  if (c != clearances_.end() && c->second.issued_t_s > clock_s(plan->time_ns))
-    clearance = &c->second;
-  return intent_aircraft(track, *plan, clearance, picture_.performance_of(track).performance);
+  const ClearanceInForce* clearance = c != clearances_.end() ? &c->second : nullptr;
+  // The plan holds a clearance issued at or before the plan's time.
+  const bool held = clearance != nullptr && clearance->issued_t_s <= clock_s(plan->time_ns);
+  return intent_aircraft(track, *plan, clearance, held, picture_.performance_of(track).performance);
 }
 
 EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wall_now_ns) {
@@ -221,6 +220,10 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   p.t_s = t_now_s;
   p.t_los_s = c.detected.loss.los_t_s;
   p.window_end_s = p.t_los_s + ConflictBook::kEndAfterCpaS;
+  // A resume is verified over the whole detection horizon: once flown, it must not lead back
+  // into a conflict the service would detect (and advise again at once).
+  if (c.resume_due)
+    p.window_end_s = std::max(p.window_end_s, t_now_s + settings_.monitor.detect_horizon_s);
   // An aircraft an earlier conflict's first-ranked resolution instructs flies that resolution
   // here, as a pair member or as a neighbour; it is flown with it only when this conflict's
   // check meets it (there may be many earlier advisories far away).

@@ -15,7 +15,8 @@ double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns) {
 
 std::optional<simulator::TrafficAircraft> intent_aircraft(
     const TrackState& track, const FlightPlanData& plan, const ClearanceInForce* clearance,
-    const simulator::AircraftPerformance& performance, std::string* refusal) {
+    bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
+    std::string* refusal) {
   const TrackSample& s = track.sample;
   simulator::TrafficAircraft a;
   a.id = s.track_id;
@@ -34,6 +35,12 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
   a.intent.cleared_cas_mps = plan.cleared_cas_mps;
   a.intent.offset_m = plan.offset_m;
   if (clearance == nullptr) return a;
+  if (plan_holds_clearance) {
+    if (clearance->kind == simulator::CommandKind::kClimb ||
+        clearance->kind == simulator::CommandKind::kDescend)
+      a.intent.filed_alt_m = plan.cleared_alt_m - clearance->change;
+    return a;
+  }
   const simulator::CommandOutcome applied = simulator::apply_command(
       {clearance->kind, clearance->change}, a.intent, a.state, performance);
   if (!applied.accepted()) {

@@ -182,6 +182,46 @@ TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
   EXPECT_TRUE(engine.advisories().empty());
 }
 
+// A slow overtake on one track: B, faster, descends under A. At the closest approach of the
+// detection window (the real one comes later) B is still behind A: resuming (back to the level
+// the plan held before the clearance, which the service must work out, as plans carry the
+// cleared level only) would take it into A's path. The resume is not verified, and the conflict
+// ends with no loss and no new conflict (which the service would advise again at once).
+TEST(AdvisoryEngine, AClearedResumeDoesNotLeadBackIntoTheConflict) {
+  simulator::EncounterSpec spec;
+  spec.angle_deg = 0.0;
+  spec.trail_m = 11'000.0;  // the loss 385 s ahead, the closest approach about 900 s
+  spec.type_a = "A320";     // M0.78, ahead
+  spec.type_b = "B77W";     // M0.84, behind
+  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  Flight flight(simulator::make_encounter(spec));
+  const std::string id = "encounterA~encounterB";
+  bool cleared = false, resumed = false, predicted_after_resume = false, loss = false;
+  for (int t = 0; t <= 1800; ++t) {
+    const EngineOutput out = feed(engine, flight, t);
+    loss = loss || flight.in_loss();
+    for (const ConflictUpdate& c : out.conflicts)
+      if (resumed && !c.ended && c.conflict.state == ConflictState::kPredicted)
+        predicted_after_resume = true;
+    for (const AdvisoryUpdate& a : out.advisories) {
+      if (a.ended || a.conflict_id != id || a.ranked.empty()) continue;
+      const PublishedResolution& first = a.ranked[0];
+      if (!first.resolution.verified) continue;
+      const bool resume = a.basis == Basis::kResume;
+      if (cleared && !resume) continue;
+      flight.obey(first.callsign, first.resolution.command);
+      engine.on_clearance({first.callsign, first.track_id, first.resolution.command.kind,
+                           first.resolution.command.change, id, static_cast<double>(t)},
+                          flight.now_ns());
+      cleared = true;
+      resumed = resumed || resume;
+    }
+  }
+  ASSERT_TRUE(cleared) << "no verified advice to clear";
+  EXPECT_FALSE(loss);
+  EXPECT_FALSE(predicted_after_resume) << "the resume led back into a conflict";
+}
+
 TEST(AdvisoryEngine, AStoppedFeedEndsEveryConflictAndAdvisory) {
   EngineSettings settings;
   settings.input_timeout_s = 10.0;

@@ -20,12 +20,16 @@ double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns);
 
 /// The aircraft as the predictor flies it: the state of the track's newest sample (position,
 /// altitude, TAS from ground and vertical speed, as there is no wind; heading = track; the
-/// type's typical mass) and the plan's route, active waypoint, cleared level, CAS and offset,
-/// with `clearance` (given after the plan's time) applied on top. nullopt with the reason in
-/// *refusal when the clearance cannot be applied to this aircraft.
+/// type's typical mass) and the plan's route, active waypoint, cleared level, CAS and offset.
+/// `clearance` is the clearance in force for it, if any: applied on top when the plan does not
+/// hold it yet; when `plan_holds_clearance` (the plan is newer), only the filed level is taken
+/// from it, the plan's level before a level change, which a resume returns to (the ICD's plan
+/// carries the cleared level only). nullopt with the reason in *refusal when the clearance
+/// cannot be applied to this aircraft.
 std::optional<simulator::TrafficAircraft> intent_aircraft(
     const TrackState& track, const FlightPlanData& plan, const ClearanceInForce* clearance,
-    const simulator::AircraftPerformance& performance, std::string* refusal = nullptr);
+    bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
+    std::string* refusal = nullptr);
 
 /// The straight-line fallback: from the track's smoothed position and velocity (its alpha-beta
 /// filter) at data time t_s, ground track and climb held, sampled on the grid of dt_s from the
