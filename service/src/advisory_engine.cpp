@@ -79,11 +79,20 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
   const double t_now = now_s();
   std::vector<TrackedConflict> due;
   for (const auto& [id, c] : book_.conflicts()) {
-    if (c.state != ConflictState::kPredicted) continue;
     if (c.detected.a != sample.track_id && c.detected.b != sample.track_id) continue;
-    if (c.detected.loss.los_t_s - t_now > settings_.advise_before_s) continue;
     const auto asked = asked_t_s_.find(id);
-    if (asked != asked_t_s_.end() && t_now - asked->second < settings_.reask_interval_s) continue;
+    const double since_s = asked == asked_t_s_.end() ? 1e300 : t_now - asked->second;
+    if (c.resume_due) {
+      // A resume not verified yet (the pair too close still) is checked again each grid step.
+      const auto published = published_.find(id);
+      const bool verified = published != published_.end() && !published->second.ranked.empty() &&
+                            published->second.ranked.front().resolution.verified;
+      if (!verified && since_s >= settings_.dt_s) due.push_back(c);
+      continue;
+    }
+    if (c.state != ConflictState::kPredicted) continue;
+    if (c.detected.loss.los_t_s - t_now > settings_.advise_before_s) continue;
+    if (since_s < settings_.reask_interval_s) continue;
     due.push_back(c);
   }
   for (const TrackedConflict& c : due) advise(c, t_now, &sample, out);

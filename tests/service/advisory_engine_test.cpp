@@ -150,32 +150,36 @@ TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
                       flight.now_ns());
 
   bool resolving = false, resume = false, ended = false, loss = false;
+  int resumes_not_yet = 0;  // resume advisories not verified yet, checked again each 5 s
   for (int t = 1; t <= 900 && !ended; ++t) {
     const EngineOutput out = feed(engine, flight, t);
     loss = loss || flight.in_loss();
     for (const AdvisoryUpdate& a : out.advisories) {
       if (a.state == ConflictState::kResolving && !a.ended) resolving = true;
-      if (a.basis == Basis::kResume && !a.ended && !resume) {
-        resume = true;
-        ASSERT_EQ(a.ranked.size(), 1U);
-        EXPECT_EQ(a.ranked[0].resolution.command.kind, simulator::CommandKind::kResume);
-        EXPECT_TRUE(a.ranked[0].resolution.verified);
-        EXPECT_EQ(a.ranked[0].resolution.text, cleared.callsign + " resume own navigation");
-        flight.obey(cleared.callsign, {simulator::CommandKind::kResume, 0.0});
-        const EngineOutput after = engine.on_clearance(
-            {cleared.callsign, cleared.track_id, simulator::CommandKind::kResume, 0.0,
-             "encounterA~encounterB", 0.0},
-            flight.now_ns());
-        ASSERT_EQ(after.conflicts.size(), 1U);
-        EXPECT_TRUE(after.conflicts[0].ended);
-        ASSERT_EQ(after.advisories.size(), 1U);
-        EXPECT_TRUE(after.advisories[0].ended);
-        ended = true;
+      if (a.basis != Basis::kResume || a.ended || resume) continue;
+      ASSERT_EQ(a.ranked.size(), 1U);
+      EXPECT_EQ(a.ranked[0].resolution.command.kind, simulator::CommandKind::kResume);
+      EXPECT_EQ(a.ranked[0].resolution.text, cleared.callsign + " resume own navigation");
+      if (!a.ranked[0].resolution.verified) {
+        ++resumes_not_yet;  // just past the closest approach the pair is too close still
+        continue;
       }
+      resume = true;
+      flight.obey(cleared.callsign, {simulator::CommandKind::kResume, 0.0});
+      const EngineOutput after =
+          engine.on_clearance({cleared.callsign, cleared.track_id, simulator::CommandKind::kResume,
+                               0.0, "encounterA~encounterB", 0.0},
+                              flight.now_ns());
+      ASSERT_EQ(after.conflicts.size(), 1U);
+      EXPECT_TRUE(after.conflicts[0].ended);
+      ASSERT_EQ(after.advisories.size(), 1U);
+      EXPECT_TRUE(after.advisories[0].ended);
+      ended = true;
     }
   }
   EXPECT_TRUE(resolving);
-  EXPECT_TRUE(resume);
+  EXPECT_TRUE(resume) << resumes_not_yet << " resume advisories, none verified";
+  EXPECT_LE(resumes_not_yet, 6) << "a resume verified within 30 s of the closest approach";
   EXPECT_TRUE(ended);
   EXPECT_FALSE(loss);
   EXPECT_TRUE(engine.book().conflicts().empty());
