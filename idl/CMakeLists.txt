@@ -37,6 +37,7 @@ target_sources(atm_dds PRIVATE
   src/profiles.cpp
   src/participant.cpp
   src/bound_check.cpp
+  src/type_support.cpp
   src/endpoint.cpp)
 
 # The IDL itself, for programs built by other DDS implementations (tests/interop).

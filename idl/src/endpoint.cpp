@@ -19,17 +19,13 @@
 #include "atc/dds/participant.hpp"
 #include "atm.h"
 #include "participant_impl.hpp"
+#include "type_support.hpp"
 
 namespace atc::dds::detail {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace {
-
-// IDL sequence bounds (atm.idl); the generated std::vector does not enforce them.
-constexpr std::size_t kRouteBound = 128;
-constexpr std::size_t kRankedBound = 8;
-constexpr std::size_t kReasonsBound = 16;
 
 void check_sequences(Topic topic, const void* sample, BoundCheck& check) {
   switch (topic) {
@@ -223,6 +219,7 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
   fdds::WaitSet wait_set;
   std::mutex gone_mutex;
   std::vector<InstanceKey> gone_writers;  ///< guarded by gone_mutex
+  std::atomic<std::uint64_t> refused_too_long{0};
 
   // Runs on a Fast DDS thread: record and wake, nothing else; never throws.
   void on_subscription_matched(fdds::DataReader* /*reader*/,
@@ -283,7 +280,13 @@ bool ReaderCore::wait(std::chrono::nanoseconds timeout) {
 
 bool ReaderCore::take_next(void* sample, SampleMeta& meta) {
   fdds::SampleInfo info;
-  if (impl_->reader->take_next_sample(sample, &info) != ReturnCode_t::RETCODE_OK) {
+  // A sample the type support refuses is dropped by Fast DDS inside this call, which goes on
+  // to the next one: only this thread's refusal count tells that it was there.
+  const std::uint64_t refused_before = refused_on_this_thread();
+  const ReturnCode_t rc = impl_->reader->take_next_sample(sample, &info);
+  impl_->refused_too_long.fetch_add(refused_on_this_thread() - refused_before,
+                                    std::memory_order_relaxed);
+  if (rc != ReturnCode_t::RETCODE_OK) {
     return false;
   }
   meta.valid_data = info.valid_data;
@@ -315,6 +318,10 @@ std::size_t ReaderCore::matched_writers() const {
 
 bool ReaderCore::wait_for_writers(std::size_t count, std::chrono::milliseconds timeout) const {
   return wait_for_count([this] { return matched_writers(); }, count, timeout);
+}
+
+std::uint64_t ReaderCore::refused_too_long() const noexcept {
+  return impl_->refused_too_long.load(std::memory_order_relaxed);
 }
 
 Topic ReaderCore::topic() const noexcept { return impl_->topic; }

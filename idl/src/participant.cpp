@@ -7,35 +7,14 @@
 
 #include "atc/dds/domain.hpp"
 #include "atc/dds/error.hpp"
-#include "atmPubSubTypes.h"
 #include "participant_impl.hpp"
+#include "type_support.hpp"
 
 namespace atc::dds {
 namespace fdds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
 namespace detail {
-namespace {
-
-fdds::TopicDataType* new_type(Topic topic) {
-  switch (topic) {
-    case Topic::kTracks:
-      return new atm::TrackPubSubType();
-    case Topic::kFlightPlans:
-      return new atm::FlightPlanPubSubType();
-    case Topic::kClearances:
-      return new atm::ClearancePubSubType();
-    case Topic::kConflicts:
-      return new atm::ConflictPubSubType();
-    case Topic::kAdvisories:
-      return new atm::AdvisoryPubSubType();
-    case Topic::kHealth:
-      return new atm::ServiceHealthPubSubType();
-  }
-  return nullptr;
-}
-
-}  // namespace
 
 ParticipantImpl::~ParticipantImpl() {
   if (participant != nullptr) {
@@ -49,7 +28,7 @@ fdds::Topic* ParticipantImpl::topic(Topic topic) {
   if (auto it = topics.find(topic); it != topics.end()) {
     return it->second;
   }
-  fdds::TypeSupport type(new_type(topic));
+  fdds::TypeSupport type(new_type_support(topic));
   // No type information or type object: Cyclone DDS rejects what Fast DDS 2.9 would announce.
   type->auto_fill_type_information(false);
   type->auto_fill_type_object(false);

@@ -1,8 +1,10 @@
 // atc-advisor's one conversion file between the engine's structs and the generated DDS types.
 #include "advisor_dds.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "atc/dds/bound_check.hpp"
 #include "atc/dds/reader.hpp"
@@ -119,6 +121,25 @@ FlightPlanData plan_of(const atm::FlightPlan& p) {
   return d;
 }
 
+// Logs what a reader refused as too long (ICD: counted and logged), at most once a minute.
+class RefusalLog {
+ public:
+  explicit RefusalLog(const char* what) : what_(what) {}
+
+  void update(std::uint64_t refused, std::chrono::steady_clock::time_point now) {
+    if (refused == logged_ || (logged_at_ && now - *logged_at_ < std::chrono::minutes(1))) return;
+    std::fprintf(stderr, "atc-advisor: %llu %s rejected (too_long)\n",
+                 static_cast<unsigned long long>(refused - logged_), what_);
+    logged_ = refused;
+    logged_at_ = now;
+  }
+
+ private:
+  const char* what_;
+  std::uint64_t logged_ = 0;
+  std::optional<std::chrono::steady_clock::time_point> logged_at_;
+};
+
 }  // namespace
 
 struct AdvisorDds::Impl {
@@ -129,6 +150,9 @@ struct AdvisorDds::Impl {
   dds::Writer<atm::Conflict> conflicts;
   dds::Writer<atm::Advisory> advisories;
   dds::Writer<atm::ServiceHealth> health;
+  RefusalLog tracks_log{"track samples"};
+  RefusalLog plans_log{"flight plans"};
+  RefusalLog clearances_log{"clearances"};
 
   explicit Impl(const dds::ParticipantOptions& options)
       : participant(options),
@@ -182,6 +206,10 @@ InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
       in.tracks_ended.push_back(r.data.track_id().to_string());
     }
   }
+  const auto now = std::chrono::steady_clock::now();
+  impl_->tracks_log.update(impl_->tracks.refused_too_long(), now);
+  impl_->plans_log.update(impl_->plans.refused_too_long(), now);
+  impl_->clearances_log.update(impl_->clearances.refused_too_long(), now);
   return in;
 }
 
@@ -260,11 +288,16 @@ bool AdvisorDds::publish(const HealthReport& h) {
   s.data_time_ns(h.data_time_ns);
   s.tracks(h.tracks);
   s.conflicts(h.conflicts);
-  s.samples_received(h.samples_received);
+  // Track samples the reader refused as too long never became a TrackSample: received and
+  // rejected all the same.
+  const std::uint64_t too_long = impl_->tracks.refused_too_long();
+  RejectionCounts by_reason = h.rejected_by_reason;
+  by_reason.at(static_cast<std::size_t>(RejectReason::kTooLong)) += too_long;
+  s.samples_received(h.samples_received + too_long);
   s.samples_processed(h.samples_processed);
-  s.rejected_samples(h.rejected_samples);
+  s.rejected_samples(h.rejected_samples + too_long);
   for (const RejectReason reason : kAllRejectReasons) {
-    const std::uint64_t n = h.rejected_by_reason.at(static_cast<std::size_t>(reason));
+    const std::uint64_t n = by_reason.at(static_cast<std::size_t>(reason));
     if (n == 0) continue;
     atm::ReasonCount rc;
     check.set(rc.reason(), std::string(to_string(reason)), "ReasonCount.reason");

@@ -155,9 +155,9 @@ std::size_t occurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
-// too_long is not sent: a conforming writer cannot put an over-long string on the wire (our
-// Writer refuses it, the generated fixed_string truncates it). One from a writer that declares
-// the strings unbounded is truncated by the generated deserializer before the service sees it.
+// too_long is not sent here: a conforming writer cannot put an over-long string on the wire
+// (our Writer refuses it, the generated fixed_string truncates it). too_long_test.cpp sends them
+// from a writer that declares the strings unbounded.
 TEST(AdvisorInput, EveryRejectionReasonIsCountedAndTheServiceKeepsRunning) {
   const int domain = domain_id(kAdvisorBadInput);
   Participant feed(local_options(domain));

@@ -40,6 +40,8 @@ enum DomainOffset : int {
   kInteropAdvisorEnd = 22,
   kLatency = 23,
   kDisposeInstance = 24,
+  kTooLong = 25,
+  kTooLongAdvisor = 26,
   kOffsetsEnd = 30,  ///< a run's base owns 30 ids (tests/CMakeLists.txt)
 };
 

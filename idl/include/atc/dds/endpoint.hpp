@@ -97,6 +97,10 @@ class ReaderCore {
   void wake();
   std::size_t matched_writers() const;
   bool wait_for_writers(std::size_t count, std::chrono::milliseconds timeout) const;
+  /// Samples that take_next() dropped because a string or sequence exceeded its IDL bound
+  /// (atm/tracks, atm/flight_plans and atm/clearances are checked; other topics count 0).
+  /// Thread safe.
+  std::uint64_t refused_too_long() const noexcept;
   Topic topic() const noexcept;
 
  private:
