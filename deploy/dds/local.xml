@@ -9,6 +9,11 @@
       <transport_descriptor>
         <transport_id>atc_local_shm</transport_id>
         <type>SHM</type>
+        <!-- Each listening port queues 4096 messages (Fast DDS's default: 512, a tenth of a
+             second of 5,000 aircraft reporting at 1 Hz) in a 4 MB segment (default 512 KB):
+             a listener thread held up on a loaded machine must not drop track reports. -->
+        <segment_size>4194304</segment_size>
+        <port_queue_capacity>4096</port_queue_capacity>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>atc_local_udp</transport_id>
