@@ -22,7 +22,7 @@ struct LoadSettings {
   std::size_t aircraft = 30;
   double update_hz = 1.0;
   /// Planted pairs report for (pairs / planted_per_s) seconds, then stop and are replaced a
-  /// period later: about planted_per_s new pairs per second with 30 pairs...
+  /// period later (30 pairs: each reports 6 s, about 4.3 new pairs per second at 1 Hz)...
   double planted_per_s = 5.0;
   /// ... but none reports for fewer than this many update periods (both must report and be
   /// predicted before the service advises).

@@ -370,9 +370,9 @@ bool same_instruction(const std::optional<std::pair<std::string, simulator::AtcC
 void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
   const auto known = published_.find(update.conflict_id);
   std::optional<std::pair<std::string, simulator::AtcCommand>> instruction_before;
-  if (known != published_.end()) instruction_before = first_instruction(known->second);
   if (known != published_.end()) {
     const AdvisoryUpdate& before = known->second;
+    instruction_before = first_instruction(before);
     std::vector<Resolution> a, b;
     for (const PublishedResolution& r : before.ranked) a.push_back(r.resolution);
     for (const PublishedResolution& r : update.ranked) b.push_back(r.resolution);
