@@ -83,7 +83,8 @@ target_sources(atm_dds_tests PRIVATE
   dds/controller_test.cpp
   dds/advisor_test.cpp
   dds/advisor_input_test.cpp
-  dds/too_long_test.cpp)
+  dds/too_long_test.cpp
+  dds/advisor_restart_test.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atc_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 target_compile_definitions(atm_dds_tests PRIVATE

@@ -60,8 +60,18 @@ Participant::Participant(const ParticipantOptions& options)
   // Load the profiles before anything reads a default QoS, or Fast DDS ignores them.
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const ReturnCode_t loaded = factory->load_XML_profiles_file(impl_->profile_file.string());
-  impl_->participant = factory->create_participant_with_profile(
-      static_cast<fdds::DomainId_t>(options.domain_id), options.profile);
+  if (options.participant_id < 0) {
+    impl_->participant = factory->create_participant_with_profile(
+        static_cast<fdds::DomainId_t>(options.domain_id), options.profile);
+  } else {
+    fdds::DomainParticipantQos qos;
+    if (factory->get_participant_qos_from_profile(options.profile, qos) ==
+        ReturnCode_t::RETCODE_OK) {
+      qos.wire_protocol().participant_id = options.participant_id;
+      impl_->participant =
+          factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
+    }
+  }
   if (impl_->participant == nullptr) {
     if (loaded != ReturnCode_t::RETCODE_OK) {
       throw ConfigError("cannot load DDS profile file " + impl_->profile_file.string());

@@ -1,11 +1,15 @@
 // atc-advisor's loop: take, process, publish; tick and health on the wall clock.
 #include "advisor_loop.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <memory>
 
 #include "advisor_dds.hpp"
+#include "atc/dds/error.hpp"
 #include "atc/service/advisory_engine.hpp"
 #include "atc/service/service_health.hpp"
 
@@ -28,11 +32,28 @@ bool logs(LogLevel config, LogLevel message) {
   return static_cast<int>(message) <= static_cast<int>(config);
 }
 
+// The participant on an id of its own, from the process id: a service restarted after a crash
+// must not take the id its predecessor held, which the other participants keep for their lease
+// (20 s) and on which they took up to 3.4 s to discover the new one (0.4-0.5 s on a new id,
+// measured by tests/dds/advisor_restart_test.cpp). Fast DDS's own choice if that fails.
+std::unique_ptr<AdvisorDds> open_dds(const AdvisorConfig& config) {
+  constexpr int kFirstId = 10, kIds = 100;  // ids 10..109 keep the ports in the domain's range
+  dds::ParticipantOptions options = participant_options(config);
+  options.participant_id = kFirstId + static_cast<int>(getpid() % kIds);
+  try {
+    return std::make_unique<AdvisorDds>(options);
+  } catch (const dds::ConfigError&) {
+    options.participant_id = -1;
+    return std::make_unique<AdvisorDds>(options);
+  }
+}
+
 }  // namespace
 
 int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy>& policy,
                 const std::string& model_id, const std::atomic<bool>& stop) {
-  AdvisorDds dds(participant_options(config));
+  const std::unique_ptr<AdvisorDds> opened = open_dds(config);
+  AdvisorDds& dds = *opened;
   AdvisoryEngine engine(EngineSettings::from(config), policy ? &*policy : nullptr);
   ComputeTimes times;
   HealthMonitor health(policy.has_value(), config.input_timeout_s,

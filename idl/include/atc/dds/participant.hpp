@@ -18,6 +18,9 @@ struct ParticipantOptions {
   int domain_id = 0;                      ///< 0..232
   std::string profile = kDefaultProfile;  ///< participant profile name in the XML file
   std::filesystem::path profile_file;     ///< explicit XML file; empty: find_profile_file()
+  /// The RTPS participant id, 0..119 (it sets the participant's ports within the domain's);
+  /// -1: the lowest free one, Fast DDS's choice.
+  int participant_id = -1;
 };
 
 /// Owns the Fast DDS participant, its publisher, subscriber and topics. The XML profiles are
