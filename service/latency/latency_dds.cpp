@@ -76,11 +76,8 @@ std::optional<HealthHeard> LatencyDds::take_health() {
 }
 
 bool LatencyDds::wait_for_service(std::chrono::milliseconds timeout) const {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  if (!impl_->advisories.wait_for_writers(1, timeout)) return false;
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-      until - std::chrono::steady_clock::now());
-  return impl_->health.wait_for_writers(1, std::max(left, std::chrono::milliseconds(0)));
+  return impl_->advisories.wait_for_writers(1, timeout) &&
+         impl_->health.wait_for_writers(1, timeout);
 }
 
 }  // namespace atc::service::latency

@@ -35,7 +35,7 @@ class LatencyDds {
   std::vector<AdvisoryHeard> take_advisories(std::chrono::milliseconds timeout);
   /// The newest health sample waiting, if any (non-blocking).
   std::optional<HealthHeard> take_health();
-  /// Waits up to `timeout` for the service's advisory and health writers.
+  /// Waits up to `timeout` for the service's advisory writer, then as long for its health one.
   bool wait_for_service(std::chrono::milliseconds timeout) const;
 
  private:

@@ -1,7 +1,6 @@
 // The traffic side's one conversion file between the model's structs and the generated DDS types.
 #include "traffic_dds.hpp"
 
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -111,11 +110,7 @@ bool TrafficDds::publish(const TrackReport& track) {
 }
 
 bool TrafficDds::wait_for_readers(std::chrono::milliseconds timeout) const {
-  const auto until = std::chrono::steady_clock::now() + timeout;
-  if (!impl_->tracks.wait_for_readers(1, timeout)) return false;
-  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
-      until - std::chrono::steady_clock::now());
-  return impl_->plans.wait_for_readers(1, std::max(left, std::chrono::milliseconds(0)));
+  return impl_->tracks.wait_for_readers(1, timeout) && impl_->plans.wait_for_readers(1, timeout);
 }
 
 bool TrafficDds::publish(const PlanReport& plan) {

@@ -46,7 +46,7 @@ class TrafficDds {
   ~TrafficDds();
   /// Each returns false (with the reason on stderr, counted) when the sample is refused.
   bool publish(const TrackReport& track);
-  /// Waits up to `timeout` for a reader of tracks and one of flight plans to match.
+  /// Waits up to `timeout` for a reader of tracks to match, then as long for one of plans.
   bool wait_for_readers(std::chrono::milliseconds timeout) const;
   bool publish(const PlanReport& plan);
   /// Ends the aircraft's track or flight plan: disposed and unregistered, no sample written.

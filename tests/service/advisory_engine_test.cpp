@@ -278,17 +278,22 @@ TEST(AdvisoryEngine, ATrackSilentForTheInputTimeoutIsDropped) {
   EXPECT_FALSE(engine.input_timed_out());  // A still reports
 }
 
-// B and then C, 40 km behind B on B's route, meet A head-on: two conflicts sharing A. Solved in
-// the order of their losses, the second is verified with the first's first-ranked resolution
-// as flown, and no aircraft is given two different first-ranked instructions.
-TEST(AdvisoryEngine, TwoConflictsSharingAnAircraftGetConsistentAdvice) {
+// The head-on encounter with C 40 km behind B on B's route: two conflicts sharing A.
+simulator::Scenario two_conflicts_sharing_a() {
   simulator::Scenario s = simulator::make_encounter({});
   simulator::AircraftInit c = s.aircraft.at(1);
   c.callsign = "encounterC";
   c.position = simulator::destination(c.position, std::fmod(c.heading_deg + 180.0, 360.0), 40e3);
   s.aircraft.push_back(c);
+  return s;
+}
+
+// B and then C, 40 km behind B on B's route, meet A head-on: two conflicts sharing A. Solved in
+// the order of their losses, the second is verified with the first's first-ranked resolution
+// as flown, and no aircraft is given two different first-ranked instructions.
+TEST(AdvisoryEngine, TwoConflictsSharingAnAircraftGetConsistentAdvice) {
   AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
-  Flight flight(s);
+  Flight flight(two_conflicts_sharing_a());
   for (int t = 0; t <= 90; ++t) feed(engine, flight, t);
   const std::map<std::string, AdvisoryUpdate>& advisories = engine.advisories();
   ASSERT_EQ(advisories.count("encounterA~encounterB"), 1U);
@@ -314,13 +319,8 @@ TEST(AdvisoryEngine, TwoConflictsSharingAnAircraftGetConsistentAdvice) {
 // The same two conflicts: when the earlier one's advisory goes (B's track ends), the later one,
 // verified with that advisory's instruction as flown, is verified again without it.
 TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
-  simulator::Scenario s = simulator::make_encounter({});
-  simulator::AircraftInit c = s.aircraft.at(1);
-  c.callsign = "encounterC";
-  c.position = simulator::destination(c.position, std::fmod(c.heading_deg + 180.0, 360.0), 40e3);
-  s.aircraft.push_back(c);
   AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
-  Flight flight(s);
+  Flight flight(two_conflicts_sharing_a());
   for (int t = 0; t <= 90; ++t) feed(engine, flight, t);
   ASSERT_EQ(engine.advisories().count("encounterA~encounterB"), 1U);
   ASSERT_EQ(engine.advisories().count("encounterA~encounterC"), 1U);
