@@ -150,7 +150,7 @@ struct AdvisorDds::Impl {
   dds::Writer<atm::Conflict> conflicts;
   dds::Writer<atm::Advisory> advisories;
   dds::Writer<atm::ServiceHealth> health;
-  RefusalLog tracks_log{"track samples"};
+  std::uint64_t tracks_too_long = 0;  ///< the track reader's count at the last take
   RefusalLog plans_log{"flight plans"};
   RefusalLog clearances_log{"clearances"};
 
@@ -206,8 +206,10 @@ InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
       in.tracks_ended.push_back(r.data.track_id().to_string());
     }
   }
+  const std::uint64_t too_long = impl_->tracks.refused_too_long();
+  in.tracks_too_long = too_long - impl_->tracks_too_long;
+  impl_->tracks_too_long = too_long;
   const auto now = std::chrono::steady_clock::now();
-  impl_->tracks_log.update(impl_->tracks.refused_too_long(), now);
   impl_->plans_log.update(impl_->plans.refused_too_long(), now);
   impl_->clearances_log.update(impl_->clearances.refused_too_long(), now);
   return in;
@@ -288,16 +290,11 @@ bool AdvisorDds::publish(const HealthReport& h) {
   s.data_time_ns(h.data_time_ns);
   s.tracks(h.tracks);
   s.conflicts(h.conflicts);
-  // Track samples the reader refused as too long never became a TrackSample: received and
-  // rejected all the same.
-  const std::uint64_t too_long = impl_->tracks.refused_too_long();
-  RejectionCounts by_reason = h.rejected_by_reason;
-  by_reason.at(static_cast<std::size_t>(RejectReason::kTooLong)) += too_long;
-  s.samples_received(h.samples_received + too_long);
+  s.samples_received(h.samples_received);
   s.samples_processed(h.samples_processed);
-  s.rejected_samples(h.rejected_samples + too_long);
+  s.rejected_samples(h.rejected_samples);
   for (const RejectReason reason : kAllRejectReasons) {
-    const std::uint64_t n = by_reason.at(static_cast<std::size_t>(reason));
+    const std::uint64_t n = h.rejected_by_reason.at(static_cast<std::size_t>(reason));
     if (n == 0) continue;
     atm::ReasonCount rc;
     check.set(rc.reason(), std::string(to_string(reason)), "ReasonCount.reason");

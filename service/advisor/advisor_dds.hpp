@@ -24,6 +24,8 @@ struct InputBatch {
   std::vector<std::string> plans_ended;
   std::vector<std::pair<ClearanceInForce, std::int64_t>> clearances;  ///< with issued_time_ns
   std::vector<std::string> clearances_ended;
+  /// Track samples the reader refused since the last take: a string over its bound.
+  std::uint64_t tracks_too_long = 0;
 };
 
 /// One atm/health sample.

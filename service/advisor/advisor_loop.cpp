@@ -96,6 +96,8 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
                  policy ? ("model " + model_id).c_str() : "no model (search only)");
   while (!stop.load()) {
     InputBatch in = dds.take(kTakeTimeout);
+    for (std::uint64_t i = 0; i < in.tracks_too_long; ++i)
+      engine.on_rejected_track(RejectReason::kTooLong);
     for (const FlightPlanData& p : in.plans)
       if (const std::optional<std::string> refused = engine.on_flight_plan(p);
           refused && logs(config.log_level, LogLevel::kWarn))

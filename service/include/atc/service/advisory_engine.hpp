@@ -104,6 +104,9 @@ class AdvisoryEngine {
   /// unless the sample conforms to its current prediction, checked against its neighbours, and
   /// the advice of its conflicts brought up to date.
   EngineOutput on_track(const TrackSample& sample, std::int64_t wall_now_ns);
+  /// A track sample refused before it became a TrackSample (too_long, by the DDS reader):
+  /// counted as received and rejected.
+  void on_rejected_track(RejectReason reason) { picture_.count_rejection(reason); }
   /// A track that ended (disposed, or its writer gone): its conflicts end.
   EngineOutput on_track_ended(const std::string& track_id);
   /// A flight plan: nullopt if taken, else why it was refused (the field). Its track is
