@@ -216,10 +216,10 @@ PlanReport LoadTraffic::plan_of(const Aircraft& a, std::int64_t time_ns) const {
           in.cleared_cas_mps, in.offset_m, time_ns};
 }
 
-std::vector<PlanReport> LoadTraffic::initial_plans() const {
+std::vector<PlanReport> LoadTraffic::initial_plans(std::int64_t epoch_ns) const {
   std::vector<PlanReport> out;
   out.reserve(aircraft_.size());
-  for (const Aircraft& a : aircraft_) out.push_back(plan_of(a, 0));
+  for (const Aircraft& a : aircraft_) out.push_back(plan_of(a, epoch_ns));
   return out;
 }
 

@@ -69,8 +69,9 @@ class LoadTraffic {
   std::size_t slots() const { return aircraft_.size(); }
   /// Data time of slot `slot` in cycle `cycle`, seconds.
   double slot_time_s(std::uint64_t cycle, std::size_t slot) const;
-  /// Every aircraft's flight plan at time 0 (publish before the first cycle).
-  std::vector<simulator::edge::PlanReport> initial_plans() const;
+  /// Every aircraft's flight plan at time 0, of data time `epoch_ns` (publish before the first
+  /// cycle).
+  std::vector<simulator::edge::PlanReport> initial_plans(std::int64_t epoch_ns) const;
   /// Flies slot `slot` to `t_s` (non-decreasing per slot) and says what to publish: the end of
   /// its planted aircraft once the pair's life is over, then the new pair's plans (it reports
   /// from its next cycle on), else its track report. `epoch_ns` is the data time of t = 0. Throws

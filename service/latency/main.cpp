@@ -169,10 +169,8 @@ int run_latency(const Options& o) {
 
   // Data time = this machine's wall clock from the start; the plans first, then the reports.
   const std::int64_t epoch_ns = wall_now_ns() + kNsPerS;
-  for (atc::simulator::edge::PlanReport p : traffic.initial_plans()) {
-    p.time_ns = epoch_ns;
+  for (const atc::simulator::edge::PlanReport& p : traffic.initial_plans(epoch_ns))
     publishing.publish(p);
-  }
   const auto start = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   const double end_s = o.warmup_s + o.duration_s;
   const std::int64_t measured_from_ns = epoch_ns + std::llround(o.warmup_s * 1e9);
