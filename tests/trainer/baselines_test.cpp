@@ -208,7 +208,7 @@ TEST(Baselines, TheVerifiedModelGivesTheBestRankedCommandThatKeepsSeparation) {
   std::size_t raw_solved = 0;
   for (const simulator::Scenario& s : generated()) {
     fly(env, raw, s);
-    raw_solved += env.outcome() == PeriodOutcome::kSuccess ? 1 : 0;
+    raw_solved += env.outcome() == PeriodOutcome::kSuccess ? 1U : 0U;
   }
   EXPECT_LT(raw_solved, generated().size());
 }
