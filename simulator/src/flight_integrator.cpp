@@ -66,6 +66,9 @@ struct FlightIntegrator::Impl {
     a[kHeading] = tol.heading_rad;
     a[kMass] = tol.mass_kg;
     N_VConst(0.0, y);
+    // CVODE's fused vector operations: fewer calls per step on a vector this short (measured
+    // ~4 % of a what-if).
+    check(N_VEnableFusedOps_Serial(y, SUNTRUE), "N_VEnableFusedOps_Serial");
     cvode = CVodeCreate(CV_BDF, ctx);
     if (cvode == nullptr) check(-1, "CVodeCreate");
   }
@@ -255,6 +258,38 @@ IntegrationStatus FlightIntegrator::advance_to(double t_s) noexcept {
     if (flag == CV_ROOT_RETURN) m.handle_roots();
   }
   return IntegrationStatus::kOk;
+}
+
+IntegrationStatus FlightIntegrator::sample_at(double t_first_s, double dt_s, std::size_t n,
+                                              const SampleSink& sink) {
+  Impl& m = *impl_;
+  const auto time_of = [&](std::size_t k) { return t_first_s + dt_s * static_cast<double>(k); };
+  std::size_t k = 0;
+  for (; k < n && time_of(k) <= m.t; ++k) sink(time_of(k), state(), vertical_speed_mps());
+  if (k == n) return IntegrationStatus::kOk;
+  const double t_last = time_of(n - 1);
+  double* at = N_VGetArrayPointer(m.dky);
+  while (true) {
+    sunrealtype t_reached = m.t;
+    const int flag = CVode(m.cvode, t_last, m.y, &t_reached, CV_ONE_STEP);
+    if (flag < 0) return IntegrationStatus::kFailed;
+    // The times this step (up to the event, if one came) passed, from the step's interpolant.
+    for (; k < n && time_of(k) <= t_reached; ++k) {
+      if (CVodeGetDky(m.cvode, time_of(k), 0, m.dky) < 0) return IntegrationStatus::kFailed;
+      const AircraftState s = m.state_from(at);
+      if (CVodeGetDky(m.cvode, time_of(k), 1, m.dky) < 0) return IntegrationStatus::kFailed;
+      sink(time_of(k), s, at[kAlt]);
+    }
+    if (k == n) {  // the state at the last time, as advance_to(t_last) leaves it
+      if (CVodeGetDky(m.cvode, t_last, 0, m.y) < 0) return IntegrationStatus::kFailed;
+      m.t = t_last;
+      // An event after t_last: found again by the next advance, from this state.
+      if (flag == CV_ROOT_RETURN) m.rebase_and_restart();
+      return IntegrationStatus::kOk;
+    }
+    m.t = t_reached;
+    if (flag == CV_ROOT_RETURN) m.handle_roots();
+  }
 }
 
 double FlightIntegrator::t_s() const { return impl_->t; }

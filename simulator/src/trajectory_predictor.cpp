@@ -6,11 +6,13 @@
 
 namespace atc::simulator {
 
+TrajectorySample sample_of(double t_s, const AircraftState& s, double vs_mps) {
+  const double gs = std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs_mps * vs_mps));
+  return make_sample(t_s, s.position, s.alt_m, gs, s.heading_deg, vs_mps);
+}
+
 TrajectorySample sample_of(const FlightIntegrator& integrator, double t_s) {
-  const AircraftState s = integrator.state();
-  const double vs = integrator.vertical_speed_mps();
-  const double gs = std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs));
-  return make_sample(t_s, s.position, s.alt_m, gs, s.heading_deg, vs);
+  return sample_of(t_s, integrator.state(), integrator.vertical_speed_mps());
 }
 
 namespace {
@@ -42,11 +44,11 @@ std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircra
   const auto n =
       static_cast<std::size_t>(std::floor(std::max(0.0, span_s) / settings.dt_s + 1e-9)) + 1;
   trajectory.samples.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = first_s + settings.dt_s * static_cast<double>(k);
-    if (integrator_.advance_to(t) != IntegrationStatus::kOk) return std::nullopt;
-    trajectory.samples.push_back(sample_of(integrator_, t));
-  }
+  const IntegrationStatus status = integrator_.sample_at(
+      first_s, settings.dt_s, n, [&](double t, const AircraftState& s, double vs) {
+        trajectory.samples.push_back(sample_of(t, s, vs));
+      });
+  if (status != IntegrationStatus::kOk) return std::nullopt;
   return trajectory;
 }
 

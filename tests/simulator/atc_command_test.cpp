@@ -1,7 +1,9 @@
-// Each ATC command flown by the guided model: levels, speeds, offsets, direct-to, resume, refusals.
+// Each ATC command flown by the guided model: levels, speeds, offsets, direct-to, resume, refusals;
+// and its events (level-off, leg switch) met by fast-time sampling.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/geodesy.hpp"
@@ -171,6 +173,73 @@ TEST(AtcCommand, OutsideTheEnvelopeIsRefusedWithAReason) {
   EXPECT_FALSE(sign.accepted());
   EXPECT_NE(sign.refusal.find("negative"), std::string::npos) << sign.refusal;
   EXPECT_DOUBLE_EQ(fi.intent().cleared_alt_m, 11900.0);  // refused commands change nothing
+}
+
+// A climb (its level-off) and a fly-by turn (the leg switch): the events fast-time prediction
+// meets.
+FlightIntegrator climbing_into_a_turn(const AircraftPerformance& perf) {
+  FlightIntegrator fi = flying(perf, 9800.0, {30.0, 115.0});  // 96 km before the turn at WPB
+  EXPECT_TRUE(fi.apply({CommandKind::kClimb, 600.0}).accepted());
+  return fi;
+}
+
+struct Sampled {
+  double t_s;
+  AircraftState state;
+  double vs_mps;
+};
+
+void expect_same(const AircraftState& a, const AircraftState& b, double t_s) {
+  EXPECT_LT(distance_m(a.position, b.position), 1e-3) << t_s;
+  EXPECT_NEAR(a.alt_m, b.alt_m, 1e-3) << t_s;
+  EXPECT_NEAR(a.tas_mps, b.tas_mps, 1e-6) << t_s;
+  EXPECT_NEAR(a.heading_deg, b.heading_deg, 1e-6) << t_s;
+}
+
+TEST(FlightIntegrator, SamplingFromTheInterpolantGivesTheStatesOfAdvancingToEachTime) {
+  const AircraftPerformance& perf = *PerformanceTable::builtin().find("A320");
+  FlightIntegrator stepped = climbing_into_a_turn(perf);
+  FlightIntegrator sampled = climbing_into_a_turn(perf);
+  std::vector<Sampled> out;
+  ASSERT_EQ(sampled.sample_at(0.0, 5.0, 181,
+                              [&](double t, const AircraftState& s, double vs) {
+                                out.push_back({t, s, vs});
+                              }),
+            IntegrationStatus::kOk);
+  ASSERT_EQ(out.size(), 181U);
+  bool climbed = false;
+  for (const Sampled& at : out) {
+    ASSERT_EQ(stepped.advance_to(at.t_s), IntegrationStatus::kOk);
+    EXPECT_DOUBLE_EQ(at.t_s, stepped.t_s());
+    expect_same(at.state, stepped.state(), at.t_s);
+    EXPECT_NEAR(at.vs_mps, stepped.vertical_speed_mps(), 1e-6) << at.t_s;
+    climbed = climbed || at.vs_mps > 5.0;
+  }
+  EXPECT_TRUE(climbed);
+  EXPECT_EQ(sampled.level_off_events(), 1);  // both events came inside the sampled span
+  EXPECT_EQ(sampled.waypoint_events(), 1);
+  EXPECT_DOUBLE_EQ(sampled.t_s(), 900.0);  // and it stands at the last time, as advance_to
+  expect_same(sampled.state(), stepped.state(), 900.0);
+}
+
+TEST(FlightIntegrator, AnEventJustAfterTheLastSampledTimeIsFlownByTheNextAdvance) {
+  const AircraftPerformance& perf = *PerformanceTable::builtin().find("A320");
+  FlightIntegrator reference = climbing_into_a_turn(perf);
+  ASSERT_EQ(reference.advance_to(900.0), IntegrationStatus::kOk);
+  // Sampling stops at every second of the climb: CVODE's last step often passes the level-off.
+  int ended_before_level_off = 0;
+  for (double t_last = 30.0; t_last <= 120.0; t_last += 1.0) {
+    FlightIntegrator fi = climbing_into_a_turn(perf);
+    ASSERT_EQ(fi.sample_at(0.0, t_last / 10.0, 11, [](double, const AircraftState&, double) {}),
+              IntegrationStatus::kOk);
+    ended_before_level_off += fi.level_off_events() == 0 ? 1 : 0;
+    ASSERT_EQ(fi.advance_to(900.0), IntegrationStatus::kOk);
+    EXPECT_EQ(fi.level_off_events(), 1) << t_last;
+    EXPECT_EQ(fi.waypoint_events(), 1) << t_last;
+    EXPECT_LT(distance_m(fi.state().position, reference.state().position), 1.0) << t_last;
+    EXPECT_DOUBLE_EQ(fi.state().alt_m, 10400.0) << t_last;
+  }
+  EXPECT_GT(ended_before_level_off, 0);
 }
 
 }  // namespace

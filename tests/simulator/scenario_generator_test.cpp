@@ -80,8 +80,9 @@ TEST(ScenarioGenerator, DeterministicFromTheSeedAndIndex) {
   EXPECT_NE(a.id, c.id);
 }
 
-// Scenario g7_000003 as generate(3) gave it before generate(index, category) and the
-// configurable blocker existed: the default sets must stay bit for bit the same.
+// Scenario g7_000003 as generate(3) gives it: the default sets must stay bit for bit the same
+// unless the flight model's numbers change on purpose. Last changed when fast-time prediction
+// began to sample CVODE's interpolant step by step (the loss 0.3 us earlier, A 0.2 mm away).
 TEST(ScenarioGenerator, DefaultScenarioIsUnchanged) {
   ScenarioGenerator generator(7);
   const Scenario s = generator.generate(3);
@@ -90,10 +91,10 @@ TEST(ScenarioGenerator, DefaultScenarioIsUnchanged) {
   EXPECT_EQ(s.conflict->a, "CES6278");
   EXPECT_EQ(s.conflict->b, "CSN5216");
   EXPECT_EQ(s.conflict->category, Category::kCrossing);
-  EXPECT_NEAR(s.conflict->t_los_s, 290.0861335528343, 1e-9);  // s
+  EXPECT_NEAR(s.conflict->t_los_s, 290.08613322060495, 1e-9);  // s
   ASSERT_EQ(s.aircraft.size(), 12u);
-  EXPECT_NEAR(s.aircraft[0].position.lat_deg, 48.557280703118536, 1e-12);  // about 0.1 um
-  EXPECT_NEAR(s.aircraft[0].position.lon_deg, 115.16871107252655, 1e-12);
+  EXPECT_NEAR(s.aircraft[0].position.lat_deg, 48.55728070307952, 1e-12);  // about 0.1 um
+  EXPECT_NEAR(s.aircraft[0].position.lon_deg, 115.16871107082635, 1e-12);
 }
 
 TEST(ScenarioGenerator, GivenCategoryIsTheCategoryOfThePair) {

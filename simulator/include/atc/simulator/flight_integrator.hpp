@@ -1,6 +1,8 @@
 // One aircraft flown by the point-mass model, integrated by SUNDIALS CVODE, with guidance events.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -78,6 +80,15 @@ class FlightIntegrator {
 
   /// Integrates forward to t_s (>= t_s()); state() is then the state at exactly t_s.
   [[nodiscard]] IntegrationStatus advance_to(double t_s) noexcept;
+  /// What sample_at() hands out: the state at t_s and dh/dt there.
+  using SampleSink = std::function<void(double t_s, const AircraftState& state, double vs_mps)>;
+  /// Integrates forward through the times t_first_s + k dt_s, k = 0..n-1 (t_first_s >= t_s()),
+  /// handing the state at each to `sink` from CVODE's interpolant: CVODE is called once per step
+  /// and event, not once per time as with advance_to (fast-time prediction). The same states as
+  /// advance_to to each time, within CVODE's root-location tolerance. state() is then the state
+  /// at the last time.
+  [[nodiscard]] IntegrationStatus sample_at(double t_first_s, double dt_s, std::size_t n,
+                                            const SampleSink& sink);
 
   double t_s() const;
   AircraftState state() const;

@@ -63,6 +63,8 @@ class TrajectoryPredictor {
   FlightIntegrator integrator_;
 };
 
+/// A trajectory point of a state at t_s climbing or descending at vs_mps.
+TrajectorySample sample_of(double t_s, const AircraftState& state, double vs_mps);
 /// Samples the integrator's present state as a trajectory point.
 TrajectorySample sample_of(const FlightIntegrator& integrator, double t_s);
 
