@@ -1,9 +1,17 @@
-// Trajectory prediction at an assumed performance: the bounds of --perturb's error.
+// Trajectory prediction: at an assumed performance (the bounds of --perturb's error), on the
+// shared grid, and the accuracy of the service's what-ifs.
 #include "atc/simulator/trajectory_predictor.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string_view>
+#include <vector>
+
 #include "atc/simulator/encounter.hpp"
+#include "atc/simulator/geodesy.hpp"
+#include "atc/simulator/scenario_file.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
 #include "atc/simulator/uncertainty.hpp"
 
@@ -64,6 +72,50 @@ TEST(TrajectoryPredictor, OnTheGridSamplesFallOnMultiplesOfTheStep) {
   ASSERT_TRUE(exact);
   EXPECT_DOUBLE_EQ(exact->t0_s, 10.0);  // already on the grid
   EXPECT_EQ(exact->samples.size(), 13U);
+}
+
+// The service's what-ifs against a 1e-10 reference: the designed conflicts, both aircraft, five
+// commands, to 5 min after the loss (measured: 46 m and 13 m at most).
+TEST(TrajectoryPredictor, WhatIfsAtTheVerificationTolerancesStayNearATightReference) {
+  constexpr IntegratorTolerances kReference{.relative = 1e-10,
+                                            .position_rad = 1e-12,
+                                            .altitude_m = 1e-6,
+                                            .tas_mps = 1e-8,
+                                            .heading_rad = 1e-10,
+                                            .mass_kg = 1e-6};
+  const std::vector<AtcCommand> commands{{CommandKind::kClimb, 600.0},
+                                         {CommandKind::kDescend, 600.0},
+                                         {CommandKind::kSlowDown, -10.0},
+                                         {CommandKind::kOffsetRight, 9260.0},
+                                         {CommandKind::kDirectTo, 0.0}};
+  const PerformanceTable& table = PerformanceTable::builtin();
+  TrajectoryPredictor reference(kReference);
+  TrajectoryPredictor verification(kVerificationTolerances);
+  double horizontal_m = 0.0, vertical_m = 0.0;
+  std::size_t compared = 0;
+  for (const Scenario& s : read_scenarios(ATC_TEST_DATA_DIR "/designed_100.jsonl",
+                                          [&](std::string_view t) { return table.contains(t); })) {
+    const PredictionSettings settings{s.conflict.value().t_los_s + 300.0, 5.0, true};
+    for (const TrafficAircraft& a : traffic_of(s, table)) {
+      if (a.id != s.conflict->a && a.id != s.conflict->b) continue;
+      for (const AtcCommand& c : commands) {
+        const std::optional<Trajectory> exact = reference.what_if(a, c, 0.0, settings);
+        const std::optional<Trajectory> fast = verification.what_if(a, c, 0.0, settings);
+        ASSERT_EQ(exact.has_value(), fast.has_value()) << s.id << " " << a.id;
+        if (!exact) continue;  // refused (no waypoint to go direct to, a level out of the band)
+        ASSERT_EQ(exact->samples.size(), fast->samples.size());
+        for (std::size_t k = 0; k < exact->samples.size(); ++k) {
+          const TrajectorySample &e = exact->samples[k], &f = fast->samples[k];
+          horizontal_m = std::max(horizontal_m, distance_m(e.position, f.position));
+          vertical_m = std::max(vertical_m, std::abs(e.alt_m - f.alt_m));
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 700U);
+  EXPECT_LT(horizontal_m, 60.0);
+  EXPECT_LT(vertical_m, 20.0);
 }
 
 }  // namespace
