@@ -1,6 +1,7 @@
 // Benchmarks of one command verified as the service verifies it (DESIGN.md budget: 200 us): the
 // what-if flown by CVODE, the separation check against the neighbours, and the two together,
-// on the designed conflicts of tests/data/designed_100.jsonl (each with its neighbours).
+// on the designed conflicts of tests/data/designed_100.jsonl (each with its neighbours); and each
+// kind of command apart.
 #include <benchmark/benchmark.h>
 
 #include <cstddef>
@@ -133,6 +134,27 @@ void BM_VerifyCommand(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_VerifyCommand)->Unit(benchmark::kMicrosecond);
+
+/// The commands apart (argument: the index in kByKind), both aircraft of each conflict.
+const std::vector<AtcCommand> kByKind{{CommandKind::kClimb, 600.0},
+                                      {CommandKind::kSlowDown, -10.0},
+                                      {CommandKind::kOffsetRight, 9260.0},
+                                      {CommandKind::kDirectTo, 0.0}};
+
+void BM_VerifyCommandOfKind(benchmark::State& state) {
+  all();
+  const AtcCommand& c = kByKind.at(static_cast<std::size_t>(state.range(0)));
+  state.SetLabel(std::string(simulator::to_string(c.kind)));
+  ResolutionAdvisor advisor(nullptr, AdviceSettings{});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const Encounter& e = *all()[(i / 2) % all().size()];
+    const auto member = i % 2 == 0 ? trainer::PairMember::kA : trainer::PairMember::kB;
+    benchmark::DoNotOptimize(advisor.verify(e.picture, member, c));
+    ++i;
+  }
+}
+BENCHMARK(BM_VerifyCommandOfKind)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace atc::service
