@@ -1,9 +1,7 @@
 // Writer and reader cores: ICD QoS and resource limits, bound checks, end of instance, wait-set.
 #include "atc/dds/endpoint.hpp"
 
-#include <algorithm>
 #include <atomic>
-#include <fastdds/dds/core/LoanableSequence.hpp>
 #include <fastdds/dds/core/condition/GuardCondition.hpp>
 #include <fastdds/dds/core/condition/StatusCondition.hpp>
 #include <fastdds/dds/core/condition/WaitSet.hpp>
@@ -236,40 +234,6 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
     }
     wake.set_trigger_value(true);
   }
-
-  // One take of up to `max` (at most kSamplesPerTake) samples, each handed to `each`. Copied
-  // into buffers this thread keeps: Fast DDS drops a sample the type support refuses only when
-  // it deserialises into the caller's buffers (on loan it hands the default sample out).
-  template <class T>
-  std::size_t take_into_buffers(std::size_t max, const SampleSink& each) {
-    thread_local fdds::LoanableSequence<T> data(kSamplesPerTake);
-    thread_local fdds::SampleInfoSeq infos(kSamplesPerTake);
-    data.length(0);
-    infos.length(0);
-    // A sample the type support refuses is dropped by Fast DDS inside this call, which goes on
-    // to the next one: only this thread's refusal count tells that it was there.
-    const std::uint64_t refused_before = refused_on_this_thread();
-    const ReturnCode_t rc = reader->take(
-        data, infos, static_cast<std::int32_t>(std::min<std::size_t>(max, kSamplesPerTake)));
-    refused_too_long.fetch_add(refused_on_this_thread() - refused_before,
-                               std::memory_order_relaxed);
-    if (rc != ReturnCode_t::RETCODE_OK) {
-      return 0;
-    }
-    const fdds::LoanableCollection::size_type n = infos.length();
-    for (fdds::LoanableCollection::size_type i = 0; i < n; ++i) {
-      const fdds::SampleInfo& info = infos[i];
-      SampleMeta meta;
-      meta.valid_data = info.valid_data;
-      meta.state = state_of(info.instance_state);
-      meta.reception_time_ns = info.reception_timestamp.to_ns();
-      meta.source_time_ns = info.source_timestamp.to_ns();
-      meta.instance = to_key(info.instance_handle);
-      meta.writer = to_key(info.publication_handle);
-      each(&data[i], meta);
-    }
-    return static_cast<std::size_t>(n);
-  }
 };
 
 ReaderCore::ReaderCore(const Participant& participant, Topic topic)
@@ -282,7 +246,6 @@ ReaderCore::ReaderCore(const Participant& participant, Topic topic)
     std::lock_guard lock(p.mutex);
     fdds::DataReaderQos qos = p.subscriber->get_default_datareader_qos();
     apply_icd_qos(qos, topic);
-    qos.reader_resource_limits().max_samples_per_read = kSamplesPerTake;
     impl_->reader = p.subscriber->create_datareader(t, qos, impl_.get(),
                                                     fdds::StatusMask::subscription_matched());
   }
@@ -315,32 +278,24 @@ bool ReaderCore::wait(std::chrono::nanoseconds timeout) {
   return rc == ReturnCode_t::RETCODE_OK;
 }
 
-std::size_t ReaderCore::take(std::size_t max, const SampleSink& each) {
-  std::size_t taken = 0;
-  while (taken < max) {
-    const std::size_t got = [&] {
-      switch (impl_->topic) {
-        case Topic::kTracks:
-          return impl_->take_into_buffers<atm::Track>(max - taken, each);
-        case Topic::kFlightPlans:
-          return impl_->take_into_buffers<atm::FlightPlan>(max - taken, each);
-        case Topic::kClearances:
-          return impl_->take_into_buffers<atm::Clearance>(max - taken, each);
-        case Topic::kConflicts:
-          return impl_->take_into_buffers<atm::Conflict>(max - taken, each);
-        case Topic::kAdvisories:
-          return impl_->take_into_buffers<atm::Advisory>(max - taken, each);
-        case Topic::kHealth:
-          return impl_->take_into_buffers<atm::ServiceHealth>(max - taken, each);
-      }
-      return std::size_t{0};
-    }();
-    if (got == 0) {
-      break;
-    }
-    taken += got;
+bool ReaderCore::take_next(void* sample, SampleMeta& meta) {
+  fdds::SampleInfo info;
+  // A sample the type support refuses is dropped by Fast DDS inside this call, which goes on
+  // to the next one: only this thread's refusal count tells that it was there.
+  const std::uint64_t refused_before = refused_on_this_thread();
+  const ReturnCode_t rc = impl_->reader->take_next_sample(sample, &info);
+  impl_->refused_too_long.fetch_add(refused_on_this_thread() - refused_before,
+                                    std::memory_order_relaxed);
+  if (rc != ReturnCode_t::RETCODE_OK) {
+    return false;
   }
-  return taken;
+  meta.valid_data = info.valid_data;
+  meta.state = state_of(info.instance_state);
+  meta.reception_time_ns = info.reception_timestamp.to_ns();
+  meta.source_time_ns = info.source_timestamp.to_ns();
+  meta.instance = to_key(info.instance_handle);
+  meta.writer = to_key(info.publication_handle);
+  return true;
 }
 
 bool ReaderCore::take_gone_writer(InstanceKey& writer) {

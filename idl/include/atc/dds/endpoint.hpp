@@ -3,9 +3,7 @@
 
 #include <array>
 #include <chrono>
-#include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <string>
 
@@ -77,7 +75,8 @@ class WriterCore {
 
 /// Reader on one topic with that topic's ICD QoS and kMaxInstances limits, polled through a
 /// wait-set from the caller's thread. Its only listener (subscription matched) just records a
-/// departing writer and wakes the wait-set. take() from one thread at a time; wake() from any.
+/// departing writer and wakes the wait-set. take_next() from one thread at a time; wake() from
+/// any.
 class ReaderCore {
  public:
   ReaderCore(const Participant& participant, Topic topic);
@@ -88,12 +87,8 @@ class ReaderCore {
   /// Blocks until data may be available, wake() is called or `timeout` passes.
   /// Returns false on timeout.
   bool wait(std::chrono::nanoseconds timeout);
-  /// What take() hands each sample to: the generated type of the topic, and its meta.
-  using SampleSink = std::function<void(const void* sample, const SampleMeta& meta)>;
-  /// Takes up to `max` samples, in calls of up to kSamplesPerTake that each pass once over the
-  /// reader's instances (Fast DDS's take_next_sample walks them from the first for every
-  /// sample). Returns the number handed to `each`.
-  std::size_t take(std::size_t max, const SampleSink& each);
+  /// Takes one sample into `sample` (the generated type of the topic). False when none.
+  bool take_next(void* sample, SampleMeta& meta);
   /// Pops one writer that stopped matching (gone, lost or deleted) since the last call; false
   /// when none. Fast DDS only changes instance states when a writer goes, without a sample, so
   /// Reader<T> turns these into kNoWriters notifications itself.
@@ -102,7 +97,7 @@ class ReaderCore {
   void wake();
   std::size_t matched_writers() const;
   bool wait_for_writers(std::size_t count, std::chrono::milliseconds timeout) const;
-  /// Samples that take() dropped because a string or sequence exceeded its IDL bound
+  /// Samples that take_next() dropped because a string or sequence exceeded its IDL bound
   /// (atm/tracks, atm/flight_plans and atm/clearances are checked; other topics count 0).
   /// Thread safe.
   std::uint64_t refused_too_long() const noexcept;

@@ -80,35 +80,30 @@ class Reader {
     std::vector<InstanceKey> writers;  ///< writers seen writing the instance
   };
 
-  // Remembers an instance's last data and writers; fills a notification's data from them.
-  void keep(Received<T>& r) {
-    if (r.meta.valid_data) {
-      Entry& e = last_[r.meta.instance];
-      e.data = r.data;
-      if (std::find(e.writers.begin(), e.writers.end(), r.meta.writer) == e.writers.end()) {
-        e.writers.push_back(r.meta.writer);
-      }
-      return;
-    }
-    auto it = last_.find(r.meta.instance);
-    r.known = it != last_.end();
-    if (r.known) {
-      r.data = it->second.data;
-      if (r.meta.state != InstanceState::kAlive) {
-        last_.erase(it);
-      }
-    }
-  }
-
   void take_into(std::vector<Received<T>>& out, std::size_t max_samples) {
-    core_.take(max_samples - std::min(max_samples, out.size()),
-               [&](const void* sample, const SampleMeta& meta) {
-                 Received<T> r;
-                 r.meta = meta;
-                 if (meta.valid_data) r.data = *static_cast<const T*>(sample);
-                 keep(r);
-                 out.push_back(std::move(r));
-               });
+    while (out.size() < max_samples) {
+      Received<T> r;
+      if (!core_.take_next(&r.data, r.meta)) {
+        break;
+      }
+      if (r.meta.valid_data) {
+        Entry& e = last_[r.meta.instance];
+        e.data = r.data;
+        if (std::find(e.writers.begin(), e.writers.end(), r.meta.writer) == e.writers.end()) {
+          e.writers.push_back(r.meta.writer);
+        }
+      } else {
+        auto it = last_.find(r.meta.instance);
+        r.known = it != last_.end();
+        if (r.known) {
+          r.data = it->second.data;
+          if (r.meta.state != InstanceState::kAlive) {
+            last_.erase(it);
+          }
+        }
+      }
+      out.push_back(std::move(r));
+    }
     // Fast DDS marks the instances of a departed writer NOT_ALIVE_NO_WRITERS without a sample:
     // report every instance that has no writer left.
     InstanceKey gone;

@@ -33,8 +33,6 @@ struct TopicQos {
 /// at least 10,000 aircraft, with one sample kept per instance.
 inline constexpr int kMaxInstances = 32768;
 inline constexpr int kMaxSamples = kMaxInstances;
-/// Samples one DDS take returns at most (ReaderCore::take takes more in several).
-inline constexpr int kSamplesPerTake = 1024;
 inline constexpr int kAllocatedSamples = 256;  ///< initial allocation; grows to kMaxSamples
 
 /// "atm/tracks" etc. Thread safe.
