@@ -18,6 +18,7 @@
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
 #include "atm.h"
+#include "health_watch.hpp"
 #include "test_support.hpp"
 
 namespace atc::dds::test {
@@ -169,23 +170,10 @@ TEST(AdvisorInput, EveryRejectionReasonIsCountedAndTheServiceKeepsRunning) {
                 {"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR});
   ASSERT_TRUE(tracks.wait_for_readers(1, 20s)) << "atc-advisor did not come up";
 
-  atm::ServiceHealth last;
-  bool seen = false;
-  const auto health_until = [&](const auto& done) {
-    return eventually(
-        [&] {
-          for (const auto& r : health.take(0ms)) {
-            if (r.meta.valid_data) {
-              last = r.data;
-              seen = true;
-            }
-          }
-          return seen && done(last);
-        },
-        5s);
-  };
+  HealthWatch watch(health);
+  const atm::ServiceHealth& last = watch.last();
   // A health sample received: the service has discovered this participant too.
-  ASSERT_TRUE(health_until([](const atm::ServiceHealth&) { return true; })) << "no atm/health";
+  ASSERT_TRUE(watch.until([](const atm::ServiceHealth&) { return true; })) << "no atm/health";
   ASSERT_EQ(last.samples_received(), 0U) << "someone else feeds domain " << d;
 
   std::map<std::string, std::uint64_t> sent;  // rejection reason -> faulty reports sent
@@ -219,7 +207,7 @@ TEST(AdvisorInput, EveryRejectionReasonIsCountedAndTheServiceKeepsRunning) {
     send_fault({"wall_ahead", r});
   }
   fly();
-  ASSERT_TRUE(health_until([&](const atm::ServiceHealth& h) { return h.tracks() == good.size(); }))
+  ASSERT_TRUE(watch.until([&](const atm::ServiceHealth& h) { return h.tracks() == good.size(); }))
       << "the good flights are not in the picture: " << last.tracks() << " tracks";
 
   for (int round = 0; round < 2; ++round) {
@@ -231,7 +219,7 @@ TEST(AdvisorInput, EveryRejectionReasonIsCountedAndTheServiceKeepsRunning) {
   for (const auto& [reason, n] : sent) faults_sent += n;
 
   const std::uint64_t after_faults = good_sent + faults_sent;
-  EXPECT_TRUE(health_until([&](const atm::ServiceHealth& h) {
+  EXPECT_TRUE(watch.until([&](const atm::ServiceHealth& h) {
     return h.samples_received() == after_faults;
   })) << last.samples_received()
       << " samples received of " << after_faults << " sent";
@@ -245,7 +233,7 @@ TEST(AdvisorInput, EveryRejectionReasonIsCountedAndTheServiceKeepsRunning) {
   // After the bad input: health still comes, and the next good reports are accepted.
   clock_ns += kSecondNs;
   fly();
-  EXPECT_TRUE(health_until([&](const atm::ServiceHealth& h) {
+  EXPECT_TRUE(watch.until([&](const atm::ServiceHealth& h) {
     return h.samples_received() == after_faults + good.size();
   })) << last.samples_received()
       << " samples received of " << after_faults + good.size();

@@ -20,6 +20,7 @@
 #include "atc/dds/bound_check.hpp"
 #include "atc/dds/reader.hpp"
 #include "atm.h"
+#include "health_watch.hpp"
 #include "raw_probe.hpp"
 #include "test_support.hpp"
 
@@ -320,23 +321,9 @@ TEST(TooLong, AtcAdvisorReportsOverlongTracksAsTooLongAndKeepsRunning) {
   ASSERT_TRUE(eventually([&] { return RawProbe::matched(writer) == 1; }, 20s))
       << "atc-advisor did not come up";
 
-  atm::ServiceHealth last;
-  bool seen = false;
-  const auto health_until = [&](const std::function<bool(const atm::ServiceHealth&)>& done,
-                                std::chrono::milliseconds timeout = 5s) {
-    return eventually(
-        [&] {
-          for (const auto& r : health.take(0ms)) {
-            if (r.meta.valid_data) {
-              last = r.data;
-              seen = true;
-            }
-          }
-          return seen && done(last);
-        },
-        timeout);
-  };
-  ASSERT_TRUE(health_until([](const atm::ServiceHealth&) { return true; })) << "no atm/health";
+  HealthWatch watch(health);
+  const atm::ServiceHealth& last = watch.last();
+  ASSERT_TRUE(watch.until([](const atm::ServiceHealth&) { return true; })) << "no atm/health";
   ASSERT_EQ(last.samples_received(), 0U) << "someone else feeds domain " << d;
 
   const std::vector<LooseTrack> good{
@@ -355,15 +342,15 @@ TEST(TooLong, AtcAdvisorReportsOverlongTracksAsTooLongAndKeepsRunning) {
   for (int round = 0; round < 10 && !flying; ++round) {
     clock_ns += kSecondNs;
     fly();
-    flying = health_until([&](const atm::ServiceHealth& h) { return h.tracks() == good.size(); },
-                          1500ms);
+    flying =
+        watch.until([&](const atm::ServiceHealth& h) { return h.tracks() == good.size(); }, 1500ms);
   }
   ASSERT_TRUE(flying) << "the good flights are not in the picture: " << last.tracks() << " tracks";
   // A health sample published after the last of those reports: the counts before the faults.
   const std::int64_t settled_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                                       std::chrono::system_clock::now().time_since_epoch())
                                       .count();
-  ASSERT_TRUE(health_until([&](const atm::ServiceHealth& h) { return h.time_ns() > settled_ns; }));
+  ASSERT_TRUE(watch.until([&](const atm::ServiceHealth& h) { return h.time_ns() > settled_ns; }));
   const atm::ServiceHealth before = last;
   ASSERT_EQ(before.rejected_samples(), 0U);
 
@@ -380,7 +367,7 @@ TEST(TooLong, AtcAdvisorReportsOverlongTracksAsTooLongAndKeepsRunning) {
   clock_ns += kSecondNs;
   fly();
   const std::uint64_t received = before.samples_received() + overlong.size() + good.size();
-  EXPECT_TRUE(health_until([&](const atm::ServiceHealth& h) {
+  EXPECT_TRUE(watch.until([&](const atm::ServiceHealth& h) {
     return h.samples_received() == received;
   })) << last.samples_received()
       << " samples received of " << received;
