@@ -13,17 +13,25 @@
 
 #include "atc/dds/reader.hpp"
 #include "atm.h"
+#include "atmPubSubTypes.h"
+#include "raw_probe.hpp"
 #include "test_support.hpp"
 
 namespace atc::dds::test {
 namespace {
 
+namespace f = eprosima::fastdds::dds;
+using eprosima::fastrtps::types::ReturnCode_t;
 using namespace std::chrono_literals;
 
 TEST(Advisor, ConflictsAreAdvisedClearedResolvedAndEnded) {
   const int domain = domain_id(kAdvisor);
   Participant display(local_options(domain));
-  Reader<atm::Conflict> conflicts(display);
+  // A display reading with keep-last 1 may get only the dispose of a conflict whose ENDED sample
+  // came just before it; this reader keeps ten changes per conflict, to see all the service wrote.
+  RawProbe probe(domain);
+  f::DataReader* conflicts =
+      probe.deep_reader(probe.topic<atm::ConflictPubSubType>(Topic::kConflicts));
   Reader<atm::Advisory> advisories(display);
   Reader<atm::ServiceHealth> health(display);
   const std::vector<std::string> env{"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR};
@@ -32,26 +40,32 @@ TEST(Advisor, ConflictsAreAdvisedClearedResolvedAndEnded) {
                  "--log-level", "warn"},
                 env);
   Child controller({ATC_CONTROLLER_PATH, "--domain", d, "--profile", "local", "--delay", "5"}, env);
-  ASSERT_TRUE(conflicts.wait_for_writers(1, 20s)) << "atc-advisor did not come up";
+  ASSERT_TRUE(eventually([&] { return RawProbe::matched(conflicts) == 1; }, 20s))
+      << "atc-advisor did not come up";
   Child sim({ATC_SIM_PATH, "run", "--generate", "2", "--seed", "5", "--rate", "40", "--domain", d,
              "--profile", "local"},
             env);
 
   std::set<std::string> predicted, resolving, ended, disposed, verified_first, resumed;
+  std::map<f::InstanceHandle_t, std::string> id_of;  // conflict ids by instance
   std::size_t health_samples = 0;
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   while (std::chrono::steady_clock::now() < deadline) {
-    for (const auto& r : conflicts.take(20ms)) {
-      const std::string id = r.data.conflict_id().to_string();
-      if (!r.meta.valid_data) {
-        if (r.meta.state == InstanceState::kDisposed) disposed.insert(id);
+    atm::Conflict c;
+    f::SampleInfo info;
+    while (conflicts->take_next_sample(&c, &info) == ReturnCode_t::RETCODE_OK) {
+      if (!info.valid_data) {
+        if (info.instance_state == f::NOT_ALIVE_DISPOSED_INSTANCE_STATE)
+          disposed.insert(id_of[info.instance_handle]);
         continue;
       }
-      if (r.data.state() == atm::CONFLICT_PREDICTED) predicted.insert(id);
-      if (r.data.state() == atm::CONFLICT_RESOLVING) resolving.insert(id);
-      if (r.data.state() == atm::CONFLICT_ENDED) ended.insert(id);
+      const std::string id = c.conflict_id().to_string();
+      id_of[info.instance_handle] = id;
+      if (c.state() == atm::CONFLICT_PREDICTED) predicted.insert(id);
+      if (c.state() == atm::CONFLICT_RESOLVING) resolving.insert(id);
+      if (c.state() == atm::CONFLICT_ENDED) ended.insert(id);
     }
-    for (const auto& r : advisories.take(0ms)) {
+    for (const auto& r : advisories.take(20ms)) {
       if (!r.meta.valid_data || r.data.ranked().empty()) continue;
       const std::string id = r.data.conflict_id().to_string();
       if (r.data.ranked()[0].verified()) verified_first.insert(id);
