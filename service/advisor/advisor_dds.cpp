@@ -176,6 +176,11 @@ AdvisorDds::~AdvisorDds() = default;
 
 void AdvisorDds::wake() { impl_->tracks.wake(); }
 
+InputLinks AdvisorDds::links() const {
+  return {impl_->tracks.matched_writers(), impl_->plans.matched_writers(),
+          impl_->clearances.matched_writers()};
+}
+
 InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
   InputBatch in;
   for (const auto& r : impl_->plans.take(std::chrono::nanoseconds(0))) {

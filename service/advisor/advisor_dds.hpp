@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -26,6 +27,12 @@ struct InputBatch {
   std::vector<std::string> clearances_ended;
   /// Track samples the reader refused since the last take: a string over its bound.
   std::uint64_t tracks_too_long = 0;
+};
+
+/// How many writers each input topic's reader is matched with (the feeds connected).
+struct InputLinks {
+  std::size_t tracks = 0, plans = 0, clearances = 0;
+  bool operator==(const InputLinks&) const = default;
 };
 
 /// One atm/health sample.
@@ -56,6 +63,7 @@ class AdvisorDds {
   /// Waits up to `timeout` for a track sample, then takes what waits on all three topics.
   InputBatch take(std::chrono::milliseconds timeout);
   void wake();
+  InputLinks links() const;
 
   /// Writes (or ends: written ENDED, then disposed and unregistered) one conflict or advisory.
   /// Times on the service clock become data time with `epoch_ns`. False, with the reason on

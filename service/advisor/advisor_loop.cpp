@@ -90,12 +90,32 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
     }
   };
 
+  // The feeds as they connect and go, read each pass (a status read per topic). Tracks or plans
+  // with no writer left is a warning; the clearances' writer (a controller tool) may come and go.
+  InputLinks links;
+  const auto log_links = [&] {
+    const InputLinks now = dds.links();
+    if (now == links) return;
+    const auto report = [&](const char* topic, std::size_t before, std::size_t after, bool feed) {
+      if (before == after) return;
+      const bool lost = feed && after == 0;
+      if (logs(config.log_level, lost ? LogLevel::kWarn : LogLevel::kInfo))
+        std::fprintf(stderr, "atc-advisor: %s: %zu writer%s matched%s\n", topic, after,
+                     after == 1 ? "" : "s", lost ? ", no feed" : "");
+    };
+    report("atm/tracks", links.tracks, now.tracks, true);
+    report("atm/flight_plans", links.plans, now.plans, true);
+    report("atm/clearances", links.clearances, now.clearances, false);
+    links = now;
+  };
+
   if (logs(config.log_level, LogLevel::kInfo))
     std::fprintf(stderr, "atc-advisor: running on domain %d, profile %s, %s\n", config.domain,
                  config.profile.c_str(),
                  policy ? ("model " + model_id).c_str() : "no model (search only)");
   while (!stop.load()) {
     InputBatch in = dds.take(kTakeTimeout);
+    log_links();
     for (std::uint64_t i = 0; i < in.tracks_too_long; ++i)
       engine.on_rejected_track(RejectReason::kTooLong);
     for (const FlightPlanData& p : in.plans)

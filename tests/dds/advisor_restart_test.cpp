@@ -1,7 +1,8 @@
 // atc-advisor restarted mid-scenario over real loopback DDS: atc-sim flies a generated conflict at
 // --rate 1, the service is killed (SIGKILL, no clean shutdown) and started again; a display
 // reading atm/conflicts and atm/advisories has the conflict and its advisory back within 2 s of the
-// new service's writers matching, and holds nothing of the killed one.
+// new service's readers matching the simulator's writers (and its writers the display's readers),
+// and holds nothing of the killed one.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -105,16 +106,41 @@ TEST(AdvisorRestart, AdviceIsBackWithin2sAndNothingStaleIsLeft) {
       << id << " dropped at the crash";
   const std::int64_t restart_data_ns = newest_track_ns;
 
-  Child second(advisor_argv, env);
-  // Matched: the killed writers (not declared gone yet) and the new ones.
+  // Restarted at log level info: its log says when its readers match the simulator's writers.
+  std::vector<std::string> restarted_argv = advisor_argv;
+  restarted_argv.back() = "info";
+  Child second(restarted_argv, env);
+  std::optional<Clock::time_point> tracks_matched, plans_matched;
+  const auto read_log = [&] {
+    std::string line;
+    while (second.read_error_line(line, 0ms)) {
+      if (!tracks_matched && line == "atc-advisor: atm/tracks: 1 writer matched")
+        tracks_matched = Clock::now();
+      if (!plans_matched && line == "atc-advisor: atm/flight_plans: 1 writer matched")
+        plans_matched = Clock::now();
+    }
+  };
+  // Matched: the service's readers with the simulator's writers, and the display's readers with
+  // the killed writers (not declared gone yet) and the new ones. Discovery takes 0.1-2.5 s on
+  // this machine, either way round, at times more; the 2 s count from the later of the two.
+  std::optional<Clock::time_point> display_matched;
   ASSERT_TRUE(eventually(
       [&] {
         poll(0ms);
-        return conflicts.matched_writers() == 2 && advisories.matched_writers() == 2;
+        read_log();
+        if (!display_matched && conflicts.matched_writers() == 2 &&
+            advisories.matched_writers() == 2)
+          display_matched = Clock::now();
+        return display_matched && tracks_matched && plans_matched;
       },
       10s))
-      << "the restarted atc-advisor's writers did not match";
-  const Clock::time_point matched_at = Clock::now();
+      << "the restarted atc-advisor did not match: display "
+      << (display_matched ? "matched" : "not matched") << ", its atm/tracks reader "
+      << (tracks_matched ? "matched" : "not matched") << ", its atm/flight_plans reader "
+      << (plans_matched ? "matched" : "not matched") << "\n"
+      << second.stderr_text();
+  const Clock::time_point matched_at =
+      std::max({*display_matched, *tracks_matched, *plans_matched});
 
   std::optional<Clock::duration> conflict_back, advisory_back;
   ASSERT_TRUE(eventually(

@@ -98,17 +98,21 @@ Child::~Child() {
   }
 }
 
-bool Child::read_line(std::string& line, std::chrono::milliseconds timeout) {
+namespace {
+
+// Moves one line (without '\n') of `fd` into `line`, reading into `buffer` for up to `timeout`;
+// false at end of file or timeout.
+bool next_line(int fd, std::string& buffer, std::string& line, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   for (;;) {
-    if (auto nl = out_buffer_.find('\n'); nl != std::string::npos) {
-      line = out_buffer_.substr(0, nl);
-      out_buffer_.erase(0, nl + 1);
+    if (auto nl = buffer.find('\n'); nl != std::string::npos) {
+      line = buffer.substr(0, nl);
+      buffer.erase(0, nl + 1);
       return true;
     }
     const auto left =
         std::chrono::ceil<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
-    pollfd pfd{out_fd_, POLLIN, 0};
+    pollfd pfd{fd, POLLIN, 0};
     if (::poll(&pfd, 1, static_cast<int>(std::max<std::int64_t>(left.count(), 0))) <= 0) {
       if (left.count() <= 0) {
         return false;
@@ -116,12 +120,26 @@ bool Child::read_line(std::string& line, std::chrono::milliseconds timeout) {
       continue;
     }
     char buf[4096];
-    const ssize_t n = read(out_fd_, buf, sizeof buf);
+    const ssize_t n = read(fd, buf, sizeof buf);
     if (n <= 0) {
       return false;
     }
-    out_buffer_.append(buf, static_cast<std::size_t>(n));
+    buffer.append(buf, static_cast<std::size_t>(n));
   }
+}
+
+}  // namespace
+
+bool Child::read_line(std::string& line, std::chrono::milliseconds timeout) {
+  return next_line(out_fd_, out_buffer_, line, timeout);
+}
+
+bool Child::read_error_line(std::string& line, std::chrono::milliseconds timeout) {
+  if (!next_line(err_fd_, err_buffer_, line, timeout)) {
+    return false;
+  }
+  err_read_ += line + '\n';
+  return true;
 }
 
 std::optional<int> Child::poll() {
@@ -160,7 +178,6 @@ int Child::wait(std::chrono::milliseconds timeout) {
 }
 
 std::string Child::stderr_text() {
-  std::string text;
   char buf[4096];
   fcntl(err_fd_, F_SETFL, O_NONBLOCK);
   for (;;) {
@@ -168,9 +185,9 @@ std::string Child::stderr_text() {
     if (n <= 0) {
       break;
     }
-    text.append(buf, static_cast<std::size_t>(n));
+    err_buffer_.append(buf, static_cast<std::size_t>(n));
   }
-  return text;
+  return err_read_ + err_buffer_;
 }
 
 void Child::signal(int sig) {

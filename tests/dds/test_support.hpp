@@ -72,7 +72,9 @@ class Child {
   int wait(std::chrono::milliseconds timeout);
   /// The exit code if the child has exited (-1 for a signal), without waiting or killing it.
   std::optional<int> poll();
-  /// Everything the child wrote on stderr (call after wait()).
+  /// Reads one line of the child's stderr (without '\n'); false at end of file or timeout.
+  bool read_error_line(std::string& line, std::chrono::milliseconds timeout);
+  /// Everything the child wrote on stderr, the lines read before included (call after wait()).
   std::string stderr_text();
   /// Sends a signal.
   void signal(int sig);
@@ -82,6 +84,8 @@ class Child {
   int out_fd_ = -1;
   int err_fd_ = -1;
   std::string out_buffer_;
+  std::string err_buffer_;  ///< stderr not read as lines yet
+  std::string err_read_;    ///< stderr read as lines
   bool exited_ = false;
   int exit_code_ = -1;
 };
