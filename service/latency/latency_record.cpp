@@ -67,6 +67,8 @@ LatencyFigures analyse(const PublishLog& log, const std::vector<AdvisoryHeard>& 
     }
     latency.push_back(us);
     compute.push_back(a.compute_us);
+    f.measured.push_back(
+        {a.conflict_id, a.trigger_track_id, a.trigger_time_ns, *sent, a.received_ns, a.compute_us});
     if (a.first_verified) ++f.first_verified;
     if (a.any_verified && !a.first_verified) ++f.verified_not_first;
   }

@@ -50,6 +50,14 @@ struct Percentiles {
 };
 Percentiles percentiles_of(std::vector<double> values_us);
 
+/// One counted advisory (a first publication for its trigger), as `--samples` writes it.
+struct MeasuredAdvisory {
+  std::string conflict_id, trigger_track_id;
+  std::int64_t trigger_time_ns = 0;
+  std::int64_t sent_ns = 0, received_ns = 0;  ///< monotonic_ns() of the trigger and the advisory
+  std::uint32_t compute_us = 0;
+};
+
 /// What the advisories say about latency.
 struct LatencyFigures {
   /// First publication per (advisory, trigger), trigger published in the measured window.
@@ -63,6 +71,7 @@ struct LatencyFigures {
   std::uint64_t first_verified = 0;  ///< counted publications whose first resolution is verified
   /// Counted publications with a verified resolution that is not first (a rule violation).
   std::uint64_t verified_not_first = 0;
+  std::vector<MeasuredAdvisory> measured;  ///< the publications counted in latency, as heard
 };
 
 /// Matches each advisory to the sample that triggered it. Triggers with a data time before

@@ -9,10 +9,12 @@
 #include <csignal>
 #include <cstdint>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -49,6 +51,7 @@ struct Options {
   std::string model, config;
   std::uint64_t seed = 1;
   bool json = false;
+  std::string out;  ///< CSV of the counted advisories, when given
 };
 
 std::int64_t wall_now_ns() {
@@ -125,7 +128,30 @@ std::string usage_error(const Options& o) {
   return {};
 }
 
+/// The counted advisories, one CSV row each (times in ns on this process's monotonic clock).
+void write_measured(std::ostream& out, const std::vector<lt::MeasuredAdvisory>& measured) {
+  out << "conflict_id,trigger_track_id,trigger_time_ns,sent_ns,received_ns,latency_us,compute_us\n";
+  const auto field = [](const std::string& v) {  // RFC 4180: quoted when it holds , " or \n
+    if (v.find_first_of(",\"\n") == std::string::npos) return v;
+    std::string q = "\"";
+    for (const char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + '"';
+  };
+  for (const lt::MeasuredAdvisory& m : measured)
+    out << field(m.conflict_id) << ',' << field(m.trigger_track_id) << ',' << m.trigger_time_ns
+        << ',' << m.sent_ns << ',' << m.received_ns << ',' << (m.received_ns - m.sent_ns) / 1000
+        << ',' << m.compute_us << '\n';
+}
+
 int run_latency(const Options& o) {
+  std::ofstream csv;
+  if (!o.out.empty()) {
+    csv.open(o.out);
+    if (!csv) {
+      std::fprintf(stderr, "%s: --out %s: cannot be written\n", kProgram, o.out.c_str());
+      return 2;
+    }
+  }
   const int domain = o.attach || o.domain ? atc::dds::resolve_domain(o.domain)
                                           : static_cast<int>(120 + getpid() % 100);
   lt::LoadSettings settings;
@@ -231,6 +257,14 @@ int run_latency(const Options& o) {
                  "a 60 s run plants about 240 conflicts");
   if (advisor_exit != 0)
     std::fprintf(stderr, "%s: atc-advisor exited with %d\n", kProgram, advisor_exit);
+  if (csv.is_open()) {
+    write_measured(csv, f.measured);
+    csv.close();
+    if (csv.fail()) {
+      std::fprintf(stderr, "%s: --out %s: writing failed\n", kProgram, o.out.c_str());
+      return 1;
+    }
+  }
   if (o.json) {
     const nlohmann::json j{{"aircraft", o.aircraft},
                            {"update_hz", o.update_hz},
@@ -303,6 +337,10 @@ int run(int argc, char** argv) {
   app.add_option("--config", o.config, "configuration for the started atc-advisor");
   app.add_option("--seed", o.seed, "seed of the traffic")->capture_default_str();
   app.add_flag("--json", o.json, "print the figures as one JSON object on stdout");
+  app.add_option("--out", o.out,
+                 "CSV file of the advisories measured, one row each: conflict_id, "
+                 "trigger_track_id, trigger_time_ns, sent_ns and received_ns (this process's "
+                 "monotonic clock), latency_us, compute_us (the service's own figure)");
   app.set_version_flag("--version",
                        std::string(kProgram) + " " + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
   try {

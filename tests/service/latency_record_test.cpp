@@ -60,6 +60,7 @@ TEST(LatencyRecord, EachAdvisoryIsClassified) {
       heard("A~D", "", 0, 2'010 * kMs),              // no trigger: excluded
   };
   h[4].first_verified = false;
+  h[2].compute_us = 700;
   AdvisoryHeard ended = heard("A~B", "A", 11'000 * kMs, 2'200 * kMs);
   ended.ended = true;
   h.push_back(ended);
@@ -75,6 +76,15 @@ TEST(LatencyRecord, EachAdvisoryIsClassified) {
   EXPECT_EQ(f.ended, 1U);
   EXPECT_EQ(f.first_verified, 2U);
   EXPECT_EQ(f.verified_not_first, 1U);
+  // The counted ones, as heard: what --samples writes.
+  ASSERT_EQ(f.measured.size(), 3U);
+  EXPECT_EQ(f.measured[1].conflict_id, "A~C");
+  EXPECT_EQ(f.measured[1].trigger_track_id, "A");
+  EXPECT_EQ(f.measured[1].trigger_time_ns, 11'000 * kMs);
+  EXPECT_EQ(f.measured[1].sent_ns, 2'000 * kMs);
+  EXPECT_EQ(f.measured[1].received_ns, 2'005 * kMs);
+  EXPECT_EQ(f.measured[1].compute_us, 700U);
+  EXPECT_EQ(f.measured[2].conflict_id, "B~C");
 }
 
 }  // namespace
