@@ -41,6 +41,7 @@ add_subdirectory(idl)
 add_subdirectory(simulator)
 add_subdirectory(trainer)
 add_subdirectory(service)
+include(cmake/install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

@@ -186,6 +186,14 @@ add_test(NAME atc_latency_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/la
 set_tests_properties(atc_latency_cli PROPERTIES LABELS integration TIMEOUT 90
                      FIXTURES_REQUIRED dds_shm)
 
+# `cmake --install` into a staging root: the programs, the configuration, the profiles found,
+# the systemd unit verified.
+math(EXPR ATC_INSTALL_TEST_DOMAIN "${ATC_TEST_DOMAIN_BASE} + 27")  # kInstalled in test_support.hpp
+add_test(NAME install COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/install_test.sh
+                              ${PROJECT_BINARY_DIR} ${ATC_BIN_DIR} ${ATC_DATA_DIR}
+                              ${ATC_SYSCONF_DIR} ${ATC_UNIT_DIR} ${ATC_INSTALL_TEST_DOMAIN})
+set_tests_properties(install PROPERTIES LABELS integration TIMEOUT 120 FIXTURES_REQUIRED dds_shm)
+
 # atc-advisor: --check-config of the shipped configuration; bad configuration, garbage model.
 add_test(NAME atc_advisor_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/advisor_cli_test.sh
                                       $<TARGET_FILE:atc-advisor> ${PROJECT_SOURCE_DIR})

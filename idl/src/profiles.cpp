@@ -1,4 +1,5 @@
-// Search for the XML profile files: explicit path, $ATC_DDS_PROFILES, next to the build, system.
+// Search for the XML profile files: explicit path, $ATC_DDS_PROFILES, the build tree, the install
+// prefix, system.
 #include "atc/dds/profiles.hpp"
 
 #include <cstdlib>
@@ -17,7 +18,9 @@ std::vector<fs::path> profile_search_dirs() {
   std::error_code ec;
   const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
   if (!ec) {
+    // A build tree (build/bin/...), then an installed prefix (PREFIX/bin/...).
     dirs.push_back((exe.parent_path() / ".." / ".." / "deploy" / "dds").lexically_normal());
+    dirs.push_back((exe.parent_path() / ".." / "share" / "atc" / "dds").lexically_normal());
   }
   dirs.emplace_back("/usr/share/atc/dds");
   return dirs;

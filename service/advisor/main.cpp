@@ -9,6 +9,7 @@
 
 #include "advisor_loop.hpp"
 #include "atc/dds/error.hpp"
+#include "atc/dds/profiles.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/service/advisor_config.hpp"
 #include "atc/trainer/model_file.hpp"
@@ -81,8 +82,18 @@ int run(int argc, char** argv) {
       }
     }
   }
+  // The DDS profile's file, found before anything starts: not there is a configuration error.
+  std::filesystem::path profile_file;
+  try {
+    const atc::dds::ParticipantOptions dds = atc::service::participant_options(config);
+    profile_file = atc::dds::find_profile_file(dds.profile, dds.profile_file);
+  } catch (const atc::dds::ConfigError& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+    return 2;
+  }
   if (check_config) {
     nlohmann::json j = atc::service::to_json(config);
+    j["dds"]["profile_file"] = profile_file.string();
     j["model_id"] = model_id.empty() ? nlohmann::json(nullptr) : nlohmann::json(model_id);
     std::printf("%s\n", j.dump(2).c_str());
     return 0;

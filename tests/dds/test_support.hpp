@@ -42,6 +42,7 @@ enum DomainOffset : int {
   kDisposeInstance = 24,
   kTooLong = 25,
   kTooLongAdvisor = 26,
+  kInstalled = 27,   ///< tests/programs/install_test.sh: the installed atc-advisor
   kOffsetsEnd = 30,  ///< a run's base owns 30 ids (tests/CMakeLists.txt)
 };
 

@@ -1,7 +1,7 @@
 #!/bin/sh
 # atc-advisor on the command line: --help, --version, --check-config of the shipped
 # configuration, and exit code 2 with a message naming the problem for a bad configuration, a
-# missing --config file and a garbage model file.
+# missing --config file, a DDS profile that is not there and a garbage model file.
 set -u
 advisor=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 root="$2"
@@ -35,7 +35,8 @@ python3 -c '
 import json, sys
 j = json.load(open(sys.argv[1]))
 ok = j["source"].endswith("deploy/config/advisor.toml") and j["advice"]["k"] == 3 and \
-     isinstance(j["model_id"], str) and len(j["model_id"]) == 12
+     isinstance(j["model_id"], str) and len(j["model_id"]) == 12 and \
+     j["dds"]["profile_file"].endswith("deploy/dds/local.xml")
 sys.exit(0 if ok else 1)' "$dir/check.json" || fail "--check-config output: $(cat "$dir/check.json")"
 
 printf '[advice]\nk = 9\n' > "$dir/bad.toml"
@@ -47,6 +48,8 @@ printf 'not a model at all\n' > "$dir/garbage.bin"
 expect_error "--model with --no-model" "--no-model" --no-model --model "$dir/garbage.bin" --check-config
 expect_error "garbage model" "garbage.bin" --model "$dir/garbage.bin" --check-config
 expect_error "bad domain" "--domain" --domain 999 --check-config
+expect_error "a profile that is not there" "nosuch" --profile nosuch --check-config
+expect_error "a profile that is not there, running" "nosuch" --profile nosuch --no-model
 expect_error "bad flag" "--bogus" --bogus
 
 [ "$failures" -eq 0 ] && echo "advisor_cli: all checks passed"

@@ -11,7 +11,8 @@ namespace atc::dds {
 inline constexpr const char* kDefaultProfile = "local";
 
 /// The directories searched for `<profile>.xml` when no explicit file is given, in order:
-/// $ATC_DDS_PROFILES, `<dir of the executable>/../../deploy/dds`, `/usr/share/atc/dds`.
+/// $ATC_DDS_PROFILES, `<dir of the executable>/../../deploy/dds` (a build tree),
+/// `<dir of the executable>/../share/atc/dds` (an install prefix), `/usr/share/atc/dds`.
 std::vector<std::filesystem::path> profile_search_dirs();
 
 /// The XML file for `profile`: `explicit_file` if not empty (it must exist), else the first

@@ -1,0 +1,81 @@
+#!/bin/sh
+# `cmake --install` into a staging root (DESTDIR): every program runs from there; the installed
+# configuration names the installed model and checks out; the installed atc-advisor finds the
+# installed DDS profiles by itself and starts and stops cleanly on the test's own domain over
+# loopback; the systemd unit passes `systemd-analyze verify` in the staging root (its
+# ExecStart there) and restarts on failure but not on exit 2, the programs' configuration error.
+# Arguments: build dir, then the install's bin, data (atc), configuration (atc) and unit
+# directories as CMake set them, then the DDS domain.
+set -u
+build="$1"
+bin="$2"
+data="$3"
+sysconf="$4"
+units="$5"
+domain="$6"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+root="$dir/root"
+
+DESTDIR="$root" cmake --install "$build" > "$dir/install.log" 2>&1 ||
+  { echo "FAIL cmake --install: $(tail -5 "$dir/install.log")"; exit 1; }
+
+for program in atc-advisor atc-controller atc-echo atc-latency atc-sim atc-train atc-eval; do
+  "$root$bin/$program" --version > /dev/null 2>&1 || fail "$program --version from $root$bin"
+done
+
+config="$root$sysconf/advisor.toml"
+model="$root$data/models/atc-dqn.bin"
+grep -q "^path = \"$data/models/atc-dqn.bin\"$" "$config" ||
+  fail "the installed configuration does not name the installed model: $(grep '^path' "$config")"
+for f in "$model" "$root$data/dds/local.xml" "$root$data/dds/local-udp.xml" \
+         "$root$sysconf/atc-advisor.env"; do
+  [ -f "$f" ] || fail "not installed: $f"
+done
+"$root$bin/atc-advisor" --check-config --config "$config" --model "$model" \
+  > "$dir/check.json" 2> "$dir/check.err" || fail "--check-config: $(cat "$dir/check.err")"
+grep -q '"model_id": *"417e3817b9e3"' "$dir/check.json" ||
+  fail "--check-config does not report the shipped model: $(cat "$dir/check.json")"
+(cd "$dir" && env -u ATC_DDS_PROFILES "$root$bin/atc-advisor" --check-config --config "$config" \
+  --model "$model") > "$dir/check.json" 2> "$dir/check.err"
+grep -q "\"profile_file\": *\"$root$data/dds/local.xml\"" "$dir/check.json" ||
+  fail "the installed atc-advisor does not find the installed profile: $(cat "$dir/check.err")"
+
+# The installed service on its own: profiles found from its place (no ATC_DDS_PROFILES).
+(cd "$dir" && env -u ATC_DDS_PROFILES "$root$bin/atc-advisor" --config "$config" \
+  --model "$model" --domain "$domain" --profile local --log-level info 2> "$dir/run.err") &
+pid=$!
+i=0
+until grep -q "running on domain $domain" "$dir/run.err" || [ "$i" -ge 100 ]; do
+  sleep 0.1
+  i=$((i + 1))
+done
+grep -q "running on domain $domain, profile local, model 417e3817b9e3" "$dir/run.err" ||
+  fail "the installed atc-advisor did not start: $(cat "$dir/run.err")"
+pkill -TERM -f "$root$bin/atc-advisor" 2> /dev/null
+wait "$pid"
+code=$?
+[ "$code" -eq 0 ] || fail "the installed atc-advisor exited $code on SIGTERM: $(cat "$dir/run.err")"
+
+unit="$root$units/atc-advisor.service"
+grep -q "^ExecStart=$bin/atc-advisor --config $sysconf/advisor.toml$" "$unit" ||
+  fail "ExecStart: $(grep '^ExecStart' "$unit")"
+grep -q "^EnvironmentFile=-$sysconf/atc-advisor.env$" "$unit" ||
+  fail "EnvironmentFile: $(grep '^EnvironmentFile' "$unit")"
+grep -q "^Restart=on-failure$" "$unit" || fail "the unit does not restart on failure"
+grep -q "^RestartPreventExitStatus=2$" "$unit" || fail "the unit restarts after exit 2"
+if command -v systemd-analyze > /dev/null 2>&1 && [ -f /lib/systemd/system/sysinit.target ]; then
+  # verify resolves the unit's dependencies (multi-user.target, ...) in the root.
+  mkdir -p "$root/lib/systemd"
+  cp -r /lib/systemd/system "$root/lib/systemd/"
+  systemd-analyze verify --root="$root" "$unit" > "$dir/verify.out" 2>&1 ||
+    fail "systemd-analyze verify: $(cat "$dir/verify.out")"
+  [ -s "$dir/verify.out" ] && fail "systemd-analyze verify warns: $(cat "$dir/verify.out")"
+else
+  echo "SKIP systemd-analyze verify: no systemd-analyze or /lib/systemd/system on this machine"
+fi
+
+[ "$failures" -eq 0 ] || exit 1
+echo "install: all checks passed"
