@@ -38,17 +38,19 @@ struct IntegratorTolerances {
 /// 1e-10 reference over 720 s (30 aircraft, 3 generated scenarios, under a climb), measured.
 inline constexpr IntegratorTolerances kPredictionTolerances{.relative = 1e-5};
 /// Tolerances of a what-if that verifies a command (atc-advisor): within 46 m horizontally and
-/// 13 m vertically of a 1e-10 reference over 630 s (the 100 designed conflicts, both aircraft,
-/// climb and descend 600 m, slow down 10 m/s, a 5 NM offset, direct-to), against 4 m and 2.3 m
-/// with kPredictionTolerances, in 63 steps against 116, measured. Small beside the 10 km and
-/// 300 m minima. The absolute tolerances (about 6 m, 0.1 m, 0.01 m/s, 0.006 degrees, 1 kg)
+/// 8 m vertically of a 1e-10 reference over 630 s (the 100 designed conflicts, both aircraft,
+/// climb and descend 600 m, slow down 10 m/s, a 5 NM offset, direct-to), against 4 m and 2.1 m
+/// with kPredictionTolerances, in 58 steps against 116, measured. Small beside the 10 km and
+/// 300 m minima. The absolute tolerances (about 6 m, 0.1 m, 0.01 m/s, 0.017 degrees, 1 kg)
 /// matter after each restart, where the position offsets are near zero: at the flying ones
-/// (6 cm) the first steps of each turn are a tenth of a second.
+/// (6 cm) the first steps of each turn are a tenth of a second. Heading's limits the steps of
+/// every turn; a heading error decays within the heading loop's 5 s, moving the aircraft by
+/// less than a metre (0.006 degrees took 63 steps, 46 m and 13 m).
 inline constexpr IntegratorTolerances kVerificationTolerances{.relative = 1e-4,
                                                               .position_rad = 1e-6,
                                                               .altitude_m = 0.1,
                                                               .tas_mps = 1e-2,
-                                                              .heading_rad = 1e-4,
+                                                              .heading_rad = 3e-4,
                                                               .mass_kg = 1.0};
 
 enum class IntegrationStatus { kOk, kFailed };
