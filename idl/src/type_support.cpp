@@ -1,5 +1,5 @@
-// Type supports: the generated ones, and on input topics a wrapper that refuses over-long
-// strings (the generated fixed_string<N> deserialiser truncates them silently).
+// Type supports: the generated ones, each in a wrapper that refuses over-long strings and
+// sequences (the generated fixed_string<N> deserialiser truncates them silently).
 #include "type_support.hpp"
 
 #include <fastcdr/Cdr.h>
@@ -81,6 +81,60 @@ bool clearance_fits(BoundsWalk& w, const atm::Clearance& sample) {
          w.string(sample.conflict_id()) && w.string(sample.issued_by());
 }
 
+bool conflict_fits(BoundsWalk& w, const atm::Conflict& sample) {
+  return w.string(sample.conflict_id()) && w.string(sample.track_a()) &&
+         w.string(sample.track_b()) && w.string(sample.callsign_a()) &&
+         w.string(sample.callsign_b());
+}
+
+bool resolution_fits(BoundsWalk& w, const atm::Resolution& sample) {
+  return w.string(sample.track_id()) && w.string(sample.callsign()) &&
+         w.skip<std::uint32_t>() /* kind */ && w.skip<double>() /* change */ &&
+         w.skip<double>() /* target */ && w.string(sample.waypoint()) &&
+         w.skip<std::uint16_t>() /* waypoint_index */ && w.skip<float>() /* q_value */ &&
+         w.skip<bool>() /* verified */ && w.skip<double>() /* min_h_sep_m */ &&
+         w.skip<double>() /* min_v_sep_m */ && w.string(sample.text());
+}
+
+bool advisory_fits(BoundsWalk& w, const atm::Advisory& sample) {
+  std::uint32_t ranked = 0;
+  if (!(w.string(sample.conflict_id()) && w.string(sample.track_a()) &&
+        w.string(sample.track_b()) && w.skip<std::int64_t>() /* time */ &&
+        w.skip<std::int64_t>() /* los_time */ && w.skip<std::uint32_t>() /* category */ &&
+        w.skip<std::uint32_t>() /* state */ && w.skip<std::uint32_t>() /* basis */ &&
+        w.string(sample.trigger_track_id()) && w.skip<std::int64_t>() /* trigger_time */ &&
+        w.sequence(kRankedBound, ranked))) {
+    return false;
+  }
+  const atm::Resolution resolution;
+  for (std::uint32_t i = 0; i < ranked; ++i) {
+    if (!resolution_fits(w, resolution)) {
+      return false;
+    }
+  }
+  return w.string(sample.model_id());
+}
+
+bool health_fits(BoundsWalk& w, const atm::ServiceHealth& sample) {
+  std::uint32_t reasons = 0;
+  if (!(w.string(sample.instance()) && w.skip<std::int64_t>() /* time */ &&
+        w.skip<std::int64_t>() /* data_time */ && w.skip<std::uint32_t>() /* tracks */ &&
+        w.skip<std::uint32_t>() /* conflicts */ && w.skip<std::uint64_t>() /* received */ &&
+        w.skip<std::uint64_t>() /* processed */ && w.skip<std::uint64_t>() /* rejected */ &&
+        w.sequence(kReasonsBound, reasons))) {
+    return false;
+  }
+  const atm::ReasonCount reason;
+  for (std::uint32_t i = 0; i < reasons; ++i) {
+    if (!(w.string(reason.reason()) && w.skip<std::uint64_t>())) {
+      return false;
+    }
+  }
+  return w.skip<std::uint64_t>() /* advisories_published */ && w.skip<std::uint32_t>() /* p50 */ &&
+         w.skip<std::uint32_t>() /* p99 */ && w.string(sample.model_id()) &&
+         w.skip<std::uint32_t>() /* state */ && w.string(sample.state_reason());
+}
+
 enum class Walked { kFits, kTooLong, kMalformed };
 
 // The generated type support with a bound check before deserialisation; everything else is
@@ -155,11 +209,11 @@ fdds::TopicDataType* new_type_support(Topic topic) {
     case Topic::kClearances:
       return new CheckedType<atm::ClearancePubSubType, clearance_fits>();
     case Topic::kConflicts:
-      return new atm::ConflictPubSubType();
+      return new CheckedType<atm::ConflictPubSubType, conflict_fits>();
     case Topic::kAdvisories:
-      return new atm::AdvisoryPubSubType();
+      return new CheckedType<atm::AdvisoryPubSubType, advisory_fits>();
     case Topic::kHealth:
-      return new atm::ServiceHealthPubSubType();
+      return new CheckedType<atm::ServiceHealthPubSubType, health_fits>();
   }
   return nullptr;
 }

@@ -1,5 +1,5 @@
-// The type support registered for each topic; on the service's input topics it refuses
-// over-long strings instead of truncating them (private to atm_dds).
+// The type support registered for each topic: it refuses over-long strings and sequences
+// instead of truncating them (private to atm_dds).
 #pragma once
 
 #include <cstddef>
@@ -16,11 +16,11 @@ inline constexpr std::size_t kRankedBound = 8;
 inline constexpr std::size_t kReasonsBound = 16;
 
 /// A new type support for `topic`, owned by the caller (a TypeSupport). Same type name, wire
-/// format (plain CDR) and key as the generated one. For atm/tracks, atm/flight_plans and
-/// atm/clearances, deserialize() first reads the payload's strings and sequences and, when one
-/// exceeds its IDL bound, refuses the sample (returns false: Fast DDS drops it) and counts it in
-/// refused_on_this_thread(), where the generated code would truncate it silently. A refused or
-/// malformed sample leaves the default sample (empty key) in the output, never a partial one.
+/// format (plain CDR) and key as the generated one. On every topic, deserialize() first reads
+/// the payload's strings and sequences and, when one exceeds its IDL bound, refuses the sample
+/// (returns false: Fast DDS drops it) and counts it in refused_on_this_thread(), where the
+/// generated code would truncate it silently. A refused or malformed sample leaves the default
+/// sample (empty key) in the output, never a partial one.
 eprosima::fastdds::dds::TopicDataType* new_type_support(Topic topic);
 
 /// Samples refused as too long by deserialisations on the calling thread since it started.

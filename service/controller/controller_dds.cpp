@@ -115,6 +115,7 @@ class ControllerDds {
             {r.data.conflict_id().to_string(), AdvisoryState::kEnded, r.data.time_ns(), {}});
       }
     }
+    note_refused();
     for (const auto& r : plans_.take(std::chrono::nanoseconds(0))) {
       if (r.meta.valid_data) {
         note_time(in, r.data.time_ns());
@@ -157,6 +158,21 @@ class ControllerDds {
     in.newest_ns = std::max(in.newest_ns.value_or(time_ns), time_ns);
   }
 
+  // Advisories the reader refused (a string or sequence over its IDL bound: never acted on
+  // truncated), said at most once a log interval.
+  void note_refused() {
+    const std::uint64_t refused = advisories_.refused_too_long();
+    const std::int64_t wall_ns = wall_now_ns();
+    if (refused == refused_logged_ || wall_ns - last_refused_log_ns_ < kLogInterval_ns) return;
+    std::fprintf(stderr,
+                 "atc-controller: %llu advisories refused: a string or sequence over its IDL "
+                 "bound (%llu so far)\n",
+                 static_cast<unsigned long long>(refused - refused_logged_),
+                 static_cast<unsigned long long>(refused));
+    refused_logged_ = refused;
+    last_refused_log_ns_ = wall_ns;
+  }
+
   static bool report(const dds::WriteResult& r, const char* what, const std::string& callsign) {
     if (r.ok()) return true;
     std::fprintf(stderr, "atc-controller: %s for %s not written: %s\n", what, callsign.c_str(),
@@ -171,6 +187,8 @@ class ControllerDds {
   dds::Writer<atm::Clearance> clearances_;
   std::uint64_t wall_ahead_ = 0;
   std::int64_t last_wall_ahead_log_ns_ = -kLogInterval_ns;
+  std::uint64_t refused_logged_ = 0;
+  std::int64_t last_refused_log_ns_ = -kLogInterval_ns;
 };
 
 void check_issued_by(const std::string& issued_by) {

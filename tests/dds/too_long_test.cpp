@@ -1,6 +1,6 @@
-// Over-long strings on input: a non-conforming writer (its strings unbounded) sends values over
-// their IDL bounds; our readers drop and count them instead of delivering them truncated, and
-// atc-advisor reports them as too_long in atm/health.
+// Over-long strings and sequences: a non-conforming writer (its strings and sequences unbounded)
+// sends values over their IDL bounds; our readers of every topic drop and count them instead of
+// delivering them truncated, and atc-advisor reports its input's as too_long in atm/health.
 #include <fastcdr/Cdr.h>
 #include <fastcdr/FastBuffer.h>
 #include <fastrtps/utils/md5.h>
@@ -288,6 +288,152 @@ TEST(TooLong, ReadersDropAndCountOverlongValuesAndDeliverTheNextSample) {
   const auto before = std::chrono::steady_clock::now();
   EXPECT_TRUE(tracks.take(300ms).empty());
   EXPECT_GE(std::chrono::steady_clock::now() - before, 250ms);
+}
+
+/// A conflict with these strings (unbounded), the other fields fixed.
+LooseSample loose_conflict(const std::string& id, const std::string& callsign_b) {
+  return {id, [id, callsign_b](Cdr& cdr) {
+            cdr << id << kPrefix << kPrefix << std::string("CCA12345") << callsign_b << kStartNs
+                << kStartNs + 300 * kSecondNs << kStartNs + 330 * kSecondNs
+                << kStartNs + 315 * kSecondNs << 1200.0 << 0.0 << 30.0 << 114.0 << 9800.0
+                << static_cast<std::uint32_t>(atm::CATEGORY_CROSSING)
+                << static_cast<std::uint32_t>(atm::METHOD_INTENT)
+                << static_cast<std::uint32_t>(atm::CONFLICT_PREDICTED);
+          }};
+}
+
+/// An advisory whose resolutions say `texts` (one each), from model `model_id`.
+LooseSample loose_advisory(const std::string& id, const std::vector<std::string>& texts,
+                           const std::string& model_id) {
+  return {id, [id, texts, model_id](Cdr& cdr) {
+            cdr << id << kPrefix << kPrefix << kStartNs << kStartNs + 300 * kSecondNs
+                << static_cast<std::uint32_t>(atm::CATEGORY_CROSSING)
+                << static_cast<std::uint32_t>(atm::CONFLICT_PREDICTED)
+                << static_cast<std::uint32_t>(atm::BASIS_DQN) << kPrefix << kStartNs
+                << static_cast<std::uint32_t>(texts.size());
+            for (const std::string& text : texts) {
+              cdr << kPrefix << std::string("CCA12345")
+                  << static_cast<std::uint32_t>(atm::CMD_CLIMB) << 600.0 << 9800.0 << std::string()
+                  << std::uint16_t{0} << 1.5F << true << 12000.0 << 600.0 << text;
+            }
+            cdr << model_id << std::uint32_t{900};
+          }};
+}
+
+/// A health sample with these rejection reasons (a count of 1 each) and state reason.
+LooseSample loose_health(const std::string& instance, const std::vector<std::string>& reasons,
+                         const std::string& state_reason) {
+  return {instance, [instance, reasons, state_reason](Cdr& cdr) {
+            cdr << instance << kStartNs << kStartNs << std::uint32_t{12} << std::uint32_t{1}
+                << std::uint64_t{100} << std::uint64_t{100} << std::uint64_t{0}
+                << static_cast<std::uint32_t>(reasons.size());
+            for (const std::string& reason : reasons) {
+              cdr << reason << std::uint64_t{1};
+            }
+            cdr << std::uint64_t{3} << std::uint32_t{40} << std::uint32_t{900}
+                << std::string("417e3817b9e3") << static_cast<std::uint32_t>(atm::HEALTH_DEGRADED)
+                << state_reason;
+          }};
+}
+
+/// `n` copies of a string of `length` characters ending in `last`.
+std::vector<std::string> strings(std::size_t n, std::size_t length, char last) {
+  return std::vector<std::string>(n, std::string(length - 1, 'x') + last);
+}
+
+TEST(TooLong, DisplaysDropAndCountOverlongConflictsAdvisoriesAndHealth) {
+  const int domain = domain_id(kTooLongDisplay);
+  Participant ours(local_options(domain));
+  Reader<atm::Conflict> conflicts(ours);
+  Reader<atm::Advisory> advisories(ours);
+  Reader<atm::ServiceHealth> health(ours);
+  RawProbe probe(domain);
+  f::DataWriter* conflict_writer =
+      reliable_writer(probe.topic<LooseType<Topic::kConflicts>>(Topic::kConflicts));
+  f::DataWriter* advisory_writer =
+      reliable_writer(probe.topic<LooseType<Topic::kAdvisories>>(Topic::kAdvisories));
+  f::DataWriter* health_writer =
+      probe.best_effort_writer(probe.topic<LooseType<Topic::kHealth>>(Topic::kHealth));
+  ASSERT_NE(conflict_writer, nullptr);
+  ASSERT_NE(advisory_writer, nullptr);
+  ASSERT_NE(health_writer, nullptr);
+  ASSERT_TRUE(conflicts.wait_for_writers(1, 5s));
+  ASSERT_TRUE(advisories.wait_for_writers(1, 5s));
+  ASSERT_TRUE(health.wait_for_writers(1, 5s));
+  ASSERT_TRUE(eventually([&] { return RawProbe::matched(health_writer) == 1; }));
+  // Each sample an instance of its own: keep last 1 would let a good sample replace a refused
+  // one of its instance before the take (never read, never counted).
+  const auto id_49 = [](char last) { return kPrefix + "~" + kPrefix.substr(0, 23) + last; };
+
+  // Conflicts: a call sign (the last string) one over its 8; then every string at its bound.
+  send(conflict_writer, loose_conflict(id_49('1'), "CES567890"));
+  send(conflict_writer, loose_conflict(id_49('2'), "CES56789"));
+  std::vector<atm::Conflict> taken_conflicts;
+  EXPECT_TRUE(take_until(conflicts, taken_conflicts, [&] { return !taken_conflicts.empty(); }));
+  ASSERT_EQ(taken_conflicts.size(), 1U);
+  EXPECT_EQ(taken_conflicts[0].conflict_id().to_string(), id_49('2'));
+  EXPECT_EQ(taken_conflicts[0].callsign_b().to_string(), "CES56789");
+  EXPECT_EQ(taken_conflicts[0].state(), atm::CONFLICT_PREDICTED);
+  EXPECT_EQ(conflicts.refused_too_long(), 1U);
+
+  // Advisories: an instruction's text over its 96 characters (it would be cut mid-word), nine
+  // resolutions (bound 8), a model id over its 16; then eight texts of exactly 96.
+  std::vector<std::string> texts = strings(3, 96, 'a');
+  texts[1] = std::string(96, 'x') + "b";
+  send(advisory_writer, loose_advisory(id_49('3'), texts, "417e3817b9e3"));
+  send(advisory_writer, loose_advisory(id_49('4'), strings(9, 96, 'c'), "417e3817b9e3"));
+  send(advisory_writer, loose_advisory(id_49('5'), strings(1, 96, 'd'), std::string(17, 'f')));
+  send(advisory_writer, loose_advisory(id_49('6'), strings(8, 96, 'e'), std::string(16, 'f')));
+  std::vector<atm::Advisory> taken_advisories;
+  EXPECT_TRUE(take_until(advisories, taken_advisories, [&] { return !taken_advisories.empty(); }));
+  ASSERT_EQ(taken_advisories.size(), 1U);
+  ASSERT_EQ(taken_advisories[0].ranked().size(), 8U);
+  EXPECT_EQ(taken_advisories[0].ranked()[7].text().to_string(), strings(1, 96, 'e')[0]);
+  EXPECT_TRUE(taken_advisories[0].ranked()[7].verified());
+  EXPECT_EQ(taken_advisories[0].model_id().to_string(), std::string(16, 'f'));
+  EXPECT_EQ(taken_advisories[0].compute_us(), 900U);
+  EXPECT_EQ(advisories.refused_too_long(), 3U);
+
+  // Health: a state reason over its 64, seventeen rejection reasons (bound 16), a reason over
+  // its 15; then sixteen reasons of 15 and a state reason of 64.
+  send(health_writer, loose_health("vm-1", {"too_long"}, std::string(65, 'r')));
+  send(health_writer, loose_health("vm-2", strings(17, 15, 's'), "no model"));
+  send(health_writer, loose_health("vm-3", strings(1, 16, 't'), "no model"));
+  send(health_writer, loose_health("vm-4", strings(16, 15, 'u'), std::string(64, 'r')));
+  std::vector<atm::ServiceHealth> taken_health;
+  EXPECT_TRUE(take_until(health, taken_health, [&] { return !taken_health.empty(); }));
+  ASSERT_EQ(taken_health.size(), 1U);
+  ASSERT_EQ(taken_health[0].rejected_by_reason().size(), 16U);
+  EXPECT_EQ(taken_health[0].rejected_by_reason()[15].reason().to_string(), strings(1, 15, 'u')[0]);
+  EXPECT_EQ(taken_health[0].state_reason().to_string(), std::string(64, 'r'));
+  EXPECT_EQ(taken_health[0].state(), atm::HEALTH_DEGRADED);
+  EXPECT_EQ(health.refused_too_long(), 3U);
+}
+
+TEST(TooLong, AtcControllerSaysItRefusedAnOverlongAdvisory) {
+  const int domain = domain_id(kTooLongController);
+  RawProbe probe(domain);
+  f::DataWriter* writer =
+      reliable_writer(probe.topic<LooseType<Topic::kAdvisories>>(Topic::kAdvisories));
+  ASSERT_NE(writer, nullptr);
+  Child controller({ATC_CONTROLLER_PATH, "--domain", std::to_string(domain), "--profile", "local"},
+                   {"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR});
+  ASSERT_TRUE(eventually([&] { return RawProbe::matched(writer) == 1; }, 20s))
+      << "atc-controller did not come up";
+  // A verified first resolution whose instruction is one character over its bound: cut, it
+  // could read as another level.
+  send(writer,
+       loose_advisory(kPrefix + "~" + kPrefix, {std::string(96, '9') + "0"}, "417e3817b9e3"));
+  std::string line;
+  bool said = false;
+  const auto until = std::chrono::steady_clock::now() + 10s;
+  while (!said && std::chrono::steady_clock::now() < until && controller.read_error_line(line, 1s))
+    said = line ==
+           "atc-controller: 1 advisories refused: a string or sequence over its IDL "
+           "bound (1 so far)";
+  EXPECT_TRUE(said) << controller.stderr_text();
+  controller.signal(SIGTERM);
+  EXPECT_EQ(controller.wait(5s), 0) << controller.stderr_text();
 }
 
 std::map<std::string, std::uint64_t> counts_by_reason(const atm::ServiceHealth& h) {

@@ -63,8 +63,7 @@ class Reader {
   /// Instances currently known alive to this reader (those seen with data and not ended).
   std::size_t known_instances() const noexcept { return last_.size(); }
   /// Samples received but never delivered because a string or sequence exceeded its IDL bound
-  /// (a non-conforming writer's; the generated code would have truncated it). Checked on
-  /// atm/tracks, atm/flight_plans and atm/clearances; 0 on the other topics. Thread safe.
+  /// (a non-conforming writer's; the generated code would have truncated it). Thread safe.
   std::uint64_t refused_too_long() const noexcept { return core_.refused_too_long(); }
 
  private:
