@@ -165,8 +165,8 @@ class ControllerDds {
     const std::int64_t wall_ns = wall_now_ns();
     if (refused == refused_logged_ || wall_ns - last_refused_log_ns_ < kLogInterval_ns) return;
     std::fprintf(stderr,
-                 "atc-controller: %llu advisories refused: a string or sequence over its IDL "
-                 "bound (%llu so far)\n",
+                 "atc-controller: advisories refused, a string or sequence over its IDL bound: "
+                 "%llu (%llu so far)\n",
                  static_cast<unsigned long long>(refused - refused_logged_),
                  static_cast<unsigned long long>(refused));
     refused_logged_ = refused;

@@ -50,7 +50,7 @@ struct Percentiles {
 };
 Percentiles percentiles_of(std::vector<double> values_us);
 
-/// One counted advisory (a first publication for its trigger), as `--samples` writes it.
+/// One counted advisory (a first publication for its trigger), as `--out` writes it.
 struct MeasuredAdvisory {
   std::string conflict_id, trigger_track_id;
   std::int64_t trigger_time_ns = 0;

@@ -429,8 +429,8 @@ TEST(TooLong, AtcControllerSaysItRefusedAnOverlongAdvisory) {
   const auto until = std::chrono::steady_clock::now() + 10s;
   while (!said && std::chrono::steady_clock::now() < until && controller.read_error_line(line, 1s))
     said = line ==
-           "atc-controller: 1 advisories refused: a string or sequence over its IDL "
-           "bound (1 so far)";
+           "atc-controller: advisories refused, a string or sequence over its IDL bound: 1 (1 so "
+           "far)";
   EXPECT_TRUE(said) << controller.stderr_text();
   controller.signal(SIGTERM);
   EXPECT_EQ(controller.wait(5s), 0) << controller.stderr_text();
