@@ -1,6 +1,7 @@
 // Participant creation from an XML profile, and per-topic type registration.
 #include "atc/dds/participant.hpp"
 
+#include <chrono>
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
@@ -60,14 +61,20 @@ Participant::Participant(const ParticipantOptions& options)
   // Load the profiles before anything reads a default QoS, or Fast DDS ignores them.
   auto* factory = fdds::DomainParticipantFactory::get_instance();
   const ReturnCode_t loaded = factory->load_XML_profiles_file(impl_->profile_file.string());
-  if (options.participant_id < 0) {
+  if (options.participant_id < 0 && options.lease.count() <= 0) {
     impl_->participant = factory->create_participant_with_profile(
         static_cast<fdds::DomainId_t>(options.domain_id), options.profile);
   } else {
     fdds::DomainParticipantQos qos;
     if (factory->get_participant_qos_from_profile(options.profile, qos) ==
         ReturnCode_t::RETCODE_OK) {
-      qos.wire_protocol().participant_id = options.participant_id;
+      if (options.participant_id >= 0) qos.wire_protocol().participant_id = options.participant_id;
+      if (options.lease.count() > 0) {
+        const double lease_s = std::chrono::duration<double>(options.lease).count();
+        auto& discovery = qos.wire_protocol().builtin.discovery_config;
+        discovery.leaseDuration = eprosima::fastrtps::Duration_t(lease_s);
+        discovery.leaseDuration_announcementperiod = eprosima::fastrtps::Duration_t(lease_s / 5.0);
+      }
       impl_->participant =
           factory->create_participant(static_cast<fdds::DomainId_t>(options.domain_id), qos);
     }

@@ -33,13 +33,16 @@ bool logs(LogLevel config, LogLevel message) {
 }
 
 // The participant on an id of its own, from the process id: a service restarted after a crash
-// must not take the id its predecessor held, which the other participants keep for their lease
-// (20 s) and on which they took up to 3.4 s to discover the new one (0.4-0.5 s on a new id,
-// measured by tests/dds/advisor_restart_test.cpp). Fast DDS's own choice if that fails.
+// must not take the id its predecessor held, which the other participants keep for its lease
+// and on which they took up to 3.4 s to discover the new one (0.4-0.5 s on a new id, measured
+// by tests/dds/advisor_restart_test.cpp). Fast DDS's own choice if that fails. A lease of 5 s
+// (announced each second), not Fast DDS's 20 s: a crashed service's conflicts and advisories
+// leave the displays within 5 s.
 std::unique_ptr<AdvisorDds> open_dds(const AdvisorConfig& config) {
   constexpr int kFirstId = 10, kIds = 100;  // ids 10..109 keep the ports in the domain's range
   dds::ParticipantOptions options = participant_options(config);
   options.participant_id = kFirstId + static_cast<int>(getpid() % kIds);
+  options.lease = std::chrono::seconds(5);
   try {
     return std::make_unique<AdvisorDds>(options);
   } catch (const dds::ConfigError&) {

@@ -99,6 +99,7 @@ TEST(AdvisorRestart, AdviceIsBackWithin2sAndNothingStaleIsLeft) {
   const InstanceKey old_advisory_writer = shown_advisories.live.at(id).writer;
 
   first.signal(SIGKILL);
+  const Clock::time_point killed_at = Clock::now();
   EXPECT_EQ(first.wait(5s), -1);
   poll(0ms);
   // Until the killed writers are declared gone the display still holds their instances.
@@ -177,8 +178,8 @@ TEST(AdvisorRestart, AdviceIsBackWithin2sAndNothingStaleIsLeft) {
   };
   expect_only_new("back");
 
-  // The killed writers declared gone (lease expired): their instances end as not alive with no
-  // writers, the ones the new service wrote again stay.
+  // The killed writers declared gone when the service's lease (5 s) expires: their instances
+  // end as not alive with no writers, the ones the new service wrote again stay.
   ASSERT_TRUE(eventually(
       [&] {
         poll(0ms);
@@ -186,6 +187,9 @@ TEST(AdvisorRestart, AdviceIsBackWithin2sAndNothingStaleIsLeft) {
       },
       30s))
       << "the killed service's writers were never declared gone";
+  const double gone_s = seconds(Clock::now() - killed_at);
+  RecordProperty("killed_writers_gone_ms", static_cast<int>(gone_s * 1000.0));
+  EXPECT_LE(gone_s, 8.0) << "the killed service's advice stayed beyond its 5 s lease";
   const Clock::time_point settled_at = Clock::now() + 1s;
   while (Clock::now() < settled_at) poll(20ms);
   EXPECT_TRUE(shown_conflicts.live.count(id) && shown_advisories.live.count(id))

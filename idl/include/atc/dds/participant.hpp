@@ -1,6 +1,7 @@
 // A DDS domain participant created from an XML profile (one per process).
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -21,6 +22,10 @@ struct ParticipantOptions {
   /// The RTPS participant id, 0..119 (it sets the participant's ports within the domain's);
   /// -1: the lowest free one, Fast DDS's choice.
   int participant_id = -1;
+  /// How long the other participants go without hearing from this one before they declare it
+  /// gone, with its writers' instances; it announces itself every fifth of that. 0: the
+  /// profile's (Fast DDS's default: 20 s, every 3 s).
+  std::chrono::milliseconds lease{0};
 };
 
 /// Owns the Fast DDS participant, its publisher, subscriber and topics. The XML profiles are
