@@ -34,14 +34,16 @@ for f in "$model" "$root$data/dds/local.xml" "$root$data/dds/local-udp.xml" \
          "$root$sysconf/atc-advisor.env"; do
   [ -f "$f" ] || fail "not installed: $f"
 done
-"$root$bin/atc-advisor" --check-config --config "$config" --model "$model" \
-  > "$dir/check.json" 2> "$dir/check.err" || fail "--check-config: $(cat "$dir/check.err")"
-grep -q '"model_id": *"417e3817b9e3"' "$dir/check.json" ||
-  fail "--check-config does not report the shipped model: $(cat "$dir/check.json")"
+# The installed configuration and model check out, and the profile is found from the program's
+# place (no ATC_DDS_PROFILES). The model id: the first 12 hex digits of the file's SHA-256.
+model_id=$(sha256sum "$model" | cut -c1-12)
 (cd "$dir" && env -u ATC_DDS_PROFILES "$root$bin/atc-advisor" --check-config --config "$config" \
-  --model "$model") > "$dir/check.json" 2> "$dir/check.err"
+  --model "$model") > "$dir/check.json" 2> "$dir/check.err" ||
+  fail "--check-config: $(cat "$dir/check.err")"
+grep -q "\"model_id\": *\"$model_id\"" "$dir/check.json" ||
+  fail "--check-config does not report the installed model $model_id: $(cat "$dir/check.json")"
 grep -q "\"profile_file\": *\"$root$data/dds/local.xml\"" "$dir/check.json" ||
-  fail "the installed atc-advisor does not find the installed profile: $(cat "$dir/check.err")"
+  fail "the installed atc-advisor does not find the installed profile: $(cat "$dir/check.json")"
 
 # The installed service on its own: profiles found from its place (no ATC_DDS_PROFILES).
 (cd "$dir" && env -u ATC_DDS_PROFILES "$root$bin/atc-advisor" --config "$config" \
@@ -52,7 +54,7 @@ until grep -q "running on domain $domain" "$dir/run.err" || [ "$i" -ge 100 ]; do
   sleep 0.1
   i=$((i + 1))
 done
-grep -q "running on domain $domain, profile local, model 417e3817b9e3" "$dir/run.err" ||
+grep -q "running on domain $domain, profile local, model $model_id" "$dir/run.err" ||
   fail "the installed atc-advisor did not start: $(cat "$dir/run.err")"
 pkill -TERM -f "$root$bin/atc-advisor" 2> /dev/null
 wait "$pid"
