@@ -20,6 +20,9 @@ namespace {
 constexpr auto kTakeTimeout = std::chrono::milliseconds(50);
 constexpr std::int64_t kTickNs = 200'000'000;
 constexpr std::int64_t kHealthNs = 1'000'000'000;
+// The input readers' matches are read at most this often: three status reads, each taking a
+// reader's lock that Fast DDS's receive threads also take, kept off the per-sample path.
+constexpr std::int64_t kLinksNs = 50'000'000;
 constexpr std::int64_t kLogIntervalNs = 60'000'000'000;
 
 std::int64_t wall_now_ns() {
@@ -64,7 +67,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
   std::uint64_t processed = 0, advisories = 0;
   std::map<RejectReason, std::int64_t> logged_ns;  // last log line per rejection reason
   RejectionCounts reported{};
-  std::int64_t last_tick_ns = 0, last_health_ns = 0;
+  std::int64_t last_tick_ns = 0, last_health_ns = 0, last_links_ns = 0;
 
   const auto publish = [&](const EngineOutput& out) {
     const std::int64_t epoch = engine.epoch_ns().value_or(0);
@@ -93,8 +96,8 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
     }
   };
 
-  // The feeds as they connect and go, read each pass (a status read per topic). Tracks or plans
-  // with no writer left is a warning; the clearances' writer (a controller tool) may come and go.
+  // The feeds as they connect and go. Tracks or plans with no writer left is a warning; the
+  // clearances' writer (a controller tool) may come and go.
   InputLinks links;
   const auto log_links = [&] {
     const InputLinks now = dds.links();
@@ -118,7 +121,10 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
                  policy ? ("model " + model_id).c_str() : "no model (search only)");
   while (!stop.load()) {
     InputBatch in = dds.take(kTakeTimeout);
-    log_links();
+    if (const std::int64_t t = wall_now_ns(); t - last_links_ns >= kLinksNs) {
+      log_links();  // before the batch is processed: its time is when the feed came
+      last_links_ns = t;
+    }
     for (std::uint64_t i = 0; i < in.tracks_too_long; ++i)
       engine.on_rejected_track(RejectReason::kTooLong);
     for (const FlightPlanData& p : in.plans)
