@@ -42,10 +42,10 @@ enum DomainOffset : int {
   kDisposeInstance = 24,
   kTooLong = 25,
   kTooLongAdvisor = 26,
-  kInstalled = 27,
+  kInstalled = 27,  ///< tests/programs/install_test.sh: the installed atc-advisor
   kTooLongDisplay = 28,
-  kTooLongController = 29,  ///< tests/programs/install_test.sh: the installed atc-advisor
-  kOffsetsEnd = 30,         ///< a run's base owns 30 ids (tests/CMakeLists.txt)
+  kTooLongController = 29,
+  kOffsetsEnd = 30,  ///< a run's base owns 30 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

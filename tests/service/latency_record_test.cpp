@@ -76,7 +76,7 @@ TEST(LatencyRecord, EachAdvisoryIsClassified) {
   EXPECT_EQ(f.ended, 1U);
   EXPECT_EQ(f.first_verified, 2U);
   EXPECT_EQ(f.verified_not_first, 1U);
-  // The counted ones, as heard: what --samples writes.
+  // The counted ones, as heard: what --out writes.
   ASSERT_EQ(f.measured.size(), 3U);
   EXPECT_EQ(f.measured[1].conflict_id, "A~C");
   EXPECT_EQ(f.measured[1].trigger_track_id, "A");
