@@ -21,8 +21,7 @@ target_include_directories(atm_sim PUBLIC include)
 target_compile_features(atm_sim PUBLIC cxx_std_20)
 target_link_libraries(atm_sim
   PUBLIC Eigen3::Eigen
-  PRIVATE atc_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunlinsoldense
-          SUNDIALS::sunmatrixdense)
+  PRIVATE atc_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense)
 
 # World: units, atmosphere, geodesy, categories, trajectories.
 target_sources(atm_sim PRIVATE
@@ -43,6 +42,7 @@ target_sources(atm_sim PRIVATE
   src/guidance.cpp
   src/point_mass_model.cpp
   src/atc_command.cpp
+  src/newton_lu_solver.cpp
   src/flight_integrator.cpp)
 
 # Prediction, the separation check and scenarios.

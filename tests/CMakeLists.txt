@@ -27,8 +27,13 @@ target_sources(atm_sim_tests PRIVATE
 # Flight model.
 target_sources(atm_sim_tests PRIVATE
   simulator/isa_test.cpp
+  simulator/newton_lu_solver_test.cpp
   simulator/flight_model_test.cpp
   simulator/atc_command_test.cpp)
+# The Newton solver is the library's own (simulator/src), tested through SUNDIALS' interface.
+target_include_directories(atm_sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/simulator/src)
+target_link_libraries(atm_sim_tests PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
+                      SUNDIALS::sunmatrixdense)
 
 # Scenarios, prediction and the separation check.
 target_sources(atm_sim_tests PRIVATE

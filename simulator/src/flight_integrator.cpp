@@ -4,7 +4,6 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
-#include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
@@ -13,6 +12,7 @@
 
 #include "atc/simulator/point_mass_model.hpp"
 #include "atc/simulator/units.hpp"
+#include "newton_lu_solver.hpp"
 
 namespace atc::simulator {
 namespace {
@@ -20,6 +20,7 @@ namespace {
 // State vector: latitude and longitude offsets from the reset point (rad) so that the relative
 // tolerance acts on the distance flown, altitude, TAS, heading (rad, continuous), mass.
 enum Index : sunindextype { kDLat = 0, kDLon, kAlt, kTas, kHeading, kMass, kStates };
+static_assert(kStates == detail::kNewtonSize);
 
 void check(int flag, const char* what) {
   if (flag < 0) {
@@ -56,8 +57,11 @@ struct FlightIntegrator::Impl {
       : perf(&p), scaling(s), tol(tl) {
     check(SUNContext_Create(nullptr, &ctx), "SUNContext_Create");
     y = N_VNew_Serial(kStates, ctx);
-    abstol = N_VNew_Serial(kStates, ctx);
-    dky = N_VNew_Serial(kStates, ctx);
+    // CVODE's fused vector operations: fewer calls per step on a vector this short (measured
+    // ~4 % of a what-if). The clones of y have them too (dky: the samples' interpolation).
+    check(N_VEnableFusedOps_Serial(y, SUNTRUE), "N_VEnableFusedOps_Serial");
+    abstol = N_VClone(y);
+    dky = N_VClone(y);
     double* a = N_VGetArrayPointer(abstol);
     a[kDLat] = tol.position_rad;
     a[kDLon] = tol.position_rad;
@@ -66,9 +70,6 @@ struct FlightIntegrator::Impl {
     a[kHeading] = tol.heading_rad;
     a[kMass] = tol.mass_kg;
     N_VConst(0.0, y);
-    // CVODE's fused vector operations: fewer calls per step on a vector this short (measured
-    // ~4 % of a what-if).
-    check(N_VEnableFusedOps_Serial(y, SUNTRUE), "N_VEnableFusedOps_Serial");
     cvode = CVodeCreate(CV_BDF, ctx);
     if (cvode == nullptr) check(-1, "CVodeCreate");
   }
@@ -149,7 +150,8 @@ struct FlightIntegrator::Impl {
       check(CVodeInit(cvode, rhs, t, y), "CVodeInit");
       check(CVodeSVtolerances(cvode, tol.relative, abstol), "CVodeSVtolerances");
       jacobian = SUNDenseMatrix(kStates, kStates, ctx);
-      linear_solver = SUNLinSol_Dense(y, jacobian, ctx);
+      linear_solver = detail::make_newton_lu_solver(ctx);
+      if (linear_solver == nullptr) check(-1, "make_newton_lu_solver");
       check(CVodeSetLinearSolver(cvode, linear_solver, jacobian), "CVodeSetLinearSolver");
       check(CVodeSetUserData(cvode, this), "CVodeSetUserData");
       check(CVodeRootInit(cvode, 2, roots), "CVodeRootInit");

@@ -81,8 +81,8 @@ TEST(ScenarioGenerator, DeterministicFromTheSeedAndIndex) {
 }
 
 // Scenario g7_000003 as generate(3) gives it: the default sets must stay bit for bit the same
-// unless the flight model's numbers change on purpose. Last changed when fast-time prediction
-// began to sample CVODE's interpolant step by step (the loss 0.3 us earlier, A 0.2 mm away).
+// unless the flight model's numbers change on purpose. Last changed when CVODE's Newton systems
+// moved to a fixed-size LU, whose round-off differs (the loss 1.3 us earlier, A 0.1 mm away).
 TEST(ScenarioGenerator, DefaultScenarioIsUnchanged) {
   ScenarioGenerator generator(7);
   const Scenario s = generator.generate(3);
@@ -91,10 +91,10 @@ TEST(ScenarioGenerator, DefaultScenarioIsUnchanged) {
   EXPECT_EQ(s.conflict->a, "CES6278");
   EXPECT_EQ(s.conflict->b, "CSN5216");
   EXPECT_EQ(s.conflict->category, Category::kCrossing);
-  EXPECT_NEAR(s.conflict->t_los_s, 290.08613322060495, 1e-9);  // s
+  EXPECT_NEAR(s.conflict->t_los_s, 290.0861319507311, 1e-9);  // s
   ASSERT_EQ(s.aircraft.size(), 12u);
-  EXPECT_NEAR(s.aircraft[0].position.lat_deg, 48.55728070307952, 1e-12);  // about 0.1 um
-  EXPECT_NEAR(s.aircraft[0].position.lon_deg, 115.16871107082635, 1e-12);
+  EXPECT_NEAR(s.aircraft[0].position.lat_deg, 48.557280703115339, 1e-12);  // about 0.1 um
+  EXPECT_NEAR(s.aircraft[0].position.lon_deg, 115.16871107238758, 1e-12);
 }
 
 TEST(ScenarioGenerator, GivenCategoryIsTheCategoryOfThePair) {
