@@ -6,6 +6,7 @@
 #include <nvector/nvector_serial.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -38,25 +39,45 @@ class NewtonLuSolver : public ::testing::Test {
 
   void set_matrix(const Rows& rows) {
     for (std::size_t i = 0; i < kN; ++i) {
-      for (std::size_t j = 0; j < kN; ++j)
+      for (std::size_t j = 0; j < kN; ++j) {
         SM_ELEMENT_D(matrix_, static_cast<sunindextype>(i), static_cast<sunindextype>(j)) =
             rows[i][j];
+      }
     }
   }
 
-  // Solves rows * x = rows * expected and checks x against expected.
-  void expect_solves(const Rows& rows, const std::array<double, kN>& expected) {
+  // Factors rows, solves rows * x = b with b = rows * wanted and returns x.
+  std::array<double, kN> solved(const Rows& rows, const std::array<double, kN>& wanted) {
     set_matrix(rows);
     double* b = N_VGetArrayPointer(b_);
     for (std::size_t i = 0; i < kN; ++i) {
       b[i] = 0.0;
-      for (std::size_t j = 0; j < kN; ++j) b[i] += rows[i][j] * expected[j];
+      for (std::size_t j = 0; j < kN; ++j) b[i] += rows[i][j] * wanted[j];
     }
-    ASSERT_EQ(SUNLinSolSetup(solver_, matrix_), SUNLS_SUCCESS);
-    ASSERT_EQ(SUNLinSolSolve(solver_, matrix_, x_, b_, 0.0), SUNLS_SUCCESS);
+    EXPECT_EQ(SUNLinSolSetup(solver_, matrix_), SUNLS_SUCCESS);
+    EXPECT_EQ(SUNLinSolSolve(solver_, matrix_, x_, b_, 0.0), SUNLS_SUCCESS);
     const double* x = N_VGetArrayPointer(x_);
-    // Backward-stable LU: within the condition number (about 1e4 here) times the round-off.
-    for (std::size_t i = 0; i < kN; ++i) EXPECT_NEAR(x[i], expected[i], 1e-11) << "x[" << i << "]";
+    std::array<double, kN> out{};
+    for (std::size_t i = 0; i < kN; ++i) out[i] = x[i];
+    return out;
+  }
+
+  // Largest |rows * x - b| against |rows| |x| (infinity norms): what a backward-stable solve
+  // keeps near the round-off whatever the matrix's condition.
+  double relative_residual(const Rows& rows, const std::array<double, kN>& x) const {
+    const double* b = N_VGetArrayPointer(b_);
+    double residual = 0.0, rows_norm = 0.0, x_norm = 0.0;
+    for (std::size_t i = 0; i < kN; ++i) {
+      double r = -b[i], row_sum = 0.0;
+      for (std::size_t j = 0; j < kN; ++j) {
+        r += rows[i][j] * x[j];
+        row_sum += std::abs(rows[i][j]);
+      }
+      residual = std::max(residual, std::abs(r));
+      rows_norm = std::max(rows_norm, row_sum);
+      x_norm = std::max(x_norm, std::abs(x[i]));
+    }
+    return residual / (rows_norm * x_norm);
   }
 
   SUNContext context_ = nullptr;
@@ -80,7 +101,10 @@ TEST_F(NewtonLuSolver, SolvesANewtonMatrixOfTheFlightModelsShape) {
                    {0.0, 0.0, 3e-4, 1.1, 0.0, -1e-6},
                    {-9e3, 4e3, 0.0, 1e-3, 1.4, 0.0},
                    {0.0, 0.0, 2e-5, -4e-4, 0.0, 1.0}}};
-  expect_solves(rows, {1e-6, -2e-6, 3.5, -0.25, 0.01, -2.0});
+  // Scaled as the model's are (radians of latitude beside metres and m/s): condition 5e7, so the
+  // residual is the measure, not the distance to the wanted solution.
+  const std::array<double, kN> x = solved(rows, {1e-6, -2e-6, 3.5, -0.25, 0.01, -2.0});
+  EXPECT_LT(relative_residual(rows, x), 1e-15);
 }
 
 TEST_F(NewtonLuSolver, PivotsWhereTheLeadingElementIsZero) {
@@ -90,7 +114,11 @@ TEST_F(NewtonLuSolver, PivotsWhereTheLeadingElementIsZero) {
                    {1.0, 0.0, 0.0, 0.0, 5.0, 0.0},
                    {0.0, 0.0, 2.0, 1.0, 0.0, 0.0},
                    {0.0, 0.0, 0.0, 0.0, 1.0, 6.0}}};
-  expect_solves(rows, {1.0, -2.0, 3.0, -4.0, 5.0, -6.0});
+  const std::array<double, kN> wanted{1.0, -2.0, 3.0, -4.0, 5.0, -6.0};
+  const std::array<double, kN> x = solved(rows, wanted);
+  EXPECT_LT(relative_residual(rows, x), 1e-15);
+  // Condition 3.8: the solution itself to the round-off.
+  for (std::size_t i = 0; i < kN; ++i) EXPECT_NEAR(x[i], wanted[i], 1e-14) << "x[" << i << "]";
 }
 
 TEST_F(NewtonLuSolver, AZeroPivotIsAFailureCvodeRecoversFrom) {
