@@ -166,9 +166,15 @@ TEST(AdvisorInput, EveryRejectionReasonIsCountedAndTheServiceKeepsRunning) {
   Reader<atm::ServiceHealth> health(feed);
   const std::string d = std::to_string(domain);
   Child advisor({ATC_ADVISOR_PATH, "--domain", d, "--profile", "local", "--model", ATC_MODEL_PATH,
-                 "--log-level", "warn"},
+                 "--log-level", "info"},
                 {"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR});
   ASSERT_TRUE(tracks.wait_for_readers(1, 20s)) << "atc-advisor did not come up";
+  // Best effort: a report is dropped until the service's reader has matched this writer too,
+  // which its log says (discovery either way round takes its own time).
+  bool reader_matched = false;
+  for (std::string line; !reader_matched && advisor.read_error_line(line, 20s);)
+    reader_matched = line == "atc-advisor: atm/tracks: 1 writer matched";
+  ASSERT_TRUE(reader_matched) << "the service's atm/tracks reader did not match this writer";
 
   HealthWatch watch(health);
   const atm::ServiceHealth& last = watch.last();
