@@ -162,8 +162,9 @@ class ControllerDds {
   // truncated), said at most once a log interval.
   void note_refused() {
     const std::uint64_t refused = advisories_.refused_too_long();
+    if (refused == refused_logged_) return;
     const std::int64_t wall_ns = wall_now_ns();
-    if (refused == refused_logged_ || wall_ns - last_refused_log_ns_ < kLogInterval_ns) return;
+    if (wall_ns - last_refused_log_ns_ < kLogInterval_ns) return;
     std::fprintf(stderr,
                  "atc-controller: advisories refused, a string or sequence over its IDL bound: "
                  "%llu (%llu so far)\n",

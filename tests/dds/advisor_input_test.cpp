@@ -173,7 +173,7 @@ TEST(AdvisorInput, EveryRejectionReasonIsCountedAndTheServiceKeepsRunning) {
   // which its log says (discovery either way round takes its own time).
   bool reader_matched = false;
   for (std::string line; !reader_matched && advisor.read_error_line(line, 20s);)
-    reader_matched = line == "atc-advisor: atm/tracks: 1 writer matched";
+    reader_matched = line == advisor_matched_line("atm/tracks");
   ASSERT_TRUE(reader_matched) << "the service's atm/tracks reader did not match this writer";
 
   HealthWatch watch(health);

@@ -115,9 +115,9 @@ TEST(AdvisorRestart, AdviceIsBackWithin2sAndNothingStaleIsLeft) {
   const auto read_log = [&] {
     std::string line;
     while (second.read_error_line(line, 0ms)) {
-      if (!tracks_matched && line == "atc-advisor: atm/tracks: 1 writer matched")
+      if (!tracks_matched && line == advisor_matched_line("atm/tracks"))
         tracks_matched = Clock::now();
-      if (!plans_matched && line == "atc-advisor: atm/flight_plans: 1 writer matched")
+      if (!plans_matched && line == advisor_matched_line("atm/flight_plans"))
         plans_matched = Clock::now();
     }
   };

@@ -30,6 +30,10 @@ ParticipantOptions local_options(int domain, const std::string& profile) {
       .profile_file = std::string(ATC_DDS_PROFILE_DIR) + "/" + profile + ".xml"};
 }
 
+std::string advisor_matched_line(const std::string& topic) {
+  return "atc-advisor: " + topic + ": 1 writer matched";
+}
+
 bool eventually(const std::function<bool()>& done, std::chrono::milliseconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   while (!done()) {

@@ -54,6 +54,10 @@ int domain_id(DomainOffset offset);
 /// Options for a participant on `domain` with the `local` profile of this source tree.
 ParticipantOptions local_options(int domain, const std::string& profile = "local");
 
+/// The line atc-advisor logs at info when its reader of `topic` (e.g. "atm/tracks") has matched
+/// one writer: the service's own side of discovery.
+std::string advisor_matched_line(const std::string& topic);
+
 /// Polls `done` every 2 ms until it is true or `timeout` passes; returns its last value.
 bool eventually(const std::function<bool()>& done,
                 std::chrono::milliseconds timeout = std::chrono::seconds(5));

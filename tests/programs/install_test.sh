@@ -46,9 +46,9 @@ grep -q "\"profile_file\": *\"$root$data/dds/local.xml\"" "$dir/check.json" ||
   fail "the installed atc-advisor does not find the installed profile: $(cat "$dir/check.json")"
 
 # The installed service on its own: profiles found from its place (no ATC_DDS_PROFILES).
-(cd "$dir" && env -u ATC_DDS_PROFILES "$root$bin/atc-advisor" --config "$config" \
+(cd "$dir" && exec env -u ATC_DDS_PROFILES "$root$bin/atc-advisor" --config "$config" \
   --model "$model" --domain "$domain" --profile local --log-level info 2> "$dir/run.err") &
-pid=$!
+pid=$!  # the service itself: the subshell and env exec it
 i=0
 until grep -q "running on domain $domain" "$dir/run.err" || [ "$i" -ge 100 ]; do
   sleep 0.1
@@ -56,7 +56,7 @@ until grep -q "running on domain $domain" "$dir/run.err" || [ "$i" -ge 100 ]; do
 done
 grep -q "running on domain $domain, profile local, model $model_id" "$dir/run.err" ||
   fail "the installed atc-advisor did not start: $(cat "$dir/run.err")"
-pkill -TERM -f "$root$bin/atc-advisor" 2> /dev/null
+kill -TERM "$pid" 2> /dev/null
 wait "$pid"
 code=$?
 [ "$code" -eq 0 ] || fail "the installed atc-advisor exited $code on SIGTERM: $(cat "$dir/run.err")"
