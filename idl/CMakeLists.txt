@@ -38,7 +38,9 @@ target_sources(atm_dds PRIVATE
   src/participant.cpp
   src/bound_check.cpp
   src/type_support.cpp
-  src/endpoint.cpp)
+  src/endpoint.cpp
+  src/icd_json.cpp)
+target_link_libraries(atm_dds PUBLIC nlohmann_json::nlohmann_json)
 
 # The IDL itself, for programs built by other DDS implementations (tests/interop).
 set(ATM_IDL_FILE ${ATM_IDL_FILE} CACHE INTERNAL "The normative IDL of the ATM topics")

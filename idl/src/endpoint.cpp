@@ -50,17 +50,19 @@ void check_sequences(Topic topic, const void* sample, BoundCheck& check) {
 
 // The ICD's QoS for a topic, and limits for >= 10,000 instances, whatever the XML says.
 template <class Qos>
-void apply_icd_qos(Qos& qos, Topic topic) {
+void apply_icd_qos(Qos& qos, Topic topic, std::int32_t history_depth = 1) {
   const TopicQos icd = topic_qos(topic);
   qos.reliability().kind =
       icd.reliable ? fdds::RELIABLE_RELIABILITY_QOS : fdds::BEST_EFFORT_RELIABILITY_QOS;
   qos.durability().kind =
       icd.transient_local ? fdds::TRANSIENT_LOCAL_DURABILITY_QOS : fdds::VOLATILE_DURABILITY_QOS;
   qos.history().kind = fdds::KEEP_LAST_HISTORY_QOS;
-  qos.history().depth = 1;
+  qos.history().depth = history_depth;
   qos.resource_limits().max_instances = kMaxInstances;
-  qos.resource_limits().max_samples = kMaxSamples;
-  qos.resource_limits().max_samples_per_instance = 1;
+  // Fast DDS requires max_samples >= max_instances x max_samples_per_instance (a limit, not an
+  // allocation: allocated_samples is what is reserved).
+  qos.resource_limits().max_samples = kMaxSamples * history_depth;
+  qos.resource_limits().max_samples_per_instance = history_depth;
   qos.resource_limits().allocated_samples = kAllocatedSamples;
 }
 
@@ -236,8 +238,11 @@ struct ReaderCore::Impl : public fdds::DataReaderListener {
   }
 };
 
-ReaderCore::ReaderCore(const Participant& participant, Topic topic)
+ReaderCore::ReaderCore(const Participant& participant, Topic topic, std::size_t history_depth)
     : impl_(std::make_unique<Impl>()) {
+  if (history_depth < 1 || history_depth > kMaxHistoryDepth)
+    throw DdsError("a reader keeps 1 to " + std::to_string(kMaxHistoryDepth) +
+                   " samples per instance, not " + std::to_string(history_depth));
   impl_->participant = participant.impl();
   impl_->topic = topic;
   ParticipantImpl& p = *impl_->participant;
@@ -245,7 +250,7 @@ ReaderCore::ReaderCore(const Participant& participant, Topic topic)
   {
     std::lock_guard lock(p.mutex);
     fdds::DataReaderQos qos = p.subscriber->get_default_datareader_qos();
-    apply_icd_qos(qos, topic);
+    apply_icd_qos(qos, topic, static_cast<std::int32_t>(history_depth));
     impl_->reader = p.subscriber->create_datareader(t, qos, impl_.get(),
                                                     fdds::StatusMask::subscription_matched());
   }

@@ -118,10 +118,10 @@ bool advisory_fits(BoundsWalk& w, const atm::Advisory& sample) {
 bool health_fits(BoundsWalk& w, const atm::ServiceHealth& sample) {
   std::uint32_t reasons = 0;
   if (!(w.string(sample.instance()) && w.skip<std::int64_t>() /* time */ &&
-        w.skip<std::int64_t>() /* data_time */ && w.skip<std::uint32_t>() /* tracks */ &&
-        w.skip<std::uint32_t>() /* conflicts */ && w.skip<std::uint64_t>() /* received */ &&
-        w.skip<std::uint64_t>() /* processed */ && w.skip<std::uint64_t>() /* rejected */ &&
-        w.sequence(kReasonsBound, reasons))) {
+        w.skip<std::int64_t>() /* data_time */ && w.skip<std::int64_t>() /* processed_through */ &&
+        w.skip<std::uint32_t>() /* tracks */ && w.skip<std::uint32_t>() /* conflicts */ &&
+        w.skip<std::uint64_t>() /* received */ && w.skip<std::uint64_t>() /* processed */ &&
+        w.skip<std::uint64_t>() /* rejected */ && w.sequence(kReasonsBound, reasons))) {
     return false;
   }
   const atm::ReasonCount reason;

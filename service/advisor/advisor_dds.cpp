@@ -293,6 +293,7 @@ bool AdvisorDds::publish(const HealthReport& h) {
   check.set(s.instance(), h.instance, "ServiceHealth.instance");
   s.time_ns(h.time_ns);
   s.data_time_ns(h.data_time_ns);
+  s.processed_through_ns(h.processed_through_ns);
   s.tracks(h.tracks);
   s.conflicts(h.conflicts);
   s.samples_received(h.samples_received);

@@ -40,6 +40,7 @@ struct HealthReport {
   std::string instance;
   std::int64_t time_ns = 0;
   std::int64_t data_time_ns = 0;
+  std::int64_t processed_through_ns = 0;  ///< done with all input through this data time
   std::uint32_t tracks = 0, conflicts = 0;
   std::uint64_t samples_received = 0, samples_processed = 0, rejected_samples = 0;
   RejectionCounts rejected_by_reason{};

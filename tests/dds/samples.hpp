@@ -113,8 +113,14 @@ inline atm::ServiceHealth make_health(const std::string& instance) {
   atm::ServiceHealth h;
   check.set(h.instance(), instance, "ServiceHealth.instance");
   h.time_ns(1'700'000'000'000'000'000);
+  h.data_time_ns(1'527'840'000'000'000'000);
+  // Every field set, so that a reader that walks the fields in another order refuses it.
+  h.processed_through_ns(1'527'839'999'500'000'000);
   h.tracks(30);
+  h.conflicts(2);
   h.samples_received(18'446'744'073'709'551'000ULL);
+  h.samples_processed(18'446'744'073'709'550'000ULL);
+  h.rejected_samples(3);
   atm::ReasonCount rc;
   check.set(rc.reason(), "too_long", "ReasonCount.reason");
   rc.count(3);

@@ -324,8 +324,8 @@ LooseSample loose_advisory(const std::string& id, const std::vector<std::string>
 LooseSample loose_health(const std::string& instance, const std::vector<std::string>& reasons,
                          const std::string& state_reason) {
   return {instance, [instance, reasons, state_reason](Cdr& cdr) {
-            cdr << instance << kStartNs << kStartNs << std::uint32_t{12} << std::uint32_t{1}
-                << std::uint64_t{100} << std::uint64_t{100} << std::uint64_t{0}
+            cdr << instance << kStartNs << kStartNs << kStartNs << std::uint32_t{12}
+                << std::uint32_t{1} << std::uint64_t{100} << std::uint64_t{100} << std::uint64_t{0}
                 << static_cast<std::uint32_t>(reasons.size());
             for (const std::string& reason : reasons) {
               cdr << reason << std::uint64_t{1};

@@ -4,8 +4,9 @@
  * "CYCLONE1" every 20 ms, and exits 0 one second after it has both. --advice: reads atm/conflicts
  * and atm/advisories as a display would; prints "ready" once both have a writer, then one line
  * per sample ("conflict ID STATE" / "advisory ID STATE", STATE an IDL ConflictState name, or
- * DISPOSED / NO_WRITERS for an instance state change without data), and exits 0 once both have
- * lost their writers. Either mode exits 1 on timeout or error. QoS as in the ICD, set explicitly
+ * DISPOSED / NO_WRITERS for an instance state change without data) and one per atm/health sample
+ * ("health INSTANCE PROCESSED_THROUGH_NS"), and exits 0 once conflicts and advisories have lost
+ * their writers. Either mode exits 1 on timeout or error. QoS as in the ICD, set explicitly
  * (Cyclone's defaults differ from Fast DDS's). */
 #include <stddef.h>
 #include <stdint.h>
@@ -177,6 +178,26 @@ static void print_advice(dds_entity_t reader, const char* kind, size_t id_at, si
   fflush(stdout);
 }
 
+/* Takes all atm/health samples and prints "health INSTANCE PROCESSED_THROUGH_NS" for each. */
+static void print_health(dds_entity_t reader) {
+  void* samples[MAX_SAMPLES] = {NULL};
+  dds_sample_info_t infos[MAX_SAMPLES];
+  int n;
+  do {
+    n = dds_take(reader, samples, infos, MAX_SAMPLES, MAX_SAMPLES);
+    for (int i = 0; i < n; ++i) {
+      const atm_ServiceHealth* h = (const atm_ServiceHealth*)samples[i];
+      if (infos[i].valid_data) {
+        printf("health %s %lld\n", h->instance, (long long)h->processed_through_ns);
+      }
+    }
+    if (n > 0) {
+      dds_return_loan(reader, samples, n);
+    }
+  } while (n == MAX_SAMPLES);
+  fflush(stdout);
+}
+
 static uint32_t matched_writers(dds_entity_t reader) {
   dds_subscription_matched_status_t status;
   return dds_get_subscription_matched_status(reader, &status) == DDS_RETCODE_OK
@@ -194,7 +215,13 @@ static int run_advice(dds_entity_t participant, int timeout_s) {
   const dds_entity_t conflict_reader = dds_create_reader(participant, conflict_topic, qos, NULL);
   const dds_entity_t advisory_reader = dds_create_reader(participant, advisory_topic, qos, NULL);
   dds_delete_qos(qos);
-  if (conflict_topic < 0 || advisory_topic < 0 || conflict_reader < 0 || advisory_reader < 0) {
+  const dds_entity_t health_topic =
+      dds_create_topic(participant, &atm_ServiceHealth_desc, "atm/health", NULL, NULL);
+  dds_qos_t* health_qos = icd_qos(0, 0);
+  const dds_entity_t health_reader = dds_create_reader(participant, health_topic, health_qos, NULL);
+  dds_delete_qos(health_qos);
+  if (conflict_topic < 0 || advisory_topic < 0 || conflict_reader < 0 || advisory_reader < 0 ||
+      health_topic < 0 || health_reader < 0) {
     fprintf(stderr, "atm_cyclone_peer: cannot create topics or readers\n");
     return 1;
   }
@@ -214,6 +241,7 @@ static int run_advice(dds_entity_t participant, int timeout_s) {
                  offsetof(atm_Conflict, state));
     print_advice(advisory_reader, "advisory", offsetof(atm_Advisory, conflict_id),
                  offsetof(atm_Advisory, state));
+    print_health(health_reader);
     if (!ready && conflict_writers > 0 && advisory_writers > 0) {
       printf("ready\n");
       fflush(stdout);

@@ -2,6 +2,7 @@
 // (atm_cyclone_peer) over UDP loopback.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <map>
@@ -166,7 +167,8 @@ TEST(CycloneInterop, TracksAndFlightPlansFlowBothWays) {
 // scenario, atc-advisor advises, atc-controller clears. A Cyclone reader cannot apply the
 // advisor's disposes (keys over 16 bytes, ICD), so it must see each end in the data: every
 // conflict and advisory that the advisor ended (as our reader saw it) is CONFLICT_ENDED after
-// CONFLICT_PREDICTED or CONFLICT_RESOLVING, as often as it ended.
+// CONFLICT_PREDICTED or CONFLICT_RESOLVING, as often as it ended. Its health reader reads the
+// service's processed_through_ns within the data time flown.
 TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   const int domain = domain_id(kInteropAdvisorEnd);
   Participant display(local_options(domain, "local-udp"));
@@ -175,7 +177,7 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   const std::vector<std::string> env{"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR};
   const std::string d = std::to_string(domain);
   Child advisor({ATC_ADVISOR_PATH, "--domain", d, "--profile", "local-udp", "--model",
-                 ATC_MODEL_PATH, "--log-level", "warn"},
+                 ATC_MODEL_PATH, "--log-level", "warn", "--instance", "interop-advisor"},
                 env);
   Child controller({ATC_CONTROLLER_PATH, "--domain", d, "--profile", "local-udp", "--delay", "5"},
                    env);
@@ -194,6 +196,7 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   // Cyclone's as the peer printed them.
   std::map<std::string, std::vector<std::string>> ours;
   std::map<std::string, std::vector<std::string>> cyclone;
+  std::int64_t cyclone_processed_through_ns = 0;
   const auto record = [&ours](const std::string& key, const auto& r) {
     if (r.meta.valid_data) {
       ours[key].emplace_back(state_name(r.data.state()));
@@ -212,6 +215,12 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
       const std::vector<std::string> w = words(line);
       if (w.size() != 3) {
         ADD_FAILURE() << "unexpected line from the peer: '" << line << "'";
+        continue;
+      }
+      if (w[0] == "health") {
+        if (w[1] == "interop-advisor")
+          cyclone_processed_through_ns =
+              std::max<std::int64_t>(cyclone_processed_through_ns, std::stoll(w[2]));
         continue;
       }
       cyclone[w[0] + " " + w[1]].push_back(w[2]);
@@ -245,6 +254,10 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
         << testing::PrintToString(theirs->second);
   }
   EXPECT_GT(conflicts_ended, 0U) << "the advisor ended no conflict";
+  // Generated scenarios start at 2018-06-01T08:00:00Z and fly 600 s.
+  constexpr std::int64_t kStartNs = 1'527'840'000'000'000'000;
+  EXPECT_GT(cyclone_processed_through_ns, kStartNs);
+  EXPECT_LE(cyclone_processed_through_ns, kStartNs + 600'000'000'000);
   for (const auto& [key, story] : cyclone) {
     EXPECT_EQ(ours.count(key), 1U) << "Cyclone read " << key << ", we did not";
   }

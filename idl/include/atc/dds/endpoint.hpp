@@ -77,9 +77,12 @@ class WriterCore {
 /// wait-set from the caller's thread. Its only listener (subscription matched) just records a
 /// departing writer and wakes the wait-set. take_next() from one thread at a time; wake() from
 /// any.
+/// The most samples per instance a reader may keep (ReaderCore's history_depth).
+inline constexpr std::size_t kMaxHistoryDepth = 64;
+
 class ReaderCore {
  public:
-  ReaderCore(const Participant& participant, Topic topic);
+  ReaderCore(const Participant& participant, Topic topic, std::size_t history_depth = 1);
   ~ReaderCore();
   ReaderCore(const ReaderCore&) = delete;
   ReaderCore& operator=(const ReaderCore&) = delete;

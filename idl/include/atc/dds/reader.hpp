@@ -38,8 +38,11 @@ class Reader {
  public:
   static constexpr Topic kTopic = TopicOf<T>::value;
 
-  /// Creates the DataReader. Throws DdsError.
-  explicit Reader(const Participant& participant) : core_(participant, kTopic) {}
+  /// Creates the DataReader. It keeps the last `history_depth` samples of each instance until
+  /// taken: 1 as the ICD's QoS says, more (at most kMaxHistoryDepth) for a recorder that must
+  /// see every change a writer makes (history depth does not affect matching). Throws DdsError.
+  explicit Reader(const Participant& participant, std::size_t history_depth = 1)
+      : core_(participant, kTopic, history_depth) {}
 
   /// Takes up to `max_samples` samples (plus any writer-gone notifications); when none is
   /// waiting, first blocks up to `timeout` (or until wake()). Returns an empty vector on
