@@ -50,6 +50,7 @@ target_sources(atm_sim PRIVATE
   src/trajectory_predictor.cpp
   src/separation_check.cpp
   src/scenario_traffic.cpp
+  src/scenario_flight.cpp
   src/uncertainty.cpp
   src/scenario_generator.cpp
   src/encounter.cpp)

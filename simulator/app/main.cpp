@@ -100,8 +100,25 @@ int run(int argc, char** argv) {
                     "+-20 %, speed +-2 %");
   run_cmd->add_option("--domain", run.domain, "DDS domain (else ATC_DOMAIN, else 0)");
   run_cmd->add_option("--profile", run.profile, "Fast DDS XML profile (local, local-udp, ...)");
-  run_cmd->add_option("--reaction-delay", run.reaction_delay_s,
-                      "pilot reaction to a clearance, s (default 5)");
+  run_cmd
+      ->add_option("--reaction-delay", run.reaction_delay_s,
+                   "pilot reaction to a clearance, s from its issued time (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  CLI::Option* paced = run_cmd->add_option(
+      "--paced-by", run.paced_by,
+      "atm/health instance (repeatable) that paces the run: a sample is published only when it "
+      "is at most --pace-margin ahead of the data time every one of them has processed through "
+      "(processed_through_ns); as fast as they allow, never ahead");
+  paced->excludes(run_cmd->get_option("--rate"))->excludes(run_cmd->get_option("--fast"));
+  run_cmd
+      ->add_option("--pace-margin", run.pace_margin_s,
+                   "with --paced-by: data seconds a sample may be ahead (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  run_cmd->add_flag("--controlled", run.controlled,
+                    "for atc-loop: \"end ID\" lines on stdin end scenario ID at its next data "
+                    "second (end of input stops the run); stdout gets \"start ID T_NS\", one "
+                    "\"state CALLSIGN T_NS LAT LON ALT_M\" per sample (the true state) and "
+                    "\"end ID T_NS\"");
 
   try {
     app.parse(argc, argv);

@@ -1,16 +1,21 @@
 // atc-sim run: flies scenarios one after another on one data clock, publishes what surveillance
 // would see, and obeys clearances like a pilot (the pseudo-pilot).
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <string>
 #include <thread>
 
 #include "atc/dds/domain.hpp"
-#include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/random.hpp"
-#include "atc/simulator/scenario_traffic.hpp"
+#include "atc/simulator/scenario_flight.hpp"
 #include "atc/simulator/uncertainty.hpp"
 #include "atc/simulator/units.hpp"
 #include "scenario_source.hpp"
@@ -29,6 +34,8 @@ std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop = true; }
 
 constexpr std::int64_t kNsPerS = 1000000000LL;
+// How long a paced run waits for its pacers before it says so on stderr.
+constexpr auto kPaceWarnAfter = std::chrono::seconds(10);
 
 std::int64_t wall_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -36,18 +43,86 @@ std::int64_t wall_now_ns() {
       .count();
 }
 
-struct Flight {
-  std::string callsign, type;
-  FlightIntegrator integrator;
-  double alt_quantum_m;
-  std::vector<std::pair<double, AtcCommand>> pending;  ///< (scenario time to apply, command)
-  TrackReport last_track;
+PlanReport plan_of(const ScenarioFlight& flight, std::size_t i, std::int64_t time_ns) {
+  const FlightIntent& in = flight.integrator(i).intent();
+  return {flight.callsign(i), flight.type(i),     in.route,    in.active_waypoint,
+          in.cleared_alt_m,   in.cleared_cas_mps, in.offset_m, time_ns};
+}
+
+// --paced-by: the data time through which each named program has done its work (its
+// atm/health processed_through_ns), and waiting until all have come far enough.
+class Pacer {
+ public:
+  Pacer(TrafficDds& dds, const std::vector<std::string>& instances, double margin_s)
+      : dds_(dds), margin_ns_(std::llround(margin_s * 1e9)) {
+    for (const std::string& i : instances) through_ns_[i] = -1;  // -1: not heard yet
+  }
+  bool active() const { return !through_ns_.empty(); }
+
+  /// Waits until every paced instance has been heard from (false if stopped first).
+  bool wait_for_all() {
+    return wait([this] { return slowest_ns() >= 0; }, "to be heard on atm/health");
+  }
+  /// Waits until a sample at `time_ns` is at most the margin ahead of the slowest instance
+  /// (a run's first margin of data goes out at once: nothing has been processed before it).
+  bool wait_until(std::int64_t time_ns) {
+    if (first_ns_ < 0) first_ns_ = time_ns;
+    return wait([&] { return time_ns - std::max(slowest_ns(), first_ns_) <= margin_ns_; },
+                "to process the data");
+  }
+
+ private:
+  std::int64_t slowest_ns() const {
+    std::int64_t out = INT64_MAX;
+    for (const auto& [instance, t] : through_ns_) out = std::min(out, t);
+    return out;
+  }
+  template <typename Done>
+  bool wait(const Done& done, const char* what) {
+    const auto started = std::chrono::steady_clock::now();
+    bool warned = false;
+    while (!done()) {
+      if (g_stop) return false;
+      for (const auto& [instance, t] : dds_.take_progress(std::chrono::milliseconds(100))) {
+        const auto known = through_ns_.find(instance);
+        if (known != through_ns_.end()) known->second = std::max(known->second, t);
+      }
+      if (!warned && std::chrono::steady_clock::now() - started >= kPaceWarnAfter) {
+        warned = true;
+        for (const auto& [instance, t] : through_ns_)
+          std::fprintf(stderr, "atc-sim: waiting for %s %s (processed through %lld ns)\n",
+                       instance.c_str(), what, static_cast<long long>(t));
+      }
+    }
+    return true;
+  }
+
+  TrafficDds& dds_;
+  std::int64_t margin_ns_;
+  std::map<std::string, std::int64_t> through_ns_;
+  std::int64_t first_ns_ = -1;
 };
 
-PlanReport plan_of(const Flight& f, std::int64_t time_ns) {
-  const FlightIntent& in = f.integrator.intent();
-  return {f.callsign,         f.type,      in.route, in.active_waypoint, in.cleared_alt_m,
-          in.cleared_cas_mps, in.offset_m, time_ns};
+// --controlled: "end ID" on standard input ends scenario ID at the next data second (if it is
+// still to fly or flying); the end of the input stops the run.
+std::mutex g_end_mutex;
+std::set<std::string> g_end_requests;
+void read_control_lines() {
+  std::string line;
+  while (std::getline(std::cin, line)) {
+    if (line.rfind("end ", 0) == 0 && line.size() > 4) {
+      const std::lock_guard<std::mutex> lock(g_end_mutex);
+      g_end_requests.insert(line.substr(4));
+    } else if (!line.empty()) {
+      std::fprintf(stderr, "atc-sim: control line not understood (want \"end ID\"): %s\n",
+                   line.c_str());
+    }
+  }
+  g_stop = true;
+}
+bool end_requested(const std::string& scenario_id) {
+  const std::lock_guard<std::mutex> lock(g_end_mutex);
+  return g_end_requests.count(scenario_id) != 0;
 }
 
 }  // namespace
@@ -62,86 +137,84 @@ int run_run(const RunOptions& options) {
   const PerformanceTable& table = PerformanceTable::builtin();
   Rng noise_rng(derive_seed(options.source.seed, "surveillance-noise"));
   Rng perturb_rng(derive_seed(options.source.seed, "performance-perturbation"));
+  Pacer pacer(dds, options.paced_by, options.pace_margin_s);
+  if (options.controlled) std::thread(read_control_lines).detach();
+  if (pacer.active()) {
+    if (!pacer.wait_for_all()) return 0;
+    // Every paced program reads tracks and plans: none of the first samples goes unheard.
+    dds.wait_for_readers(std::chrono::seconds(10), options.paced_by.size());
+  }
 
   std::int64_t clock_ns = scenarios.front().start_time_ns.value_or(wall_now_ns());
   const auto wall_start = std::chrono::steady_clock::now();
   const std::int64_t data_start_ns = clock_ns;
   std::size_t aircraft_flown = 0, tracks_published = 0, clearances_obeyed = 0;
+  const bool sleeps = !options.fast && !pacer.active();
 
   for (const Scenario& scenario : scenarios) {
     if (g_stop) break;
     const std::int64_t scenario_start_ns = clock_ns;
-    std::vector<Flight> flights;
-    for (const AircraftInit& a : scenario.aircraft) {
-      TrafficAircraft flown = traffic_of(a, table);
-      PerformanceScaling scaling;
-      if (options.perturb) {
-        scaling = draw_performance_perturbation(perturb_rng);
-        flown.state.mass_kg *= scaling.mass;
-      }
-      Flight f{a.callsign,
-               a.type,
-               FlightIntegrator(*flown.perf, scaling),
-               options.noise ? ft_to_m(25.0) : a.alt_quantum_m,
-               {},
-               {}};
-      f.integrator.reset(0.0, flown.state, flown.intent);
-      flights.push_back(std::move(f));
-    }
-    aircraft_flown += flights.size();
-    for (const Flight& f : flights) dds.publish(plan_of(f, clock_ns));
+    ScenarioFlight flight(scenario, table, options.perturb ? &perturb_rng : nullptr);
+    const double alt_quantum_noise_m = ft_to_m(25.0);
+    std::vector<TrackReport> last_tracks(flight.size());
+    aircraft_flown += flight.size();
+    for (std::size_t i = 0; i < flight.size(); ++i) dds.publish(plan_of(flight, i, clock_ns));
     std::fprintf(stderr, "atc-sim: scenario %s, %zu aircraft, %g s of data time\n",
-                 scenario.id.c_str(), flights.size(), options.duration_s);
-
-    const auto n = static_cast<double>(flights.size());
-    for (double second = 0.0; second < options.duration_s && !g_stop; second += 1.0) {
-      // Clearances: obeyed after the reaction delay; those issued before this scenario ignored.
+                 scenario.id.c_str(), flight.size(), options.duration_s);
+    if (options.controlled) {
+      std::printf("start %s %lld\n", scenario.id.c_str(),
+                  static_cast<long long>(scenario_start_ns));
+      std::fflush(stdout);
+    }
+    double second = 0.0;
+    std::vector<PilotAction> actions;
+    for (; second < options.duration_s && !g_stop &&
+           !(options.controlled && end_requested(scenario.id));
+         second += 1.0) {
+      // Clearances: obeyed the reaction delay after they were issued (at once if that has
+      // passed); those issued before this scenario are ignored.
       for (const ClearanceReport& c : dds.take_clearances()) {
         if (c.disposed || c.issued_time_ns < scenario_start_ns) continue;
-        for (Flight& f : flights) {
-          if (f.callsign != c.callsign) continue;
-          const double issued_s = static_cast<double>(c.issued_time_ns - scenario_start_ns) / 1e9;
-          f.pending.emplace_back(std::max(issued_s, second) + options.reaction_delay_s, c.command);
-        }
+        const std::size_t i = flight.index_of(c.callsign);
+        if (i == flight.size()) continue;
+        const double issued_s = static_cast<double>(c.issued_time_ns - scenario_start_ns) / 1e9;
+        flight.obey_at(i, issued_s + options.reaction_delay_s, c.command);
       }
-      for (std::size_t i = 0; i < flights.size(); ++i) {
-        Flight& f = flights[i];
-        const double t = second + static_cast<double>(i) / n;  // spread evenly over the second
-        bool plan_changed = false;
-        for (auto it = f.pending.begin(); it != f.pending.end();) {
-          if (it->first > t) {
-            ++it;
-            continue;
-          }
-          if (f.integrator.advance_to(it->first) != IntegrationStatus::kOk)
-            throw std::runtime_error("integration failed");
-          const CommandOutcome outcome = f.integrator.apply(it->second);
-          if (outcome.accepted()) {
-            ++clearances_obeyed;
-            plan_changed = true;
-            std::fprintf(stderr, "atc-sim: %s %s %.1f\n", f.callsign.c_str(),
-                         std::string(to_string(it->second.kind)).c_str(), it->second.change);
-          } else {
-            std::fprintf(stderr, "atc-sim: %s unable: %s\n", f.callsign.c_str(),
-                         outcome.refusal.c_str());
-          }
-          it = f.pending.erase(it);
-        }
-        const std::size_t active_before = f.integrator.intent().active_waypoint;
-        if (f.integrator.advance_to(t) != IntegrationStatus::kOk)
-          throw std::runtime_error("integration failed");
-        if (f.integrator.intent().active_waypoint != active_before) plan_changed = true;
+      for (std::size_t i = 0; i < flight.size() && !g_stop; ++i) {
+        const double t = flight.sample_time_s(second, i);
         const std::int64_t time_ns =
             scenario_start_ns + static_cast<std::int64_t>(std::llround(t * 1e9));
-        if (plan_changed) dds.publish(plan_of(f, time_ns));
+        if (pacer.active() && !pacer.wait_until(time_ns)) break;
+        actions.clear();
+        const FlightStep step = flight.fly_to(i, t, &actions);
+        for (const PilotAction& a : actions) {
+          if (a.outcome.accepted()) {
+            ++clearances_obeyed;
+            std::fprintf(stderr, "atc-sim: %s %s %.1f\n", flight.callsign(i).c_str(),
+                         std::string(to_string(a.command.kind)).c_str(), a.command.change);
+          } else {
+            std::fprintf(stderr, "atc-sim: %s unable: %s\n", flight.callsign(i).c_str(),
+                         a.outcome.refusal.c_str());
+          }
+        }
+        if (step.plan_changed) dds.publish(plan_of(flight, i, time_ns));
 
-        const AircraftState s = f.integrator.state();
-        const double vs = f.integrator.controls().vs_mps;
-        TrackReport r{f.callsign,      f.callsign,
-                      f.type,          time_ns,
-                      s.position,      s.alt_m,
-                      f.alt_quantum_m, std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
-                      s.heading_deg,   vs};
+        const AircraftState& s = step.state;
+        const double vs = step.vs_mps;
+        TrackReport r{flight.callsign(i),
+                      flight.callsign(i),
+                      flight.type(i),
+                      time_ns,
+                      s.position,
+                      s.alt_m,
+                      options.noise ? alt_quantum_noise_m : scenario.aircraft[i].alt_quantum_m,
+                      std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
+                      s.heading_deg,
+                      vs};
+        if (options.controlled)
+          std::printf("state %s %lld %.9f %.9f %.3f\n", r.callsign.c_str(),
+                      static_cast<long long>(time_ns), s.position.lat_deg, s.position.lon_deg,
+                      s.alt_m);
         if (options.noise) {
           const SurveilledState seen =
               add_surveillance_error({r.position, r.alt_m, r.gs_mps, r.track_deg}, noise_rng);
@@ -151,10 +224,11 @@ int run_run(const RunOptions& options) {
           r.track_deg = seen.track_deg;
         }
         if (dds.publish(r)) ++tracks_published;
-        f.last_track = r;
+        last_tracks[i] = r;
       }
+      if (options.controlled) std::fflush(stdout);
       clock_ns = scenario_start_ns + static_cast<std::int64_t>((second + 1.0) * 1e9);
-      if (!options.fast) {
+      if (sleeps) {
         const double data_elapsed_s = static_cast<double>(clock_ns - data_start_ns) / 1e9;
         std::this_thread::sleep_until(
             wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -162,12 +236,15 @@ int run_run(const RunOptions& options) {
       }
     }
     // The scenario is over: its tracks and plans end (written, disposed, unregistered).
-    for (const Flight& f : flights) {
-      dds.end_track(f.last_track);
-      dds.end_plan(plan_of(f, clock_ns));
+    for (std::size_t i = 0; i < flight.size(); ++i) {
+      dds.end_track(last_tracks[i]);
+      dds.end_plan(plan_of(flight, i, clock_ns));
     }
-    clock_ns =
-        scenario_start_ns + static_cast<std::int64_t>(std::llround(options.duration_s * 1e9));
+    clock_ns = scenario_start_ns + static_cast<std::int64_t>(std::llround(second * 1e9));
+    if (options.controlled) {
+      std::printf("end %s %lld\n", scenario.id.c_str(), static_cast<long long>(clock_ns));
+      std::fflush(stdout);
+    }
   }
   std::fprintf(stderr,
                "atc-sim: %zu aircraft flown, %zu tracks published, %zu clearances obeyed, %llu "

@@ -5,6 +5,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace atc::simulator::app {
 
@@ -59,6 +60,12 @@ struct RunOptions {
   std::optional<std::int64_t> domain;
   std::string profile = "local";
   double reaction_delay_s = 5.0;
+  /// atm/health instances whose processed_through_ns paces the run (no sleeping then).
+  std::vector<std::string> paced_by;
+  double pace_margin_s = 1.0;  ///< how far a sample may be ahead of the slowest of them
+  /// Standard input and output for atc-loop: "end ID" lines in; "start", "state" and "end"
+  /// lines out (docs/ICD.md, atc-sim run).
+  bool controlled = false;
 };
 int run_run(const RunOptions& options);
 

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <optional>
 #include <utility>
 
 #include "atc/dds/participant.hpp"
@@ -18,6 +19,7 @@ struct TrafficDds::Impl {
   dds::Writer<atm::Track> tracks;
   dds::Writer<atm::FlightPlan> plans;
   dds::Reader<atm::Clearance> clearances;
+  std::optional<dds::Reader<atm::ServiceHealth>> health;  ///< created when pacing asks for it
   std::atomic<std::uint64_t> refused{0};
   std::string program;
 
@@ -109,8 +111,9 @@ bool TrafficDds::publish(const TrackReport& track) {
   return impl_->report(impl_->tracks.write(s, check), "track");
 }
 
-bool TrafficDds::wait_for_readers(std::chrono::milliseconds timeout) const {
-  return impl_->tracks.wait_for_readers(1, timeout) && impl_->plans.wait_for_readers(1, timeout);
+bool TrafficDds::wait_for_readers(std::chrono::milliseconds timeout, std::size_t count) const {
+  return impl_->tracks.wait_for_readers(count, timeout) &&
+         impl_->plans.wait_for_readers(count, timeout);
 }
 
 bool TrafficDds::publish(const PlanReport& plan) {
@@ -145,6 +148,16 @@ std::vector<ClearanceReport> TrafficDds::take_clearances() {
     c.disposed = !r.meta.valid_data;
     if (r.meta.valid_data || r.known) out.push_back(std::move(c));
   }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::int64_t>> TrafficDds::take_progress(
+    std::chrono::nanoseconds timeout) {
+  if (!impl_->health) impl_->health.emplace(impl_->participant);
+  std::vector<std::pair<std::string, std::int64_t>> out;
+  for (const auto& r : impl_->health->take(timeout))
+    if (r.meta.valid_data)
+      out.emplace_back(r.data.instance().to_string(), r.data.processed_through_ns());
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "atc/simulator/atc_command.hpp"
@@ -46,14 +47,18 @@ class TrafficDds {
   ~TrafficDds();
   /// Each returns false (with the reason on stderr, counted) when the sample is refused.
   bool publish(const TrackReport& track);
-  /// Waits up to `timeout` for a reader of tracks to match, then as long for one of plans.
-  bool wait_for_readers(std::chrono::milliseconds timeout) const;
+  /// Waits up to `timeout` for `count` readers of tracks to match, then as long for as many of
+  /// plans.
+  bool wait_for_readers(std::chrono::milliseconds timeout, std::size_t count = 1) const;
   bool publish(const PlanReport& plan);
   /// Ends the aircraft's track or flight plan: disposed and unregistered, no sample written.
   void end_track(const TrackReport& last);
   void end_plan(const PlanReport& last);
   /// Clearances received since the last call (non-blocking).
   std::vector<ClearanceReport> take_clearances();
+  /// From the first call on, atm/health is read: the (instance, processed_through_ns) of each
+  /// sample since the last call, waiting up to `timeout` when none is there.
+  std::vector<std::pair<std::string, std::int64_t>> take_progress(std::chrono::nanoseconds timeout);
   std::uint64_t refused() const;
 
  private:
