@@ -20,6 +20,9 @@ namespace {
 constexpr auto kTakeTimeout = std::chrono::milliseconds(50);
 constexpr std::int64_t kTickNs = 200'000'000;
 constexpr std::int64_t kHealthNs = 1'000'000'000;
+constexpr std::int64_t kNsPerS = 1'000'000'000;
+// Progress between the health reports of each second is published at most this often.
+constexpr std::int64_t kProgressNs = 20'000'000;
 // The input readers' matches are read at most this often: three status reads, each taking a
 // reader's lock that Fast DDS's receive threads also take, kept off the per-sample path.
 constexpr std::int64_t kLinksNs = 50'000'000;
@@ -67,7 +70,20 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
   std::uint64_t processed = 0, advisories = 0;
   std::map<RejectReason, std::int64_t> logged_ns;  // last log line per rejection reason
   RejectionCounts reported{};
-  std::int64_t last_tick_ns = 0, last_health_ns = 0, last_links_ns = 0;
+  std::int64_t last_tick_ns = 0, last_health_ns = 0, last_links_ns = 0, last_progress_ns = 0;
+  HealthReport health_report;  // the last one published; its figures are renewed each second
+  const auto publish_health = [&](std::int64_t now, std::int64_t through) {
+    HealthReport& h = health_report;
+    h.time_ns = now;
+    if (engine.picture().data_time_ns()) h.data_time_ns = *engine.picture().data_time_ns();
+    h.processed_through_ns = through;
+    h.samples_received = engine.picture().received();
+    h.samples_processed = processed;
+    h.rejected_samples = engine.picture().rejected();
+    h.advisories_published = advisories;
+    dds.publish(h);
+    last_progress_ns = now;
+  };
 
   const auto publish = [&](const EngineOutput& out) {
     const std::int64_t epoch = engine.epoch_ns().value_or(0);
@@ -151,18 +167,18 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
       log_rejections(now);
       last_tick_ns = now;
     }
+    // Health each second; in between, each time the data time processed through passes a
+    // data second, or moves and kProgressNs have passed: whoever paces the traffic by it (atc-sim
+    // run --paced-by) waits for it.
+    const std::int64_t through = engine.processed_through_ns(now);
+    const bool progressed = through != health_report.processed_through_ns;
+    const bool second_passed = through / kNsPerS != health_report.processed_through_ns / kNsPerS;
     if (now - last_health_ns >= kHealthNs) {
-      HealthReport h;
+      HealthReport& h = health_report;
       h.instance = config.instance;
-      h.time_ns = now;
-      if (engine.picture().data_time_ns()) h.data_time_ns = *engine.picture().data_time_ns();
       h.tracks = static_cast<std::uint32_t>(engine.picture().size());
       h.conflicts = static_cast<std::uint32_t>(engine.book().conflicts().size());
-      h.samples_received = engine.picture().received();
-      h.samples_processed = processed;
-      h.rejected_samples = engine.picture().rejected();
       h.rejected_by_reason = engine.picture().rejected_by_reason();
-      h.advisories_published = advisories;
       h.p50_compute_us = times.quantile(0.5, now).value_or(0);
       const std::optional<std::uint32_t> p99 = times.quantile(0.99, now);
       h.p99_compute_us = p99.value_or(0);
@@ -170,8 +186,10 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
       const HealthVerdict v = health.evaluate(now, engine.last_accepted_wall_ns(), p99);
       h.state = v.state;
       h.state_reason = v.reason;
-      dds.publish(h);
+      publish_health(now, through);
       last_health_ns = now;
+    } else if (second_passed || (progressed && now - last_progress_ns >= kProgressNs)) {
+      publish_health(now, through);
     }
   }
   if (logs(config.log_level, LogLevel::kInfo))

@@ -431,6 +431,13 @@ AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides,
   }
   override_key(c, "log.level", c.log_level, overrides.log_level, "--log-level",
                environment.log_level, "ATC_LOG_LEVEL", log_level_value);
+  if (overrides.instance) {
+    if (overrides.instance->empty() || overrides.instance->size() > kInstanceMaxChars)
+      throw ConfigError("--instance: \"" + *overrides.instance + "\" must have 1 to " +
+                        std::to_string(kInstanceMaxChars) + " characters");
+    c.instance = *overrides.instance;
+    c.overridden_by["health.instance"] = "--instance";
+  }
   if (c.instance.empty()) c.instance = default_instance();
   return c;
 }

@@ -68,8 +68,10 @@ std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const Trac
 EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wall_now_ns) {
   EngineOutput out;
   const OfferResult offered = picture_.offer(sample, wall_now_ns);
+  wall_now_ns_ = std::max(wall_now_ns_, wall_now_ns);
   if (!offered.is_accepted()) return out;
   last_accepted_wall_ns_ = wall_now_ns;
+  newest_accepted_ns_ = std::max(newest_accepted_ns_, sample.time_ns);
   timed_out_ = false;
   const TrackState& track = offered.track();
   predict(track, out);
@@ -310,10 +312,21 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
         c.clearance->track_id == c.detected.a ? trainer::PairMember::kA : trainer::PairMember::kB;
     ranked.push_back(advisor_.verify(*p, member, {simulator::CommandKind::kResume, 0.0}));
     u.basis = Basis::kResume;
+    pending_.erase(id);
   } else {
     Advice advice = advisor_.advise(*p);
     u.basis = advice.basis;
-    if (advice.basis == Basis::kPending) pending_[id] = advice;
+    if (advice.basis == Basis::kPending) {
+      const auto known = pending_.find(id);
+      // A search already under way for this conflict keeps the time it began at.
+      const std::int64_t began_data_ns =
+          known != pending_.end() ? known->second.began_data_ns : newest_accepted_ns_;
+      const std::int64_t began_wall_ns =
+          known != pending_.end() ? known->second.began_wall_ns : wall_now_ns_;
+      pending_[id] = {advice, began_data_ns, began_wall_ns};
+    } else {
+      pending_.erase(id);  // this advice supersedes a search under way (its order is another)
+    }
     ranked = std::move(advice.ranked);
     const auto published = published_.find(id);
     if (published != published_.end()) {
@@ -497,7 +510,16 @@ void AdvisoryEngine::on_clearance_ended(const std::string& callsign) {
   book_.on_clearance_ended(callsign);
 }
 
+std::int64_t AdvisoryEngine::processed_through_ns(std::int64_t wall_now_ns) const {
+  std::int64_t through = newest_accepted_ns_;
+  for (const auto& [id, search] : pending_)
+    through = std::min(through, search.began_data_ns +
+                                    std::max<std::int64_t>(0, wall_now_ns - search.began_wall_ns));
+  return through;
+}
+
 EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
+  wall_now_ns_ = std::max(wall_now_ns_, wall_now_ns);
   EngineOutput out;
   const double silent_s = static_cast<double>(wall_now_ns - last_accepted_wall_ns_) * 1e-9;
   if (last_accepted_wall_ns_ != 0 && silent_s >= settings_.input_timeout_s) {
@@ -535,9 +557,9 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
       it = pending_.erase(it);
       continue;
     }
-    const Advice advice = advisor_.continue_search(*p, it->second);
+    const Advice advice = advisor_.continue_search(*p, it->second.advice);
     if (advice.basis == Basis::kPending) {
-      it->second = advice;
+      it->second.advice = advice;
       ++it;
     } else {
       it = pending_.erase(it);

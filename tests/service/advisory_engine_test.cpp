@@ -387,3 +387,46 @@ TEST(AdvisoryEngine, WithoutAModelTheAdviceIsSearched) {
 
 }  // namespace
 }  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+TEST(AdvisoryEngine, ProcessedThroughIsTheNewestAcceptedSample) {
+  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  EXPECT_EQ(engine.processed_through_ns(kT0), 0);
+  Flight flight;
+  feed(engine, flight, 0.0);
+  feed(engine, flight, 1.0);
+  EXPECT_EQ(engine.processed_through_ns(kT0 + 2 * kSecond), kT0 + kSecond);
+  TrackSample bad = flight.sample(0);  // rejected: it must not move the time
+  bad.time_ns += 5 * kSecond;
+  bad.alt_m = std::numeric_limits<double>::quiet_NaN();
+  engine.on_track(bad, bad.time_ns);
+  EXPECT_EQ(engine.processed_through_ns(kT0 + 2 * kSecond), kT0 + kSecond);
+}
+
+TEST(AdvisoryEngine, ASearchUnderWayHoldsProcessedThroughToItsWallTime) {
+  // Verified at 1,000 m vertically (detected at 300 m), one check per call: the 300 m level
+  // changes of the controller's order fail, the search goes on at each tick.
+  EngineSettings settings;
+  settings.advice.minima.vertical_m = 1000.0;
+  settings.advice.search_budget_us = 0.0;
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight;
+  const EngineOutput first = feed(engine, flight, 0.0);
+  ASSERT_FALSE(first.advisories.empty());
+  ASSERT_EQ(first.advisories.back().basis, Basis::kPending);
+  // The data runs ahead of the wall clock (a paced loop): 3 data seconds in 30 ms of wall.
+  for (std::int64_t s = 1; s <= 3; ++s) {
+    flight.fly_to(static_cast<double>(s));
+    for (std::size_t i = 0; i < flight.size(); ++i)
+      engine.on_track(flight.sample(i), kT0 + s * 10'000'000);
+  }
+  // Begun at the newest sample of t = 0 (kT0), 30 ms of wall ago: 30 ms of data done.
+  EXPECT_EQ(engine.processed_through_ns(kT0 + 30'000'000), kT0 + 30'000'000);
+  // Later on the wall clock, no further than the samples.
+  EXPECT_EQ(engine.processed_through_ns(kT0 + 10 * kSecond), kT0 + 3 * kSecond);
+}
+
+}  // namespace
+}  // namespace atc::service

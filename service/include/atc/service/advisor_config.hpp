@@ -81,6 +81,7 @@ struct ConfigOverrides {
   std::optional<std::string> model_path;   ///< --model PATH ("" = no model)
   bool no_model = false;                   ///< --no-model: search only, whatever else says
   std::optional<std::string> log_level;    ///< --log-level error|warn|info|debug
+  std::optional<std::string> instance;     ///< --instance NAME (health.instance)
 };
 
 /// The environment variables the configuration reads; unset fields were not set.

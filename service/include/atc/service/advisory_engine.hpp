@@ -132,6 +132,11 @@ class AdvisoryEngine {
   bool input_timed_out() const { return timed_out_; }
   /// Wall time of the last accepted sample (ns), 0 before the first.
   std::int64_t last_accepted_wall_ns() const { return last_accepted_wall_ns_; }
+  /// The data time (ns) through which the engine has done all its work on its input, at wall
+  /// time `wall_now_ns`: the newest accepted sample's time, but no later than each search under
+  /// way allows, the data time it began at plus the wall time since (real-time operation would
+  /// have moved the data on by that much meanwhile, and no more). 0 before the first sample.
+  std::int64_t processed_through_ns(std::int64_t wall_now_ns) const;
 
  private:
   double clock_s(std::int64_t time_ns);
@@ -190,7 +195,15 @@ class AdvisoryEngine {
   std::map<std::string, ClearanceInForce> clearances_;  ///< in force, by call sign
   std::map<std::string, AdvisoryUpdate> published_;     ///< by conflict id
   std::map<std::string, double> asked_t_s_;             ///< last advice computation
-  std::map<std::string, Advice> pending_;               ///< searches to go on with
+  /// A search the budget cut short, to go on with at the next tick.
+  struct PendingSearch {
+    Advice advice;
+    std::int64_t began_data_ns = 0;  ///< the newest accepted sample's time when it began
+    std::int64_t began_wall_ns = 0;
+  };
+  std::map<std::string, PendingSearch> pending_;  ///< by conflict id
+  std::int64_t newest_accepted_ns_ = 0;           ///< data time of the newest accepted sample
+  std::int64_t wall_now_ns_ = 0;                  ///< the latest wall time an input brought
   std::set<std::string> clustering_;  ///< conflicts advised in the cluster pass under way
   EngineCounters counters_;
 };
