@@ -91,21 +91,37 @@ struct Input {
   std::vector<AdvisoryView> advisories;
   std::vector<std::pair<std::string, std::int64_t>> ended_plans;  ///< call sign, last time_ns
   std::optional<std::int64_t> newest_ns;  ///< the newest data time seen (bounded by the wall)
+  /// The paced-with service's newest processed_through_ns, if a health sample of it came.
+  std::optional<std::int64_t> service_through_ns;
 };
 
 /// The participant, the three readers and the clearance writer.
 class ControllerDds {
  public:
-  ControllerDds(int domain_id, const std::string& profile)
+  ControllerDds(int domain_id, const std::string& profile, std::string pace_with)
       : participant_(dds::ParticipantOptions{domain_id, profile, {}}),
         advisories_(participant_),
         plans_(participant_),
         tracks_(participant_),
-        clearances_(participant_) {}
+        clearances_(participant_),
+        pace_with_(std::move(pace_with)) {
+    if (!pace_with_.empty()) {
+      health_in_.emplace(participant_);
+      health_out_.emplace(participant_);
+    }
+  }
 
-  /// Everything waiting; blocks up to `timeout` for advisories when none is waiting.
+  /// Everything waiting; blocks up to `timeout` for advisories when none is waiting (for the
+  /// paced-with service's health when pacing: its progress is what the controller acts on).
   Input take(std::chrono::nanoseconds timeout) {
     Input in;
+    if (health_in_) {
+      for (const auto& r : health_in_->take(timeout))
+        if (r.meta.valid_data && r.data.instance().to_string() == pace_with_)
+          in.service_through_ns =
+              std::max(in.service_through_ns.value_or(0), r.data.processed_through_ns());
+      timeout = std::chrono::nanoseconds(0);
+    }
     for (const auto& r : advisories_.take(timeout)) {
       if (r.meta.valid_data) {
         note_time(in, r.data.time_ns());
@@ -133,6 +149,20 @@ class ControllerDds {
     dds::BoundCheck check;
     const atm::Clearance s = to_idl(c, check);
     return report(clearances_.write(s, check), "clearance", c.callsign);
+  }
+
+  /// The controller's own atm/health (pacing only): its clock, and the data time through which
+  /// it has acted.
+  void publish_progress(const std::string& instance, std::int64_t clock_ns,
+                        std::int64_t through_ns) {
+    atm::ServiceHealth h;
+    dds::BoundCheck check;
+    check.set(h.instance(), instance, "ServiceHealth.instance");
+    h.time_ns(wall_now_ns());
+    h.data_time_ns(clock_ns);
+    h.processed_through_ns(through_ns);
+    h.state(atm::HEALTH_RUNNING);
+    report(health_out_->write(h, check), "health", instance);
   }
 
   bool end(const ClearanceOrder& c) {
@@ -186,6 +216,9 @@ class ControllerDds {
   dds::Reader<atm::FlightPlan> plans_;
   dds::Reader<atm::Track> tracks_;
   dds::Writer<atm::Clearance> clearances_;
+  std::string pace_with_;
+  std::optional<dds::Reader<atm::ServiceHealth>> health_in_;
+  std::optional<dds::Writer<atm::ServiceHealth>> health_out_;
   std::uint64_t wall_ahead_ = 0;
   std::int64_t last_wall_ahead_log_ns_ = -kLogInterval_ns;
   std::uint64_t refused_logged_ = 0;
@@ -206,18 +239,20 @@ void run_controller(const ControllerOptions& options, const std::atomic<bool>& s
                     std::ostream& out) {
   check_issued_by(options.issued_by);
   ClearanceScheduler scheduler(options.delay_s, options.issued_by);
-  ControllerDds dds(options.domain_id, options.profile);
+  ControllerDds dds(options.domain_id, options.profile, options.pace_with);
   std::fprintf(stderr,
                "atc-controller: domain %d, profile %s: clearing the first verified resolution of "
                "each advisory %g data s after it, as %s\n",
                options.domain_id, options.profile.c_str(), options.delay_s,
                options.issued_by.c_str());
 
-  std::int64_t clock_ns = 0;
+  std::int64_t clock_ns = 0, service_through_ns = 0, reported_ns = 0, reported_wall_ns = 0;
   std::size_t given = 0, ended = 0;
   while (!stop.load()) {
     const Input in = dds.take(kTakeTimeout);
     if (in.newest_ns) clock_ns = std::max(clock_ns, *in.newest_ns);
+    if (in.service_through_ns)
+      service_through_ns = std::max(service_through_ns, *in.service_through_ns);
     for (const AdvisoryView& a : in.advisories) scheduler.on_advisory(a);
     for (const auto& [callsign, end_ns] : in.ended_plans) {
       if (const std::optional<ClearanceOrder> c = scheduler.on_flight_plan_ended(callsign, end_ns);
@@ -226,10 +261,24 @@ void run_controller(const ControllerOptions& options, const std::atomic<bool>& s
         out << ended_line(*c, clock_ns) << std::endl;
       }
     }
-    for (const ClearanceOrder& c : scheduler.advance(clock_ns)) {
+    // In step with the service, the controller acts no further than the service has come: an
+    // advisory changed at a data time the service has not reached yet would have come in time.
+    const std::int64_t act_ns =
+        options.pace_with.empty() ? clock_ns : std::min(clock_ns, service_through_ns);
+    for (const ClearanceOrder& c : scheduler.advance(act_ns)) {
       if (!dds.publish(c)) continue;
       ++given;
       out << cleared_line(c) << std::endl;
+    }
+    // Acted on everything the service has done, as far as the data has come.
+    if (!options.pace_with.empty()) {
+      // Best effort: repeated each second, so that a lost sample stalls no one for long.
+      const std::int64_t wall_ns = wall_now_ns();
+      if (act_ns != reported_ns || wall_ns - reported_wall_ns >= kNsPerSecond) {
+        dds.publish_progress(options.issued_by, clock_ns, act_ns);
+        reported_ns = act_ns;
+        reported_wall_ns = wall_ns;
+      }
     }
   }
   std::fprintf(stderr,

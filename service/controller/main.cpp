@@ -51,6 +51,12 @@ int run(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--issued-by", issued_by, "name written into each clearance (at most 16 chars)")
       ->capture_default_str();
+  std::string pace_with;
+  app.add_option("--pace-with", pace_with,
+                 "act in step with the atc-advisor of this atm/health instance: wait on its "
+                 "health, and publish this controller's own (instance: --issued-by) with the data "
+                 "time through which it has acted, never ahead of the service's processed_through "
+                 "(atc-loop; atc-sim run --paced-by)");
   app.set_version_flag(
       "--version", std::string("atc-controller ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
   try {
@@ -74,7 +80,8 @@ int run(int argc, char** argv) {
         .domain_id = atc::dds::resolve_domain(domain),
         .profile = profile,
         .delay_s = delay_s,
-        .issued_by = issued_by};
+        .issued_by = issued_by,
+        .pace_with = pace_with};
     atc::service::controller::run_controller(options, g_stop, std::cout);
   } catch (const atc::dds::ConfigError& e) {
     std::cerr << "atc-controller: " << e.what() << '\n';
