@@ -82,3 +82,4 @@ add_dependencies(atc-latency atc-advisor)
 # GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
 set_source_files_properties(latency/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-latency
+add_subdirectory(loop)

@@ -6,8 +6,9 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
   set(ATC_TEST_DOMAIN_BASE $ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
-  # Multiples of 30 from 10 to 190: each run owns 30 ids (offsets 0..29), all <= 232.
-  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 7) * 30 + 10")
+  # 10, 42, ..., 170: each run owns 32 ids (offsets 0..31), all <= 201, below the ids atc-loop
+  # takes by default (220..232).
+  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 6) * 32 + 10")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
@@ -229,3 +230,19 @@ set_tests_properties(atc_eval_cli PROPERTIES LABELS integration TIMEOUT 120)
 add_test(NAME reproduce_plots COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/reproduce_plots_test.sh
                                       $<TARGET_FILE:atc-eval> $<TARGET_FILE:atc-train> ${PROJECT_SOURCE_DIR})
 set_tests_properties(reproduce_plots PROPERTIES LABELS integration TIMEOUT 120)
+
+# atc-loop: losses of separation on the grid, classed against the baseline (atc_loop_core).
+add_executable(atc_loop_tests)
+target_sources(atc_loop_tests PRIVATE
+  service/loss_classes_test.cpp
+  service/advice_summary_test.cpp)
+target_link_libraries(atc_loop_tests PRIVATE atc_loop_core atm_sim atc_warnings GTest::gtest_main)
+gtest_discover_tests(atc_loop_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# atc-loop: usage errors, and two scenarios flown in the loop on the test's own domain.
+math(EXPR ATC_LOOP_TEST_DOMAIN "${ATC_TEST_DOMAIN_BASE} + 30")  # kLoop in test_support.hpp
+add_test(NAME atc_loop_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/loop_cli_test.sh
+                                   $<TARGET_FILE:atc-loop> ${PROJECT_SOURCE_DIR}
+                                   ${ATC_LOOP_TEST_DOMAIN})
+set_tests_properties(atc_loop_cli PROPERTIES LABELS integration TIMEOUT 180
+                     FIXTURES_REQUIRED dds_shm)

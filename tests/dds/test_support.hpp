@@ -45,7 +45,9 @@ enum DomainOffset : int {
   kInstalled = 27,  ///< tests/programs/install_test.sh: the installed atc-advisor
   kTooLongDisplay = 28,
   kTooLongController = 29,
-  kOffsetsEnd = 30,  ///< a run's base owns 30 ids (tests/CMakeLists.txt)
+  kLoop = 30,        ///< tests/programs/loop_cli_test.sh: atc-loop's run
+  kSimPaced = 31,    ///< atc-sim run --paced-by
+  kOffsetsEnd = 32,  ///< a run's base owns 32 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

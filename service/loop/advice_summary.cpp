@@ -1,0 +1,62 @@
+// The advice each conflict got, from the advisories and clearances heard.
+#include "advice_summary.hpp"
+
+#include <cmath>
+#include <limits>
+
+namespace atc::service::loop {
+
+bool same_instruction(const FirstResolution& a, const FirstResolution& b) {
+  return a.track_id == b.track_id && a.command.kind == b.command.kind &&
+         std::abs(a.command.change - b.command.change) <= 1e-3;
+}
+
+std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& advisories,
+                                             const std::vector<ClearanceHeard>& clearances) {
+  std::map<std::string, double> first_cleared_t_s;
+  std::map<std::string, std::size_t> cleared;
+  for (const ClearanceHeard& c : clearances) {
+    ++cleared[c.conflict_id];
+    const auto known = first_cleared_t_s.find(c.conflict_id);
+    if (known == first_cleared_t_s.end() || c.issued_t_s < known->second)
+      first_cleared_t_s[c.conflict_id] = c.issued_t_s;
+  }
+  struct State {
+    ConflictAdvice advice;
+    std::optional<FirstResolution> verified_first;  ///< the verified first resolution standing
+    bool ended = false;
+  };
+  std::vector<State> states;
+  std::map<std::string, std::size_t> index;
+  for (const AdvisoryHeard& a : advisories) {
+    auto [at, added] = index.try_emplace(a.conflict_id, states.size());
+    if (added) {
+      State s;
+      s.advice.conflict_id = a.conflict_id;
+      s.advice.first_advisory_t_s = a.t_s;
+      s.advice.clearances = cleared[a.conflict_id];
+      states.push_back(s);
+    }
+    State& s = states[at->second];
+    if (a.ended) s.ended = true;
+    if (s.ended || a.resume) continue;
+    const auto c = first_cleared_t_s.find(a.conflict_id);
+    const double cleared_t_s =
+        c != first_cleared_t_s.end() ? c->second : std::numeric_limits<double>::infinity();
+    const bool verified = a.first && a.first->verified;
+    if (s.verified_first && a.t_s < cleared_t_s &&
+        (!verified || !same_instruction(*a.first, *s.verified_first)))
+      ++s.advice.withdrawn_verified;
+    s.verified_first = verified ? a.first : std::nullopt;
+    if (verified && !s.advice.first_verified_t_s) {
+      s.advice.first_verified_t_s = a.t_s;
+      s.advice.verified_lead_s = a.los_t_s - a.t_s;
+    }
+  }
+  std::vector<ConflictAdvice> out;
+  out.reserve(states.size());
+  for (State& s : states) out.push_back(std::move(s.advice));
+  return out;
+}
+
+}  // namespace atc::service::loop

@@ -1,0 +1,118 @@
+// atc-loop: the whole system in its loop on scenarios, its losses of separation classed (thin
+// main: options, run, report).
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "atc/git_revision.hpp"
+#include "loop_run.hpp"
+
+namespace {
+
+constexpr const char* kProgram = "atc-loop";
+
+// The directory of this executable: atc-sim, atc-advisor and atc-controller are beside it.
+std::string bin_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : exe.parent_path().string();
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{
+      "atc-loop: flies each scenario with the real programs on a private loopback DDS domain "
+      "(atc-sim flying and obeying clearances after --reaction-delay, atc-advisor advising, "
+      "atc-controller clearing the first verified resolution after --delay), paced by the "
+      "service (atc-sim never more than 1 data second ahead of what atc-advisor and "
+      "atc-controller have done; the service's wall time counts one for one), and flies the "
+      "same scenario without advice in this process as its baseline. A scenario flies until "
+      "its last conflict has ended and 300 s past its last clearance's window (its loss + "
+      "300 s), and past its baseline's losses. Losses of separation (10 km, 300 m, on the true "
+      "states at every data second) are classed: present (a baseline loss of the pair began "
+      "within --min-warning of the start), unresolved (it overlaps a later baseline loss of the "
+      "pair), induced (otherwise); overlap within 30 s. --json prints the figures (docs/ICD.md); "
+      "--out DIR keeps conflicts.csv (a row per pair advised or in loss), the topics heard as "
+      "JSON Lines, the scenarios and the programs' logs.",
+      kProgram};
+  atc::service::loop::LoopOptions o;
+  bool json = false;
+  std::optional<std::int64_t> domain;
+  CLI::Option* scenarios = app.add_option("--scenarios", o.scenarios_file, "scenario file (ICD)");
+  CLI::Option* generate = app.add_option("--generate", o.generate, "N generated scenarios");
+  app.add_option("--seed", o.seed,
+                 "seed of the generated scenarios, the surveillance noise and the performance "
+                 "perturbation (as atc-sim's)");
+  scenarios->excludes(generate);
+  app.add_option("--config", o.config_file, "atc-advisor's configuration file");
+  CLI::Option* model = app.add_option("--model", o.model_file, "atc-advisor's model file");
+  app.add_flag("--no-model", o.no_model, "atc-advisor searches only")->excludes(model);
+  app.add_option("--delay", o.delay_s, "atc-controller's data seconds to a clearance (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--reaction-delay", o.reaction_delay_s,
+                 "the pilot's data seconds from a clearance to the manoeuvre (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_flag("--noise", o.noise,
+               "surveillance error on the tracks (atc-sim run --noise); losses stay on the true "
+               "states");
+  app.add_flag("--perturb", o.perturb,
+               "performance error of the flown aircraft (atc-sim run --perturb), the baseline "
+               "flown with the same aircraft");
+  app.add_option("--min-warning", o.min_warning_s,
+                 "data seconds from the start within which a baseline loss is present, not "
+                 "resolvable (default 120)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--max-duration", o.max_duration_s,
+                 "data seconds a scenario flies at most (default 1500)")
+      ->check(CLI::Range(60.0, 86400.0));
+  app.add_option("--domain", domain,
+                 "the private DDS domain, 0..232 (default 220 + process id mod 13)")
+      ->check(CLI::Range(0, 232));
+  app.add_option("--profile", o.profile, "Fast DDS profile: local or local-udp (default local)")
+      ->check(CLI::IsMember({"local", "local-udp"}));
+  app.add_option("--out", o.out_dir, "directory for conflicts.csv, the topics and the logs");
+  app.add_flag("--json", json, "the figures as one JSON object, the last line on stdout");
+  app.set_version_flag("--version",
+                       std::string(kProgram) + " " + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+  try {
+    app.parse(argc, argv);
+    if (o.scenarios_file.empty() && !o.generate)
+      throw CLI::ValidationError("give --scenarios FILE or --generate N --seed S");
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, e.what());
+    return 2;
+  }
+  o.domain = domain ? static_cast<int>(*domain) : 220 + static_cast<int>(::getpid() % 13);
+  o.bin_dir = bin_dir();
+  // A broken pipe to a child that died is reported by its exit, not by this signal.
+  std::signal(SIGPIPE, SIG_IGN);
+  try {
+    const nlohmann::ordered_json report = atc::service::loop::run_loop(o);
+    if (json) std::cout << report.dump() << std::endl;
+  } catch (const atc::service::loop::LoopInputError& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+    return 2;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: unknown error\n", kProgram);
+  }
+  return 1;
+}

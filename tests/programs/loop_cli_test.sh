@@ -1,0 +1,85 @@
+#!/bin/sh
+# atc-loop on the command line: usage errors (exit 2, naming the option), and a real run of two
+# generated scenarios on the test's own domain: the JSON report's keys and their consistency,
+# the losses of conflicts.csv agreeing with the report, the topics recorded, the programs' logs.
+set -u
+loop="$1"
+root="$2"
+domain="$3"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+expect_error() {
+  name="$1"
+  word="$2"
+  shift 2
+  "$loop" "$@" > "$dir/e.out" 2> "$dir/e.err"
+  code=$?
+  [ "$code" -eq 2 ] || fail "$name: exit $code, not 2: $(cat "$dir/e.err")"
+  grep -q -- "$word" "$dir/e.err" || fail "$name: stderr does not name $word: $(cat "$dir/e.err")"
+  [ -s "$dir/e.out" ] && fail "$name: wrote to stdout: $(cat "$dir/e.out")"
+}
+
+"$loop" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
+for flag in --scenarios --generate --seed --model --no-model --delay --reaction-delay --noise \
+            --perturb --min-warning --max-duration --domain --profile --out --json; do
+  grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
+done
+"$loop" --version | grep -q "^atc-loop " || fail "--version"
+expect_error "no scenarios" "--scenarios"
+expect_error "both sources" "--generate" --scenarios x.jsonl --generate 2
+expect_error "a negative delay" "--delay" --generate 1 --delay -1
+expect_error "a profile that leaves the machine" "--profile" --generate 1 --profile multihost
+expect_error "a domain out of range" "--domain" --generate 1 --domain 300
+expect_error "model and no model" "--no-model" --generate 1 --model x.bin --no-model
+echo '{"id": "s1"}' > "$dir/bad.jsonl"
+expect_error "a broken scenario file" "bad.jsonl" --scenarios "$dir/bad.jsonl"
+
+# Two generated scenarios with the shipped model (the advisor finds deploy/config/advisor.toml
+# from the root), flown in the loop.
+(cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --generate 2 --seed 7 \
+  --domain "$domain" --json --out "$dir/out" > "$dir/run.json" 2> "$dir/run.err")
+code=$?
+[ "$code" -eq 0 ] || fail "run: exit $code: $(tail -5 "$dir/run.err")"
+[ "$(grep -c '^atc-loop: [12]/2 ' "$dir/run.err")" -eq 2 ] || fail "no progress line per scenario"
+python3 - "$dir/run.json" "$dir/out" <<'PY' || fail "run report: $(cat "$dir/run.json")"
+import csv, json, os, sys
+r = json.loads(open(sys.argv[1]).read().strip().splitlines()[-1])
+out = sys.argv[2]
+keys = ["scenarios", "baseline_losses", "resolvable", "resolved", "losses_present",
+        "losses_unresolved", "losses_induced", "conflicts", "conflicts_advised", "advisories",
+        "clearances", "conflicts_never_verified", "verified_lead_s_p50", "withdrawn_verified",
+        "data_s", "wall_s", "scenarios_per_minute"]
+missing = [k for k in keys if k not in r]
+assert not missing, f"missing keys {missing}"
+assert r["scenarios"] == 2, r
+assert r["baseline_losses"] > 0 and r["resolvable"] > 0, r  # the designated pairs lose separation
+assert r["resolved"] <= r["resolvable"] <= r["baseline_losses"], r
+assert r["conflicts"] > 0 and r["conflicts_advised"] > 0 and r["advisories"] > 0, r
+assert r["clearances"] > 0, r
+assert 0 < r["verified_lead_s_p50"] <= 330, r
+assert r["data_s"] >= 2 * 600, r  # each past its designated loss's window
+rows = list(csv.DictReader(open(os.path.join(out, "conflicts.csv"))))
+assert rows and list(rows[0].keys()) == [
+    "scenario", "pair", "baseline_losses", "loop_losses", "classes", "first_advisory_s",
+    "first_verified_s", "clearances", "withdrawn_verified", "min_h_m", "min_v_m"], rows[0]
+classes = [c for row in rows for c in row["classes"].split(";") if c]
+for name in ("present", "unresolved", "induced"):
+    assert classes.count(name) == r["losses_" + name], (name, classes, r)
+base = [b for row in rows for b in row["baseline_losses"].split(";") if b]
+assert len(base) == r["baseline_losses"], (base, r)
+assert sum(int(row["withdrawn_verified"]) for row in rows) <= r["withdrawn_verified"], r
+assert len({row["scenario"] for row in rows}) == 2, rows
+for name in ("conflicts.jsonl", "advisories.jsonl", "clearances.jsonl"):
+    lines = open(os.path.join(out, name)).read().splitlines()
+    assert lines, name
+    json.loads(lines[0])
+assert len(open(os.path.join(out, "scenarios.jsonl")).read().splitlines()) == 2
+for log in ("atc-advisor.log", "atc-controller.log", "atc-sim.log"):
+    assert os.path.exists(os.path.join(out, log)), log
+PY
+
+[ "$failures" -eq 0 ] || exit 1
+echo "atc-loop: all checks passed"

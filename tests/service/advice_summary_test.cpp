@@ -1,0 +1,85 @@
+// atc-loop's account of the advice each conflict got: first verified resolution and its lead,
+// withdrawals of a verified resolution.
+#include "advice_summary.hpp"
+
+#include <gtest/gtest.h>
+
+namespace atc::service::loop {
+namespace {
+
+using simulator::CommandKind;
+
+FirstResolution climb(bool verified) { return {"CCA1", {CommandKind::kClimb, 300.0}, verified}; }
+FirstResolution offset(bool verified) {
+  return {"CES2", {CommandKind::kOffsetRight, 11112.0}, verified};
+}
+
+AdvisoryHeard advisory(double t_s, std::optional<FirstResolution> first, bool ended = false,
+                       bool resume = false) {
+  return {"CCA1~CES2", t_s, 300.0, resume, ended, std::move(first)};
+}
+
+TEST(AdviceSummary, FirstVerifiedResolutionAndItsLeadBeforeThePredictedLoss) {
+  const std::vector<ConflictAdvice> s = summarize_advice(
+      {advisory(10.0, climb(false)), advisory(12.0, climb(true)), advisory(15.0, climb(true))},
+      {{"CCA1~CES2", 17.0}});
+  ASSERT_EQ(s.size(), 1U);
+  EXPECT_DOUBLE_EQ(s[0].first_advisory_t_s, 10.0);
+  ASSERT_TRUE(s[0].first_verified_t_s.has_value());
+  EXPECT_DOUBLE_EQ(*s[0].first_verified_t_s, 12.0);
+  EXPECT_DOUBLE_EQ(*s[0].verified_lead_s, 288.0);
+  EXPECT_EQ(s[0].clearances, 1U);
+  EXPECT_EQ(s[0].withdrawn_verified, 0U);
+}
+
+TEST(AdviceSummary, NeverVerifiedHasNoLead) {
+  const std::vector<ConflictAdvice> s =
+      summarize_advice({advisory(10.0, climb(false)), advisory(20.0, std::nullopt)}, {});
+  ASSERT_EQ(s.size(), 1U);
+  EXPECT_FALSE(s[0].first_verified_t_s.has_value());
+  EXPECT_FALSE(s[0].verified_lead_s.has_value());
+}
+
+TEST(AdviceSummary, AVerifiedResolutionReplacedBeforeAnyClearanceIsWithdrawn) {
+  // Replaced by another verified one, then by an unverified one, then by none: three times.
+  const std::vector<ConflictAdvice> s = summarize_advice(
+      {advisory(10.0, climb(true)), advisory(13.0, offset(true)), advisory(14.0, offset(false)),
+       advisory(15.0, climb(true)), advisory(16.0, std::nullopt)},
+      {});
+  ASSERT_EQ(s.size(), 1U);
+  EXPECT_EQ(s[0].withdrawn_verified, 3U);
+}
+
+TEST(AdviceSummary, TheSameInstructionRepublishedIsNotAWithdrawal) {
+  FirstResolution again = climb(true);
+  again.command.change += 1e-4;  // within the 1e-3 of one instruction
+  const std::vector<ConflictAdvice> s =
+      summarize_advice({advisory(10.0, climb(true)), advisory(13.0, again)}, {});
+  EXPECT_EQ(s[0].withdrawn_verified, 0U);
+}
+
+TEST(AdviceSummary, ChangesAfterAClearanceOrTheEndAreNoWithdrawal) {
+  // Cleared at 15 (heard after the advisory that followed it), then the way back (a resume).
+  const std::vector<ConflictAdvice> cleared = summarize_advice(
+      {advisory(10.0, climb(true)), advisory(15.0, offset(false)),
+       advisory(400.0, FirstResolution{"CCA1", {CommandKind::kResume, 0.0}, true}, false, true)},
+      {{"CCA1~CES2", 15.0}});
+  EXPECT_EQ(cleared[0].withdrawn_verified, 0U);
+  const std::vector<ConflictAdvice> ended =
+      summarize_advice({advisory(10.0, climb(true)), advisory(12.0, climb(true), true)}, {});
+  EXPECT_EQ(ended[0].withdrawn_verified, 0U);
+}
+
+TEST(AdviceSummary, ConflictsInOrderOfFirstAdvisory) {
+  AdvisoryHeard other = advisory(5.0, offset(true));
+  other.conflict_id = "AAA1~BBB2";
+  const std::vector<ConflictAdvice> s =
+      summarize_advice({advisory(1.0, climb(false)), other, advisory(6.0, climb(true))}, {});
+  ASSERT_EQ(s.size(), 2U);
+  EXPECT_EQ(s[0].conflict_id, "CCA1~CES2");
+  EXPECT_EQ(s[1].conflict_id, "AAA1~BBB2");
+  EXPECT_DOUBLE_EQ(*s[1].verified_lead_s, 295.0);
+}
+
+}  // namespace
+}  // namespace atc::service::loop
