@@ -84,3 +84,5 @@ add_executable(atc-sim
 target_link_libraries(atc-sim PRIVATE atm_sim atm_traffic_dds atm_dds atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(atc-sim PRIVATE ATC_VERSION="${PROJECT_VERSION}")
 target_link_libraries(atc-sim PRIVATE atc_git_revision)
+# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
+set_source_files_properties(app/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

@@ -1,8 +1,9 @@
 // atc-sim run over loopback DDS: tracks and flight plans published, clearances obeyed (stale ones
-// ignored), --noise and --perturb in effect, and 12,000 aircraft flown without running out of
-// instances.
+// ignored), --noise and --perturb in effect, 12,000 aircraft flown without running out of
+// instances, and a run paced by what a service has processed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 #include <map>
@@ -223,6 +224,70 @@ TEST(SimRun, TwelveThousandAircraftDoNotExhaustTheInstanceLimits) {
   // (measured 6,500 to 9,000 of about 11,700 distinct under ctest -j2); far more than Fast
   // DDS's default of 10 instances per reader must still come through.
   EXPECT_GT(instances.size(), 1000u) << instances.size();
+}
+
+}  // namespace
+}  // namespace atc::dds
+
+namespace atc::dds {
+namespace {
+
+// Health of a program atc-sim is paced by, saying how far it has processed.
+atm::ServiceHealth progress(const std::string& instance, std::int64_t through_ns) {
+  atm::ServiceHealth h;
+  BoundCheck check;
+  check.set(h.instance(), instance, "ServiceHealth.instance");
+  h.processed_through_ns(through_ns);
+  h.state(atm::HEALTH_RUNNING);
+  return h;
+}
+
+// The newest track time received within `wall` (0 if none).
+std::int64_t newest_track_ns(Reader<atm::Track>& tracks, std::chrono::milliseconds wall) {
+  std::int64_t newest = 0;
+  const auto until = std::chrono::steady_clock::now() + wall;
+  while (std::chrono::steady_clock::now() < until)
+    for (const auto& t : tracks.take(std::chrono::milliseconds(20)))
+      if (t.meta.valid_data) newest = std::max(newest, t.data.time_ns());
+  return newest;
+}
+
+TEST(SimRun, PacedItNeverRunsMoreThanTheMarginAheadOfWhatWasProcessed) {
+  const int domain = test::domain_id(test::kSimPaced);
+  Participant participant(test::local_options(domain));
+  Reader<atm::Track> tracks(participant);
+  Reader<atm::FlightPlan> plans(participant);
+  Writer<atm::ServiceHealth> health(participant);
+  test::Child sim = start_sim(domain, {"--generate", "1", "--seed", "3", "--duration", "60",
+                                       "--paced-by", "pacer", "--pace-margin", "1"});
+  ASSERT_TRUE(health.wait_for_readers(1, std::chrono::seconds(10)));
+  // Nothing processed yet: the run's first margin goes out, and no more.
+  const auto say = [&](std::int64_t through_ns) {
+    for (int i = 0; i < 5; ++i) ASSERT_TRUE(health.write(progress("pacer", through_ns)).ok());
+  };
+  say(0);
+  std::int64_t start_ns = 0;
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        for (const auto& p : plans.take(std::chrono::milliseconds(20)))
+          if (p.meta.valid_data) start_ns = p.data.time_ns();
+        return start_ns != 0;
+      },
+      std::chrono::seconds(10)));
+  const std::int64_t first = newest_track_ns(tracks, std::chrono::milliseconds(1000));
+  EXPECT_GE(first, start_ns);
+  EXPECT_LE(first, start_ns + kNsPerS);
+  // Processed through 10 s: out to 11 s, no further, however long it is given.
+  say(start_ns + 10 * kNsPerS);
+  const std::int64_t next = newest_track_ns(tracks, std::chrono::milliseconds(1000));
+  EXPECT_GT(next, start_ns + 10 * kNsPerS);
+  EXPECT_LE(next, start_ns + 11 * kNsPerS);
+  // An instance it is not paced by moves nothing.
+  for (int i = 0; i < 5; ++i)
+    ASSERT_TRUE(health.write(progress("someone-else", start_ns + 50 * kNsPerS)).ok());
+  EXPECT_LE(newest_track_ns(tracks, std::chrono::milliseconds(500)), start_ns + 11 * kNsPerS);
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(std::chrono::seconds(5)), 0) << sim.stderr_text();
 }
 
 }  // namespace
