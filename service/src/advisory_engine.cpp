@@ -543,26 +543,30 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
       silent.push_back(id);
   for (const std::string& id : silent) out.append(on_track_ended(id));
   apply(book_.advance(now_s()), out);
-  // Searches the budget cut short go on (their advisory is republished with its trigger).
+  // Searches the budget cut short go on (their advisory is republished with its trigger). By
+  // id: a publication advises dependants again, which may start, replace or drop searches.
   const double t_now = now_s();
-  for (auto it = pending_.begin(); it != pending_.end();) {
-    const auto conflict = book_.conflicts().find(it->first);
-    const auto published = published_.find(it->first);
+  std::vector<std::string> searching;
+  for (const auto& [id, search] : pending_) searching.push_back(id);
+  for (const std::string& id : searching) {
+    const auto search = pending_.find(id);
+    if (search == pending_.end()) continue;
+    const auto conflict = book_.conflicts().find(id);
+    const auto published = published_.find(id);
     Flown flown;
     const std::optional<ConflictPicture> p =
         conflict == book_.conflicts().end() || published == published_.end()
             ? std::nullopt
             : picture_of(conflict->second, t_now, flown);
     if (!p) {
-      it = pending_.erase(it);
+      pending_.erase(search);
       continue;
     }
-    const Advice advice = advisor_.continue_search(*p, it->second.advice);
+    const Advice advice = advisor_.continue_search(*p, search->second.advice);
     if (advice.basis == Basis::kPending) {
-      it->second.advice = advice;
-      ++it;
+      search->second.advice = advice;
     } else {
-      it = pending_.erase(it);
+      pending_.erase(search);
     }
     AdvisoryUpdate u = published->second;
     u.basis = advice.basis;
