@@ -1,6 +1,7 @@
 // The lines of atc-sim run --controlled, read on a thread and kept per scenario.
 #include "sim_stream.hpp"
 
+#include <poll.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -12,13 +13,19 @@ namespace atc::service::loop {
 SimStream::SimStream(int fd) : reader_([this, fd] { read(fd); }) {}
 
 SimStream::~SimStream() {
+  stopping_ = true;
   if (reader_.joinable()) reader_.join();
 }
 
 void SimStream::read(int fd) {
   std::string pending;
   char buffer[65536];
-  while (true) {
+  while (!stopping_) {
+    // Waits at most 100 ms at a time, so that the stream can be let go while atc-sim still runs.
+    pollfd ready{fd, POLLIN, 0};
+    const int polled = ::poll(&ready, 1, 100);
+    if (polled < 0 && errno != EINTR) break;
+    if (polled <= 0) continue;
     const ssize_t n = ::read(fd, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;

@@ -2,6 +2,7 @@
 // true state of every aircraft at each of its samples, and its end.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <map>
@@ -26,7 +27,8 @@ struct ScenarioFlown {
 
 /// Reads the lines "start ID T_NS", "state CALLSIGN T_NS LAT LON ALT_M" and "end ID T_NS" from
 /// `fd` on a thread of its own until the end of input. A line of another shape is an error
-/// (error() says which), and ends the reading. Thread safe.
+/// (error() says which), and ends the reading. Thread safe; destroying it stops the reading
+/// within 100 ms, whether or not atc-sim has ended its output.
 class SimStream {
  public:
   explicit SimStream(int fd);
@@ -57,6 +59,7 @@ class SimStream {
   std::int64_t newest_ns_ = 0;
   bool closed_ = false;
   std::optional<std::string> error_;
+  std::atomic<bool> stopping_{false};
   std::thread reader_;
 };
 

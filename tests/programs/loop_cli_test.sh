@@ -81,5 +81,32 @@ for log in ("atc-advisor.log", "atc-controller.log", "atc-sim.log"):
     assert os.path.exists(os.path.join(out, log)), log
 PY
 
+# A program that dies mid-run fails the run at once, naming it (exit 1), and leaves nothing behind.
+(cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --generate 20 --seed 7 \
+  --domain "$domain" > "$dir/killed.out" 2> "$dir/killed.err") &
+loop_pid=$!
+advisor=""
+for _ in $(seq 1 100); do
+  advisor=$(pgrep -f "atc-advisor --domain $domain " | head -1)
+  [ -n "$advisor" ] && grep -q "^atc-loop: 1/20 " "$dir/killed.err" && break
+  sleep 0.1
+done
+if [ -z "$advisor" ]; then
+  fail "no atc-advisor of the second run"
+else
+  kill -9 "$advisor"
+fi
+for _ in $(seq 1 100); do kill -0 "$loop_pid" 2> /dev/null || break; sleep 0.1; done
+if kill -0 "$loop_pid" 2> /dev/null; then
+  fail "atc-loop still runs 10 s after its atc-advisor died"
+  kill "$loop_pid"
+fi
+wait "$loop_pid"
+code=$?
+[ "$code" -eq 1 ] || fail "a dead atc-advisor: exit $code, not 1"
+grep -q "atc-advisor exited" "$dir/killed.err" || fail "no word of the dead atc-advisor: $(tail -3 "$dir/killed.err")"
+sleep 0.5
+pgrep -f "(atc-sim run|atc-controller).*--domain $domain " > /dev/null && fail "programs left running"
+
 [ "$failures" -eq 0 ] || exit 1
 echo "atc-loop: all checks passed"
