@@ -241,7 +241,9 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
                                    "--instance",
                                    kAdvisorInstance,
                                    "--log-level",
-                                   "warn"};
+                                   "warn",
+                                   "--act-delay",
+                                   std::to_string(o.delay_s + o.reaction_delay_s)};
   if (!o.config_file.empty()) advisor.insert(advisor.end(), {"--config", o.config_file});
   if (o.no_model) advisor.emplace_back("--no-model");
   if (o.model_file) advisor.insert(advisor.end(), {"--model", *o.model_file});
@@ -306,6 +308,10 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
     }
     outcome.losses =
         compare_losses(losses_of(truth, simulator::SeparationMinima{}), baseline, o.min_warning_s);
+    std::vector<FlownTrack> tracked;
+    for (auto& [id, track] : heard.tracks) tracked.push_back(std::move(track));
+    outcome.track_losses = compare_losses(losses_of(tracked, simulator::SeparationMinima{}),
+                                          baseline, o.min_warning_s);
     std::fprintf(
         stderr,
         "atc-loop: %zu/%zu %s: %.0f s flown in %.1f s; baseline losses %zu (%zu "

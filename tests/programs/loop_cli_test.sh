@@ -49,7 +49,8 @@ import csv, json, os, sys
 r = json.loads(open(sys.argv[1]).read().strip().splitlines()[-1])
 out = sys.argv[2]
 keys = ["scenarios", "baseline_losses", "resolvable", "resolved", "losses_present",
-        "losses_unresolved", "losses_induced", "conflicts", "conflicts_advised", "advisories",
+        "losses_unresolved", "losses_induced", "tracks_losses_present",
+        "tracks_losses_unresolved", "tracks_losses_induced", "conflicts", "conflicts_advised", "advisories",
         "clearances", "conflicts_never_verified", "verified_lead_s_p50", "withdrawn_verified",
         "data_s", "wall_s", "scenarios_per_minute"]
 missing = [k for k in keys if k not in r]
