@@ -30,7 +30,9 @@ TrajectoryPredictor::TrajectoryPredictor(const IntegratorTolerances& tolerances)
     : integrator_(PerformanceTable::builtin().fallback(), {}, tolerances) {}
 
 std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircraft, double t0_s,
-                                                   const PredictionSettings& settings) {
+                                                   const PredictionSettings& settings,
+                                                   const AtcCommand* command, double act_s,
+                                                   std::string* refusal, LevelBand band) {
   Trajectory trajectory;
   trajectory.id = aircraft.id;
   trajectory.alt_quantum_m = aircraft.alt_quantum_m;
@@ -44,11 +46,27 @@ std::optional<Trajectory> TrajectoryPredictor::fly(const TrafficAircraft& aircra
   const auto n =
       static_cast<std::size_t>(std::floor(std::max(0.0, span_s) / settings.dt_s + 1e-9)) + 1;
   trajectory.samples.reserve(n);
-  const IntegrationStatus status = integrator_.sample_at(
-      first_s, settings.dt_s, n, [&](double t, const AircraftState& s, double vs) {
-        trajectory.samples.push_back(sample_of(t, s, vs));
-      });
-  if (status != IntegrationStatus::kOk) return std::nullopt;
+  const auto sink = [&](double t, const AircraftState& s, double vs) {
+    trajectory.samples.push_back(sample_of(t, s, vs));
+  };
+  // Without a command, or with one given later: the samples before it on the intent.
+  std::size_t before = n;
+  if (command != nullptr) {
+    before = 0;
+    while (before < n && first_s + static_cast<double>(before) * settings.dt_s < act_s) ++before;
+  }
+  if (before > 0 &&
+      integrator_.sample_at(first_s, settings.dt_s, before, sink) != IntegrationStatus::kOk)
+    return std::nullopt;
+  if (command == nullptr || before == n) return trajectory;
+  if (integrator_.advance_to(act_s) != IntegrationStatus::kOk) return std::nullopt;
+  if (const CommandOutcome outcome = integrator_.apply(*command, band); !outcome.accepted()) {
+    if (refusal != nullptr) *refusal = outcome.refusal;
+    return std::nullopt;
+  }
+  if (integrator_.sample_at(first_s + static_cast<double>(before) * settings.dt_s, settings.dt_s,
+                            n - before, sink) != IntegrationStatus::kOk)
+    return std::nullopt;
   return trajectory;
 }
 
@@ -72,6 +90,17 @@ std::optional<Trajectory> TrajectoryPredictor::what_if(const TrafficAircraft& ai
   integrator_.set_performance(*aircraft.perf, aircraft.performance);
   integrator_.reset(t0_s, assumed_state(aircraft), *outcome.intent);
   return fly(aircraft, t0_s, settings);
+}
+
+std::optional<Trajectory> TrajectoryPredictor::what_if_at(const TrafficAircraft& aircraft,
+                                                          const AtcCommand& command, double t0_s,
+                                                          double act_s,
+                                                          const PredictionSettings& settings,
+                                                          std::string* refusal, LevelBand band) {
+  if (act_s <= t0_s) return what_if(aircraft, command, t0_s, settings, refusal, band);
+  integrator_.set_performance(*aircraft.perf, aircraft.performance);
+  integrator_.reset(t0_s, assumed_state(aircraft), aircraft.intent);
+  return fly(aircraft, t0_s, settings, &command, act_s, refusal, band);
 }
 
 std::vector<Trajectory> TrajectoryPredictor::predict_all(std::span<const TrafficAircraft> traffic,

@@ -118,5 +118,40 @@ TEST(TrajectoryPredictor, WhatIfsAtTheVerificationTolerancesStayNearATightRefere
   EXPECT_LT(vertical_m, 20.0);
 }
 
+TEST(TrajectoryPredictor, ACommandGivenLaterFliesTheIntentUntilThen) {
+  const Scenario s = make_encounter({});
+  const TrafficAircraft a = traffic_of(s.aircraft.at(0), PerformanceTable::builtin());
+  const AtcCommand climb{CommandKind::kClimb, 600.0};
+  const PredictionSettings settings{180.0, 5.0, true};
+  TrajectoryPredictor predictor;
+  const std::optional<Trajectory> plain = predictor.predict(a, 2.0, settings);
+  const std::optional<Trajectory> now = predictor.what_if(a, climb, 2.0, settings);
+  const std::optional<Trajectory> at_once = predictor.what_if_at(a, climb, 2.0, 2.0, settings);
+  const std::optional<Trajectory> later = predictor.what_if_at(a, climb, 2.0, 62.0, settings);
+  ASSERT_TRUE(plain && now && at_once && later);
+  ASSERT_EQ(later->samples.size(), plain->samples.size());
+  EXPECT_DOUBLE_EQ(later->t0_s, plain->t0_s);
+  // Given at once, it is what_if; given at 62 s, the samples to 60 s are the plain intent's.
+  EXPECT_DOUBLE_EQ(at_once->samples.back().alt_m, now->samples.back().alt_m);
+  for (std::size_t k = 0; k < later->samples.size(); ++k) {
+    const double t = later->t0_s + later->dt_s * static_cast<double>(k);
+    if (t < 62.0) {
+      EXPECT_NEAR(later->samples[k].alt_m, plain->samples[k].alt_m, 1e-6) << t;
+    }
+  }
+  // Then it climbs, a minute behind the climb given at once, to the same level.
+  const auto at = [](const Trajectory& tr, double t) {
+    return tr.samples.at(static_cast<std::size_t>(std::llround((t - tr.t0_s) / tr.dt_s))).alt_m;
+  };
+  EXPECT_GT(at(*later, 90.0), at(*plain, 90.0) + 50.0);
+  EXPECT_LT(at(*later, 90.0), at(*now, 90.0) - 50.0);
+  EXPECT_NEAR(at(*later, 180.0), 9200.0 + 600.0, 1.0);
+  // A command refused in the state it meets then is refused.
+  std::string refusal;
+  EXPECT_FALSE(
+      predictor.what_if_at(a, {CommandKind::kClimb, 30000.0}, 2.0, 62.0, settings, &refusal));
+  EXPECT_FALSE(refusal.empty());
+}
+
 }  // namespace
 }  // namespace atc::simulator

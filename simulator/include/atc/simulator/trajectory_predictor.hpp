@@ -50,6 +50,13 @@ class TrajectoryPredictor {
   std::optional<Trajectory> what_if(const TrafficAircraft& aircraft, const AtcCommand& command,
                                     double t0_s, const PredictionSettings& settings = {},
                                     std::string* refusal = nullptr, LevelBand band = {});
+  /// The same with the command given later, at act_s (> t0_s: the aircraft flies its intent
+  /// until then, and the command is judged feasible in the state it is in then); as what_if when
+  /// act_s <= t0_s.
+  std::optional<Trajectory> what_if_at(const TrafficAircraft& aircraft, const AtcCommand& command,
+                                       double t0_s, double act_s,
+                                       const PredictionSettings& settings = {},
+                                       std::string* refusal = nullptr, LevelBand band = {});
   /// Every aircraft; an aircraft whose integration fails gets an empty trajectory.
   std::vector<Trajectory> predict_all(std::span<const TrafficAircraft> traffic, double t0_s,
                                       const PredictionSettings& settings = {});
@@ -58,8 +65,12 @@ class TrajectoryPredictor {
   IntegratorStats last_stats() const { return integrator_.stats(); }
 
  private:
+  /// Samples the integrator (reset at t0_s) over the settings' grid; with `command`, gives it
+  /// at act_s (refused: nullopt, the reason in *refusal).
   std::optional<Trajectory> fly(const TrafficAircraft& aircraft, double t0_s,
-                                const PredictionSettings& settings);
+                                const PredictionSettings& settings,
+                                const AtcCommand* command = nullptr, double act_s = 0.0,
+                                std::string* refusal = nullptr, LevelBand band = {});
   FlightIntegrator integrator_;
 };
 
