@@ -41,6 +41,8 @@ int run(int argc, char** argv) {
   app.add_option("--model", o.model_path, "model file (\"\": search only)");
   app.add_flag("--no-model", o.no_model, "search only, whatever the configuration says");
   app.add_option("--log-level", o.log_level, "error, warn, info or debug");
+  app.add_option("--act-delay", o.act_delay_s,
+                 "seconds a controller and a pilot take to act on advice (advice.act_delay_s)");
   app.add_option("--instance", o.instance,
                  "its atm/health key (health.instance; default host name and process id)");
   app.add_flag("--check-config", check_config,

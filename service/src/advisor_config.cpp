@@ -28,6 +28,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
 /// ServiceHealth.instance is a string<64>.
 constexpr std::size_t kInstanceMaxChars = 64;
+/// advice.act_delay_s at most: two minutes to act is no longer tactical advice.
+constexpr double kMaxActDelayS = 120.0;
 /// Advisory.ranked is a sequence<Resolution, 8>.
 constexpr std::int64_t kMaxRanked = 8;
 /// A resolution is verified to 120 s beyond the detection horizon (DESIGN.md, "Horizons").
@@ -225,6 +227,7 @@ void read_keys(FileReader& r, AdvisorConfig& c) {
   r.integer("advice", "top_verified", c.top_verified, 1, kIntMax);
   r.number("advice", "hysteresis_q", c.hysteresis_q, 0.0, kInf);
   r.integer("advice", "search_budget_us", c.search_budget_us, 100, 1'000'000);
+  r.number("advice", "act_delay_s", c.act_delay_s, 0.0, kMaxActDelayS);
 
   r.number("separation", "horizontal_m", c.separation_h_m, 1000.0, 100000.0);
   r.number("separation", "vertical_m", c.separation_v_m, 100.0, 1000.0);
@@ -431,6 +434,15 @@ AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides,
   }
   override_key(c, "log.level", c.log_level, overrides.log_level, "--log-level",
                environment.log_level, "ATC_LOG_LEVEL", log_level_value);
+  if (overrides.act_delay_s) {
+    if (!std::isfinite(*overrides.act_delay_s) || *overrides.act_delay_s < 0.0 ||
+        *overrides.act_delay_s > kMaxActDelayS)
+      throw ConfigError("--act-delay: " + std::to_string(*overrides.act_delay_s) +
+                        " is not a number of seconds from 0 to " +
+                        std::to_string(static_cast<int>(kMaxActDelayS)));
+    c.act_delay_s = *overrides.act_delay_s;
+    c.overridden_by["advice.act_delay_s"] = "--act-delay";
+  }
   if (overrides.instance) {
     if (overrides.instance->empty() || overrides.instance->size() > kInstanceMaxChars)
       throw ConfigError("--instance: \"" + *overrides.instance + "\" must have 1 to " +
@@ -488,7 +500,8 @@ nlohmann::json to_json(const AdvisorConfig& c) {
         {"k", c.k},
         {"top_verified", c.top_verified},
         {"hysteresis_q", c.hysteresis_q},
-        {"search_budget_us", c.search_budget_us}}},
+        {"search_budget_us", c.search_budget_us},
+        {"act_delay_s", c.act_delay_s}}},
       {"separation",
        {{"horizontal_m", c.separation_h_m},
         {"vertical_m", c.separation_v_m},

@@ -23,6 +23,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.advice.top_verified = static_cast<std::size_t>(c.top_verified);
   s.advice.urgent_below_s = c.urgent_below_s;
   s.advice.search_budget_us = static_cast<double>(c.search_budget_us);
+  s.advice.act_delay_s = c.act_delay_s;
   s.advice.level_system = c.level_system;
   s.advice.minima = s.monitor.minima;
   s.predict_horizon_s = c.predict_horizon_s;

@@ -2,6 +2,7 @@
 #include "atc/service/resolution_advisor.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <utility>
 
@@ -103,22 +104,36 @@ Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::Pa
     r.prediction_ok = false;
     return r;
   }
-  // From the aircraft's own state time, onto the grid the other predictions share.
+  // From the aircraft's own state time, onto the grid the other predictions share; given at the
+  // earliest when the picture is, at the latest the time to act later.
   const simulator::PredictionSettings ps{std::max(picture.window_end_s - own.state_t_s, 0.0),
                                          other.prediction->dt_s, true};
-  const std::optional<Trajectory> commanded =
-      predictor_.what_if(own.traffic, r.command, own.state_t_s, ps, nullptr, settings_.band);
-  if (!commanded) {
-    r.prediction_ok = false;
-    return r;
+  const double earliest_s = std::max(own.state_t_s, picture.t_s);
+  std::array<double, 2> starts{earliest_s, picture.t_s + settings_.act_delay_s};
+  const std::size_t n_starts = starts[1] > starts[0] ? 2 : 1;
+  // A resolution must be in time for the loss; a resume (the loss is behind) has none ahead.
+  r.verified = command.kind == simulator::CommandKind::kResume ||
+               picture.t_los_s - picture.t_s >= settings_.act_delay_s;
+  for (std::size_t i = 0; i < n_starts; ++i) {
+    const std::optional<Trajectory> commanded = predictor_.what_if_at(
+        own.traffic, r.command, own.state_t_s, starts.at(i), ps, nullptr, settings_.band);
+    if (!commanded) {
+      r.prediction_ok = false;
+      r.verified = false;
+      return r;
+    }
+    const simulator::SeparationVerdict v = simulator::check_pair_separation(
+        m == 0 ? *commanded : *other.prediction, m == 0 ? *other.prediction : *commanded,
+        neighbours_for(picture, *commanded), picture.t_s, picture.window_end_s, settings_.minima);
+    r.verified = r.verified && v.separated;
+    r.prediction_ok = r.prediction_ok && v.prediction_ok;
+    const auto nearer = [](std::optional<double> a, std::optional<double> b) {
+      return a && b ? std::optional<double>(std::min(*a, *b)) : a ? a : b;
+    };
+    r.min_h_m = i == 0 ? v.pair.min_h_m : nearer(r.min_h_m, v.pair.min_h_m);
+    r.min_v_m = i == 0 ? v.pair.min_v_m : nearer(r.min_v_m, v.pair.min_v_m);
   }
-  const simulator::SeparationVerdict v = simulator::check_pair_separation(
-      m == 0 ? *commanded : *other.prediction, m == 0 ? *other.prediction : *commanded,
-      neighbours_for(picture, *commanded), picture.t_s, picture.window_end_s, settings_.minima);
-  r.verified = v.separated;
-  r.prediction_ok = v.prediction_ok;
-  r.min_h_m = v.pair.min_h_m;
-  r.min_v_m = v.pair.min_v_m;
+  r.verified = r.verified && r.prediction_ok;
   return r;
 }
 

@@ -93,6 +93,7 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_EQ(c.top_verified, 3);
   EXPECT_DOUBLE_EQ(c.hysteresis_q, 0.05);
   EXPECT_EQ(c.search_budget_us, 3000);
+  EXPECT_DOUBLE_EQ(c.act_delay_s, 10.0);
   EXPECT_DOUBLE_EQ(c.max_ahead_s, 30.0);
   EXPECT_DOUBLE_EQ(c.max_wall_ahead_s, 86400.0);
   EXPECT_DOUBLE_EQ(c.input_timeout_s, 10.0);
@@ -121,7 +122,7 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
           << table << "." << key << " is missing from the shipped file";
     }
   }
-  EXPECT_EQ(keys, 24u);
+  EXPECT_EQ(keys, 25u);
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";
@@ -177,6 +178,9 @@ TEST(AdvisorConfig, AValueOutOfItsRangeIsNamedWithItsLineAndKey) {
             "t.toml:2: health.instance = \"" + std::string(65, 'x') +
                 "\": must be at most 64 characters");
   EXPECT_EQ(error_of("[health]\ninstance = \"" + std::string(64, 'x') + "\"\n"), "");
+  EXPECT_EQ(error_of("[advice]\nact_delay_s = 121\n"),
+            "t.toml:2: advice.act_delay_s = 121: must be 0 to 120");
+  EXPECT_EQ(error_of("[advice]\nact_delay_s = 0\n"), "");
 }
 
 TEST(AdvisorConfig, KeysThatDisagreeAreBothNamed) {
@@ -352,6 +356,23 @@ TEST_F(AdvisorConfigFiles, TheConfigFileComesFromTheFlagBeforeTheVariable) {
             2);
   EXPECT_EQ(resolve_advisor_config({}, with(&ConfigEnvironment::config, env), {}).k, 4);
   EXPECT_EQ(resolve_advisor_config({}, with(&ConfigEnvironment::config, env), {}).source, env);
+}
+
+TEST_F(AdvisorConfigFiles, TheInstanceAndTheTimeToActComeFromTheirFlagsOverTheFile) {
+  const std::string file = "[health]\ninstance = \"atc-1\"\n[advice]\nact_delay_s = 12\n";
+  const AdvisorConfig flagged =
+      resolve(file, with(&ConfigOverrides::instance, std::string("atc-loop-advisor")), {});
+  EXPECT_EQ(flagged.instance, "atc-loop-advisor");
+  EXPECT_EQ(flagged.overridden_by.at("health.instance"), "--instance");
+  EXPECT_DOUBLE_EQ(flagged.act_delay_s, 12.0);
+  ConfigOverrides delay;
+  delay.act_delay_s = 4.0;
+  EXPECT_DOUBLE_EQ(resolve(file, delay, {}).act_delay_s, 4.0);
+  EXPECT_EQ(resolve(file, delay, {}).overridden_by.at("advice.act_delay_s"), "--act-delay");
+  EXPECT_EQ(resolve_error(with(&ConfigOverrides::instance, std::string()), {}),
+            "--instance: \"\" must have 1 to 64 characters");
+  delay.act_delay_s = -1.0;
+  EXPECT_NE(resolve_error(delay, {}).find("--act-delay"), std::string::npos);
 }
 
 TEST_F(AdvisorConfigFiles, AnEmptyInstanceBecomesHostnameAndPid) {

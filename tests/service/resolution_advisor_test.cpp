@@ -259,5 +259,40 @@ TEST(ResolutionAdvisor, EachWhatIfIsCheckedAgainstTheNeighboursOfItsOwnPath) {
           .verified);
 }
 
+TEST(ResolutionAdvisor, ACommandMustKeepSeparationWhenItStartsTheTimeToActLater) {
+  // Head on, the loss about 110 s ahead: a 600 m climb given at once resolves it; the same
+  // climb begun 95 s later cannot.
+  simulator::EncounterSpec spec;
+  spec.t_centre_s = 120.0;
+  const Traffic t(simulator::make_encounter(spec));
+  const ConflictPicture p = t.picture();
+  ASSERT_GT(p.t_los_s, 95.0);
+  AdviceSettings at_once = unlimited(), late = unlimited();
+  at_once.act_delay_s = 0.0;
+  late.act_delay_s = 95.0;
+  ResolutionAdvisor now(nullptr, at_once), delayed(nullptr, late);
+  const Resolution r_now = now.verify(p, PairMember::kA, {CommandKind::kClimb, 600.0});
+  const Resolution r_late = delayed.verify(p, PairMember::kA, {CommandKind::kClimb, 600.0});
+  EXPECT_TRUE(r_now.verified);
+  EXPECT_FALSE(r_late.verified);
+  EXPECT_TRUE(r_late.prediction_ok);
+  ASSERT_TRUE(r_now.min_v_m && r_late.min_v_m);
+  EXPECT_LT(*r_late.min_v_m, *r_now.min_v_m);  // the nearer of the two starts
+}
+
+TEST(ResolutionAdvisor, NothingIsVerifiedWhenTheLossIsNearerThanTheTimeToAct) {
+  simulator::EncounterSpec spec;
+  spec.t_centre_s = 120.0;
+  const Traffic t(simulator::make_encounter(spec));
+  const ConflictPicture p = t.picture();
+  AdviceSettings in_time = unlimited(), too_late = unlimited();
+  in_time.act_delay_s = 0.0;
+  too_late.act_delay_s = p.t_los_s + 1.0;
+  EXPECT_TRUE(ResolutionAdvisor(nullptr, in_time).advise(p).verified_found());
+  const Advice none = ResolutionAdvisor(nullptr, too_late).advise(p);
+  EXPECT_FALSE(none.verified_found());
+  EXPECT_FALSE(none.ranked.empty());  // still shown, none verified
+}
+
 }  // namespace
 }  // namespace atc::service

@@ -48,6 +48,7 @@ struct AdvisorConfig {
   int top_verified = 3;            ///< advice.top_verified: network's best verified before search
   double hysteresis_q = 0.05;      ///< advice.hysteresis_q: Q differences below it keep the order
   std::int64_t search_budget_us = 3000;  ///< advice.search_budget_us: time box of the search
+  double act_delay_s = 10.0;  ///< advice.act_delay_s: controller's and pilot's time to act
   // [separation]
   double separation_h_m = 10000.0;                  ///< separation.horizontal_m
   double separation_v_m = 300.0;                    ///< separation.vertical_m
@@ -82,6 +83,7 @@ struct ConfigOverrides {
   bool no_model = false;                   ///< --no-model: search only, whatever else says
   std::optional<std::string> log_level;    ///< --log-level error|warn|info|debug
   std::optional<std::string> instance;     ///< --instance NAME (health.instance)
+  std::optional<double> act_delay_s;       ///< --act-delay S (advice.act_delay_s)
 };
 
 /// The environment variables the configuration reads; unset fields were not set.

@@ -30,6 +30,10 @@ struct AdviceSettings {
   std::size_t top_verified = 3;      ///< the network's best commands verified before searching
   double urgent_below_s = 60.0;      ///< loss nearer than this: search alone (basis kUrgent)
   double search_budget_us = 3000.0;  ///< time box of a search (at least one check per call)
+  /// The time to act (controller and pilot): a command is verified only if it keeps separation
+  /// when it starts at the picture's time and when it starts this much later, and never when the
+  /// loss is nearer than this.
+  double act_delay_s = 10.0;
   LevelSystem level_system = LevelSystem::kMetric;
   simulator::LevelBand band;
   simulator::SeparationMinima minima;
@@ -117,7 +121,11 @@ class ResolutionAdvisor {
   /// the same picture) left, for another budget.
   Advice continue_search(const ConflictPicture& picture, const Advice& pending);
 
-  /// One command for one aircraft of the pair checked the same way (e.g. a resume).
+  /// One command for one aircraft of the pair checked the same way (e.g. a resume): flown from
+  /// the picture's time and from act_delay_s later (two what-ifs; starts in between are not
+  /// flown), verified only if both keep the pair separated from everyone to the window's end and
+  /// the loss is at least act_delay_s away (a resume: whatever the loss behind it); the closest
+  /// approach is the nearer of the two.
   Resolution verify(const ConflictPicture& picture, trainer::PairMember member,
                     const simulator::AtcCommand& command, float q_value = 0.0F);
 
