@@ -71,7 +71,8 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
   std::map<RejectReason, std::int64_t> logged_ns;  // last log line per rejection reason
   RejectionCounts reported{};
   std::int64_t last_tick_ns = 0, last_health_ns = 0, last_links_ns = 0, last_progress_ns = 0;
-  HealthReport health_report;  // the last one published; its figures are renewed each second
+  HealthReport health_report;       // the last one published; its figures are renewed each second
+  std::uint64_t reported_lost = 0;  // verified first resolutions lost, as last logged
   const auto publish_health = [&](std::int64_t now, std::int64_t through) {
     HealthReport& h = health_report;
     h.time_ns = now;
@@ -174,6 +175,17 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
     const bool progressed = through != health_report.processed_through_ns;
     const bool second_passed = through / kNsPerS != health_report.processed_through_ns / kNsPerS;
     if (now - last_health_ns >= kHealthNs) {
+      // A verified first resolution that stops verifying is replaced: a controller may have
+      // been about to clear it.
+      if (const std::uint64_t lost = engine.counters().verified_lost; lost != reported_lost) {
+        if (logs(config.log_level, LogLevel::kInfo))
+          std::fprintf(stderr,
+                       "atc-advisor: %llu verified first resolutions no longer verified and were "
+                       "replaced (%llu so far)\n",
+                       static_cast<unsigned long long>(lost - reported_lost),
+                       static_cast<unsigned long long>(lost));
+        reported_lost = lost;
+      }
       HealthReport& h = health_report;
       h.instance = config.instance;
       h.tracks = static_cast<std::uint32_t>(engine.picture().size());

@@ -316,6 +316,9 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     pending_.erase(id);
   } else {
     Advice advice = advisor_.advise(*p);
+    // Stability: the verified first resolution a controller may be acting on stays first while it
+    // verifies (a search under way for something else is then not needed).
+    if (keep_verified_first(id, *p, advice.ranked)) advice.basis = published_.at(id).basis;
     u.basis = advice.basis;
     if (advice.basis == Basis::kPending) {
       const auto known = pending_.find(id);
@@ -342,6 +345,39 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
   }
   publish(std::move(u), out);
   if (p->cluster) search_cluster(c, t_now_s, trigger, out);
+}
+
+bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
+                                         const ConflictPicture& picture,
+                                         std::vector<Resolution>& ranked) {
+  const auto published = published_.find(conflict_id);
+  if (published == published_.end() || published->second.ranked.empty()) return false;
+  const Resolution& first = published->second.ranked.front().resolution;
+  if (!first.verified || first.command.kind == simulator::CommandKind::kResume) return false;
+  const std::size_t m = first.member == trainer::PairMember::kA ? 0 : 1;
+  const bool same_first = !ranked.empty() && ranked.front().member == first.member &&
+                          ranked.front().command.kind == first.command.kind &&
+                          std::abs(ranked.front().command.change - first.command.change) <= 1e-3;
+  if (same_first && ranked.front().verified) return false;  // the new advice agrees
+  Resolution again = picture.pair.at(m).instructed
+                         ? Resolution{}
+                         : advisor_.verify(picture, first.member, first.command, first.q_value);
+  if (!again.verified) {
+    ++counters_.verified_lost;
+    return false;
+  }
+  again.action_index = first.action_index;
+  ranked.erase(std::remove_if(ranked.begin(), ranked.end(),
+                              [&](const Resolution& r) {
+                                return r.member == first.member &&
+                                       r.command.kind == first.command.kind &&
+                                       std::abs(r.command.change - first.command.change) <= 1e-3;
+                              }),
+               ranked.end());
+  ranked.insert(ranked.begin(), std::move(again));
+  if (ranked.size() > settings_.advice.k) ranked.resize(settings_.advice.k);
+  ++counters_.verified_kept;
+  return true;
 }
 
 void AdvisoryEngine::search_cluster(const TrackedConflict& c, double t_now_s,

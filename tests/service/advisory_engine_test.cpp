@@ -430,3 +430,73 @@ TEST(AdvisoryEngine, ASearchUnderWayHoldsProcessedThroughToItsWallTime) {
 
 }  // namespace
 }  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+// One second of the feed of the aircraft from index `from` on only.
+EngineOutput feed_from(AdvisoryEngine& engine, Flight& flight, double t_s, std::size_t from) {
+  flight.fly_to(t_s);
+  EngineOutput all;
+  for (std::size_t i = from; i < flight.size(); ++i) {
+    EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+    all.append(engine.on_track(flight.sample(i), flight.now_ns()));
+  }
+  all.append(engine.tick(flight.now_ns()));
+  return all;
+}
+
+// The last advisory of `conflict_id` in `out` (which must outlive the pointer), or nullptr.
+const AdvisoryUpdate* advisory_of(const EngineOutput& out, const std::string& conflict_id) {
+  const AdvisoryUpdate* found = nullptr;
+  for (const AdvisoryUpdate& a : out.advisories)
+    if (a.conflict_id == conflict_id) found = &a;
+  return found;
+}
+
+// Head on at 9200 m with a neighbour on A's route 300 m above: the search's first choice
+// without it is blocked, and another is published. Once the neighbour's track has ended and the
+// conflict is advised again (a minute later), the search alone would choose otherwise; the
+// published resolution still verifies, so it stays first.
+TEST(AdvisoryEngine, APublishedVerifiedResolutionStaysFirstWhileItVerifies) {
+  const std::string id = "encounterA~encounterB";
+  AdvisoryEngine unblocked(EngineSettings{}, nullptr);
+  Flight plain;
+  const EngineOutput free_out = feed(unblocked, plain, 0.0);
+  const AdvisoryUpdate* free_choice = advisory_of(free_out, id);
+  ASSERT_NE(free_choice, nullptr);
+  const simulator::AtcCommand preferred = free_choice->ranked.at(0).resolution.command;
+
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit neighbour = s.aircraft.at(0);
+  neighbour.callsign = "NBR0";
+  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
+  s.aircraft.insert(s.aircraft.begin(), neighbour);  // in the picture before the pair
+  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  Flight flight(s);
+  const EngineOutput first_out = feed(engine, flight, 0.0);
+  const AdvisoryUpdate* first = advisory_of(first_out, id);
+  ASSERT_NE(first, nullptr);
+  const PublishedResolution published = first->ranked.at(0);
+  ASSERT_TRUE(published.resolution.verified);
+  ASSERT_FALSE(published.resolution.command.kind == preferred.kind &&
+               published.resolution.command.change == preferred.change)
+      << "the neighbour must change the search's choice for this test to mean anything: "
+      << published.resolution.text;
+
+  engine.on_track_ended("NBR0");
+  for (int t = 1; t <= 70; ++t) {
+    const EngineOutput out = feed_from(engine, flight, t, 1);
+    const AdvisoryUpdate* a = advisory_of(out, id);
+    if (a == nullptr || a->ended) continue;
+    ASSERT_FALSE(a->ranked.empty());
+    EXPECT_EQ(a->ranked[0].track_id, published.track_id) << "at " << t << " s";
+    EXPECT_EQ(a->ranked[0].resolution.command.kind, published.resolution.command.kind);
+    EXPECT_DOUBLE_EQ(a->ranked[0].resolution.command.change, published.resolution.command.change);
+  }
+  EXPECT_GE(engine.counters().verified_kept, 1U) << "the conflict was not advised again";
+  EXPECT_EQ(engine.counters().verified_lost, 0U);
+}
+
+}  // namespace
+}  // namespace atc::service

@@ -92,6 +92,10 @@ struct EngineCounters {
   std::uint64_t advisories_computed = 0;    ///< advice computations (network or search)
   std::uint64_t dependants_reverified = 0;  ///< of them, because an earlier advisory changed
   std::uint64_t unpredictable = 0;          ///< samples whose aircraft could not be predicted
+  /// Published verified first resolutions kept first when the conflict was advised again.
+  std::uint64_t verified_kept = 0;
+  /// Published verified first resolutions that no longer verified when advised again.
+  std::uint64_t verified_lost = 0;
 };
 
 /// Not thread-safe: the service's loop owns it. `policy` may be null (search only) and must
@@ -146,6 +150,11 @@ class AdvisoryEngine {
              const TrackSample* trigger = nullptr);
   void advise(const TrackedConflict& c, double t_now_s, const TrackSample* trigger,
               EngineOutput& out);
+  /// A published verified first resolution stays first while it still verifies (checked again
+  /// in `picture`, unless its aircraft is now instructed by an earlier conflict): true if it was
+  /// put back first of `ranked`.
+  bool keep_verified_first(const std::string& conflict_id, const ConflictPicture& picture,
+                           std::vector<Resolution>& ranked);
   void publish(AdvisoryUpdate update, EngineOutput& out);
   void end_advisory(const std::string& conflict_id, EngineOutput& out);
   /// Advises again the conflicts verified with an earlier conflict's first-ranked instruction
