@@ -129,6 +129,32 @@ void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
   made_t_s = t;
   const std::vector<ConflictEvent> events = monitor_.update(id, std::move(*prediction), method, t);
   apply(book_.on_detection(events), out, &track.sample);
+  // An aircraft new to the picture may stand in the way of advice verified without it.
+  if (current == nullptr) reverify_near(id, t, &track.sample, out);
+}
+
+void AdvisoryEngine::reverify_near(const std::string& id, double t_now_s,
+                                   const TrackSample* trigger, EngineOutput& out) {
+  const Trajectory* prediction = monitor_.prediction_of(id);
+  if (prediction == nullptr) return;
+  std::set<std::string> near;
+  for (const Trajectory* t :
+       monitor_.near(*prediction, t_now_s, t_now_s + settings_.predict_horizon_s, {id}))
+    near.insert(t->id);
+  std::vector<TrackedConflict> again;
+  for (const auto& [conflict_id, a] : published_) {
+    if (a.ended || (near.count(a.track_a) == 0 && near.count(a.track_b) == 0)) continue;
+    if (a.track_a == id || a.track_b == id) continue;  // advised with it already
+    const auto c = book_.conflicts().find(conflict_id);
+    if (c == book_.conflicts().end() || c->second.state != ConflictState::kPredicted ||
+        c->second.resume_due)
+      continue;
+    again.push_back(c->second);
+  }
+  for (const TrackedConflict& c : again) {
+    ++counters_.newcomers_reverified;
+    advise(c, t_now_s, trigger, out);
+  }
 }
 
 void AdvisoryEngine::apply(const std::vector<BookEvent>& events, EngineOutput& out,

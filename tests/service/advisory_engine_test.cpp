@@ -498,5 +498,30 @@ TEST(AdvisoryEngine, APublishedVerifiedResolutionStaysFirstWhileItVerifies) {
   EXPECT_EQ(engine.counters().verified_lost, 0U);
 }
 
+// The same encounter with the neighbour reported after the pair: the conflict is advised
+// before the neighbour is known (the search's first choice, A's climb into its level); when it
+// comes in, the advice is verified again and no longer leads into it.
+TEST(AdvisoryEngine, AnAircraftNewToThePictureGetsTheAdviceNearItVerifiedAgain) {
+  const std::string id = "encounterA~encounterB";
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit neighbour = s.aircraft.at(0);
+  neighbour.callsign = "NBR0";
+  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
+  s.aircraft.push_back(neighbour);  // in the picture after the pair
+  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  Flight flight(s);
+  const EngineOutput out = feed(engine, flight, 0.0);
+  std::vector<const AdvisoryUpdate*> advised;
+  for (const AdvisoryUpdate& a : out.advisories)
+    if (a.conflict_id == id) advised.push_back(&a);
+  ASSERT_GE(advised.size(), 2U) << "advised once the pair was known, again once NBR0 came";
+  const PublishedResolution& before = advised.front()->ranked.at(0);
+  EXPECT_EQ(before.resolution.text, "encounterA climb to 9500 m");
+  const PublishedResolution& after = advised.back()->ranked.at(0);
+  EXPECT_TRUE(after.resolution.verified);
+  EXPECT_NE(after.resolution.text, before.resolution.text);
+  EXPECT_GE(engine.counters().newcomers_reverified, 1U);
+}
+
 }  // namespace
 }  // namespace atc::service

@@ -91,6 +91,7 @@ struct EngineCounters {
   std::uint64_t conforming_samples = 0;     ///< accepted samples that needed no new prediction
   std::uint64_t advisories_computed = 0;    ///< advice computations (network or search)
   std::uint64_t dependants_reverified = 0;  ///< of them, because an earlier advisory changed
+  std::uint64_t newcomers_reverified = 0;   ///< of them, because an aircraft came in near
   std::uint64_t unpredictable = 0;          ///< samples whose aircraft could not be predicted
   /// Published verified first resolutions kept first when the conflict was advised again.
   std::uint64_t verified_kept = 0;
@@ -164,6 +165,10 @@ class AdvisoryEngine {
   void reverify_dependants(const std::string& conflict_id, double los_t_s,
                            const std::set<std::string>& instructed, const TrackSample* trigger,
                            EngineOutput& out);
+  /// Advises again the conflicts advised without aircraft `id` (first predicted now) whose pair
+  /// flies near its prediction: a resolution verified before it was known may lead into it.
+  void reverify_near(const std::string& id, double t_now_s, const TrackSample* trigger,
+                     EngineOutput& out);
   /// Earlier conflicts' first-ranked resolutions as flown, kept alive while a picture is used.
   /// Earlier conflicts' instructions and the aircraft flown with them so far (a picture's).
   struct Flown {
