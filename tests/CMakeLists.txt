@@ -7,7 +7,7 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
   # 10, 42, ..., 170: each run owns 32 ids (offsets 0..31), all <= 201, below the ids atc-loop
-  # takes by default (220..232).
+  # takes by default (220..231).
   math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 6) * 32 + 10")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)

@@ -70,8 +70,9 @@ int run(int argc, char** argv) {
                  "data seconds a scenario flies at most (default 1500)")
       ->check(CLI::Range(60.0, 86400.0));
   app.add_option("--domain", domain,
-                 "the private DDS domain, 0..232 (default 220 + process id mod 13)")
-      ->check(CLI::Range(0, 232));
+                 "the private DDS domain, 0..231 (default 220 + process id mod 12; atc-advisor's "
+                 "participant ids do not fit the ports of domain 232)")
+      ->check(CLI::Range(0, 231));
   app.add_option("--profile", o.profile, "Fast DDS profile: local or local-udp (default local)")
       ->check(CLI::IsMember({"local", "local-udp"}));
   app.add_option("--out", o.out_dir, "directory for conflicts.csv, the topics and the logs");
@@ -90,7 +91,7 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, e.what());
     return 2;
   }
-  o.domain = domain ? static_cast<int>(*domain) : 220 + static_cast<int>(::getpid() % 13);
+  o.domain = domain ? static_cast<int>(*domain) : 220 + static_cast<int>(::getpid() % 12);
   o.bin_dir = bin_dir();
   // A broken pipe to a child that died is reported by its exit, not by this signal.
   std::signal(SIGPIPE, SIG_IGN);
