@@ -265,10 +265,12 @@ TEST(SimRun, PacedItNeverRunsMoreThanTheMarginAheadOfWhatWasProcessed) {
   const auto say = [&](std::int64_t through_ns) {
     for (int i = 0; i < 5; ++i) ASSERT_TRUE(health.write(progress("pacer", through_ns)).ok());
   };
-  say(0);
+  // Said until the first plans come: the sim's reader may match this writer later than this
+  // writer matched it, and a best-effort sample before that is lost.
   std::int64_t start_ns = 0;
   ASSERT_TRUE(test::eventually(
       [&] {
+        EXPECT_TRUE(health.write(progress("pacer", 0)).ok());
         for (const auto& p : plans.take(std::chrono::milliseconds(20)))
           if (p.meta.valid_data) start_ns = p.data.time_ns();
         return start_ns != 0;
