@@ -228,6 +228,7 @@ void read_keys(FileReader& r, AdvisorConfig& c) {
   r.number("advice", "hysteresis_q", c.hysteresis_q, 0.0, kInf);
   r.integer("advice", "search_budget_us", c.search_budget_us, 100, 1'000'000);
   r.number("advice", "act_delay_s", c.act_delay_s, 0.0, kMaxActDelayS);
+  r.number("advice", "settle_s", c.settle_s, 0.0, 60.0);
 
   r.number("separation", "horizontal_m", c.separation_h_m, 1000.0, 100000.0);
   r.number("separation", "vertical_m", c.separation_v_m, 100.0, 1000.0);
@@ -501,7 +502,8 @@ nlohmann::json to_json(const AdvisorConfig& c) {
         {"top_verified", c.top_verified},
         {"hysteresis_q", c.hysteresis_q},
         {"search_budget_us", c.search_budget_us},
-        {"act_delay_s", c.act_delay_s}}},
+        {"act_delay_s", c.act_delay_s},
+        {"settle_s", c.settle_s}}},
       {"separation",
        {{"horizontal_m", c.separation_h_m},
         {"vertical_m", c.separation_v_m},

@@ -28,6 +28,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.advice.minima = s.monitor.minima;
   s.predict_horizon_s = c.predict_horizon_s;
   s.advise_before_s = c.advise_before_s;
+  s.settle_s = c.settle_s;
   s.reask_interval_s = c.reask_interval_s;
   s.conformance_h_m = c.conformance_h_m;
   s.conformance_v_m = c.conformance_v_m;
@@ -71,6 +72,7 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
   const OfferResult offered = picture_.offer(sample, wall_now_ns);
   wall_now_ns_ = std::max(wall_now_ns_, wall_now_ns);
   if (!offered.is_accepted()) return out;
+  if (picture_.size() == 1 && offered.is_new()) picture_began_ns_ = sample.time_ns;
   last_accepted_wall_ns_ = wall_now_ns;
   newest_accepted_ns_ = std::max(newest_accepted_ns_, sample.time_ns);
   timed_out_ = false;
@@ -93,7 +95,7 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
       if (!verified && since_s >= settings_.dt_s) due.push_back(c);
       continue;
     }
-    if (c.state != ConflictState::kPredicted) continue;
+    if (c.state != ConflictState::kPredicted || !settled()) continue;
     if (c.detected.loss.los_t_s - t_now > settings_.advise_before_s) continue;
     if (since_s < settings_.reask_interval_s) continue;
     due.push_back(c);
@@ -174,7 +176,7 @@ void AdvisoryEngine::apply(const std::vector<BookEvent>& events, EngineOutput& o
     if (c.state == ConflictState::kPredicted) {
       // Asked again at once: the book publishes a conflict only when it is new or changed
       // materially.
-      if (c.detected.loss.los_t_s - t_now <= settings_.advise_before_s)
+      if (c.detected.loss.los_t_s - t_now <= settings_.advise_before_s && settled())
         advise(c, t_now, trigger, out);
       continue;
     }
@@ -571,6 +573,11 @@ EngineOutput AdvisoryEngine::on_clearance(const ClearanceInForce& clearance,
 void AdvisoryEngine::on_clearance_ended(const std::string& callsign) {
   clearances_.erase(callsign);
   book_.on_clearance_ended(callsign);
+}
+
+bool AdvisoryEngine::settled() const {
+  const std::optional<std::int64_t> now = picture_.data_time_ns();
+  return picture_began_ns_ && now && seconds_since(*picture_began_ns_, *now) >= settings_.settle_s;
 }
 
 std::int64_t AdvisoryEngine::processed_through_ns(std::int64_t wall_now_ns) const {

@@ -94,6 +94,7 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_DOUBLE_EQ(c.hysteresis_q, 0.05);
   EXPECT_EQ(c.search_budget_us, 3000);
   EXPECT_DOUBLE_EQ(c.act_delay_s, 10.0);
+  EXPECT_DOUBLE_EQ(c.settle_s, 2.0);
   EXPECT_DOUBLE_EQ(c.max_ahead_s, 30.0);
   EXPECT_DOUBLE_EQ(c.max_wall_ahead_s, 86400.0);
   EXPECT_DOUBLE_EQ(c.input_timeout_s, 10.0);
@@ -122,7 +123,7 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
           << table << "." << key << " is missing from the shipped file";
     }
   }
-  EXPECT_EQ(keys, 25u);
+  EXPECT_EQ(keys, 26u);
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";

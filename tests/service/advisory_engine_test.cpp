@@ -102,6 +102,13 @@ class Flight {
   double t_s_ = 0.0;
 };
 
+// The service's settings, advising from the first sample (no settling of the picture).
+EngineSettings immediate() {
+  EngineSettings s;
+  s.settle_s = 0.0;
+  return s;
+}
+
 // One second of the feed: every aircraft's plan and track, then the engine's tick.
 EngineOutput feed(AdvisoryEngine& engine, Flight& flight, double t_s) {
   flight.fly_to(t_s);
@@ -115,7 +122,7 @@ EngineOutput feed(AdvisoryEngine& engine, Flight& flight, double t_s) {
 }
 
 TEST(AdvisoryEngine, AHeadOnConflictGetsAVerifiedAdvisoryAtOnce) {
-  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight;
   const EngineOutput out = feed(engine, flight, 0.0);
   ASSERT_EQ(out.conflicts.size(), 1U);
@@ -138,7 +145,7 @@ TEST(AdvisoryEngine, AHeadOnConflictGetsAVerifiedAdvisoryAtOnce) {
 }
 
 TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
-  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight;
   const EngineOutput first = feed(engine, flight, 0.0);
   ASSERT_EQ(first.advisories.size(), 1U);
@@ -197,7 +204,7 @@ TEST(AdvisoryEngine, AClearedResumeDoesNotLeadBackIntoTheConflict) {
   spec.trail_m = 11'000.0;  // the loss 385 s ahead, the closest approach about 900 s
   spec.type_a = "A320";     // M0.78, ahead
   spec.type_b = "B77W";     // M0.84, behind
-  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight(simulator::make_encounter(spec));
   const std::string id = "encounterA~encounterB";
   bool cleared = false, resumed = false, predicted_after_resume = false, loss = false;
@@ -227,7 +234,7 @@ TEST(AdvisoryEngine, AClearedResumeDoesNotLeadBackIntoTheConflict) {
 }
 
 TEST(AdvisoryEngine, AStoppedFeedEndsEveryConflictAndAdvisory) {
-  EngineSettings settings;
+  EngineSettings settings = immediate();
   settings.input_timeout_s = 10.0;
   AdvisoryEngine engine(settings, &shipped_policy());
   Flight flight;
@@ -245,7 +252,7 @@ TEST(AdvisoryEngine, AStoppedFeedEndsEveryConflictAndAdvisory) {
 }
 
 TEST(AdvisoryEngine, AnEndedTrackEndsItsConflicts) {
-  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight;
   feed(engine, flight, 0.0);
   ASSERT_EQ(engine.book().conflicts().size(), 1U);
@@ -258,7 +265,7 @@ TEST(AdvisoryEngine, AnEndedTrackEndsItsConflicts) {
 }
 
 TEST(AdvisoryEngine, ATrackSilentForTheInputTimeoutIsDropped) {
-  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight;
   feed(engine, flight, 0.0);
   ASSERT_EQ(engine.book().conflicts().size(), 1U);
@@ -292,7 +299,7 @@ simulator::Scenario two_conflicts_sharing_a() {
 // the order of their losses, the second is verified with the first's first-ranked resolution
 // as flown, and no aircraft is given two different first-ranked instructions.
 TEST(AdvisoryEngine, TwoConflictsSharingAnAircraftGetConsistentAdvice) {
-  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight(two_conflicts_sharing_a());
   for (int t = 0; t <= 90; ++t) feed(engine, flight, t);
   const std::map<std::string, AdvisoryUpdate>& advisories = engine.advisories();
@@ -319,7 +326,7 @@ TEST(AdvisoryEngine, TwoConflictsSharingAnAircraftGetConsistentAdvice) {
 // The same two conflicts: when the earlier one's advisory goes (B's track ends), the later one,
 // verified with that advisory's instruction as flown, is verified again without it.
 TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
-  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight(two_conflicts_sharing_a());
   for (int t = 0; t <= 90; ++t) feed(engine, flight, t);
   ASSERT_EQ(engine.advisories().count("encounterA~encounterB"), 1U);
@@ -352,7 +359,7 @@ TEST(AdvisoryEngine, AClusterOfThreeIsSolvedBySearchAndSaysSo) {
   simulator::AircraftInit c = simulator::make_encounter(spec).aircraft.at(1);
   c.callsign = "encounterC";
   s.aircraft.push_back(c);
-  AdvisoryEngine engine(EngineSettings{}, &shipped_policy());
+  AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight(s);
   for (int t = 0; t <= 5; ++t) feed(engine, flight, t);
   ASSERT_EQ(engine.advisories().size(), 3U) << "A~B, A~C and B~C";
@@ -364,7 +371,7 @@ TEST(AdvisoryEngine, AClusterOfThreeIsSolvedBySearchAndSaysSo) {
 }
 
 TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {
-  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  AdvisoryEngine engine(immediate(), nullptr);
   Flight flight;
   feed(engine, flight, 0.0);
   TrackSample bad = flight.sample(0);
@@ -377,7 +384,7 @@ TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {
 }
 
 TEST(AdvisoryEngine, WithoutAModelTheAdviceIsSearched) {
-  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  AdvisoryEngine engine(immediate(), nullptr);
   Flight flight;
   const EngineOutput out = feed(engine, flight, 0.0);
   ASSERT_EQ(out.advisories.size(), 1U);
@@ -392,7 +399,7 @@ namespace atc::service {
 namespace {
 
 TEST(AdvisoryEngine, ProcessedThroughIsTheNewestAcceptedSample) {
-  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  AdvisoryEngine engine(immediate(), nullptr);
   EXPECT_EQ(engine.processed_through_ns(kT0), 0);
   Flight flight;
   feed(engine, flight, 0.0);
@@ -408,7 +415,7 @@ TEST(AdvisoryEngine, ProcessedThroughIsTheNewestAcceptedSample) {
 TEST(AdvisoryEngine, ASearchUnderWayHoldsProcessedThroughToItsWallTime) {
   // Verified at 1,000 m vertically (detected at 300 m), one check per call: the 300 m level
   // changes of the controller's order fail, the search goes on at each tick.
-  EngineSettings settings;
+  EngineSettings settings = immediate();
   settings.advice.minima.vertical_m = 1000.0;
   settings.advice.search_budget_us = 0.0;
   AdvisoryEngine engine(settings, nullptr);
@@ -460,7 +467,7 @@ const AdvisoryUpdate* advisory_of(const EngineOutput& out, const std::string& co
 // published resolution still verifies, so it stays first.
 TEST(AdvisoryEngine, APublishedVerifiedResolutionStaysFirstWhileItVerifies) {
   const std::string id = "encounterA~encounterB";
-  AdvisoryEngine unblocked(EngineSettings{}, nullptr);
+  AdvisoryEngine unblocked(immediate(), nullptr);
   Flight plain;
   const EngineOutput free_out = feed(unblocked, plain, 0.0);
   const AdvisoryUpdate* free_choice = advisory_of(free_out, id);
@@ -472,7 +479,7 @@ TEST(AdvisoryEngine, APublishedVerifiedResolutionStaysFirstWhileItVerifies) {
   neighbour.callsign = "NBR0";
   neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
   s.aircraft.insert(s.aircraft.begin(), neighbour);  // in the picture before the pair
-  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  AdvisoryEngine engine(immediate(), nullptr);
   Flight flight(s);
   const EngineOutput first_out = feed(engine, flight, 0.0);
   const AdvisoryUpdate* first = advisory_of(first_out, id);
@@ -508,7 +515,7 @@ TEST(AdvisoryEngine, AnAircraftNewToThePictureGetsTheAdviceNearItVerifiedAgain) 
   neighbour.callsign = "NBR0";
   neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
   s.aircraft.push_back(neighbour);  // in the picture after the pair
-  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  AdvisoryEngine engine(immediate(), nullptr);
   Flight flight(s);
   const EngineOutput out = feed(engine, flight, 0.0);
   std::vector<const AdvisoryUpdate*> advised;
@@ -521,6 +528,32 @@ TEST(AdvisoryEngine, AnAircraftNewToThePictureGetsTheAdviceNearItVerifiedAgain) 
   EXPECT_TRUE(after.resolution.verified);
   EXPECT_NE(after.resolution.text, before.resolution.text);
   EXPECT_GE(engine.counters().newcomers_reverified, 1U);
+}
+
+// A new picture settles before anything is advised: the head-on pair with its neighbour
+// reported last, at the default settle_s (2 s). The conflict is published at once, its
+// advisory two seconds later, with every aircraft known: its first resolution needs no change.
+TEST(AdvisoryEngine, ANewPictureSettlesBeforeItsConflictsAreAdvised) {
+  const std::string id = "encounterA~encounterB";
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit neighbour = s.aircraft.at(0);
+  neighbour.callsign = "NBR0";
+  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
+  s.aircraft.push_back(neighbour);
+  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  Flight flight(s);
+  const EngineOutput at_start = feed(engine, flight, 0.0);
+  EXPECT_FALSE(at_start.conflicts.empty());
+  EXPECT_TRUE(at_start.advisories.empty());
+  EXPECT_TRUE(feed(engine, flight, 1.0).advisories.empty());
+  const EngineOutput settled = feed(engine, flight, 2.0);
+  std::vector<const AdvisoryUpdate*> advised;
+  for (const AdvisoryUpdate& a : settled.advisories)
+    if (a.conflict_id == id) advised.push_back(&a);
+  ASSERT_EQ(advised.size(), 1U);
+  ASSERT_TRUE(advised[0]->ranked.at(0).resolution.verified);
+  EXPECT_NE(advised[0]->ranked[0].resolution.text, "encounterA climb to 9500 m");
+  EXPECT_EQ(engine.counters().newcomers_reverified, 0U);
 }
 
 }  // namespace
