@@ -208,7 +208,7 @@ InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
     if (r.meta.valid_data) {
       in.tracks.push_back(sample_of(r.data, r.meta.reception_time_ns));
     } else if (r.known) {
-      in.tracks_ended.push_back(r.data.track_id().to_string());
+      in.tracks_ended.emplace_back(in.tracks.size(), r.data.track_id().to_string());
     }
   }
   const std::uint64_t too_long = impl_->tracks.refused_too_long();

@@ -20,7 +20,10 @@ namespace atc::service::advisor {
 /// What the readers had waiting.
 struct InputBatch {
   std::vector<TrackSample> tracks;
-  std::vector<std::string> tracks_ended;  ///< disposed, or their writer gone
+  /// Tracks disposed, or whose writer is gone, each with the number of `tracks` samples taken
+  /// before its end: the two are handled in the order they came (a scenario's tracks end
+  /// before the next one's first samples, which must find the picture empty).
+  std::vector<std::pair<std::size_t, std::string>> tracks_ended;
   std::vector<FlightPlanData> plans;
   std::vector<std::string> plans_ended;
   std::vector<std::pair<ClearanceInForce, std::int64_t>> clearances;  ///< with issued_time_ns

@@ -153,14 +153,21 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
     for (const auto& [clearance, issued_ns] : in.clearances)
       publish(engine.on_clearance(clearance, issued_ns));
     for (const std::string& c : in.clearances_ended) engine.on_clearance_ended(c);
-    for (const TrackSample& s : in.tracks) {
+    std::size_t ended = 0;  // the ends taken before sample i are handled before it
+    const auto end_tracks_before = [&](std::size_t i) {
+      for (; ended < in.tracks_ended.size() && in.tracks_ended[ended].first <= i; ++ended)
+        publish(engine.on_track_ended(in.tracks_ended[ended].second));
+    };
+    for (std::size_t i = 0; i < in.tracks.size(); ++i) {
+      end_tracks_before(i);
+      const TrackSample& s = in.tracks[i];
       publish(engine.on_track(s, wall_now_ns()));
       ++processed;
       const std::int64_t done = wall_now_ns();
       times.add(done, static_cast<std::uint32_t>(
                           std::max<std::int64_t>(0, (done - s.arrival_ns) / 1000)));
     }
-    for (const std::string& t : in.tracks_ended) publish(engine.on_track_ended(t));
+    end_tracks_before(in.tracks.size());
 
     const std::int64_t now = wall_now_ns();
     if (now - last_tick_ns >= kTickNs) {
