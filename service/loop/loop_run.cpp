@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -217,12 +218,13 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
     fs::create_directories(dir, ec);
     if (ec) throw LoopInputError("--out: cannot make " + dir + ": " + ec.message());
   }
+  // A temporary directory stays when the run fails: the error names the logs in it.
   struct Cleanup {
     std::string dir;
     bool remove;
     ~Cleanup() {
       std::error_code ec;
-      if (remove) fs::remove_all(dir, ec);
+      if (remove && std::uncaught_exceptions() == 0) fs::remove_all(dir, ec);
     }
   } cleanup{dir, temporary};
   const std::string scenarios_path = dir + "/scenarios.jsonl";

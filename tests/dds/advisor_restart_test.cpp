@@ -161,7 +161,11 @@ TEST(AdvisorRestart, AdviceIsBackWithin2sAndNothingStaleIsLeft) {
   RecordProperty("conflict_back_ms", static_cast<int>(seconds(*conflict_back) * 1000.0));
   RecordProperty("advisory_back_ms", static_cast<int>(seconds(*advisory_back) * 1000.0));
   EXPECT_LE(seconds(*conflict_back), 2.0) << "conflict " << id;
-  EXPECT_LE(seconds(*advisory_back), 2.0) << "advisory " << id;
+  // The advisory waits for the restarted service's picture to settle (advice.settle_s, 1 s of
+  // data, here of wall time): advice from the first samples, before every neighbour has
+  // reported, was verified against too little and withdrawn in atc-loop.
+  constexpr double kSettleS = 1.0;
+  EXPECT_LE(seconds(*advisory_back), 2.0 + kSettleS) << "advisory " << id;
 
   // Nothing stale: every live instance comes from the new service, every advisory from the
   // picture after the restart.

@@ -531,8 +531,8 @@ TEST(AdvisoryEngine, AnAircraftNewToThePictureGetsTheAdviceNearItVerifiedAgain) 
 }
 
 // A new picture settles before anything is advised: the head-on pair with its neighbour
-// reported last, at the default settle_s (2 s). The conflict is published at once, its
-// advisory two seconds later, with every aircraft known: its first resolution needs no change.
+// reported last, at the default settle_s (1 s). The conflict is published at once, its
+// advisory a second later, with every aircraft known: its first resolution needs no change.
 TEST(AdvisoryEngine, ANewPictureSettlesBeforeItsConflictsAreAdvised) {
   const std::string id = "encounterA~encounterB";
   simulator::Scenario s = simulator::make_encounter({});
@@ -545,8 +545,7 @@ TEST(AdvisoryEngine, ANewPictureSettlesBeforeItsConflictsAreAdvised) {
   const EngineOutput at_start = feed(engine, flight, 0.0);
   EXPECT_FALSE(at_start.conflicts.empty());
   EXPECT_TRUE(at_start.advisories.empty());
-  EXPECT_TRUE(feed(engine, flight, 1.0).advisories.empty());
-  const EngineOutput settled = feed(engine, flight, 2.0);
+  const EngineOutput settled = feed(engine, flight, 1.0);
   std::vector<const AdvisoryUpdate*> advised;
   for (const AdvisoryUpdate& a : settled.advisories)
     if (a.conflict_id == id) advised.push_back(&a);

@@ -31,7 +31,7 @@ struct EngineSettings {
   /// No advice until the picture has settled: its data clock this far past the first sample of
   /// a picture that was empty (the service's start, a feed's return): advice computed from the
   /// first samples, before the neighbours' have come, is verified against too little.
-  double settle_s = 2.0;
+  double settle_s = 1.0;
   double reask_interval_s = 60.0;
   double conformance_h_m = 500.0;
   double conformance_v_m = 60.0;
