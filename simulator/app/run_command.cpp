@@ -33,7 +33,6 @@ using edge::TrafficDds;
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop = true; }
 
-constexpr std::int64_t kNsPerS = 1000000000LL;
 // How long a paced run waits for its pacers before it says so on stderr.
 constexpr auto kPaceWarnAfter = std::chrono::seconds(10);
 
@@ -155,7 +154,6 @@ int run_run(const RunOptions& options) {
     if (g_stop) break;
     const std::int64_t scenario_start_ns = clock_ns;
     ScenarioFlight flight(scenario, table, options.perturb ? &perturb_rng : nullptr);
-    const double alt_quantum_noise_m = ft_to_m(25.0);
     std::vector<TrackReport> last_tracks(flight.size());
     aircraft_flown += flight.size();
     for (std::size_t i = 0; i < flight.size(); ++i) dds.publish(plan_of(flight, i, clock_ns));
@@ -207,7 +205,7 @@ int run_run(const RunOptions& options) {
                       time_ns,
                       s.position,
                       s.alt_m,
-                      options.noise ? alt_quantum_noise_m : scenario.aircraft[i].alt_quantum_m,
+                      options.noise ? ft_to_m(25.0) : scenario.aircraft[i].alt_quantum_m,
                       std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
                       s.heading_deg,
                       vs};
