@@ -349,13 +349,10 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     if (keep_verified_first(id, *p, advice.ranked)) advice.basis = published_.at(id).basis;
     u.basis = advice.basis;
     if (advice.basis == Basis::kPending) {
-      const auto known = pending_.find(id);
       // A search already under way for this conflict keeps the time it began at.
-      const std::int64_t began_data_ns =
-          known != pending_.end() ? known->second.began_data_ns : newest_accepted_ns_;
-      const std::int64_t began_wall_ns =
-          known != pending_.end() ? known->second.began_wall_ns : wall_now_ns_;
-      pending_[id] = {advice, began_data_ns, began_wall_ns};
+      const auto [search, began] =
+          pending_.try_emplace(id, PendingSearch{advice, newest_accepted_ns_, wall_now_ns_});
+      if (!began) search->second.advice = advice;
     } else {
       pending_.erase(id);  // this advice supersedes a search under way (its order is another)
     }
@@ -383,10 +380,12 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   const Resolution& first = published->second.ranked.front().resolution;
   if (!first.verified || first.command.kind == simulator::CommandKind::kResume) return false;
   const std::size_t m = first.member == trainer::PairMember::kA ? 0 : 1;
-  const bool same_first = !ranked.empty() && ranked.front().member == first.member &&
-                          ranked.front().command.kind == first.command.kind &&
-                          std::abs(ranked.front().command.change - first.command.change) <= 1e-3;
-  if (same_first && ranked.front().verified) return false;  // the new advice agrees
+  const auto is_first = [&first](const Resolution& r) {
+    return r.member == first.member && r.command.kind == first.command.kind &&
+           std::abs(r.command.change - first.command.change) <= 1e-3;
+  };
+  if (!ranked.empty() && is_first(ranked.front()) && ranked.front().verified)
+    return false;  // the new advice agrees
   Resolution again = picture.pair.at(m).instructed
                          ? Resolution{}
                          : advisor_.verify(picture, first.member, first.command, first.q_value);
@@ -395,13 +394,7 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
     return false;
   }
   again.action_index = first.action_index;
-  ranked.erase(std::remove_if(ranked.begin(), ranked.end(),
-                              [&](const Resolution& r) {
-                                return r.member == first.member &&
-                                       r.command.kind == first.command.kind &&
-                                       std::abs(r.command.change - first.command.change) <= 1e-3;
-                              }),
-               ranked.end());
+  ranked.erase(std::remove_if(ranked.begin(), ranked.end(), is_first), ranked.end());
   ranked.insert(ranked.begin(), std::move(again));
   if (ranked.size() > settings_.advice.k) ranked.resize(settings_.advice.k);
   ++counters_.verified_kept;
