@@ -53,7 +53,8 @@ std::vector<simulator::Scenario> load(const LoopOptions& o) {
     }
   }
   std::vector<simulator::Scenario> out;
-  simulator::ScenarioGenerator generator(o.seed);
+  simulator::ScenarioGenerator generator(
+      o.seed, o.plausible ? simulator::plausible({}) : simulator::ScenarioGeneratorConfig{});
   for (std::size_t i = 0; i < o.generate.value_or(0); ++i) out.push_back(generator.generate(i));
   return out;
 }

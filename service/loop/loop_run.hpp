@@ -16,6 +16,7 @@ struct LoopOptions {
   std::string scenarios_file;             ///< --scenarios FILE, or
   std::optional<std::size_t> generate;    ///< --generate N (with seed)
   std::uint64_t seed = 0;                 ///< --seed S: the scenarios', noise's and perturbation's
+  bool plausible = false;                 ///< --plausible: generated as simulator::plausible()
   std::string config_file;                ///< --config FILE for atc-advisor ("" its own search)
   std::optional<std::string> model_file;  ///< --model FILE
   bool no_model = false;                  ///< --no-model: search only

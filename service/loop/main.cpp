@@ -10,6 +10,7 @@
 #include <iostream>
 
 #include "atc/git_revision.hpp"
+#include "atc/simulator/scenario_generator.hpp"
 #include "loop_run.hpp"
 
 namespace {
@@ -48,6 +49,7 @@ int run(int argc, char** argv) {
                  "seed of the generated scenarios, the surveillance noise and the performance "
                  "perturbation (as atc-sim's)");
   scenarios->excludes(generate);
+  app.add_flag("--plausible", o.plausible, atc::simulator::kPlausibleHelp)->needs(generate);
   app.add_option("--config", o.config_file, "atc-advisor's configuration file");
   CLI::Option* model = app.add_option("--model", o.model_file, "atc-advisor's model file");
   app.add_flag("--no-model", o.no_model, "atc-advisor searches only")->excludes(model);

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "atc/git_revision.hpp"
+#include "atc/simulator/scenario_generator.hpp"
 #include "sim_commands.hpp"
 
 namespace {
@@ -26,6 +27,7 @@ void add_source(CLI::App* cmd, atc::simulator::app::ScenarioSource& source, bool
       "build scenarios on real airways (earth_awy.dat format) instead of the synthetic network");
   cmd->add_option("--region", source.region,
                   "box of the real airways: lat_min,lat_max,lon_min,lon_max");
+  cmd->add_flag("--plausible", source.generator.plausible, atc::simulator::kPlausibleHelp);
 }
 
 }  // namespace
@@ -63,6 +65,10 @@ int run(int argc, char** argv) {
                         "aircraft that blocks a +-300 m level change (retried until it does); "
                         "others may be blocked by chance. 1 for a blocked set. Default: 0.35 "
                         "given such a neighbour, not retried");
+  scenarios->add_flag("--block-both-levels", gen.block_both_levels,
+                      "a blocked scenario has a neighbour 300 m above and one 300 m below the "
+                      "blocked pair aircraft (with --blocked-share or --plausible: retried until "
+                      "both its +-300 m changes are blocked)");
   scenarios->add_option("--level-change-share", gen.level_change_share,
                         "share 0..1 of pairs with one aircraft changing level (default 0.35)");
   scenarios->add_option("--shared-dir", scen.shared_dir,

@@ -54,9 +54,10 @@ ScenarioGeneratorConfig generator_config(const GeneratorOptions& options) {
   config.blocked_share = share(options.blocked_share, config.blocked_share, "--blocked-share");
   // A set made with --blocked-share holds at least that share of blocked scenarios.
   config.blocker_must_block = options.blocked_share.has_value();
+  config.block_both_levels = options.block_both_levels;
   config.level_change_share =
       share(options.level_change_share, config.level_change_share, "--level-change-share");
-  return config;
+  return options.plausible ? plausible(config) : config;
 }
 
 std::vector<Category> mix_categories(const std::string& mix) {

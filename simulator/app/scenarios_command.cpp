@@ -34,7 +34,7 @@ int run_scenarios(const ScenariosOptions& options) {
   nlohmann::json j;
   j["count"] = scenarios.size();
   std::size_t amin = SIZE_MAX, amax = 0, same = 0, reciprocal = 0, crossing = 0, changes = 0,
-              blocked = 0;
+              blocked = 0, both_levels = 0;
   double tmin = 1e300, tmax = -1e300;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     const Scenario& s = scenarios[i];
@@ -55,6 +55,7 @@ int run_scenarios(const ScenariosOptions& options) {
     }
     if (facts[i].level_change) ++changes;
     if (facts[i].blocked) ++blocked;
+    if (facts[i].both_levels_blocked) ++both_levels;
   }
   const double count = static_cast<double>(std::max<std::size_t>(1, scenarios.size()));
   j["aircraft_min"] = amin;
@@ -64,6 +65,7 @@ int run_scenarios(const ScenariosOptions& options) {
   j["categories"] = {{"same", same}, {"reciprocal", reciprocal}, {"crossing", crossing}};
   j["level_change_share"] = static_cast<double>(changes) / count;
   j["blocked_share"] = static_cast<double>(blocked) / count;
+  j["both_levels_blocked_share"] = static_cast<double>(both_levels) / count;
   const NetworkStats net = generator.network().stats();
   j["leg_km_median"] = net.leg_km_median;
   j["crossing_deg_median"] = net.crossing_deg_median;

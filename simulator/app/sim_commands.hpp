@@ -16,6 +16,8 @@ struct GeneratorOptions {
   std::string aircraft;  ///< "MIN-MAX": aircraft in the box at the conflict time, 2..60
   std::optional<double> blocked_share;       ///< 0..1: scenarios given a blocking neighbour
   std::optional<double> level_change_share;  ///< 0..1: pairs with one aircraft changing level
+  bool block_both_levels = false;  ///< blockers 300 m above and below the blocked aircraft
+  bool plausible = false;          ///< no other pair in or near loss at the start (plausible())
 };
 
 /// Where scenarios come from: a file, or N generated from a seed (on real airways if given).

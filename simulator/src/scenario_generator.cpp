@@ -65,13 +65,16 @@ class Builder {
   static double window_end(const Pair& pair) {
     return std::min(kHorizon_s, pair.loss.los_t_s + 300.0);
   }
-  /// In the box at the conflict time and never in loss with the pair in the window.
-  bool neighbour_fits(const Trajectory& t, const Pair& pair) const;
+  /// In the box at the conflict time, never in loss with the pair in the window and, in a
+  /// plausible set, with no other neighbour within plausible_within_s.
+  bool neighbour_fits(const Trajectory& t, const Pair& pair, const Traffic& traffic) const;
   void add_if_fits(std::optional<AircraftInit> n, const Pair& pair, Traffic& traffic);
   void add_blocker(const Pair& pair, bool level_change, Traffic& traffic);
   void add_neighbours(const Pair& pair, std::size_t total, Traffic& traffic);
-  /// Whether a +-300 m level change of either pair aircraft would lose separation with a neighbour.
-  bool blocks_smallest_level_change(const Pair& pair, const Traffic& traffic);
+  /// Which +-300 m level changes of the pair aircraft would lose separation with a neighbour:
+  /// [aircraft a, b][climb, descent].
+  using BlockedChanges = std::array<std::array<bool, 2>, 2>;
+  BlockedChanges blocked_level_changes(const Pair& pair, const Traffic& traffic);
 
   const AircraftPerformance& random_type() {
     const auto& types = table_.types();
@@ -230,32 +233,46 @@ std::optional<Builder::Pair> Builder::place_pair(Category category, bool level_c
   return pair;
 }
 
-bool Builder::neighbour_fits(const Trajectory& t, const Pair& pair) const {
+bool Builder::neighbour_fits(const Trajectory& t, const Pair& pair, const Traffic& traffic) const {
   if (!in_box(t, pair.loss.los_t_s, pair.loss.los_position)) return false;
   // The neighbour is the one subject, so the pair is not tested against itself.
   const std::array<const Trajectory*, 1> subject{&t};
   const std::array<const Trajectory*, 2> both{&pair.ta, &pair.tb};
-  return !any_loss(subject, both, 0.0, window_end(pair));
+  if (any_loss(subject, both, 0.0, window_end(pair))) return false;
+  if (config_.plausible_within_s <= 0.0) return true;
+  std::vector<const Trajectory*> neighbours;
+  for (std::size_t i = 2; i < traffic.trajectories.size(); ++i)
+    neighbours.push_back(&traffic.trajectories[i]);
+  return !any_loss(subject, neighbours, 0.0, config_.plausible_within_s);
 }
 
 void Builder::add_if_fits(std::optional<AircraftInit> n, const Pair& pair, Traffic& traffic) {
   if (!n) return;
-  if (std::optional<Trajectory> t = predict(*n); t && neighbour_fits(*t, pair)) {
+  if (std::optional<Trajectory> t = predict(*n); t && neighbour_fits(*t, pair, traffic)) {
     traffic.aircraft.push_back(std::move(*n));
     traffic.trajectories.push_back(std::move(*t));
   }
 }
 
 void Builder::add_blocker(const Pair& pair, bool level_change, Traffic& traffic) {
-  // Flies with a level pair aircraft, 300 m above or below it, close alongside.
+  // Flies with a level pair aircraft, 300 m above or below it (or one on each), close alongside.
   const bool use_a = !level_change || uniform(rng_, 0.0, 1.0) < 0.5;
   const AircraftInit& x = use_a ? pair.a : pair.b;
   const double up = uniform(rng_, 0.0, 1.0) < 0.5 ? 300.0 : -300.0;
-  double alt = x.cleared_alt_m + up;
-  if (alt > config_.level_max_m || alt < config_.level_min_m) alt = x.cleared_alt_m - up;
-  Placement q = use_a ? pair.pa : pair.pb;
-  q.t_s += uniform(rng_, -20.0, 20.0);
-  add_if_fits(place(q, table_.find_or_fallback(x.type), alt, alt), pair, traffic);
+  const auto in_band = [this](double alt) {
+    return alt <= config_.level_max_m && alt >= config_.level_min_m;
+  };
+  std::vector<double> levels{x.cleared_alt_m + up};
+  if (config_.block_both_levels)
+    levels.push_back(x.cleared_alt_m - up);
+  else if (!in_band(levels[0]))
+    levels[0] = x.cleared_alt_m - up;
+  for (const double alt : levels) {
+    if (!in_band(alt)) continue;
+    Placement q = use_a ? pair.pa : pair.pb;
+    q.t_s += uniform(rng_, -20.0, 20.0);
+    add_if_fits(place(q, table_.find_or_fallback(x.type), alt, alt), pair, traffic);
+  }
 }
 
 void Builder::add_neighbours(const Pair& pair, std::size_t total, Traffic& traffic) {
@@ -278,22 +295,23 @@ void Builder::add_neighbours(const Pair& pair, std::size_t total, Traffic& traff
   }
 }
 
-bool Builder::blocks_smallest_level_change(const Pair& pair, const Traffic& traffic) {
+Builder::BlockedChanges Builder::blocked_level_changes(const Pair& pair, const Traffic& traffic) {
   std::vector<const Trajectory*> neighbours;
   for (std::size_t i = 2; i < traffic.trajectories.size(); ++i)
     neighbours.push_back(&traffic.trajectories[i]);
+  BlockedChanges blocked{};
   for (std::size_t x = 0; x < 2; ++x) {
-    for (const double change : {300.0, -300.0}) {
-      const std::optional<Trajectory> what_if =
-          predictor_.what_if(traffic_of(traffic.aircraft[x], table_),
-                             {change > 0 ? CommandKind::kClimb : CommandKind::kDescend, change},
-                             0.0, {kHorizon_s, 5.0});
+    for (std::size_t d = 0; d < 2; ++d) {
+      const double change = d == 0 ? 300.0 : -300.0;
+      const std::optional<Trajectory> what_if = predictor_.what_if(
+          traffic_of(traffic.aircraft[x], table_),
+          {d == 0 ? CommandKind::kClimb : CommandKind::kDescend, change}, 0.0, {kHorizon_s, 5.0});
       if (!what_if) continue;
       const std::array<const Trajectory*, 1> subject{&*what_if};
-      if (any_loss(subject, neighbours, 0.0, window_end(pair))) return true;
+      blocked[x][d] = any_loss(subject, neighbours, 0.0, window_end(pair));
     }
   }
-  return false;
+  return blocked;
 }
 
 std::optional<Scenario> Builder::build(std::size_t index, std::uint64_t seed, Category category,
@@ -314,12 +332,15 @@ std::optional<Scenario> Builder::build(std::size_t index, std::uint64_t seed, Ca
 
   // The check draws nothing from rng_, so asking for it leaves the scenario as it is.
   const bool must_block = blocker && config_.blocker_must_block;
-  const bool blocked =
-      (facts != nullptr || must_block) && blocks_smallest_level_change(*pair, traffic);
-  if (must_block && !blocked) return std::nullopt;
+  const BlockedChanges changes =
+      facts != nullptr || must_block ? blocked_level_changes(*pair, traffic) : BlockedChanges{};
+  const bool blocked = changes[0][0] || changes[0][1] || changes[1][0] || changes[1][1];
+  const bool both_levels = (changes[0][0] && changes[0][1]) || (changes[1][0] && changes[1][1]);
+  if (must_block && !(config_.block_both_levels ? both_levels : blocked)) return std::nullopt;
   if (facts != nullptr) {
     facts->level_change = level_change;
     facts->blocked = blocked;
+    facts->both_levels_blocked = both_levels;
   }
   Scenario scenario;
   char id[48];
@@ -338,6 +359,12 @@ RouteNetwork default_network(std::uint64_t seed) {
 }
 
 }  // namespace
+
+ScenarioGeneratorConfig plausible(ScenarioGeneratorConfig config) {
+  config.plausible_within_s = kPlausibleWithin_s;
+  config.blocker_must_block = true;
+  return config;
+}
 
 std::vector<double> metric_flight_levels(double min_m, double max_m) {
   std::vector<double> levels;

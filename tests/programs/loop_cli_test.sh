@@ -23,7 +23,7 @@ expect_error() {
 }
 
 "$loop" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
-for flag in --scenarios --generate --seed --model --no-model --delay --reaction-delay --noise \
+for flag in --scenarios --generate --seed --plausible --model --no-model --delay --reaction-delay --noise \
             --perturb --min-warning --max-duration --domain --profile --out --json; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
 done
@@ -37,9 +37,9 @@ expect_error "model and no model" "--no-model" --generate 1 --model x.bin --no-m
 echo '{"id": "s1"}' > "$dir/bad.jsonl"
 expect_error "a broken scenario file" "bad.jsonl" --scenarios "$dir/bad.jsonl"
 
-# Two generated scenarios with the shipped model (the advisor finds deploy/config/advisor.toml
-# from the root), flown in the loop.
-(cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --generate 2 --seed 7 \
+# Two generated plausible scenarios with the shipped model (the advisor finds
+# deploy/config/advisor.toml from the root), flown in the loop.
+(cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --generate 2 --seed 7 --plausible \
   --domain "$domain" --json --out "$dir/out" > "$dir/run.json" 2> "$dir/run.err")
 code=$?
 [ "$code" -eq 0 ] || fail "run: exit $code: $(tail -5 "$dir/run.err")"
@@ -81,6 +81,11 @@ assert len(open(os.path.join(out, "scenarios.jsonl")).read().splitlines()) == 2
 for log in ("atc-advisor.log", "atc-controller.log", "atc-sim.log"):
     assert os.path.exists(os.path.join(out, log)), log
 PY
+# --plausible gives the scenarios atc-sim gives for the same N and S.
+"$(dirname "$loop")/atc-sim" scenarios --generate 2 --seed 7 --plausible > "$dir/sim.jsonl" \
+  || fail "atc-sim scenarios --plausible"
+cmp -s "$dir/sim.jsonl" "$dir/out/scenarios.jsonl" \
+  || fail "atc-loop --plausible flew other scenarios than atc-sim scenarios --plausible gives"
 
 # A program that dies mid-run fails the run at once, naming it (exit 1), and leaves nothing behind.
 (cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --generate 20 --seed 7 \

@@ -143,6 +143,47 @@ TEST(ScenarioGenerator, ConfiguredAircraftCountAndBlockedShare) {
   }
 }
 
+// Pairs other than the designated one in loss within the first 120 s of the predicted flight.
+int early_losses(const Scenario& s) {
+  const std::vector<Trajectory> t =
+      TrajectoryPredictor().predict_all(traffic_of(s, PerformanceTable::builtin()), 0.0,
+                                        {720.0, 5.0});
+  const std::size_t a = index_of(s, s.conflict->a), b = index_of(s, s.conflict->b);
+  int n = 0;
+  for (const PairConflict& c : detect_conflicts(t, 0.0, kPlausibleWithin_s))
+    if (!(c.a == std::min(a, b) && c.b == std::max(a, b))) ++n;
+  return n;
+}
+
+TEST(ScenarioGenerator, PlausibleSetsHaveNoOtherLossNearTheStartAndBlockersThatBlock) {
+  // Blockers on one adjacent level, or on both (--block-both-levels).
+  // The default set of this seed has such early losses (PAPER_NOTES allows them), so the check
+  // below can fail; the plausible set has none, and each blocker it places blocks.
+  ScenarioGenerator paper(1001), loop(1001, plausible({}));
+  int paper_early = 0;
+  for (std::size_t i = 0; i < 20; ++i) {
+    paper_early += early_losses(paper.generate(i));
+    ScenarioFacts facts;
+    const Scenario s = loop.generate(i, &facts);
+    EXPECT_EQ(early_losses(s), 0) << s.id;
+  }
+  EXPECT_GT(paper_early, 0);
+  ScenarioGeneratorConfig blocked = plausible({});
+  blocked.blocked_share = 1.0;
+  ScenarioGenerator blocked_loop(1001, blocked);
+  blocked.block_both_levels = true;
+  ScenarioGenerator both_levels(1001, blocked);
+  for (std::size_t i = 0; i < 5; ++i) {
+    ScenarioFacts facts;
+    const Scenario s = blocked_loop.generate(i, &facts);
+    EXPECT_TRUE(facts.blocked) << s.id;
+    EXPECT_EQ(early_losses(s), 0) << s.id;
+    const Scenario b = both_levels.generate(i, &facts);
+    EXPECT_TRUE(facts.both_levels_blocked) << b.id;
+    EXPECT_EQ(early_losses(b), 0) << b.id;
+  }
+}
+
 TEST(ScenarioGenerator, InterleavedCategoriesHaveExactCountsSpreadOverTheSet) {
   const std::vector<Category> order = interleaved_categories(15, 50, 35);
   ASSERT_EQ(order.size(), 100u);

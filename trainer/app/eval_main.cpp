@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "atc/git_revision.hpp"
+#include "atc/simulator/scenario_generator.hpp"
 #include "atc/trainer/baselines.hpp"
 #include "atc/trainer/evaluation.hpp"
 #include "atc/trainer/model_file.hpp"
@@ -37,6 +38,7 @@ struct Options {
   std::string scenarios;
   std::optional<std::size_t> generate;
   std::optional<std::uint64_t> seed;
+  bool plausible = false;
   bool json = false;
   bool noise = false;
   bool perturb = false;
@@ -69,7 +71,7 @@ std::string default_model() {
 ScenarioPool load_scenarios(const Options& o) {
   try {
     if (!o.scenarios.empty()) return read_pool(o.scenarios);
-    if (o.generate) return generate_pool(*o.generate, *o.seed, kProgram);
+    if (o.generate) return generate_pool(*o.generate, *o.seed, kProgram, o.plausible);
   } catch (const ScenarioPoolError& e) {
     throw InputError(e.what());
   }
@@ -272,6 +274,7 @@ int run(int argc, char** argv) {
       app.add_option("--seed", o.seed, "seed of the generated scenarios (ids g<seed>_<index>)");
   generate->needs(seed);
   scenarios->excludes(generate);
+  app.add_flag("--plausible", o.plausible, atc::simulator::kPlausibleHelp)->needs(generate);
   app.add_flag("--json", o.json, "one JSON object on the last stdout line");
   app.add_flag("--noise", o.noise,
                "re-fly each solved episode with surveillance error: position sigma 40 m, altitude "

@@ -13,10 +13,14 @@
 
 namespace atc::trainer {
 
-ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string& program) {
+ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string& program,
+                           bool plausible) {
   ScenarioPool pool;
   pool.source = "generate";
   pool.seed = seed;
+  pool.plausible = plausible;
+  const simulator::ScenarioGeneratorConfig config =
+      plausible ? simulator::plausible({}) : simulator::ScenarioGeneratorConfig{};
   pool.scenarios.resize(n);
   // Scenario i depends only on (seed, i): threads that each take every k-th index with their own
   // generator give the same pool as one thread, in the same order.
@@ -24,7 +28,7 @@ ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string&
                                                       std::max<std::size_t>(n / 64, 1));
   std::atomic<std::size_t> done{0};
   const auto work = [&](std::size_t first) {
-    simulator::ScenarioGenerator generator(seed);
+    simulator::ScenarioGenerator generator(seed, config);
     for (std::size_t i = first; i < n; i += threads) {
       pool.scenarios[i] = generator.generate(i);
       const std::size_t count = ++done;
@@ -71,6 +75,7 @@ nlohmann::json describe(const ScenarioPool& pool) {
   nlohmann::json j{
       {"source", pool.source}, {"count", pool.scenarios.size()}, {"digest", pool.digest}};
   if (pool.seed) j["seed"] = *pool.seed;
+  if (pool.plausible) j["plausible"] = true;
   if (pool.source == "file") {
     j["file"] = pool.file;
     nlohmann::json ids = nlohmann::json::array();

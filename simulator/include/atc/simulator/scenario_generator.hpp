@@ -27,6 +27,14 @@ struct ScenarioGeneratorConfig {
   /// change of a pair aircraft does lose separation with a neighbour; otherwise the blocker is
   /// only placed, and a few of them end up not blocking. False keeps the default sets unchanged.
   bool blocker_must_block = false;
+  /// A blocked scenario has a neighbour on each adjacent level of the pair aircraft (300 m above
+  /// and below it); with blocker_must_block it is retried until both its +-300 m changes are
+  /// blocked.
+  bool block_both_levels = false;
+  /// If > 0, no pair other than the designated one is in loss, or predicted to lose separation,
+  /// within this many seconds of the start: a neighbour that would be is not placed (the test
+  /// sets of --plausible; 0 keeps PAPER_NOTES' rule, which training uses).
+  double plausible_within_s = 0.0;
   double box_half_width_m = 100000.0;  ///< 200 km x 200 km around the conflict point
   double level_min_m = 6000.0;
   double level_max_m = 12000.0;
@@ -34,10 +42,25 @@ struct ScenarioGeneratorConfig {
   std::int64_t start_time_ns = 1527840000LL * 1000000000LL;  ///< 2018-06-01T08:00:00Z
 };
 
+/// The time from the start within which a loss is "present" in atc-loop (min_warning_s) and a
+/// plausible set has none but the designated pair's (seconds).
+inline constexpr double kPlausibleWithin_s = 120.0;
+
+/// `config` made plausible, as --plausible does in every program (so that the same N and S give
+/// the same scenarios): no pair but the designated one in loss or predicted to lose separation
+/// within kPlausibleWithin_s of the start, and a blocker retried until it really blocks.
+ScenarioGeneratorConfig plausible(ScenarioGeneratorConfig config);
+/// What --plausible means, for the --help of each program that takes it.
+inline constexpr const char* kPlausibleHelp =
+    "generate scenarios for flying in the loop: no pair but the designated one in loss or "
+    "predicted to lose separation within 120 s of the start, and a blocker that blocks (atc-sim, "
+    "atc-eval and atc-loop give the same scenarios for the same N and S)";
+
 /// Facts about one generated scenario, for --stats.
 struct ScenarioFacts {
   bool level_change = false;  ///< one aircraft of the pair is changing level
   bool blocked = false;       ///< a +-300 m change of a pair aircraft would cause a neighbour loss
+  bool both_levels_blocked = false;  ///< both +-300 m changes of one pair aircraft would
 };
 
 /// Generates scenarios g<seed>_<index>. Scenario i depends only on (seed, i, config, network):

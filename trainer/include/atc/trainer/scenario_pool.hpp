@@ -29,14 +29,17 @@ class ScenarioPoolError : public std::runtime_error {
 struct ScenarioPool {
   std::string source;                 ///< "generate" or "file"
   std::optional<std::uint64_t> seed;  ///< generate
+  bool plausible = false;             ///< generate: with --plausible ("plausible": true)
   std::string file;                   ///< file (its name as given)
   std::vector<simulator::Scenario> scenarios;
   std::string digest;
 };
 
-/// Scenarios 0..n-1 of `atc-sim scenarios --generate n --seed seed` (the same scenarios); progress
-/// on stderr for large sets, each line prefixed with `program`.
-ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string& program);
+/// Scenarios 0..n-1 of `atc-sim scenarios --generate n --seed seed` (the same scenarios; with
+/// `plausible`, those of --plausible); progress on stderr for large sets, each line prefixed with
+/// `program`.
+ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string& program,
+                           bool plausible = false);
 /// A scenario file (ICD); ScenarioPoolError on any bad line, or if it holds no scenario.
 ScenarioPool read_pool(const std::string& path);
 
