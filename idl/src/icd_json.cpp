@@ -97,6 +97,23 @@ const char* name(atm::Basis v) {
   }
   return "UNKNOWN";
 }
+const char* name(atm::Unverified v) {
+  switch (v) {
+    case atm::UNVERIFIED_NONE:
+      return "UNVERIFIED_NONE";
+    case atm::UNVERIFIED_SEARCHING:
+      return "UNVERIFIED_SEARCHING";
+    case atm::UNVERIFIED_TOO_LATE:
+      return "UNVERIFIED_TOO_LATE";
+    case atm::UNVERIFIED_NO_SEPARATION:
+      return "UNVERIFIED_NO_SEPARATION";
+    case atm::UNVERIFIED_INSTRUCTED:
+      return "UNVERIFIED_INSTRUCTED";
+    case atm::UNVERIFIED_NO_INTENT:
+      return "UNVERIFIED_NO_INTENT";
+  }
+  return "UNKNOWN";
+}
 const char* name(atm::HealthState v) {
   switch (v) {
     case atm::HEALTH_STARTING:
@@ -186,6 +203,7 @@ json to_json(const atm::Advisory& s) {
           {"category", name(s.category())},
           {"state", name(s.state())},
           {"basis", name(s.basis())},
+          {"unverified", name(s.unverified())},
           {"trigger_track_id", str(s.trigger_track_id())},
           {"trigger_time_ns", s.trigger_time_ns()},
           {"ranked", std::move(ranked)},
@@ -217,6 +235,7 @@ json to_json(const atm::ServiceHealth& s) {
           {"processed_through_ns", s.processed_through_ns()},
           {"tracks", s.tracks()},
           {"conflicts", s.conflicts()},
+          {"conflicts_unverified", s.conflicts_unverified()},
           {"samples_received", s.samples_received()},
           {"samples_processed", s.samples_processed()},
           {"rejected_samples", s.rejected_samples()},

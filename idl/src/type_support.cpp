@@ -102,8 +102,8 @@ bool advisory_fits(BoundsWalk& w, const atm::Advisory& sample) {
         w.string(sample.track_b()) && w.skip<std::int64_t>() /* time */ &&
         w.skip<std::int64_t>() /* los_time */ && w.skip<std::uint32_t>() /* category */ &&
         w.skip<std::uint32_t>() /* state */ && w.skip<std::uint32_t>() /* basis */ &&
-        w.string(sample.trigger_track_id()) && w.skip<std::int64_t>() /* trigger_time */ &&
-        w.sequence(kRankedBound, ranked))) {
+        w.skip<std::uint32_t>() /* unverified */ && w.string(sample.trigger_track_id()) &&
+        w.skip<std::int64_t>() /* trigger_time */ && w.sequence(kRankedBound, ranked))) {
     return false;
   }
   const atm::Resolution resolution;
@@ -120,6 +120,7 @@ bool health_fits(BoundsWalk& w, const atm::ServiceHealth& sample) {
   if (!(w.string(sample.instance()) && w.skip<std::int64_t>() /* time */ &&
         w.skip<std::int64_t>() /* data_time */ && w.skip<std::int64_t>() /* processed_through */ &&
         w.skip<std::uint32_t>() /* tracks */ && w.skip<std::uint32_t>() /* conflicts */ &&
+        w.skip<std::uint32_t>() /* conflicts_unverified */ &&
         w.skip<std::uint64_t>() /* received */ && w.skip<std::uint64_t>() /* processed */ &&
         w.skip<std::uint64_t>() /* rejected */ && w.sequence(kReasonsBound, reasons))) {
     return false;

@@ -62,6 +62,24 @@ atm::Basis idl_basis(Basis b) {
   return atm::BASIS_DQN;
 }
 
+atm::Unverified idl_unverified(Unverified u) {
+  switch (u) {
+    case Unverified::kSearching:
+      return atm::UNVERIFIED_SEARCHING;
+    case Unverified::kTooLate:
+      return atm::UNVERIFIED_TOO_LATE;
+    case Unverified::kNoSeparation:
+      return atm::UNVERIFIED_NO_SEPARATION;
+    case Unverified::kInstructed:
+      return atm::UNVERIFIED_INSTRUCTED;
+    case Unverified::kNoIntent:
+      return atm::UNVERIFIED_NO_INTENT;
+    case Unverified::kNone:
+      break;
+  }
+  return atm::UNVERIFIED_NONE;
+}
+
 atm::HealthState idl_health(HealthState s) {
   switch (s) {
     case HealthState::kRunning:
@@ -258,6 +276,7 @@ bool AdvisorDds::publish(const AdvisoryUpdate& u, std::int64_t epoch_ns,
   a.category(idl_category(u.category));
   a.state(u.ended ? atm::CONFLICT_ENDED : idl_state(u.state));
   a.basis(idl_basis(u.basis));
+  a.unverified(idl_unverified(u.unverified));
   check.set(a.trigger_track_id(), u.trigger_track_id, "Advisory.trigger_track_id");
   a.trigger_time_ns(u.trigger_time_ns);
   if (check.check_size(u.ranked.size(), 8, "Advisory.ranked")) {
@@ -296,6 +315,7 @@ bool AdvisorDds::publish(const HealthReport& h) {
   s.processed_through_ns(h.processed_through_ns);
   s.tracks(h.tracks);
   s.conflicts(h.conflicts);
+  s.conflicts_unverified(h.conflicts_unverified);
   s.samples_received(h.samples_received);
   s.samples_processed(h.samples_processed);
   s.rejected_samples(h.rejected_samples);

@@ -45,6 +45,7 @@ struct HealthReport {
   std::int64_t data_time_ns = 0;
   std::int64_t processed_through_ns = 0;  ///< done with all input through this data time
   std::uint32_t tracks = 0, conflicts = 0;
+  std::uint32_t conflicts_unverified = 0;  ///< advisories with no verified first resolution
   std::uint64_t samples_received = 0, samples_processed = 0, rejected_samples = 0;
   RejectionCounts rejected_by_reason{};
   std::uint64_t advisories_published = 0;

@@ -197,6 +197,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
       h.instance = config.instance;
       h.tracks = static_cast<std::uint32_t>(engine.picture().size());
       h.conflicts = static_cast<std::uint32_t>(engine.book().conflicts().size());
+      h.conflicts_unverified = static_cast<std::uint32_t>(engine.unverified_conflicts());
       h.rejected_by_reason = engine.picture().rejected_by_reason();
       h.p50_compute_us = times.quantile(0.5, now).value_or(0);
       const std::optional<std::uint32_t> p99 = times.quantile(0.99, now);

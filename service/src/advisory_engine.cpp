@@ -332,6 +332,7 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
   const std::optional<ConflictPicture> p = picture_of(c, t_now_s, flown);
   if (!p) {
     u.basis = Basis::kSearch;  // nothing can be verified without both aircraft's intent
+    u.unverified = Unverified::kNoIntent;
     publish(std::move(u), out);
     return;
   }
@@ -364,6 +365,7 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
       ranked = keep_published_order(before, std::move(ranked), settings_.hysteresis_q);
     }
   }
+  u.unverified = advisor_.why_unverified(*p, u.basis, ranked);
   for (Resolution& r : ranked) {
     const PairAircraft& who = p->pair.at(r.member == trainer::PairMember::kA ? 0 : 1);
     u.ranked.push_back({who.track_id, who.callsign, std::move(r)});
@@ -438,6 +440,14 @@ bool same_instruction(const std::optional<std::pair<std::string, simulator::AtcC
 
 }  // namespace
 
+std::size_t AdvisoryEngine::unverified_conflicts() const {
+  return static_cast<std::size_t>(
+      std::count_if(published_.begin(), published_.end(), [](const auto& entry) {
+        const Unverified u = entry.second.unverified;
+        return u != Unverified::kNone && u != Unverified::kSearching;
+      }));
+}
+
 void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
   const auto known = published_.find(update.conflict_id);
   std::optional<std::pair<std::string, simulator::AtcCommand>> instruction_before;
@@ -447,7 +457,8 @@ void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
     std::vector<Resolution> a, b;
     for (const PublishedResolution& r : before.ranked) a.push_back(r.resolution);
     for (const PublishedResolution& r : update.ranked) b.push_back(r.resolution);
-    if (same_content(a, b) && before.state == update.state && before.basis == update.basis)
+    if (same_content(a, b) && before.state == update.state && before.basis == update.basis &&
+        before.unverified == update.unverified)
       return;                               // nothing a controller would see has changed
     if (update.trigger_track_id.empty()) {  // a time-driven update keeps the original trigger
       update.trigger_track_id = before.trigger_track_id;
@@ -633,6 +644,7 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
     }
     AdvisoryUpdate u = published->second;
     u.basis = advice.basis;
+    u.unverified = advisor_.why_unverified(*p, advice.basis, advice.ranked);
     u.ranked.clear();
     for (const Resolution& r : advice.ranked) {
       const PairAircraft& who = p->pair.at(r.member == trainer::PairMember::kA ? 0 : 1);

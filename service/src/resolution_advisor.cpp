@@ -184,6 +184,16 @@ Advice ResolutionAdvisor::search(const ConflictPicture& picture, Advice advice,
   return ranked(std::move(advice), std::move(checked));
 }
 
+Unverified ResolutionAdvisor::why_unverified(const ConflictPicture& picture, Basis basis,
+                                             const std::vector<Resolution>& ranked) const {
+  if (!ranked.empty() && ranked.front().verified) return Unverified::kNone;
+  if (basis == Basis::kPending) return Unverified::kSearching;
+  if (basis != Basis::kResume && picture.t_los_s - picture.t_s < settings_.act_delay_s)
+    return Unverified::kTooLate;
+  if (picture.pair[0].instructed && picture.pair[1].instructed) return Unverified::kInstructed;
+  return Unverified::kNoSeparation;
+}
+
 Advice ResolutionAdvisor::ranked(Advice advice, std::vector<Resolution> checked) const {
   std::stable_partition(checked.begin(), checked.end(),
                         [](const Resolution& r) { return r.verified; });

@@ -67,6 +67,11 @@ TEST(DdsRoundTrip, EveryTopicDeliversTheSampleUnchanged) {
   expect_round_trip(a, b, make_clearance("CCA1234"));
   expect_round_trip(a, b, make_conflict("CCA1234~CES5678", atm::CONFLICT_PREDICTED));
   expect_round_trip(a, b, make_advisory("CCA1234~CES5678"));
+  // With a reason after the basis, so that a walk that skips it refuses the sample.
+  atm::Advisory too_late = make_advisory("CCA1234~CES5678");
+  too_late.unverified(atm::UNVERIFIED_TOO_LATE);
+  too_late.ranked().front().verified(false);
+  expect_round_trip(a, b, too_late);
   expect_round_trip(a, b, make_health("advisor-1"));
 }
 

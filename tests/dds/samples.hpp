@@ -93,6 +93,7 @@ inline atm::Advisory make_advisory(const std::string& id) {
   a.category(atm::CATEGORY_CROSSING);
   a.state(atm::CONFLICT_PREDICTED);
   a.basis(atm::BASIS_DQN);
+  a.unverified(atm::UNVERIFIED_NONE);
   atm::Resolution r;
   check.set(r.track_id(), "CCA1234", "Resolution.track_id");
   check.set(r.callsign(), "CCA1234", "Resolution.callsign");
@@ -118,6 +119,7 @@ inline atm::ServiceHealth make_health(const std::string& instance) {
   h.processed_through_ns(1'527'839'999'500'000'000);
   h.tracks(30);
   h.conflicts(2);
+  h.conflicts_unverified(1);
   h.samples_received(18'446'744'073'709'551'000ULL);
   h.samples_processed(18'446'744'073'709'550'000ULL);
   h.rejected_samples(3);

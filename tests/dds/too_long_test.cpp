@@ -309,7 +309,8 @@ LooseSample loose_advisory(const std::string& id, const std::vector<std::string>
             cdr << id << kPrefix << kPrefix << kStartNs << kStartNs + 300 * kSecondNs
                 << static_cast<std::uint32_t>(atm::CATEGORY_CROSSING)
                 << static_cast<std::uint32_t>(atm::CONFLICT_PREDICTED)
-                << static_cast<std::uint32_t>(atm::BASIS_DQN) << kPrefix << kStartNs
+                << static_cast<std::uint32_t>(atm::BASIS_DQN)
+                << static_cast<std::uint32_t>(atm::UNVERIFIED_NONE) << kPrefix << kStartNs
                 << static_cast<std::uint32_t>(texts.size());
             for (const std::string& text : texts) {
               cdr << kPrefix << std::string("CCA12345")
@@ -325,8 +326,8 @@ LooseSample loose_health(const std::string& instance, const std::vector<std::str
                          const std::string& state_reason) {
   return {instance, [instance, reasons, state_reason](Cdr& cdr) {
             cdr << instance << kStartNs << kStartNs << kStartNs << std::uint32_t{12}
-                << std::uint32_t{1} << std::uint64_t{100} << std::uint64_t{100} << std::uint64_t{0}
-                << static_cast<std::uint32_t>(reasons.size());
+                << std::uint32_t{1} << std::uint32_t{0} << std::uint64_t{100} << std::uint64_t{100}
+                << std::uint64_t{0} << static_cast<std::uint32_t>(reasons.size());
             for (const std::string& reason : reasons) {
               cdr << reason << std::uint64_t{1};
             }

@@ -3,9 +3,10 @@
  * prints one line per received sample ("track ..." / "plan ..."), keeps publishing its own track
  * "CYCLONE1" every 20 ms, and exits 0 one second after it has both. --advice: reads atm/conflicts
  * and atm/advisories as a display would; prints "ready" once both have a writer, then one line
- * per sample ("conflict ID STATE" / "advisory ID STATE", STATE an IDL ConflictState name, or
- * DISPOSED / NO_WRITERS for an instance state change without data) and one per atm/health sample
- * ("health INSTANCE PROCESSED_THROUGH_NS"), and exits 0 once conflicts and advisories have lost
+ * per sample ("conflict ID STATE" / "advisory ID STATE REASON", STATE an IDL ConflictState name,
+ * or DISPOSED / NO_WRITERS for an instance state change without data, REASON an IDL Unverified
+ * name or "-") and one per atm/health sample ("health INSTANCE PROCESSED_THROUGH_NS CONFLICTS
+ * CONFLICTS_UNVERIFIED"), and exits 0 once conflicts and advisories have lost
  * their writers. Either mode exits 1 on timeout or error. QoS as in the ICD, set explicitly
  * (Cyclone's defaults differ from Fast DDS's). */
 #include <stddef.h>
@@ -153,9 +154,32 @@ static const char* conflict_state_name(atm_ConflictState s) {
   return "UNKNOWN";
 }
 
-/* Takes all that `reader` holds and prints one line per sample, "KIND ID STATE". Conflict and
- * Advisory share the two fields printed: `id_at` and `state_at` are their offsets in the sample. */
-static void print_advice(dds_entity_t reader, const char* kind, size_t id_at, size_t state_at) {
+static const char* unverified_name(atm_Unverified u) {
+  switch (u) {
+    case atm_UNVERIFIED_NONE:
+      return "UNVERIFIED_NONE";
+    case atm_UNVERIFIED_SEARCHING:
+      return "UNVERIFIED_SEARCHING";
+    case atm_UNVERIFIED_TOO_LATE:
+      return "UNVERIFIED_TOO_LATE";
+    case atm_UNVERIFIED_NO_SEPARATION:
+      return "UNVERIFIED_NO_SEPARATION";
+    case atm_UNVERIFIED_INSTRUCTED:
+      return "UNVERIFIED_INSTRUCTED";
+    case atm_UNVERIFIED_NO_INTENT:
+      return "UNVERIFIED_NO_INTENT";
+  }
+  return "UNKNOWN";
+}
+
+#define NO_FIELD ((size_t)-1)
+
+/* Takes all that `reader` holds and prints one line per sample, "KIND ID STATE", and " REASON"
+ * (an IDL Unverified name, "-" without data) when `unverified_at` is a field. Conflict and
+ * Advisory share the fields printed: `id_at`, `state_at` and `unverified_at` are their offsets in
+ * the sample. */
+static void print_advice(dds_entity_t reader, const char* kind, size_t id_at, size_t state_at,
+                         size_t unverified_at) {
   void* samples[MAX_SAMPLES] = {NULL};
   dds_sample_info_t infos[MAX_SAMPLES];
   int n;
@@ -164,12 +188,20 @@ static void print_advice(dds_entity_t reader, const char* kind, size_t id_at, si
     for (int i = 0; i < n; ++i) {
       const char* sample = (const char*)samples[i];
       const char* state = "NO_WRITERS";
+      const char* reason = "-";
       if (infos[i].valid_data) {
         state = conflict_state_name(*(const atm_ConflictState*)(sample + state_at));
+        if (unverified_at != NO_FIELD) {
+          reason = unverified_name(*(const atm_Unverified*)(sample + unverified_at));
+        }
       } else if (infos[i].instance_state == DDS_IST_NOT_ALIVE_DISPOSED) {
         state = "DISPOSED";
       }
-      printf("%s %s %s\n", kind, sample + id_at, state);
+      if (unverified_at == NO_FIELD) {
+        printf("%s %s %s\n", kind, sample + id_at, state);
+      } else {
+        printf("%s %s %s %s\n", kind, sample + id_at, state, reason);
+      }
     }
     if (n > 0) {
       dds_return_loan(reader, samples, n);
@@ -178,7 +210,8 @@ static void print_advice(dds_entity_t reader, const char* kind, size_t id_at, si
   fflush(stdout);
 }
 
-/* Takes all atm/health samples and prints "health INSTANCE PROCESSED_THROUGH_NS" for each. */
+/* Takes all atm/health samples and prints "health INSTANCE PROCESSED_THROUGH_NS CONFLICTS
+ * CONFLICTS_UNVERIFIED" for each. */
 static void print_health(dds_entity_t reader) {
   void* samples[MAX_SAMPLES] = {NULL};
   dds_sample_info_t infos[MAX_SAMPLES];
@@ -188,7 +221,8 @@ static void print_health(dds_entity_t reader) {
     for (int i = 0; i < n; ++i) {
       const atm_ServiceHealth* h = (const atm_ServiceHealth*)samples[i];
       if (infos[i].valid_data) {
-        printf("health %s %lld\n", h->instance, (long long)h->processed_through_ns);
+        printf("health %s %lld %u %u\n", h->instance, (long long)h->processed_through_ns,
+               h->conflicts, h->conflicts_unverified);
       }
     }
     if (n > 0) {
@@ -238,9 +272,9 @@ static int run_advice(dds_entity_t participant, int timeout_s) {
     const uint32_t conflict_writers = matched_writers(conflict_reader);
     const uint32_t advisory_writers = matched_writers(advisory_reader);
     print_advice(conflict_reader, "conflict", offsetof(atm_Conflict, conflict_id),
-                 offsetof(atm_Conflict, state));
+                 offsetof(atm_Conflict, state), NO_FIELD);
     print_advice(advisory_reader, "advisory", offsetof(atm_Advisory, conflict_id),
-                 offsetof(atm_Advisory, state));
+                 offsetof(atm_Advisory, state), offsetof(atm_Advisory, unverified));
     print_health(health_reader);
     if (!ready && conflict_writers > 0 && advisory_writers > 0) {
       printf("ready\n");

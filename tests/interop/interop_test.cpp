@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "atc/dds/bound_check.hpp"
+#include "atc/dds/icd_json.hpp"
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
 #include "atm.h"
@@ -167,8 +168,10 @@ TEST(CycloneInterop, TracksAndFlightPlansFlowBothWays) {
 // scenario, atc-advisor advises, atc-controller clears. A Cyclone reader cannot apply the
 // advisor's disposes (keys over 16 bytes, ICD), so it must see each end in the data: every
 // conflict and advisory that the advisor ended (as our reader saw it) is CONFLICT_ENDED after
-// CONFLICT_PREDICTED or CONFLICT_RESOLVING, as often as it ended. Its health reader reads the
-// service's processed_through_ns within the data time flown.
+// CONFLICT_PREDICTED or CONFLICT_RESOLVING, as often as it ended; the reasons it reads for
+// advisories without a verified resolution are reasons we published. Its health reader reads
+// the service's processed_through_ns within the data time flown, and no more unverified conflicts
+// than conflicts.
 TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   const int domain = domain_id(kInteropAdvisorEnd);
   Participant display(local_options(domain, "local-udp"));
@@ -197,6 +200,8 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   std::map<std::string, std::vector<std::string>> ours;
   std::map<std::string, std::vector<std::string>> cyclone;
   std::int64_t cyclone_processed_through_ns = 0;
+  std::set<std::string> our_reasons, cyclone_reasons;
+  std::size_t health_read = 0, health_unverified_over_conflicts = 0;
   const auto record = [&ours](const std::string& key, const auto& r) {
     if (r.meta.valid_data) {
       ours[key].emplace_back(state_name(r.data.state()));
@@ -210,19 +215,28 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
     }
     for (const auto& r : advisories.take(0ms)) {
       record("advisory " + r.data.conflict_id().to_string(), r);
+      if (r.meta.valid_data) our_reasons.insert(to_json(r.data)["unverified"].get<std::string>());
     }
     while (peer.read_line(line, 1ms)) {
       const std::vector<std::string> w = words(line);
-      if (w.size() != 3) {
+      const std::size_t expected = w.empty()               ? 0
+                                   : w[0] == "health"   ? 5
+                                   : w[0] == "advisory" ? 4
+                                                        : 3;
+      if (w.size() != expected) {
         ADD_FAILURE() << "unexpected line from the peer: '" << line << "'";
         continue;
       }
       if (w[0] == "health") {
-        if (w[1] == "interop-advisor")
+        if (w[1] == "interop-advisor") {
           cyclone_processed_through_ns =
               std::max<std::int64_t>(cyclone_processed_through_ns, std::stoll(w[2]));
+          ++health_read;
+          if (std::stoul(w[4]) > std::stoul(w[3])) ++health_unverified_over_conflicts;
+        }
         continue;
       }
+      if (w[0] == "advisory" && w[3] != "-") cyclone_reasons.insert(w[3]);
       cyclone[w[0] + " " + w[1]].push_back(w[2]);
     }
   };
@@ -256,6 +270,11 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   EXPECT_GT(conflicts_ended, 0U) << "the advisor ended no conflict";
   // Generated scenarios start at 2018-06-01T08:00:00Z and fly 600 s.
   constexpr std::int64_t kStartNs = 1'527'840'000'000'000'000;
+  EXPECT_GT(health_read, 0U);
+  EXPECT_EQ(health_unverified_over_conflicts, 0U);
+  EXPECT_EQ(cyclone_reasons.count("UNVERIFIED_NONE"), 1U) << "no verified advisory read";
+  for (const std::string& reason : cyclone_reasons)
+    EXPECT_EQ(our_reasons.count(reason), 1U) << "Cyclone read " << reason << ", we did not";
   EXPECT_GT(cyclone_processed_through_ns, kStartNs);
   EXPECT_LE(cyclone_processed_through_ns, kStartNs + 600'000'000'000);
   for (const auto& [key, story] : cyclone) {

@@ -390,6 +390,21 @@ TEST(AdvisoryEngine, WithoutAModelTheAdviceIsSearched) {
   ASSERT_EQ(out.advisories.size(), 1U);
   EXPECT_EQ(out.advisories[0].basis, Basis::kSearch);
   EXPECT_TRUE(out.advisories[0].ranked.at(0).resolution.verified);
+  EXPECT_EQ(out.advisories[0].unverified, Unverified::kNone);
+  EXPECT_EQ(engine.unverified_conflicts(), 0U);
+}
+
+TEST(AdvisoryEngine, AConflictTooNearToActOnSaysSoAndIsCounted) {
+  EngineSettings settings = immediate();
+  settings.advice.act_delay_s = 3600.0;  // every loss is nearer than that
+  settings.advice.search_budget_us = 1e12;  // searched to the end at once
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight;
+  const EngineOutput out = feed(engine, flight, 0.0);
+  ASSERT_EQ(out.advisories.size(), 1U);
+  EXPECT_FALSE(out.advisories[0].ranked.at(0).resolution.verified);
+  EXPECT_EQ(out.advisories[0].unverified, Unverified::kTooLate);
+  EXPECT_EQ(engine.unverified_conflicts(), 1U);
 }
 
 }  // namespace

@@ -165,6 +165,13 @@ TEST(ResolutionAdvisor, WhenNothingVerifiesTheAdvisoryStillHasResolutions) {
   for (std::size_t i = 0; i < mask.size(); ++i)
     if (mask[i] && advisor.actions().action(i).command.kind != CommandKind::kNone) ++commands;
   EXPECT_EQ(advice.checks, commands);  // every feasible command was flown
+  EXPECT_EQ(advisor.why_unverified(p, advice.basis, advice.ranked), Unverified::kNoSeparation);
+  // Both aircraft instructed by earlier conflicts: nothing may be given to either.
+  ConflictPicture both = p;
+  both.pair[0].instructed = both.pair[1].instructed = true;
+  const Advice none = advisor.advise(both);
+  EXPECT_TRUE(none.ranked.empty());
+  EXPECT_EQ(advisor.why_unverified(both, none.basis, none.ranked), Unverified::kInstructed);
 }
 
 TEST(ResolutionAdvisor, ABudgetStopsTheSearchAndItGoesOnLater) {
@@ -176,6 +183,7 @@ TEST(ResolutionAdvisor, ABudgetStopsTheSearchAndItGoesOnLater) {
   Advice advice = advisor.advise(p);
   EXPECT_EQ(advice.basis, Basis::kPending);
   EXPECT_EQ(advice.checks, 1U);
+  EXPECT_EQ(advisor.why_unverified(p, advice.basis, advice.ranked), Unverified::kSearching);
   int calls = 1;
   while (advice.basis == Basis::kPending && calls < 40) {
     advice = advisor.continue_search(p, advice);
@@ -190,6 +198,7 @@ TEST(ResolutionAdvisor, ABudgetStopsTheSearchAndItGoesOnLater) {
   EXPECT_EQ(first.member, PairMember::kB);
   EXPECT_EQ(first.command.kind, CommandKind::kClimb);
   EXPECT_DOUBLE_EQ(first.command.change, 600.0);
+  EXPECT_EQ(advisor.why_unverified(p, advice.basis, advice.ranked), Unverified::kNone);
   EXPECT_EQ(calls, 7);
   EXPECT_EQ(advice.checks, 7U);
 }
@@ -289,9 +298,11 @@ TEST(ResolutionAdvisor, NothingIsVerifiedWhenTheLossIsNearerThanTheTimeToAct) {
   in_time.act_delay_s = 0.0;
   too_late.act_delay_s = p.t_los_s + 1.0;
   EXPECT_TRUE(ResolutionAdvisor(nullptr, in_time).advise(p).verified_found());
-  const Advice none = ResolutionAdvisor(nullptr, too_late).advise(p);
+  ResolutionAdvisor late(nullptr, too_late);
+  const Advice none = late.advise(p);
   EXPECT_FALSE(none.verified_found());
   EXPECT_FALSE(none.ranked.empty());  // still shown, none verified
+  EXPECT_EQ(late.why_unverified(p, none.basis, none.ranked), Unverified::kTooLate);
 }
 
 }  // namespace

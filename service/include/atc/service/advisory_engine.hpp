@@ -68,6 +68,7 @@ struct AdvisoryUpdate {
   simulator::Category category = simulator::Category::kCrossing;
   ConflictState state = ConflictState::kPredicted;
   Basis basis = Basis::kDqn;
+  Unverified unverified = Unverified::kNone;  ///< why no verified resolution is first
   std::string trigger_track_id;  ///< the sample that caused it (kept by republications)
   std::int64_t trigger_time_ns = 0;
   std::int64_t trigger_arrival_ns = 0;  ///< that sample's reception time (compute_us from it)
@@ -136,6 +137,9 @@ class AdvisoryEngine {
   const EngineCounters& counters() const { return counters_; }
   /// The published advisories, by conflict id.
   const std::map<std::string, AdvisoryUpdate>& advisories() const { return published_; }
+  /// Conflicts whose published advisory has no verified resolution first and no search under
+  /// way (health's conflicts_unverified).
+  std::size_t unverified_conflicts() const;
   /// Data time of the service clock's zero (ns since the Unix epoch), once an input set it.
   std::optional<std::int64_t> epoch_ns() const { return epoch_ns_; }
   bool input_timed_out() const { return timed_out_; }

@@ -25,6 +25,9 @@ namespace atc::service {
 /// How a ranking was found (the IDL's Basis).
 enum class Basis { kDqn, kSearch, kUrgent, kCluster, kPending, kResume };
 
+/// Why an advice has no verified resolution first (the IDL's Unverified).
+enum class Unverified { kNone, kSearching, kTooLate, kNoSeparation, kInstructed, kNoIntent };
+
 struct AdviceSettings {
   std::size_t k = 3;                 ///< resolutions per advisory
   std::size_t top_verified = 3;      ///< the network's best commands verified before searching
@@ -128,6 +131,13 @@ class ResolutionAdvisor {
   /// approach is the nearer of the two.
   Resolution verify(const ConflictPicture& picture, trainer::PairMember member,
                     const simulator::AtcCommand& command, float q_value = 0.0F);
+
+  /// Why `ranked`, advised on `picture` with `basis`, has no verified resolution first: kNone
+  /// if it has one; kSearching for a search under way (kPending); kTooLate when the loss is
+  /// nearer than act_delay_s (not for a resume); kInstructed when both aircraft are instructed
+  /// by earlier conflicts; otherwise kNoSeparation.
+  Unverified why_unverified(const ConflictPicture& picture, Basis basis,
+                            const std::vector<Resolution>& ranked) const;
 
   const trainer::ActionTable& actions() const { return actions_; }
 
