@@ -6,9 +6,9 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
   set(ATC_TEST_DOMAIN_BASE $ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
-  # 10, 42, ..., 170: each run owns 32 ids (offsets 0..31), all <= 201, below the ids atc-loop
+  # 10, 50, ..., 170: each run owns 40 ids (offsets 0..39), all <= 209, below the ids atc-loop
   # takes by default (220..231).
-  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 6) * 32 + 10")
+  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 5) * 40 + 10")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
@@ -246,4 +246,13 @@ add_test(NAME atc_loop_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/loop_
                                    $<TARGET_FILE:atc-loop> ${PROJECT_SOURCE_DIR}
                                    ${ATC_LOOP_TEST_DOMAIN})
 set_tests_properties(atc_loop_cli PROPERTIES LABELS integration TIMEOUT 180
+                     FIXTURES_REQUIRED dds_shm)
+
+# The service safe in its own loop: no induced or unresolved loss on seeded plausible scenarios
+# (one with both adjacent levels blocked), the same classes on two runs.
+math(EXPR ATC_LOOP_SAFETY_TEST_DOMAIN "${ATC_TEST_DOMAIN_BASE} + 32")  # kLoopSafety
+add_test(NAME atc_loop_safety COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/loop_safety_test.sh
+                                      $<TARGET_FILE:atc-loop> $<TARGET_FILE:atc-sim>
+                                      ${PROJECT_SOURCE_DIR} ${ATC_LOOP_SAFETY_TEST_DOMAIN})
+set_tests_properties(atc_loop_safety PROPERTIES LABELS integration TIMEOUT 300
                      FIXTURES_REQUIRED dds_shm)

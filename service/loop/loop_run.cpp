@@ -236,17 +236,18 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
   const std::vector<Baseline> baselines = fly_baselines(scenarios, o);
 
   // The programs: the service and the controller first, then the traffic they pace.
-  std::vector<std::string> advisor{o.bin_dir + "/atc-advisor",
-                                   "--domain",
-                                   std::to_string(o.domain),
-                                   "--profile",
-                                   o.profile,
-                                   "--instance",
-                                   kAdvisorInstance,
-                                   "--log-level",
-                                   "warn",
-                                   "--act-delay",
-                                   std::to_string(o.delay_s + o.reaction_delay_s)};
+  std::vector<std::string> advisor{
+      o.bin_dir + "/atc-advisor",
+      "--domain",
+      std::to_string(o.domain),
+      "--profile",
+      o.profile,
+      "--instance",
+      kAdvisorInstance,
+      "--log-level",
+      "warn",
+      "--act-delay",
+      std::to_string(o.act_delay_s.value_or(o.delay_s + o.reaction_delay_s))};
   if (!o.config_file.empty()) advisor.insert(advisor.end(), {"--config", o.config_file});
   if (o.no_model) advisor.emplace_back("--no-model");
   if (o.model_file) advisor.insert(advisor.end(), {"--model", *o.model_file});

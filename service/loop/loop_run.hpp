@@ -22,7 +22,10 @@ struct LoopOptions {
   bool no_model = false;                  ///< --no-model: search only
   double delay_s = 5.0;                   ///< atc-controller's --delay
   double reaction_delay_s = 5.0;          ///< atc-sim's --reaction-delay (the pilot)
-  bool noise = false, perturb = false;    ///< atc-sim's --noise and --perturb
+  /// atc-advisor's --act-delay, the time to act it verifies for; default delay + reaction. A
+  /// larger one flies a controller and a pilot quicker than the service assumes.
+  std::optional<double> act_delay_s;
+  bool noise = false, perturb = false;  ///< atc-sim's --noise and --perturb
   int domain = 0;
   std::string profile = "local";
   double min_warning_s = 120.0;    ///< a baseline loss beginning this early is "present"

@@ -58,6 +58,10 @@ int run(int argc, char** argv) {
   app.add_option("--reaction-delay", o.reaction_delay_s,
                  "the pilot's data seconds from a clearance to the manoeuvre (default 5)")
       ->check(CLI::NonNegativeNumber);
+  app.add_option("--act-delay", o.act_delay_s,
+                 "the time to act atc-advisor verifies for, data seconds (default --delay + "
+                 "--reaction-delay; larger: a quicker controller and pilot than it assumes)")
+      ->check(CLI::Range(0.0, 120.0));
   app.add_flag("--noise", o.noise,
                "surveillance error on the tracks (atc-sim run --noise); losses stay on the true "
                "states");

@@ -47,7 +47,8 @@ enum DomainOffset : int {
   kTooLongController = 29,
   kLoop = 30,        ///< tests/programs/loop_cli_test.sh: atc-loop's run
   kSimPaced = 31,    ///< atc-sim run --paced-by
-  kOffsetsEnd = 32,  ///< a run's base owns 32 ids (tests/CMakeLists.txt)
+  kLoopSafety = 32,  ///< tests/programs/loop_safety_test.sh: atc-loop's two runs
+  kOffsetsEnd = 33,  ///< a run's base owns 40 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

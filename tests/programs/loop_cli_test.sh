@@ -23,8 +23,9 @@ expect_error() {
 }
 
 "$loop" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
-for flag in --scenarios --generate --seed --plausible --model --no-model --delay --reaction-delay --noise \
-            --perturb --min-warning --max-duration --domain --profile --out --json; do
+for flag in --scenarios --generate --seed --plausible --model --no-model --delay --reaction-delay \
+            --act-delay --noise --perturb --min-warning --max-duration --domain --profile --out \
+            --json; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
 done
 "$loop" --version | grep -q "^atc-loop " || fail "--version"

@@ -1,0 +1,68 @@
+#!/bin/sh
+# The service safe in its own loop: atc-loop flies seeded plausible scenarios (and one where
+# neighbours fly on both adjacent levels of a pair aircraft) with the shipped model, twice. Fails
+# on any induced or unresolved loss of separation (on the true states); asserts that the set had
+# resolvable losses and that clearances were given; both runs class every loss the same. A third
+# run flies a quicker controller (2 s) and pilot (1 s) than the 10 s to act the service verifies
+# for: a command verified for any start in those 10 s must keep separation then too.
+set -u
+loop="$1"
+sim="$2"
+root="$3"
+domain="$4"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+"$sim" scenarios --generate 3 --seed 1001 --plausible --out "$dir/plausible.jsonl" \
+  || fail "atc-sim scenarios --plausible"
+"$sim" scenarios --generate 1 --seed 2001 --plausible --blocked-share 1 --block-both-levels \
+  --out "$dir/both_levels.jsonl" || fail "atc-sim scenarios --block-both-levels"
+cat "$dir/plausible.jsonl" "$dir/both_levels.jsonl" > "$dir/set.jsonl"
+
+for run in 1 2 3; do
+  quick=""
+  [ "$run" -eq 3 ] && quick="--delay 2 --reaction-delay 1 --act-delay 10"
+  # shellcheck disable=SC2086 # $quick is several words
+  (cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --scenarios "$dir/set.jsonl" \
+    --domain "$domain" $quick --json --out "$dir/run$run" > "$dir/run$run.json" \
+    2> "$dir/run$run.err")
+  code=$?
+  [ "$code" -eq 0 ] || fail "run $run: exit $code: $(tail -5 "$dir/run$run.err")"
+done
+
+python3 - "$dir" <<'PY' || fail "the loop's losses"
+import csv, json, os, sys
+d = sys.argv[1]
+reports, classes = [], []
+for run in (1, 2, 3):
+    r = json.loads(open(os.path.join(d, f"run{run}.json")).read().strip().splitlines()[-1])
+    reports.append(r)
+    rows = csv.DictReader(open(os.path.join(d, f"run{run}", "conflicts.csv")))
+    classes.append(sorted((row["scenario"], row["pair"], row["classes"]) for row in rows
+                          if row["classes"]))
+    print(f"run {run}: {r['scenarios']} scenarios, {r['baseline_losses']} baseline losses "
+          f"({r['resolvable']} resolvable, {r['resolved']} resolved), present "
+          f"{r['losses_present']}, unresolved {r['losses_unresolved']}, induced "
+          f"{r['losses_induced']}, clearances {r['clearances']}, withdrawn "
+          f"{r['withdrawn_verified']}, never verified {r['conflicts_never_verified']}")
+ok = True
+for run, r in enumerate(reports, 1):
+    if r["scenarios"] != 4:
+        print(f"run {run}: {r['scenarios']} scenarios flown, not 4"); ok = False
+    if r["resolvable"] == 0 or r["clearances"] == 0:
+        print(f"run {run}: nothing to resolve or no clearance: the test proves nothing"); ok = False
+    for name in ("unresolved", "induced"):
+        if r["losses_" + name] != 0:
+            print(f"run {run}: {r['losses_' + name]} {name} losses"); ok = False
+    if r["resolved"] != r["resolvable"]:
+        print(f"run {run}: {r['resolvable'] - r['resolved']} resolvable losses not resolved")
+        ok = False
+if classes[0] != classes[1]:  # the same delays
+    print(f"the runs class the losses differently: {classes[0]} and {classes[1]}"); ok = False
+sys.exit(0 if ok else 1)
+PY
+
+[ "$failures" -eq 0 ] || exit 1
+echo "atc-loop safety: ok"
