@@ -1,8 +1,10 @@
 #!/bin/sh
-# The main job: atc-sim flies generated conflict scenarios faster than real time on a private
-# loopback domain, atc-advisor advises with the shipped model, atc-controller clears the
-# verified advice; shown as a controller would read it (deploy/demo_display.py: one line per
-# conflict and advisory change; atc-controller's lines are the clearances), then a summary.
+# The main job: atc-loop flies three plausible conflict scenarios on a private loopback domain,
+# with atc-sim flying, atc-advisor advising with the shipped model and atc-controller clearing
+# the verified advice, paced by the service (as fast as it allows, never ahead of it), and flies
+# the same scenarios without advice in process. Shown as a controller would read it
+# (deploy/demo_display.py: one line per conflict, advisory change and clearance), then a summary
+# with the losses of separation flown, classed against the flight without advice.
 set -eu
 cd "$(dirname "$0")/.."
 bin=build/bin
@@ -12,23 +14,21 @@ tmp=$(mktemp -d)
 pids=""
 trap 'kill $pids 2> /dev/null || true; rm -rf "$tmp"' EXIT
 
-"$bin/atc-advisor" --domain "$domain" --profile local --log-level warn &
-pids="$pids $!"
-"$bin/atc-controller" --domain "$domain" --profile local --delay 5 &
-pids="$pids $!"
 mkfifo "$tmp/display"
-python3 deploy/demo_display.py < "$tmp/display" &
+python3 deploy/demo_display.py "$tmp/loop.json" < "$tmp/display" &
 display=$!
 exec 3> "$tmp/display"
-"$bin/atc-echo" atm/conflicts --domain "$domain" --profile local >&3 &
-pids="$pids $!"
-"$bin/atc-echo" atm/advisories --domain "$domain" --profile local >&3 &
-pids="$pids $!"
+for topic in atm/conflicts atm/advisories atm/clearances; do
+  "$bin/atc-echo" "$topic" --domain "$domain" --profile local >&3 &
+  pids="$pids $!"
+done
 exec 3>&-
-sleep 2
-"$bin/atc-sim" run --generate 3 --seed 42 --rate 30 --domain "$domain" --profile local 2> "$tmp/sim.err"
-tail -n 1 "$tmp/sim.err"
-sleep 2
+if ! "$bin/atc-loop" --generate 3 --seed 42 --plausible --domain "$domain" --json \
+    > "$tmp/loop.json" 2> "$tmp/loop.err"; then
+  tail -n 5 "$tmp/loop.err" >&2
+  exit 1
+fi
+sleep 1
 kill $pids 2> /dev/null || true
 pids=""
 wait "$display" || true
