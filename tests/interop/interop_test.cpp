@@ -219,7 +219,7 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
     }
     while (peer.read_line(line, 1ms)) {
       const std::vector<std::string> w = words(line);
-      const std::size_t expected = w.empty()               ? 0
+      const std::size_t expected = w.empty()            ? 0
                                    : w[0] == "health"   ? 5
                                    : w[0] == "advisory" ? 4
                                                         : 3;

@@ -145,9 +145,8 @@ TEST(ScenarioGenerator, ConfiguredAircraftCountAndBlockedShare) {
 
 // Pairs other than the designated one in loss within the first 120 s of the predicted flight.
 int early_losses(const Scenario& s) {
-  const std::vector<Trajectory> t =
-      TrajectoryPredictor().predict_all(traffic_of(s, PerformanceTable::builtin()), 0.0,
-                                        {720.0, 5.0});
+  const std::vector<Trajectory> t = TrajectoryPredictor().predict_all(
+      traffic_of(s, PerformanceTable::builtin()), 0.0, {720.0, 5.0});
   const std::size_t a = index_of(s, s.conflict->a), b = index_of(s, s.conflict->b);
   int n = 0;
   for (const PairConflict& c : detect_conflicts(t, 0.0, kPlausibleWithin_s))
