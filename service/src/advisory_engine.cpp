@@ -72,7 +72,6 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
   const OfferResult offered = picture_.offer(sample, wall_now_ns);
   wall_now_ns_ = std::max(wall_now_ns_, wall_now_ns);
   if (!offered.is_accepted()) return out;
-  if (picture_.size() == 1 && offered.is_new()) picture_began_ns_ = sample.time_ns;
   last_accepted_wall_ns_ = wall_now_ns;
   newest_accepted_ns_ = std::max(newest_accepted_ns_, sample.time_ns);
   timed_out_ = false;
@@ -95,7 +94,7 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
       if (!verified && since_s >= settings_.dt_s) due.push_back(c);
       continue;
     }
-    if (c.state != ConflictState::kPredicted || !settled()) continue;
+    if (c.state != ConflictState::kPredicted || !settled(c)) continue;
     if (c.detected.loss.los_t_s - t_now > settings_.advise_before_s) continue;
     if (since_s < settings_.reask_interval_s) continue;
     due.push_back(c);
@@ -176,7 +175,7 @@ void AdvisoryEngine::apply(const std::vector<BookEvent>& events, EngineOutput& o
     if (c.state == ConflictState::kPredicted) {
       // Asked again at once: the book publishes a conflict only when it is new or changed
       // materially.
-      if (c.detected.loss.los_t_s - t_now <= settings_.advise_before_s && settled())
+      if (c.detected.loss.los_t_s - t_now <= settings_.advise_before_s && settled(c))
         advise(c, t_now, trigger, out);
       continue;
     }
@@ -579,9 +578,16 @@ void AdvisoryEngine::on_clearance_ended(const std::string& callsign) {
   book_.on_clearance_ended(callsign);
 }
 
-bool AdvisoryEngine::settled() const {
+bool AdvisoryEngine::settled(const TrackedConflict& c) const {
+  if (settings_.settle_s <= 0.0) return true;  // advised from the first samples
   const std::optional<std::int64_t> now = picture_.data_time_ns();
-  return picture_began_ns_ && now && seconds_since(*picture_began_ns_, *now) >= settings_.settle_s;
+  if (!now) return false;
+  for (const std::string& id : {c.detected.a, c.detected.b}) {
+    const TrackState* track = picture_.find(id);
+    if (track == nullptr || seconds_since(track->first_time_ns, *now) < settings_.settle_s)
+      return false;
+  }
+  return true;
 }
 
 std::int64_t AdvisoryEngine::processed_through_ns(std::int64_t wall_now_ns) const {

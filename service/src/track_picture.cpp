@@ -191,7 +191,8 @@ OfferResult TrackPicture::offer(const TrackSample& sample, std::int64_t wall_now
     const auto new_it =
         tracks_
             .try_emplace(sample.track_id,
-                         TrackState{sample, AlphaBetaFilter(settings_.gains, fix_of(sample)), 1})
+                         TrackState{sample, AlphaBetaFilter(settings_.gains, fix_of(sample)), 1,
+                                    sample.time_ns})
             .first;
     clock_.insert(sample.time_ns);
     by_time_.emplace(sample.time_ns, std::string_view(new_it->first));

@@ -396,7 +396,7 @@ TEST(AdvisoryEngine, WithoutAModelTheAdviceIsSearched) {
 
 TEST(AdvisoryEngine, AConflictTooNearToActOnSaysSoAndIsCounted) {
   EngineSettings settings = immediate();
-  settings.advice.act_delay_s = 3600.0;  // every loss is nearer than that
+  settings.advice.act_delay_s = 3600.0;     // every loss is nearer than that
   settings.advice.search_budget_us = 1e12;  // searched to the end at once
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
@@ -568,6 +568,42 @@ TEST(AdvisoryEngine, ANewPictureSettlesBeforeItsConflictsAreAdvised) {
   ASSERT_TRUE(advised[0]->ranked.at(0).resolution.verified);
   EXPECT_NE(advised[0]->ranked[0].resolution.text, "encounterA climb to 9500 m");
   EXPECT_EQ(engine.counters().newcomers_reverified, 0U);
+}
+
+// The same when the picture is not empty: a new scenario's aircraft arrive while an aircraft of
+// the last one is still reported (its end is best effort). Settling counts from each aircraft's
+// first sample, not from the picture's.
+TEST(AdvisoryEngine, AircraftNewToABusyPictureSettleBeforeTheirConflictsAreAdvised) {
+  const std::string id = "encounterA~encounterB";
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit neighbour = s.aircraft.at(0);
+  neighbour.callsign = "NBR0";
+  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
+  s.aircraft.push_back(neighbour);
+  simulator::AircraftInit earlier = s.aircraft.at(0);  // the last scenario's, far to the south
+  earlier.callsign = "OLD0";
+  earlier.position.lat_deg -= 3.0;
+  for (simulator::Waypoint& w : earlier.route) w.position.lat_deg -= 3.0;
+  s.aircraft.push_back(earlier);
+  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  Flight flight(s);
+  const std::size_t old_index = flight.size() - 1;
+  for (const double t : {0.0, 1.0, 2.0}) {  // the earlier aircraft alone, long settled
+    flight.fly_to(t);
+    engine.on_flight_plan(flight.plan(old_index));
+    engine.on_track(flight.sample(old_index), flight.now_ns());
+    engine.tick(flight.now_ns());
+  }
+  const EngineOutput arrival = feed(engine, flight, 3.0);
+  EXPECT_FALSE(arrival.conflicts.empty());
+  EXPECT_TRUE(arrival.advisories.empty());
+  const EngineOutput settled = feed(engine, flight, 4.0);
+  std::vector<const AdvisoryUpdate*> advised;
+  for (const AdvisoryUpdate& a : settled.advisories)
+    if (a.conflict_id == id) advised.push_back(&a);
+  ASSERT_EQ(advised.size(), 1U);
+  ASSERT_TRUE(advised[0]->ranked.at(0).resolution.verified);
+  EXPECT_NE(advised[0]->ranked[0].resolution.text, "encounterA climb to 9500 m");
 }
 
 }  // namespace

@@ -49,7 +49,7 @@ struct AdvisorConfig {
   double hysteresis_q = 0.05;      ///< advice.hysteresis_q: Q differences below it keep the order
   std::int64_t search_budget_us = 3000;  ///< advice.search_budget_us: time box of the search
   double act_delay_s = 10.0;  ///< advice.act_delay_s: controller's and pilot's time to act
-  double settle_s = 1.0;      ///< advice.settle_s: no advice until a new picture is this old
+  double settle_s = 1.0;      ///< advice.settle_s: both aircraft this long in the picture
   // [separation]
   double separation_h_m = 10000.0;                  ///< separation.horizontal_m
   double separation_v_m = 300.0;                    ///< separation.vertical_m

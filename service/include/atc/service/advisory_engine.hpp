@@ -28,9 +28,10 @@ struct EngineSettings {
   double predict_horizon_s = 720.0;
   double dt_s = 5.0;  ///< the predictions' time grid
   double advise_before_s = 330.0;
-  /// No advice until the picture has settled: its data clock this far past the first sample of
-  /// a picture that was empty (the service's start, a feed's return): advice computed from the
-  /// first samples, before the neighbours' have come, is verified against too little.
+  /// No advice for a conflict until both its aircraft have been in the picture this long in
+  /// data time (the service's start, a feed's return, a new scenario's traffic arriving while
+  /// the last one's is still there): advice computed from their first samples, before their
+  /// neighbours' have come, is verified against too little.
   double settle_s = 1.0;
   double reask_interval_s = 60.0;
   double conformance_h_m = 500.0;
@@ -225,9 +226,9 @@ class AdvisoryEngine {
   };
   std::map<std::string, PendingSearch> pending_;  ///< by conflict id
   std::int64_t newest_accepted_ns_ = 0;           ///< data time of the newest accepted sample
-  std::optional<std::int64_t> picture_began_ns_;  ///< the first sample of the picture, if any
-  /// The picture has settled (EngineSettings::settle_s): conflicts may be advised.
-  bool settled() const;
+  /// Both aircraft of the conflict have been in the picture EngineSettings::settle_s: it may be
+  /// advised.
+  bool settled(const TrackedConflict& c) const;
   std::int64_t wall_now_ns_ = 0;      ///< the latest wall time an input brought
   std::set<std::string> clustering_;  ///< conflicts advised in the cluster pass under way
   EngineCounters counters_;

@@ -123,6 +123,7 @@ struct TrackState {
   TrackSample sample;      ///< the newest accepted sample
   AlphaBetaFilter filter;  ///< smoothed position and velocity, updated with every accepted sample
   std::uint64_t accepted_samples = 0;
+  std::int64_t first_time_ns = 0;  ///< data time of its first accepted sample in the picture
 };
 
 /// The result of TrackPicture::offer: accepted (the track as updated, and whether it is new) or
