@@ -476,6 +476,30 @@ const AdvisoryUpdate* advisory_of(const EngineOutput& out, const std::string& co
   return found;
 }
 
+// The head-on encounter with NBR0 flying A's route 300 m above it (at 9500 m), and where in the
+// aircraft list it goes.
+enum class NeighbourOrder { kFirst, kLast };
+simulator::Scenario encounter_with_neighbour(NeighbourOrder order) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit neighbour = s.aircraft.at(0);
+  neighbour.callsign = "NBR0";
+  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
+  s.aircraft.insert(order == NeighbourOrder::kFirst ? s.aircraft.begin() : s.aircraft.end(),
+                    neighbour);
+  return s;
+}
+
+// The one advisory of the head-on pair in `out`, verified, its first resolution not A's climb
+// into NBR0's level.
+void expect_advised_clear_of_the_neighbour(const EngineOutput& out) {
+  std::vector<const AdvisoryUpdate*> advised;
+  for (const AdvisoryUpdate& a : out.advisories)
+    if (a.conflict_id == "encounterA~encounterB") advised.push_back(&a);
+  ASSERT_EQ(advised.size(), 1U);
+  ASSERT_TRUE(advised[0]->ranked.at(0).resolution.verified);
+  EXPECT_NE(advised[0]->ranked[0].resolution.text, "encounterA climb to 9500 m");
+}
+
 // Head on at 9200 m with a neighbour on A's route 300 m above: the search's first choice
 // without it is blocked, and another is published. Once the neighbour's track has ended and the
 // conflict is advised again (a minute later), the search alone would choose otherwise; the
@@ -489,11 +513,7 @@ TEST(AdvisoryEngine, APublishedVerifiedResolutionStaysFirstWhileItVerifies) {
   ASSERT_NE(free_choice, nullptr);
   const simulator::AtcCommand preferred = free_choice->ranked.at(0).resolution.command;
 
-  simulator::Scenario s = simulator::make_encounter({});
-  simulator::AircraftInit neighbour = s.aircraft.at(0);
-  neighbour.callsign = "NBR0";
-  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
-  s.aircraft.insert(s.aircraft.begin(), neighbour);  // in the picture before the pair
+  simulator::Scenario s = encounter_with_neighbour(NeighbourOrder::kFirst);  // before the pair
   AdvisoryEngine engine(immediate(), nullptr);
   Flight flight(s);
   const EngineOutput first_out = feed(engine, flight, 0.0);
@@ -525,11 +545,7 @@ TEST(AdvisoryEngine, APublishedVerifiedResolutionStaysFirstWhileItVerifies) {
 // comes in, the advice is verified again and no longer leads into it.
 TEST(AdvisoryEngine, AnAircraftNewToThePictureGetsTheAdviceNearItVerifiedAgain) {
   const std::string id = "encounterA~encounterB";
-  simulator::Scenario s = simulator::make_encounter({});
-  simulator::AircraftInit neighbour = s.aircraft.at(0);
-  neighbour.callsign = "NBR0";
-  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
-  s.aircraft.push_back(neighbour);  // in the picture after the pair
+  simulator::Scenario s = encounter_with_neighbour(NeighbourOrder::kLast);  // after the pair
   AdvisoryEngine engine(immediate(), nullptr);
   Flight flight(s);
   const EngineOutput out = feed(engine, flight, 0.0);
@@ -549,24 +565,12 @@ TEST(AdvisoryEngine, AnAircraftNewToThePictureGetsTheAdviceNearItVerifiedAgain) 
 // reported last, at the default settle_s (1 s). The conflict is published at once, its
 // advisory a second later, with every aircraft known: its first resolution needs no change.
 TEST(AdvisoryEngine, ANewPictureSettlesBeforeItsConflictsAreAdvised) {
-  const std::string id = "encounterA~encounterB";
-  simulator::Scenario s = simulator::make_encounter({});
-  simulator::AircraftInit neighbour = s.aircraft.at(0);
-  neighbour.callsign = "NBR0";
-  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
-  s.aircraft.push_back(neighbour);
   AdvisoryEngine engine(EngineSettings{}, nullptr);
-  Flight flight(s);
+  Flight flight(encounter_with_neighbour(NeighbourOrder::kLast));
   const EngineOutput at_start = feed(engine, flight, 0.0);
   EXPECT_FALSE(at_start.conflicts.empty());
   EXPECT_TRUE(at_start.advisories.empty());
-  const EngineOutput settled = feed(engine, flight, 1.0);
-  std::vector<const AdvisoryUpdate*> advised;
-  for (const AdvisoryUpdate& a : settled.advisories)
-    if (a.conflict_id == id) advised.push_back(&a);
-  ASSERT_EQ(advised.size(), 1U);
-  ASSERT_TRUE(advised[0]->ranked.at(0).resolution.verified);
-  EXPECT_NE(advised[0]->ranked[0].resolution.text, "encounterA climb to 9500 m");
+  expect_advised_clear_of_the_neighbour(feed(engine, flight, 1.0));
   EXPECT_EQ(engine.counters().newcomers_reverified, 0U);
 }
 
@@ -574,12 +578,7 @@ TEST(AdvisoryEngine, ANewPictureSettlesBeforeItsConflictsAreAdvised) {
 // the last one is still reported (its end is best effort). Settling counts from each aircraft's
 // first sample, not from the picture's.
 TEST(AdvisoryEngine, AircraftNewToABusyPictureSettleBeforeTheirConflictsAreAdvised) {
-  const std::string id = "encounterA~encounterB";
-  simulator::Scenario s = simulator::make_encounter({});
-  simulator::AircraftInit neighbour = s.aircraft.at(0);
-  neighbour.callsign = "NBR0";
-  neighbour.alt_m = neighbour.cleared_alt_m = 9500.0;
-  s.aircraft.push_back(neighbour);
+  simulator::Scenario s = encounter_with_neighbour(NeighbourOrder::kLast);
   simulator::AircraftInit earlier = s.aircraft.at(0);  // the last scenario's, far to the south
   earlier.callsign = "OLD0";
   earlier.position.lat_deg -= 3.0;
@@ -597,13 +596,7 @@ TEST(AdvisoryEngine, AircraftNewToABusyPictureSettleBeforeTheirConflictsAreAdvis
   const EngineOutput arrival = feed(engine, flight, 3.0);
   EXPECT_FALSE(arrival.conflicts.empty());
   EXPECT_TRUE(arrival.advisories.empty());
-  const EngineOutput settled = feed(engine, flight, 4.0);
-  std::vector<const AdvisoryUpdate*> advised;
-  for (const AdvisoryUpdate& a : settled.advisories)
-    if (a.conflict_id == id) advised.push_back(&a);
-  ASSERT_EQ(advised.size(), 1U);
-  ASSERT_TRUE(advised[0]->ranked.at(0).resolution.verified);
-  EXPECT_NE(advised[0]->ranked[0].resolution.text, "encounterA climb to 9500 m");
+  expect_advised_clear_of_the_neighbour(feed(engine, flight, 4.0));
 }
 
 }  // namespace
