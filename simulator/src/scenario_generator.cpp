@@ -268,7 +268,8 @@ void Builder::add_blocker(const Pair& pair, bool level_change, Traffic& traffic)
   else if (!in_band(levels[0]))
     levels[0] = x.cleared_alt_m - up;
   for (const double alt : levels) {
-    if (!in_band(alt)) continue;
+    if (!in_band(alt) || traffic.aircraft.size() >= static_cast<std::size_t>(config_.aircraft_max))
+      continue;
     Placement q = use_a ? pair.pa : pair.pb;
     q.t_s += uniform(rng_, -20.0, 20.0);
     add_if_fits(place(q, table_.find_or_fallback(x.type), alt, alt), pair, traffic);
