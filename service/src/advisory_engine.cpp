@@ -204,19 +204,46 @@ trainer::Observation AdvisoryEngine::observation_of(const TrackState& track) con
   return {{s.lat_deg, s.lon_deg}, s.alt_m, s.gs_mps, s.track_deg, s.vs_mps, std::move(type)};
 }
 
-std::map<std::string, simulator::AtcCommand> AdvisoryEngine::instructions_before(
+AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     const TrackedConflict& c) const {
-  std::map<std::string, simulator::AtcCommand> out;
+  EarlierInstructions out;
+  struct Plan {
+    simulator::AtcCommand command;
+    double after_los_s;  ///< the loss of the conflict whose resolution it was verified with
+  };
+  std::map<std::string, Plan> partner_commands;
   for (const auto& [id, a] : published_) {
     if (id == c.detected.id || a.ended || a.ranked.empty()) continue;
     if (a.los_t_s >= c.detected.loss.los_t_s) continue;  // solved in order of their loss time
     const PublishedResolution& first = a.ranked.front();
-    if (first.resolution.verified) out[first.track_id] = first.resolution.command;
+    if (!first.resolution.verified ||
+        first.resolution.command.kind == simulator::CommandKind::kNone)
+      continue;
+    out.by_track[first.track_id] = first.resolution.command;
+    if (const std::optional<PartnerCommand>& with = first.resolution.with)
+      partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s});
+  }
+  // A partner command is advised by one conflict, the partner's next by loss time; for every
+  // other the partner flies it.
+  const auto advised_by = [this](const std::string& track, double after_los_s) {
+    const TrackedConflict* next = nullptr;
+    for (const auto& [id, k] : book_.conflicts()) {
+      if ((k.detected.a != track && k.detected.b != track) ||
+          k.detected.loss.los_t_s <= after_los_s)
+        continue;
+      if (next == nullptr || k.detected.loss.los_t_s < next->detected.loss.los_t_s) next = &k;
+    }
+    return next == nullptr ? std::string() : next->detected.id;
+  };
+  for (const auto& [track, plan] : partner_commands) {
+    if (out.by_track.count(track) != 0) continue;  // advised already, as its own
+    const bool advises_it = advised_by(track, plan.after_los_s) == c.detected.id;
+    (advises_it ? out.planned : out.by_track).emplace(track, plan.command);
   }
   return out;
 }
 
-bool AdvisoryEngine::in_cluster(const TrackedConflict& c) const {
+std::vector<std::string> AdvisoryEngine::cluster_partners(const TrackedConflict& c) const {
   std::map<std::string, int> partners;  // aircraft in a predicted conflict with a (1), b (2), both
   for (const auto& [id, other] : book_.conflicts()) {
     if (id == c.detected.id || other.state != ConflictState::kPredicted) continue;
@@ -225,7 +252,10 @@ bool AdvisoryEngine::in_cluster(const TrackedConflict& c) const {
       if (other.detected.b == *member) partners[other.detected.a] |= bit;
     }
   }
-  return std::any_of(partners.begin(), partners.end(), [](const auto& p) { return p.second == 3; });
+  std::vector<std::string> out;
+  for (const auto& [id, bits] : partners)
+    if (bits == 3) out.push_back(id);
+  return out;
 }
 
 const Trajectory* AdvisoryEngine::flown_with_instruction(const std::string& id, Flown& flown) {
@@ -266,8 +296,10 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   // An aircraft an earlier conflict's first-ranked resolution instructs flies that resolution
   // here, as a pair member or as a neighbour; it is flown with it only when this conflict's
   // check meets it (there may be many earlier advisories far away).
-  flown.instructed = instructions_before(c);
-  p.cluster = in_cluster(c);
+  const EarlierInstructions earlier = instructions_before(c);
+  flown.instructed = earlier.by_track;
+  const std::vector<std::string> partners = cluster_partners(c);
+  p.cluster = !partners.empty();
 
   const std::array<std::string, 2> ids{c.detected.a, c.detected.b};
   for (std::size_t m = 0; m < 2; ++m) {
@@ -284,6 +316,9 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
                                 own != nullptr ? own : prediction,
                                 own != nullptr};
     p.observations.push_back(observation_of(*track));
+    if (const auto planned = earlier.planned.find(ids.at(m)); planned != earlier.planned.end())
+      p.planned = PlannedCommand{m == 0 ? trainer::PairMember::kA : trainer::PairMember::kB,
+                                 planned->second};
   }
   const auto as_flown = [this, &flown](const Trajectory* t) {
     const Trajectory* instructed = flown_with_instruction(t->id, flown);
@@ -298,6 +333,16 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   for (const Trajectory* t : near) {
     p.neighbours.push_back(t);
     if (const TrackState* n = picture_.find(t->id)) p.observations.push_back(observation_of(*n));
+  }
+  // The partners free to take a command with a pair aircraft's: not instructed, with a plan, as
+  // predicted (the neighbours hold the same predictions).
+  for (const std::string& id : partners) {
+    const TrackState* track = picture_.find(id);
+    const Trajectory* prediction = monitor_.prediction_of(id);
+    if (track == nullptr || prediction == nullptr || flown.instructed.count(id) != 0) continue;
+    if (std::optional<simulator::TrafficAircraft> a = aircraft_of(*track))
+      p.partners.push_back(PairAircraft{id, track->sample.callsign, std::move(*a),
+                                        clock_s(track->sample.time_ns), prediction, false});
   }
   const std::vector<std::string> pair{ids[0], ids[1]};
   const double window_end_s = p.window_end_s;
@@ -379,7 +424,10 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   const auto published = published_.find(conflict_id);
   if (published == published_.end() || published->second.ranked.empty()) return false;
   const Resolution& first = published->second.ranked.front().resolution;
-  if (!first.verified || first.command.kind == simulator::CommandKind::kResume) return false;
+  // A resume, or no further instruction, is advised again as it comes.
+  if (!first.verified || first.command.kind == simulator::CommandKind::kResume ||
+      first.command.kind == simulator::CommandKind::kNone)
+    return false;
   const std::size_t m = first.member == trainer::PairMember::kA ? 0 : 1;
   const auto is_first = [&first](const Resolution& r) {
     return r.member == first.member && r.command.kind == first.command.kind &&
@@ -387,9 +435,21 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   };
   if (!ranked.empty() && is_first(ranked.front()) && ranked.front().verified)
     return false;  // the new advice agrees
-  Resolution again = picture.pair.at(m).instructed
-                         ? Resolution{}
-                         : advisor_.verify(picture, first.member, first.command, first.q_value);
+  // Checked again as it was verified: alone, or with its cluster partner's command.
+  const auto partner = first.with ? std::find_if(picture.partners.begin(), picture.partners.end(),
+                                                 [&first](const PairAircraft& a) {
+                                                   return a.track_id == first.with->track_id;
+                                                 })
+                                  : picture.partners.end();
+  Resolution again;
+  if (picture.pair.at(m).instructed || (first.with && partner == picture.partners.end())) {
+    again = Resolution{};
+  } else if (first.with) {
+    again = advisor_.verify_jointly(picture, first.member, first.command, *partner,
+                                    first.with->command, first.q_value);
+  } else {
+    again = advisor_.verify(picture, first.member, first.command, first.q_value);
+  }
   if (!again.verified) {
     ++counters_.verified_lost;
     return false;

@@ -58,7 +58,9 @@ void ClearanceScheduler::on_advisory(const AdvisoryView& advisory) {
   }
   ConflictRecord& record = conflicts_[advisory.conflict_id];
   const std::optional<ResolutionView>& first = advisory.first;
-  if (!first || !first->verified || stale_for_callsign(*first, advisory.time_ns)) {
+  // No further instruction (kNone) has nothing to clear.
+  if (!first || !first->verified || first->kind == simulator::CommandKind::kNone ||
+      stale_for_callsign(*first, advisory.time_ns)) {
     record.pending.reset();
     return;
   }

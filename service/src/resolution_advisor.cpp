@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <utility>
 
 #include "atc/simulator/separation_check.hpp"
@@ -88,17 +89,24 @@ Resolution ResolutionAdvisor::check(const ConflictPicture& picture, const Candid
   return r;
 }
 
-Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::PairMember member,
-                                     const simulator::AtcCommand& command, float q_value) {
-  const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
-  const PairAircraft& own = picture.pair.at(m);
-  const PairAircraft& other = picture.pair.at(1 - m);
+Resolution ResolutionAdvisor::described(const ConflictPicture& picture, trainer::PairMember member,
+                                        const simulator::AtcCommand& command, float q_value) const {
+  const PairAircraft& own = picture.pair.at(member == trainer::PairMember::kA ? 0 : 1);
   Resolution r;
   r.member = member;
   r.command = command;
   r.q_value = q_value;
   describe_target(own.traffic, r);
   r.text = instruction_text(own.callsign, r.command, r.target, r.waypoint, settings_.level_system);
+  return r;
+}
+
+Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::PairMember member,
+                                     const simulator::AtcCommand& command, float q_value) {
+  const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
+  const PairAircraft& own = picture.pair.at(m);
+  const PairAircraft& other = picture.pair.at(1 - m);
+  Resolution r = described(picture, member, command, q_value);
 
   if (other.prediction == nullptr) {
     r.prediction_ok = false;
@@ -111,8 +119,10 @@ Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::Pa
   const double earliest_s = std::max(own.state_t_s, picture.t_s);
   std::array<double, 2> starts{earliest_s, picture.t_s + settings_.act_delay_s};
   const std::size_t n_starts = starts[1] > starts[0] ? 2 : 1;
-  // A resolution must be in time for the loss; a resume (the loss is behind) has none ahead.
+  // A resolution must be in time for the loss; a resume (the loss is behind) has none ahead, and
+  // no further instruction needs no time to act.
   r.verified = command.kind == simulator::CommandKind::kResume ||
+               command.kind == simulator::CommandKind::kNone ||
                picture.t_los_s - picture.t_s >= settings_.act_delay_s;
   for (std::size_t i = 0; i < n_starts; ++i) {
     const std::optional<Trajectory> commanded = predictor_.what_if_at(
@@ -137,8 +147,145 @@ Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::Pa
   return r;
 }
 
+Resolution ResolutionAdvisor::verify_jointly(const ConflictPicture& picture,
+                                             trainer::PairMember member,
+                                             const simulator::AtcCommand& command,
+                                             const PairAircraft& partner,
+                                             const simulator::AtcCommand& partner_command,
+                                             float q_value) {
+  const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
+  const PairAircraft& own = picture.pair.at(m);
+  const PairAircraft& other = picture.pair.at(1 - m);
+  Resolution r = described(picture, member, command, q_value);
+  r.with = PartnerCommand{partner.track_id, partner.callsign, partner_command};
+  Resolution partner_part;
+  partner_part.command = partner_command;
+  describe_target(partner.traffic, partner_part);
+  r.text += ", with " + instruction_text(partner.callsign, partner_command, partner_part.target,
+                                         partner_part.waypoint, settings_.level_system);
+  if (other.prediction == nullptr || partner.prediction == nullptr) {
+    r.prediction_ok = false;
+    return r;
+  }
+  // Both flown from their own state times onto the shared grid, each starting at the earliest
+  // when the picture is and at the latest the time to act later.
+  const double earliest_s = picture.t_s;
+  const std::array<double, 2> starts{earliest_s, picture.t_s + settings_.act_delay_s};
+  const std::size_t n_starts = starts[1] > starts[0] ? 2 : 1;
+  const auto fly = [&](const PairAircraft& who, const simulator::AtcCommand& c, double start_s) {
+    const simulator::PredictionSettings ps{std::max(picture.window_end_s - who.state_t_s, 0.0),
+                                           other.prediction->dt_s, true};
+    return predictor_.what_if_at(who.traffic, c, who.state_t_s, std::max(start_s, who.state_t_s),
+                                 ps, nullptr, settings_.band);
+  };
+  std::vector<Trajectory> own_flown, partner_flown;
+  for (std::size_t i = 0; i < n_starts; ++i) {
+    std::optional<Trajectory> o = fly(own, command, starts.at(i));
+    std::optional<Trajectory> q = fly(partner, partner_command, starts.at(i));
+    if (!o || !q) {
+      r.prediction_ok = false;
+      return r;
+    }
+    own_flown.push_back(std::move(*o));
+    partner_flown.push_back(std::move(*q));
+  }
+  r.verified = picture.t_los_s - picture.t_s >= settings_.act_delay_s;
+  const auto nearer = [](std::optional<double> a, std::optional<double> b) {
+    return a && b ? std::optional<double>(std::min(*a, *b)) : a ? a : b;
+  };
+  for (std::size_t i = 0; i < own_flown.size() && r.verified; ++i) {
+    for (std::size_t j = 0; j < partner_flown.size() && r.verified; ++j) {
+      const Trajectory& o = own_flown[i];
+      const Trajectory& q = partner_flown[j];
+      // Everyone near either what-if, the partner as commanded rather than as predicted.
+      std::vector<const Trajectory*> around = neighbours_for(picture, o);
+      for (const Trajectory* t : neighbours_for(picture, q))
+        if (std::find(around.begin(), around.end(), t) == around.end()) around.push_back(t);
+      std::erase(around, partner.prediction);
+      around.push_back(&q);
+      // The pair with each other and with everyone, then the partner with everyone else.
+      const simulator::SeparationVerdict pair = simulator::check_pair_separation(
+          m == 0 ? o : *other.prediction, m == 0 ? *other.prediction : o, around, picture.t_s,
+          picture.window_end_s, settings_.minima);
+      around.back() = other.prediction;
+      const simulator::SeparationVerdict with_partner = simulator::check_pair_separation(
+          o, q, around, picture.t_s, picture.window_end_s, settings_.minima);
+      r.verified = pair.separated && with_partner.separated;
+      r.prediction_ok = pair.prediction_ok && with_partner.prediction_ok;
+      r.min_h_m = i + j == 0 ? pair.pair.min_h_m : nearer(r.min_h_m, pair.pair.min_h_m);
+      r.min_v_m = i + j == 0 ? pair.pair.min_v_m : nearer(r.min_v_m, pair.pair.min_v_m);
+    }
+  }
+  r.verified = r.verified && r.prediction_ok;
+  return r;
+}
+
+std::optional<Resolution> ResolutionAdvisor::joint_search(const ConflictPicture& picture,
+                                                          std::size_t& checks) {
+  if (picture.partners.empty()) return std::nullopt;
+  const std::vector<bool> mask =
+      actions_.feasible(picture.pair[0].traffic, picture.pair[1].traffic, settings_.band);
+  const auto small_level_change = [](const simulator::AtcCommand& c) {
+    return (c.kind == CommandKind::kClimb || c.kind == CommandKind::kDescend) &&
+           std::abs(c.change) <= 600.0 + 1e-6;
+  };
+  std::vector<std::size_t> order;  // the pair's, a controller's order
+  std::vector<simulator::AtcCommand> partner_commands;
+  for (const std::size_t i : actions_.controller_order()) {
+    const trainer::PolicyAction a = actions_.action(i);
+    if (!small_level_change(a.command)) continue;
+    order.push_back(i);
+    if (a.member == trainer::PairMember::kA)
+      partner_commands.push_back(flown_command(a.command, settings_.level_system));
+  }
+  for (const std::size_t i : order) {
+    const trainer::PolicyAction a = actions_.action(i);
+    const std::size_t m = a.member == trainer::PairMember::kA ? 0 : 1;
+    if (!mask.at(i) || picture.pair.at(m).instructed) continue;
+    for (const PairAircraft& partner : picture.partners) {
+      for (const simulator::AtcCommand& pc : partner_commands) {
+        Resolution r = verify_jointly(
+            picture, a.member, flown_command(a.command, settings_.level_system), partner, pc);
+        ++checks;
+        if (r.verified) {
+          r.action_index = i;
+          return r;
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
 Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
   Advice advice;
+  // The instructions advised for earlier conflicts may separate this pair already.
+  const bool a_instructed = picture.pair[0].instructed, b_instructed = picture.pair[1].instructed;
+  if (a_instructed || b_instructed) {
+    const trainer::PairMember free =
+        a_instructed ? trainer::PairMember::kB : trainer::PairMember::kA;
+    Resolution none = verify(picture, free, {CommandKind::kNone, 0.0});
+    ++advice.checks;
+    if (none.verified) {
+      none.action_index = 0;  // the table's "no command"
+      none.text = picture.pair[0].callsign + " and " + picture.pair[1].callsign +
+                  ": no further instruction, separated by the instructions advised";
+      advice.basis = Basis::kSearch;
+      advice.ranked.push_back(std::move(none));
+      return advice;
+    }
+  }
+  // A command an earlier conflict's resolution was verified together with.
+  if (picture.planned) {
+    Resolution planned = verify(picture, picture.planned->member, picture.planned->command);
+    ++advice.checks;
+    if (planned.verified) {
+      planned.action_index = actions_.index_of(picture.planned->member, planned.command);
+      advice.basis = Basis::kCluster;
+      advice.ranked.push_back(std::move(planned));
+      return advice;
+    }
+  }
   const std::vector<Candidate> order = candidates(picture, advice.basis);
   std::vector<Resolution> checked;
   if (advice.basis != Basis::kDqn) return search(picture, advice, std::move(checked), order, 0);
@@ -181,6 +328,12 @@ Advice ResolutionAdvisor::search(const ConflictPicture& picture, Advice advice,
   }
   advice.search_next = i;
   advice.basis = verified == 0 && i < order.size() ? Basis::kPending : basis;
+  if (verified == 0 && i == order.size()) {
+    if (std::optional<Resolution> joint = joint_search(picture, advice.checks)) {
+      checked.insert(checked.begin(), std::move(*joint));
+      advice.basis = Basis::kCluster;
+    }
+  }
   return ranked(std::move(advice), std::move(checked));
 }
 

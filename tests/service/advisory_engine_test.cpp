@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -350,7 +351,9 @@ TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
 }
 
 // Three aircraft converging on one point 120 degrees apart: three conflicts in mutual conflict,
-// a cluster. The network, trained on pairs, is not asked: each is searched and says so.
+// a cluster. The network, trained on pairs, is not asked: each is searched and says so, or,
+// once the instructions advised for the earlier ones separate it, needs no further instruction.
+// Every first resolution is verified, with one instruction per aircraft at most.
 TEST(AdvisoryEngine, AClusterOfThreeIsSolvedBySearchAndSaysSo) {
   simulator::EncounterSpec spec;
   spec.angle_deg = 120.0;
@@ -363,11 +366,24 @@ TEST(AdvisoryEngine, AClusterOfThreeIsSolvedBySearchAndSaysSo) {
   Flight flight(s);
   for (int t = 0; t <= 5; ++t) feed(engine, flight, t);
   ASSERT_EQ(engine.advisories().size(), 3U) << "A~B, A~C and B~C";
+  std::set<std::string> instructed;
+  std::size_t instructions = 0;
   for (const auto& [id, a] : engine.advisories()) {
-    EXPECT_EQ(a.basis, Basis::kCluster) << id << " asked at " << a.t_s;
     ASSERT_FALSE(a.ranked.empty()) << id;
-    EXPECT_FLOAT_EQ(a.ranked[0].resolution.q_value, 0.0F) << id << ": a search result";
+    const PublishedResolution& first = a.ranked[0];
+    EXPECT_TRUE(first.resolution.verified) << id;
+    EXPECT_FLOAT_EQ(first.resolution.q_value, 0.0F) << id << ": a search result";
+    if (first.resolution.command.kind == simulator::CommandKind::kNone) {
+      EXPECT_EQ(a.basis, Basis::kSearch) << id;
+      EXPECT_NE(first.resolution.text.find("no further instruction"), std::string::npos);
+      continue;
+    }
+    EXPECT_EQ(a.basis, Basis::kCluster) << id << " asked at " << a.t_s;
+    instructed.insert(first.track_id);
+    ++instructions;
   }
+  EXPECT_GE(instructions, 1U);
+  EXPECT_EQ(instructed.size(), instructions) << "an aircraft instructed twice";
 }
 
 TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {

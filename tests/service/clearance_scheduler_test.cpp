@@ -95,6 +95,20 @@ TEST(ClearanceScheduler, AnUnverifiedOrMissingFirstResolutionIsNeverCleared) {
   EXPECT_TRUE(s.advance(kT0 + 1000 * kS).empty());
 }
 
+// "No further instruction" (a verified kNone: earlier conflicts' instructions separate the pair)
+// has nothing to clear, and drops what was pending for its conflict.
+TEST(ClearanceScheduler, NoFurtherInstructionIsNotClearedAndDropsThePendingOne) {
+  ClearanceScheduler s(5.0, "x");
+  s.on_advisory(advisory(kT0, climb(), "A~B"));
+  ASSERT_EQ(s.pending(), 1U);
+  ResolutionView none{"4CA7A8", "CCA1234", CommandKind::kNone,
+                      0.0,      0.0,       "",
+                      0,        true,      "CCA1234 and CES5678: no further instruction"};
+  s.on_advisory(advisory(kT0 + kS, none, "A~B"));
+  EXPECT_EQ(s.pending(), 0U);
+  EXPECT_TRUE(s.advance(kT0 + 1000 * kS).empty());
+}
+
 TEST(ClearanceScheduler, ARepublicationOfThePendingInstructionKeepsItsDueTimeAndTakesItsWords) {
   ClearanceScheduler s(10.0, "x");
   s.on_advisory(advisory(kT0, climb()));

@@ -305,5 +305,49 @@ TEST(ResolutionAdvisor, NothingIsVerifiedWhenTheLossIsNearerThanTheTimeToAct) {
   EXPECT_EQ(late.why_unverified(p, none.basis, none.ranked), Unverified::kTooLate);
 }
 
+// Three aircraft converging on one point 120 degrees apart at one level. For the pair A~B, any
+// single command leaves one of them in conflict with C: nothing verifies alone. With C as a
+// cluster partner, a level change of a pair aircraft is searched together with one of C's, and
+// the first pair that separates everyone is advised (A's, with C's).
+TEST(ResolutionAdvisor, AClusterIsSolvedByTwoCommandsWhenNoSingleOneSeparates) {
+  simulator::EncounterSpec spec;
+  spec.angle_deg = 120.0;
+  simulator::Scenario s = simulator::make_encounter(spec);
+  spec.angle_deg = 240.0;
+  simulator::AircraftInit c = simulator::make_encounter(spec).aircraft.at(1);
+  c.callsign = "encounterC";
+  s.aircraft.push_back(c);
+  const Traffic t(s);
+  ConflictPicture p = t.picture();
+  ResolutionAdvisor advisor(nullptr, unlimited());
+  const Advice alone = advisor.advise(p);
+  ASSERT_FALSE(alone.verified_found());
+  EXPECT_EQ(advisor.why_unverified(p, alone.basis, alone.ranked), Unverified::kNoSeparation);
+
+  ASSERT_EQ(t.traffic.at(2).id, "encounterC");
+  p.cluster = true;
+  p.partners.push_back(
+      PairAircraft{"encounterC", "encounterC", t.traffic[2], 0.0, &t.predictions[2]});
+  const Advice joint = advisor.advise(p);
+  ASSERT_TRUE(joint.verified_found());
+  EXPECT_EQ(joint.basis, Basis::kCluster);
+  const Resolution& first = joint.ranked.front();
+  ASSERT_TRUE(first.with.has_value());
+  EXPECT_EQ(first.with->track_id, "encounterC");
+  const auto vertical = [](simulator::CommandKind k) {
+    return k == CommandKind::kClimb || k == CommandKind::kDescend;
+  };
+  EXPECT_TRUE(vertical(first.command.kind));
+  EXPECT_TRUE(vertical(first.with->command.kind));
+  EXPECT_NE(first.text.find(", with encounterC "), std::string::npos) << first.text;
+  // The same two commands checked again verify; the partner following the pair aircraft to its
+  // level does not.
+  EXPECT_TRUE(
+      advisor.verify_jointly(p, first.member, first.command, p.partners[0], first.with->command)
+          .verified);
+  EXPECT_FALSE(advisor.verify_jointly(p, first.member, first.command, p.partners[0], first.command)
+                   .verified);
+}
+
 }  // namespace
 }  // namespace atc::service

@@ -189,12 +189,20 @@ class AdvisoryEngine {
   /// The aircraft `id` flying its instruction in `flown` (flown on first need), or nullptr when
   /// it has none or it cannot be flown.
   const simulator::Trajectory* flown_with_instruction(const std::string& id, Flown& flown);
-  /// The first-ranked verified command of each advisory whose loss comes before c's, by the
-  /// track it instructs.
-  std::map<std::string, simulator::AtcCommand> instructions_before(const TrackedConflict& c) const;
+  /// What the advisories whose loss comes before c's instruct.
+  struct EarlierInstructions {
+    /// Their first-ranked verified commands, and the partner commands those were verified
+    /// together with (a cluster), by the track they instruct.
+    std::map<std::string, simulator::AtcCommand> by_track;
+    /// Partner commands that c advises (c is the partner's next conflict by loss time after the
+    /// one whose resolution was verified with it, and no earlier advisory gives it as its own):
+    /// it comes first when it verifies. Every other conflict takes it as flown (by_track).
+    std::map<std::string, simulator::AtcCommand> planned;
+  };
+  EarlierInstructions instructions_before(const TrackedConflict& c) const;
   std::optional<ConflictPicture> picture_of(const TrackedConflict& c, double t_now_s, Flown& flown);
-  /// Whether c's pair and a third aircraft are all in predicted conflict with each other.
-  bool in_cluster(const TrackedConflict& c) const;
+  /// The aircraft in predicted conflict with both of c's pair (c's cluster, when not empty).
+  std::vector<std::string> cluster_partners(const TrackedConflict& c) const;
   /// c's pair is in a cluster: the other advised conflicts of its aircraft are advised again
   /// now (those advised before the cluster formed were asked of the network), each once.
   void search_cluster(const TrackedConflict& c, double t_now_s, const TrackSample* trigger,

@@ -61,7 +61,8 @@ struct ClearanceOrder {
 ///   the pending one's instruction keeps its due time (taking the latest target and text); one
 ///   back to what was already cleared for the conflict drops the pending one.
 /// - A pending clearance is dropped when its conflict ends (on_advisory_ended, or an advisory in
-///   state kEnded), when its advisory changes to an unverified first resolution or to none, and
+///   state kEnded), when its advisory changes to an unverified first resolution, to none or to
+///   "no further instruction" (kind kNone: nothing to clear), and
 ///   when the aircraft's flight plan ends before it is due.
 /// - One clearance per call sign (the Clearance topic is keyed by call sign): a new one replaces
 ///   the one in force. When several fall due for one call sign in one advance(), only the last

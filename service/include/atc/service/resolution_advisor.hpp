@@ -57,6 +57,21 @@ struct PairAircraft {
   bool instructed = false;
 };
 
+/// A command for an aircraft of the pair that an earlier conflict's resolution was verified
+/// together with (that conflict's cluster partner).
+struct PlannedCommand {
+  trainer::PairMember member = trainer::PairMember::kA;
+  simulator::AtcCommand command;  ///< as flown
+};
+
+/// A partner's command that a resolution was verified together with: the partner's own
+/// conflict advises it (it takes the resolution as an earlier conflict's instruction).
+struct PartnerCommand {
+  std::string track_id;
+  std::string callsign;
+  simulator::AtcCommand command;  ///< as flown
+};
+
 /// What one conflict's advice is computed from. Times are data seconds on the service's clock.
 struct ConflictPicture {
   std::array<PairAircraft, 2> pair;  ///< A (the conflict's track_a), B
@@ -76,6 +91,14 @@ struct ConflictPicture {
   /// The pair is part of a cluster of more than two aircraft in mutual conflict: the network
   /// (trained on pairs) is not asked; the commands are searched (basis kCluster).
   bool cluster = false;
+  /// The cluster's other aircraft (each in predicted conflict with both of the pair) that no
+  /// earlier conflict instructs: when no single command separates, a pair aircraft's level
+  /// change is searched together with a partner's (one command per aircraft). Their predictions
+  /// are among `neighbours` (by address).
+  std::vector<PairAircraft> partners;
+  /// The command an earlier conflict's resolution was verified together with, for one of the
+  /// pair: checked first, and advised when it verifies (basis kCluster).
+  std::optional<PlannedCommand> planned;
 };
 
 /// One ranked resolution.
@@ -91,7 +114,9 @@ struct Resolution {
   bool prediction_ok = true;       ///< false: the what-if could not be flown (not verified)
   std::optional<double> min_h_m;   ///< the pair's predicted closest approach with it
   std::optional<double> min_v_m;
-  std::string text;  ///< the instruction as a controller says it
+  /// Verified together with this partner's command (a cluster), not alone.
+  std::optional<PartnerCommand> with;
+  std::string text;  ///< the instruction as a controller says it (and the partner's)
 };
 
 struct Advice {
@@ -110,7 +135,11 @@ class ResolutionAdvisor {
   /// `policy` may be null: search only. It must outlive the advisor.
   ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings);
 
-  /// The advice now. With a policy and the loss at least urgent_below_s ahead: the feasible
+  /// The advice now. When an aircraft of the pair is instructed by an earlier conflict and the
+  /// pair is separated from everyone with no further command, that is the advice: a verified
+  /// resolution of kind kNone ("no further instruction"; basis kSearch). Then the planned
+  /// command, if any and if it verifies. Otherwise: with a policy and the loss at least
+  /// urgent_below_s ahead, the feasible
   /// commands by Q (no "no command"), the top_verified best checked; if none of them keeps
   /// separation, the rest in Q order are searched until k verify, within the budget (basis
   /// kSearch when the first verified one comes from there, kPending when the budget ran out
@@ -118,11 +147,23 @@ class ResolutionAdvisor {
   /// (ActionTable::controller_order) are searched the same way (basis kCluster for a cluster,
   /// kUrgent below urgent_below_s, kSearch without a policy). Ranked: the verified ones in that
   /// order, then the unverified ones checked, at most k; with no verified one, the advisory still
-  /// has them.
+  /// has them. A search that has tried every command without a verified one, for a pair with
+  /// cluster partners, then searches a level change together with a partner's (joint_search; not
+  /// time-boxed: at most 8 x 4 x partners pairs of commands); the first pair that verifies comes
+  /// first (basis kCluster).
   Advice advise(const ConflictPicture& picture);
   /// Goes on with a search that `pending` (basis kPending, from advise or continue_search on
   /// the same picture) left, for another budget.
   Advice continue_search(const ConflictPicture& picture, const Advice& pending);
+
+  /// A pair aircraft's command and a cluster partner's checked together: each flown from the
+  /// picture's time and from act_delay_s later (the four combinations), verified only if every
+  /// one keeps both pair aircraft and the partner separated from each other and from everyone to
+  /// the window's end, and the loss is at least act_delay_s away. The closest approach is the
+  /// pair's, the nearest of the combinations flown.
+  Resolution verify_jointly(const ConflictPicture& picture, trainer::PairMember member,
+                            const simulator::AtcCommand& command, const PairAircraft& partner,
+                            const simulator::AtcCommand& partner_command, float q_value = 0.0F);
 
   /// One command for one aircraft of the pair checked the same way (e.g. a resume): flown from
   /// the picture's time and from act_delay_s later (two what-ifs; starts in between are not
@@ -152,6 +193,12 @@ class ResolutionAdvisor {
       const ConflictPicture& picture, const simulator::Trajectory& what_if) const;
   Advice search(const ConflictPicture& picture, Advice advice, std::vector<Resolution> checked,
                 const std::vector<Candidate>& order, std::size_t from);
+  // The level changes of 300 and 600 m of a pair aircraft, each with those of every partner, in
+  // a controller's order: the first pair of commands that verifies together, if any.
+  std::optional<Resolution> joint_search(const ConflictPicture& picture, std::size_t& checks);
+  // A resolution of `command` for `member`, described (target, fix, text), not yet checked.
+  Resolution described(const ConflictPicture& picture, trainer::PairMember member,
+                       const simulator::AtcCommand& command, float q_value) const;
   Advice ranked(Advice advice, std::vector<Resolution> checked) const;
 
   const trainer::Policy* policy_;
