@@ -243,8 +243,8 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
   return out;
 }
 
-std::vector<std::string> AdvisoryEngine::cluster_partners(const TrackedConflict& c) const {
-  std::map<std::string, int> partners;  // aircraft in a predicted conflict with a (1), b (2), both
+std::map<std::string, int> AdvisoryEngine::conflict_partners(const TrackedConflict& c) const {
+  std::map<std::string, int> partners;
   for (const auto& [id, other] : book_.conflicts()) {
     if (id == c.detected.id || other.state != ConflictState::kPredicted) continue;
     for (const auto& [member, bit] : {std::pair{&c.detected.a, 1}, std::pair{&c.detected.b, 2}}) {
@@ -252,10 +252,7 @@ std::vector<std::string> AdvisoryEngine::cluster_partners(const TrackedConflict&
       if (other.detected.b == *member) partners[other.detected.a] |= bit;
     }
   }
-  std::vector<std::string> out;
-  for (const auto& [id, bits] : partners)
-    if (bits == 3) out.push_back(id);
-  return out;
+  return partners;
 }
 
 const Trajectory* AdvisoryEngine::flown_with_instruction(const std::string& id, Flown& flown) {
@@ -298,8 +295,9 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   // check meets it (there may be many earlier advisories far away).
   const EarlierInstructions earlier = instructions_before(c);
   flown.instructed = earlier.by_track;
-  const std::vector<std::string> partners = cluster_partners(c);
-  p.cluster = !partners.empty();
+  const std::map<std::string, int> partners = conflict_partners(c);
+  p.cluster = std::any_of(partners.begin(), partners.end(),
+                          [](const auto& partner) { return partner.second == 3; });
 
   const std::array<std::string, 2> ids{c.detected.a, c.detected.b};
   for (std::size_t m = 0; m < 2; ++m) {
@@ -336,7 +334,8 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   }
   // The partners free to take a command with a pair aircraft's: not instructed, with a plan, as
   // predicted (the neighbours hold the same predictions).
-  for (const std::string& id : partners) {
+  for (const auto& partner : partners) {
+    const std::string& id = partner.first;
     const TrackState* track = picture_.find(id);
     const Trajectory* prediction = monitor_.prediction_of(id);
     if (track == nullptr || prediction == nullptr || flown.instructed.count(id) != 0) continue;

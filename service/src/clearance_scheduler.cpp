@@ -22,8 +22,12 @@ constexpr std::int64_t kPlanEndMemory_ns = 3600 * kNsPerSecond;
 constexpr double kSameChange = 1e-3;
 
 bool same_instruction(const ResolutionView& a, const ResolutionView& b) {
+  // A target half a step or more away is another step of the same size ("reduce speed by
+  // 30 knots" again, once the first is flown); less is the same target drifting with the
+  // aircraft's state between publications.
   return a.callsign == b.callsign && a.kind == b.kind &&
-         std::abs(a.change - b.change) < kSameChange && a.waypoint == b.waypoint;
+         std::abs(a.change - b.change) < kSameChange && a.waypoint == b.waypoint &&
+         std::abs(a.target - b.target) < 0.5 * std::abs(a.change) + kSameChange;
 }
 
 std::string words_of(const ClearanceOrder& c) {

@@ -147,55 +147,37 @@ Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::Pa
   return r;
 }
 
-Resolution ResolutionAdvisor::verify_jointly(const ConflictPicture& picture,
-                                             trainer::PairMember member,
-                                             const simulator::AtcCommand& command,
-                                             const PairAircraft& partner,
-                                             const simulator::AtcCommand& partner_command,
-                                             float q_value) {
-  const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
-  const PairAircraft& own = picture.pair.at(m);
-  const PairAircraft& other = picture.pair.at(1 - m);
-  Resolution r = described(picture, member, command, q_value);
-  r.with = PartnerCommand{partner.track_id, partner.callsign, partner_command};
-  Resolution partner_part;
-  partner_part.command = partner_command;
-  describe_target(partner.traffic, partner_part);
-  r.text += ", with " + instruction_text(partner.callsign, partner_command, partner_part.target,
-                                         partner_part.waypoint, settings_.level_system);
-  if (other.prediction == nullptr || partner.prediction == nullptr) {
-    r.prediction_ok = false;
-    return r;
+std::optional<std::vector<Trajectory>> ResolutionAdvisor::fly_from_each_start(
+    const ConflictPicture& picture, const PairAircraft& who, const simulator::AtcCommand& command) {
+  const double dt_s = picture.pair[0].prediction != nullptr ? picture.pair[0].prediction->dt_s
+                                                            : picture.pair[1].prediction->dt_s;
+  const simulator::PredictionSettings ps{std::max(picture.window_end_s - who.state_t_s, 0.0), dt_s,
+                                         true};
+  const std::array<double, 2> starts{picture.t_s, picture.t_s + settings_.act_delay_s};
+  std::vector<Trajectory> out;
+  for (std::size_t i = 0; i < (starts[1] > starts[0] ? 2U : 1U); ++i) {
+    std::optional<Trajectory> t =
+        predictor_.what_if_at(who.traffic, command, who.state_t_s,
+                              std::max(starts.at(i), who.state_t_s), ps, nullptr, settings_.band);
+    if (!t) return std::nullopt;
+    out.push_back(std::move(*t));
   }
-  // Both flown from their own state times onto the shared grid, each starting at the earliest
-  // when the picture is and at the latest the time to act later.
-  const double earliest_s = picture.t_s;
-  const std::array<double, 2> starts{earliest_s, picture.t_s + settings_.act_delay_s};
-  const std::size_t n_starts = starts[1] > starts[0] ? 2 : 1;
-  const auto fly = [&](const PairAircraft& who, const simulator::AtcCommand& c, double start_s) {
-    const simulator::PredictionSettings ps{std::max(picture.window_end_s - who.state_t_s, 0.0),
-                                           other.prediction->dt_s, true};
-    return predictor_.what_if_at(who.traffic, c, who.state_t_s, std::max(start_s, who.state_t_s),
-                                 ps, nullptr, settings_.band);
-  };
-  std::vector<Trajectory> own_flown, partner_flown;
-  for (std::size_t i = 0; i < n_starts; ++i) {
-    std::optional<Trajectory> o = fly(own, command, starts.at(i));
-    std::optional<Trajectory> q = fly(partner, partner_command, starts.at(i));
-    if (!o || !q) {
-      r.prediction_ok = false;
-      return r;
-    }
-    own_flown.push_back(std::move(*o));
-    partner_flown.push_back(std::move(*q));
-  }
+  return out;
+}
+
+void ResolutionAdvisor::judge_jointly(const ConflictPicture& picture, std::size_t m,
+                                      const std::vector<Trajectory>& own,
+                                      const PairAircraft& partner,
+                                      const std::vector<Trajectory>& partner_flown,
+                                      Resolution& r) const {
+  const Trajectory& other = *picture.pair.at(1 - m).prediction;
   r.verified = picture.t_los_s - picture.t_s >= settings_.act_delay_s;
   const auto nearer = [](std::optional<double> a, std::optional<double> b) {
     return a && b ? std::optional<double>(std::min(*a, *b)) : a ? a : b;
   };
-  for (std::size_t i = 0; i < own_flown.size() && r.verified; ++i) {
+  for (std::size_t i = 0; i < own.size() && r.verified; ++i) {
     for (std::size_t j = 0; j < partner_flown.size() && r.verified; ++j) {
-      const Trajectory& o = own_flown[i];
+      const Trajectory& o = own[i];
       const Trajectory& q = partner_flown[j];
       // Everyone near either what-if, the partner as commanded rather than as predicted.
       std::vector<const Trajectory*> around = neighbours_for(picture, o);
@@ -204,10 +186,10 @@ Resolution ResolutionAdvisor::verify_jointly(const ConflictPicture& picture,
       std::erase(around, partner.prediction);
       around.push_back(&q);
       // The pair with each other and with everyone, then the partner with everyone else.
-      const simulator::SeparationVerdict pair = simulator::check_pair_separation(
-          m == 0 ? o : *other.prediction, m == 0 ? *other.prediction : o, around, picture.t_s,
-          picture.window_end_s, settings_.minima);
-      around.back() = other.prediction;
+      const simulator::SeparationVerdict pair =
+          simulator::check_pair_separation(m == 0 ? o : other, m == 0 ? other : o, around,
+                                           picture.t_s, picture.window_end_s, settings_.minima);
+      around.back() = &other;
       const simulator::SeparationVerdict with_partner = simulator::check_pair_separation(
           o, q, around, picture.t_s, picture.window_end_s, settings_.minima);
       r.verified = pair.separated && with_partner.separated;
@@ -217,12 +199,53 @@ Resolution ResolutionAdvisor::verify_jointly(const ConflictPicture& picture,
     }
   }
   r.verified = r.verified && r.prediction_ok;
+}
+
+Resolution ResolutionAdvisor::jointly_described(const ConflictPicture& picture,
+                                                trainer::PairMember member,
+                                                const simulator::AtcCommand& command,
+                                                const PairAircraft& partner,
+                                                const simulator::AtcCommand& partner_command,
+                                                float q_value) const {
+  Resolution r = described(picture, member, command, q_value);
+  r.with = PartnerCommand{partner.track_id, partner.callsign, partner_command};
+  Resolution partner_part;
+  partner_part.command = partner_command;
+  describe_target(partner.traffic, partner_part);
+  r.text += ", with " + instruction_text(partner.callsign, partner_command, partner_part.target,
+                                         partner_part.waypoint, settings_.level_system);
+  return r;
+}
+
+Resolution ResolutionAdvisor::verify_jointly(const ConflictPicture& picture,
+                                             trainer::PairMember member,
+                                             const simulator::AtcCommand& command,
+                                             const PairAircraft& partner,
+                                             const simulator::AtcCommand& partner_command,
+                                             float q_value) {
+  const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
+  Resolution r = jointly_described(picture, member, command, partner, partner_command, q_value);
+  if (picture.pair.at(1 - m).prediction == nullptr || partner.prediction == nullptr) {
+    r.prediction_ok = false;
+    return r;
+  }
+  const std::optional<std::vector<Trajectory>> own =
+      fly_from_each_start(picture, picture.pair.at(m), command);
+  const std::optional<std::vector<Trajectory>> theirs =
+      fly_from_each_start(picture, partner, partner_command);
+  if (!own || !theirs) {
+    r.prediction_ok = false;
+    return r;
+  }
+  judge_jointly(picture, m, *own, partner, *theirs, r);
   return r;
 }
 
 std::optional<Resolution> ResolutionAdvisor::joint_search(const ConflictPicture& picture,
                                                           std::size_t& checks) {
-  if (picture.partners.empty()) return std::nullopt;
+  if (picture.partners.empty() || picture.pair[0].prediction == nullptr ||
+      picture.pair[1].prediction == nullptr)
+    return std::nullopt;
   const std::vector<bool> mask =
       actions_.feasible(picture.pair[0].traffic, picture.pair[1].traffic, settings_.band);
   const auto small_level_change = [](const simulator::AtcCommand& c) {
@@ -238,14 +261,26 @@ std::optional<Resolution> ResolutionAdvisor::joint_search(const ConflictPicture&
     if (a.member == trainer::PairMember::kA)
       partner_commands.push_back(flown_command(a.command, settings_.level_system));
   }
+  // Each partner's flights with each command, flown once (null: it cannot be flown).
+  std::vector<std::vector<std::optional<std::vector<Trajectory>>>> partner_flights(
+      picture.partners.size());
+  for (std::size_t p = 0; p < picture.partners.size(); ++p)
+    for (const simulator::AtcCommand& pc : partner_commands)
+      partner_flights[p].push_back(fly_from_each_start(picture, picture.partners[p], pc));
   for (const std::size_t i : order) {
     const trainer::PolicyAction a = actions_.action(i);
     const std::size_t m = a.member == trainer::PairMember::kA ? 0 : 1;
     if (!mask.at(i) || picture.pair.at(m).instructed) continue;
-    for (const PairAircraft& partner : picture.partners) {
-      for (const simulator::AtcCommand& pc : partner_commands) {
-        Resolution r = verify_jointly(
-            picture, a.member, flown_command(a.command, settings_.level_system), partner, pc);
+    const simulator::AtcCommand command = flown_command(a.command, settings_.level_system);
+    const std::optional<std::vector<Trajectory>> own =
+        fly_from_each_start(picture, picture.pair.at(m), command);
+    if (!own) continue;
+    for (std::size_t p = 0; p < picture.partners.size(); ++p) {
+      for (std::size_t k = 0; k < partner_commands.size(); ++k) {
+        if (!partner_flights[p][k]) continue;
+        Resolution r = jointly_described(picture, a.member, command, picture.partners[p],
+                                         partner_commands[k], 0.0F);
+        judge_jointly(picture, m, *own, picture.partners[p], *partner_flights[p][k], r);
         ++checks;
         if (r.verified) {
           r.action_index = i;

@@ -143,16 +143,24 @@ TEST(ClearanceScheduler, ResumeAfterTheClearedCommandIsCleared) {
   EXPECT_EQ(s.in_force("CCA1234")->kind, CommandKind::kResume);
 }
 
-TEST(ClearanceScheduler, EachOfCallSignKindChangeAndWaypointMakesAnInstructionNew) {
+// Each makes an instruction new, and so does the same step again from where the first led (a
+// same-track pair's "reduce speed by 30 knots", advised again once the first is flown and the
+// pair closes in after its window).
+TEST(ClearanceScheduler, EachOfCallSignKindChangeWaypointAndTargetMakesAnInstructionNew) {
   ResolutionView other_cs = climb("CES5678");
+  ResolutionView next_step = climb();
+  next_step.target += next_step.change;
   ResolutionView other_kind = climb();
   other_kind.kind = CommandKind::kDescend;
   ResolutionView other_change = climb("CCA1234", 300.0);
   ResolutionView direct_a{"CCA1234", "CCA1234", CommandKind::kDirectTo, 0, 0, "P1", 1, true, ""};
   ResolutionView direct_b = direct_a;
   direct_b.waypoint = "P2";
-  const std::vector<std::pair<ResolutionView, ResolutionView>> pairs{
-      {climb(), other_cs}, {climb(), other_kind}, {climb(), other_change}, {direct_a, direct_b}};
+  const std::vector<std::pair<ResolutionView, ResolutionView>> pairs{{climb(), other_cs},
+                                                                     {climb(), other_kind},
+                                                                     {climb(), other_change},
+                                                                     {direct_a, direct_b},
+                                                                     {climb(), next_step}};
   for (const auto& [first, second] : pairs) {
     ClearanceScheduler s(10.0, "x");
     s.on_advisory(advisory(kT0, first));
@@ -164,6 +172,19 @@ TEST(ClearanceScheduler, EachOfCallSignKindChangeAndWaypointMakesAnInstructionNe
     EXPECT_EQ(due[0].kind, second.kind);
     EXPECT_EQ(due[0].waypoint, second.waypoint);
   }
+}
+
+// A target that drifts by less than half the step between publications (a CAS target that
+// follows the aircraft's altitude) is the same instruction: cleared once.
+TEST(ClearanceScheduler, ATargetDriftingLessThanHalfAStepIsTheSameInstruction) {
+  ClearanceScheduler s(10.0, "x");
+  s.on_advisory(advisory(kT0, climb()));
+  ASSERT_EQ(s.advance(kT0 + 10 * kS).size(), 1U);
+  ResolutionView drifted = climb();
+  drifted.target += 0.4 * drifted.change;
+  s.on_advisory(advisory(kT0 + 20 * kS, drifted));
+  EXPECT_EQ(s.pending(), 0U);
+  EXPECT_TRUE(s.advance(kT0 + 100 * kS).empty());
 }
 
 TEST(ClearanceScheduler, APendingOneIsDroppedWhenItsConflictEnds) {

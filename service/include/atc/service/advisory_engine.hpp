@@ -201,8 +201,9 @@ class AdvisoryEngine {
   };
   EarlierInstructions instructions_before(const TrackedConflict& c) const;
   std::optional<ConflictPicture> picture_of(const TrackedConflict& c, double t_now_s, Flown& flown);
-  /// The aircraft in predicted conflict with both of c's pair (c's cluster, when not empty).
-  std::vector<std::string> cluster_partners(const TrackedConflict& c) const;
+  /// The aircraft in another predicted conflict with c's track_a (bit 1), track_b (bit 2) or
+  /// both (3: c's pair is in a cluster).
+  std::map<std::string, int> conflict_partners(const TrackedConflict& c) const;
   /// c's pair is in a cluster: the other advised conflicts of its aircraft are advised again
   /// now (those advised before the cluster formed were asked of the network), each once.
   void search_cluster(const TrackedConflict& c, double t_now_s, const TrackSample* trigger,

@@ -55,7 +55,9 @@ struct ClearanceOrder {
 ///
 /// Rules:
 /// - An advisory is *new* for the controller when its first resolution is verified and differs
-///   (call sign, kind, change within 1e-3, waypoint) both from the one pending for its conflict
+///   (call sign, kind, change within 1e-3, waypoint, target by half the change or more: the same
+///   step again from the level or speed the first one reached) both from the one pending for its
+///   conflict
 ///   and from the last one cleared for it. A new one is scheduled for data time
 ///   `advisory.time_ns + delay`, replacing any pending one of that conflict. A republication with
 ///   the pending one's instruction keeps its due time (taking the latest target and text); one

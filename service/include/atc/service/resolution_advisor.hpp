@@ -91,10 +91,10 @@ struct ConflictPicture {
   /// The pair is part of a cluster of more than two aircraft in mutual conflict: the network
   /// (trained on pairs) is not asked; the commands are searched (basis kCluster).
   bool cluster = false;
-  /// The cluster's other aircraft (each in predicted conflict with both of the pair) that no
-  /// earlier conflict instructs: when no single command separates, a pair aircraft's level
-  /// change is searched together with a partner's (one command per aircraft). Their predictions
-  /// are among `neighbours` (by address).
+  /// The aircraft in another predicted conflict with either of the pair (a cluster, a chain)
+  /// that no earlier conflict instructs: when no single command separates, a pair aircraft's
+  /// level change is searched together with a partner's (one command per aircraft). Their
+  /// predictions are among `neighbours` (by address).
   std::vector<PairAircraft> partners;
   /// The command an earlier conflict's resolution was verified together with, for one of the
   /// pair: checked first, and advised when it verifies (basis kCluster).
@@ -148,7 +148,7 @@ class ResolutionAdvisor {
   /// kUrgent below urgent_below_s, kSearch without a policy). Ranked: the verified ones in that
   /// order, then the unverified ones checked, at most k; with no verified one, the advisory still
   /// has them. A search that has tried every command without a verified one, for a pair with
-  /// cluster partners, then searches a level change together with a partner's (joint_search; not
+  /// partners, then searches a level change together with a partner's (joint_search; not
   /// time-boxed: at most 8 x 4 x partners pairs of commands); the first pair that verifies comes
   /// first (basis kCluster).
   Advice advise(const ConflictPicture& picture);
@@ -199,6 +199,19 @@ class ResolutionAdvisor {
   // A resolution of `command` for `member`, described (target, fix, text), not yet checked.
   Resolution described(const ConflictPicture& picture, trainer::PairMember member,
                        const simulator::AtcCommand& command, float q_value) const;
+  // The same with a partner's command (`with`, and both in the text).
+  Resolution jointly_described(const ConflictPicture& picture, trainer::PairMember member,
+                               const simulator::AtcCommand& command, const PairAircraft& partner,
+                               const simulator::AtcCommand& partner_command, float q_value) const;
+  // `who` flown with `command` from the picture's time and from act_delay_s later, onto the
+  // pair's grid to the window's end; nullopt if it cannot be flown.
+  std::optional<std::vector<simulator::Trajectory>> fly_from_each_start(
+      const ConflictPicture& picture, const PairAircraft& who,
+      const simulator::AtcCommand& command);
+  // verify_jointly's judgement of the flights of pair member m and of the partner, into r.
+  void judge_jointly(const ConflictPicture& picture, std::size_t m,
+                     const std::vector<simulator::Trajectory>& own, const PairAircraft& partner,
+                     const std::vector<simulator::Trajectory>& partner_flown, Resolution& r) const;
   Advice ranked(Advice advice, std::vector<Resolution> checked) const;
 
   const trainer::Policy* policy_;
