@@ -206,6 +206,11 @@ trainer::Observation AdvisoryEngine::observation_of(const TrackState& track) con
 
 AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     const TrackedConflict& c) const {
+  const auto in_force = [this](const std::string& callsign, const simulator::AtcCommand& command) {
+    const auto given = clearances_.find(callsign);
+    return given != clearances_.end() && given->second.kind == command.kind &&
+           std::abs(given->second.change - command.change) < 1e-3;
+  };
   EarlierInstructions out;
   struct Plan {
     simulator::AtcCommand command;
@@ -219,8 +224,12 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     if (!first.resolution.verified ||
         first.resolution.command.kind == simulator::CommandKind::kNone)
       continue;
-    out.by_track[first.track_id] = first.resolution.command;
-    if (const std::optional<PartnerCommand>& with = first.resolution.with)
+    // A command already cleared is in the aircraft's intent: applied again, it would be flown
+    // twice (a second descent, a further speed change).
+    if (!in_force(first.callsign, first.resolution.command))
+      out.by_track[first.track_id] = first.resolution.command;
+    if (const std::optional<PartnerCommand>& with = first.resolution.with;
+        with && !in_force(with->callsign, with->command))
       partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s});
   }
   // A partner command is advised by one conflict, the partner's next by loss time; for every

@@ -615,5 +615,42 @@ TEST(AdvisoryEngine, AircraftNewToABusyPictureSettleBeforeTheirConflictsAreAdvis
   expect_advised_clear_of_the_neighbour(feed(engine, flight, 4.0));
 }
 
+// A cleared command is in its aircraft's plan: a later conflict of that aircraft must not fly
+// it a second time. A and B head on at 9200 m; D flies B's route 300 m above, so far behind that
+// it meets A just after A~B's window. Without a model A~B is advised A's climb to 9500 m; once it
+// is cleared, A~D is predicted at 9500 m and advised while A~B still resolves. Flown twice, the
+// climb would take A to 9800 m and A~D would look separated ("no further instruction"); it must
+// get a command of its own.
+TEST(AdvisoryEngine, AClearedCommandIsNotFlownAgainForALaterConflict) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit d = s.aircraft.at(1);  // B, 640 s further back on its route
+  d.callsign = "encounterD";
+  d.alt_m = d.cleared_alt_m = 9500.0;
+  d.position = simulator::destination(d.position, d.heading_deg + 180.0, d.tas_mps * 640.0);
+  s.aircraft.push_back(d);
+  AdvisoryEngine engine(immediate(), nullptr);
+  Flight flight(s);
+  const EngineOutput first = feed(engine, flight, 0.0);
+  const AdvisoryUpdate* ab = advisory_of(first, "encounterA~encounterB");
+  ASSERT_NE(ab, nullptr);
+  const PublishedResolution cleared = ab->ranked.at(0);
+  ASSERT_TRUE(cleared.resolution.verified);
+  ASSERT_EQ(cleared.resolution.text, "encounterA climb to 9500 m");
+  flight.obey(cleared.callsign, cleared.resolution.command);
+  engine.on_clearance({cleared.callsign, cleared.track_id, cleared.resolution.command.kind,
+                       cleared.resolution.command.change, "encounterA~encounterB", 0.0},
+                      flight.now_ns());
+  const AdvisoryUpdate* ad = nullptr;
+  for (int t = 1; t <= 400 && ad == nullptr; ++t) {
+    feed(engine, flight, t);
+    const auto found = engine.advisories().find("encounterA~encounterD");
+    if (found != engine.advisories().end()) ad = &found->second;
+  }
+  ASSERT_NE(ad, nullptr) << "A~D was never advised";
+  ASSERT_FALSE(ad->ranked.empty());
+  EXPECT_NE(ad->ranked[0].resolution.command.kind, simulator::CommandKind::kNone)
+      << ad->ranked[0].resolution.text;
+}
+
 }  // namespace
 }  // namespace atc::service
