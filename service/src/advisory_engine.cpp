@@ -204,13 +204,15 @@ trainer::Observation AdvisoryEngine::observation_of(const TrackState& track) con
   return {{s.lat_deg, s.lon_deg}, s.alt_m, s.gs_mps, s.track_deg, s.vs_mps, std::move(type)};
 }
 
+bool AdvisoryEngine::in_force(const std::string& callsign,
+                              const simulator::AtcCommand& command) const {
+  const auto given = clearances_.find(callsign);
+  return given != clearances_.end() && given->second.kind == command.kind &&
+         std::abs(given->second.change - command.change) < 1e-3;
+}
+
 AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     const TrackedConflict& c) const {
-  const auto in_force = [this](const std::string& callsign, const simulator::AtcCommand& command) {
-    const auto given = clearances_.find(callsign);
-    return given != clearances_.end() && given->second.kind == command.kind &&
-           std::abs(given->second.change - command.change) < 1e-3;
-  };
   EarlierInstructions out;
   struct Plan {
     simulator::AtcCommand command;
@@ -432,6 +434,8 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   const auto published = published_.find(conflict_id);
   if (published == published_.end() || published->second.ranked.empty()) return false;
   const Resolution& first = published->second.ranked.front().resolution;
+  // Cleared already, it is in the plan the conflict is predicted with: not a resolution any more.
+  if (in_force(published->second.ranked.front().callsign, first.command)) return false;
   // A resume, or no further instruction, is advised again as it comes.
   if (!first.verified || first.command.kind == simulator::CommandKind::kResume ||
       first.command.kind == simulator::CommandKind::kNone)

@@ -53,9 +53,16 @@ std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
   std::vector<bool> mask =
       actions_.feasible(picture.pair[0].traffic, picture.pair[1].traffic, settings_.band);
   // One instruction per aircraft: none for a member already instructed by an earlier conflict.
+  // An offset is absolute: the one in force again changes nothing (it would be "verified" on a
+  // fresher prediction than the conflict's, and then not cleared, being the same instruction).
   for (std::size_t i = 0; i < mask.size(); ++i) {
-    const std::size_t m = actions_.action(i).member == trainer::PairMember::kA ? 0 : 1;
-    if (picture.pair.at(m).instructed) mask[i] = false;
+    const trainer::PolicyAction a = actions_.action(i);
+    const std::size_t m = a.member == trainer::PairMember::kA ? 0 : 1;
+    const bool offset =
+        a.command.kind == CommandKind::kOffsetLeft || a.command.kind == CommandKind::kOffsetRight;
+    const double in_force = picture.pair.at(m).traffic.intent.offset_m;
+    if (picture.pair.at(m).instructed || (offset && std::abs(a.command.change - in_force) < 1.0))
+      mask[i] = false;
   }
   std::vector<Candidate> out;
   const bool urgent = picture.t_los_s - picture.t_s < settings_.urgent_below_s;

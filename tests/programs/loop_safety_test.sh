@@ -1,6 +1,9 @@
 #!/bin/sh
 # The service safe in its own loop: atc-loop flies seeded plausible scenarios (and one where
-# neighbours fly on both adjacent levels of a pair aircraft) with the shipped model, twice. Fails
+# neighbours fly on both adjacent levels of a pair aircraft), and the scenarios of the 200-sets
+# where each cause fixed so far gave a loss (a cluster of three, a chain of four, a same-track
+# pair advised the same step twice, a cleared descent flown twice for a later conflict, a cleared
+# offset kept first when its conflict came back), with the shipped model, twice. Fails
 # on any induced or unresolved loss of separation (on the true states); asserts that the set had
 # resolvable losses and that clearances were given; both runs class every loss the same. A third
 # run flies a quicker controller (2 s) and pilot (1 s) than the 10 s to act the service verifies
@@ -19,13 +22,20 @@ fail() { echo "FAIL $*"; failures=$((failures + 1)); }
   || fail "atc-sim scenarios --plausible"
 "$sim" scenarios --generate 1 --seed 2001 --plausible --blocked-share 1 --block-both-levels \
   --out "$dir/both_levels.jsonl" || fail "atc-sim scenarios --block-both-levels"
-cat "$dir/plausible.jsonl" "$dir/both_levels.jsonl" > "$dir/set.jsonl"
+cat "$dir/plausible.jsonl" "$dir/both_levels.jsonl" > "$dir/base.jsonl"
+"$sim" scenarios --generate 94 --seed 1001 --plausible 2> /dev/null \
+  | grep -E '"id": ?"g1001_0000(31|67|93)"' > "$dir/fixed.jsonl"
+"$sim" scenarios --generate 119 --seed 2001 --plausible --blocked-share 1 2> /dev/null \
+  | grep -E '"id": ?"g2001_000(051|118)"' >> "$dir/fixed.jsonl"
+[ "$(wc -l < "$dir/fixed.jsonl")" -eq 5 ] || fail "the 5 scenarios of the causes fixed"
+cat "$dir/base.jsonl" "$dir/fixed.jsonl" > "$dir/set.jsonl"
 
 for run in 1 2 3; do
   quick=""
-  [ "$run" -eq 3 ] && quick="--delay 2 --reaction-delay 1 --act-delay 10"
+  set="$dir/set.jsonl"
+  [ "$run" -eq 3 ] && quick="--delay 2 --reaction-delay 1 --act-delay 10" && set="$dir/base.jsonl"
   # shellcheck disable=SC2086 # $quick is several words
-  (cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --scenarios "$dir/set.jsonl" \
+  (cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --scenarios "$set" \
     --domain "$domain" $quick --json --out "$dir/run$run" > "$dir/run$run.json" \
     2> "$dir/run$run.err")
   code=$?
@@ -49,8 +59,8 @@ for run in (1, 2, 3):
           f"{r['withdrawn_verified']}, never verified {r['conflicts_never_verified']}")
 ok = True
 for run, r in enumerate(reports, 1):
-    if r["scenarios"] != 4:
-        print(f"run {run}: {r['scenarios']} scenarios flown, not 4"); ok = False
+    if r["scenarios"] != (4 if run == 3 else 9):
+        print(f"run {run}: {r['scenarios']} scenarios flown"); ok = False
     if r["resolvable"] == 0 or r["clearances"] == 0:
         print(f"run {run}: nothing to resolve or no clearance: the test proves nothing"); ok = False
     for name in ("unresolved", "induced"):

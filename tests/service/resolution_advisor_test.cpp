@@ -174,6 +174,21 @@ TEST(ResolutionAdvisor, WhenNothingVerifiesTheAdvisoryStillHasResolutions) {
   EXPECT_EQ(advisor.why_unverified(both, none.basis, none.ranked), Unverified::kInstructed);
 }
 
+// An offset is absolute: the one in force again changes nothing, and is not a candidate.
+TEST(ResolutionAdvisor, TheOffsetInForceIsNotAdvisedAgain) {
+  const Traffic t(head_on());
+  AdviceSettings s = unlimited();
+  s.minima.horizontal_m = 1e6;  // nothing verifies: every candidate is flown
+  ResolutionAdvisor advisor(nullptr, s);
+  ConflictPicture p = t.picture();
+  const std::size_t all = advisor.advise(p).checks;
+  p.pair[0].traffic.intent.offset_m = -simulator::nm_to_m(6.0);  // A offset 6 NM left
+  const Advice advice = advisor.advise(p);
+  EXPECT_EQ(advice.checks + 1, all);
+  for (const Resolution& r : advice.ranked)
+    EXPECT_FALSE(r.member == PairMember::kA && r.command.kind == CommandKind::kOffsetLeft);
+}
+
 TEST(ResolutionAdvisor, ABudgetStopsTheSearchAndItGoesOnLater) {
   const Traffic t(head_on({9500.0, 8900.0}));
   AdviceSettings s;

@@ -189,6 +189,8 @@ class AdvisoryEngine {
   /// The aircraft `id` flying its instruction in `flown` (flown on first need), or nullptr when
   /// it has none or it cannot be flown.
   const simulator::Trajectory* flown_with_instruction(const std::string& id, Flown& flown);
+  /// Whether `command` is the clearance in force for `callsign` (it is in the aircraft's plan).
+  bool in_force(const std::string& callsign, const simulator::AtcCommand& command) const;
   /// What the advisories whose loss comes before c's instruct.
   struct EarlierInstructions {
     /// Their first-ranked verified commands, and the partner commands those were verified
