@@ -40,6 +40,11 @@ void describe_target(const simulator::TrafficAircraft& a, Resolution& r) {
   }
 }
 
+// The nearer of two closest approaches, either of which may be undefined.
+std::optional<double> nearer(std::optional<double> a, std::optional<double> b) {
+  return a && b ? std::optional<double>(std::min(*a, *b)) : a ? a : b;
+}
+
 }  // namespace
 
 ResolutionAdvisor::ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings)
@@ -111,42 +116,30 @@ Resolution ResolutionAdvisor::described(const ConflictPicture& picture, trainer:
 Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::PairMember member,
                                      const simulator::AtcCommand& command, float q_value) {
   const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
-  const PairAircraft& own = picture.pair.at(m);
   const PairAircraft& other = picture.pair.at(1 - m);
   Resolution r = described(picture, member, command, q_value);
-
   if (other.prediction == nullptr) {
     r.prediction_ok = false;
     return r;
   }
-  // From the aircraft's own state time, onto the grid the other predictions share; given at the
-  // earliest when the picture is, at the latest the time to act later.
-  const simulator::PredictionSettings ps{std::max(picture.window_end_s - own.state_t_s, 0.0),
-                                         other.prediction->dt_s, true};
-  const double earliest_s = std::max(own.state_t_s, picture.t_s);
-  std::array<double, 2> starts{earliest_s, picture.t_s + settings_.act_delay_s};
-  const std::size_t n_starts = starts[1] > starts[0] ? 2 : 1;
+  const std::optional<std::vector<Trajectory>> flights =
+      fly_from_each_start(picture, picture.pair.at(m), r.command);
+  if (!flights) {
+    r.prediction_ok = false;
+    return r;
+  }
   // A resolution must be in time for the loss; a resume (the loss is behind) has none ahead, and
   // no further instruction needs no time to act.
   r.verified = command.kind == simulator::CommandKind::kResume ||
                command.kind == simulator::CommandKind::kNone ||
                picture.t_los_s - picture.t_s >= settings_.act_delay_s;
-  for (std::size_t i = 0; i < n_starts; ++i) {
-    const std::optional<Trajectory> commanded = predictor_.what_if_at(
-        own.traffic, r.command, own.state_t_s, starts.at(i), ps, nullptr, settings_.band);
-    if (!commanded) {
-      r.prediction_ok = false;
-      r.verified = false;
-      return r;
-    }
+  for (std::size_t i = 0; i < flights->size(); ++i) {
+    const Trajectory& commanded = (*flights)[i];
     const simulator::SeparationVerdict v = simulator::check_pair_separation(
-        m == 0 ? *commanded : *other.prediction, m == 0 ? *other.prediction : *commanded,
-        neighbours_for(picture, *commanded), picture.t_s, picture.window_end_s, settings_.minima);
+        m == 0 ? commanded : *other.prediction, m == 0 ? *other.prediction : commanded,
+        neighbours_for(picture, commanded), picture.t_s, picture.window_end_s, settings_.minima);
     r.verified = r.verified && v.separated;
     r.prediction_ok = r.prediction_ok && v.prediction_ok;
-    const auto nearer = [](std::optional<double> a, std::optional<double> b) {
-      return a && b ? std::optional<double>(std::min(*a, *b)) : a ? a : b;
-    };
     r.min_h_m = i == 0 ? v.pair.min_h_m : nearer(r.min_h_m, v.pair.min_h_m);
     r.min_v_m = i == 0 ? v.pair.min_v_m : nearer(r.min_v_m, v.pair.min_v_m);
   }
@@ -156,16 +149,18 @@ Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::Pa
 
 std::optional<std::vector<Trajectory>> ResolutionAdvisor::fly_from_each_start(
     const ConflictPicture& picture, const PairAircraft& who, const simulator::AtcCommand& command) {
+  // From the aircraft's own state time, onto the grid the pair's predictions share; given at the
+  // earliest when the picture is, at the latest the time to act later.
   const double dt_s = picture.pair[0].prediction != nullptr ? picture.pair[0].prediction->dt_s
                                                             : picture.pair[1].prediction->dt_s;
   const simulator::PredictionSettings ps{std::max(picture.window_end_s - who.state_t_s, 0.0), dt_s,
                                          true};
-  const std::array<double, 2> starts{picture.t_s, picture.t_s + settings_.act_delay_s};
+  const std::array<double, 2> starts{std::max(who.state_t_s, picture.t_s),
+                                     picture.t_s + settings_.act_delay_s};
   std::vector<Trajectory> out;
   for (std::size_t i = 0; i < (starts[1] > starts[0] ? 2U : 1U); ++i) {
-    std::optional<Trajectory> t =
-        predictor_.what_if_at(who.traffic, command, who.state_t_s,
-                              std::max(starts.at(i), who.state_t_s), ps, nullptr, settings_.band);
+    std::optional<Trajectory> t = predictor_.what_if_at(who.traffic, command, who.state_t_s,
+                                                        starts.at(i), ps, nullptr, settings_.band);
     if (!t) return std::nullopt;
     out.push_back(std::move(*t));
   }
@@ -179,9 +174,6 @@ void ResolutionAdvisor::judge_jointly(const ConflictPicture& picture, std::size_
                                       Resolution& r) const {
   const Trajectory& other = *picture.pair.at(1 - m).prediction;
   r.verified = picture.t_los_s - picture.t_s >= settings_.act_delay_s;
-  const auto nearer = [](std::optional<double> a, std::optional<double> b) {
-    return a && b ? std::optional<double>(std::min(*a, *b)) : a ? a : b;
-  };
   for (std::size_t i = 0; i < own.size() && r.verified; ++i) {
     for (std::size_t j = 0; j < partner_flown.size() && r.verified; ++j) {
       const Trajectory& o = own[i];
