@@ -40,6 +40,7 @@ target_link_libraries(atm_sim_tests PRIVATE SUNDIALS::cvode SUNDIALS::nvecserial
 target_sources(atm_sim_tests PRIVATE
   simulator/scenario_generator_test.cpp
   simulator/scenario_flight_test.cpp
+  simulator/clearance_flown_test.cpp
   simulator/trajectory_predictor_test.cpp)
 
 # Route network.
