@@ -94,13 +94,38 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
       if (!verified && since_s >= settings_.dt_s) due.push_back(c);
       continue;
     }
-    if (c.state != ConflictState::kPredicted || !settled(c)) continue;
-    if (c.detected.loss.los_t_s - t_now > settings_.advise_before_s) continue;
-    if (since_s < settings_.reask_interval_s) continue;
+    if (!advisable(c, t_now) || since_s < settings_.reask_interval_s) continue;
     due.push_back(c);
   }
-  for (const TrackedConflict& c : due) advise(c, t_now, &sample, out);
+  // In the order of the losses (DESIGN): the conflicts of the same aircraft with an earlier loss
+  // that have not been advised yet go first, so that their instructions are in place (a later
+  // one advised first is advised again at once, and its first resolution replaced).
+  std::set<std::string> aircraft;
+  for (const TrackedConflict& c : due) aircraft.insert({c.detected.a, c.detected.b});
+  for (const auto& [id, c] : book_.conflicts()) {
+    const bool shares = aircraft.count(c.detected.a) != 0 || aircraft.count(c.detected.b) != 0;
+    if (shares && asked_t_s_.count(id) == 0 && !c.resume_due && advisable(c, t_now) &&
+        std::none_of(due.begin(), due.end(),
+                     [&id](const TrackedConflict& d) { return d.detected.id == id; }))
+      due.push_back(c);
+  }
+  std::stable_sort(due.begin(), due.end(), [](const TrackedConflict& x, const TrackedConflict& y) {
+    return x.detected.loss.los_t_s < y.detected.loss.los_t_s;
+  });
+  for (const TrackedConflict& c : due) {
+    // Advising one may have advised, changed or ended another of the list.
+    const auto now = book_.conflicts().find(c.detected.id);
+    if (now == book_.conflicts().end()) continue;
+    const auto asked = asked_t_s_.find(c.detected.id);
+    if (asked != asked_t_s_.end() && asked->second == t_now) continue;
+    advise(now->second, t_now, &sample, out);
+  }
   return out;
+}
+
+bool AdvisoryEngine::advisable(const TrackedConflict& c, double t_now_s) const {
+  return c.state == ConflictState::kPredicted && settled(c) &&
+         c.detected.loss.los_t_s - t_now_s <= settings_.advise_before_s;
 }
 
 void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
@@ -175,8 +200,7 @@ void AdvisoryEngine::apply(const std::vector<BookEvent>& events, EngineOutput& o
     if (c.state == ConflictState::kPredicted) {
       // Asked again at once: the book publishes a conflict only when it is new or changed
       // materially.
-      if (c.detected.loss.los_t_s - t_now <= settings_.advise_before_s && settled(c))
-        advise(c, t_now, trigger, out);
+      if (advisable(c, t_now)) advise(c, t_now, trigger, out);
       continue;
     }
     if (c.resume_due) {
@@ -695,12 +719,18 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
       silent.push_back(id);
   for (const std::string& id : silent) out.append(on_track_ended(id));
   apply(book_.advance(now_s()), out);
-  // Searches the budget cut short go on (their advisory is republished with its trigger). By
-  // id: a publication advises dependants again, which may start, replace or drop searches.
+  // Searches the budget cut short go on (their advisory is republished with its trigger), in the
+  // order of their losses, by id: a publication advises dependants again, which may start,
+  // replace or drop searches.
   const double t_now = now_s();
-  std::vector<std::string> searching;
-  for (const auto& [id, search] : pending_) searching.push_back(id);
-  for (const std::string& id : searching) {
+  std::vector<std::pair<double, std::string>> searching;  // in the order of the losses
+  for (const auto& [id, search] : pending_) {
+    const auto conflict = book_.conflicts().find(id);
+    searching.emplace_back(
+        conflict == book_.conflicts().end() ? 0.0 : conflict->second.detected.loss.los_t_s, id);
+  }
+  std::sort(searching.begin(), searching.end());
+  for (const auto& [los_t_s, id] : searching) {
     const auto search = pending_.find(id);
     if (search == pending_.end()) continue;
     const auto conflict = book_.conflicts().find(id);

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -650,6 +651,40 @@ TEST(AdvisoryEngine, AClearedCommandIsNotFlownAgainForALaterConflict) {
   ASSERT_FALSE(ad->ranked.empty());
   EXPECT_NE(ad->ranked[0].resolution.command.kind, simulator::CommandKind::kNone)
       << ad->ranked[0].resolution.text;
+}
+
+// The conflicts of one aircraft that become advisable together are advised in the order of
+// their losses: A meets C (on B's route, 80 s ahead of B) before it meets B. A~C first, then A~B
+// with A~C's instruction in place, and A~B's first resolution is not replaced in the seconds
+// after (advised first, it would be advised again at once once A~C's instruction came).
+TEST(AdvisoryEngine, ConflictsOfOneAircraftAreAdvisedInTheOrderOfTheirLosses) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit c = s.aircraft.at(1);
+  c.callsign = "encounterC";
+  c.position = simulator::destination(c.position, c.heading_deg, c.tas_mps * 80.0);
+  s.aircraft.push_back(c);
+  EngineSettings settings;  // the shipped settling: both become advisable at 1 s
+  settings.advice.search_budget_us = 1e12;
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight(s);
+  std::vector<AdvisoryUpdate> published;
+  for (int t = 0; t <= 5; ++t)
+    for (AdvisoryUpdate& a : feed(engine, flight, t).advisories) published.push_back(std::move(a));
+  const auto first_of = [&published](const std::string& id) {
+    return std::find_if(published.begin(), published.end(),
+                        [&id](const AdvisoryUpdate& a) { return a.conflict_id == id; });
+  };
+  const auto ac = first_of("encounterA~encounterC");
+  const auto ab = first_of("encounterA~encounterB");
+  ASSERT_NE(ac, published.end());
+  ASSERT_NE(ab, published.end());
+  EXPECT_LT(ac->los_t_s, ab->los_t_s);
+  EXPECT_LT(ac - published.begin(), ab - published.begin()) << "A~B advised before A~C";
+  std::set<std::string> ab_firsts;
+  for (const AdvisoryUpdate& a : published)
+    if (a.conflict_id == "encounterA~encounterB" && !a.ranked.empty())
+      ab_firsts.insert(a.ranked[0].resolution.text);
+  EXPECT_EQ(ab_firsts.size(), 1U) << testing::PrintToString(ab_firsts);
 }
 
 }  // namespace

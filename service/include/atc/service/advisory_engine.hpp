@@ -240,6 +240,8 @@ class AdvisoryEngine {
   /// Both aircraft of the conflict have been in the picture EngineSettings::settle_s: it may be
   /// advised.
   bool settled(const TrackedConflict& c) const;
+  /// Predicted, settled and within advise_before_s of its loss at t_now_s: it may be advised.
+  bool advisable(const TrackedConflict& c, double t_now_s) const;
   std::int64_t wall_now_ns_ = 0;      ///< the latest wall time an input brought
   std::set<std::string> clustering_;  ///< conflicts advised in the cluster pass under way
   EngineCounters counters_;
