@@ -1,4 +1,5 @@
-// The advice for one conflict: ranking by the network, verification, time-boxed search.
+// The advice for one conflict: ranking by the network, verification, time-boxed search, the
+// joint search of two commands, no further instruction.
 #include "atc/service/resolution_advisor.hpp"
 
 #include <algorithm>

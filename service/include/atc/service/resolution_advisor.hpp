@@ -1,6 +1,9 @@
 // The advice for one conflict: the network's commands ranked by Q-value, each verified in fast
-// time against the neighbours, a time-boxed search when none of the best verifies (DESIGN.md,
-// "What gets advised, and when" and "Every advisory is checked before it is published").
+// time against the neighbours, a time-boxed search when none of the best verifies, then level
+// changes searched together with an aircraft of the conflicts around it; "no further
+// instruction" when earlier conflicts' instructions separate the pair (DESIGN.md, "What gets
+// advised, and when" and "Every advisory is checked before it is published"; docs/ICD.md, "What
+// an advisory's first resolution means").
 #pragma once
 
 #include <array>
