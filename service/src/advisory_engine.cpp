@@ -64,7 +64,10 @@ std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const Trac
   const ClearanceInForce* clearance = c != clearances_.end() ? &c->second : nullptr;
   // The plan holds a clearance issued at or before the plan's time.
   const bool held = clearance != nullptr && clearance->issued_t_s <= clock_s(plan->time_ns);
-  return intent_aircraft(track, *plan, clearance, held, picture_.performance_of(track).performance);
+  const auto filed = filed_alt_m_.find(track.sample.callsign);
+  return intent_aircraft(
+      track, *plan, clearance, held, picture_.performance_of(track).performance, nullptr,
+      filed != filed_alt_m_.end() ? std::optional<double>(filed->second) : std::nullopt);
 }
 
 EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wall_now_ns) {
@@ -649,12 +652,15 @@ std::optional<std::string> AdvisoryEngine::on_flight_plan(const FlightPlanData& 
   const bool changed = before == nullptr || !same_intent(*before, plan);
   if (std::optional<std::string> refused = picture_.set_flight_plan(plan)) return refused;
   clock_s(plan.time_ns);
+  // With no clearance in force the plan's level is the filed one, which a resume returns to.
+  if (clearances_.count(plan.callsign) == 0) filed_alt_m_[plan.callsign] = plan.cleared_alt_m;
   if (changed) intent_changed_.insert(plan.callsign);
   return std::nullopt;
 }
 
 void AdvisoryEngine::on_flight_plan_ended(const std::string& callsign) {
   picture_.remove_flight_plan(callsign);
+  filed_alt_m_.erase(callsign);
   intent_changed_.insert(callsign);
 }
 

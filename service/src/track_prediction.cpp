@@ -16,7 +16,7 @@ double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns) {
 std::optional<simulator::TrafficAircraft> intent_aircraft(
     const TrackState& track, const FlightPlanData& plan, const ClearanceInForce* clearance,
     bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
-    std::string* refusal) {
+    std::string* refusal, std::optional<double> filed_alt_m) {
   const TrackSample& s = track.sample;
   simulator::TrafficAircraft a;
   a.id = s.track_id;
@@ -36,11 +36,14 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
   a.intent.offset_m = plan.offset_m;
   if (clearance == nullptr) return a;
   if (plan_holds_clearance) {
-    if (clearance->kind == simulator::CommandKind::kClimb ||
-        clearance->kind == simulator::CommandKind::kDescend)
+    if (filed_alt_m)
+      a.intent.filed_alt_m = *filed_alt_m;
+    else if (clearance->kind == simulator::CommandKind::kClimb ||
+             clearance->kind == simulator::CommandKind::kDescend)
       a.intent.filed_alt_m = plan.cleared_alt_m - clearance->change;
     return a;
   }
+  if (filed_alt_m) a.intent.filed_alt_m = *filed_alt_m;
   const simulator::CommandOutcome applied = simulator::apply_command(
       {clearance->kind, clearance->change}, a.intent, a.state, performance);
   if (!applied.accepted()) {

@@ -3,7 +3,8 @@
 # neighbours fly on both adjacent levels of a pair aircraft), and the scenarios of the 200-sets
 # where each cause fixed so far gave a loss (a cluster of three, a chain of four, a same-track
 # pair advised the same step twice, a cleared descent flown twice for a later conflict, a cleared
-# offset kept first when its conflict came back), with the shipped model, twice. Fails
+# offset kept first when its conflict came back, a resume predicted to the level of a replaced
+# descent), with the shipped model, twice. Fails
 # on any induced or unresolved loss of separation (on the true states); asserts that the set had
 # resolvable losses and that clearances were given; both runs class every loss the same. A third
 # run flies a quicker controller (2 s) and pilot (1 s) than the 10 s to act the service verifies
@@ -26,8 +27,8 @@ cat "$dir/plausible.jsonl" "$dir/both_levels.jsonl" > "$dir/base.jsonl"
 "$sim" scenarios --generate 94 --seed 1001 --plausible 2> /dev/null \
   | grep -E '"id": ?"g1001_0000(31|67|93)"' > "$dir/fixed.jsonl"
 "$sim" scenarios --generate 119 --seed 2001 --plausible --blocked-share 1 2> /dev/null \
-  | grep -E '"id": ?"g2001_000(051|118)"' >> "$dir/fixed.jsonl"
-[ "$(wc -l < "$dir/fixed.jsonl")" -eq 5 ] || fail "the 5 scenarios of the causes fixed"
+  | grep -E '"id": ?"g2001_000(051|052|118)"' >> "$dir/fixed.jsonl"
+[ "$(wc -l < "$dir/fixed.jsonl")" -eq 6 ] || fail "the 6 scenarios of the causes fixed"
 cat "$dir/base.jsonl" "$dir/fixed.jsonl" > "$dir/set.jsonl"
 
 for run in 1 2 3; do
@@ -59,7 +60,7 @@ for run in (1, 2, 3):
           f"{r['withdrawn_verified']}, never verified {r['conflicts_never_verified']}")
 ok = True
 for run, r in enumerate(reports, 1):
-    if r["scenarios"] != (4 if run == 3 else 9):
+    if r["scenarios"] != (4 if run == 3 else 10):
         print(f"run {run}: {r['scenarios']} scenarios flown"); ok = False
     if r["resolvable"] == 0 or r["clearances"] == 0:
         print(f"run {run}: nothing to resolve or no clearance: the test proves nothing"); ok = False

@@ -85,6 +85,13 @@ TEST(TrackPrediction, APlanThatHoldsTheClearanceGivesTheFiledLevelBeforeIt) {
       intent_aircraft(track, held, &slow, true, a320);
   ASSERT_TRUE(b);
   EXPECT_DOUBLE_EQ(b->intent.filed_alt_m, 8900.0) << "a speed change leaves the level alone";
+  // Known from the plan first seen with no clearance: the speed change replaced the descent, and
+  // a resume returns to 9200 m, as the pilot's does.
+  const std::optional<simulator::TrafficAircraft> c =
+      intent_aircraft(track, held, &slow, true, a320, nullptr, 9200.0);
+  ASSERT_TRUE(c);
+  EXPECT_DOUBLE_EQ(c->intent.filed_alt_m, 9200.0);
+  EXPECT_DOUBLE_EQ(c->intent.cleared_alt_m, 8900.0);
 }
 
 TEST(TrackPrediction, TheStraightLineHoldsTrackAndClimbOnTheGrid) {

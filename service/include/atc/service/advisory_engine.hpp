@@ -227,8 +227,10 @@ class AdvisoryEngine {
   /// Call signs whose plan or clearance changed: their tracks are predicted at the next sample.
   std::set<std::string> intent_changed_;
   std::map<std::string, ClearanceInForce> clearances_;  ///< in force, by call sign
-  std::map<std::string, AdvisoryUpdate> published_;     ///< by conflict id
-  std::map<std::string, double> asked_t_s_;             ///< last advice computation
+  /// The level of each plan as last seen with no clearance in force: what a resume returns to.
+  std::map<std::string, double> filed_alt_m_;
+  std::map<std::string, AdvisoryUpdate> published_;  ///< by conflict id
+  std::map<std::string, double> asked_t_s_;          ///< last advice computation
   /// A search the budget cut short, to go on with at the next tick.
   struct PendingSearch {
     Advice advice;

@@ -24,12 +24,14 @@ double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns);
 /// `clearance` is the clearance in force for it, if any: applied on top when the plan does not
 /// hold it yet; when `plan_holds_clearance` (the plan is newer), only the filed level is taken
 /// from it, the plan's level before a level change, which a resume returns to (the ICD's plan
-/// carries the cleared level only). nullopt with the reason in *refusal when the clearance
-/// cannot be applied to this aircraft.
+/// carries the cleared level only). `filed_alt_m`, when known (the plan's level as first seen with
+/// no clearance in force), is the filed level whatever the clearance in force: a later clearance
+/// of another kind replaces a level change without the plan saying which level was filed. nullopt
+/// with the reason in *refusal when the clearance cannot be applied to this aircraft.
 std::optional<simulator::TrafficAircraft> intent_aircraft(
     const TrackState& track, const FlightPlanData& plan, const ClearanceInForce* clearance,
     bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
-    std::string* refusal = nullptr);
+    std::string* refusal = nullptr, std::optional<double> filed_alt_m = std::nullopt);
 
 /// The straight-line fallback: from the track's smoothed position and velocity (its alpha-beta
 /// filter) at data time t_s, ground track and climb held, sampled on the grid of dt_s from the
