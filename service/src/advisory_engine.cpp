@@ -107,9 +107,11 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
   for (const TrackedConflict& c : due) aircraft.insert({c.detected.a, c.detected.b});
   for (const auto& [id, c] : book_.conflicts()) {
     const bool shares = aircraft.count(c.detected.a) != 0 || aircraft.count(c.detected.b) != 0;
+    const std::string& conflict_id = id;
     if (shares && asked_t_s_.count(id) == 0 && !c.resume_due && advisable(c, t_now) &&
-        std::none_of(due.begin(), due.end(),
-                     [&id](const TrackedConflict& d) { return d.detected.id == id; }))
+        std::none_of(due.begin(), due.end(), [&conflict_id](const TrackedConflict& d) {
+          return d.detected.id == conflict_id;
+        }))
       due.push_back(c);
   }
   std::stable_sort(due.begin(), due.end(), [](const TrackedConflict& x, const TrackedConflict& y) {

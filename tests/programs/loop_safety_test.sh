@@ -33,10 +33,10 @@ cat "$dir/base.jsonl" "$dir/fixed.jsonl" > "$dir/set.jsonl"
 
 for run in 1 2 3; do
   quick=""
-  set="$dir/set.jsonl"
-  [ "$run" -eq 3 ] && quick="--delay 2 --reaction-delay 1 --act-delay 10" && set="$dir/base.jsonl"
+  flown="$dir/set.jsonl"
+  [ "$run" -eq 3 ] && quick="--delay 2 --reaction-delay 1 --act-delay 10" && flown="$dir/base.jsonl"
   # shellcheck disable=SC2086 # $quick is several words
-  (cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --scenarios "$set" \
+  (cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --scenarios "$flown" \
     --domain "$domain" $quick --json --out "$dir/run$run" > "$dir/run$run.json" \
     2> "$dir/run$run.err")
   code=$?
