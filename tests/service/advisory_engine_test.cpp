@@ -17,6 +17,7 @@
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
+#include "three_converging.hpp"
 
 namespace atc::service {
 namespace {
@@ -356,13 +357,7 @@ TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
 // once the instructions advised for the earlier ones separate it, needs no further instruction.
 // Every first resolution is verified, with one instruction per aircraft at most.
 TEST(AdvisoryEngine, AClusterOfThreeIsSolvedBySearchAndSaysSo) {
-  simulator::EncounterSpec spec;
-  spec.angle_deg = 120.0;
-  simulator::Scenario s = simulator::make_encounter(spec);
-  spec.angle_deg = 240.0;
-  simulator::AircraftInit c = simulator::make_encounter(spec).aircraft.at(1);
-  c.callsign = "encounterC";
-  s.aircraft.push_back(c);
+  const simulator::Scenario s = test::three_converging();
   AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight(s);
   for (int t = 0; t <= 5; ++t) feed(engine, flight, t);

@@ -12,6 +12,7 @@
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
 #include "atc/simulator/units.hpp"
+#include "three_converging.hpp"
 
 namespace atc::service {
 namespace {
@@ -325,13 +326,7 @@ TEST(ResolutionAdvisor, NothingIsVerifiedWhenTheLossIsNearerThanTheTimeToAct) {
 // cluster partner, a level change of a pair aircraft is searched together with one of C's, and
 // the first pair that separates everyone is advised (A's, with C's).
 TEST(ResolutionAdvisor, AClusterIsSolvedByTwoCommandsWhenNoSingleOneSeparates) {
-  simulator::EncounterSpec spec;
-  spec.angle_deg = 120.0;
-  simulator::Scenario s = simulator::make_encounter(spec);
-  spec.angle_deg = 240.0;
-  simulator::AircraftInit c = simulator::make_encounter(spec).aircraft.at(1);
-  c.callsign = "encounterC";
-  s.aircraft.push_back(c);
+  const simulator::Scenario s = test::three_converging();
   const Traffic t(s);
   ConflictPicture p = t.picture();
   ResolutionAdvisor advisor(nullptr, unlimited());
