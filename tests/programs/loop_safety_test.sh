@@ -53,6 +53,8 @@ for run in (1, 2, 3):
     rows = csv.DictReader(open(os.path.join(d, f"run{run}", "conflicts.csv")))
     classes.append(sorted((row["scenario"], row["pair"], row["classes"]) for row in rows
                           if row["classes"]))
+    for scenario, pair, kinds in classes[-1]:
+        print(f"run {run}: {scenario} {pair}: {kinds}")
     print(f"run {run}: {r['scenarios']} scenarios, {r['baseline_losses']} baseline losses "
           f"({r['resolvable']} resolvable, {r['resolved']} resolved), present "
           f"{r['losses_present']}, unresolved {r['losses_unresolved']}, induced "
