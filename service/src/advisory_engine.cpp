@@ -12,6 +12,15 @@ namespace atc::service {
 
 using simulator::Trajectory;
 
+namespace {
+
+// The same command: kind, and change within 1 mm or 1 mm/s.
+bool same_command(const simulator::AtcCommand& a, const simulator::AtcCommand& b) {
+  return a.kind == b.kind && std::abs(a.change - b.change) < 1e-3;
+}
+
+}  // namespace
+
 EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   EngineSettings s;
   s.picture.max_ahead_s = c.max_ahead_s;
@@ -236,8 +245,8 @@ trainer::Observation AdvisoryEngine::observation_of(const TrackState& track) con
 bool AdvisoryEngine::in_force(const std::string& callsign,
                               const simulator::AtcCommand& command) const {
   const auto given = clearances_.find(callsign);
-  return given != clearances_.end() && given->second.kind == command.kind &&
-         std::abs(given->second.change - command.change) < 1e-3;
+  return given != clearances_.end() &&
+         same_command({given->second.kind, given->second.change}, command);
 }
 
 AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
@@ -471,8 +480,7 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
     return false;
   const std::size_t m = first.member == trainer::PairMember::kA ? 0 : 1;
   const auto is_first = [&first](const Resolution& r) {
-    return r.member == first.member && r.command.kind == first.command.kind &&
-           std::abs(r.command.change - first.command.change) <= 1e-3;
+    return r.member == first.member && same_command(r.command, first.command);
   };
   if (!ranked.empty() && is_first(ranked.front()) && ranked.front().verified)
     return false;  // the new advice agrees
