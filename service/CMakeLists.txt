@@ -13,11 +13,14 @@ target_sources(atm_service PRIVATE
   src/conflict_monitor.cpp
   src/phraseology.cpp
   src/resolution_advisor.cpp
+  src/search_job.cpp
+  src/search_worker.cpp
   src/service_health.cpp
+  src/swept_region.cpp
   src/track_picture.cpp
   src/track_prediction.cpp)
 target_link_libraries(atm_service PUBLIC atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json
-                      PRIVATE atc_warnings tomlplusplus::tomlplusplus)
+                      Threads::Threads PRIVATE atc_warnings tomlplusplus::tomlplusplus)
 # --- end atm_service
 
 # --- atc-echo: prints any ICD topic as JSON lines (main.cpp thin; echo_json.cpp the one file

@@ -139,7 +139,8 @@ target_sources(atm_policy_tests PRIVATE
   trainer/grid_encoder_test.cpp
   trainer/q_network_test.cpp
   trainer/policy_test.cpp
-  trainer/gradient_check_test.cpp)
+  trainer/gradient_check_test.cpp
+  trainer/resolution_search_test.cpp)
 target_link_libraries(atm_policy_tests PRIVATE atm_policy atc_warnings GTest::gtest_main)
 
 # Training code (trainer/atm_training).

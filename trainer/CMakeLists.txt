@@ -23,6 +23,10 @@ target_sources(atm_policy PRIVATE
 target_sources(atm_policy PRIVATE
   src/policy.cpp)
 
+# The search for a resolution, one command per aircraft (atc-eval's baseline, atc-advisor).
+target_sources(atm_policy PRIVATE
+  src/resolution_search.cpp)
+
 # Training code (not needed by the service): the reward, the learner's numerics.
 add_library(atm_training STATIC)
 target_compile_features(atm_training PUBLIC cxx_std_20)

@@ -168,6 +168,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
                           std::max<std::int64_t>(0, (done - s.arrival_ns) / 1000)));
     }
     end_tracks_before(in.tracks.size());
+    publish(engine.collect_searches());  // the search thread's results, as soon as they come
 
     const std::int64_t now = wall_now_ns();
     if (now - last_tick_ns >= kTickNs) {

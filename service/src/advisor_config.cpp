@@ -226,7 +226,7 @@ void read_keys(FileReader& r, AdvisorConfig& c) {
   r.integer("advice", "k", c.k, 1, kMaxRanked);
   r.integer("advice", "top_verified", c.top_verified, 1, kIntMax);
   r.number("advice", "hysteresis_q", c.hysteresis_q, 0.0, kInf);
-  r.integer("advice", "search_budget_us", c.search_budget_us, 100, 1'000'000);
+  r.number("advice", "search_checks_per_s", c.search_checks_per_s, 0.01, 1000.0);
   r.number("advice", "act_delay_s", c.act_delay_s, 0.0, kMaxActDelayS);
   r.number("advice", "settle_s", c.settle_s, 0.0, 60.0);
 
@@ -501,7 +501,7 @@ nlohmann::json to_json(const AdvisorConfig& c) {
         {"k", c.k},
         {"top_verified", c.top_verified},
         {"hysteresis_q", c.hysteresis_q},
-        {"search_budget_us", c.search_budget_us},
+        {"search_checks_per_s", c.search_checks_per_s},
         {"act_delay_s", c.act_delay_s},
         {"settle_s", c.settle_s}}},
       {"separation",

@@ -31,7 +31,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.advice.k = static_cast<std::size_t>(c.k);
   s.advice.top_verified = static_cast<std::size_t>(c.top_verified);
   s.advice.urgent_below_s = c.urgent_below_s;
-  s.advice.search_budget_us = static_cast<double>(c.search_budget_us);
+  s.advice.search_checks_per_s = c.search_checks_per_s;
   s.advice.act_delay_s = c.act_delay_s;
   s.advice.level_system = c.level_system;
   s.advice.minima = s.monitor.minima;
@@ -51,7 +51,8 @@ AdvisoryEngine::AdvisoryEngine(EngineSettings settings, const trainer::Policy* p
       policy_(policy),
       picture_(settings.picture),
       monitor_(settings.monitor),
-      advisor_(policy, settings.advice) {}
+      advisor_(policy, settings.advice),
+      searches_(policy, settings.advice, settings.search_on_thread) {}
 
 double AdvisoryEngine::clock_s(std::int64_t time_ns) {
   if (!epoch_ns_) {
@@ -268,8 +269,13 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     // twice (a second descent, a further speed change).
     if (!in_force(first.callsign, first.resolution.command))
       out.by_track[first.track_id] = first.resolution.command;
-    if (const std::optional<PartnerCommand>& with = first.resolution.with;
-        with && !in_force(with->callsign, with->command))
+    const std::optional<PartnerCommand>& with = first.resolution.with;
+    if (!with || in_force(with->callsign, with->command)) continue;
+    // The other aircraft of that pair: its own conflict advises it (picture_of); every later
+    // conflict takes it as flown.
+    if (with->track_id == a.track_a || with->track_id == a.track_b)
+      out.by_track.emplace(with->track_id, with->command);
+    else
       partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s});
   }
   // A partner command is advised by one conflict, the partner's next by loss time; for every
@@ -367,6 +373,19 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
       p.planned = PlannedCommand{m == 0 ? trainer::PairMember::kA : trainer::PairMember::kB,
                                  planned->second};
   }
+  // This conflict's own first resolution, a command for each aircraft of the pair: once the
+  // first is cleared, the other is advised (and checked again first).
+  if (const auto own = published_.find(c.detected.id);
+      !p.planned && own != published_.end() && !own->second.ranked.empty()) {
+    const PublishedResolution& first = own->second.ranked.front();
+    const std::optional<PartnerCommand>& with = first.resolution.with;
+    if (first.resolution.verified && with && in_force(first.callsign, first.resolution.command) &&
+        !in_force(with->callsign, with->command))
+      for (std::size_t m = 0; m < 2; ++m)
+        if (ids.at(m) == with->track_id)
+          p.planned = PlannedCommand{m == 0 ? trainer::PairMember::kA : trainer::PairMember::kB,
+                                     with->command};
+  }
   const auto as_flown = [this, &flown](const Trajectory* t) {
     const Trajectory* instructed = flown_with_instruction(t->id, flown);
     return instructed != nullptr ? instructed : t;
@@ -434,7 +453,7 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
         c.clearance->track_id == c.detected.a ? trainer::PairMember::kA : trainer::PairMember::kB;
     ranked.push_back(advisor_.verify(*p, member, {simulator::CommandKind::kResume, 0.0}));
     u.basis = Basis::kResume;
-    pending_.erase(id);
+    stop_search(id);
   } else {
     Advice advice = advisor_.advise(*p);
     // Stability: the verified first resolution a controller may be acting on stays first while it
@@ -442,12 +461,15 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     if (keep_verified_first(id, *p, advice.ranked)) advice.basis = published_.at(id).basis;
     u.basis = advice.basis;
     if (advice.basis == Basis::kPending) {
-      // A search already under way for this conflict keeps the time it began at.
-      const auto [search, began] =
-          pending_.try_emplace(id, PendingSearch{advice, newest_accepted_ns_, wall_now_ns_});
-      if (!began) search->second.advice = advice;
+      start_search(c, *p, flown, advice);
+      if (!settings_.search_on_thread) {  // it ran to its end: its result is the advice
+        for (const std::unique_ptr<SearchJob>& job : searches_.finished()) advice = job->result();
+        searching_.erase(id);
+        ++counters_.searches_finished;
+        u.basis = advice.basis;
+      }
     } else {
-      pending_.erase(id);  // this advice supersedes a search under way (its order is another)
+      stop_search(id);  // this advice supersedes a search under way
     }
     ranked = std::move(advice.ranked);
     const auto published = published_.find(id);
@@ -466,6 +488,129 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
   if (p->cluster) search_cluster(c, t_now_s, trigger, out);
 }
 
+void AdvisoryEngine::start_search(const TrackedConflict& c, const ConflictPicture& p,
+                                  const Flown& flown, const Advice& pending) {
+  const std::string& id = c.detected.id;
+  const std::uint64_t generation = ++generation_[id];
+  // What the search reads, held by it: the predictions (shared, so that newer ones may replace
+  // them here meanwhile) and the instructed aircraft's flights (copied).
+  std::deque<Trajectory> owned = flown.trajectories;
+  std::map<const Trajectory*, const Trajectory*> copy_of;
+  for (std::size_t i = 0; i < owned.size(); ++i) copy_of[&flown.trajectories[i]] = &owned[i];
+  std::vector<std::shared_ptr<const Trajectory>> shared;
+  const auto held = [&](const Trajectory* t) -> const Trajectory* {
+    if (t == nullptr) return nullptr;
+    if (const auto copy = copy_of.find(t); copy != copy_of.end()) return copy->second;
+    std::shared_ptr<const Trajectory> s = monitor_.shared_prediction_of(t->id);
+    if (s.get() != t) return nullptr;  // neither a prediction nor a flight: never the case
+    shared.push_back(std::move(s));
+    return t;
+  };
+  ConflictPicture picture = p;
+  picture.neighbours_of = nullptr;
+  for (PairAircraft& m : picture.pair) m.prediction = held(m.prediction);
+  for (PairAircraft& m : picture.partners) m.prediction = held(m.prediction);
+  for (const Trajectory*& t : picture.neighbours) t = held(t);
+  std::erase(picture.neighbours, nullptr);
+  // Everyone a what-if of the pair or a partner may meet: near their predictions by the reach
+  // of the commands searched (an offset, a direct-to cutting a corner, the largest level
+  // change), as flown with their instructions.
+  const std::vector<std::string> pair{c.detected.a, c.detected.b};
+  std::vector<const Trajectory*> around;
+  std::vector<const Trajectory*> subjects;
+  for (const PairAircraft& m : p.pair) subjects.push_back(m.prediction);
+  for (const PairAircraft& m : p.partners) subjects.push_back(m.prediction);
+  for (const Trajectory* s : subjects) {
+    if (s == nullptr) continue;
+    for (const Trajectory* t :
+         monitor_.near(*s, p.t_s, p.window_end_s, pair, kSearchReachH_m, kSearchReachV_m)) {
+      const auto flown_copy = flown.substitute.find(t->id);
+      const Trajectory* as_flown =
+          flown_copy != flown.substitute.end() && flown_copy->second != nullptr ? flown_copy->second
+                                                                                : t;
+      const Trajectory* h = held(as_flown);
+      if (h != nullptr && std::find(around.begin(), around.end(), h) == around.end())
+        around.push_back(h);
+    }
+  }
+  // A search already under way for the conflict is replaced; the time it began at holds.
+  searching_.try_emplace(id, Searching{generation, newest_accepted_ns_, wall_now_ns_})
+      .first->second.generation = generation;
+  searches_.submit(std::make_unique<SearchJob>(id, generation, std::move(picture), pending,
+                                               std::move(shared), std::move(owned), around,
+                                               settings_.monitor.minima));
+}
+
+void AdvisoryEngine::stop_search(const std::string& conflict_id) {
+  ++generation_[conflict_id];
+  if (searching_.erase(conflict_id) != 0) searches_.cancel(conflict_id);
+}
+
+EngineOutput AdvisoryEngine::collect_searches() {
+  EngineOutput out;
+  for (const std::unique_ptr<SearchJob>& job : searches_.finished()) {
+    const std::string& id = job->conflict_id();
+    const auto search = searching_.find(id);
+    // Advised again since it began (or ended): its result is no longer the latest advice.
+    if (search == searching_.end() || search->second.generation != job->generation()) continue;
+    searching_.erase(search);
+    ++counters_.searches_finished;
+    const auto conflict = book_.conflicts().find(id);
+    const auto published = published_.find(id);
+    if (conflict == book_.conflicts().end() || published == published_.end()) continue;
+    const TrackedConflict c = conflict->second;
+    // Checked once more on the picture as it is now (newer samples, the spatial index's
+    // neighbours rather than the search's): the first resolution published verified must be.
+    Flown flown;
+    const std::optional<ConflictPicture> p = picture_of(c, now_s(), flown);
+    if (!p) continue;
+    Advice advice = job->result();
+    if (advice.verified_found()) {
+      Resolution& first = advice.ranked.front();
+      Resolution again = check_again(*p, first);
+      if (!again.verified) {
+        ++counters_.search_results_refuted;
+        first.verified = false;
+        std::stable_partition(advice.ranked.begin(), advice.ranked.end(),
+                              [](const Resolution& r) { return r.verified; });
+      }
+    }
+    AdvisoryUpdate u = published->second;
+    u.basis = advice.basis;
+    u.t_s = p->t_s;
+    u.unverified = advisor_.why_unverified(*p, advice.basis, advice.ranked);
+    u.ranked.clear();
+    for (const Resolution& r : advice.ranked) {
+      const PairAircraft& who = p->pair.at(r.member == trainer::PairMember::kA ? 0 : 1);
+      u.ranked.push_back({who.track_id, who.callsign, r});
+    }
+    u.republication = true;
+    publish(std::move(u), out);
+  }
+  return out;
+}
+
+Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Resolution& first) {
+  const std::size_t m = first.member == trainer::PairMember::kA ? 0 : 1;
+  if (picture.pair.at(m).instructed) return Resolution{};
+  Resolution again;
+  if (!first.with) {
+    again = advisor_.verify(picture, first.member, first.command, first.q_value);
+  } else if (first.with->track_id == picture.pair.at(1 - m).track_id) {
+    if (picture.pair.at(1 - m).instructed) return Resolution{};
+    again = advisor_.verify_both(picture, first.member, first.command, first.with->command);
+  } else {
+    const auto partner = std::find_if(
+        picture.partners.begin(), picture.partners.end(),
+        [&first](const PairAircraft& a) { return a.track_id == first.with->track_id; });
+    if (partner == picture.partners.end()) return Resolution{};
+    again = advisor_.verify_jointly(picture, first.member, first.command, *partner,
+                                    first.with->command, first.q_value);
+  }
+  again.action_index = first.action_index;
+  return again;
+}
+
 bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
                                          const ConflictPicture& picture,
                                          std::vector<Resolution>& ranked) {
@@ -478,32 +623,17 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   if (!first.verified || first.command.kind == simulator::CommandKind::kResume ||
       first.command.kind == simulator::CommandKind::kNone)
     return false;
-  const std::size_t m = first.member == trainer::PairMember::kA ? 0 : 1;
   const auto is_first = [&first](const Resolution& r) {
     return r.member == first.member && same_command(r.command, first.command);
   };
   if (!ranked.empty() && is_first(ranked.front()) && ranked.front().verified)
     return false;  // the new advice agrees
-  // Checked again as it was verified: alone, or with its cluster partner's command.
-  const auto partner = first.with ? std::find_if(picture.partners.begin(), picture.partners.end(),
-                                                 [&first](const PairAircraft& a) {
-                                                   return a.track_id == first.with->track_id;
-                                                 })
-                                  : picture.partners.end();
-  Resolution again;
-  if (picture.pair.at(m).instructed || (first.with && partner == picture.partners.end())) {
-    again = Resolution{};
-  } else if (first.with) {
-    again = advisor_.verify_jointly(picture, first.member, first.command, *partner,
-                                    first.with->command, first.q_value);
-  } else {
-    again = advisor_.verify(picture, first.member, first.command, first.q_value);
-  }
+  // Checked again as it was verified: alone, or with the other command it was verified with.
+  Resolution again = check_again(picture, first);
   if (!again.verified) {
     ++counters_.verified_lost;
     return false;
   }
-  again.action_index = first.action_index;
   ranked.erase(std::remove_if(ranked.begin(), ranked.end(), is_first), ranked.end());
   ranked.insert(ranked.begin(), std::move(again));
   if (ranked.size() > settings_.advice.k) ranked.resize(settings_.advice.k);
@@ -621,7 +751,8 @@ void AdvisoryEngine::reverify_dependants(const std::string& conflict_id, double 
 
 void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& out) {
   asked_t_s_.erase(conflict_id);
-  pending_.erase(conflict_id);
+  stop_search(conflict_id);
+  generation_.erase(conflict_id);
   const auto known = published_.find(conflict_id);
   if (known == published_.end()) return;
   AdvisoryUpdate ended = std::move(known->second);
@@ -704,7 +835,7 @@ bool AdvisoryEngine::settled(const TrackedConflict& c) const {
 
 std::int64_t AdvisoryEngine::processed_through_ns(std::int64_t wall_now_ns) const {
   std::int64_t through = newest_accepted_ns_;
-  for (const auto& [id, search] : pending_)
+  for (const auto& [id, search] : searching_)
     through = std::min(through, search.began_data_ns +
                                     std::max<std::int64_t>(0, wall_now_ns - search.began_wall_ns));
   return through;
@@ -735,48 +866,7 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
       silent.push_back(id);
   for (const std::string& id : silent) out.append(on_track_ended(id));
   apply(book_.advance(now_s()), out);
-  // Searches the budget cut short go on (their advisory is republished with its trigger), in the
-  // order of their losses, by id: a publication advises dependants again, which may start,
-  // replace or drop searches.
-  const double t_now = now_s();
-  std::vector<std::pair<double, std::string>> searching;  // in the order of the losses
-  for (const auto& [id, search] : pending_) {
-    const auto conflict = book_.conflicts().find(id);
-    searching.emplace_back(
-        conflict == book_.conflicts().end() ? 0.0 : conflict->second.detected.loss.los_t_s, id);
-  }
-  std::sort(searching.begin(), searching.end());
-  for (const auto& [los_t_s, id] : searching) {
-    const auto search = pending_.find(id);
-    if (search == pending_.end()) continue;
-    const auto conflict = book_.conflicts().find(id);
-    const auto published = published_.find(id);
-    Flown flown;
-    const std::optional<ConflictPicture> p =
-        conflict == book_.conflicts().end() || published == published_.end()
-            ? std::nullopt
-            : picture_of(conflict->second, t_now, flown);
-    if (!p) {
-      pending_.erase(search);
-      continue;
-    }
-    const Advice advice = advisor_.continue_search(*p, search->second.advice);
-    if (advice.basis == Basis::kPending) {
-      search->second.advice = advice;
-    } else {
-      pending_.erase(search);
-    }
-    AdvisoryUpdate u = published->second;
-    u.basis = advice.basis;
-    u.unverified = advisor_.why_unverified(*p, advice.basis, advice.ranked);
-    u.ranked.clear();
-    for (const Resolution& r : advice.ranked) {
-      const PairAircraft& who = p->pair.at(r.member == trainer::PairMember::kA ? 0 : 1);
-      u.ranked.push_back({who.track_id, who.callsign, r});
-    }
-    u.republication = true;
-    publish(std::move(u), out);
-  }
+  out.append(collect_searches());
   return out;
 }
 

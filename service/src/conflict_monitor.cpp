@@ -28,49 +28,15 @@ std::string conflict_id(const std::string& x, const std::string& y) {
   return x < y ? x + "~" + y : y + "~" + x;
 }
 
-bool ConflictMonitor::Region::overlaps(const Region& o) const {
-  if (empty || o.empty) return false;
-  for (std::size_t k = 0; k < 3; ++k)
-    if (max[k] < o.min[k] || o.max[k] < min[k]) return false;
-  return alt_max_m >= o.alt_min_m && o.alt_max_m >= alt_min_m;
-}
-
 ConflictMonitor::ConflictMonitor(MonitorSettings settings) : settings_(settings) {}
 
-ConflictMonitor::Region ConflictMonitor::region_of(const Trajectory& t, double t_from_s,
-                                                   double t_to_s) const {
-  Region r;
-  for (std::size_t k = 0; k < t.samples.size(); ++k) {
-    const double ts = t.t0_s + t.dt_s * static_cast<double>(k);
-    // The samples bracketing the window too: motion between samples is linear.
-    if (ts < t_from_s - t.dt_s || ts > t_to_s + t.dt_s) continue;
-    const simulator::TrajectorySample& s = t.samples[k];
-    if (r.empty) {
-      r.min = r.max = s.surface;
-      r.alt_min_m = r.alt_max_m = s.alt_m;
-      r.empty = false;
-      continue;
-    }
-    for (std::size_t i = 0; i < 3; ++i) {
-      r.min[i] = std::min(r.min[i], s.surface[i]);
-      r.max[i] = std::max(r.max[i], s.surface[i]);
-    }
-    r.alt_min_m = std::min(r.alt_min_m, s.alt_m);
-    r.alt_max_m = std::max(r.alt_max_m, s.alt_m);
-  }
-  if (r.empty) return r;
-  const double h = settings_.minima.horizontal_m / 2.0;
-  const double v = settings_.minima.vertical_m / 2.0 + t.alt_quantum_m;
-  for (std::size_t i = 0; i < 3; ++i) {
-    r.min[i] -= h;
-    r.max[i] += h;
-  }
-  r.alt_min_m -= v;
-  r.alt_max_m += v;
-  return r;
+SweptRegion ConflictMonitor::region_of(const Trajectory& t, double t_from_s, double t_to_s,
+                                       double margin_h_m, double margin_v_m) const {
+  return SweptRegion::of(t, t_from_s, t_to_s, settings_.minima.horizontal_m / 2.0 + margin_h_m,
+                         settings_.minima.vertical_m / 2.0 + margin_v_m);
 }
 
-std::vector<ConflictMonitor::CellKey> ConflictMonitor::cells_of(const Region& r) const {
+std::vector<ConflictMonitor::CellKey> ConflictMonitor::cells_of(const SweptRegion& r) const {
   std::vector<CellKey> out;
   if (r.empty) return out;
   std::array<std::int64_t, 3> lo{}, hi{};
@@ -97,7 +63,8 @@ void ConflictMonitor::unregister(std::uint32_t slot) {
   e.cells.clear();
 }
 
-std::vector<std::uint32_t> ConflictMonitor::candidates(const Region& r, std::uint32_t self) const {
+std::vector<std::uint32_t> ConflictMonitor::candidates(const SweptRegion& r,
+                                                       std::uint32_t self) const {
   std::vector<std::uint32_t> out;
   for (const CellKey c : cells_of(r)) {
     const auto it = cells_.find(c);
@@ -140,20 +107,20 @@ std::vector<ConflictEvent> ConflictMonitor::update(const std::string& id, Trajec
   }
   const double t_to_s = t_now_s + settings_.detect_horizon_s;
   Entry& self = *entries_[slot];
-  self.prediction = std::move(prediction);
+  self.prediction = std::make_shared<const Trajectory>(std::move(prediction));
   self.method = method;
   // Registered with the whole prediction's region (what-ifs are checked beyond the detection
   // horizon), looked up with the detection horizon's.
-  self.region = region_of(self.prediction, t_now_s, self.prediction.t_end_s());
+  self.region = region_of(*self.prediction, t_now_s, self.prediction->t_end_s());
   self.cells = cells_of(self.region);
   for (const CellKey c : self.cells) cells_[c].push_back(slot);
 
   std::vector<ConflictEvent> events;
   std::vector<std::string> still;  // the conflict ids predicted now
-  for (const std::uint32_t other : candidates(region_of(self.prediction, t_now_s, t_to_s), slot)) {
+  for (const std::uint32_t other : candidates(region_of(*self.prediction, t_now_s, t_to_s), slot)) {
     const Entry& o = *entries_[other];
     const simulator::PairSeparation s =
-        simulator::analyze_pair(self.prediction, o.prediction, t_now_s, t_to_s, settings_.minima);
+        simulator::analyze_pair(*self.prediction, *o.prediction, t_now_s, t_to_s, settings_.minima);
     if (!s.loss) continue;
     DetectedConflict c;
     c.id = conflict_id(id, o.id);
@@ -211,18 +178,25 @@ std::vector<ConflictEvent> ConflictMonitor::remove(const std::string& id) {
 
 const Trajectory* ConflictMonitor::prediction_of(const std::string& id) const {
   const auto found = slots_.find(id);
-  return found == slots_.end() ? nullptr : &entries_[found->second]->prediction;
+  return found == slots_.end() ? nullptr : entries_[found->second]->prediction.get();
 }
 
-std::vector<const Trajectory*> ConflictMonitor::near(
-    const Trajectory& subject, double t_from_s, double t_to_s,
-    const std::vector<std::string>& exclude) const {
-  const Region r = region_of(subject, t_from_s, t_to_s);
+std::shared_ptr<const Trajectory> ConflictMonitor::shared_prediction_of(
+    const std::string& id) const {
+  const auto found = slots_.find(id);
+  return found == slots_.end() ? nullptr : entries_[found->second]->prediction;
+}
+
+std::vector<const Trajectory*> ConflictMonitor::near(const Trajectory& subject, double t_from_s,
+                                                     double t_to_s,
+                                                     const std::vector<std::string>& exclude,
+                                                     double margin_h_m, double margin_v_m) const {
+  const SweptRegion r = region_of(subject, t_from_s, t_to_s, margin_h_m, margin_v_m);
   std::vector<const Trajectory*> out;
   for (const std::uint32_t s : candidates(r, static_cast<std::uint32_t>(entries_.size()))) {
     const Entry& e = *entries_[s];
     if (std::find(exclude.begin(), exclude.end(), e.id) == exclude.end())
-      out.push_back(&e.prediction);
+      out.push_back(e.prediction.get());
   }
   return out;
 }

@@ -1,14 +1,15 @@
-// The advice for one conflict: ranking by the network, verification, time-boxed search, the
-// joint search of two commands, no further instruction.
+// The advice for one conflict: ranking by the network, verification, the search of one command
+// per aircraft with a budget in checks, no further instruction.
 #include "atc/service/resolution_advisor.hpp"
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
+#include <map>
 #include <utility>
 
 #include "atc/simulator/separation_check.hpp"
+#include "atc/trainer/resolution_search.hpp"
 
 namespace atc::service {
 
@@ -16,8 +17,6 @@ using simulator::CommandKind;
 using simulator::Trajectory;
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // The level or CAS a command leads to, and the fix of a direct-to.
 void describe_target(const simulator::TrafficAircraft& a, Resolution& r) {
@@ -241,55 +240,60 @@ Resolution ResolutionAdvisor::verify_jointly(const ConflictPicture& picture,
   return r;
 }
 
-std::optional<Resolution> ResolutionAdvisor::joint_search(const ConflictPicture& picture,
-                                                          std::size_t& checks) {
-  if (picture.partners.empty() || picture.pair[0].prediction == nullptr ||
-      picture.pair[1].prediction == nullptr)
-    return std::nullopt;
-  const std::vector<bool> mask =
-      actions_.feasible(picture.pair[0].traffic, picture.pair[1].traffic, settings_.band);
-  const auto small_level_change = [](const simulator::AtcCommand& c) {
-    return (c.kind == CommandKind::kClimb || c.kind == CommandKind::kDescend) &&
-           std::abs(c.change) <= 600.0 + 1e-6;
-  };
-  std::vector<std::size_t> order;  // the pair's, a controller's order
-  std::vector<simulator::AtcCommand> partner_commands;
+std::vector<simulator::AtcCommand> ResolutionAdvisor::partner_commands() const {
+  std::vector<simulator::AtcCommand> out;
   for (const std::size_t i : actions_.controller_order()) {
     const trainer::PolicyAction a = actions_.action(i);
-    if (!small_level_change(a.command)) continue;
-    order.push_back(i);
-    if (a.member == trainer::PairMember::kA)
-      partner_commands.push_back(flown_command(a.command, settings_.level_system));
+    const bool small_level_change =
+        (a.command.kind == CommandKind::kClimb || a.command.kind == CommandKind::kDescend) &&
+        std::abs(a.command.change) <= 600.0 + 1e-6;
+    if (small_level_change && a.member == trainer::PairMember::kA)
+      out.push_back(flown_command(a.command, settings_.level_system));
   }
-  // Each partner's flights with each command, flown once (null: it cannot be flown).
-  std::vector<std::vector<std::optional<std::vector<Trajectory>>>> partner_flights(
-      picture.partners.size());
-  for (std::size_t p = 0; p < picture.partners.size(); ++p)
-    for (const simulator::AtcCommand& pc : partner_commands)
-      partner_flights[p].push_back(fly_from_each_start(picture, picture.partners[p], pc));
-  for (const std::size_t i : order) {
-    const trainer::PolicyAction a = actions_.action(i);
-    const std::size_t m = a.member == trainer::PairMember::kA ? 0 : 1;
-    if (!mask.at(i) || picture.pair.at(m).instructed) continue;
-    const simulator::AtcCommand command = flown_command(a.command, settings_.level_system);
-    const std::optional<std::vector<Trajectory>> own =
-        fly_from_each_start(picture, picture.pair.at(m), command);
-    if (!own) continue;
-    for (std::size_t p = 0; p < picture.partners.size(); ++p) {
-      for (std::size_t k = 0; k < partner_commands.size(); ++k) {
-        if (!partner_flights[p][k]) continue;
-        Resolution r = jointly_described(picture, a.member, command, picture.partners[p],
-                                         partner_commands[k], 0.0F);
-        judge_jointly(picture, m, *own, picture.partners[p], *partner_flights[p][k], r);
-        ++checks;
-        if (r.verified) {
-          r.action_index = i;
-          return r;
-        }
-      }
+  return out;
+}
+
+void ResolutionAdvisor::judge_both(const ConflictPicture& picture,
+                                   const std::array<std::vector<Trajectory>, 2>& flown,
+                                   Resolution& r) const {
+  r.verified = picture.t_los_s - picture.t_s >= settings_.act_delay_s;
+  bool first = true;
+  for (const Trajectory& a : flown[0]) {
+    for (const Trajectory& b : flown[1]) {
+      std::vector<const Trajectory*> around = neighbours_for(picture, a);
+      for (const Trajectory* t : neighbours_for(picture, b))
+        if (std::find(around.begin(), around.end(), t) == around.end()) around.push_back(t);
+      const simulator::SeparationVerdict v = simulator::check_pair_separation(
+          a, b, around, picture.t_s, picture.window_end_s, settings_.minima);
+      r.verified = r.verified && v.separated;
+      r.prediction_ok = r.prediction_ok && v.prediction_ok;
+      r.min_h_m = first ? v.pair.min_h_m : nearer(r.min_h_m, v.pair.min_h_m);
+      r.min_v_m = first ? v.pair.min_v_m : nearer(r.min_v_m, v.pair.min_v_m);
+      first = false;
     }
   }
-  return std::nullopt;
+  r.verified = r.verified && r.prediction_ok;
+}
+
+Resolution ResolutionAdvisor::verify_both(const ConflictPicture& picture, trainer::PairMember first,
+                                          const simulator::AtcCommand& first_command,
+                                          const simulator::AtcCommand& second_command) {
+  const std::size_t m = first == trainer::PairMember::kA ? 0 : 1;
+  Resolution r = jointly_described(picture, first, first_command, picture.pair.at(1 - m),
+                                   second_command, 0.0F);
+  std::optional<std::vector<Trajectory>> own =
+      fly_from_each_start(picture, picture.pair.at(m), first_command);
+  std::optional<std::vector<Trajectory>> other =
+      fly_from_each_start(picture, picture.pair.at(1 - m), second_command);
+  if (!own || !other) {
+    r.prediction_ok = false;
+    return r;
+  }
+  std::array<std::vector<Trajectory>, 2> flown;
+  flown.at(m) = std::move(*own);
+  flown.at(1 - m) = std::move(*other);
+  judge_both(picture, flown, r);
+  return r;
 }
 
 Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
@@ -321,55 +325,116 @@ Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
       return advice;
     }
   }
-  const std::vector<Candidate> order = candidates(picture, advice.basis);
+  const std::vector<Candidate> order = candidates(picture, advice.search_basis);
   std::vector<Resolution> checked;
-  if (advice.basis != Basis::kDqn) return search(picture, advice, std::move(checked), order, 0);
-
-  const std::size_t top = std::min(settings_.top_verified, order.size());
-  for (std::size_t i = 0; i < top; ++i) {
-    checked.push_back(check(picture, order[i]));
-    ++advice.checks;
-  }
-  for (const Resolution& r : checked)
-    if (r.verified) return ranked(advice, std::move(checked));
-  advice.basis = Basis::kSearch;
-  return search(picture, advice, std::move(checked), order, top);
-}
-
-Advice ResolutionAdvisor::continue_search(const ConflictPicture& picture, const Advice& pending) {
-  Advice advice;
-  const std::vector<Candidate> order = candidates(picture, advice.basis);
-  if (advice.basis == Basis::kDqn) advice.basis = Basis::kSearch;
-  advice.checks = pending.checks;
-  return search(picture, advice, pending.ranked, order, pending.search_next);
-}
-
-Advice ResolutionAdvisor::search(const ConflictPicture& picture, Advice advice,
-                                 std::vector<Resolution> checked,
-                                 const std::vector<Candidate>& order, std::size_t from) {
-  const Basis basis = advice.basis;
-  const Clock::time_point started = Clock::now();
-  std::size_t verified = 0;
-  for (const Resolution& r : checked)
-    if (r.verified) ++verified;
-  std::size_t i = from;
-  for (; i < order.size() && verified < settings_.k; ++i) {
-    const double spent_us =
-        std::chrono::duration<double, std::micro>(Clock::now() - started).count();
-    if (i > from && spent_us >= settings_.search_budget_us) break;
-    checked.push_back(check(picture, order[i]));
-    ++advice.checks;
-    if (checked.back().verified) ++verified;
-  }
-  advice.search_next = i;
-  advice.basis = verified == 0 && i < order.size() ? Basis::kPending : basis;
-  if (verified == 0 && i == order.size()) {
-    if (std::optional<Resolution> joint = joint_search(picture, advice.checks)) {
-      checked.insert(checked.begin(), std::move(*joint));
-      advice.basis = Basis::kCluster;
+  if (advice.search_basis == Basis::kDqn) {
+    const std::size_t top = std::min(settings_.top_verified, order.size());
+    for (std::size_t i = 0; i < top; ++i) {
+      checked.push_back(check(picture, order[i]));
+      ++advice.checks;
     }
+    for (const Resolution& r : checked)
+      if (r.verified) return ranked(advice, std::move(checked));
+    advice.search_basis = Basis::kSearch;
   }
-  return ranked(std::move(advice), std::move(checked));
+  advice.basis = Basis::kPending;
+  return ranked(advice, std::move(checked));
+}
+
+Advice ResolutionAdvisor::search(const ConflictPicture& picture, const Advice& pending) {
+  Advice advice;
+  advice.basis = pending.search_basis;
+  advice.checks = pending.checks;
+  Basis order_basis = Basis::kSearch;
+  const std::vector<Candidate> order = candidates(picture, order_basis);
+  // The search space: the pair's commands in that order, its small level changes and the
+  // partners' with them (each partner command before the partners' next).
+  trainer::SearchSpace space;
+  const std::vector<simulator::AtcCommand> partner_cmds = partner_commands();
+  std::map<std::size_t, float> q_of;
+  for (const Candidate& c : order) {
+    const trainer::PolicyAction a = actions_.action(c.index);
+    const trainer::SearchMove move{a.member == trainer::PairMember::kA ? 0U : 1U, c.index};
+    space.pair_moves.push_back(move);
+    q_of[c.index] = c.q;
+    const simulator::AtcCommand flown = flown_command(a.command, settings_.level_system);
+    if (std::any_of(partner_cmds.begin(), partner_cmds.end(), [&flown](const auto& p) {
+          return p.kind == flown.kind && std::abs(p.change - flown.change) < 1e-6;
+        }))
+      space.joint_moves.push_back(move);
+  }
+  for (std::size_t k = 0; k < partner_cmds.size(); ++k)
+    for (std::size_t p = 0; p < picture.partners.size(); ++p)
+      space.partner_moves.push_back({2 + p, k});
+
+  // Each command's flights, flown once for every plan that gives it (null: cannot be flown).
+  std::map<std::pair<std::size_t, std::size_t>, std::optional<std::vector<Trajectory>>> flights;
+  const auto flights_of =
+      [&](const trainer::SearchMove& m) -> const std::optional<std::vector<Trajectory>>& {
+    const auto key = std::make_pair(m.aircraft, m.option);
+    const auto known = flights.find(key);
+    if (known != flights.end()) return known->second;
+    const PairAircraft& who =
+        m.aircraft < 2 ? picture.pair.at(m.aircraft) : picture.partners.at(m.aircraft - 2);
+    const simulator::AtcCommand command =
+        m.aircraft < 2 ? flown_command(actions_.action(m.option).command, settings_.level_system)
+                       : partner_cmds.at(m.option);
+    return flights.emplace(key, fly_from_each_start(picture, who, command)).first->second;
+  };
+  const auto member_of = [](std::size_t aircraft) {
+    return aircraft == 0 ? trainer::PairMember::kA : trainer::PairMember::kB;
+  };
+  const auto command_of = [this](const trainer::SearchMove& m) {
+    return flown_command(actions_.action(m.option).command, settings_.level_system);
+  };
+
+  std::map<std::size_t, Resolution> known;  // the single commands advise() checked
+  for (const Resolution& r : pending.ranked) known.emplace(r.action_index, r);
+  std::vector<Resolution> verified, unverified;
+  const auto check = [&](const trainer::SearchPlan& plan) {
+    Resolution r;
+    if (!plan.second) {
+      const auto before = known.find(plan.first.option);
+      if (before != known.end()) {
+        r = before->second;
+      } else {
+        r = this->check(picture, {plan.first.option, q_of[plan.first.option]});
+        ++advice.checks;
+      }
+      if (!r.verified) unverified.push_back(r);
+    } else {
+      ++advice.checks;
+      const trainer::SearchMove& x = plan.first;
+      const trainer::SearchMove& y = *plan.second;
+      const PairAircraft& other =
+          y.aircraft < 2 ? picture.pair.at(y.aircraft) : picture.partners.at(y.aircraft - 2);
+      const simulator::AtcCommand other_command =
+          y.aircraft < 2 ? command_of(y) : partner_cmds.at(y.option);
+      r = jointly_described(picture, member_of(x.aircraft), command_of(x), other, other_command,
+                            q_of[x.option]);
+      r.action_index = x.option;
+      const std::optional<std::vector<Trajectory>>& own = flights_of(x);
+      const std::optional<std::vector<Trajectory>>& theirs = flights_of(y);
+      if (!own || !theirs) {
+        r.prediction_ok = false;
+      } else if (y.aircraft < 2) {
+        std::array<std::vector<Trajectory>, 2> both;
+        both.at(x.aircraft) = *own;
+        both.at(y.aircraft) = *theirs;
+        judge_both(picture, both, r);
+      } else {
+        judge_jointly(picture, x.aircraft, *own, other, *theirs, r);
+      }
+    }
+    if (r.verified) verified.push_back(r);
+    return r.verified;
+  };
+  trainer::ResolutionSearch plans(space, settings_.k);
+  plans.run(check, trainer::search_budget(picture.t_los_s - picture.t_s - settings_.act_delay_s,
+                                          settings_.search_checks_per_s, space.pair_moves.size()));
+  verified.insert(verified.end(), std::make_move_iterator(unverified.begin()),
+                  std::make_move_iterator(unverified.end()));
+  return ranked(std::move(advice), std::move(verified));
 }
 
 Unverified ResolutionAdvisor::why_unverified(const ConflictPicture& picture, Basis basis,

@@ -23,7 +23,7 @@ expect_usage_error() {
 
 "$eval_bin" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
 for flag in --model --policy --scenarios --generate --seed --json --noise --perturb \
-            --seed-uncertainty --search-budget-s --out --verify-top --verify-bounds; do
+            --seed-uncertainty --search-checks-per-s --out --verify-top --verify-bounds; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
 done
 grep -q "sigma 40 m" "$dir/help.out" || fail "--help does not state the --noise figures"

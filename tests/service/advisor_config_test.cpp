@@ -92,7 +92,7 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_EQ(c.k, 3);
   EXPECT_EQ(c.top_verified, 3);
   EXPECT_DOUBLE_EQ(c.hysteresis_q, 0.05);
-  EXPECT_EQ(c.search_budget_us, 3000);
+  EXPECT_EQ(c.search_checks_per_s, 2.0);
   EXPECT_DOUBLE_EQ(c.act_delay_s, 10.0);
   EXPECT_DOUBLE_EQ(c.settle_s, 1.0);
   EXPECT_DOUBLE_EQ(c.max_ahead_s, 30.0);

@@ -105,10 +105,19 @@ class Flight {
   double t_s_ = 0.0;
 };
 
-// The service's settings, advising from the first sample (no settling of the picture).
+// The service's settings, advising from the first sample (no settling of the picture), each
+// search run to its end when it starts.
 EngineSettings immediate() {
   EngineSettings s;
   s.settle_s = 0.0;
+  s.search_on_thread = false;
+  return s;
+}
+
+// The service's settings with its settling, each search run to its end when it starts.
+EngineSettings settling() {
+  EngineSettings s;
+  s.search_on_thread = false;
   return s;
 }
 
@@ -408,8 +417,7 @@ TEST(AdvisoryEngine, WithoutAModelTheAdviceIsSearched) {
 
 TEST(AdvisoryEngine, AConflictTooNearToActOnSaysSoAndIsCounted) {
   EngineSettings settings = immediate();
-  settings.advice.act_delay_s = 3600.0;     // every loss is nearer than that
-  settings.advice.search_budget_us = 1e12;  // searched to the end at once
+  settings.advice.act_delay_s = 3600.0;  // every loss is nearer than that
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
   const EngineOutput out = feed(engine, flight, 0.0);
@@ -440,11 +448,11 @@ TEST(AdvisoryEngine, ProcessedThroughIsTheNewestAcceptedSample) {
 }
 
 TEST(AdvisoryEngine, ASearchUnderWayHoldsProcessedThroughToItsWallTime) {
-  // Verified at 1,000 m vertically (detected at 300 m), one check per call: the 300 m level
-  // changes of the controller's order fail, the search goes on at each tick.
+  // Verified at 1,000 m vertically (detected at 300 m): the search runs on its thread, and its
+  // result is not taken (no tick) while the samples come.
   EngineSettings settings = immediate();
   settings.advice.minima.vertical_m = 1000.0;
-  settings.advice.search_budget_us = 0.0;
+  settings.search_on_thread = true;
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
   const EngineOutput first = feed(engine, flight, 0.0);
@@ -577,7 +585,7 @@ TEST(AdvisoryEngine, AnAircraftNewToThePictureGetsTheAdviceNearItVerifiedAgain) 
 // reported last, at the default settle_s (1 s). The conflict is published at once, its
 // advisory a second later, with every aircraft known: its first resolution needs no change.
 TEST(AdvisoryEngine, ANewPictureSettlesBeforeItsConflictsAreAdvised) {
-  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  AdvisoryEngine engine(settling(), nullptr);
   Flight flight(encounter_with_neighbour(NeighbourOrder::kLast));
   const EngineOutput at_start = feed(engine, flight, 0.0);
   EXPECT_FALSE(at_start.conflicts.empty());
@@ -596,7 +604,7 @@ TEST(AdvisoryEngine, AircraftNewToABusyPictureSettleBeforeTheirConflictsAreAdvis
   earlier.position.lat_deg -= 3.0;
   for (simulator::Waypoint& w : earlier.route) w.position.lat_deg -= 3.0;
   s.aircraft.push_back(earlier);
-  AdvisoryEngine engine(EngineSettings{}, nullptr);
+  AdvisoryEngine engine(settling(), nullptr);
   Flight flight(s);
   const std::size_t old_index = flight.size() - 1;
   for (const double t : {0.0, 1.0, 2.0}) {  // the earlier aircraft alone, long settled
@@ -658,8 +666,7 @@ TEST(AdvisoryEngine, ConflictsOfOneAircraftAreAdvisedInTheOrderOfTheirLosses) {
   c.callsign = "encounterC";
   c.position = simulator::destination(c.position, c.heading_deg, c.tas_mps * 80.0);
   s.aircraft.push_back(c);
-  EngineSettings settings;  // the shipped settling: both become advisable at 1 s
-  settings.advice.search_budget_us = 1e12;
+  EngineSettings settings = settling();  // both become advisable at 1 s
   AdvisoryEngine engine(settings, nullptr);
   Flight flight(s);
   std::vector<AdvisoryUpdate> published;
@@ -680,6 +687,73 @@ TEST(AdvisoryEngine, ConflictsOfOneAircraftAreAdvisedInTheOrderOfTheirLosses) {
     if (a.conflict_id == "encounterA~encounterB" && !a.ranked.empty())
       ab_firsts.insert(a.ranked[0].resolution.text);
   EXPECT_EQ(ab_firsts.size(), 1U) << testing::PrintToString(ab_firsts);
+}
+
+}  // namespace
+}  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+// The samples of one second without the engine's tick (which takes the search thread's results).
+EngineOutput samples_only(AdvisoryEngine& engine, Flight& flight, double t_s) {
+  flight.fly_to(t_s);
+  EngineOutput all;
+  for (std::size_t i = 0; i < flight.size(); ++i) {
+    EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+    all.append(engine.on_track(flight.sample(i), flight.now_ns()));
+  }
+  return all;
+}
+
+TEST(AdvisoryEngine, ASearchOnItsThreadReplacesTheAdvisoryWhenItFinishes) {
+  EngineSettings settings = immediate();
+  settings.search_on_thread = true;
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight;
+  const EngineOutput first = samples_only(engine, flight, 0.0);
+  ASSERT_EQ(first.advisories.size(), 1U);
+  EXPECT_EQ(first.advisories[0].basis, Basis::kPending);
+  EXPECT_EQ(first.advisories[0].unverified, Unverified::kSearching);
+  EXPECT_EQ(engine.unverified_conflicts(), 0U);  // a search under way is not counted
+  engine.wait_for_searches();
+  const EngineOutput result = engine.collect_searches();
+  ASSERT_EQ(result.advisories.size(), 1U);
+  const AdvisoryUpdate& a = result.advisories[0];
+  EXPECT_EQ(a.basis, Basis::kSearch);
+  EXPECT_EQ(a.unverified, Unverified::kNone);
+  EXPECT_TRUE(a.republication);
+  ASSERT_FALSE(a.ranked.empty());
+  EXPECT_TRUE(a.ranked[0].resolution.verified);
+  EXPECT_EQ(a.ranked[0].resolution.text, "encounterA climb to 9500 m");  // a controller's first
+  EXPECT_EQ(engine.counters().searches_finished, 1U);
+  EXPECT_EQ(engine.counters().search_results_refuted, 0U);
+  EXPECT_TRUE(engine.collect_searches().empty());  // taken once
+}
+
+TEST(AdvisoryEngine, ASearchResultIsDroppedWhenTheConflictWasAdvisedAgainMeanwhile) {
+  EngineSettings settings = immediate();
+  settings.search_on_thread = true;
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight;
+  samples_only(engine, flight, 0.0);
+  // Asked again at the re-ask interval, while the first result waits: a second search (its
+  // pending advisory the same as the first's, not published again).
+  for (double t = 1.0; t <= settings.reask_interval_s + 1.0; t += 1.0)
+    samples_only(engine, flight, t);
+  ASSERT_EQ(engine.counters().advisories_computed, 2U);
+  engine.wait_for_searches();
+  const EngineOutput result = engine.collect_searches();
+  EXPECT_EQ(result.advisories.size(), 1U);  // the second search's, not the first's
+  EXPECT_EQ(engine.counters().searches_finished, 1U);
+  // A conflict that ends drops its search.
+  for (double t = settings.reask_interval_s + 2.0; t <= 2.0 * settings.reask_interval_s + 2.0;
+       t += 1.0)
+    samples_only(engine, flight, t);
+  ASSERT_EQ(engine.counters().advisories_computed, 3U);
+  engine.on_track_ended("encounterA");
+  engine.wait_for_searches();
+  for (const AdvisoryUpdate& a : engine.collect_searches().advisories) EXPECT_TRUE(a.ended);
 }
 
 }  // namespace

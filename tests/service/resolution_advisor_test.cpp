@@ -77,8 +77,25 @@ simulator::Scenario head_on(const std::vector<double>& blocking_levels_m = {}) {
 
 AdviceSettings unlimited() {
   AdviceSettings s;
-  s.search_budget_us = 1e12;
+  s.search_checks_per_s = 1e6;  // searched to the end
   return s;
+}
+
+// The advice, searched when advise() calls for a search (the engine runs it on its thread).
+Advice advised(ResolutionAdvisor& advisor, const ConflictPicture& p) {
+  const Advice quick = advisor.advise(p);
+  return quick.basis == Basis::kPending ? advisor.search(p, quick) : quick;
+}
+
+// The feasible commands of each aircraft of the pair (no "no command").
+std::array<std::size_t, 2> commands_of(const ResolutionAdvisor& advisor, const ConflictPicture& p) {
+  const std::vector<bool> mask = advisor.actions().feasible(p.pair[0].traffic, p.pair[1].traffic);
+  std::array<std::size_t, 2> n{};
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    const trainer::PolicyAction a = advisor.actions().action(i);
+    if (mask[i] && a.command.kind != CommandKind::kNone) ++n.at(a.member == PairMember::kA ? 0 : 1);
+  }
+  return n;
 }
 
 const trainer::Policy& shipped_policy() {
@@ -91,7 +108,7 @@ TEST(ResolutionAdvisor, TheShippedNetworksBestVerifiedCommandComesFirst) {
   const Traffic t(head_on());
   const ConflictPicture p = t.picture();
   ResolutionAdvisor advisor(&shipped_policy(), unlimited());
-  const Advice advice = advisor.advise(p);
+  const Advice advice = advised(advisor, p);
   EXPECT_EQ(advice.basis, Basis::kDqn);
   ASSERT_FALSE(advice.ranked.empty());
   EXPECT_LE(advice.ranked.size(), 3U);
@@ -117,7 +134,7 @@ TEST(ResolutionAdvisor, TheShippedNetworksBestVerifiedCommandComesFirst) {
 TEST(ResolutionAdvisor, WithoutAModelTheSearchGivesTheControllersFirstChoice) {
   const Traffic t(head_on());
   ResolutionAdvisor advisor(nullptr, unlimited());
-  const Advice advice = advisor.advise(t.picture());
+  const Advice advice = advised(advisor, t.picture());
   EXPECT_EQ(advice.basis, Basis::kSearch);
   ASSERT_EQ(advice.ranked.size(), 3U);
   const Resolution& first = advice.ranked.front();
@@ -135,13 +152,13 @@ TEST(ResolutionAdvisor, ALossUnderAMinuteAheadIsSearchedAlone) {
   ConflictPicture p = t.picture();
   p.t_los_s = 45.0;
   ResolutionAdvisor advisor(&shipped_policy(), unlimited());
-  EXPECT_EQ(advisor.advise(p).basis, Basis::kUrgent);
+  EXPECT_EQ(advised(advisor, p).basis, Basis::kUrgent);
 }
 
 TEST(ResolutionAdvisor, ALevelTakenByANeighbourIsNotAdvised) {
   const Traffic t(head_on({9500.0}));
   ResolutionAdvisor advisor(nullptr, unlimited());
-  const Advice advice = advisor.advise(t.picture());
+  const Advice advice = advised(advisor, t.picture());
   ASSERT_TRUE(advice.verified_found());
   const Resolution& first = advice.ranked.front();
   EXPECT_EQ(first.member, PairMember::kA);
@@ -157,20 +174,18 @@ TEST(ResolutionAdvisor, WhenNothingVerifiesTheAdvisoryStillHasResolutions) {
   s.minima.horizontal_m = 1e6;  // everything is in conflict with everything
   ResolutionAdvisor advisor(&shipped_policy(), s);
   const ConflictPicture p = t.picture();
-  const Advice advice = advisor.advise(p);
+  const Advice advice = advised(advisor, p);
   EXPECT_FALSE(advice.verified_found());
   EXPECT_EQ(advice.basis, Basis::kSearch);  // searched to the end: not pending
   EXPECT_EQ(advice.ranked.size(), 3U);
-  const std::vector<bool> mask = advisor.actions().feasible(p.pair[0].traffic, p.pair[1].traffic);
-  std::size_t commands = 0;
-  for (std::size_t i = 0; i < mask.size(); ++i)
-    if (mask[i] && advisor.actions().action(i).command.kind != CommandKind::kNone) ++commands;
-  EXPECT_EQ(advice.checks, commands);  // every feasible command was flown
+  // Every feasible command alone, then every one of A's with every one of B's.
+  const std::array<std::size_t, 2> n = commands_of(advisor, p);
+  EXPECT_EQ(advice.checks, n[0] + n[1] + n[0] * n[1]);
   EXPECT_EQ(advisor.why_unverified(p, advice.basis, advice.ranked), Unverified::kNoSeparation);
   // Both aircraft instructed by earlier conflicts: nothing may be given to either.
   ConflictPicture both = p;
   both.pair[0].instructed = both.pair[1].instructed = true;
-  const Advice none = advisor.advise(both);
+  const Advice none = advised(advisor, both);
   EXPECT_TRUE(none.ranked.empty());
   EXPECT_EQ(advisor.why_unverified(both, none.basis, none.ranked), Unverified::kInstructed);
 }
@@ -182,41 +197,43 @@ TEST(ResolutionAdvisor, TheOffsetInForceIsNotAdvisedAgain) {
   s.minima.horizontal_m = 1e6;  // nothing verifies: every candidate is flown
   ResolutionAdvisor advisor(nullptr, s);
   ConflictPicture p = t.picture();
-  const std::size_t all = advisor.advise(p).checks;
+  const std::size_t all = advised(advisor, p).checks;
   p.pair[0].traffic.intent.offset_m = -simulator::nm_to_m(6.0);  // A offset 6 NM left
-  const Advice advice = advisor.advise(p);
-  EXPECT_EQ(advice.checks + 1, all);
+  const Advice advice = advised(advisor, p);
+  EXPECT_EQ(advice.checks + 1 + commands_of(advisor, p)[1], all);  // alone, and with each of B's
   for (const Resolution& r : advice.ranked)
     EXPECT_FALSE(r.member == PairMember::kA && r.command.kind == CommandKind::kOffsetLeft);
 }
 
-TEST(ResolutionAdvisor, ABudgetStopsTheSearchAndItGoesOnLater) {
+TEST(ResolutionAdvisor, ASearchIsCalledForAndItsBudgetIsCountedInChecks) {
   const Traffic t(head_on({9500.0, 8900.0}));
   AdviceSettings s;
-  s.search_budget_us = 0.0;  // one check per call
+  s.search_checks_per_s = 1e-6;  // the floor: one check per single command
+  s.minima.horizontal_m = 1e6;   // nothing verifies
   ResolutionAdvisor advisor(nullptr, s);
   const ConflictPicture p = t.picture();
-  Advice advice = advisor.advise(p);
-  EXPECT_EQ(advice.basis, Basis::kPending);
-  EXPECT_EQ(advice.checks, 1U);
-  EXPECT_EQ(advisor.why_unverified(p, advice.basis, advice.ranked), Unverified::kSearching);
-  int calls = 1;
-  while (advice.basis == Basis::kPending && calls < 40) {
-    advice = advisor.continue_search(p, advice);
-    ++calls;
-  }
-  EXPECT_EQ(advice.basis, Basis::kSearch);
-  ASSERT_TRUE(advice.verified_found());
-  // The neighbours on 9500 and 8900 m fly A's route: A's and B's 300 m changes meet one of them,
-  // and so does A's 600 m climb or descent on the way through; B's 600 m climb passes 9500 m
-  // while the neighbour is still far: the controller's seventh choice, found by the seventh call.
-  const Resolution& first = advice.ranked.front();
+  const Advice quick = advisor.advise(p);
+  EXPECT_EQ(quick.basis, Basis::kPending);
+  EXPECT_EQ(quick.search_basis, Basis::kSearch);
+  EXPECT_EQ(quick.checks, 0U);  // without a model nothing is checked before the search
+  EXPECT_EQ(advisor.why_unverified(p, quick.basis, quick.ranked), Unverified::kSearching);
+  const Advice searched = advisor.search(p, quick);
+  const std::array<std::size_t, 2> n = commands_of(advisor, p);
+  EXPECT_EQ(searched.checks, n[0] + n[1]);  // the singles, none of the pairs of commands
+  EXPECT_FALSE(searched.verified_found());
+  EXPECT_EQ(searched.basis, Basis::kSearch);
+
+  // With the shipped budget: the neighbours on 9500 and 8900 m fly A's route, A's and B's 300 m
+  // changes meet one of them, and so does A's 600 m climb or descent on the way through; B's
+  // 600 m climb passes 9500 m while the neighbour is still far: the controller's seventh choice.
+  ResolutionAdvisor shipped(nullptr, AdviceSettings{});
+  const Advice found = advised(shipped, p);
+  ASSERT_TRUE(found.verified_found());
+  const Resolution& first = found.ranked.front();
   EXPECT_EQ(first.member, PairMember::kB);
   EXPECT_EQ(first.command.kind, CommandKind::kClimb);
   EXPECT_DOUBLE_EQ(first.command.change, 600.0);
-  EXPECT_EQ(advisor.why_unverified(p, advice.basis, advice.ranked), Unverified::kNone);
-  EXPECT_EQ(calls, 7);
-  EXPECT_EQ(advice.checks, 7U);
+  EXPECT_FALSE(first.with.has_value());
 }
 
 TEST(ResolutionAdvisor, FeetDeploymentsAdviseThousandFootChanges) {
@@ -224,7 +241,7 @@ TEST(ResolutionAdvisor, FeetDeploymentsAdviseThousandFootChanges) {
   AdviceSettings s = unlimited();
   s.level_system = LevelSystem::kFeet;
   ResolutionAdvisor advisor(nullptr, s);
-  const Advice advice = advisor.advise(t.picture());
+  const Advice advice = advised(advisor, t.picture());
   ASSERT_TRUE(advice.verified_found());
   const Resolution& first = advice.ranked.front();
   EXPECT_DOUBLE_EQ(first.command.change, simulator::ft_to_m(1000.0));
@@ -252,7 +269,7 @@ TEST(ResolutionAdvisor, StatesBetweenGridTimesArePredictedOntoTheGrid) {
         PairAircraft{traffic[m].id, traffic[m].id, traffic[m], state_t_s[m], &predictions[m]};
   p.neighbours = {&predictions[2]};
   ResolutionAdvisor advisor(nullptr, unlimited());
-  const Advice advice = advisor.advise(p);
+  const Advice advice = advised(advisor, p);
   ASSERT_TRUE(advice.verified_found());
   EXPECT_EQ(advice.ranked.front().command.kind, CommandKind::kDescend);  // 9500 m is taken
 }
@@ -313,9 +330,13 @@ TEST(ResolutionAdvisor, NothingIsVerifiedWhenTheLossIsNearerThanTheTimeToAct) {
   AdviceSettings in_time = unlimited(), too_late = unlimited();
   in_time.act_delay_s = 0.0;
   too_late.act_delay_s = p.t_los_s + 1.0;
-  EXPECT_TRUE(ResolutionAdvisor(nullptr, in_time).advise(p).verified_found());
+  EXPECT_TRUE([&] {
+    ResolutionAdvisor a(nullptr, in_time);
+    return advised(a, p);
+  }()
+                  .verified_found());
   ResolutionAdvisor late(nullptr, too_late);
-  const Advice none = late.advise(p);
+  const Advice none = advised(late, p);
   EXPECT_FALSE(none.verified_found());
   EXPECT_FALSE(none.ranked.empty());  // still shown, none verified
   EXPECT_EQ(late.why_unverified(p, none.basis, none.ranked), Unverified::kTooLate);
@@ -330,15 +351,22 @@ TEST(ResolutionAdvisor, AClusterIsSolvedByTwoCommandsWhenNoSingleOneSeparates) {
   const Traffic t(s);
   ConflictPicture p = t.picture();
   ResolutionAdvisor advisor(nullptr, unlimited());
-  const Advice alone = advisor.advise(p);
-  ASSERT_FALSE(alone.verified_found());
-  EXPECT_EQ(advisor.why_unverified(p, alone.basis, alone.ranked), Unverified::kNoSeparation);
+  // No single command: one for each aircraft of the pair (one climbs, one descends) does.
+  const Advice pair = advised(advisor, p);
+  ASSERT_TRUE(pair.verified_found());
+  ASSERT_TRUE(pair.ranked.front().with.has_value());
+  EXPECT_EQ(pair.ranked.front().with->track_id, "encounterB");
+  EXPECT_TRUE(advisor
+                  .verify_both(p, pair.ranked.front().member, pair.ranked.front().command,
+                               pair.ranked.front().with->command)
+                  .verified);
+  for (const Resolution& r : pair.ranked) EXPECT_TRUE(!r.verified || r.with.has_value());
 
   ASSERT_EQ(t.traffic.at(2).id, "encounterC");
   p.cluster = true;
   p.partners.push_back(
       PairAircraft{"encounterC", "encounterC", t.traffic[2], 0.0, &t.predictions[2]});
-  const Advice joint = advisor.advise(p);
+  const Advice joint = advised(advisor, p);
   ASSERT_TRUE(joint.verified_found());
   EXPECT_EQ(joint.basis, Basis::kCluster);
   const Resolution& first = joint.ranked.front();

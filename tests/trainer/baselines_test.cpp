@@ -19,6 +19,13 @@ using simulator::CommandKind;
 
 ActionTable reference_table() { return action_table_of(reference_config()); }
 
+// 200 m level changes only: too small alone for a pair at one level.
+ActionTable small_steps() {
+  return ActionTable(
+      "small-steps",
+      {{CommandKind::kNone, 0.0}, {CommandKind::kClimb, 200.0}, {CommandKind::kDescend, -200.0}});
+}
+
 ConflictEnvironment reference_environment(const ActionTable& table) {
   return ConflictEnvironment(table, reference_config().environment);
 }
@@ -115,51 +122,75 @@ TEST(Baselines, RandomIsReproducibleBySeed) {
 
 TEST(Baselines, SearchSolvesWhatRulesSolveWithAtLeastTheirReward) {
   RulesDecider rules(reference_table());
-  SearchDecider search(reference_table(), 0.05);
+  SearchDecider search(reference_table());
   ConflictEnvironment env = reference_environment(rules.actions());
   for (const simulator::Scenario& s : generated()) {
     fly(env, rules, s);
     const bool rules_solved = env.outcome() == PeriodOutcome::kSuccess;
     const double rules_reward = env.episode_reward();
-    fly(env, search, s);
-    EXPECT_GE(search.levels_completed(), 1) << s.id;
-    // The replay of the plan earns what the search found.
-    EXPECT_EQ(search.plan().size(), static_cast<std::size_t>(env.period())) << s.id;
+    const std::vector<std::size_t> given = fly(env, search, s);
+    EXPECT_GE(search.checks(), 1U) << s.id;
+    // The replay of the plan earns what the search found; one command per aircraft.
     EXPECT_NEAR(env.episode_reward(), search.best_reward(), 1e-9) << s.id;
+    ASSERT_LE(search.plan().size(), 2U) << s.id;
+    if (search.plan().size() == 2) {
+      EXPECT_NE(search.actions().action(search.plan()[0]).member,
+                search.actions().action(search.plan()[1]).member)
+          << s.id;
+    }
+    for (std::size_t k = search.plan().size(); k < given.size(); ++k)
+      EXPECT_EQ(given[k], 0U) << s.id << " period " << k;
     if (rules_solved) {
       EXPECT_EQ(env.outcome(), PeriodOutcome::kSuccess) << s.id;
+      // Rules give one command: the single commands in the order of their points find the best.
+      EXPECT_GE(env.episode_reward(), rules_reward - 1e-9) << s.id;
     }
-    EXPECT_GE(env.episode_reward(), rules_reward - 1e-9) << s.id;
   }
 }
 
-TEST(Baselines, SearchCountsTheSearchesItsBudgetCutShort) {
-  // A 1 ms budget cannot finish level 2 of a 5-period search; level 1 still runs to the end.
+TEST(Baselines, SearchFindsTwoCommandsWhenNoSingleOneSeparates) {
+  // A head-on pair at one level, and a table of 200 m level changes: one leaves the pair 200 m
+  // apart (a loss), one for each aircraft in opposite senses 400 m.
   const simulator::Scenario s = simulator::make_encounter({});
-  SearchDecider search(reference_table(), 0.001);
+  const ActionTable table = small_steps();
+  SearchDecider search(table);
+  ConflictEnvironment env = reference_environment(table);
+  fly(env, search, s);
+  ASSERT_EQ(search.plan().size(), 2U);
+  EXPECT_EQ(env.outcome(), PeriodOutcome::kSuccess);
+  const PolicyAction first = table.action(search.plan()[0]),
+                     second = table.action(search.plan()[1]);
+  EXPECT_NE(first.member, second.member);
+  EXPECT_NE(first.command.kind, second.command.kind);  // one climbs, the other descends
+}
+
+TEST(Baselines, SearchCountsTheSearchesItsBudgetCutShort) {
+  // A budget of one check per command: the single commands of a scenario none of which
+  // resolves, then the budget is spent before the two-command plans.
+  const simulator::Scenario s = simulator::make_encounter({});
+  SearchDecider search(small_steps(), 1e-9);
   ConflictEnvironment env = reference_environment(search.actions());
   fly(env, search, s);
-  EXPECT_EQ(search.budget_hits(), 1u);
-  EXPECT_EQ(search.levels_completed(), 1);
-  EXPECT_EQ(env.outcome(), PeriodOutcome::kSuccess);
-  EXPECT_GE(env.episode_reward(), 1.40 - 1e-9);  // at least the best one-command resolution
+  EXPECT_EQ(search.budget_hits(), 1U);
+  EXPECT_EQ(search.checks(), 1U + 4U);  // no command at all, then the 4 single commands
+  EXPECT_NE(env.outcome(), PeriodOutcome::kSuccess);
 }
 
 TEST(Baselines, SearchReplaysItsNominalPlanUnderUncertainty) {
   // Searching an uncertain environment would fly the true, perturbed aircraft (an oracle); the
   // re-flight of a scenario already searched replays the nominal plan.
   const simulator::Scenario s = simulator::make_encounter({});
-  SearchDecider search(reference_table(), 0.01);
+  SearchDecider search(reference_table());
   ConflictEnvironment env = reference_environment(search.actions());
   const std::vector<std::size_t> nominal = fly(env, search, s);
-  const std::size_t steps = search.steps_flown();
+  const std::size_t checks = search.checks();
   env.reset(s, Uncertainty{false, true, 3});
   std::vector<std::size_t> reflown;
   while (!env.done()) {
     reflown.push_back(search.decide(env));
     env.step(reflown.back());
   }
-  EXPECT_EQ(search.steps_flown(), steps);  // no search the second time
+  EXPECT_EQ(search.checks(), checks);  // no search the second time
   ASSERT_FALSE(reflown.empty());
   for (std::size_t k = 0; k < reflown.size(); ++k)
     EXPECT_EQ(reflown[k], k < nominal.size() ? nominal[k] : 0u) << "period " << k;

@@ -152,7 +152,7 @@ TEST(Evaluation, ReflownRunsFlyEverySolvedEpisodeAgain) {
 }
 
 TEST(Evaluation, TheSearchReportsWhatItSolvesAsSolvable) {
-  SearchDecider search(reference_table(), 0.02);
+  SearchDecider search(reference_table());
   const std::vector<simulator::Scenario> two(scenarios().begin() + 2, scenarios().end());
   const nlohmann::json j = to_json(evaluate(two, search, {}));
   EXPECT_EQ(j["policy"], "search");
@@ -162,7 +162,6 @@ TEST(Evaluation, TheSearchReportsWhatItSolvesAsSolvable) {
   RulesDecider rules(reference_table());
   EvaluationOptions options;
   options.solvable = true;
-  options.search_budget_s = 0.02;
   const nlohmann::json k = to_json(evaluate(two, rules, options));
   EXPECT_EQ(k["solvable"], j["solved"]);
   EXPECT_TRUE(k["search_budget_hits"].is_null());

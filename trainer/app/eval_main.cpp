@@ -45,7 +45,7 @@ struct Options {
   bool solvable = false;
   std::uint64_t seed_uncertainty = 0;
   std::uint64_t policy_seed = 1;
-  double search_budget_s = 1.0;
+  double search_checks_per_s = SearchDecider::kChecksPerS;
   std::size_t verify_top = 0;
   bool verify_bounds = false;
   std::string out;
@@ -168,7 +168,8 @@ int evaluate_command(const Options& o) {
     if (o.policy == "noop") decider = std::make_unique<NoopDecider>(table);
     if (o.policy == "random") decider = std::make_unique<RandomDecider>(table, o.policy_seed);
     if (o.policy == "rules") decider = std::make_unique<RulesDecider>(table);
-    if (o.policy == "search") decider = std::make_unique<SearchDecider>(table, o.search_budget_s);
+    if (o.policy == "search")
+      decider = std::make_unique<SearchDecider>(table, o.search_checks_per_s);
     if (!decider) throw InputError("--policy: unknown policy '" + o.policy + "'");
   } else {
     const std::string path = o.model.empty() ? default_model() : o.model;
@@ -220,7 +221,7 @@ int evaluate_command(const Options& o) {
   options.perturb = o.perturb;
   options.uncertainty_seed = o.seed_uncertainty;
   options.solvable = o.solvable;
-  options.search_budget_s = o.search_budget_s;
+  options.search_checks_per_s = o.search_checks_per_s;
   options.progress = print_progress;
   EvaluationReport report = evaluate(pool.scenarios, *decider, options);
   report.model_id = model_id;
@@ -286,8 +287,9 @@ int run(int argc, char** argv) {
                  "seed of the --noise / --perturb draws (default 0)");
   app.add_flag("--solvable", o.solvable,
                "also run the search baseline to count the scenarios it solves");
-  app.add_option("--search-budget-s", o.search_budget_s,
-                 "wall seconds of the search per scenario beyond its first level (default 1)")
+  app.add_option("--search-checks-per-s", o.search_checks_per_s,
+                 "the search's budget: episodes flown per data second before the first loss, at "
+                 "least one per command (default 2)")
       ->check(CLI::PositiveNumber);
   app.add_option("--policy-seed", o.policy_seed, "seed of the random baseline (default 1)");
   CLI::Option* verify_top =

@@ -2,8 +2,10 @@
 #include "atc/trainer/baselines.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <stdexcept>
 
+#include "atc/trainer/resolution_search.hpp"
 #include "atc/trainer/reward.hpp"
 
 namespace atc::trainer {
@@ -76,8 +78,8 @@ std::size_t RulesDecider::decide(ConflictEnvironment& env) {
   return 0;
 }
 
-SearchDecider::SearchDecider(ActionTable actions, double budget_s)
-    : actions_(std::move(actions)), budget_s_(budget_s) {}
+SearchDecider::SearchDecider(ActionTable actions, double checks_per_s)
+    : actions_(std::move(actions)), checks_per_s_(checks_per_s) {}
 
 std::size_t SearchDecider::decide(ConflictEnvironment& env) {
   if (env.period() == 0) {
@@ -95,23 +97,14 @@ std::size_t SearchDecider::decide(ConflictEnvironment& env) {
   return a < env.mask().size() && env.mask()[a] ? a : 0;
 }
 
-bool SearchDecider::out_of_time() const {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count() >=
-         budget_s_;
-}
-
 std::vector<std::size_t> SearchDecider::choices(const ConflictEnvironment& env) const {
   const std::vector<bool>& mask = env.mask();
-  const std::optional<simulator::AtcCommand> previous =
-      env.commands().empty()
-          ? std::nullopt
-          : std::optional<simulator::AtcCommand>(env.commands().back().action.command);
   std::vector<std::pair<double, std::size_t>> scored;
   for (std::size_t i = 0; i < mask.size(); ++i) {
     if (!mask[i]) continue;
     const PolicyAction a = actions_.action(i);
-    if (a.command.kind == CommandKind::kNone && i != 0) continue;
-    scored.emplace_back(period_points(env.settings().reward, a.command, previous,
+    if (a.command.kind == CommandKind::kNone) continue;
+    scored.emplace_back(period_points(env.settings().reward, a.command, std::nullopt,
                                       PeriodOutcome::kSuccess, env.period() + 1),
                         i);
   }
@@ -123,92 +116,49 @@ std::vector<std::size_t> SearchDecider::choices(const ConflictEnvironment& env) 
   return out;
 }
 
-void SearchDecider::record(const ConflictEnvironment& env) {
-  if (!have_best_ || env.episode_reward() > best_reward_) {
+bool SearchDecider::fly(ConflictEnvironment& env, const std::vector<std::size_t>& outputs) {
+  ++checks_;
+  for (std::size_t k = 0; !env.done(); ++k) {
+    const std::size_t a = k < outputs.size() ? outputs[k] : 0;
+    if (a >= env.mask().size() || !env.mask()[a]) return false;  // not feasible then
+    env.step(a);
+  }
+  const bool success = env.outcome() == PeriodOutcome::kSuccess;
+  // The plan kept: the first that succeeds; until one does, the best reward so far.
+  if (!have_best_ || (success && !succeeded_) ||
+      (!succeeded_ && env.episode_reward() > best_reward_)) {
     have_best_ = true;
+    succeeded_ = success;
     best_reward_ = env.episode_reward();
-    plan_ = path_;
+    plan_ = outputs;
   }
-}
-
-bool SearchDecider::greedy(ConflictEnvironment& env) {
-  while (!env.done()) {
-    const std::shared_ptr<const ConflictEnvironment::Snapshot> here = env.snapshot();
-    bool succeeded = false;
-    for (const std::size_t c : choices(env)) {
-      if (limited_ && out_of_time()) return false;
-      env.restore(*here);
-      ++steps_;
-      if (env.step(c).outcome == PeriodOutcome::kSuccess) {
-        path_.push_back(c);
-        succeeded = true;
-        break;
-      }
-    }
-    if (succeeded) break;
-    if (limited_ && out_of_time()) return false;
-    env.restore(*here);
-    ++steps_;
-    env.step(0);
-    path_.push_back(0);
-  }
-  return true;
-}
-
-bool SearchDecider::explore(ConflictEnvironment& env, int depth, int level, bool& outlived) {
-  if (env.done()) {
-    record(env);
-    return true;
-  }
-  if (depth >= level) {
-    const std::size_t length = path_.size();
-    const bool finished = greedy(env);
-    if (finished) record(env);
-    path_.resize(length);
-    return finished;
-  }
-  const std::shared_ptr<const ConflictEnvironment::Snapshot> here = env.snapshot();
-  for (const std::size_t c : choices(env)) {
-    if (limited_ && out_of_time()) return false;
-    env.restore(*here);
-    ++steps_;
-    env.step(c);
-    if (depth + 1 == level && !env.done()) outlived = true;
-    path_.push_back(c);
-    const bool finished = explore(env, depth + 1, level, outlived);
-    path_.pop_back();
-    if (!finished) return false;
-  }
-  return true;
+  return success;
 }
 
 void SearchDecider::search(ConflictEnvironment& env) {
-  started_ = std::chrono::steady_clock::now();
   plan_.clear();
-  path_.clear();
   have_best_ = false;
+  succeeded_ = false;
   best_reward_ = 0.0;
-  levels_completed_ = 0;
-  steps_ = 0;
+  checks_ = 0;
   const std::shared_ptr<const ConflictEnvironment::Snapshot> root = env.snapshot();
-  const int max_level = env.settings().max_periods;
-  for (int level = 1; level <= max_level; ++level) {
-    limited_ = level > 1;
-    bool outlived = false;
-    env.restore(*root);
-    if (!explore(env, 0, level, outlived)) {
-      ++budget_hits_;
-      break;
-    }
-    levels_completed_ = level;
-    if (!outlived || level == max_level) break;  // exhaustive
-    if (out_of_time()) {
-      ++budget_hits_;
-      break;
-    }
-  }
-  limited_ = false;
+  const bool alone = fly(env, {});
   env.restore(*root);
+  if (alone) return;
+  SearchSpace space;
+  for (const std::size_t i : choices(env))
+    space.pair_moves.push_back({actions_.action(i).member == PairMember::kA ? 0U : 1U, i});
+  ResolutionSearch plans(space, 1);
+  const auto check = [&](const SearchPlan& p) {
+    std::vector<std::size_t> outputs{p.first.option};
+    if (p.second) outputs.push_back(p.second->option);
+    const bool success = fly(env, outputs);
+    env.restore(*root);
+    return success;
+  };
+  const std::size_t budget =
+      search_budget(env.first_loss_s() - env.time_s(), checks_per_s_, space.pair_moves.size());
+  if (!plans.run(check, budget)) ++budget_hits_;
 }
 
 }  // namespace atc::trainer

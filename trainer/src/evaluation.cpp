@@ -218,7 +218,7 @@ EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Dec
     r.solvable = r.solved;
     r.search_budget_hits = search->budget_hits() - hits_before;
   } else if (options.solvable) {
-    SearchDecider searcher(decider.actions(), options.search_budget_s);
+    SearchDecider searcher(decider.actions(), options.search_checks_per_s);
     const Clock::time_point since = Clock::now();
     std::size_t solvable = 0;
     for (std::size_t i = 0; i < scenarios.size(); ++i) {

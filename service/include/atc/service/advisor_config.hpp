@@ -47,7 +47,9 @@ struct AdvisorConfig {
   int k = 3;                       ///< advice.k: resolutions per advisory, 1..8
   int top_verified = 3;            ///< advice.top_verified: network's best verified before search
   double hysteresis_q = 0.05;      ///< advice.hysteresis_q: Q differences below it keep the order
-  std::int64_t search_budget_us = 3000;  ///< advice.search_budget_us: time box of the search
+  /// advice.search_checks_per_s: the search's budget, checks per second from the time to act to
+  /// the loss
+  double search_checks_per_s = 2.0;
   double act_delay_s = 10.0;  ///< advice.act_delay_s: controller's and pilot's time to act
   double settle_s = 1.0;      ///< advice.settle_s: both aircraft this long in the picture
   // [separation]

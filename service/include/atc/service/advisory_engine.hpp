@@ -15,6 +15,7 @@
 #include "atc/service/conflict_book.hpp"
 #include "atc/service/conflict_monitor.hpp"
 #include "atc/service/resolution_advisor.hpp"
+#include "atc/service/search_worker.hpp"
 #include "atc/service/track_picture.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
 #include "atc/trainer/policy.hpp"
@@ -42,6 +43,9 @@ struct EngineSettings {
   double max_prediction_age_s = 30.0;
   double input_timeout_s = 10.0;  ///< wall seconds without an accepted sample: all advice ends
   double hysteresis_q = 0.05;
+  /// Searches run on the engine's search thread (the service); false: each runs to its end when
+  /// it is started, and its result is published at once (deterministic: tests).
+  bool search_on_thread = true;
 
   /// The settings of a resolved configuration.
   static EngineSettings from(const AdvisorConfig& config);
@@ -103,6 +107,11 @@ struct EngineCounters {
   std::uint64_t verified_kept = 0;
   /// Published verified first resolutions that no longer verified when advised again.
   std::uint64_t verified_lost = 0;
+  /// Searches whose result was taken (not advised again meanwhile).
+  std::uint64_t searches_finished = 0;
+  /// Of them, those whose first verified resolution did not verify on the picture of the time
+  /// the result came (published as not verified).
+  std::uint64_t search_results_refuted = 0;
 };
 
 /// Not thread-safe: the service's loop owns it. `policy` may be null (search only) and must
@@ -132,6 +141,13 @@ class AdvisoryEngine {
   /// clock, or silent for input_timeout_s of wall time) are dropped; conflicts advance their
   /// life.
   EngineOutput tick(std::int64_t wall_now_ns);
+  /// The results of the searches finished on the search thread (called by tick(), and by the
+  /// service's loop as often as it can): each replaces its conflict's advisory unless the
+  /// conflict was advised again since the search began; its first verified resolution is
+  /// checked again on the picture of now first.
+  EngineOutput collect_searches();
+  /// Blocks until the search thread is idle (tests).
+  void wait_for_searches() { searches_.wait_idle(); }
 
   const TrackPicture& picture() const { return picture_; }
   const ConflictBook& book() const { return book_; }
@@ -231,14 +247,33 @@ class AdvisoryEngine {
   std::map<std::string, double> filed_alt_m_;
   std::map<std::string, AdvisoryUpdate> published_;  ///< by conflict id
   std::map<std::string, double> asked_t_s_;          ///< last advice computation
-  /// A search the budget cut short, to go on with at the next tick.
-  struct PendingSearch {
-    Advice advice;
+  /// A search under way on the search thread.
+  struct Searching {
+    std::uint64_t generation = 0;
     std::int64_t began_data_ns = 0;  ///< the newest accepted sample's time when it began
     std::int64_t began_wall_ns = 0;
   };
-  std::map<std::string, PendingSearch> pending_;  ///< by conflict id
-  std::int64_t newest_accepted_ns_ = 0;           ///< data time of the newest accepted sample
+  std::map<std::string, Searching> searching_;  ///< by conflict id
+  /// Advice computations (and ends) per conflict: a search's result is taken only if none came
+  /// after the one that started it.
+  std::map<std::string, std::uint64_t> generation_;
+  /// Starts the search that `pending` (advise()'s kPending on `picture`) calls for, superseding
+  /// any under way for c.
+  void start_search(const TrackedConflict& c, const ConflictPicture& picture, const Flown& flown,
+                    const Advice& pending);
+  /// Drops the conflict's search under way, if any: a later advice supersedes it.
+  void stop_search(const std::string& conflict_id);
+  /// A published first resolution checked again on `picture` as it was verified: alone, with the
+  /// other pair aircraft's command, or with a partner's; not verified if its aircraft (or the
+  /// other) is instructed by an earlier conflict now, or the partner is no longer one.
+  Resolution check_again(const ConflictPicture& picture, const Resolution& first);
+  /// How far a searched command may take an aircraft from its prediction: the aircraft within
+  /// it of the pair's and partners' predictions are those a search checks its what-ifs against
+  /// (a 6 NM offset, a direct-to cutting a corner; the largest level change, 1500 m). The result
+  /// is checked again with the spatial index's neighbours before it is published.
+  static constexpr double kSearchReachH_m = 50e3;
+  static constexpr double kSearchReachV_m = 1600.0;
+  std::int64_t newest_accepted_ns_ = 0;  ///< data time of the newest accepted sample
   /// Both aircraft of the conflict have been in the picture EngineSettings::settle_s: it may be
   /// advised.
   bool settled(const TrackedConflict& c) const;
@@ -247,6 +282,7 @@ class AdvisoryEngine {
   std::int64_t wall_now_ns_ = 0;      ///< the latest wall time an input brought
   std::set<std::string> clustering_;  ///< conflicts advised in the cluster pass under way
   EngineCounters counters_;
+  SearchWorker searches_;  ///< last: its thread stops first
 };
 
 }  // namespace atc::service

@@ -6,11 +6,13 @@
 #include <array>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
 
+#include "atc/service/swept_region.hpp"
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/separation_minima.hpp"
 #include "atc/simulator/trajectory.hpp"
@@ -73,36 +75,36 @@ class ConflictMonitor {
   std::vector<ConflictEvent> remove(const std::string& id);
 
   const simulator::Trajectory* prediction_of(const std::string& id) const;
-  /// The predictions whose swept region over [t_from_s, t_to_s] comes within the minima of the
-  /// region `subject` sweeps then, except those of the ids in `exclude`: the neighbours a
-  /// what-if of `subject` is checked against.
+  /// The same, shared: it stays valid after the aircraft is predicted again (a search on
+  /// another thread holds it). Null if unknown.
+  std::shared_ptr<const simulator::Trajectory> shared_prediction_of(const std::string& id) const;
+  /// The predictions whose swept region over [t_from_s, t_to_s] comes within the minima (and
+  /// `margin_h_m`, `margin_v_m` more) of the region `subject` sweeps then, except those of the
+  /// ids in `exclude`: the neighbours a what-if of `subject` is checked against.
   std::vector<const simulator::Trajectory*> near(const simulator::Trajectory& subject,
                                                  double t_from_s, double t_to_s,
-                                                 const std::vector<std::string>& exclude) const;
+                                                 const std::vector<std::string>& exclude,
+                                                 double margin_h_m = 0.0,
+                                                 double margin_v_m = 0.0) const;
   const std::map<std::string, DetectedConflict>& conflicts() const { return conflicts_; }
   std::size_t aircraft() const { return slots_.size(); }
 
  private:
-  /// An ECEF box of surface points (m) and an altitude range (m), grown by half the minima.
-  struct Region {
-    simulator::Ecef min{}, max{};
-    double alt_min_m = 0.0, alt_max_m = 0.0;
-    bool empty = true;
-    bool overlaps(const Region& o) const;
-  };
   struct Entry {
     std::string id;
-    simulator::Trajectory prediction;
+    std::shared_ptr<const simulator::Trajectory> prediction;
     DetectionMethod method = DetectionMethod::kIntent;
-    Region region;
+    SweptRegion region;
     std::vector<std::int64_t> cells;
   };
   using CellKey = std::int64_t;
 
-  Region region_of(const simulator::Trajectory& t, double t_from_s, double t_to_s) const;
-  std::vector<CellKey> cells_of(const Region& r) const;
+  /// Grown by half the minima, and the margins.
+  SweptRegion region_of(const simulator::Trajectory& t, double t_from_s, double t_to_s,
+                        double margin_h_m = 0.0, double margin_v_m = 0.0) const;
+  std::vector<CellKey> cells_of(const SweptRegion& r) const;
   void unregister(std::uint32_t slot);
-  std::vector<std::uint32_t> candidates(const Region& r, std::uint32_t self) const;
+  std::vector<std::uint32_t> candidates(const SweptRegion& r, std::uint32_t self) const;
 
   MonitorSettings settings_;
   std::optional<double> grid_dt_s_;

@@ -1,9 +1,10 @@
 // The advice for one conflict: the network's commands ranked by Q-value, each verified in fast
-// time against the neighbours, a time-boxed search when none of the best verifies, then level
-// changes searched together with an aircraft of the conflicts around it; "no further
-// instruction" when earlier conflicts' instructions separate the pair (DESIGN.md, "What gets
-// advised, and when" and "Every advisory is checked before it is published"; docs/ICD.md, "What
-// an advisory's first resolution means").
+// time against the neighbours; when none of the best verifies, the search of atc-eval
+// (trainer::ResolutionSearch: one command per aircraft, with a partner's level change in a
+// cluster) with a budget in checks; "no further instruction" when earlier conflicts'
+// instructions separate the pair (DESIGN.md, "What gets advised, and when" and "Every advisory
+// is checked before it is published"; docs/ICD.md, "What an advisory's first resolution
+// means").
 #pragma once
 
 #include <array>
@@ -32,10 +33,12 @@ enum class Basis { kDqn, kSearch, kUrgent, kCluster, kPending, kResume };
 enum class Unverified { kNone, kSearching, kTooLate, kNoSeparation, kInstructed, kNoIntent };
 
 struct AdviceSettings {
-  std::size_t k = 3;                 ///< resolutions per advisory
-  std::size_t top_verified = 3;      ///< the network's best commands verified before searching
-  double urgent_below_s = 60.0;      ///< loss nearer than this: search alone (basis kUrgent)
-  double search_budget_us = 3000.0;  ///< time box of a search (at least one check per call)
+  std::size_t k = 3;             ///< resolutions per advisory
+  std::size_t top_verified = 3;  ///< the network's best commands verified before searching
+  double urgent_below_s = 60.0;  ///< loss nearer than this: search alone (basis kUrgent)
+  /// The search's budget: checks per data second from the time to act to the loss, at least
+  /// one per single command (trainer::search_budget).
+  double search_checks_per_s = 2.0;
   /// The time to act (controller and pilot): a command is verified only if it keeps separation
   /// when it starts at the picture's time and when it starts this much later, and never when the
   /// loss is nearer than this.
@@ -125,10 +128,9 @@ struct Resolution {
 struct Advice {
   Basis basis = Basis::kDqn;
   std::vector<Resolution> ranked;  ///< verified first, at most k
-  std::size_t checks = 0;          ///< what-ifs flown for it
-  /// kPending: the search's budget ran out before it found a verified command; continue() goes
-  /// on from here.
-  std::size_t search_next = 0;
+  std::size_t checks = 0;          ///< commands (or pairs of commands) checked for it
+  /// kPending: a search is to run (search()); the basis its result takes.
+  Basis search_basis = Basis::kSearch;
   bool verified_found() const { return !ranked.empty() && ranked.front().verified; }
 };
 
@@ -138,26 +140,25 @@ class ResolutionAdvisor {
   /// `policy` may be null: search only. It must outlive the advisor.
   ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings);
 
-  /// The advice now. When an aircraft of the pair is instructed by an earlier conflict and the
-  /// pair is separated from everyone with no further command, that is the advice: a verified
-  /// resolution of kind kNone ("no further instruction"; basis kSearch). Then the planned
-  /// command, if any and if it verifies. Otherwise: with a policy and the loss at least
-  /// urgent_below_s ahead, the feasible
-  /// commands by Q (no "no command"), the top_verified best checked; if none of them keeps
-  /// separation, the rest in Q order are searched until k verify, within the budget (basis
-  /// kSearch when the first verified one comes from there, kPending when the budget ran out
-  /// first). Otherwise the feasible commands in a controller's order
-  /// (ActionTable::controller_order) are searched the same way (basis kCluster for a cluster,
-  /// kUrgent below urgent_below_s, kSearch without a policy). Ranked: the verified ones in that
-  /// order, then the unverified ones checked, at most k; with no verified one, the advisory still
-  /// has them. A search that has tried every command without a verified one, for a pair with
-  /// partners, then searches a level change together with a partner's (joint_search; not
-  /// time-boxed: at most 8 x 4 x partners pairs of commands); the first pair that verifies comes
-  /// first (basis kCluster).
+  /// The advice that needs no search. When an aircraft of the pair is instructed by an earlier
+  /// conflict and the pair is separated from everyone with no further command, that is the
+  /// advice: a verified resolution of kind kNone ("no further instruction"; basis kSearch).
+  /// Then the planned command, if any and if it verifies (basis kCluster). Then, with a policy,
+  /// the loss at least urgent_below_s ahead and no cluster, the top_verified best feasible
+  /// commands by Q (no "no command"): basis kDqn if one verifies. Otherwise basis kPending with
+  /// the commands checked so far, unverified: search() is to run, and search_basis says what
+  /// its result is (kSearch after the network, kCluster for a cluster, kUrgent below
+  /// urgent_below_s, kSearch without a policy).
   Advice advise(const ConflictPicture& picture);
-  /// Goes on with a search that `pending` (basis kPending, from advise or continue_search on
-  /// the same picture) left, for another budget.
-  Advice continue_search(const ConflictPicture& picture, const Advice& pending);
+  /// The search that `pending` (advise()'s kPending on the same picture) calls for: the plans of
+  /// trainer::search_order over the feasible commands of the pair (in the network's order, or a
+  /// controller's order), each alone, then one for each aircraft of the pair, then a level change
+  /// of 300 or 600 m of a pair aircraft with one of a partner; until k verify, within
+  /// trainer::search_budget(loss - picture time - act_delay_s, search_checks_per_s, the number of
+  /// single commands) checks (the commands advise() checked are not flown again). Ranked: the
+  /// verified ones in the order found, then the unverified single commands checked, at most k;
+  /// basis pending.search_basis.
+  Advice search(const ConflictPicture& picture, const Advice& pending);
 
   /// A pair aircraft's command and a cluster partner's checked together: each flown from the
   /// picture's time and from act_delay_s later (the four combinations), verified only if every
@@ -167,6 +168,14 @@ class ResolutionAdvisor {
   Resolution verify_jointly(const ConflictPicture& picture, trainer::PairMember member,
                             const simulator::AtcCommand& command, const PairAircraft& partner,
                             const simulator::AtcCommand& partner_command, float q_value = 0.0F);
+
+  /// A command for each aircraft of the pair checked together: each flown from the picture's time
+  /// and from act_delay_s later (the four combinations), verified only if every one keeps the
+  /// pair separated from each other and from everyone to the window's end, and the loss is at
+  /// least act_delay_s away. The resolution is `first`'s (member A or B), `with` the other's.
+  Resolution verify_both(const ConflictPicture& picture, trainer::PairMember first,
+                         const simulator::AtcCommand& first_command,
+                         const simulator::AtcCommand& second_command);
 
   /// One command for one aircraft of the pair checked the same way (e.g. a resume): flown from
   /// the picture's time and from act_delay_s later (two what-ifs; starts in between are not
@@ -194,18 +203,15 @@ class ResolutionAdvisor {
   Resolution check(const ConflictPicture& picture, const Candidate& c);
   std::vector<const simulator::Trajectory*> neighbours_for(
       const ConflictPicture& picture, const simulator::Trajectory& what_if) const;
-  Advice search(const ConflictPicture& picture, Advice advice, std::vector<Resolution> checked,
-                const std::vector<Candidate>& order, std::size_t from);
-  // The level changes of 300 and 600 m of a pair aircraft, each with those of every partner, in
-  // a controller's order: the first pair of commands that verifies together, if any.
-  std::optional<Resolution> joint_search(const ConflictPicture& picture, std::size_t& checks);
+  // The partners' commands a joint plan may give: level changes of 300 and 600 m (as flown).
+  std::vector<simulator::AtcCommand> partner_commands() const;
   // A resolution of `command` for `member`, described (target, fix, text), not yet checked.
   Resolution described(const ConflictPicture& picture, trainer::PairMember member,
                        const simulator::AtcCommand& command, float q_value) const;
-  // The same with a partner's command (`with`, and both in the text).
+  // The same with another aircraft's command (`with`, and both in the text).
   Resolution jointly_described(const ConflictPicture& picture, trainer::PairMember member,
-                               const simulator::AtcCommand& command, const PairAircraft& partner,
-                               const simulator::AtcCommand& partner_command, float q_value) const;
+                               const simulator::AtcCommand& command, const PairAircraft& other,
+                               const simulator::AtcCommand& other_command, float q_value) const;
   // `who` flown with `command` from the picture's time and from act_delay_s later, onto the
   // pair's grid to the window's end; nullopt if it cannot be flown.
   std::optional<std::vector<simulator::Trajectory>> fly_from_each_start(
@@ -215,6 +221,10 @@ class ResolutionAdvisor {
   void judge_jointly(const ConflictPicture& picture, std::size_t m,
                      const std::vector<simulator::Trajectory>& own, const PairAircraft& partner,
                      const std::vector<simulator::Trajectory>& partner_flown, Resolution& r) const;
+  // verify_both's judgement of the flights of A (flown[0]) and B (flown[1]), into r.
+  void judge_both(const ConflictPicture& picture,
+                  const std::array<std::vector<simulator::Trajectory>, 2>& flown,
+                  Resolution& r) const;
   Advice ranked(Advice advice, std::vector<Resolution> checked) const;
 
   const trainer::Policy* policy_;

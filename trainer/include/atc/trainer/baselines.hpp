@@ -2,7 +2,6 @@
 // controller's rules, a search over the decision process).
 #pragma once
 
-#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <map>
@@ -118,30 +117,25 @@ class RulesDecider : public Decider {
   std::vector<std::size_t> preference_;
 };
 
-/// A search of the decision process from the episode's first period, then the replay of the
-/// best action sequence found.
+/// The search of atc-advisor (ResolutionSearch: one command per aircraft) on the decision
+/// process, from the episode's first period, then the replay of the plan it found.
 ///
 /// When decide() is called at period 0 it searches, branching with env.snapshot()/restore():
-///  - Choices at a period: every feasible output, except that "no command" appears once (A's
-///    output 0, B's is the same command).
-///  - Greedy continuation from a period: try the choices in decreasing order of the points the
-///    command would earn on success now (period_points with kSuccess, so the first choice that
-///    succeeds has the highest reward of all that succeed); take the first whose step succeeds;
-///    if none does, step with no command; repeat until the episode ends.
-///  - Level d (d = 1, 2, ..., max_periods): every sequence whose first d periods are any
-///    choices (each branch stops where its episode ends) and whose later periods are the greedy
-///    continuation. Level d + 1 contains level d's sequences (the greedy choice is among the
-///    choices), so the best reward never gets worse as the search deepens: it widens at later
-///    periods.
-///  - Budget: level 1 always runs to completion (it is the minimum search and it already
-///    contains the rules baseline's choices); deeper levels run while the wall time since the
-///    search started is below budget_s (checked before every step). The search is exhaustive
-///    when a level completes at d = max_periods or no branch of level d outlived period d;
-///    budget_hits() counts the searches the budget stopped before that.
-/// The episode reward of every complete sequence flown is compared; the best (the earliest found
-/// on ties) is kept, env is restored to period 0, and decide() returns the sequence's actions
-/// one period after another (an action that is no longer feasible, which only uncertainty can
-/// cause, becomes no command).
+///  - First the episode with no command at all (one check): a pair that separates alone needs
+///    nothing.
+///  - Then the plans of search_order: the pair's feasible commands (no "no command"), ordered by
+///    the points each would earn on success now (period_points with kSuccess: among single
+///    commands, the first that succeeds has the highest reward of all that succeed), each alone,
+///    then one for A with one for B. A plan's first command is given at period 0, its second
+///    (if any) at period 1, then no command to the episode's end; a plan succeeds when the
+///    episode does.
+///  - Budget: search_budget(first loss - now, checks_per_s, the number of single commands)
+///    checks, each one episode flown; budget_hits() counts the searches it stopped before they
+///    found a plan or had checked every one.
+/// The first plan that succeeds is kept; when none does, the checked plan with the best episode
+/// reward (the earliest on ties). env is restored to period 0, and decide() returns the plan's
+/// actions one period after another (an action that is no longer feasible, which only
+/// uncertainty can cause, becomes no command).
 ///
 /// Under uncertainty (env.uncertain()) the search does not search again when it already holds
 /// a plan for the scenario (by id) from a search without uncertainty: stepping an uncertain
@@ -151,40 +145,38 @@ class RulesDecider : public Decider {
 /// a plan it searches the uncertain environment as it is.
 class SearchDecider : public Decider {
  public:
-  SearchDecider(ActionTable actions, double budget_s = 1.0);
+  /// `checks_per_s`: checks per data second between the decision and the first loss.
+  SearchDecider(ActionTable actions, double checks_per_s = kChecksPerS);
+  static constexpr double kChecksPerS = 2.0;
   std::string name() const override { return "search"; }
   const ActionTable& actions() const override { return actions_; }
   std::size_t decide(ConflictEnvironment& env) override;
 
-  /// Searches stopped by the budget before they were exhaustive.
+  /// Searches stopped by the budget before they were finished.
   std::size_t budget_hits() const { return budget_hits_; }
-  /// The best episode reward the last search found, and its sequence (one output per period).
+  /// The last search: the episode reward of its plan, the plan (one output per period), and the
+  /// episodes it flew.
   double best_reward() const { return best_reward_; }
   const std::vector<std::size_t>& plan() const { return plan_; }
-  /// Deepest level the last search completed; steps it flew.
-  int levels_completed() const { return levels_completed_; }
-  std::size_t steps_flown() const { return steps_; }
+  std::size_t checks() const { return checks_; }
 
  private:
   void search(ConflictEnvironment& env);
-  // Explores from env's state (the path so far in path_); false if the budget stopped it.
-  bool explore(ConflictEnvironment& env, int depth, int level, bool& outlived);
-  bool greedy(ConflictEnvironment& env);  // false if the budget stopped it
-  void record(const ConflictEnvironment& env);
+  // Flies `outputs` (one per period from period 0, then no command) from env's state and keeps
+  // it as the plan if it is the first to succeed or, with none so far, the best reward. True if
+  // the episode succeeded.
+  bool fly(ConflictEnvironment& env, const std::vector<std::size_t>& outputs);
   std::vector<std::size_t> choices(const ConflictEnvironment& env) const;
-  bool out_of_time() const;
 
   ActionTable actions_;
-  double budget_s_;
+  double checks_per_s_;
   std::size_t budget_hits_ = 0;
-  bool limited_ = false;  // the budget applies (levels > 1)
-  std::chrono::steady_clock::time_point started_;
-  std::vector<std::size_t> path_, plan_;
+  std::vector<std::size_t> plan_;
   std::map<std::string, std::vector<std::size_t>> nominal_plans_;  // by scenario id
   double best_reward_ = 0.0;
   bool have_best_ = false;
-  int levels_completed_ = 0;
-  std::size_t steps_ = 0;
+  bool succeeded_ = false;  // plan_ succeeds
+  std::size_t checks_ = 0;
 };
 
 }  // namespace atc::trainer

@@ -42,7 +42,8 @@ struct EvaluationOptions {
   /// Also run a search pass (SearchDecider on the decider's action table) to count the solvable
   /// scenarios; implied when the decider is the search.
   bool solvable = false;
-  double search_budget_s = 1.0;  ///< the solvable pass's budget per scenario
+  /// The solvable pass's budget: checks per data second before the first loss.
+  double search_checks_per_s = SearchDecider::kChecksPerS;
   /// Called after every scenario of every phase (may be empty).
   std::function<void(const EvaluationProgress&)> progress;
 };

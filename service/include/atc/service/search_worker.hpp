@@ -1,0 +1,54 @@
+// The search thread: conflicts' searches, most urgent first, while the engine's thread goes on
+// with the samples (DESIGN.md: "on its own thread ... most urgent first").
+#pragma once
+
+#include <condition_variable>
+#include <cstddef>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "atc/service/resolution_advisor.hpp"
+#include "atc/service/search_job.hpp"
+#include "atc/trainer/policy.hpp"
+
+namespace atc::service {
+
+/// Runs SearchJobs with a ResolutionAdvisor of its own, the job with the earliest loss first.
+/// With `threaded` false there is no thread: submit() runs the job at once on the caller's
+/// thread (deterministic: tests and offline use). All members are called from one thread (the
+/// engine's); the jobs run on the worker's.
+class SearchWorker {
+ public:
+  /// `policy` may be null; it must outlive the worker.
+  SearchWorker(const trainer::Policy* policy, AdviceSettings settings, bool threaded);
+  ~SearchWorker();
+  SearchWorker(const SearchWorker&) = delete;
+  SearchWorker& operator=(const SearchWorker&) = delete;
+
+  /// Queues a search; a queued (not yet running) search of the same conflict is dropped.
+  void submit(std::unique_ptr<SearchJob> job);
+  /// Drops the queued search of the conflict, if any (one running finishes; its result is the
+  /// caller's to drop).
+  void cancel(const std::string& conflict_id);
+  /// The searches finished since the last call, in the order they finished.
+  std::vector<std::unique_ptr<SearchJob>> finished();
+  /// Blocks until no search is queued or running (tests).
+  void wait_idle();
+
+ private:
+  void run();
+
+  ResolutionAdvisor advisor_;
+  bool threaded_;
+  std::mutex mutex_;
+  std::condition_variable wake_, idle_;
+  std::vector<std::unique_ptr<SearchJob>> queued_, done_;
+  bool running_ = false;
+  bool stop_ = false;
+  std::thread thread_;  // last: started once the rest is built
+};
+
+}  // namespace atc::service
