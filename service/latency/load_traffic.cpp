@@ -2,7 +2,6 @@
 #include "load_traffic.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -57,7 +56,13 @@ LoadLayout layout_of(const LoadSettings& settings) {
   l.box_m = std::clamp(std::max(kMaxBoxM * std::sqrt(n / kBoxAircraft),
                                 kPairCellM * static_cast<double>(cells_per_side(l.planted_pairs))),
                        kMinBoxM, kMaxBoxM);
-  l.background = settings.aircraft - 2 * l.planted_pairs;
+  l.clusters = settings.cluster_every == 0 ? 0 : l.planted_pairs / settings.cluster_every;
+  l.planted_aircraft = 2 * l.planted_pairs + l.clusters;
+  if (l.planted_aircraft > settings.aircraft) {  // too few aircraft for the clusters: pairs
+    l.clusters = 0;
+    l.planted_aircraft = 2 * l.planted_pairs;
+  }
+  l.background = settings.aircraft - l.planted_aircraft;
   l.pair_life_s = std::max(settings.min_life_periods / settings.update_hz,
                            static_cast<double>(l.planted_pairs) / settings.planted_per_s);
   return l;
@@ -70,14 +75,20 @@ LoadTraffic::LoadTraffic(const LoadSettings& settings, const simulator::Performa
       rng_(simulator::derive_seed(settings.seed, "latency-traffic")) {
   const std::size_t n = settings_.aircraft;
   const std::size_t pairs = layout_.planted_pairs;
-  // Planted aircraft spread over the period; the background takes the other slots.
+  // Planted aircraft spread over the period; the background takes the other slots. Group k is a
+  // cluster when k + 1 is a multiple of cluster_every, as many as the layout has.
   std::vector<std::optional<std::size_t>> planted_slot(n);  // slot -> pair
   pairs_.resize(pairs);
+  const std::size_t planted = layout_.planted_aircraft;
+  std::size_t j = 0, clusters = 0;
   for (std::size_t k = 0; k < pairs; ++k) {
-    pairs_[k].slot_a = (2 * k) * n / (2 * pairs);
-    pairs_[k].slot_b = (2 * k + 1) * n / (2 * pairs);
-    planted_slot[pairs_[k].slot_a] = k;
-    planted_slot[pairs_[k].slot_b] = k;
+    const bool cluster = layout_.clusters > clusters && settings_.cluster_every > 0 &&
+                         (k + 1) % settings_.cluster_every == 0;
+    clusters += cluster ? 1 : 0;
+    for (std::size_t m = 0; m < (cluster ? 3U : 2U); ++m, ++j) {
+      pairs_[k].slots.push_back(j * n / planted);
+      planted_slot[pairs_[k].slots.back()] = k;
+    }
   }
   aircraft_.reserve(n);
   std::size_t background = 0;
@@ -168,10 +179,16 @@ void LoadTraffic::plant(std::size_t pair, double t_s, double first_report_s) {
   const double heading_a = simulator::uniform(rng_, 0.0, 360.0);
   const double turn = simulator::uniform(rng_, kMinCrossingDeg, 180.0) *
                       (simulator::uniform(rng_, 0.0, 1.0) < 0.5 ? -1.0 : 1.0);
-  const std::array<double, 2> headings{heading_a, std::fmod(heading_a + turn + 360.0, 360.0)};
-  const std::array<std::size_t, 2> slots{p.slot_a, p.slot_b};
-  for (std::size_t m = 0; m < 2; ++m) {
-    const std::size_t serial = (2 * pairs_planted_ + m) % 100000;
+  // A pair crosses at `turn`; a cluster's three converge 120 degrees apart.
+  const std::size_t members = p.slots.size();
+  std::vector<double> headings{heading_a};
+  for (std::size_t m = 1; m < members; ++m)
+    headings.push_back(
+        std::fmod(heading_a + (members == 2 ? turn : 120.0 * static_cast<double>(m)) + 360.0,
+                  360.0));
+  const std::vector<std::size_t>& slots = p.slots;
+  for (std::size_t m = 0; m < members; ++m) {
+    const std::size_t serial = (3 * pairs_planted_ + m) % 100000;
     const auto type_index = static_cast<std::size_t>(
         simulator::uniform_int(rng_, 0, static_cast<std::int64_t>(table_.types().size()) - 1));
     const simulator::AircraftPerformance& perf = type_for(level_m, type_index);
@@ -223,11 +240,13 @@ std::vector<PlanReport> LoadTraffic::initial_plans(std::int64_t epoch_ns) const 
   return out;
 }
 
-std::optional<std::size_t> LoadTraffic::partner(std::size_t slot) const {
+std::vector<std::size_t> LoadTraffic::group(std::size_t slot) const {
   const Aircraft& a = aircraft_.at(slot);
-  if (!a.pair) return std::nullopt;
-  const Pair& p = pairs_[*a.pair];
-  return p.slot_a == slot ? p.slot_b : p.slot_a;
+  std::vector<std::size_t> out;
+  if (!a.pair) return out;
+  for (const std::size_t s : pairs_[*a.pair].slots)
+    if (s != slot) out.push_back(s);
+  return out;
 }
 
 SlotOutput LoadTraffic::step(std::size_t slot, double t_s, std::int64_t epoch_ns) {
@@ -244,11 +263,12 @@ SlotOutput LoadTraffic::step(std::size_t slot, double t_s, std::int64_t epoch_ns
       out.ended_plans.push_back(plan_of(a, time_ns));
       a.ended = true;
     }
-    if (!aircraft_[p.slot_a].ended || !aircraft_[p.slot_b].ended) return out;
+    if (std::any_of(p.slots.begin(), p.slots.end(),
+                    [this](std::size_t s) { return !aircraft_[s].ended; }))
+      return out;
     plant(*a.pair, t_s, t_s + 0.5 / settings_.update_hz);
     p.replace_at_s = t_s + layout_.pair_life_s;
-    for (const std::size_t s : {p.slot_a, p.slot_b})
-      out.new_plans.push_back(plan_of(aircraft_[s], time_ns));
+    for (const std::size_t s : p.slots) out.new_plans.push_back(plan_of(aircraft_[s], time_ns));
     return out;
   }
   if (t_s < a.first_report_s) return out;

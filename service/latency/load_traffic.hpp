@@ -1,6 +1,7 @@
 // atc-latency's traffic: N aircraft with flight plans in a box, flown by the point-mass model
 // (CVODE), each reporting in its own slot of the update period; conflict-free background lanes
-// and planted conflict pairs that are replaced by new ones at a steady rate.
+// and planted conflicts (pairs, and clusters of three that only a search resolves) that are
+// replaced by new ones at a steady rate.
 #pragma once
 
 #include <cstddef>
@@ -24,11 +25,17 @@ struct LoadSettings {
   /// Planted pairs report for (pairs / planted_per_s) seconds, then stop and are replaced a
   /// period later (30 pairs: each reports 6 s, about 4.3 new pairs per second at 1 Hz)...
   double planted_per_s = 5.0;
-  /// ... but none reports for fewer than this many update periods (both must report and be
-  /// predicted before the service advises).
-  double min_life_periods = 2.0;
+  /// ... but none reports for fewer than this many update periods: both aircraft must report,
+  /// settle (the service's advice.settle_s, 1 s: a second sample at least a period after the
+  /// first, by the service's median clock) and be predicted before the service advises. With 2
+  /// periods a replaced pair reported twice and was never advised.
+  double min_life_periods = 3.5;
   /// The first replacements happen from here on (before it, the service builds its picture).
   double first_replacement_s = 10.0;
+  /// Every this many planted groups, one is a cluster of three aircraft converging on one point
+  /// at one level (no single command separates them: the service searches, on its thread, while
+  /// the samples are measured); 0: pairs only.
+  std::size_t cluster_every = 3;
   std::uint64_t seed = 1;
   simulator::LatLon centre{30.0, 114.0};
 };
@@ -36,7 +43,9 @@ struct LoadSettings {
 /// The box and how the aircraft are split, derived from the settings.
 struct LoadLayout {
   double box_m = 0.0;  ///< side of the square box
-  std::size_t planted_pairs = 0;
+  std::size_t planted_pairs = 0;  ///< planted groups: pairs, and of them `clusters` of three
+  std::size_t clusters = 0;
+  std::size_t planted_aircraft = 0;
   std::size_t background = 0;
   double pair_life_s = 0.0;  ///< how long a planted pair reports before it is replaced
 };
@@ -77,7 +86,7 @@ class LoadTraffic {
   /// from its next cycle on), else its track report. `epoch_ns` is the data time of t = 0. Throws
   /// std::runtime_error when the integration fails.
   SlotOutput step(std::size_t slot, double t_s, std::int64_t epoch_ns);
-  /// Planted pairs flown so far (the initial ones included).
+  /// Planted groups (pairs and clusters) flown so far (the initial ones included).
   std::size_t pairs_planted() const { return pairs_planted_; }
   /// The call signs of the aircraft in a slot now, for tests.
   const std::string& callsign(std::size_t slot) const { return aircraft_[slot].callsign; }
@@ -85,8 +94,9 @@ class LoadTraffic {
   const simulator::FlightIntegrator& flight(std::size_t slot) const {
     return aircraft_[slot].integrator;
   }
-  /// The partner slot of a planted aircraft, or nullopt for the background.
-  std::optional<std::size_t> partner(std::size_t slot) const;
+  /// The other slots of a planted aircraft's group (one for a pair, two for a cluster); empty
+  /// for the background.
+  std::vector<std::size_t> group(std::size_t slot) const;
 
  private:
   struct Aircraft {
@@ -98,12 +108,12 @@ class LoadTraffic {
     bool ended = false;  ///< its track and plan have ended (a planted aircraft being replaced)
   };
   struct Pair {
-    std::size_t slot_a = 0, slot_b = 0;
+    std::vector<std::size_t> slots;  ///< two, or three for a cluster
     double replace_at_s = 0.0;
   };
 
   Aircraft background_aircraft(std::size_t index, std::size_t count);
-  /// A new pair in the two slots, flying from t_s, reporting from `first_report_s`.
+  /// A new pair (or cluster) in its slots, flying from t_s, reporting from `first_report_s`.
   void plant(std::size_t pair, double t_s, double first_report_s);
   simulator::edge::PlanReport plan_of(const Aircraft& a, std::int64_t time_ns) const;
   const simulator::AircraftPerformance& type_for(double level_m, std::size_t index) const;

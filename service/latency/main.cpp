@@ -162,9 +162,11 @@ int run_latency(const Options& o) {
   lt::LoadTraffic traffic(settings);
   const lt::LoadLayout& layout = traffic.layout();
   std::fprintf(stderr,
-               "%s: %zu aircraft (%zu planted pairs, replaced every %.1f s; %zu background) in a "
-               "%.0f km box, %g Hz, %g s warm-up + %g s measured, domain %d, profile %s\n",
-               kProgram, o.aircraft, layout.planted_pairs, layout.pair_life_s, layout.background,
+               "%s: %zu aircraft (%zu planted pairs, %zu of them clusters of three, replaced every "
+               "%.1f s; %zu background) in a %.0f km box, %g Hz, %g s warm-up + %g s measured, "
+               "domain %d, profile %s\n",
+               kProgram, o.aircraft, layout.planted_pairs, layout.clusters, layout.pair_life_s,
+               layout.background,
                layout.box_m / 1000.0, o.update_hz, o.warmup_s, o.duration_s, domain,
                o.profile.c_str());
 
@@ -273,6 +275,7 @@ int run_latency(const Options& o) {
                            {"profile", o.profile},
                            {"box_km", layout.box_m / 1000.0},
                            {"planted_pairs", traffic.pairs_planted()},
+                           {"planted_clusters", layout.clusters},
                            {"published", log.size()},
                            {"refused", publishing.refused()},
                            {"samples_received", received},
@@ -311,7 +314,9 @@ int run(int argc, char** argv) {
       "running), publishes over real DDS the tracks and flight plans of N aircraft flown by the "
       "point-mass model in a box up to 1500 km wide (FL200-FL400), each reporting at --update-hz "
       "spread evenly over the period, and plants conflict pairs (replaced by new ones, about 4 "
-      "per second) so that advisories keep coming. For each advisory it measures the time from "
+      "per second; every third a cluster of three converging at one level, which only the "
+      "service's search, on its own thread, resolves) so that advisories and searches keep "
+      "coming. For each advisory it measures the time from "
       "publishing its trigger sample (trigger_track_id, trigger_time_ns) to receiving it, on "
       "this process's clock; republications (after a background search) are reported apart. "
       "The first --warmup seconds (the service building its picture of N aircraft) are not "

@@ -60,7 +60,9 @@ assert len(rows) == r["advisories"], (len(rows), r["advisories"])
 latency = sorted(int(x["latency_us"]) for x in rows)
 assert abs(latency[-1] - r["max_us"]) <= 1, (latency[-1], r["max_us"])
 for x in rows:
-    assert "~" in x["conflict_id"] and x["trigger_track_id"] in x["conflict_id"].split("~"), x
+    # A pair's own sample, or (a cluster of three) the third aircraft's, which advises the
+    # cluster's other conflicts again.
+    assert "~" in x["conflict_id"] and x["trigger_track_id"].startswith("PLT"), x
     assert (int(x["received_ns"]) - int(x["sent_ns"])) // 1000 == int(x["latency_us"]), x
     assert 0 < int(x["compute_us"]) <= int(x["latency_us"]), x
 PY

@@ -21,16 +21,25 @@ TEST(LoadTraffic, LayoutScalesTheBoxAndPlantsPairs) {
   s.aircraft = 30;
   LoadLayout l = layout_of(s);
   EXPECT_EQ(l.planted_pairs, 12U);
-  EXPECT_EQ(l.background, 6U);
+  EXPECT_EQ(l.clusters, 4U);  // every third
+  EXPECT_EQ(l.planted_aircraft, 28U);
+  EXPECT_EQ(l.background, 2U);
   EXPECT_DOUBLE_EQ(l.box_m, 640'000.0);  // 4 x 4 cells of planted pairs, 160 km each
-  EXPECT_DOUBLE_EQ(l.pair_life_s, 2.4);  // 12 pairs at 5 per second
+  EXPECT_DOUBLE_EQ(l.pair_life_s, 3.5);  // 12 pairs at 5 per second, but 3.5 periods at least
 
   s.aircraft = 5000;
   l = layout_of(s);
   EXPECT_EQ(l.planted_pairs, 30U);
-  EXPECT_EQ(l.background, 4940U);
+  EXPECT_EQ(l.clusters, 10U);
+  EXPECT_EQ(l.background, 4930U);
   EXPECT_DOUBLE_EQ(l.box_m, 1'500'000.0);
   EXPECT_DOUBLE_EQ(l.pair_life_s, 6.0);
+
+  s.aircraft = 2;  // no room for a cluster: one pair
+  l = layout_of(s);
+  EXPECT_EQ(l.planted_pairs, 1U);
+  EXPECT_EQ(l.clusters, 0U);
+  EXPECT_EQ(l.background, 0U);
 
   s.aircraft = 1;
   EXPECT_THROW(layout_of(s), std::invalid_argument);
@@ -58,23 +67,28 @@ std::vector<simulator::Trajectory> predict(const LoadTraffic& traffic, double t_
   return out;
 }
 
-TEST(LoadTraffic, OnlyThePlantedPairsConflictAndEachOfThemDoes) {
+TEST(LoadTraffic, OnlyThePlantedGroupsConflictAndEachPairInThemDoes) {
   LoadSettings s;
   s.aircraft = 400;
   LoadTraffic traffic(s);
   const std::vector<simulator::Trajectory> predicted = predict(traffic, 0.0);
-  std::set<std::size_t> pairs_in_conflict;
+  std::set<std::pair<std::size_t, std::size_t>> in_conflict;
   for (const simulator::PairConflict& c : simulator::detect_conflicts(predicted, 0.0, 600.0)) {
-    ASSERT_TRUE(traffic.partner(c.a).has_value())
-        << traffic.callsign(c.a) << " (background) in conflict with " << traffic.callsign(c.b);
-    EXPECT_EQ(*traffic.partner(c.a), c.b)
-        << traffic.callsign(c.a) << " in conflict outside its pair, with " << traffic.callsign(c.b);
+    const std::vector<std::size_t> group = traffic.group(c.a);
+    ASSERT_FALSE(group.empty()) << traffic.callsign(c.a) << " (background) in conflict with "
+                                << traffic.callsign(c.b);
+    EXPECT_NE(std::find(group.begin(), group.end(), c.b), group.end())
+        << traffic.callsign(c.a) << " in conflict outside its group, with "
+        << traffic.callsign(c.b);
     // Advised at once: the loss is within the service's 330 s, and 60 s or more ahead.
     EXPECT_GT(c.loss.los_t_s, 60.0);
     EXPECT_LE(c.loss.los_t_s, kPlantedCpaMaxS);
-    pairs_in_conflict.insert(std::min(c.a, c.b));
+    in_conflict.insert({std::min(c.a, c.b), std::max(c.a, c.b)});
   }
-  EXPECT_EQ(pairs_in_conflict.size(), traffic.layout().planted_pairs);
+  // A pair's one conflict, a cluster's three.
+  const LoadLayout& l = traffic.layout();
+  EXPECT_EQ(in_conflict.size(), (l.planted_pairs - l.clusters) + 3 * l.clusters);
+  EXPECT_GT(l.clusters, 0U);
 }
 
 TEST(LoadTraffic, EachSlotReportsOncePerPeriodAtItsTime) {
@@ -105,11 +119,12 @@ TEST(LoadTraffic, EachSlotReportsOncePerPeriodAtItsTime) {
 
 TEST(LoadTraffic, APairStopsReportingEndsAndIsReplacedByANewOne) {
   LoadSettings s;
-  s.aircraft = 10;  // 4 pairs, 2 background
+  s.aircraft = 10;  // 4 planted groups (the third a cluster of three), 1 background
   s.first_replacement_s = 0.0;
   LoadTraffic traffic(s);
   const std::size_t a = 0;
-  const std::size_t b = *traffic.partner(a);
+  ASSERT_EQ(traffic.group(a).size(), 1U);  // a pair
+  const std::size_t b = traffic.group(a).front();
   const std::string old_a = traffic.callsign(a), old_b = traffic.callsign(b);
   // Cycle 0: the first pair is due at once (its replacement time is 0): both members end in
   // their slots, without a report; the new pair's plans come with the second end.
