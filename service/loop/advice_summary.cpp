@@ -1,6 +1,7 @@
 // The advice each conflict got, from the advisories and clearances heard.
 #include "advice_summary.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -26,9 +27,15 @@ std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& a
     std::optional<FirstResolution> verified_first;  ///< the verified first resolution standing
     bool ended = false;
   };
+  std::map<std::string, double> ended_t_s;
+  for (const AdvisoryHeard& a : advisories)
+    if (a.ended) ended_t_s.try_emplace(a.conflict_id, a.t_s);
   std::vector<State> states;
   std::map<std::string, std::size_t> index;
   for (const AdvisoryHeard& a : advisories) {
+    // A conflict is advised here from its first resolution advisory on: the end (or the resume)
+    // of one advised before the scenario began is not its advice.
+    if (index.count(a.conflict_id) == 0 && (a.ended || a.resume)) continue;
     auto [at, added] = index.try_emplace(a.conflict_id, states.size());
     if (added) {
       State s;
@@ -40,11 +47,13 @@ std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& a
     State& s = states[at->second];
     if (a.ended) s.ended = true;
     if (s.ended || a.resume) continue;
+    constexpr double kNever = std::numeric_limits<double>::infinity();
     const auto c = first_cleared_t_s.find(a.conflict_id);
-    const double cleared_t_s =
-        c != first_cleared_t_s.end() ? c->second : std::numeric_limits<double>::infinity();
+    const auto e = ended_t_s.find(a.conflict_id);
+    const double changed_t_s = std::min(c != first_cleared_t_s.end() ? c->second : kNever,
+                                        e != ended_t_s.end() ? e->second : kNever);
     const bool verified = a.first && a.first->verified;
-    if (s.verified_first && a.t_s < cleared_t_s &&
+    if (s.verified_first && a.t_s < changed_t_s - kProgramsSkewS &&
         (!verified || !same_instruction(*a.first, *s.verified_first)))
       ++s.advice.withdrawn_verified;
     s.verified_first = verified ? a.first : std::nullopt;

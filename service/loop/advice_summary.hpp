@@ -50,10 +50,17 @@ struct ConflictAdvice {
   std::size_t withdrawn_verified = 0;
 };
 
+/// The data time by which one program's messages may precede another's under the loop's pacing
+/// (atc-sim's --pace-margin): the service's picture time (its median clock) trails the newest
+/// sample, which the controller's clock may have reached.
+inline constexpr double kProgramsSkewS = 1.0;
+
 /// The advice of every conflict advised in a scenario, in order of first advisory. Advisories
 /// in the order they were heard; a clearance counts for an advisory computed at or after its
-/// issue time (whatever order the two topics were heard in). Resume advisories are not
-/// resolutions: they neither make a conflict verified nor withdraw anything.
+/// issue time less kProgramsSkewS (whatever order the two topics were heard in), and so does the
+/// conflict's end: a replacement that close to either is part of that change. Resume advisories
+/// are not resolutions: they neither make a conflict verified nor withdraw anything; a conflict
+/// heard only ended or resuming (advised before the advisories given) is not summarized.
 std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& advisories,
                                              const std::vector<ClearanceHeard>& clearances);
 

@@ -338,12 +338,27 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
     throw std::runtime_error("atc-advisor exited with " + std::to_string(advisor_exit) +
                              ", atc-controller with " + std::to_string(controller_exit));
 
-  // The advice each scenario's conflicts got.
+  // The advice each scenario's conflicts got. A conflict, advisory or clearance belongs to the
+  // scenario of its aircraft (a scenario's stragglers, tracks still reported after its end, are
+  // heard in the next one's time), the latest of theirs begun by its time; by data time alone
+  // where the aircraft is in none.
+  std::map<std::string, std::vector<std::size_t>> scenarios_of_aircraft;
+  for (std::size_t k = 0; k < flown.size(); ++k)
+    for (const simulator::AircraftInit& a : scenarios[k].aircraft)
+      scenarios_of_aircraft[a.callsign].push_back(k);
+  const auto scenario_by = [&](const std::string& aircraft, std::int64_t t_ns) {
+    const auto known = scenarios_of_aircraft.find(aircraft.substr(0, aircraft.find('~')));
+    if (known == scenarios_of_aircraft.end()) return scenario_of(flown, t_ns);
+    std::size_t k = known->second.front();
+    for (const std::size_t i : known->second)
+      if (flown[i].start_ns <= t_ns) k = i;
+    return k;
+  };
   std::vector<std::vector<AdvisoryHeard>> advisories(flown.size());
   std::vector<std::vector<ClearanceHeard>> clearances(flown.size());
   std::size_t advisory_samples = 0;
   for (const AdvisorySeen& a : heard.advisories) {
-    const std::size_t k = scenario_of(flown, a.time_ns);
+    const std::size_t k = scenario_by(a.heard.conflict_id, a.time_ns);
     AdvisoryHeard h = a.heard;
     h.t_s = seconds(flown[k].start_ns, a.time_ns);
     h.los_t_s = seconds(flown[k].start_ns, a.los_time_ns);
@@ -351,12 +366,12 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
     advisories[k].push_back(std::move(h));
   }
   for (const ClearanceSeen& c : heard.clearances) {
-    const std::size_t k = scenario_of(flown, c.issued_time_ns);
+    const std::size_t k = scenario_by(c.callsign, c.issued_time_ns);
     clearances[k].push_back({c.conflict_id, seconds(flown[k].start_ns, c.issued_time_ns)});
   }
   std::set<std::pair<std::size_t, std::string>> conflicts;
   for (const ConflictSeen& c : heard.conflicts)
-    conflicts.insert({scenario_of(flown, c.detected_time_ns), c.conflict_id});
+    conflicts.insert({scenario_by(c.conflict_id, c.detected_time_ns), c.conflict_id});
 
   std::size_t baseline_losses = 0, resolvable = 0, resolved = 0, never_verified = 0, withdrawn = 0,
               advised = 0;

@@ -458,7 +458,7 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     Advice advice = advisor_.advise(*p);
     // Stability: the verified first resolution a controller may be acting on stays first while it
     // verifies (a search under way for something else is then not needed).
-    if (keep_verified_first(id, *p, advice.ranked)) advice.basis = published_.at(id).basis;
+    if (keep_verified_first(id, *p, flown, advice.ranked)) advice.basis = published_.at(id).basis;
     u.basis = advice.basis;
     if (advice.basis == Basis::kPending) {
       start_search(c, *p, flown, advice);
@@ -567,7 +567,7 @@ EngineOutput AdvisoryEngine::collect_searches() {
     Advice advice = job->result();
     if (advice.verified_found()) {
       Resolution& first = advice.ranked.front();
-      Resolution again = check_again(*p, first);
+      Resolution again = check_again(*p, flown, first);
       if (!again.verified) {
         ++counters_.search_results_refuted;
         first.verified = false;
@@ -590,29 +590,51 @@ EngineOutput AdvisoryEngine::collect_searches() {
   return out;
 }
 
-Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Resolution& first) {
+Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Flown& flown,
+                                       const Resolution& first) {
   const std::size_t m = first.member == trainer::PairMember::kA ? 0 : 1;
-  if (picture.pair.at(m).instructed) return Resolution{};
+  // An aircraft an earlier conflict now instructs with the very command this one gives it: that
+  // part is given already (and flown in the picture); the rest is checked with it in place.
+  const auto given = [&flown](const std::string& track_id, const simulator::AtcCommand& c) {
+    const auto i = flown.instructed.find(track_id);
+    return i != flown.instructed.end() && same_command(i->second, c);
+  };
+  const PairAircraft& own = picture.pair.at(m);
+  const bool own_given = own.instructed && given(own.track_id, first.command);
+  if (own.instructed && !own_given) return Resolution{};
+  const bool with_pair = first.with && first.with->track_id == picture.pair.at(1 - m).track_id;
+  const bool with_given = first.with && given(first.with->track_id, first.with->command);
+  const trainer::PairMember other =
+      first.member == trainer::PairMember::kA ? trainer::PairMember::kB : trainer::PairMember::kA;
+  const simulator::AtcCommand none{simulator::CommandKind::kNone, 0.0};
   Resolution again;
-  if (!first.with) {
-    again = advisor_.verify(picture, first.member, first.command, first.q_value);
-  } else if (first.with->track_id == picture.pair.at(1 - m).track_id) {
+  if (!first.with || with_given) {
+    again = own_given ? advisor_.verify(picture, other, none)
+                      : advisor_.verify(picture, first.member, first.command, first.q_value);
+  } else if (with_pair) {
     if (picture.pair.at(1 - m).instructed) return Resolution{};
-    again = advisor_.verify_both(picture, first.member, first.command, first.with->command);
+    again = own_given
+                ? advisor_.verify(picture, other, first.with->command)
+                : advisor_.verify_both(picture, first.member, first.command, first.with->command);
   } else {
     const auto partner = std::find_if(
         picture.partners.begin(), picture.partners.end(),
         [&first](const PairAircraft& a) { return a.track_id == first.with->track_id; });
     if (partner == picture.partners.end()) return Resolution{};
-    again = advisor_.verify_jointly(picture, first.member, first.command, *partner,
-                                    first.with->command, first.q_value);
+    again = advisor_.verify_jointly(picture, first.member, own_given ? none : first.command,
+                                    *partner, first.with->command, first.q_value);
   }
-  again.action_index = first.action_index;
-  return again;
+  if (!again.verified) return again;
+  // The resolution as published (the same instruction, its text), verified again.
+  Resolution kept = first;
+  kept.min_h_m = again.min_h_m;
+  kept.min_v_m = again.min_v_m;
+  kept.prediction_ok = again.prediction_ok;
+  return kept;
 }
 
 bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
-                                         const ConflictPicture& picture,
+                                         const ConflictPicture& picture, const Flown& flown,
                                          std::vector<Resolution>& ranked) {
   const auto published = published_.find(conflict_id);
   if (published == published_.end() || published->second.ranked.empty()) return false;
@@ -629,7 +651,7 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   if (!ranked.empty() && is_first(ranked.front()) && ranked.front().verified)
     return false;  // the new advice agrees
   // Checked again as it was verified: alone, or with the other command it was verified with.
-  Resolution again = check_again(picture, first);
+  Resolution again = check_again(picture, flown, first);
   if (!again.verified) {
     ++counters_.verified_lost;
     return false;
@@ -812,7 +834,19 @@ EngineOutput AdvisoryEngine::on_clearance(const ClearanceInForce& clearance,
   clearances_[c.callsign] = c;
   intent_changed_.insert(c.callsign);
   EngineOutput out;
-  apply(book_.on_clearance(c), out);
+  const std::vector<BookEvent> events = book_.on_clearance(c);
+  // Its aircraft is predicted with it at once, not at its next sample, before anything is
+  // advised again: the conflicts it resolves and any it leads into (a pop-up conflict) change
+  // now, and no advice is computed from its prediction without it (a conflict it resolves was
+  // advised "no further instruction" an instant before it ended).
+  const TrackState* track = picture_.find(c.track_id);
+  if (track == nullptr || track->sample.callsign != c.callsign) {
+    track = nullptr;
+    for (const auto& [id, t] : picture_.tracks())
+      if (t.sample.callsign == c.callsign) track = &t;
+  }
+  if (track != nullptr) predict(*track, out);
+  apply(events, out);
   return out;
 }
 
@@ -825,11 +859,20 @@ bool AdvisoryEngine::settled(const TrackedConflict& c) const {
   if (settings_.settle_s <= 0.0) return true;  // advised from the first samples
   const std::optional<std::int64_t> now = picture_.data_time_ns();
   if (!now) return false;
-  for (const std::string& id : {c.detected.a, c.detected.b}) {
+  const auto settled_track = [&](const std::string& id) {
     const TrackState* track = picture_.find(id);
-    if (track == nullptr || seconds_since(track->first_time_ns, *now) < settings_.settle_s)
-      return false;
-  }
+    return track != nullptr && seconds_since(track->first_time_ns, *now) >= settings_.settle_s;
+  };
+  if (!settled_track(c.detected.a) || !settled_track(c.detected.b)) return false;
+  // And the aircraft near the pair: a conflict of theirs with an earlier loss may be advisable
+  // only once they have settled, and advised first it would change this one's advice.
+  const double t_now = now_s();
+  for (const std::string& id : {c.detected.a, c.detected.b})
+    if (const Trajectory* p = monitor_.prediction_of(id))
+      for (const Trajectory* t :
+           monitor_.near(*p, t_now, c.detected.loss.los_t_s + ConflictBook::kEndAfterCpaS,
+                         {c.detected.a, c.detected.b}))
+        if (!settled_track(t->id)) return false;
   return true;
 }
 

@@ -4,8 +4,10 @@
 # where each cause fixed so far gave a loss (a cluster of three, a chain of four, a same-track
 # pair advised the same step twice, a cleared descent flown twice for a later conflict, a cleared
 # offset kept first when its conflict came back, a resume predicted to the level of a replaced
-# descent), with the shipped model, twice. Fails
-# on any induced or unresolved loss of separation (on the true states); asserts that the set had
+# descent) or a verified resolution was withdrawn (a chain advised as its aircraft settled, a
+# clearance's prediction made only at the next sample), with the shipped model, twice. Fails on
+# any induced or unresolved loss of separation (on the true states), and in the two runs on any
+# verified first resolution withdrawn or conflict never verified; asserts that the set had
 # resolvable losses and that clearances were given; both runs class every loss the same. A third
 # run flies a quicker controller (2 s) and pilot (1 s) than the 10 s to act the service verifies
 # for: a command verified for any start in those 10 s must keep separation then too.
@@ -24,11 +26,11 @@ fail() { echo "FAIL $*"; failures=$((failures + 1)); }
 "$sim" scenarios --generate 1 --seed 2001 --plausible --blocked-share 1 --block-both-levels \
   --out "$dir/both_levels.jsonl" || fail "atc-sim scenarios --block-both-levels"
 cat "$dir/plausible.jsonl" "$dir/both_levels.jsonl" > "$dir/base.jsonl"
-"$sim" scenarios --generate 94 --seed 1001 --plausible 2> /dev/null \
-  | grep -E '"id": ?"g1001_0000(31|67|93)"' > "$dir/fixed.jsonl"
+"$sim" scenarios --generate 106 --seed 1001 --plausible 2> /dev/null \
+  | grep -E '"id": ?"g1001_000(028|031|067|093|105)"' > "$dir/fixed.jsonl"
 "$sim" scenarios --generate 119 --seed 2001 --plausible --blocked-share 1 2> /dev/null \
   | grep -E '"id": ?"g2001_000(051|052|118)"' >> "$dir/fixed.jsonl"
-[ "$(wc -l < "$dir/fixed.jsonl")" -eq 6 ] || fail "the 6 scenarios of the causes fixed"
+[ "$(wc -l < "$dir/fixed.jsonl")" -eq 8 ] || fail "the 8 scenarios of the causes fixed"
 cat "$dir/base.jsonl" "$dir/fixed.jsonl" > "$dir/set.jsonl"
 
 for run in 1 2 3; do
@@ -62,7 +64,7 @@ for run in (1, 2, 3):
           f"{r['withdrawn_verified']}, never verified {r['conflicts_never_verified']}")
 ok = True
 for run, r in enumerate(reports, 1):
-    if r["scenarios"] != (4 if run == 3 else 10):
+    if r["scenarios"] != (4 if run == 3 else 12):
         print(f"run {run}: {r['scenarios']} scenarios flown"); ok = False
     if r["resolvable"] == 0 or r["clearances"] == 0:
         print(f"run {run}: nothing to resolve or no clearance: the test proves nothing"); ok = False
@@ -72,6 +74,9 @@ for run, r in enumerate(reports, 1):
     if r["resolved"] != r["resolvable"]:
         print(f"run {run}: {r['resolvable'] - r['resolved']} resolvable losses not resolved")
         ok = False
+    for name in ("withdrawn_verified", "conflicts_never_verified"):
+        if run < 3 and r[name] != 0:
+            print(f"run {run}: {name} {r[name]}"); ok = False
 if classes[0] != classes[1]:  # the same delays
     print(f"the runs class the losses differently: {classes[0]} and {classes[1]}"); ok = False
 sys.exit(0 if ok else 1)

@@ -68,6 +68,33 @@ TEST(AdviceSummary, ChangesAfterAClearanceOrTheEndAreNoWithdrawal) {
   const std::vector<ConflictAdvice> ended =
       summarize_advice({advisory(10.0, climb(true)), advisory(12.0, climb(true), true)}, {});
   EXPECT_EQ(ended[0].withdrawn_verified, 0U);
+  // The programs' data times differ by up to kProgramsSkewS: a replacement computed at 14.5 on
+  // the service's clock for a clearance issued at 15.0 on the controller's, or an instant before
+  // the conflict's end, is part of that change; 1.5 s before is not.
+  EXPECT_EQ(summarize_advice({advisory(10.0, climb(true)), advisory(14.5, offset(true))},
+                             {{"CCA1~CES2", 15.0}})[0]
+                .withdrawn_verified,
+            0U);
+  EXPECT_EQ(summarize_advice({advisory(10.0, climb(true)), advisory(20.0, offset(true)),
+                              advisory(20.0, offset(true), true)},
+                             {})[0]
+                .withdrawn_verified,
+            0U);
+  EXPECT_EQ(summarize_advice({advisory(10.0, climb(true)), advisory(13.5, offset(true))},
+                             {{"CCA1~CES2", 15.0}})[0]
+                .withdrawn_verified,
+            1U);
+}
+
+TEST(AdviceSummary, AConflictHeardOnlyEndingOrResumingWasNotAdvisedHere) {
+  // The last scenario's conflict, its end heard after the next scenario began.
+  EXPECT_TRUE(summarize_advice({advisory(1.0, climb(true), true)}, {}).empty());
+  EXPECT_TRUE(summarize_advice(
+                  {advisory(1.0, FirstResolution{"CCA1", {CommandKind::kResume, 0.0}, true},
+                            false, true),
+                   advisory(2.0, std::nullopt, true)},
+                  {})
+                  .empty());
 }
 
 TEST(AdviceSummary, ConflictsInOrderOfFirstAdvisory) {

@@ -455,7 +455,11 @@ TEST(AdvisoryEngine, ASearchUnderWayHoldsProcessedThroughToItsWallTime) {
   settings.search_on_thread = true;
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
-  const EngineOutput first = feed(engine, flight, 0.0);
+  EngineOutput first;  // the samples without the tick, which would take the search's result
+  for (std::size_t i = 0; i < flight.size(); ++i) {
+    EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+    first.append(engine.on_track(flight.sample(i), flight.now_ns()));
+  }
   ASSERT_FALSE(first.advisories.empty());
   ASSERT_EQ(first.advisories.back().basis, Basis::kPending);
   // The data runs ahead of the wall clock (a paced loop): 3 data seconds in 30 ms of wall.
@@ -754,6 +758,57 @@ TEST(AdvisoryEngine, ASearchResultIsDroppedWhenTheConflictWasAdvisedAgainMeanwhi
   engine.on_track_ended("encounterA");
   engine.wait_for_searches();
   for (const AdvisoryUpdate& a : engine.collect_searches().advisories) EXPECT_TRUE(a.ended);
+}
+
+}  // namespace
+}  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+// A clearance is in its aircraft's prediction at once, not at its next sample: the conflict it
+// answers resolves in the clearance's own output (before, the conflicts around were advised
+// again from the prediction without it, "no further instruction" an instant before the end).
+TEST(AdvisoryEngine, AClearanceIsPredictedAtOnce) {
+  AdvisoryEngine engine(immediate(), &shipped_policy());
+  Flight flight;
+  const EngineOutput first = feed(engine, flight, 0.0);
+  ASSERT_EQ(first.advisories.size(), 1U);
+  const PublishedResolution cleared = first.advisories[0].ranked.at(0);
+  ASSERT_TRUE(cleared.resolution.verified);
+  const std::uint64_t predictions = engine.counters().predictions;
+  // Issued after the plan the service holds (which therefore does not hold it yet).
+  const EngineOutput out =
+      engine.on_clearance({cleared.callsign, cleared.track_id, cleared.resolution.command.kind,
+                           cleared.resolution.command.change, "encounterA~encounterB", 0.0},
+                          flight.now_ns() + kSecond / 2);
+  EXPECT_EQ(engine.counters().predictions, predictions + 1);
+  const auto resolving = std::find_if(
+      out.conflicts.begin(), out.conflicts.end(),
+      [](const ConflictUpdate& c) { return c.conflict.state == ConflictState::kResolving; });
+  EXPECT_NE(resolving, out.conflicts.end()) << "the conflict resolves with the clearance";
+}
+
+// A conflict waits for the aircraft near it to settle too: the head-on pair reports from 0 s,
+// the neighbour 300 m above A's route from 1 s (its sample first). At 1 s the pair has settled
+// but the neighbour has not: nothing is advised; at 2 s the advice is clear of the neighbour.
+TEST(AdvisoryEngine, AConflictWaitsForTheAircraftNearItToSettle) {
+  AdvisoryEngine engine(settling(), nullptr);
+  Flight flight(encounter_with_neighbour(NeighbourOrder::kLast));
+  const std::size_t neighbour = flight.size() - 1;
+  flight.fly_to(0.0);
+  for (std::size_t i = 0; i < neighbour; ++i) {
+    EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+    EXPECT_TRUE(engine.on_track(flight.sample(i), flight.now_ns()).advisories.empty());
+  }
+  flight.fly_to(1.0);
+  for (const std::size_t i : {neighbour, std::size_t{0}, std::size_t{1}}) {
+    EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+    EXPECT_TRUE(engine.on_track(flight.sample(i), flight.now_ns()).advisories.empty())
+        << "advised before NBR0 settled";
+  }
+  expect_advised_clear_of_the_neighbour(feed(engine, flight, 2.0));
+  EXPECT_EQ(engine.counters().newcomers_reverified, 0U);
 }
 
 }  // namespace

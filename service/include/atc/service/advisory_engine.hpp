@@ -133,7 +133,8 @@ class AdvisoryEngine {
   /// predicted again at its next sample.
   std::optional<std::string> on_flight_plan(const FlightPlanData& plan);
   void on_flight_plan_ended(const std::string& callsign);
-  /// A clearance given (issued_time_ns in data time) or withdrawn.
+  /// A clearance given (issued_time_ns in data time): its aircraft is predicted with it at once
+  /// (from its newest sample), and its conflicts change accordingly.
   EngineOutput on_clearance(const ClearanceInForce& clearance, std::int64_t issued_time_ns);
   void on_clearance_ended(const std::string& callsign);
   /// Time passes (call at least once a second): no input for input_timeout_s of wall time ends
@@ -169,6 +170,7 @@ class AdvisoryEngine {
   std::int64_t processed_through_ns(std::int64_t wall_now_ns) const;
 
  private:
+  struct Flown;
   double clock_s(std::int64_t time_ns);
   std::optional<simulator::TrafficAircraft> aircraft_of(const TrackState& track);
   void predict(const TrackState& track, EngineOutput& out);
@@ -180,7 +182,7 @@ class AdvisoryEngine {
   /// in `picture`, unless its aircraft is now instructed by an earlier conflict): true if it was
   /// put back first of `ranked`.
   bool keep_verified_first(const std::string& conflict_id, const ConflictPicture& picture,
-                           std::vector<Resolution>& ranked);
+                           const Flown& flown, std::vector<Resolution>& ranked);
   void publish(AdvisoryUpdate update, EngineOutput& out);
   void end_advisory(const std::string& conflict_id, EngineOutput& out);
   /// Advises again the conflicts verified with an earlier conflict's first-ranked instruction
@@ -263,10 +265,14 @@ class AdvisoryEngine {
                     const Advice& pending);
   /// Drops the conflict's search under way, if any: a later advice supersedes it.
   void stop_search(const std::string& conflict_id);
-  /// A published first resolution checked again on `picture` as it was verified: alone, with the
-  /// other pair aircraft's command, or with a partner's; not verified if its aircraft (or the
-  /// other) is instructed by an earlier conflict now, or the partner is no longer one.
-  Resolution check_again(const ConflictPicture& picture, const Resolution& first);
+  /// A published first resolution checked again on `picture` (its earlier instructions in
+  /// `flown`) as it was verified: alone, with the other pair aircraft's command, or with a
+  /// partner's. A command that an earlier conflict now gives the same aircraft is taken as given
+  /// (flown in the picture), and the rest checked with it. Not verified if an aircraft it
+  /// instructs is instructed otherwise by an earlier conflict now, or the partner is no longer
+  /// one. Verified: `first` as published, with the closest approach of now.
+  Resolution check_again(const ConflictPicture& picture, const Flown& flown,
+                         const Resolution& first);
   /// How far a searched command may take an aircraft from its prediction: the aircraft within
   /// it of the pair's and partners' predictions are those a search checks its what-ifs against
   /// (a 6 NM offset, a direct-to cutting a corner; the largest level change, 1500 m). The result
@@ -274,8 +280,8 @@ class AdvisoryEngine {
   static constexpr double kSearchReachH_m = 50e3;
   static constexpr double kSearchReachV_m = 1600.0;
   std::int64_t newest_accepted_ns_ = 0;  ///< data time of the newest accepted sample
-  /// Both aircraft of the conflict have been in the picture EngineSettings::settle_s: it may be
-  /// advised.
+  /// Both aircraft of the conflict, and every aircraft whose prediction comes near theirs before
+  /// the window's end, have been in the picture EngineSettings::settle_s: it may be advised.
   bool settled(const TrackedConflict& c) const;
   /// Predicted, settled and within advise_before_s of its loss at t_now_s: it may be advised.
   bool advisable(const TrackedConflict& c, double t_now_s) const;
