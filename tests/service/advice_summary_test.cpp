@@ -89,12 +89,12 @@ TEST(AdviceSummary, ChangesAfterAClearanceOrTheEndAreNoWithdrawal) {
 TEST(AdviceSummary, AConflictHeardOnlyEndingOrResumingWasNotAdvisedHere) {
   // The last scenario's conflict, its end heard after the next scenario began.
   EXPECT_TRUE(summarize_advice({advisory(1.0, climb(true), true)}, {}).empty());
-  EXPECT_TRUE(summarize_advice(
-                  {advisory(1.0, FirstResolution{"CCA1", {CommandKind::kResume, 0.0}, true},
-                            false, true),
-                   advisory(2.0, std::nullopt, true)},
-                  {})
-                  .empty());
+  EXPECT_TRUE(
+      summarize_advice(
+          {advisory(1.0, FirstResolution{"CCA1", {CommandKind::kResume, 0.0}, true}, false, true),
+           advisory(2.0, std::nullopt, true)},
+          {})
+          .empty());
 }
 
 TEST(AdviceSummary, ConflictsInOrderOfFirstAdvisory) {
