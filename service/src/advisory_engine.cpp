@@ -271,6 +271,9 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
       out.by_track[first.track_id] = first.resolution.command;
     const std::optional<PartnerCommand>& with = first.resolution.with;
     if (!with || in_force(with->callsign, with->command)) continue;
+    // Resolving under its first command's clearance, the conflict needs the other no more: it is
+    // nobody's instruction (later conflicts took it as flown, and it was never cleared).
+    if (a.state != ConflictState::kPredicted) continue;
     // The other aircraft of that pair: its own conflict advises it (picture_of); every later
     // conflict takes it as flown.
     if (with->track_id == a.track_a || with->track_id == a.track_b)

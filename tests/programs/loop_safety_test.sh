@@ -10,7 +10,10 @@
 # verified first resolution withdrawn or conflict never verified; asserts that the set had
 # resolvable losses and that clearances were given; both runs class every loss the same. A third
 # run flies a quicker controller (2 s) and pilot (1 s) than the 10 s to act the service verifies
-# for: a command verified for any start in those 10 s must keep separation then too.
+# for: a command verified for any start in those 10 s must keep separation then too. A fourth
+# flies, with surveillance noise, the blocked scenario where a resolution's second command was
+# taken as flown by a later conflict after the first alone had resolved its own (it was never
+# cleared; the later conflict's loss came unresolved).
 set -u
 loop="$1"
 sim="$2"
@@ -30,13 +33,17 @@ cat "$dir/plausible.jsonl" "$dir/both_levels.jsonl" > "$dir/base.jsonl"
   | grep -E '"id": ?"g1001_000(028|031|067|093|105)"' > "$dir/fixed.jsonl"
 "$sim" scenarios --generate 119 --seed 2001 --plausible --blocked-share 1 2> /dev/null \
   | grep -E '"id": ?"g2001_000(051|052|118)"' >> "$dir/fixed.jsonl"
+"$sim" scenarios --generate 179 --seed 2001 --plausible --blocked-share 1 2> /dev/null \
+  | grep -E '"id": ?"g2001_000178"' > "$dir/noisy.jsonl"
+[ "$(wc -l < "$dir/noisy.jsonl")" -eq 1 ] || fail "the noisy scenario"
 [ "$(wc -l < "$dir/fixed.jsonl")" -eq 8 ] || fail "the 8 scenarios of the causes fixed"
 cat "$dir/base.jsonl" "$dir/fixed.jsonl" > "$dir/set.jsonl"
 
-for run in 1 2 3; do
+for run in 1 2 3 4; do
   quick=""
   flown="$dir/set.jsonl"
   [ "$run" -eq 3 ] && quick="--delay 2 --reaction-delay 1 --act-delay 10" && flown="$dir/base.jsonl"
+  [ "$run" -eq 4 ] && quick="--noise" && flown="$dir/noisy.jsonl"
   # shellcheck disable=SC2086 # $quick is several words
   (cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --scenarios "$flown" \
     --domain "$domain" $quick --json --out "$dir/run$run" > "$dir/run$run.json" \
@@ -49,7 +56,7 @@ python3 - "$dir" <<'PY' || fail "the loop's losses"
 import csv, json, os, sys
 d = sys.argv[1]
 reports, classes = [], []
-for run in (1, 2, 3):
+for run in (1, 2, 3, 4):
     r = json.loads(open(os.path.join(d, f"run{run}.json")).read().strip().splitlines()[-1])
     reports.append(r)
     rows = csv.DictReader(open(os.path.join(d, f"run{run}", "conflicts.csv")))
@@ -64,7 +71,7 @@ for run in (1, 2, 3):
           f"{r['withdrawn_verified']}, never verified {r['conflicts_never_verified']}")
 ok = True
 for run, r in enumerate(reports, 1):
-    if r["scenarios"] != (4 if run == 3 else 12):
+    if r["scenarios"] != {1: 12, 2: 12, 3: 4, 4: 1}[run]:
         print(f"run {run}: {r['scenarios']} scenarios flown"); ok = False
     if r["resolvable"] == 0 or r["clearances"] == 0:
         print(f"run {run}: nothing to resolve or no clearance: the test proves nothing"); ok = False
