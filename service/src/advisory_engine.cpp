@@ -567,16 +567,15 @@ EngineOutput AdvisoryEngine::collect_searches() {
     Flown flown;
     const std::optional<ConflictPicture> p = picture_of(c, now_s(), flown);
     if (!p) continue;
+    // Each verified resolution that would come first, until one holds or none is left.
     Advice advice = job->result();
-    if (advice.verified_found()) {
+    while (advice.verified_found()) {
       Resolution& first = advice.ranked.front();
-      Resolution again = check_again(*p, flown, first);
-      if (!again.verified) {
-        ++counters_.search_results_refuted;
-        first.verified = false;
-        std::stable_partition(advice.ranked.begin(), advice.ranked.end(),
-                              [](const Resolution& r) { return r.verified; });
-      }
+      if (check_again(*p, flown, first).verified) break;
+      ++counters_.search_results_refuted;
+      first.verified = false;
+      std::stable_partition(advice.ranked.begin(), advice.ranked.end(),
+                            [](const Resolution& r) { return r.verified; });
     }
     AdvisoryUpdate u = published->second;
     u.basis = advice.basis;

@@ -109,8 +109,8 @@ struct EngineCounters {
   std::uint64_t verified_lost = 0;
   /// Searches whose result was taken (not advised again meanwhile).
   std::uint64_t searches_finished = 0;
-  /// Of them, those whose first verified resolution did not verify on the picture of the time
-  /// the result came (published as not verified).
+  /// Verified resolutions of search results that did not verify on the picture of the time the
+  /// result came, checked in turn while one would come first (published as not verified).
   std::uint64_t search_results_refuted = 0;
 };
 
@@ -144,8 +144,8 @@ class AdvisoryEngine {
   EngineOutput tick(std::int64_t wall_now_ns);
   /// The results of the searches finished on the search thread (called by tick(), and by the
   /// service's loop as often as it can): each replaces its conflict's advisory unless the
-  /// conflict was advised again since the search began; its first verified resolution is
-  /// checked again on the picture of now first.
+  /// conflict was advised again since the search began; the verified resolution that would come
+  /// first is checked again on the picture of now (and the next, while one fails).
   EngineOutput collect_searches();
   /// Blocks until the search thread is idle (tests).
   void wait_for_searches() { searches_.wait_idle(); }
