@@ -238,7 +238,8 @@ set_tests_properties(reproduce_plots PROPERTIES LABELS integration TIMEOUT 120)
 add_executable(atc_loop_tests)
 target_sources(atc_loop_tests PRIVATE
   service/loss_classes_test.cpp
-  service/advice_summary_test.cpp)
+  service/advice_summary_test.cpp
+  service/cleared_prediction_test.cpp)
 target_link_libraries(atc_loop_tests PRIVATE atc_loop_core atm_sim atc_warnings GTest::gtest_main)
 gtest_discover_tests(atc_loop_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

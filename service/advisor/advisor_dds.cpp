@@ -11,6 +11,7 @@
 #include "atc/dds/writer.hpp"
 #include "atm.h"
 #include "command_kind_idl.hpp"
+#include "track_plan_idl.hpp"
 
 namespace atc::service::advisor {
 
@@ -92,53 +93,6 @@ atm::HealthState idl_health(HealthState s) {
   return atm::HEALTH_STARTING;
 }
 
-TrackSource source_of(atm::TrackSource s) {
-  switch (s) {
-    case atm::SOURCE_ADSB:
-      return TrackSource::kAdsb;
-    case atm::SOURCE_RADAR:
-      return TrackSource::kRadar;
-    case atm::SOURCE_FUSED:
-      return TrackSource::kFused;
-    case atm::SOURCE_SIMULATED:
-      break;
-  }
-  return TrackSource::kSimulated;
-}
-
-TrackSample sample_of(const atm::Track& t, std::int64_t arrival_ns) {
-  TrackSample s;
-  s.track_id = t.track_id().to_string();
-  s.callsign = t.callsign().to_string();
-  s.icao24 = t.icao24();
-  s.aircraft_type = t.aircraft_type().to_string();
-  s.time_ns = t.time_ns();
-  s.lat_deg = t.lat_deg();
-  s.lon_deg = t.lon_deg();
-  s.alt_m = t.alt_m();
-  s.alt_quantum_m = t.alt_quantum_m();
-  s.gs_mps = t.gs_mps();
-  s.track_deg = t.track_deg();
-  s.vs_mps = t.vs_mps();
-  s.source = source_of(t.source());
-  s.arrival_ns = arrival_ns;
-  return s;
-}
-
-FlightPlanData plan_of(const atm::FlightPlan& p) {
-  FlightPlanData d;
-  d.callsign = p.callsign().to_string();
-  d.aircraft_type = p.aircraft_type().to_string();
-  for (const atm::Waypoint& w : p.route())
-    d.route.push_back({w.name().to_string(), w.lat_deg(), w.lon_deg()});
-  d.active_waypoint = p.active_waypoint();
-  d.cleared_alt_m = p.cleared_alt_m();
-  d.cleared_cas_mps = p.cleared_cas_mps();
-  d.offset_m = p.offset_m();
-  d.time_ns = p.time_ns();
-  return d;
-}
-
 // Logs what a reader refused as too long (ICD: counted and logged), at most once a minute.
 class RefusalLog {
  public:
@@ -203,7 +157,7 @@ InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
   InputBatch in;
   for (const auto& r : impl_->plans.take(std::chrono::nanoseconds(0))) {
     if (r.meta.valid_data) {
-      in.plans.push_back(plan_of(r.data));
+      in.plans.push_back(edge::plan_of(r.data));
     } else if (r.known) {
       in.plans_ended.push_back(r.data.callsign().to_string());
     }
@@ -224,7 +178,7 @@ InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
   }
   for (const auto& r : impl_->tracks.take(timeout)) {
     if (r.meta.valid_data) {
-      in.tracks.push_back(sample_of(r.data, r.meta.reception_time_ns));
+      in.tracks.push_back(edge::sample_of(r.data, r.meta.reception_time_ns));
     } else if (r.known) {
       in.tracks_ended.emplace_back(in.tracks.size(), r.data.track_id().to_string());
     }

@@ -9,6 +9,7 @@
 #include "atc/dds/reader.hpp"
 #include "atm.h"
 #include "command_kind_idl.hpp"
+#include "track_plan_idl.hpp"
 
 namespace atc::service::loop {
 
@@ -32,6 +33,7 @@ struct LoopDds::Impl {
   dds::Reader<atm::Advisory> advisories;
   dds::Reader<atm::Clearance> clearances;
   dds::Reader<atm::Track> tracks;
+  dds::Reader<atm::FlightPlan> plans;
   std::ofstream conflicts_out, advisories_out, clearances_out;
 
   Impl(int domain, const std::string& profile, const std::string& record_dir)
@@ -40,6 +42,7 @@ struct LoopDds::Impl {
         advisories(participant, kHistoryDepth),
         clearances(participant, kHistoryDepth),
         tracks(participant),
+        plans(participant),
         conflicts_out(open_record(record_dir, "conflicts.jsonl")),
         advisories_out(open_record(record_dir, "advisories.jsonl")),
         clearances_out(open_record(record_dir, "clearances.jsonl")) {}
@@ -90,17 +93,19 @@ LoopHeard LoopDds::take(std::chrono::milliseconds timeout) {
   for (const auto& r : impl_->clearances.take(std::chrono::nanoseconds(0))) {
     if (!r.meta.valid_data) continue;  // a clearance ended is not a clearance given
     Impl::record(impl_->clearances_out, r.data);
-    heard.clearances.push_back(
-        {r.data.callsign().to_string(), r.data.conflict_id().to_string(), r.data.issued_time_ns()});
+    heard.clearances.push_back({r.data.callsign().to_string(),
+                                r.data.track_id().to_string(),
+                                r.data.conflict_id().to_string(),
+                                {edge::kind_of(r.data.kind()), r.data.change()},
+                                r.data.issued_time_ns()});
   }
   for (const auto& r : impl_->tracks.take(std::chrono::nanoseconds(0), kMaxTracksPerTake)) {
     if (!r.meta.valid_data) continue;
-    const atm::Track& t = r.data;
-    heard.tracks.push_back({t.track_id().to_string(),
-                            t.time_ns(),
-                            {t.lat_deg(), t.lon_deg()},
-                            t.alt_m(),
-                            t.alt_quantum_m()});
+    heard.tracks.push_back(edge::sample_of(r.data, r.meta.reception_time_ns));
+  }
+  for (const auto& r : impl_->plans.take(std::chrono::nanoseconds(0))) {
+    if (!r.meta.valid_data) continue;
+    heard.plans.push_back(edge::plan_of(r.data));
   }
   return heard;
 }

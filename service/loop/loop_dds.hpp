@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "advice_summary.hpp"
+#include "atc/service/track_picture.hpp"
+#include "atc/simulator/atc_command.hpp"
 #include "atc/simulator/geodesy.hpp"
 
 namespace atc::service::loop {
@@ -29,29 +31,25 @@ struct AdvisorySeen {
 
 /// One atm/clearances sample.
 struct ClearanceSeen {
-  std::string callsign, conflict_id;
+  std::string callsign, track_id, conflict_id;
+  simulator::AtcCommand command;
   std::int64_t issued_time_ns = 0;
 };
 
-/// One atm/tracks sample: where the service was told the aircraft was.
-struct TrackSeen {
-  std::string track_id;
-  std::int64_t time_ns = 0;
-  simulator::LatLon position;
-  double alt_m = 0.0, alt_quantum_m = 0.0;
-};
-
-/// What one take() brought, each topic in arrival order.
+/// What one take() brought, each topic in arrival order: atm/tracks as the service was told
+/// where the aircraft were, atm/flight_plans as it was told their intent.
 struct LoopHeard {
   std::vector<ConflictSeen> conflicts;
   std::vector<AdvisorySeen> advisories;
   std::vector<ClearanceSeen> clearances;
-  std::vector<TrackSeen> tracks;
+  std::vector<TrackSample> tracks;
+  std::vector<FlightPlanData> plans;
 };
 
 /// A participant with readers of atm/conflicts, atm/advisories and atm/clearances that keep
 /// every change of an instance until taken (history depth 32: a display's keep-last 1 may see
-/// only the last of a burst), and of atm/tracks (the ICD's QoS, as the service reads them). With
+/// only the last of a burst), and of atm/tracks and atm/flight_plans (the ICD's QoS, as the
+/// service reads them). With
 /// a record directory, each conflict, advisory and clearance sample with data is also appended,
 /// as atc-echo prints it, to DIR/conflicts.jsonl, advisories.jsonl and clearances.jsonl (tracks
 /// are not recorded: 30 aircraft give 27,000 a scenario). Not thread-safe.

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <tuple>
 #include <vector>
 
 #include "advice_summary.hpp"
@@ -21,6 +22,7 @@
 #include "atc/simulator/scenario_flight.hpp"
 #include "atc/simulator/scenario_generator.hpp"
 #include "child_process.hpp"
+#include "cleared_prediction.hpp"
 #include "loop_dds.hpp"
 #include "loss_classes.hpp"
 #include "sim_stream.hpp"
@@ -93,20 +95,27 @@ struct Heard {
   std::vector<ConflictSeen> conflicts;
   std::vector<AdvisorySeen> advisories;
   std::vector<ClearanceSeen> clearances;
-  /// The tracks of the scenario flying (from `tracks_from_ns` on), by track id, t_s from then.
+  /// The tracks of the scenario flying (from `tracks_from_ns` on), by track id, t_s from then,
+  /// and their samples as heard, by call sign.
   std::map<std::string, FlownTrack> tracks;
+  std::map<std::string, std::vector<TrackSample>> samples;
   std::int64_t tracks_from_ns = 0;
+  /// The flight plans, by call sign, in arrival order.
+  std::map<std::string, std::vector<FlightPlanData>> plans;
   void add(LoopHeard more) {
     for (ConflictSeen& c : more.conflicts) conflicts.push_back(std::move(c));
     for (AdvisorySeen& a : more.advisories) advisories.push_back(std::move(a));
     for (ClearanceSeen& c : more.clearances) clearances.push_back(std::move(c));
-    for (const TrackSeen& t : more.tracks) {
+    for (TrackSample& t : more.tracks) {
       if (t.time_ns < tracks_from_ns) continue;  // a late one of the scenario before
       FlownTrack& track = tracks[t.track_id];
       track.id = t.track_id;
       track.alt_quantum_m = t.alt_quantum_m;
-      track.samples.push_back({seconds(tracks_from_ns, t.time_ns), t.position, t.alt_m});
+      track.samples.push_back(
+          {seconds(tracks_from_ns, t.time_ns), {t.lat_deg, t.lon_deg}, t.alt_m});
+      samples[t.callsign].push_back(std::move(t));
     }
+    for (FlightPlanData& p : more.plans) plans[p.callsign].push_back(std::move(p));
   }
 };
 
@@ -139,6 +148,45 @@ struct ScenarioOutcome {
   LossComparison track_losses;              ///< the same on the tracks the service was sent
   std::map<std::string, FlownTrack> truth;  ///< kept until the rows are written
 };
+
+/// The service's prediction of each aircraft cleared in scenario `f` (heard flying it) against
+/// its true flight: from the newest sample and plan it had heard when the clearance came, the
+/// filed level the plan's first of the scenario.
+std::vector<PredictionError> cleared_predictions(const Heard& heard, const ScenarioOutcome& f) {
+  std::vector<PredictionError> out;
+  std::set<std::tuple<std::string, std::int64_t, int>> measured;  // a clearance heard twice once
+  for (const ClearanceSeen& c : heard.clearances) {
+    if (c.issued_time_ns < f.start_ns || c.issued_time_ns > f.end_ns) continue;
+    if (!measured.emplace(c.callsign, c.issued_time_ns, static_cast<int>(c.command.kind)).second)
+      continue;
+    const auto samples = heard.samples.find(c.callsign);
+    const auto plans = heard.plans.find(c.callsign);
+    const auto truth = f.truth.find(c.callsign);
+    if (samples == heard.samples.end() || plans == heard.plans.end() || truth == f.truth.end())
+      continue;
+    const auto newest = [&c](const auto& list) {
+      decltype(&list.front()) best = nullptr;
+      for (const auto& x : list)
+        if (x.time_ns <= c.issued_time_ns && (best == nullptr || x.time_ns >= best->time_ns))
+          best = &x;
+      return best;
+    };
+    const TrackSample* sample = newest(samples->second);
+    const FlightPlanData* plan = newest(plans->second);
+    if (sample == nullptr || plan == nullptr) continue;
+    ClearedAircraft a{*sample, *plan, {}, std::nullopt};
+    a.clearance = {c.callsign,       c.track_id,    c.command.kind,
+                   c.command.change, c.conflict_id, seconds(f.start_ns, c.issued_time_ns)};
+    for (const FlightPlanData& p : plans->second)
+      if (p.time_ns >= f.start_ns) {
+        a.filed_alt_m = p.cleared_alt_m;
+        break;
+      }
+    for (PredictionError& e : prediction_errors(a, truth->second, f.start_ns))
+      out.push_back(std::move(e));
+  }
+  return out;
+}
 
 /// The pair's two call signs from a pair id "A~B".
 std::pair<std::string, std::string> members(const std::string& pair) {
@@ -234,6 +282,13 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
   std::fprintf(stderr, "atc-loop: %zu scenarios; flying the baselines (no advice)\n",
                scenarios.size());
   const std::vector<Baseline> baselines = fly_baselines(scenarios, o);
+  // The service's prediction of each cleared aircraft against its flight.
+  std::vector<PredictionError> prediction_errors;
+  std::ofstream predictions;
+  if (!temporary) {
+    predictions.open(dir + "/cleared_predictions.csv");
+    predictions << "scenario,callsign,kind,issued_s,horizon_s,h_m,v_m\n";
+  }
 
   // The programs: the service and the controller first, then the traffic they pace.
   std::vector<std::string> advisor{
@@ -285,6 +340,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
     floor_s = std::min(floor_s, o.max_duration_s);
 
     heard.tracks.clear();
+    heard.samples.clear();
     heard.tracks_from_ns = *start_ns;
     bool end_asked = false;
     std::optional<ScenarioFlown> done;
@@ -316,6 +372,13 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
     for (auto& [id, track] : heard.tracks) tracked.push_back(std::move(track));
     outcome.track_losses = compare_losses(losses_of(tracked, simulator::SeparationMinima{}),
                                           baseline, o.min_warning_s);
+    for (PredictionError& e : cleared_predictions(heard, outcome)) {
+      if (predictions.is_open())
+        predictions << s.id << ',' << e.callsign << ',' << to_string(e.kind) << ','
+                    << optional_number(e.issued_s, 1) << ',' << e.horizon_s << ','
+                    << optional_number(e.h_m, 0) << ',' << optional_number(e.v_m, 0) << '\n';
+      prediction_errors.push_back(std::move(e));
+    }
     std::fprintf(
         stderr,
         "atc-loop: %zu/%zu %s: %.0f s flown in %.1f s; baseline losses %zu (%zu "
@@ -455,6 +518,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
   report["conflicts_never_verified"] = never_verified;
   report["verified_lead_s_p50"] = median(leads);
   report["withdrawn_verified"] = withdrawn;
+  report["cleared_prediction_error"] = summarize_errors(prediction_errors);
   double data_s = 0.0;
   for (const ScenarioOutcome& f : flown) data_s += seconds(f.start_ns, f.end_ns);
   report["data_s"] = data_s;

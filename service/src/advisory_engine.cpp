@@ -76,7 +76,7 @@ std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const Trac
   const bool held = clearance != nullptr && clearance->issued_t_s <= clock_s(plan->time_ns);
   const auto filed = filed_alt_m_.find(track.sample.callsign);
   return intent_aircraft(
-      track, *plan, clearance, held, picture_.performance_of(track).performance, nullptr,
+      track.sample, *plan, clearance, held, picture_.performance_of(track).performance, nullptr,
       filed != filed_alt_m_.end() ? std::optional<double>(filed->second) : std::nullopt);
 }
 

@@ -14,10 +14,9 @@ double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns) {
 }
 
 std::optional<simulator::TrafficAircraft> intent_aircraft(
-    const TrackState& track, const FlightPlanData& plan, const ClearanceInForce* clearance,
+    const TrackSample& s, const FlightPlanData& plan, const ClearanceInForce* clearance,
     bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
     std::string* refusal, std::optional<double> filed_alt_m) {
-  const TrackSample& s = track.sample;
   simulator::TrafficAircraft a;
   a.id = s.track_id;
   a.perf = &performance;

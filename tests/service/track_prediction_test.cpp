@@ -41,7 +41,7 @@ TEST(TrackPrediction, TheIntentIsThePlansWithANewerClearanceOnTop) {
   const TrackState& track = picture.offer(sample(kT0, {30.0, 114.0}), kWall).track();
   const simulator::AircraftPerformance& a320 = picture.performance_of(track).performance;
   const std::optional<simulator::TrafficAircraft> a =
-      intent_aircraft(track, plan(), nullptr, false, a320);
+      intent_aircraft(track.sample, plan(), nullptr, false, a320);
   ASSERT_TRUE(a);
   EXPECT_EQ(a->id, "CCA1234");
   EXPECT_DOUBLE_EQ(a->state.alt_m, 9200.0);
@@ -53,14 +53,14 @@ TEST(TrackPrediction, TheIntentIsThePlansWithANewerClearanceOnTop) {
 
   ClearanceInForce climb{"CCA1234", "CCA1234", simulator::CommandKind::kClimb, 600.0, "", 10.0};
   const std::optional<simulator::TrafficAircraft> cleared =
-      intent_aircraft(track, plan(), &climb, false, a320);
+      intent_aircraft(track.sample, plan(), &climb, false, a320);
   ASSERT_TRUE(cleared);
   EXPECT_DOUBLE_EQ(cleared->intent.cleared_alt_m, 9800.0);
 
   ClearanceInForce too_high = climb;
   too_high.change = 6000.0;  // 15,200 m: above the band and the A320's ceiling
   std::string refusal;
-  EXPECT_FALSE(intent_aircraft(track, plan(), &too_high, false, a320, &refusal));
+  EXPECT_FALSE(intent_aircraft(track.sample, plan(), &too_high, false, a320, &refusal));
   EXPECT_FALSE(refusal.empty());
 }
 
@@ -75,20 +75,20 @@ TEST(TrackPrediction, APlanThatHoldsTheClearanceGivesTheFiledLevelBeforeIt) {
   held.cleared_alt_m = 8900.0;  // descended by 300 m
   ClearanceInForce descend{"CCA1234", "CCA1234", simulator::CommandKind::kDescend, -300.0, "", 0.0};
   const std::optional<simulator::TrafficAircraft> a =
-      intent_aircraft(track, held, &descend, true, a320);
+      intent_aircraft(track.sample, held, &descend, true, a320);
   ASSERT_TRUE(a);
   EXPECT_DOUBLE_EQ(a->intent.cleared_alt_m, 8900.0);
   EXPECT_DOUBLE_EQ(a->intent.filed_alt_m, 9200.0);
 
   ClearanceInForce slow{"CCA1234", "CCA1234", simulator::CommandKind::kSlowDown, -10.0, "", 0.0};
   const std::optional<simulator::TrafficAircraft> b =
-      intent_aircraft(track, held, &slow, true, a320);
+      intent_aircraft(track.sample, held, &slow, true, a320);
   ASSERT_TRUE(b);
   EXPECT_DOUBLE_EQ(b->intent.filed_alt_m, 8900.0) << "a speed change leaves the level alone";
   // Known from the plan first seen with no clearance: the speed change replaced the descent, and
   // a resume returns to 9200 m, as the pilot's does.
   const std::optional<simulator::TrafficAircraft> c =
-      intent_aircraft(track, held, &slow, true, a320, nullptr, 9200.0);
+      intent_aircraft(track.sample, held, &slow, true, a320, nullptr, 9200.0);
   ASSERT_TRUE(c);
   EXPECT_DOUBLE_EQ(c->intent.filed_alt_m, 9200.0);
   EXPECT_DOUBLE_EQ(c->intent.cleared_alt_m, 8900.0);

@@ -18,7 +18,7 @@ namespace atc::service {
 /// step, so that the predictions' grid falls on whole multiples of it in data time too).
 double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns);
 
-/// The aircraft as the predictor flies it: the state of the track's newest sample (position,
+/// The aircraft as the predictor flies it: the state of a track's newest sample (position,
 /// altitude, TAS from ground and vertical speed, as there is no wind; heading = track; the
 /// type's typical mass) and the plan's route, active waypoint, cleared level, CAS and offset.
 /// `clearance` is the clearance in force for it, if any: applied on top when the plan does not
@@ -29,7 +29,7 @@ double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns);
 /// of another kind replaces a level change without the plan saying which level was filed. nullopt
 /// with the reason in *refusal when the clearance cannot be applied to this aircraft.
 std::optional<simulator::TrafficAircraft> intent_aircraft(
-    const TrackState& track, const FlightPlanData& plan, const ClearanceInForce* clearance,
+    const TrackSample& sample, const FlightPlanData& plan, const ClearanceInForce* clearance,
     bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
     std::string* refusal = nullptr, std::optional<double> filed_alt_m = std::nullopt);
 
