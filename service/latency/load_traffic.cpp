@@ -183,9 +183,8 @@ void LoadTraffic::plant(std::size_t pair, double t_s, double first_report_s) {
   const std::size_t members = p.slots.size();
   std::vector<double> headings{heading_a};
   for (std::size_t m = 1; m < members; ++m)
-    headings.push_back(
-        std::fmod(heading_a + (members == 2 ? turn : 120.0 * static_cast<double>(m)) + 360.0,
-                  360.0));
+    headings.push_back(std::fmod(
+        heading_a + (members == 2 ? turn : 120.0 * static_cast<double>(m)) + 360.0, 360.0));
   const std::vector<std::size_t>& slots = p.slots;
   for (std::size_t m = 0; m < members; ++m) {
     const std::size_t serial = (3 * pairs_planted_ + m) % 100000;

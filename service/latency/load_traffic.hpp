@@ -42,7 +42,7 @@ struct LoadSettings {
 
 /// The box and how the aircraft are split, derived from the settings.
 struct LoadLayout {
-  double box_m = 0.0;  ///< side of the square box
+  double box_m = 0.0;             ///< side of the square box
   std::size_t planted_pairs = 0;  ///< planted groups: pairs, and of them `clusters` of three
   std::size_t clusters = 0;
   std::size_t planted_aircraft = 0;

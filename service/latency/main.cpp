@@ -166,9 +166,8 @@ int run_latency(const Options& o) {
                "%.1f s; %zu background) in a %.0f km box, %g Hz, %g s warm-up + %g s measured, "
                "domain %d, profile %s\n",
                kProgram, o.aircraft, layout.planted_pairs, layout.clusters, layout.pair_life_s,
-               layout.background,
-               layout.box_m / 1000.0, o.update_hz, o.warmup_s, o.duration_s, domain,
-               o.profile.c_str());
+               layout.background, layout.box_m / 1000.0, o.update_hz, o.warmup_s, o.duration_s,
+               domain, o.profile.c_str());
 
   std::unique_ptr<lt::AdvisorProcess> advisor;
   if (!o.attach) {
