@@ -69,6 +69,13 @@ class Pacer {
     return wait([&] { return time_ns - std::max(slowest_ns(), first_ns_) <= margin_ns_; },
                 "to process the data");
   }
+  /// Waits until every paced instance has processed through `time_ns` (a scenario's last
+  /// sample, before its tracks end: a sample not yet taken is lost to the end in a reader's
+  /// keep-last-1 history, and the next scenario's first samples, more than the margin ahead of
+  /// what was processed, would then wait for ever).
+  bool wait_processed(std::int64_t time_ns) {
+    return wait([&] { return slowest_ns() >= time_ns; }, "to process the scenario's last data");
+  }
 
  private:
   std::int64_t slowest_ns() const {
@@ -166,6 +173,7 @@ int run_run(const RunOptions& options) {
     }
     double second = 0.0;
     std::vector<PilotAction> actions;
+    std::int64_t last_sample_ns = -1;
     for (; second < options.duration_s && !g_stop &&
            !(options.controlled && end_requested(scenario.id));
          second += 1.0) {
@@ -223,6 +231,7 @@ int run_run(const RunOptions& options) {
         }
         if (dds.publish(r)) ++tracks_published;
         last_tracks[i] = r;
+        last_sample_ns = time_ns;
       }
       if (options.controlled) std::fflush(stdout);
       clock_ns = scenario_start_ns + static_cast<std::int64_t>((second + 1.0) * 1e9);
@@ -233,7 +242,9 @@ int run_run(const RunOptions& options) {
                              std::chrono::duration<double>(data_elapsed_s / options.rate)));
       }
     }
-    // The scenario is over: its tracks and plans end (written, disposed, unregistered).
+    // The scenario is over: once its last samples are processed, its tracks and plans end
+    // (written, disposed, unregistered).
+    if (pacer.active() && last_sample_ns >= 0 && !pacer.wait_processed(last_sample_ns)) break;
     for (std::size_t i = 0; i < flight.size(); ++i) {
       dds.end_track(last_tracks[i]);
       dds.end_plan(plan_of(flight, i, clock_ns));

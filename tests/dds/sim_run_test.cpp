@@ -292,5 +292,54 @@ TEST(SimRun, PacedItNeverRunsMoreThanTheMarginAheadOfWhatWasProcessed) {
   EXPECT_EQ(sim.wait(std::chrono::seconds(5)), 0) << sim.stderr_text();
 }
 
+// A scenario's tracks end only once its last samples are processed: ended at once, a sample not
+// yet taken was lost to the end in a reader's keep-last-1 history, what was processed stayed
+// short of it, and the next scenario's first samples, more than the margin ahead, waited for
+// ever (atc-loop hung on 1 scenario of a few hundred).
+TEST(SimRun, PacedAScenarioEndsOnlyOnceItsLastSamplesAreProcessed) {
+  const int domain = test::domain_id(test::kSimPacedEnd);
+  Participant participant(test::local_options(domain));
+  Reader<atm::Track> tracks(participant);
+  Reader<atm::FlightPlan> plans(participant);
+  Writer<atm::ServiceHealth> health(participant);
+  test::Child sim = start_sim(domain, {"--generate", "2", "--seed", "3", "--duration", "3",
+                                       "--paced-by", "pacer", "--pace-margin", "1"});
+  ASSERT_TRUE(health.wait_for_readers(1, std::chrono::seconds(10)));
+  std::int64_t start_ns = 0;
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        EXPECT_TRUE(health.write(progress("pacer", 0)).ok());
+        for (const auto& p : plans.take(std::chrono::milliseconds(20)))
+          if (p.meta.valid_data) start_ns = p.data.time_ns();
+        return start_ns != 0;
+      },
+      std::chrono::seconds(10)));
+  // Processed through 2.5 s: the first scenario's last second (2 s to 3 s) goes out, but its
+  // tracks do not end while its last samples are not processed.
+  for (int i = 0; i < 5; ++i)
+    ASSERT_TRUE(health.write(progress("pacer", start_ns + 5 * kNsPerS / 2)).ok());
+  std::int64_t newest = 0;
+  std::size_t ended = 0;
+  const auto watch = [&](std::chrono::milliseconds wall) {
+    const auto until = std::chrono::steady_clock::now() + wall;
+    while (std::chrono::steady_clock::now() < until)
+      for (const auto& t : tracks.take(std::chrono::milliseconds(20))) {
+        if (t.meta.valid_data) newest = std::max(newest, t.data.time_ns());
+        if (!t.meta.valid_data) ++ended;
+      }
+  };
+  watch(std::chrono::milliseconds(1500));
+  EXPECT_GT(newest, start_ns + 2 * kNsPerS) << "the last second went out";
+  EXPECT_LT(newest, start_ns + 3 * kNsPerS);
+  EXPECT_EQ(ended, 0U) << "tracks ended before their last samples were processed";
+  // Processed through the last sample: the tracks end, and the next scenario begins.
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(health.write(progress("pacer", newest)).ok());
+  watch(std::chrono::milliseconds(1500));
+  EXPECT_GT(ended, 0U);
+  EXPECT_GE(newest, start_ns + 3 * kNsPerS) << "the next scenario's first samples";
+  sim.signal(SIGTERM);
+  EXPECT_EQ(sim.wait(std::chrono::seconds(5)), 0) << sim.stderr_text();
+}
+
 }  // namespace
 }  // namespace atc::dds
