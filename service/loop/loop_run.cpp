@@ -69,12 +69,13 @@ struct Baseline {
 /// Flies every scenario without clearances through ScenarioFlight, as atc-sim run does (the
 /// same perturbation stream, drawn in scenario order), for max_duration_s.
 std::vector<Baseline> fly_baselines(const std::vector<simulator::Scenario>& scenarios,
-                                    const LoopOptions& o) {
+                                    const LoopOptions& o, const std::atomic<bool>& stop) {
   const simulator::PerformanceTable& table = simulator::PerformanceTable::builtin();
   simulator::Rng perturb(simulator::derive_seed(o.seed, "performance-perturbation"));
   std::vector<Baseline> out;
   out.reserve(scenarios.size());
   for (const simulator::Scenario& s : scenarios) {
+    if (stop.load()) throw std::runtime_error("stopped");
     simulator::ScenarioFlight flight(s, table, o.perturb ? &perturb : nullptr);
     std::vector<FlownTrack> tracks(flight.size());
     for (std::size_t i = 0; i < flight.size(); ++i) tracks[i].id = flight.callsign(i);
@@ -249,7 +250,7 @@ std::vector<std::string> program_args(const LoopOptions& o, const std::string& s
 
 }  // namespace
 
-nlohmann::ordered_json run_loop(const LoopOptions& o) {
+nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::vector<simulator::Scenario> scenarios = load(o);
   if (scenarios.empty()) throw LoopInputError("no scenarios to fly");
@@ -281,7 +282,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
 
   std::fprintf(stderr, "atc-loop: %zu scenarios; flying the baselines (no advice)\n",
                scenarios.size());
-  const std::vector<Baseline> baselines = fly_baselines(scenarios, o);
+  const std::vector<Baseline> baselines = fly_baselines(scenarios, o, stop);
   // The service's prediction of each cleared aircraft against its flight.
   std::vector<PredictionError> prediction_errors;
   std::ofstream predictions;
@@ -345,6 +346,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o) {
     bool end_asked = false;
     std::optional<ScenarioFlown> done;
     while (!done) {
+      if (stop.load()) throw std::runtime_error("stopped (the programs were stopped too)");
       heard.add(dds.take(std::chrono::milliseconds(20)));
       check_programs();
       if (!end_asked && scenario_done(heard, *start_ns, floor_s, stream.newest_ns())) {

@@ -3,6 +3,7 @@
 // flown without advice in this process; the losses of separation classed.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -41,7 +42,8 @@ struct LoopInputError : std::runtime_error {
 
 /// Flies every scenario and returns the report (docs/ICD.md, atc-loop --json). Progress, one
 /// line a scenario, on stderr. Throws LoopInputError, or std::runtime_error when a program
-/// fails or stops answering.
-nlohmann::ordered_json run_loop(const LoopOptions& options);
+/// fails or stops answering, or once `stop` is set (a signal): the programs it started are
+/// stopped on the way out.
+nlohmann::ordered_json run_loop(const LoopOptions& options, const std::atomic<bool>& stop);
 
 }  // namespace atc::service::loop

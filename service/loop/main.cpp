@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
@@ -14,6 +15,9 @@
 #include "loop_run.hpp"
 
 namespace {
+
+std::atomic<bool> g_stop{false};
+void on_stop_signal(int /*signal*/) { g_stop = true; }
 
 constexpr const char* kProgram = "atc-loop";
 
@@ -99,10 +103,13 @@ int run(int argc, char** argv) {
   }
   o.domain = domain ? static_cast<int>(*domain) : 220 + static_cast<int>(::getpid() % 12);
   o.bin_dir = bin_dir();
-  // A broken pipe to a child that died is reported by its exit, not by this signal.
+  // A broken pipe to a child that died is reported by its exit, not by this signal. SIGINT and
+  // SIGTERM stop the run, and the programs it started with it.
   std::signal(SIGPIPE, SIG_IGN);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   try {
-    const nlohmann::ordered_json report = atc::service::loop::run_loop(o);
+    const nlohmann::ordered_json report = atc::service::loop::run_loop(o, g_stop);
     if (json) std::cout << report.dump() << std::endl;
   } catch (const atc::service::loop::LoopInputError& e) {
     std::fprintf(stderr, "%s: %s\n", kProgram, e.what());

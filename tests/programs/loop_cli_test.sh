@@ -115,5 +115,27 @@ grep -q "atc-advisor exited" "$dir/killed.err" || fail "no word of the dead atc-
 sleep 0.5
 pgrep -f "(atc-sim run|atc-controller).*--domain $domain " > /dev/null && fail "programs left running"
 
+# Stopped by SIGTERM while it flies: it stops the programs it started, and says so.
+(cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" exec "$loop" --generate 2 --seed 1001 \
+  --domain "$domain" > "$dir/stopped.out" 2> "$dir/stopped.err") &
+loop_pid=$!
+for _ in $(seq 1 300); do
+  grep -q "flying\|1/2" "$dir/stopped.err" 2> /dev/null && pgrep -f "atc-sim run.*--domain $domain " > /dev/null && break
+  sleep 0.1
+done
+kill -TERM "$loop_pid"
+for _ in $(seq 1 100); do kill -0 "$loop_pid" 2> /dev/null || break; sleep 0.1; done
+if kill -0 "$loop_pid" 2> /dev/null; then
+  fail "atc-loop still runs 10 s after SIGTERM"
+  kill -9 "$loop_pid"
+fi
+wait "$loop_pid"
+code=$?
+[ "$code" -eq 1 ] || fail "stopped by SIGTERM: exit $code, not 1"
+grep -q "stopped" "$dir/stopped.err" || fail "no word of the stop: $(tail -3 "$dir/stopped.err")"
+sleep 0.5
+pgrep -f "(atc-sim run|atc-advisor|atc-controller).*--domain $domain " > /dev/null \
+  && fail "programs left running after SIGTERM"
+
 [ "$failures" -eq 0 ] || exit 1
 echo "atc-loop: all checks passed"
