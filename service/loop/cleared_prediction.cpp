@@ -74,6 +74,7 @@ std::vector<PredictionError> prediction_errors(const ClearedAircraft& cleared,
   std::vector<PredictionError> out;
   for (const double h : kPredictionHorizonsS) {
     const double t = cleared.clearance.issued_t_s + h;
+    if (cleared.superseded_s && t > *cleared.superseded_s) continue;
     const auto want = at(predicted, t);
     const auto flew = at(truth.samples, t);
     if (!want || !flew) continue;

@@ -24,6 +24,9 @@ struct ClearedAircraft {
   FlightPlanData plan;                ///< the newest heard at or before it (does not hold it yet)
   ClearanceInForce clearance;         ///< issued_t_s on the service's clock below (t0_ns)
   std::optional<double> filed_alt_m;  ///< the plan's level as first heard, for a resume
+  /// The aircraft's next clearance, s from the scenario's start: the prediction holds until then
+  /// (it flies this clearance, not the next), so no later horizon is measured.
+  std::optional<double> superseded_s;
 };
 
 /// The prediction's error at one horizon.
@@ -37,7 +40,8 @@ struct PredictionError {
 };
 
 /// The errors at each horizon that `truth` (the aircraft's true states, t_s from `start_ns`)
-/// reaches; none when the service could not fly the clearance (the reason in *refusal).
+/// reaches before the clearance is superseded; none when the service could not fly the
+/// clearance (the reason in *refusal).
 std::vector<PredictionError> prediction_errors(const ClearedAircraft& cleared,
                                                const FlownTrack& truth, std::int64_t start_ns,
                                                std::string* refusal = nullptr);

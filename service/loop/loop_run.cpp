@@ -151,8 +151,8 @@ struct ScenarioOutcome {
 };
 
 /// The service's prediction of each aircraft cleared in scenario `f` (heard flying it) against
-/// its true flight: from the newest sample and plan it had heard when the clearance came, the
-/// filed level the plan's first of the scenario.
+/// its true flight until its next clearance: from the newest sample and plan it had heard when
+/// the clearance came, the filed level the plan's first of the scenario.
 std::vector<PredictionError> cleared_predictions(const Heard& heard, const ScenarioOutcome& f) {
   std::vector<PredictionError> out;
   std::set<std::tuple<std::string, std::int64_t, int>> measured;  // a clearance heard twice once
@@ -175,13 +175,18 @@ std::vector<PredictionError> cleared_predictions(const Heard& heard, const Scena
     const TrackSample* sample = newest(samples->second);
     const FlightPlanData* plan = newest(plans->second);
     if (sample == nullptr || plan == nullptr) continue;
-    ClearedAircraft a{*sample, *plan, {}, std::nullopt};
+    ClearedAircraft a{*sample, *plan, {}, std::nullopt, std::nullopt};
     a.clearance = {c.callsign,       c.track_id,    c.command.kind,
                    c.command.change, c.conflict_id, seconds(f.start_ns, c.issued_time_ns)};
     for (const FlightPlanData& p : plans->second)
       if (p.time_ns >= f.start_ns) {
         a.filed_alt_m = p.cleared_alt_m;
         break;
+      }
+    for (const ClearanceSeen& next : heard.clearances)
+      if (next.callsign == c.callsign && next.issued_time_ns > c.issued_time_ns) {
+        const double next_s = seconds(f.start_ns, next.issued_time_ns);
+        a.superseded_s = a.superseded_s ? std::min(*a.superseded_s, next_s) : next_s;
       }
     for (PredictionError& e : prediction_errors(a, truth->second, f.start_ns))
       out.push_back(std::move(e));

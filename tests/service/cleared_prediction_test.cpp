@@ -82,6 +82,13 @@ TEST(ClearedPrediction, HorizonsBeyondTheFlightAreNotMeasured) {
   EXPECT_EQ(summarize_errors(e)["300"]["n"], 0U);
 }
 
+TEST(ClearedPrediction, HorizonsAfterTheNextClearanceAreNotMeasured) {
+  ClearedAircraft a = cleared_climb();
+  a.superseded_s = 200.0;  // cleared again at 200 s: 70.5 and 130.5 s are measured, not 310.5
+  EXPECT_EQ(prediction_errors(a, flown_as_predicted(cleared_climb(), 0.0, 400.0), kStartNs).size(),
+            2U);
+}
+
 TEST(ClearedPrediction, AClearanceTheServiceCannotFlyIsSaidSo) {
   ClearedAircraft a = cleared_climb();
   a.clearance.change = 5000.0;  // above the A320's ceiling
