@@ -764,8 +764,10 @@ void AdvisoryEngine::reverify_dependants(const std::string& conflict_id, double 
   }
   for (const std::string& id : dependants) {
     const auto c = book_.conflicts().find(id);
-    if (c == book_.conflicts().end() || c->second.state != ConflictState::kPredicted ||
-        c->second.resume_due)
+    // A resume is an instruction too: verified before an earlier conflict's resume came, it
+    // was cleared with it, and both aircraft flew back to one level.
+    if (c == book_.conflicts().end() ||
+        (c->second.state != ConflictState::kPredicted && !c->second.resume_due))
       continue;
     ++counters_.dependants_reverified;
     const TrackedConflict conflict = c->second;  // advise() may change the book's entry
