@@ -163,9 +163,11 @@ TEST(AdvisorRestart, AdviceIsBackWithin2sAndNothingStaleIsLeft) {
   EXPECT_LE(seconds(*conflict_back), 2.0) << "conflict " << id;
   // The advisory waits for the restarted service's picture to settle (advice.settle_s, 1 s of
   // data, here of wall time): advice from the first samples, before every neighbour has
-  // reported, was verified against too little and withdrawn in atc-loop.
-  constexpr double kSettleS = 1.0;
-  EXPECT_LE(seconds(*advisory_back), 2.0 + kSettleS) << "advisory " << id;
+  // reported, was verified against too little and withdrawn in atc-loop. The aircraft near the
+  // pair settle too, and their first samples after the restart come up to an update period (1 s)
+  // after the pair's.
+  constexpr double kSettleS = 1.0, kUpdatePeriodS = 1.0;
+  EXPECT_LE(seconds(*advisory_back), 2.0 + kSettleS + kUpdatePeriodS) << "advisory " << id;
 
   // Nothing stale: every live instance comes from the new service, every advisory from the
   // picture after the restart.

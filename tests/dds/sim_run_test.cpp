@@ -252,6 +252,22 @@ std::int64_t newest_track_ns(Reader<atm::Track>& tracks, std::chrono::millisecon
   return newest;
 }
 
+// Says "nothing processed" until the first plans come (the sim's reader may match this writer
+// later than this writer matched it, and a best-effort sample before that is lost); their time,
+// or 0 after 10 s without.
+std::int64_t first_plans_ns(Writer<atm::ServiceHealth>& health, Reader<atm::FlightPlan>& plans) {
+  std::int64_t start_ns = 0;
+  test::eventually(
+      [&] {
+        EXPECT_TRUE(health.write(progress("pacer", 0)).ok());
+        for (const auto& p : plans.take(std::chrono::milliseconds(20)))
+          if (p.meta.valid_data) start_ns = p.data.time_ns();
+        return start_ns != 0;
+      },
+      std::chrono::seconds(10));
+  return start_ns;
+}
+
 TEST(SimRun, PacedItNeverRunsMoreThanTheMarginAheadOfWhatWasProcessed) {
   const int domain = test::domain_id(test::kSimPaced);
   Participant participant(test::local_options(domain));
@@ -265,17 +281,8 @@ TEST(SimRun, PacedItNeverRunsMoreThanTheMarginAheadOfWhatWasProcessed) {
   const auto say = [&](std::int64_t through_ns) {
     for (int i = 0; i < 5; ++i) ASSERT_TRUE(health.write(progress("pacer", through_ns)).ok());
   };
-  // Said until the first plans come: the sim's reader may match this writer later than this
-  // writer matched it, and a best-effort sample before that is lost.
-  std::int64_t start_ns = 0;
-  ASSERT_TRUE(test::eventually(
-      [&] {
-        EXPECT_TRUE(health.write(progress("pacer", 0)).ok());
-        for (const auto& p : plans.take(std::chrono::milliseconds(20)))
-          if (p.meta.valid_data) start_ns = p.data.time_ns();
-        return start_ns != 0;
-      },
-      std::chrono::seconds(10)));
+  const std::int64_t start_ns = first_plans_ns(health, plans);
+  ASSERT_NE(start_ns, 0) << "no flight plan came";
   const std::int64_t first = newest_track_ns(tracks, std::chrono::milliseconds(1000));
   EXPECT_GE(first, start_ns);
   EXPECT_LE(first, start_ns + kNsPerS);
@@ -305,15 +312,8 @@ TEST(SimRun, PacedAScenarioEndsOnlyOnceItsLastSamplesAreProcessed) {
   test::Child sim = start_sim(domain, {"--generate", "2", "--seed", "3", "--duration", "3",
                                        "--paced-by", "pacer", "--pace-margin", "1"});
   ASSERT_TRUE(health.wait_for_readers(1, std::chrono::seconds(10)));
-  std::int64_t start_ns = 0;
-  ASSERT_TRUE(test::eventually(
-      [&] {
-        EXPECT_TRUE(health.write(progress("pacer", 0)).ok());
-        for (const auto& p : plans.take(std::chrono::milliseconds(20)))
-          if (p.meta.valid_data) start_ns = p.data.time_ns();
-        return start_ns != 0;
-      },
-      std::chrono::seconds(10)));
+  const std::int64_t start_ns = first_plans_ns(health, plans);
+  ASSERT_NE(start_ns, 0) << "no flight plan came";
   // Processed through 2.5 s: the first scenario's last second (2 s to 3 s) goes out, but its
   // tracks do not end while its last samples are not processed.
   for (int i = 0; i < 5; ++i)
