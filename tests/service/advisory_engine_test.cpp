@@ -114,6 +114,12 @@ EngineSettings immediate() {
   return s;
 }
 
+// The clearance of a published resolution, answering conflict `conflict_id`.
+ClearanceInForce clearance_of(const PublishedResolution& r, const std::string& conflict_id) {
+  return {r.callsign,  r.track_id, r.resolution.command.kind, r.resolution.command.change,
+          conflict_id, 0.0};
+}
+
 // The service's settings with its settling, each search run to its end when it starts.
 EngineSettings settling() {
   EngineSettings s;
@@ -164,9 +170,7 @@ TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
   const PublishedResolution cleared = first.advisories[0].ranked.at(0);
   ASSERT_TRUE(cleared.resolution.verified);
   flight.obey(cleared.callsign, cleared.resolution.command);
-  engine.on_clearance({cleared.callsign, cleared.track_id, cleared.resolution.command.kind,
-                       cleared.resolution.command.change, "encounterA~encounterB", 0.0},
-                      flight.now_ns());
+  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB"), flight.now_ns());
 
   bool resolving = false, resume = false, ended = false, loss = false;
   int resumes_not_yet = 0;  // resume advisories not verified yet, checked again each 5 s
@@ -645,9 +649,7 @@ TEST(AdvisoryEngine, AClearedCommandIsNotFlownAgainForALaterConflict) {
   ASSERT_TRUE(cleared.resolution.verified);
   ASSERT_EQ(cleared.resolution.text, "encounterA climb to 9500 m");
   flight.obey(cleared.callsign, cleared.resolution.command);
-  engine.on_clearance({cleared.callsign, cleared.track_id, cleared.resolution.command.kind,
-                       cleared.resolution.command.change, "encounterA~encounterB", 0.0},
-                      flight.now_ns());
+  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB"), flight.now_ns());
   const AdvisoryUpdate* ad = nullptr;
   for (int t = 1; t <= 400 && ad == nullptr; ++t) {
     feed(engine, flight, t);
@@ -778,10 +780,8 @@ TEST(AdvisoryEngine, AClearanceIsPredictedAtOnce) {
   ASSERT_TRUE(cleared.resolution.verified);
   const std::uint64_t predictions = engine.counters().predictions;
   // Issued after the plan the service holds (which therefore does not hold it yet).
-  const EngineOutput out =
-      engine.on_clearance({cleared.callsign, cleared.track_id, cleared.resolution.command.kind,
-                           cleared.resolution.command.change, "encounterA~encounterB", 0.0},
-                          flight.now_ns() + kSecond / 2);
+  const EngineOutput out = engine.on_clearance(clearance_of(cleared, "encounterA~encounterB"),
+                                               flight.now_ns() + kSecond / 2);
   EXPECT_EQ(engine.counters().predictions, predictions + 1);
   const auto resolving = std::find_if(
       out.conflicts.begin(), out.conflicts.end(),
