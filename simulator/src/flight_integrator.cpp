@@ -179,6 +179,23 @@ struct FlightIntegrator::Impl {
     plan = make_guidance_plan(intent, state_from(N_VGetArrayPointer(y)), *perf, scaling);
   }
 
+  // A flight started on a leg whose fly-by point is already behind it (from a track a moment
+  // newer than its plan, or a new intent) has switched legs, as the FMS would have at that point:
+  // the root finder sees only sign changes, and from past the point it would fly the leg on for
+  // ever instead of turning.
+  void sequence_passed_legs() {
+    if (open_loop) return;
+    const double* v = N_VGetArrayPointer(y);
+    while (plan.leg.has_next_leg &&
+           leg_to_go_m(plan.leg, lat0_rad + v[kDLat], lon0_rad + v[kDLon]) <=
+               plan.leg.turn_anticipation_m) {
+      ++waypoint_events;
+      intent.direct_from.reset();
+      ++intent.active_waypoint;
+      make_plan();
+    }
+  }
+
   void handle_roots() {
     int found[2] = {0, 0};
     check(CVodeGetRootInfo(cvode, found), "CVodeGetRootInfo");
@@ -222,6 +239,7 @@ void FlightIntegrator::reset(double t_s, const AircraftState& state, const Fligh
   m.waypoint_events = 0;
   m.level_off_events = 0;
   m.make_plan();
+  m.sequence_passed_legs();
   m.restart();
   m.finished = {};  // the counters start with this aircraft
 }
@@ -247,6 +265,7 @@ CommandOutcome FlightIntegrator::apply(const AtcCommand& command, LevelBand band
 void FlightIntegrator::set_intent(const FlightIntent& intent) {
   impl_->intent = intent;
   impl_->make_plan();
+  impl_->sequence_passed_legs();
   impl_->rebase_and_restart();
 }
 

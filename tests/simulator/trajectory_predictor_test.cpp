@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "atc/simulator/encounter.hpp"
+#include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/geodesy.hpp"
+#include "atc/simulator/guidance.hpp"
 #include "atc/simulator/scenario_file.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
 #include "atc/simulator/uncertainty.hpp"
@@ -151,6 +153,48 @@ TEST(TrajectoryPredictor, ACommandGivenLaterFliesTheIntentUntilThen) {
   EXPECT_FALSE(
       predictor.what_if_at(a, {CommandKind::kClimb, 30000.0}, 2.0, 62.0, settings, &refusal));
   EXPECT_FALSE(refusal.empty());
+}
+
+// The service predicts from a track that may be a moment newer than the flight plan it holds: the
+// aircraft already past the fly-by point where it switched legs, the plan's TO waypoint the old
+// one. The prediction turns there as the flight did (it flew the old leg on for ever, 8.8 km
+// instead of 4.0 km at the closest point of a held-out conflict, g1001_000053).
+TEST(TrajectoryPredictor, APredictionFromPastAFlyByPointTurnsAsTheFlightDid) {
+  const AircraftPerformance& perf = *PerformanceTable::builtin().find("A320");
+  FlightIntent intent;
+  intent.route = {{"WPA", {30.0, 112.0}}, {"WPB", {30.0, 113.0}}, {"WPC", {30.6, 113.6}}};
+  intent.active_waypoint = 1;
+  intent.filed_alt_m = intent.cleared_alt_m = 9000.0;
+  AircraftState start;
+  start.position = {30.0, 112.5};
+  start.alt_m = 9000.0;
+  start.heading_deg = bearing_deg(start.position, intent.route[1].position);
+  start.tas_mps = target_tas_mps(intent, perf, start.alt_m);
+  start.mass_kg = perf.typical_mass_kg;
+  FlightIntegrator flight(perf);
+  flight.reset(0.0, start, intent);
+  double t = 0.0;
+  while (flight.intent().active_waypoint == 1 && t < 600.0)
+    ASSERT_EQ(flight.advance_to(t += 1.0), IntegrationStatus::kOk);
+  ASSERT_EQ(flight.intent().active_waypoint, 2U) << "the flight switched legs";
+  ASSERT_EQ(flight.advance_to(t += 2.0), IntegrationStatus::kOk);  // the track, 2 s past it
+
+  TrafficAircraft seen;
+  seen.id = "A";
+  seen.perf = &perf;
+  seen.state = flight.state();
+  seen.intent = intent;  // the plan from before the switch: TO WPB
+  TrajectoryPredictor predictor(kVerificationTolerances);
+  const std::optional<Trajectory> predicted = predictor.predict(seen, t, {300.0, 1.0});
+  ASSERT_TRUE(predicted.has_value());
+  double h_max = 0.0;
+  for (const double after : {60.0, 120.0, 300.0}) {
+    ASSERT_EQ(flight.advance_to(t + after), IntegrationStatus::kOk);
+    const TrajectorySample& p =
+        predicted->samples.at(static_cast<std::size_t>(std::lround(after / predicted->dt_s)));
+    h_max = std::max(h_max, distance_m(p.position, flight.state().position));
+  }
+  EXPECT_LT(h_max, 50.0) << "the predicted and the flown position at 60, 120 or 300 s";
 }
 
 }  // namespace
