@@ -546,22 +546,47 @@ void AdvisoryEngine::start_search(const TrackedConflict& c, const ConflictPictur
 
 void AdvisoryEngine::stop_search(const std::string& conflict_id) {
   ++generation_[conflict_id];
+  results_.erase(conflict_id);
   if (searching_.erase(conflict_id) != 0) searches_.cancel(conflict_id);
 }
 
 EngineOutput AdvisoryEngine::collect_searches() {
   EngineOutput out;
-  for (const std::unique_ptr<SearchJob>& job : searches_.finished()) {
-    const std::string& id = job->conflict_id();
-    const auto search = searching_.find(id);
+  for (std::unique_ptr<SearchJob>& job : searches_.finished()) {
+    const auto search = searching_.find(job->conflict_id());
     // Advised again since it began (or ended): its result is no longer the latest advice.
     if (search == searching_.end() || search->second.generation != job->generation()) continue;
-    searching_.erase(search);
     ++counters_.searches_finished;
+    results_[job->conflict_id()] = std::move(job);
+  }
+  // In the order of the losses: an earlier conflict's instruction is in place for the later.
+  std::vector<std::pair<double, std::string>> ready;
+  for (auto it = results_.begin(); it != results_.end();) {
+    const auto c = book_.conflicts().find(it->first);
+    if (c == book_.conflicts().end()) {
+      it = results_.erase(it);
+      continue;
+    }
+    ready.emplace_back(c->second.detected.loss.los_t_s, it->first);
+    ++it;
+  }
+  std::sort(ready.begin(), ready.end());
+  for (const auto& [los_t_s, id] : ready) {
+    const auto held = results_.find(id);
+    if (held == results_.end()) continue;
     const auto conflict = book_.conflicts().find(id);
-    const auto published = published_.find(id);
-    if (conflict == book_.conflicts().end() || published == published_.end()) continue;
+    const auto search = searching_.find(id);
+    // Advised again or ended since (publishing an earlier one may have done either).
+    if (conflict == book_.conflicts().end() || search == searching_.end() ||
+        search->second.generation != held->second->generation() || published_.count(id) == 0) {
+      results_.erase(held);
+      continue;
+    }
     const TrackedConflict c = conflict->second;
+    if (waits_for_earlier(c)) continue;
+    const std::unique_ptr<SearchJob> job = std::move(held->second);
+    results_.erase(held);
+    searching_.erase(search);
     // Checked once more on the picture as it is now (newer samples, the spatial index's
     // neighbours rather than the search's): the first resolution published verified must be.
     Flown flown;
@@ -577,7 +602,7 @@ EngineOutput AdvisoryEngine::collect_searches() {
       std::stable_partition(advice.ranked.begin(), advice.ranked.end(),
                             [](const Resolution& r) { return r.verified; });
     }
-    AdvisoryUpdate u = published->second;
+    AdvisoryUpdate u = published_.at(id);
     u.basis = advice.basis;
     u.t_s = p->t_s;
     u.unverified = advisor_.why_unverified(*p, advice.basis, advice.ranked);
@@ -590,6 +615,31 @@ EngineOutput AdvisoryEngine::collect_searches() {
     publish(std::move(u), out);
   }
   return out;
+}
+
+std::set<std::string> AdvisoryEngine::involved_with(const std::set<std::string>& instructed) const {
+  const double t_now = now_s();
+  std::set<std::string> involved = instructed;
+  for (const std::string& id : instructed)
+    if (const Trajectory* p = monitor_.prediction_of(id))
+      for (const Trajectory* t : monitor_.near(*p, t_now, t_now + settings_.predict_horizon_s, {id},
+                                               kSearchReachH_m, kSearchReachV_m))
+        involved.insert(t->id);
+  return involved;
+}
+
+bool AdvisoryEngine::waits_for_earlier(const TrackedConflict& c) const {
+  for (const auto& [id, search] : searching_) {
+    if (id == c.detected.id) continue;
+    const auto earlier = book_.conflicts().find(id);
+    if (earlier == book_.conflicts().end() ||
+        earlier->second.detected.loss.los_t_s >= c.detected.loss.los_t_s)
+      continue;
+    const std::set<std::string> involved =
+        involved_with({earlier->second.detected.a, earlier->second.detected.b});
+    if (involved.count(c.detected.a) != 0 || involved.count(c.detected.b) != 0) return true;
+  }
+  return false;
 }
 
 Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Flown& flown,
@@ -750,12 +800,7 @@ void AdvisoryEngine::reverify_dependants(const std::string& conflict_id, double 
                                          const std::set<std::string>& instructed,
                                          const TrackSample* trigger, EngineOutput& out) {
   const double t_now = now_s();
-  std::set<std::string> involved = instructed;
-  for (const std::string& id : instructed)
-    if (const Trajectory* p = monitor_.prediction_of(id))
-      for (const Trajectory* t :
-           monitor_.near(*p, t_now, t_now + settings_.predict_horizon_s, {id}))
-        involved.insert(t->id);
+  const std::set<std::string> involved = involved_with(instructed);
   std::vector<std::string> dependants;
   for (const auto& [id, a] : published_) {
     if (id == conflict_id || a.ended || a.los_t_s <= los_t_s) continue;

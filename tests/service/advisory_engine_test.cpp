@@ -813,3 +813,78 @@ TEST(AdvisoryEngine, AConflictWaitsForTheAircraftNearItToSettle) {
 
 }  // namespace
 }  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+// A and B head on at 9200 m; P flies A's route 600 m above it, R 300 m above P (P cannot
+// climb), and Q flies B's route at P's level, 20 km nearer: P~Q's loss comes before A~B's. A
+// climb for A~B and a descent for P~Q each verify alone, not together.
+simulator::Scenario stacked_encounters() {
+  simulator::Scenario s = simulator::make_encounter({});
+  const simulator::AircraftInit a = s.aircraft.at(0), b = s.aircraft.at(1);
+  simulator::AircraftInit p = a, r = a, q = b;
+  p.callsign = "encounterP";
+  p.alt_m = p.cleared_alt_m = a.alt_m + 600.0;
+  r.callsign = "encounterR";
+  r.alt_m = r.cleared_alt_m = a.alt_m + 900.0;
+  q.callsign = "encounterQ";
+  q.alt_m = q.cleared_alt_m = p.alt_m;
+  q.position = simulator::destination(q.position, q.heading_deg, 20e3);
+  s.aircraft.insert(s.aircraft.end(), {p, r, q});
+  return s;
+}
+
+// Searched on the thread, a later conflict's result is published after an earlier conflict's
+// near it, never before: published first, it was verified without the earlier one's
+// instruction and replaced a moment later, when that came (the first seconds of a held-out
+// scenario, g1001_000191: "climb to 7500 m" published, then "climb to 7800 m" 1 s later). A~B
+// is searched first; Q's sample then brings P~Q, with the earlier loss. Every verified first
+// resolution published stays first, and the two hold together.
+TEST(AdvisoryEngine, ALaterConflictsSearchResultWaitsForAnEarlierOnesNearIt) {
+  EngineSettings settings = immediate();
+  settings.search_on_thread = true;
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight(stacked_encounters());
+  const std::size_t q = flight.size() - 1;
+  std::vector<AdvisoryUpdate> published;
+  const auto keep = [&published](const EngineOutput& out) {
+    published.insert(published.end(), out.advisories.begin(), out.advisories.end());
+  };
+  flight.fly_to(0.0);
+  for (std::size_t i = 0; i < q; ++i) {
+    EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+    keep(engine.on_track(flight.sample(i), flight.now_ns()));
+  }
+  ASSERT_EQ(engine.advisories().count("encounterA~encounterB"), 1U);
+  engine.wait_for_searches();  // A~B's result is in, not yet taken
+  EXPECT_FALSE(engine.on_flight_plan(flight.plan(q)));
+  keep(engine.on_track(flight.sample(q), flight.now_ns()));
+  ASSERT_EQ(engine.advisories().count("encounterP~encounterQ"), 1U);
+  keep(engine.collect_searches());  // P~Q's search is under way, or done
+  for (double t = 1.0; t <= 20.0; t += 1.0) {
+    keep(samples_only(engine, flight, t));
+    engine.wait_for_searches();
+    keep(engine.collect_searches());
+  }
+  ASSERT_LT(engine.advisories().at("encounterP~encounterQ").los_t_s,
+            engine.advisories().at("encounterA~encounterB").los_t_s);
+  std::map<std::string, std::string> first_verified;
+  for (const AdvisoryUpdate& a : published) {
+    if (a.ranked.empty() || !a.ranked.front().resolution.verified) {
+      EXPECT_EQ(first_verified.count(a.conflict_id), 0U) << a.conflict_id << " withdrawn";
+      continue;
+    }
+    const auto [known, inserted] =
+        first_verified.emplace(a.conflict_id, a.ranked.front().resolution.text);
+    EXPECT_EQ(known->second, a.ranked.front().resolution.text) << a.conflict_id << " replaced";
+  }
+  ASSERT_EQ(first_verified.size(), 2U) << "both verified";
+  // Together: P's descent takes it to 9500 m, right above A, and A~B is verified with it in
+  // place (P was not near A by its prediction, 600 m above, and A~B was not checked again).
+  if (first_verified.at("encounterP~encounterQ") == "encounterP descend to 9500 m")
+    EXPECT_NE(first_verified.at("encounterA~encounterB"), "encounterA climb to 9500 m");
+}
+
+}  // namespace
+}  // namespace atc::service

@@ -255,7 +255,20 @@ class AdvisoryEngine {
     std::int64_t began_data_ns = 0;  ///< the newest accepted sample's time when it began
     std::int64_t began_wall_ns = 0;
   };
-  std::map<std::string, Searching> searching_;  ///< by conflict id
+  std::map<std::string, Searching> searching_;  ///< by conflict id, until its result is published
+  /// Finished searches whose results wait for an earlier conflict's search (waits_for_earlier),
+  /// by conflict id.
+  std::map<std::string, std::unique_ptr<SearchJob>> results_;
+  /// The aircraft an instruction to any of `instructed` may bear on: they and those whose
+  /// predictions come within a command's reach of theirs (kSearchReachH_m, kSearchReachV_m)
+  /// within the prediction horizon. The conflicts of these with a later loss are advised again
+  /// when the instruction changes (reverify_dependants). By the prediction alone, a descent
+  /// into the level another aircraft climbs to for a later conflict went unseen.
+  std::set<std::string> involved_with(const std::set<std::string>& instructed) const;
+  /// A conflict with an earlier loss is still being searched whose instruction, once published,
+  /// would have c advised again (its pair involved with that conflict's): c's result waits for
+  /// it (DESIGN's order of losses), rather than be published and replaced a moment later.
+  bool waits_for_earlier(const TrackedConflict& c) const;
   /// Advice computations (and ends) per conflict: a search's result is taken only if none came
   /// after the one that started it.
   std::map<std::string, std::uint64_t> generation_;
