@@ -42,6 +42,7 @@ target_sources(atm_sim PRIVATE
   src/guidance.cpp
   src/point_mass_model.cpp
   src/atc_command.cpp
+  src/plan_route.cpp
   src/newton_lu_solver.cpp
   src/flight_integrator.cpp)
 

@@ -41,6 +41,7 @@ target_sources(atm_sim_tests PRIVATE
   simulator/scenario_generator_test.cpp
   simulator/scenario_flight_test.cpp
   simulator/clearance_flown_test.cpp
+  simulator/plan_route_test.cpp
   simulator/trajectory_predictor_test.cpp)
 
 # Route network.

@@ -8,6 +8,7 @@
 #include <map>
 #include <utility>
 
+#include "atc/simulator/plan_route.hpp"
 #include "atc/simulator/separation_check.hpp"
 #include "atc/trainer/resolution_search.hpp"
 
@@ -31,10 +32,14 @@ void describe_target(const simulator::TrafficAircraft& a, Resolution& r) {
       r.target =
           simulator::current_cas_target_mps(intent, *a.perf, a.state.alt_m) + r.command.change;
       break;
-    case CommandKind::kDirectTo:
-      r.waypoint_index = intent.active_waypoint + 1;
-      if (r.waypoint_index < intent.route.size()) r.waypoint = intent.route[r.waypoint_index].name;
+    case CommandKind::kDirectTo: {
+      const std::size_t fix = intent.active_waypoint + 1;
+      if (fix < intent.route.size()) r.waypoint = intent.route[fix].name;
+      // Its index in the flight plan's route, which shows a direct leg's turn point before the
+      // TO waypoint (simulator/plan_route.hpp).
+      r.waypoint_index = simulator::plan_route(intent).active_waypoint + 1;
       break;
+    }
     default:
       break;
   }

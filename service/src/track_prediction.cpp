@@ -6,6 +6,7 @@
 
 #include "atc/simulator/atc_command.hpp"
 #include "atc/simulator/geodesy.hpp"
+#include "atc/simulator/plan_route.hpp"
 
 namespace atc::service {
 
@@ -26,9 +27,10 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
              std::hypot(s.gs_mps, s.vs_mps),
              s.track_deg,
              performance.typical_mass_kg};
-  for (const PlanWaypoint& w : plan.route)
-    a.intent.route.push_back({w.name, {w.lat_deg, w.lon_deg}});
-  a.intent.active_waypoint = plan.active_waypoint;
+  simulator::PlanRoute route;
+  for (const PlanWaypoint& w : plan.route) route.route.push_back({w.name, {w.lat_deg, w.lon_deg}});
+  route.active_waypoint = plan.active_waypoint;
+  simulator::set_route_from_plan(a.intent, std::move(route));  // a direct-to's turn point
   a.intent.filed_alt_m = plan.cleared_alt_m;
   a.intent.cleared_alt_m = plan.cleared_alt_m;
   a.intent.cleared_cas_mps = plan.cleared_cas_mps;

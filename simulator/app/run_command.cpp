@@ -12,8 +12,10 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include "atc/dds/domain.hpp"
+#include "atc/simulator/plan_route.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/scenario_flight.hpp"
 #include "atc/simulator/uncertainty.hpp"
@@ -44,8 +46,10 @@ std::int64_t wall_now_ns() {
 
 PlanReport plan_of(const ScenarioFlight& flight, std::size_t i, std::int64_t time_ns) {
   const FlightIntent& in = flight.integrator(i).intent();
-  return {flight.callsign(i), flight.type(i),     in.route,    in.active_waypoint,
-          in.cleared_alt_m,   in.cleared_cas_mps, in.offset_m, time_ns};
+  PlanRoute shown = plan_route(in);
+  return {flight.callsign(i),    flight.type(i),   std::move(shown.route),
+          shown.active_waypoint, in.cleared_alt_m, in.cleared_cas_mps,
+          in.offset_m,           time_ns};
 }
 
 // --paced-by: the data time through which each named program has done its work (its

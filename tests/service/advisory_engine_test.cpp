@@ -16,6 +16,7 @@
 #include "atc/simulator/encounter.hpp"
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/geodesy.hpp"
+#include "atc/simulator/plan_route.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
 #include "three_converging.hpp"
 
@@ -70,9 +71,10 @@ class Flight {
     FlightPlanData p;
     p.callsign = ids_[i];
     p.aircraft_type = types_[i];
-    for (const simulator::Waypoint& w : intent.route)
+    const simulator::PlanRoute shown = simulator::plan_route(intent);
+    for (const simulator::Waypoint& w : shown.route)
       p.route.push_back({w.name, w.position.lat_deg, w.position.lon_deg});
-    p.active_waypoint = static_cast<std::uint16_t>(intent.active_waypoint);
+    p.active_waypoint = static_cast<std::uint16_t>(shown.active_waypoint);
     p.cleared_alt_m = intent.cleared_alt_m;
     p.cleared_cas_mps = intent.cleared_cas_mps;
     p.offset_m = intent.offset_m;
@@ -882,8 +884,9 @@ TEST(AdvisoryEngine, ALaterConflictsSearchResultWaitsForAnEarlierOnesNearIt) {
   ASSERT_EQ(first_verified.size(), 2U) << "both verified";
   // Together: P's descent takes it to 9500 m, right above A, and A~B is verified with it in
   // place (P was not near A by its prediction, 600 m above, and A~B was not checked again).
-  if (first_verified.at("encounterP~encounterQ") == "encounterP descend to 9500 m")
+  if (first_verified.at("encounterP~encounterQ") == "encounterP descend to 9500 m") {
     EXPECT_NE(first_verified.at("encounterA~encounterB"), "encounterA climb to 9500 m");
+  }
 }
 
 }  // namespace

@@ -4,7 +4,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "atc/simulator/geodesy.hpp"
+#include "atc/simulator/plan_route.hpp"
+#include "atc/simulator/scenario.hpp"
+#include "atc/simulator/scenario_flight.hpp"
+#include "atc/simulator/trajectory_predictor.hpp"
 
 namespace atc::service {
 namespace {
@@ -134,6 +141,84 @@ TEST(TrackPrediction, ASampleOnItsPredictionConformsAndOneOffItDoesNot) {
       higher.offer(sample(kT0 + 7'000'000'000, on, 9300.0), kWall + 7'000'000'000).track();
   EXPECT_FALSE(conforms(line, up, 7.0, 500.0, 60.0));  // 100 m above it (smoothed: over 60 m)
   EXPECT_TRUE(conforms(line, up, 7.0, 500.0, 150.0));
+}
+
+// A direct-to and then an offset, flown by atc-sim's pilot, are predicted from the plan atc-sim
+// publishes as they are flown: the plan shows the direct leg from its turn point. Without it the
+// service predicted the offset from the skipped waypoint's leg, 11 km off in 300 s (both-levels
+// set, g4001_000133: the conflict came back after each clearance, and its loss was not
+// resolved).
+TEST(TrackPrediction, ADirectToAndAnOffsetArePredictedFromThePlanAsFlown) {
+  // Eastbound to WPB, where the route turns 45 degrees left: direct WPC cuts the corner.
+  simulator::Scenario scenario;
+  simulator::AircraftInit a;
+  a.callsign = "CCA1234";
+  a.type = "A320";
+  a.position = {30.0, 112.5};
+  a.alt_m = a.cleared_alt_m = 9200.0;
+  a.tas_mps = 230.0;
+  a.heading_deg = simulator::bearing_deg(a.position, {30.0, 113.0});
+  a.route = {{"WPA", {30.0, 112.0}},
+             {"WPB", {30.0, 113.0}},
+             {"WPC", {30.6, 113.6}},
+             {"WPD", {31.2, 114.2}}};
+  scenario.aircraft.push_back(a);
+  simulator::ScenarioFlight flight(scenario, simulator::PerformanceTable::builtin());
+  flight.obey_at(0, 0.0, {simulator::CommandKind::kDirectTo, 0.0});
+  flight.obey_at(0, 30.0, {simulator::CommandKind::kOffsetRight, 11112.0});
+  constexpr double kNowS = 60.0;
+  flight.fly_to(0, kNowS);
+  const simulator::FlightIntegrator& pilot = flight.integrator(0);
+  ASSERT_TRUE(pilot.intent().direct_from.has_value());
+
+  FlightPlanData published;  // as atc-sim's plan_of makes it
+  published.callsign = flight.callsign(0);
+  published.aircraft_type = flight.type(0);
+  const simulator::PlanRoute shown = simulator::plan_route(pilot.intent());
+  for (const simulator::Waypoint& w : shown.route)
+    published.route.push_back({w.name, w.position.lat_deg, w.position.lon_deg});
+  published.active_waypoint = static_cast<std::uint16_t>(shown.active_waypoint);
+  published.cleared_alt_m = pilot.intent().cleared_alt_m;
+  published.offset_m = pilot.intent().offset_m;
+  published.time_ns = kT0 + 30'000'000'000;
+  ASSERT_EQ(published.route.at(published.active_waypoint - 1U).name, "T-P");
+
+  TrackSample track;
+  track.track_id = track.callsign = flight.callsign(0);
+  track.aircraft_type = flight.type(0);
+  track.time_ns = kT0 + 60'000'000'000;
+  track.lat_deg = pilot.state().position.lat_deg;
+  track.lon_deg = pilot.state().position.lon_deg;
+  track.alt_m = pilot.state().alt_m;
+  track.gs_mps = pilot.state().tas_mps;
+  track.track_deg = pilot.state().heading_deg;
+  const ClearanceInForce offset{published.callsign,
+                                published.callsign,
+                                simulator::CommandKind::kOffsetRight,
+                                11112.0,
+                                "",
+                                30.0};
+  const std::optional<simulator::TrafficAircraft> seen =
+      intent_aircraft(track, published, &offset, true, pilot.performance());
+  ASSERT_TRUE(seen);
+  ASSERT_TRUE(seen->intent.direct_from.has_value());
+  EXPECT_LT(simulator::distance_m(*seen->intent.direct_from, *pilot.intent().direct_from), 1e-3);
+  EXPECT_EQ(seen->intent.active_waypoint, pilot.intent().active_waypoint);
+  EXPECT_EQ(seen->intent.route.size(), pilot.intent().route.size());
+
+  simulator::TrajectoryPredictor predictor(simulator::kVerificationTolerances);
+  const std::optional<simulator::Trajectory> predicted =
+      predictor.predict(*seen, kNowS, {300.0, 1.0});
+  ASSERT_TRUE(predicted);
+  double h_max = 0.0;
+  for (const double after : {60.0, 120.0, 300.0}) {
+    flight.fly_to(0, kNowS + after);
+    const simulator::TrajectorySample& p =
+        predicted->samples.at(static_cast<std::size_t>(std::lround(after / predicted->dt_s)));
+    h_max =
+        std::max(h_max, simulator::distance_m(p.position, flight.integrator(0).state().position));
+  }
+  EXPECT_LT(h_max, 50.0) << "the predicted and the flown position at 60, 120 or 300 s";
 }
 
 }  // namespace
