@@ -174,6 +174,8 @@ InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
     c.kind = edge::kind_of(r.data.kind());
     c.change = r.data.change();
     c.conflict_id = r.data.conflict_id().to_string();
+    c.target = r.data.target();
+    c.waypoint = r.data.waypoint().to_string();
     in.clearances.emplace_back(std::move(c), r.data.issued_time_ns());
   }
   for (const auto& r : impl_->tracks.take(timeout)) {

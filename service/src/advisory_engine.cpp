@@ -72,12 +72,13 @@ std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const Trac
   if (plan == nullptr) return std::nullopt;
   const auto c = clearances_.find(track.sample.callsign);
   const ClearanceInForce* clearance = c != clearances_.end() ? &c->second : nullptr;
-  // The plan holds a clearance issued at or before the plan's time.
-  const bool held = clearance != nullptr && clearance->issued_t_s <= clock_s(plan->time_ns);
-  const auto filed = filed_alt_m_.find(track.sample.callsign);
-  return intent_aircraft(
-      track.sample, *plan, clearance, held, picture_.performance_of(track).performance, nullptr,
-      filed != filed_alt_m_.end() ? std::optional<double>(filed->second) : std::nullopt);
+  const auto known = filed_alt_m_.find(track.sample.callsign);
+  const std::optional<double> filed =
+      known != filed_alt_m_.end() ? std::optional<double>(known->second) : std::nullopt;
+  const bool held =
+      clearance != nullptr && plan_holds(*plan, clock_s(plan->time_ns), *clearance, filed);
+  return intent_aircraft(track.sample, *plan, clearance, held,
+                         picture_.performance_of(track).performance, nullptr, filed);
 }
 
 EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wall_now_ns) {

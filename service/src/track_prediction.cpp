@@ -55,6 +55,38 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
   return a;
 }
 
+bool plan_holds(const FlightPlanData& plan, double plan_t_s, const ClearanceInForce& clearance,
+                std::optional<double> filed_alt_m) {
+  using simulator::CommandKind;
+  if (plan_t_s < clearance.issued_t_s) return false;
+  // The target a resolution states and the pilot's may differ by the speed schedule's CAS at
+  // two moments (a climb, a crossover): well under the 5 kt (2.6 m/s) between speed commands.
+  constexpr double kLevelM = 0.5, kCasMps = 1.0, kOffsetM = 0.5;
+  const std::size_t to = plan.active_waypoint;
+  const bool direct_leg =
+      to >= 1 && to < plan.route.size() && plan.route[to - 1].name == simulator::kTurnPointName;
+  switch (clearance.kind) {
+    case CommandKind::kClimb:
+    case CommandKind::kDescend:
+      return clearance.target == 0.0 || std::abs(plan.cleared_alt_m - clearance.target) < kLevelM;
+    case CommandKind::kSpeedUp:
+    case CommandKind::kSlowDown:
+      return clearance.target == 0.0 || std::abs(plan.cleared_cas_mps - clearance.target) < kCasMps;
+    case CommandKind::kOffsetLeft:
+    case CommandKind::kOffsetRight:
+      return std::abs(plan.offset_m - clearance.change) < kOffsetM;
+    case CommandKind::kDirectTo:
+      return direct_leg &&
+             (clearance.waypoint.empty() || plan.route[to].name == clearance.waypoint);
+    case CommandKind::kResume:
+      return !direct_leg && std::abs(plan.offset_m) < kOffsetM && plan.cleared_cas_mps == 0.0 &&
+             (!filed_alt_m || std::abs(plan.cleared_alt_m - *filed_alt_m) < kLevelM);
+    case CommandKind::kNone:
+      return true;
+  }
+  return true;
+}
+
 simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
                                     double dt_s) {
   simulator::Trajectory t;

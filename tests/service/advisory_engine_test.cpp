@@ -119,7 +119,7 @@ EngineSettings immediate() {
 // The clearance of a published resolution, answering conflict `conflict_id`.
 ClearanceInForce clearance_of(const PublishedResolution& r, const std::string& conflict_id) {
   return {r.callsign,  r.track_id, r.resolution.command.kind, r.resolution.command.change,
-          conflict_id, 0.0};
+          conflict_id, 0.0,        r.resolution.target,       r.resolution.waypoint};
 }
 
 // The service's settings with its settling, each search run to its end when it starts.
@@ -193,7 +193,7 @@ TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
       flight.obey(cleared.callsign, {simulator::CommandKind::kResume, 0.0});
       const EngineOutput after =
           engine.on_clearance({cleared.callsign, cleared.track_id, simulator::CommandKind::kResume,
-                               0.0, "encounterA~encounterB", 0.0},
+                               0.0, "encounterA~encounterB", 0.0, 0.0, ""},
                               flight.now_ns());
       ASSERT_EQ(after.conflicts.size(), 1U);
       EXPECT_TRUE(after.conflicts[0].ended);
@@ -239,9 +239,7 @@ TEST(AdvisoryEngine, AClearedResumeDoesNotLeadBackIntoTheConflict) {
       const bool resume = a.basis == Basis::kResume;
       if (cleared && !resume) continue;
       flight.obey(first.callsign, first.resolution.command);
-      engine.on_clearance({first.callsign, first.track_id, first.resolution.command.kind,
-                           first.resolution.command.change, id, static_cast<double>(t)},
-                          flight.now_ns());
+      engine.on_clearance(clearance_of(first, id), flight.now_ns());
       cleared = true;
       resumed = resumed || resume;
     }

@@ -22,7 +22,7 @@ DetectedConflict conflict(double detected_t_s = 0.0, double cpa_t_s = 300.0) {
 ConflictEvent event(ConflictChange change, const DetectedConflict& c) { return {change, c}; }
 
 ClearanceInForce clearance(CommandKind kind, double issued_t_s, std::string conflict_id = "") {
-  return {"CCA1", "CCA1", kind, 0.0, std::move(conflict_id), issued_t_s};
+  return {"CCA1", "CCA1", kind, 0.0, std::move(conflict_id), issued_t_s, 0.0, ""};
 }
 
 TEST(ConflictBook, AConflictThatClearsWithoutAClearanceEnds) {

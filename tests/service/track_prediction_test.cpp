@@ -58,7 +58,8 @@ TEST(TrackPrediction, TheIntentIsThePlansWithANewerClearanceOnTop) {
   EXPECT_EQ(a->intent.route[1].name, "EAST");
   EXPECT_DOUBLE_EQ(a->intent.cleared_alt_m, 9200.0);
 
-  ClearanceInForce climb{"CCA1234", "CCA1234", simulator::CommandKind::kClimb, 600.0, "", 10.0};
+  ClearanceInForce climb{"CCA1234", "CCA1234", simulator::CommandKind::kClimb, 600.0, "", 10.0,
+                         0.0,       ""};
   const std::optional<simulator::TrafficAircraft> cleared =
       intent_aircraft(track.sample, plan(), &climb, false, a320);
   ASSERT_TRUE(cleared);
@@ -80,14 +81,16 @@ TEST(TrackPrediction, APlanThatHoldsTheClearanceGivesTheFiledLevelBeforeIt) {
   const simulator::AircraftPerformance& a320 = picture.performance_of(track).performance;
   FlightPlanData held = plan();
   held.cleared_alt_m = 8900.0;  // descended by 300 m
-  ClearanceInForce descend{"CCA1234", "CCA1234", simulator::CommandKind::kDescend, -300.0, "", 0.0};
+  ClearanceInForce descend{"CCA1234", "CCA1234", simulator::CommandKind::kDescend, -300.0, "", 0.0,
+                           0.0,       ""};
   const std::optional<simulator::TrafficAircraft> a =
       intent_aircraft(track.sample, held, &descend, true, a320);
   ASSERT_TRUE(a);
   EXPECT_DOUBLE_EQ(a->intent.cleared_alt_m, 8900.0);
   EXPECT_DOUBLE_EQ(a->intent.filed_alt_m, 9200.0);
 
-  ClearanceInForce slow{"CCA1234", "CCA1234", simulator::CommandKind::kSlowDown, -10.0, "", 0.0};
+  ClearanceInForce slow{"CCA1234", "CCA1234", simulator::CommandKind::kSlowDown, -10.0, "", 0.0,
+                        0.0,       ""};
   const std::optional<simulator::TrafficAircraft> b =
       intent_aircraft(track.sample, held, &slow, true, a320);
   ASSERT_TRUE(b);
@@ -197,7 +200,9 @@ TEST(TrackPrediction, ADirectToAndAnOffsetArePredictedFromThePlanAsFlown) {
                                 simulator::CommandKind::kOffsetRight,
                                 11112.0,
                                 "",
-                                30.0};
+                                30.0,
+                                0.0,
+                                ""};
   const std::optional<simulator::TrafficAircraft> seen =
       intent_aircraft(track, published, &offset, true, pilot.performance());
   ASSERT_TRUE(seen);
@@ -219,6 +224,51 @@ TEST(TrackPrediction, ADirectToAndAnOffsetArePredictedFromThePlanAsFlown) {
         std::max(h_max, simulator::distance_m(p.position, flight.integrator(0).state().position));
   }
   EXPECT_LT(h_max, 50.0) << "the predicted and the flown position at 60, 120 or 300 s";
+}
+
+// atc-sim publishes a plan when a leg ends too: one newer than a clearance, from before the pilot
+// acted on it, does not hold it (a descent was then predicted not flown, and its conflict came
+// back 1 s after it resolved, until the pilot's own plan came: both-levels set, g4001_000011).
+TEST(TrackPrediction, APlanHoldsAClearanceOnlyOnceItShowsIt) {
+  using simulator::CommandKind;
+  const FlightPlanData before = plan();  // at 9200 m, published at 12 s (a leg's end)
+  const ClearanceInForce descend{"CCA1234", "CCA1234", CommandKind::kDescend, -600.0, "", 10.0,
+                                 8600.0,    ""};
+  EXPECT_FALSE(plan_holds(before, 12.0, descend, 9200.0)) << "the pilot had not acted yet";
+  FlightPlanData after = before;
+  after.cleared_alt_m = 8600.0;
+  EXPECT_TRUE(plan_holds(after, 15.0, descend, 9200.0));
+  EXPECT_FALSE(plan_holds(after, 9.0, descend, 9200.0)) << "older than the clearance";
+
+  ClearanceInForce faster{"CCA1234", "CCA1234", CommandKind::kSpeedUp, 5.0, "", 10.0, 140.0, ""};
+  after = before;
+  after.cleared_cas_mps = 140.4;  // the pilot's schedule CAS a moment later
+  EXPECT_FALSE(plan_holds(before, 15.0, faster, 9200.0));
+  EXPECT_TRUE(plan_holds(after, 15.0, faster, 9200.0));
+
+  const ClearanceInForce offset{"CCA1234", "CCA1234", CommandKind::kOffsetRight, 11112.0, "", 10.0,
+                                0.0,       ""};
+  after = before;
+  after.offset_m = 11112.0;
+  EXPECT_FALSE(plan_holds(before, 15.0, offset, 9200.0));
+  EXPECT_TRUE(plan_holds(after, 15.0, offset, 9200.0));
+
+  FlightPlanData three = before;
+  three.route.push_back({"NEXT", 30.5, 117.0});
+  const ClearanceInForce direct{"CCA1234", "CCA1234", CommandKind::kDirectTo, 0.0, "", 10.0,
+                                0.0,       "NEXT"};
+  after = three;
+  after.route.insert(after.route.begin() + 2, {"T-P", 30.0, 114.5});
+  after.active_waypoint = 3;
+  EXPECT_FALSE(plan_holds(three, 15.0, direct, 9200.0));
+  EXPECT_TRUE(plan_holds(after, 15.0, direct, 9200.0));
+
+  const ClearanceInForce resume{"CCA1234", "CCA1234", CommandKind::kResume, 0.0, "", 20.0, 0.0, ""};
+  FlightPlanData descended = before;
+  descended.cleared_alt_m = 8600.0;
+  EXPECT_FALSE(plan_holds(descended, 25.0, resume, 9200.0)) << "still at the cleared level";
+  EXPECT_TRUE(plan_holds(before, 25.0, resume, 9200.0));
+  EXPECT_FALSE(plan_holds(after, 25.0, resume, 9200.0)) << "still direct";
 }
 
 }  // namespace

@@ -26,6 +26,8 @@ struct ClearanceInForce {
   double change = 0.0;      ///< SI, signed as simulator::AtcCommand::change
   std::string conflict_id;  ///< the advisory it answers; "" if none
   double issued_t_s = 0.0;  ///< data time it was issued
+  double target = 0.0;      ///< the resulting level (m) or CAS (m/s); 0 where not applicable
+  std::string waypoint;     ///< direct-to: the fix
 };
 
 /// One conflict in the book.

@@ -33,6 +33,15 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
     bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
     std::string* refusal = nullptr, std::optional<double> filed_alt_m = std::nullopt);
 
+/// Whether `plan` flies `clearance` already. atc-sim publishes a plan when the pilot acts on a
+/// clearance, a reaction delay after it was issued, and when a leg ends: a plan newer than the
+/// clearance need not hold it. So the plan must be no older than the clearance and show it: the
+/// cleared level or CAS at the clearance's target, the offset, the direct leg to its fix, or a
+/// resume's own navigation (no offset, own speed, no direct leg, at `filed_alt_m` when known). A
+/// level or speed clearance without its target (0) is taken as held by the first plan after it.
+bool plan_holds(const FlightPlanData& plan, double plan_t_s, const ClearanceInForce& clearance,
+                std::optional<double> filed_alt_m);
+
 /// The straight-line fallback: from the track's smoothed position and velocity (its alpha-beta
 /// filter) at data time t_s, ground track and climb held, sampled on the grid of dt_s from the
 /// first multiple at or after t_s to t_s + horizon_s.
