@@ -150,6 +150,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
         std::fprintf(stderr, "atc-advisor: flight plan %s refused: %s\n", p.callsign.c_str(),
                      refused->c_str());
     for (const std::string& c : in.plans_ended) engine.on_flight_plan_ended(c);
+    publish(engine.predict_new_plans());
     for (const auto& [clearance, issued_ns] : in.clearances)
       publish(engine.on_clearance(clearance, issued_ns));
     for (const std::string& c : in.clearances_ended) engine.on_clearance_ended(c);

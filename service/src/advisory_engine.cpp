@@ -871,6 +871,27 @@ std::optional<std::string> AdvisoryEngine::on_flight_plan(const FlightPlanData& 
   return std::nullopt;
 }
 
+EngineOutput AdvisoryEngine::predict_new_plans() {
+  EngineOutput out;
+  const std::vector<std::string> changed(intent_changed_.begin(), intent_changed_.end());
+  for (const std::string& callsign : changed) {
+    if (const TrackState* track = track_flying(callsign, callsign))
+      predict(*track, out);  // which takes it out of intent_changed_
+    else
+      intent_changed_.erase(callsign);  // predicted at its first sample
+  }
+  return out;
+}
+
+const TrackState* AdvisoryEngine::track_flying(const std::string& callsign,
+                                               const std::string& track_id) const {
+  const TrackState* track = picture_.find(track_id);
+  if (track != nullptr && track->sample.callsign == callsign) return track;
+  for (const auto& [id, t] : picture_.tracks())
+    if (t.sample.callsign == callsign) return &t;
+  return nullptr;
+}
+
 void AdvisoryEngine::on_flight_plan_ended(const std::string& callsign) {
   picture_.remove_flight_plan(callsign);
   filed_alt_m_.erase(callsign);
@@ -889,13 +910,7 @@ EngineOutput AdvisoryEngine::on_clearance(const ClearanceInForce& clearance,
   // advised again: the conflicts it resolves and any it leads into (a pop-up conflict) change
   // now, and no advice is computed from its prediction without it (a conflict it resolves was
   // advised "no further instruction" an instant before it ended).
-  const TrackState* track = picture_.find(c.track_id);
-  if (track == nullptr || track->sample.callsign != c.callsign) {
-    track = nullptr;
-    for (const auto& [id, t] : picture_.tracks())
-      if (t.sample.callsign == c.callsign) track = &t;
-  }
-  if (track != nullptr) predict(*track, out);
+  if (const TrackState* track = track_flying(c.callsign, c.track_id)) predict(*track, out);
   apply(events, out);
   return out;
 }

@@ -889,3 +889,30 @@ TEST(AdvisoryEngine, ALaterConflictsSearchResultWaitsForAnEarlierOnesNearIt) {
 
 }  // namespace
 }  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+// A plan that changes its aircraft's intent is predicted at once, as a clearance is, not at the
+// aircraft's next sample (a report period later: 4 to 5 s from a radar): here A's new plan
+// climbs it to 9800 m, and the head-on conflict ends when the plan comes.
+TEST(AdvisoryEngine, ANewPlanIsPredictedWhenItComes) {
+  AdvisoryEngine engine(immediate(), &shipped_policy());
+  Flight flight;
+  feed(engine, flight, 0.0);
+  ASSERT_EQ(engine.book().conflicts().size(), 1U);
+  FlightPlanData climbing = flight.plan(0);
+  climbing.cleared_alt_m = 9800.0;
+  climbing.time_ns += kSecond / 2;
+  EXPECT_FALSE(engine.on_flight_plan(climbing));
+  const std::uint64_t predictions = engine.counters().predictions;
+  const EngineOutput out = engine.predict_new_plans();
+  EXPECT_EQ(engine.counters().predictions, predictions + 1);
+  ASSERT_EQ(out.conflicts.size(), 1U);
+  EXPECT_TRUE(out.conflicts[0].ended);
+  EXPECT_TRUE(engine.book().conflicts().empty());
+  EXPECT_TRUE(engine.predict_new_plans().empty()) << "predicted once";
+}
+
+}  // namespace
+}  // namespace atc::service

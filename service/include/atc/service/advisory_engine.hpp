@@ -130,8 +130,12 @@ class AdvisoryEngine {
   /// A track that ended (disposed, or its writer gone): its conflicts end.
   EngineOutput on_track_ended(const std::string& track_id);
   /// A flight plan: nullopt if taken, else why it was refused (the field). Its track is
-  /// predicted again at its next sample.
+  /// predicted again with it by predict_new_plans(), or at its next sample.
   std::optional<std::string> on_flight_plan(const FlightPlanData& plan);
+  /// The aircraft whose plan changed since the last call are predicted with it now, from their
+  /// newest samples, as a clearance is: a manoeuvre or a resume that brings a conflict is seen
+  /// when its plan comes, not a report later (DESIGN's pop-up conflicts).
+  EngineOutput predict_new_plans();
   void on_flight_plan_ended(const std::string& callsign);
   /// A clearance given (issued_time_ns in data time): its aircraft is predicted with it at once
   /// (from its newest sample), and its conflicts change accordingly.
@@ -296,6 +300,8 @@ class AdvisoryEngine {
   /// Both aircraft of the conflict, and every aircraft whose prediction comes near theirs before
   /// the window's end, have been in the picture EngineSettings::settle_s: it may be advised.
   bool settled(const TrackedConflict& c) const;
+  /// The track of the aircraft with this call sign (`track_id` tried first), or nullptr.
+  const TrackState* track_flying(const std::string& callsign, const std::string& track_id) const;
   /// Predicted, settled and within advise_before_s of its loss at t_now_s: it may be advised.
   bool advisable(const TrackedConflict& c, double t_now_s) const;
   std::int64_t wall_now_ns_ = 0;      ///< the latest wall time an input brought
