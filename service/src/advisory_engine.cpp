@@ -390,16 +390,29 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
           p.planned = PlannedCommand{m == 0 ? trainer::PairMember::kA : trainer::PairMember::kB,
                                      with->command};
   }
-  const auto as_flown = [this, &flown](const Trajectory* t) {
-    const Trajectory* instructed = flown_with_instruction(t->id, flown);
-    return instructed != nullptr ? instructed : t;
+  const std::vector<std::string> pair{ids[0], ids[1]};
+  const double window_end_s = p.window_end_s;
+  // The aircraft a flight of the pair meets, each as flown: those near it by their predictions,
+  // and the instructed ones whose instruction may bring them near (by a command's reach: a
+  // resume back to the level another resumes to, 600 m from either's prediction, went unseen).
+  const auto meets = [this, &flown, pair, t_now_s, window_end_s](const Trajectory& subject) {
+    std::vector<const Trajectory*> out;
+    const auto add = [&](const Trajectory* t) {
+      const Trajectory* instructed = flown_with_instruction(t->id, flown);
+      const Trajectory* as_flown = instructed != nullptr ? instructed : t;
+      if (std::find(out.begin(), out.end(), as_flown) == out.end()) out.push_back(as_flown);
+    };
+    for (const Trajectory* t : monitor_.near(subject, t_now_s, window_end_s, pair)) add(t);
+    if (!flown.instructed.empty())
+      for (const Trajectory* t :
+           monitor_.near(subject, t_now_s, window_end_s, pair, kSearchReachH_m, kSearchReachV_m))
+        if (flown.instructed.count(t->id) != 0) add(t);
+    return out;
   };
   std::vector<const Trajectory*> near;
   for (std::size_t m = 0; m < 2; ++m)
-    for (const Trajectory* t :
-         monitor_.near(*p.pair.at(m).prediction, t_now_s, p.window_end_s, {ids[0], ids[1]}))
-      if (std::find(near.begin(), near.end(), as_flown(t)) == near.end())
-        near.push_back(as_flown(t));
+    for (const Trajectory* t : meets(*p.pair.at(m).prediction))
+      if (std::find(near.begin(), near.end(), t) == near.end()) near.push_back(t);
   for (const Trajectory* t : near) {
     p.neighbours.push_back(t);
     if (const TrackState* n = picture_.find(t->id)) p.observations.push_back(observation_of(*n));
@@ -415,13 +428,7 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
       p.partners.push_back(PairAircraft{id, track->sample.callsign, std::move(*a),
                                         clock_s(track->sample.time_ns), prediction, false});
   }
-  const std::vector<std::string> pair{ids[0], ids[1]};
-  const double window_end_s = p.window_end_s;
-  p.neighbours_of = [this, pair, t_now_s, window_end_s, as_flown](const Trajectory& what_if) {
-    std::vector<const Trajectory*> out = monitor_.near(what_if, t_now_s, window_end_s, pair);
-    for (const Trajectory*& t : out) t = as_flown(t);
-    return out;
-  };
+  p.neighbours_of = meets;
   return p;
 }
 

@@ -916,3 +916,72 @@ TEST(AdvisoryEngine, ANewPlanIsPredictedWhenItComes) {
 
 }  // namespace
 }  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+// P flies east and A north, to cross at X (30N 114E) 400 s from now at 9200 m; each first meets
+// an aircraft head on (R, B) at 9200 m, and is cleared 600 m away from it: P up, A down. Past
+// those conflicts each may resume, but not both: back at 9200 m they meet at X. B starts 100 m
+// further out than R, so A~B's loss comes just after P~R's, and A~B's resume is advised first.
+simulator::Scenario two_resumes_into_one_level() {
+  const simulator::LatLon x{30.0, 114.0};
+  const auto aircraft = [](const char* callsign, simulator::LatLon at, double heading_deg) {
+    simulator::AircraftInit a;
+    a.callsign = callsign;
+    a.type = "A320";
+    a.position = at;
+    a.alt_m = a.cleared_alt_m = 9200.0;
+    a.tas_mps = 230.0;
+    a.heading_deg = heading_deg;
+    a.route = {{"FROM", simulator::destination(at, heading_deg + 180.0, 50e3)},
+               {"TO", simulator::destination(at, heading_deg, 400e3)}};
+    return a;
+  };
+  const simulator::LatLon p = simulator::destination(x, 270.0, 92e3);
+  const simulator::LatLon q = simulator::destination(x, 180.0, 92e3);
+  simulator::Scenario s;
+  s.aircraft = {
+      aircraft("A1", q, 0.0), aircraft("B1", simulator::destination(q, 0.0, 79.1e3), 180.0),
+      aircraft("P1", p, 90.0), aircraft("R1", simulator::destination(p, 90.0, 79e3), 270.0)};
+  return s;
+}
+
+// Two resumes, each verified with the other aircraft still at its cleared level, are not both
+// verified: the earlier conflict's resume is an instruction for the later one, which is
+// verified again when it comes (cleared together, two resumes flew both aircraft back to one
+// level: blocked set, no model, g2001_000034), and checked against the instructed aircraft as
+// it will fly, though 600 m from either's prediction now.
+TEST(AdvisoryEngine, TwoResumesIntoOneLevelAreNotBothVerified) {
+  AdvisoryEngine engine(immediate(), nullptr);
+  Flight flight(two_resumes_into_one_level());
+  feed(engine, flight, 0.0);
+  ASSERT_EQ(engine.book().conflicts().count("P1~R1"), 1U);
+  ASSERT_EQ(engine.book().conflicts().count("A1~B1"), 1U);
+  ASSERT_LT(engine.book().conflicts().at("P1~R1").detected.loss.los_t_s,
+            engine.book().conflicts().at("A1~B1").detected.loss.los_t_s);
+  const auto clear = [&](const char* callsign, simulator::CommandKind kind, double change,
+                         const char* conflict_id) {
+    flight.obey(callsign, {kind, change});
+    engine.on_clearance({callsign, callsign, kind, change, conflict_id, 0.0, 9200.0 + change, ""},
+                        flight.now_ns());
+  };
+  clear("P1", simulator::CommandKind::kClimb, 600.0, "P1~R1");
+  clear("A1", simulator::CommandKind::kDescend, -600.0, "A1~B1");
+  const auto resume_verified = [&engine](const std::string& id) {
+    const auto a = engine.advisories().find(id);
+    return a != engine.advisories().end() && a->second.basis == Basis::kResume &&
+           !a->second.ranked.empty() && a->second.ranked.front().resolution.verified;
+  };
+  bool one = false;
+  for (int t = 1; t <= 240; ++t) {
+    feed(engine, flight, t);
+    const bool p = resume_verified("P1~R1"), q = resume_verified("A1~B1");
+    EXPECT_FALSE(p && q) << "both resumes verified at " << t << " s";
+    one = one || p || q;
+  }
+  EXPECT_TRUE(one) << "a resume was verified";
+}
+
+}  // namespace
+}  // namespace atc::service
