@@ -43,6 +43,8 @@ int run(int argc, char** argv) {
   app.add_option("--log-level", o.log_level, "error, warn, info or debug");
   app.add_option("--act-delay", o.act_delay_s,
                  "seconds a controller and a pilot take to act on advice (advice.act_delay_s)");
+  app.add_option("--pilot-reaction", o.pilot_reaction_s,
+                 "seconds a pilot takes to act on a clearance (advice.pilot_reaction_s)");
   app.add_option("--instance", o.instance,
                  "its atm/health key (health.instance; default host name and process id)");
   app.add_flag("--check-config", check_config,

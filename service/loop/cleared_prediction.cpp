@@ -55,19 +55,15 @@ std::vector<PredictionError> prediction_errors(const ClearedAircraft& cleared,
   const simulator::AircraftPerformance* type = table.find(cleared.sample.aircraft_type);
   if (type == nullptr) type = table.find(cleared.plan.aircraft_type);
   if (type == nullptr) type = &table.fallback();
-  const std::optional<simulator::TrafficAircraft> a = intent_aircraft(
-      cleared.sample, cleared.plan, &cleared.clearance, false, *type, refusal, cleared.filed_alt_m);
-  if (!a) return {};
   // On the scenario's clock, from the sample's time, as far as the last horizon.
   const double t0_s = seconds(start_ns, cleared.sample.time_ns);
   const double last_s = cleared.clearance.issued_t_s + kPredictionHorizonsS[2];
   simulator::TrajectoryPredictor predictor;
-  const std::optional<simulator::Trajectory> p =
-      predictor.predict(*a, t0_s, {last_s - t0_s + kDtS, kDtS, false});
-  if (!p) {
-    if (refusal != nullptr) *refusal = "the prediction could not be flown";
-    return {};
-  }
+  const std::optional<simulator::Trajectory> p = cleared_flight(
+      predictor, cleared.sample, cleared.plan, cleared.clearance, *type, cleared.filed_alt_m, t0_s,
+      cleared.clearance.issued_t_s + cleared.pilot_reaction_s, {last_s - t0_s + kDtS, kDtS, false},
+      {}, refusal);
+  if (!p) return {};
   std::vector<simulator::TrajectorySample> predicted = p->samples;
   for (std::size_t k = 0; k < predicted.size(); ++k)
     predicted[k].t_s = p->t0_s + p->dt_s * static_cast<double>(k);

@@ -24,6 +24,7 @@ struct ClearedAircraft {
   FlightPlanData plan;                ///< the newest heard at or before it (does not hold it yet)
   ClearanceInForce clearance;         ///< issued_t_s on the service's clock below (t0_ns)
   std::optional<double> filed_alt_m;  ///< the plan's level as first heard, for a resume
+  double pilot_reaction_s = 0.0;      ///< after the clearance, as the service predicts it
   /// The aircraft's next clearance, s from the scenario's start: the prediction holds until then
   /// (it flies this clearance, not the next), so no later horizon is measured.
   std::optional<double> superseded_s;

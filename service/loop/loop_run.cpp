@@ -152,8 +152,10 @@ struct ScenarioOutcome {
 
 /// The service's prediction of each aircraft cleared in scenario `f` (heard flying it) against
 /// its true flight until its next clearance: from the newest sample and plan it had heard when
-/// the clearance came, the filed level the plan's first of the scenario.
-std::vector<PredictionError> cleared_predictions(const Heard& heard, const ScenarioOutcome& f) {
+/// the clearance came, the filed level the plan's first of the scenario, the clearance flown
+/// `pilot_reaction_s` after it was issued (the service's --pilot-reaction).
+std::vector<PredictionError> cleared_predictions(const Heard& heard, const ScenarioOutcome& f,
+                                                 double pilot_reaction_s) {
   std::vector<PredictionError> out;
   std::set<std::tuple<std::string, std::int64_t, int>> measured;  // a clearance heard twice once
   for (const ClearanceSeen& c : heard.clearances) {
@@ -175,9 +177,13 @@ std::vector<PredictionError> cleared_predictions(const Heard& heard, const Scena
     const TrackSample* sample = newest(samples->second);
     const FlightPlanData* plan = newest(plans->second);
     if (sample == nullptr || plan == nullptr) continue;
-    ClearedAircraft a{*sample, *plan, {}, std::nullopt, std::nullopt};
-    a.clearance = {c.callsign,       c.track_id,    c.command.kind,
-                   c.command.change, c.conflict_id, seconds(f.start_ns, c.issued_time_ns)};
+    ClearedAircraft a{*sample, *plan, {}, std::nullopt, pilot_reaction_s, std::nullopt};
+    a.clearance.callsign = c.callsign;
+    a.clearance.track_id = c.track_id;
+    a.clearance.kind = c.command.kind;
+    a.clearance.change = c.command.change;
+    a.clearance.conflict_id = c.conflict_id;
+    a.clearance.issued_t_s = seconds(f.start_ns, c.issued_time_ns);
     for (const FlightPlanData& p : plans->second)
       if (p.time_ns >= f.start_ns) {
         a.filed_alt_m = p.cleared_alt_m;
@@ -308,7 +314,9 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
       "--log-level",
       "warn",
       "--act-delay",
-      std::to_string(o.act_delay_s.value_or(o.delay_s + o.reaction_delay_s))};
+      std::to_string(o.act_delay_s.value_or(o.delay_s + o.reaction_delay_s)),
+      "--pilot-reaction",
+      std::to_string(o.reaction_delay_s)};
   if (!o.config_file.empty()) advisor.insert(advisor.end(), {"--config", o.config_file});
   if (o.no_model) advisor.emplace_back("--no-model");
   if (o.model_file) advisor.insert(advisor.end(), {"--model", *o.model_file});
@@ -379,7 +387,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
     for (auto& [id, track] : heard.tracks) tracked.push_back(std::move(track));
     outcome.track_losses = compare_losses(losses_of(tracked, simulator::SeparationMinima{}),
                                           baseline, o.min_warning_s);
-    for (PredictionError& e : cleared_predictions(heard, outcome)) {
+    for (PredictionError& e : cleared_predictions(heard, outcome, o.reaction_delay_s)) {
       if (predictions.is_open())
         predictions << s.id << ',' << e.callsign << ',' << to_string(e.kind) << ','
                     << optional_number(e.issued_s, 1) << ',' << e.horizon_s << ','

@@ -228,6 +228,7 @@ void read_keys(FileReader& r, AdvisorConfig& c) {
   r.number("advice", "hysteresis_q", c.hysteresis_q, 0.0, kInf);
   r.number("advice", "search_checks_per_s", c.search_checks_per_s, 0.01, 1000.0);
   r.number("advice", "act_delay_s", c.act_delay_s, 0.0, kMaxActDelayS);
+  r.number("advice", "pilot_reaction_s", c.pilot_reaction_s, 0.0, kMaxActDelayS);
   r.number("advice", "settle_s", c.settle_s, 0.0, 60.0);
 
   r.number("separation", "horizontal_m", c.separation_h_m, 1000.0, 100000.0);
@@ -444,6 +445,15 @@ AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides,
     c.act_delay_s = *overrides.act_delay_s;
     c.overridden_by["advice.act_delay_s"] = "--act-delay";
   }
+  if (overrides.pilot_reaction_s) {
+    if (!std::isfinite(*overrides.pilot_reaction_s) || *overrides.pilot_reaction_s < 0.0 ||
+        *overrides.pilot_reaction_s > kMaxActDelayS)
+      throw ConfigError("--pilot-reaction: " + std::to_string(*overrides.pilot_reaction_s) +
+                        " is not a number of seconds from 0 to " +
+                        std::to_string(static_cast<int>(kMaxActDelayS)));
+    c.pilot_reaction_s = *overrides.pilot_reaction_s;
+    c.overridden_by["advice.pilot_reaction_s"] = "--pilot-reaction";
+  }
   if (overrides.instance) {
     if (overrides.instance->empty() || overrides.instance->size() > kInstanceMaxChars)
       throw ConfigError("--instance: \"" + *overrides.instance + "\" must have 1 to " +
@@ -503,6 +513,7 @@ nlohmann::json to_json(const AdvisorConfig& c) {
         {"hysteresis_q", c.hysteresis_q},
         {"search_checks_per_s", c.search_checks_per_s},
         {"act_delay_s", c.act_delay_s},
+        {"pilot_reaction_s", c.pilot_reaction_s},
         {"settle_s", c.settle_s}}},
       {"separation",
        {{"horizontal_m", c.separation_h_m},

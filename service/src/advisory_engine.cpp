@@ -38,6 +38,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.predict_horizon_s = c.predict_horizon_s;
   s.advise_before_s = c.advise_before_s;
   s.settle_s = c.settle_s;
+  s.pilot_reaction_s = c.pilot_reaction_s;
   s.reask_interval_s = c.reask_interval_s;
   s.conformance_h_m = c.conformance_h_m;
   s.conformance_v_m = c.conformance_v_m;
@@ -79,6 +80,23 @@ std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const Trac
       clearance != nullptr && plan_holds(*plan, clock_s(plan->time_ns), *clearance, filed);
   return intent_aircraft(track.sample, *plan, clearance, held,
                          picture_.performance_of(track).performance, nullptr, filed);
+}
+
+std::optional<Trajectory> AdvisoryEngine::flight_before_reaction(
+    const TrackState& track, double t_s, const simulator::PredictionSettings& settings) {
+  const FlightPlanData* plan = picture_.flight_plan_of(track);
+  const auto c = clearances_.find(track.sample.callsign);
+  if (plan == nullptr || c == clearances_.end()) return std::nullopt;
+  const ClearanceInForce& clearance = c->second;
+  const double act_s = clearance.issued_t_s + settings_.pilot_reaction_s;
+  const auto known = filed_alt_m_.find(track.sample.callsign);
+  const std::optional<double> filed =
+      known != filed_alt_m_.end() ? std::optional<double>(known->second) : std::nullopt;
+  if (t_s >= act_s || plan_holds(*plan, clock_s(plan->time_ns), clearance, filed))
+    return std::nullopt;
+  return cleared_flight(predictor_, track.sample, *plan, clearance,
+                        picture_.performance_of(track).performance, filed, t_s, act_s, settings,
+                        settings_.advice.band);
 }
 
 EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wall_now_ns) {
@@ -155,13 +173,18 @@ void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
     ++counters_.conforming_samples;
     return;
   }
-  std::optional<Trajectory> prediction;
   DetectionMethod method = DetectionMethod::kIntent;
-  if (const std::optional<simulator::TrafficAircraft> a = aircraft_of(track)) {
-    prediction = predictor_.predict(*a, t, {settings_.predict_horizon_s, settings_.dt_s, true});
-  } else {
-    method = DetectionMethod::kState;
-    prediction = straight_line(track, t, settings_.predict_horizon_s, settings_.dt_s);
+  const simulator::PredictionSettings horizon{settings_.predict_horizon_s, settings_.dt_s, true};
+  // A clearance the pilot has not acted on yet is flown from the pilot's reaction on; one the
+  // aircraft could not fly then (or any other) as aircraft_of applies it, at once.
+  std::optional<Trajectory> prediction = flight_before_reaction(track, t, horizon);
+  if (!prediction) {
+    if (const std::optional<simulator::TrafficAircraft> a = aircraft_of(track)) {
+      prediction = predictor_.predict(*a, t, horizon);
+    } else {
+      method = DetectionMethod::kState;
+      prediction = straight_line(track, t, settings_.predict_horizon_s, settings_.dt_s);
+    }
   }
   if (!prediction || prediction->samples.empty()) {
     ++counters_.unpredictable;

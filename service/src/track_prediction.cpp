@@ -87,6 +87,20 @@ bool plan_holds(const FlightPlanData& plan, double plan_t_s, const ClearanceInFo
   return true;
 }
 
+std::optional<simulator::Trajectory> cleared_flight(
+    simulator::TrajectoryPredictor& predictor, const TrackSample& sample,
+    const FlightPlanData& plan, const ClearanceInForce& clearance,
+    const simulator::AircraftPerformance& performance, std::optional<double> filed_alt_m,
+    double t_s, double act_s, const simulator::PredictionSettings& settings,
+    simulator::LevelBand band, std::string* refusal) {
+  std::optional<simulator::TrafficAircraft> a =
+      intent_aircraft(sample, plan, nullptr, false, performance);
+  if (!a) return std::nullopt;
+  if (filed_alt_m) a->intent.filed_alt_m = *filed_alt_m;
+  return predictor.what_if_at(*a, {clearance.kind, clearance.change}, t_s, act_s, settings, refusal,
+                              band);
+}
+
 simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
                                     double dt_s) {
   simulator::Trajectory t;

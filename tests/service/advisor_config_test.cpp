@@ -123,7 +123,7 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
           << table << "." << key << " is missing from the shipped file";
     }
   }
-  EXPECT_EQ(keys, 26u);
+  EXPECT_EQ(keys, 27u);
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";
@@ -182,6 +182,8 @@ TEST(AdvisorConfig, AValueOutOfItsRangeIsNamedWithItsLineAndKey) {
   EXPECT_EQ(error_of("[advice]\nact_delay_s = 121\n"),
             "t.toml:2: advice.act_delay_s = 121: must be 0 to 120");
   EXPECT_EQ(error_of("[advice]\nact_delay_s = 0\n"), "");
+  EXPECT_EQ(error_of("[advice]\npilot_reaction_s = -1\n"),
+            "t.toml:2: advice.pilot_reaction_s = -1: must be 0 to 120");
 }
 
 TEST(AdvisorConfig, KeysThatDisagreeAreBothNamed) {
@@ -359,7 +361,7 @@ TEST_F(AdvisorConfigFiles, TheConfigFileComesFromTheFlagBeforeTheVariable) {
   EXPECT_EQ(resolve_advisor_config({}, with(&ConfigEnvironment::config, env), {}).source, env);
 }
 
-TEST_F(AdvisorConfigFiles, TheInstanceAndTheTimeToActComeFromTheirFlagsOverTheFile) {
+TEST_F(AdvisorConfigFiles, TheInstanceTheTimeToActAndThePilotsReactionComeFromTheirFlags) {
   const std::string file = "[health]\ninstance = \"atc-1\"\n[advice]\nact_delay_s = 12\n";
   const AdvisorConfig flagged =
       resolve(file, with(&ConfigOverrides::instance, std::string("atc-loop-advisor")), {});
@@ -374,6 +376,13 @@ TEST_F(AdvisorConfigFiles, TheInstanceAndTheTimeToActComeFromTheirFlagsOverTheFi
             "--instance: \"\" must have 1 to 64 characters");
   delay.act_delay_s = -1.0;
   EXPECT_NE(resolve_error(delay, {}).find("--act-delay"), std::string::npos);
+  ConfigOverrides reaction;
+  reaction.pilot_reaction_s = 2.0;
+  EXPECT_DOUBLE_EQ(resolve(file, reaction, {}).pilot_reaction_s, 2.0);
+  EXPECT_EQ(resolve(file, reaction, {}).overridden_by.at("advice.pilot_reaction_s"),
+            "--pilot-reaction");
+  reaction.pilot_reaction_s = 121.0;
+  EXPECT_NE(resolve_error(reaction, {}).find("--pilot-reaction"), std::string::npos);
 }
 
 TEST_F(AdvisorConfigFiles, AnEmptyInstanceBecomesHostnameAndPid) {

@@ -985,3 +985,37 @@ TEST(AdvisoryEngine, TwoResumesIntoOneLevelAreNotBothVerified) {
 
 }  // namespace
 }  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+// A's altitude predicted `after_s` after a 600 m climb clearance issued at 0.5 s, with the
+// pilot's reaction `reaction_s` (the service's clock starts at the first sample, 0 s).
+double climb_predicted(double reaction_s, double after_s) {
+  EngineSettings settings = immediate();
+  settings.pilot_reaction_s = reaction_s;
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight;
+  feed(engine, flight, 0.0);
+  engine.on_clearance(
+      {"encounterA", "encounterA", simulator::CommandKind::kClimb, 600.0, "", 0.0, 9800.0, ""},
+      flight.now_ns() + kSecond / 2);
+  const simulator::Trajectory* p = engine.monitor().prediction_of("encounterA");
+  EXPECT_NE(p, nullptr);
+  if (p == nullptr) return 0.0;
+  const auto k = static_cast<std::size_t>(std::lround((0.5 + after_s - p->t0_s) / p->dt_s));
+  return p->samples.at(k).alt_m;
+}
+
+// A clearance is predicted flown a pilot's reaction after it was issued, until the plan shows it
+// (applied at once, an offset was predicted 1.1 km ahead of its flight at 60 s, p95 of the
+// held-out set's offsets and resumes): level through the reaction, then climbing.
+TEST(AdvisoryEngine, AClearanceIsPredictedFlownAPilotsReactionAfterIt) {
+  EXPECT_NEAR(climb_predicted(10.0, 9.5), 9200.0, 1.0) << "level until the pilot acts";
+  EXPECT_GT(climb_predicted(10.0, 39.5), 9200.0 + 50.0) << "then climbing";
+  EXPECT_GT(climb_predicted(0.0, 9.5), 9200.0 + 30.0) << "at once without a reaction";
+  EXPECT_LT(climb_predicted(10.0, 39.5), climb_predicted(0.0, 39.5) - 30.0);
+}
+
+}  // namespace
+}  // namespace atc::service

@@ -30,21 +30,22 @@ ClearedAircraft cleared_climb() {
   a.plan.active_waypoint = 1;
   a.plan.cleared_alt_m = 9200.0;
   a.plan.time_ns = kStartNs;
-  a.clearance = {"CCA1234", "CCA1234", simulator::CommandKind::kClimb, 300.0, "", 10.5};
+  a.clearance = {"CCA1234", "CCA1234", simulator::CommandKind::kClimb, 300.0, "", 10.5, 9500.0, ""};
   a.filed_alt_m = 9200.0;
   return a;
 }
 
-// The aircraft as the service would predict it, at each second, as a flown track shifted up by
-// `dv_m`.
-FlownTrack flown_as_predicted(const ClearedAircraft& a, double dv_m, double until_s) {
+// The aircraft as the service would predict it (the clearance flown from act_s, by default its
+// pilot's reaction after it was issued), at each second, as a flown track shifted up by `dv_m`.
+FlownTrack flown_as_predicted(const ClearedAircraft& a, double dv_m, double until_s,
+                              std::optional<double> act_s = std::nullopt) {
   const simulator::AircraftPerformance& a320 = *simulator::PerformanceTable::builtin().find("A320");
-  const std::optional<simulator::TrafficAircraft> t =
-      intent_aircraft(a.sample, a.plan, &a.clearance, false, a320);
-  EXPECT_TRUE(t.has_value());
   simulator::TrajectoryPredictor predictor;
-  const std::optional<simulator::Trajectory> p = predictor.predict(*t, 10.0, {until_s, 1.0, false});
+  const std::optional<simulator::Trajectory> p = cleared_flight(
+      predictor, a.sample, a.plan, a.clearance, a320, a.filed_alt_m, 10.0,
+      act_s.value_or(a.clearance.issued_t_s + a.pilot_reaction_s), {until_s, 1.0, false});
   EXPECT_TRUE(p.has_value());
+  if (!p) return {};
   FlownTrack f;
   f.id = "CCA1234";
   for (std::size_t k = 0; k < p->samples.size(); ++k)
@@ -59,8 +60,9 @@ TEST(ClearedPrediction, AFlightAsPredictedHasNoErrorAndAShiftedOneItsShift) {
       prediction_errors(a, flown_as_predicted(a, 0.0, 400.0), kStartNs);
   ASSERT_EQ(none.size(), 3U);
   for (const PredictionError& e : none) {
-    EXPECT_LT(e.h_m, 5.0) << e.horizon_s;  // the two grids (5 s and 1 s) interpolated
-    EXPECT_LT(std::abs(e.v_m), 1.0) << e.horizon_s;
+    // The two grids (5 s and 1 s) interpolated, the climb begun between two 5 s samples.
+    EXPECT_LT(e.h_m, 5.0) << e.horizon_s;
+    EXPECT_LT(std::abs(e.v_m), 2.0) << e.horizon_s;
     EXPECT_DOUBLE_EQ(e.issued_s, 10.5);
   }
   EXPECT_DOUBLE_EQ(none[2].horizon_s, 300.0);
@@ -72,6 +74,22 @@ TEST(ClearedPrediction, AFlightAsPredictedHasNoErrorAndAShiftedOneItsShift) {
   const nlohmann::ordered_json j = summarize_errors(low);
   EXPECT_EQ(j["120"]["n"], 1U);
   EXPECT_NEAR(j["120"]["v_p50_m"].get<double>(), 50.0, 1.0);
+}
+
+// The service predicts the clearance flown its pilot's reaction after it was issued; so is it
+// measured (applied at once, a long climb is predicted 5 s of climb above the flight at 60 s).
+TEST(ClearedPrediction, TheClearanceIsFlownThePilotsReactionAfterIt) {
+  ClearedAircraft a = cleared_climb();
+  a.clearance.change = 1500.0;
+  const FlownTrack flown = flown_as_predicted(a, 0.0, 400.0, a.clearance.issued_t_s + 5.0);
+  a.pilot_reaction_s = 5.0;
+  const std::vector<PredictionError> reacted = prediction_errors(a, flown, kStartNs);
+  ASSERT_EQ(reacted.size(), 3U);
+  EXPECT_LT(std::abs(reacted[0].v_m), 1.0);
+  a.pilot_reaction_s = 0.0;
+  const std::vector<PredictionError> at_once = prediction_errors(a, flown, kStartNs);
+  ASSERT_EQ(at_once.size(), 3U);
+  EXPECT_GT(at_once[0].v_m, 15.0) << "predicted above the flight at 60 s";
 }
 
 TEST(ClearedPrediction, HorizonsBeyondTheFlightAreNotMeasured) {

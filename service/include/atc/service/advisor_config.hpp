@@ -51,6 +51,9 @@ struct AdvisorConfig {
   /// the loss
   double search_checks_per_s = 2.0;
   double act_delay_s = 10.0;  ///< advice.act_delay_s: controller's and pilot's time to act
+  /// advice.pilot_reaction_s: a clearance is predicted flown this long after it was issued, until
+  /// the aircraft's plan shows it
+  double pilot_reaction_s = 5.0;
   double settle_s = 1.0;      ///< advice.settle_s: both aircraft this long in the picture
   // [separation]
   double separation_h_m = 10000.0;                  ///< separation.horizontal_m
@@ -87,6 +90,7 @@ struct ConfigOverrides {
   std::optional<std::string> log_level;    ///< --log-level error|warn|info|debug
   std::optional<std::string> instance;     ///< --instance NAME (health.instance)
   std::optional<double> act_delay_s;       ///< --act-delay S (advice.act_delay_s)
+  std::optional<double> pilot_reaction_s;  ///< --pilot-reaction S (advice.pilot_reaction_s)
 };
 
 /// The environment variables the configuration reads; unset fields were not set.

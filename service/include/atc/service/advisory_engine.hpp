@@ -34,6 +34,10 @@ struct EngineSettings {
   /// the last one's is still there): advice computed from their first samples, before their
   /// neighbours' have come, is verified against too little.
   double settle_s = 1.0;
+  /// A clearance is predicted flown this long after it was issued until the plan shows it
+  /// (advice.pilot_reaction_s): applied at once, a lateral manoeuvre was predicted a pilot's
+  /// reaction ahead of its flight, 1.1 km at 60 s (p95 of the held-out set's offsets and resumes).
+  double pilot_reaction_s = 5.0;
   double reask_interval_s = 60.0;
   double conformance_h_m = 500.0;
   double conformance_v_m = 60.0;
@@ -156,6 +160,7 @@ class AdvisoryEngine {
 
   const TrackPicture& picture() const { return picture_; }
   const ConflictBook& book() const { return book_; }
+  const ConflictMonitor& monitor() const { return monitor_; }
   const EngineCounters& counters() const { return counters_; }
   /// The published advisories, by conflict id.
   const std::map<std::string, AdvisoryUpdate>& advisories() const { return published_; }
@@ -300,6 +305,12 @@ class AdvisoryEngine {
   /// Both aircraft of the conflict, and every aircraft whose prediction comes near theirs before
   /// the window's end, have been in the picture EngineSettings::settle_s: it may be advised.
   bool settled(const TrackedConflict& c) const;
+  /// The aircraft's flight from data time t_s while its pilot has not acted on the clearance in
+  /// force yet (its plan does not show it, less than pilot_reaction_s since it was issued): the
+  /// clearance flown from the pilot's reaction on (cleared_flight). nullopt otherwise, or when
+  /// it could not be flown then.
+  std::optional<simulator::Trajectory> flight_before_reaction(
+      const TrackState& track, double t_s, const simulator::PredictionSettings& settings);
   /// The track of the aircraft with this call sign (`track_id` tried first), or nullptr.
   const TrackState* track_flying(const std::string& callsign, const std::string& track_id) const;
   /// Predicted, settled and within advise_before_s of its loss at t_now_s: it may be advised.

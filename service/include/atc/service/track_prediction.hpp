@@ -42,6 +42,17 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
 bool plan_holds(const FlightPlanData& plan, double plan_t_s, const ClearanceInForce& clearance,
                 std::optional<double> filed_alt_m);
 
+/// The flight of an aircraft whose plan does not show its clearance yet: the plan's intent
+/// (with `filed_alt_m`, when known, for a resume) flown from the sample at data time t_s, and the
+/// clearance from act_s on, when the pilot acts on it (at once if act_s <= t_s). nullopt, the
+/// reason in *refusal, when the aircraft could not fly it then.
+std::optional<simulator::Trajectory> cleared_flight(
+    simulator::TrajectoryPredictor& predictor, const TrackSample& sample,
+    const FlightPlanData& plan, const ClearanceInForce& clearance,
+    const simulator::AircraftPerformance& performance, std::optional<double> filed_alt_m,
+    double t_s, double act_s, const simulator::PredictionSettings& settings,
+    simulator::LevelBand band = {}, std::string* refusal = nullptr);
+
 /// The straight-line fallback: from the track's smoothed position and velocity (its alpha-beta
 /// filter) at data time t_s, ground track and climb held, sampled on the grid of dt_s from the
 /// first multiple at or after t_s to t_s + horizon_s.
