@@ -436,24 +436,20 @@ AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides,
   }
   override_key(c, "log.level", c.log_level, overrides.log_level, "--log-level",
                environment.log_level, "ATC_LOG_LEVEL", log_level_value);
-  if (overrides.act_delay_s) {
-    if (!std::isfinite(*overrides.act_delay_s) || *overrides.act_delay_s < 0.0 ||
-        *overrides.act_delay_s > kMaxActDelayS)
-      throw ConfigError("--act-delay: " + std::to_string(*overrides.act_delay_s) +
+  // Seconds a controller or a pilot takes, from a flag: 0 to kMaxActDelayS, as in the file.
+  const auto override_delay = [&c](const char* key, double& field, std::optional<double> flag,
+                                   const char* name) {
+    if (!flag) return;
+    if (!std::isfinite(*flag) || *flag < 0.0 || *flag > kMaxActDelayS)
+      throw ConfigError(std::string(name) + ": " + std::to_string(*flag) +
                         " is not a number of seconds from 0 to " +
                         std::to_string(static_cast<int>(kMaxActDelayS)));
-    c.act_delay_s = *overrides.act_delay_s;
-    c.overridden_by["advice.act_delay_s"] = "--act-delay";
-  }
-  if (overrides.pilot_reaction_s) {
-    if (!std::isfinite(*overrides.pilot_reaction_s) || *overrides.pilot_reaction_s < 0.0 ||
-        *overrides.pilot_reaction_s > kMaxActDelayS)
-      throw ConfigError("--pilot-reaction: " + std::to_string(*overrides.pilot_reaction_s) +
-                        " is not a number of seconds from 0 to " +
-                        std::to_string(static_cast<int>(kMaxActDelayS)));
-    c.pilot_reaction_s = *overrides.pilot_reaction_s;
-    c.overridden_by["advice.pilot_reaction_s"] = "--pilot-reaction";
-  }
+    field = *flag;
+    c.overridden_by[key] = name;
+  };
+  override_delay("advice.act_delay_s", c.act_delay_s, overrides.act_delay_s, "--act-delay");
+  override_delay("advice.pilot_reaction_s", c.pilot_reaction_s, overrides.pilot_reaction_s,
+                 "--pilot-reaction");
   if (overrides.instance) {
     if (overrides.instance->empty() || overrides.instance->size() > kInstanceMaxChars)
       throw ConfigError("--instance: \"" + *overrides.instance + "\" must have 1 to " +
