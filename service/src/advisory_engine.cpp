@@ -768,17 +768,27 @@ void AdvisoryEngine::search_cluster(const TrackedConflict& c, double t_now_s,
 namespace {
 
 // The track and command of an advisory's first-ranked verified resolution, if it has one.
-std::optional<std::pair<std::string, simulator::AtcCommand>> first_instruction(
-    const AdvisoryUpdate& a) {
-  if (a.ranked.empty() || !a.ranked.front().resolution.verified) return std::nullopt;
-  return std::make_pair(a.ranked.front().track_id, a.ranked.front().resolution.command);
+using Instructions = std::vector<std::pair<std::string, simulator::AtcCommand>>;
+
+// What an advisory instructs, by track: its first verified resolution's command, and the one
+// given with it while its conflict is predicted (instructions_before: once the first's clearance
+// resolves it, the second is nobody's instruction, and the conflicts that took it as flown must
+// be verified again).
+Instructions instructions_of(const AdvisoryUpdate& a) {
+  Instructions out;
+  if (a.ranked.empty() || !a.ranked.front().resolution.verified) return out;
+  const PublishedResolution& first = a.ranked.front();
+  out.emplace_back(first.track_id, first.resolution.command);
+  if (first.resolution.with && a.state == ConflictState::kPredicted)
+    out.emplace_back(first.resolution.with->track_id, first.resolution.with->command);
+  return out;
 }
 
-bool same_instruction(const std::optional<std::pair<std::string, simulator::AtcCommand>>& x,
-                      const std::optional<std::pair<std::string, simulator::AtcCommand>>& y) {
-  if (!x || !y) return x.has_value() == y.has_value();
-  return x->first == y->first && x->second.kind == y->second.kind &&
-         x->second.change == y->second.change;
+bool same_instructions(const Instructions& x, const Instructions& y) {
+  return std::equal(x.begin(), x.end(), y.begin(), y.end(), [](const auto& a, const auto& b) {
+    return a.first == b.first && a.second.kind == b.second.kind &&
+           a.second.change == b.second.change;
+  });
 }
 
 }  // namespace
@@ -793,10 +803,10 @@ std::size_t AdvisoryEngine::unverified_conflicts() const {
 
 void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
   const auto known = published_.find(update.conflict_id);
-  std::optional<std::pair<std::string, simulator::AtcCommand>> instruction_before;
+  Instructions instructions_before;
   if (known != published_.end()) {
     const AdvisoryUpdate& before = known->second;
-    instruction_before = first_instruction(before);
+    instructions_before = instructions_of(before);
     std::vector<Resolution> a, b;
     for (const PublishedResolution& r : before.ranked) a.push_back(r.resolution);
     for (const PublishedResolution& r : update.ranked) b.push_back(r.resolution);
@@ -811,13 +821,13 @@ void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
     }
   }
   published_[update.conflict_id] = update;
-  const bool instruction_changed = !same_instruction(instruction_before, first_instruction(update));
+  const Instructions instructions = instructions_of(update);
   out.advisories.push_back(update);
-  if (instruction_changed) {
+  if (!same_instructions(instructions_before, instructions)) {
     // Whom it instructed before matters as much as whom it instructs now.
     std::set<std::string> instructed;
-    if (instruction_before) instructed.insert(instruction_before->first);
-    if (const auto now = first_instruction(update)) instructed.insert(now->first);
+    for (const auto& [track, command] : instructions_before) instructed.insert(track);
+    for (const auto& [track, command] : instructions) instructed.insert(track);
     TrackSample trigger;
     trigger.track_id = update.trigger_track_id;
     trigger.time_ns = update.trigger_time_ns;
@@ -857,13 +867,15 @@ void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& 
   generation_.erase(conflict_id);
   const auto known = published_.find(conflict_id);
   if (known == published_.end()) return;
+  std::set<std::string> instructed;  // its instructions no longer hold for them
+  for (const auto& [track, command] : instructions_of(known->second)) instructed.insert(track);
   AdvisoryUpdate ended = std::move(known->second);
   ended.state = ConflictState::kEnded;
   ended.ended = true;
   published_.erase(known);
   out.advisories.push_back(ended);
-  if (const auto i = first_instruction(ended))  // its instruction no longer holds for them
-    reverify_dependants(ended.conflict_id, ended.los_t_s, {i->first}, nullptr, out);
+  if (!instructed.empty())
+    reverify_dependants(ended.conflict_id, ended.los_t_s, instructed, nullptr, out);
 }
 
 namespace {
