@@ -150,7 +150,6 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
         std::fprintf(stderr, "atc-advisor: flight plan %s refused: %s\n", p.callsign.c_str(),
                      refused->c_str());
     for (const std::string& c : in.plans_ended) engine.on_flight_plan_ended(c);
-    publish(engine.predict_new_plans());
     for (const auto& [clearance, issued_ns] : in.clearances)
       publish(engine.on_clearance(clearance, issued_ns));
     for (const std::string& c : in.clearances_ended) engine.on_clearance_ended(c);
@@ -169,7 +168,8 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
                           std::max<std::int64_t>(0, (done - s.arrival_ns) / 1000)));
     }
     end_tracks_before(in.tracks.size());
-    publish(engine.collect_searches());  // the search thread's results, as soon as they come
+    publish(engine.predict_new_plans());  // those whose plan changed and who did not report
+    publish(engine.collect_searches());   // the search thread's results, as soon as they come
 
     const std::int64_t now = wall_now_ns();
     if (now - last_tick_ns >= kTickNs) {

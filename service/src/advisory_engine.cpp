@@ -917,10 +917,15 @@ EngineOutput AdvisoryEngine::predict_new_plans() {
   EngineOutput out;
   const std::vector<std::string> changed(intent_changed_.begin(), intent_changed_.end());
   for (const std::string& callsign : changed) {
-    if (const TrackState* track = track_flying(callsign, callsign))
-      predict(*track, out);  // which takes it out of intent_changed_
-    else
+    const TrackState* track = track_flying(callsign, callsign);
+    if (track == nullptr) {
       intent_changed_.erase(callsign);  // predicted at its first sample
+    } else if (picture_.flight_plan_of(*track) != nullptr) {
+      predict(*track, out);  // which takes it out of intent_changed_
+    }
+    // A plan that ended brings no manoeuvre: the aircraft is predicted without it at its next
+    // sample (a scenario's plans and tracks end together, and predicted by straight line for the
+    // instant between, its aircraft showed conflicts that were never there).
   }
   return out;
 }

@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "atc/simulator/encounter.hpp"
@@ -912,6 +914,12 @@ TEST(AdvisoryEngine, ANewPlanIsPredictedWhenItComes) {
   EXPECT_TRUE(out.conflicts[0].ended);
   EXPECT_TRUE(engine.book().conflicts().empty());
   EXPECT_TRUE(engine.predict_new_plans().empty()) << "predicted once";
+  // A plan that ends brings no manoeuvre: its aircraft is predicted at its next sample, not
+  // by straight line the instant before its track ends too (a scenario's end showed conflicts
+  // that were never there, advised "no flight plan" and ended at once).
+  engine.on_flight_plan_ended(flight.plan(1).callsign);
+  EXPECT_TRUE(engine.predict_new_plans().empty());
+  EXPECT_EQ(engine.counters().predictions, predictions + 1);
 }
 
 }  // namespace

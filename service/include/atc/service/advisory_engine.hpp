@@ -138,7 +138,8 @@ class AdvisoryEngine {
   std::optional<std::string> on_flight_plan(const FlightPlanData& plan);
   /// The aircraft whose plan changed since the last call are predicted with it now, from their
   /// newest samples, as a clearance is: a manoeuvre or a resume that brings a conflict is seen
-  /// when its plan comes, not a report later (DESIGN's pop-up conflicts).
+  /// when its plan comes, not a report later (DESIGN's pop-up conflicts). One whose plan ended is
+  /// predicted at its next sample.
   EngineOutput predict_new_plans();
   void on_flight_plan_ended(const std::string& callsign);
   /// A clearance given (issued_time_ns in data time): its aircraft is predicted with it at once
