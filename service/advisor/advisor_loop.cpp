@@ -96,6 +96,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
                       static_cast<std::uint32_t>(std::max<std::int64_t>(0, us))))
         ++advisories;
     }
+    engine.release_searches();  // the searches this output started, now that it is out
   };
   const auto log_rejections = [&](std::int64_t now) {
     const RejectionCounts& counts = engine.picture().rejected_by_reason();

@@ -26,16 +26,27 @@ void SearchWorker::submit(std::unique_ptr<SearchJob> job) {
     done_.push_back(std::move(job));
     return;
   }
+  const std::string& id = job->conflict_id();
+  std::erase_if(held_, [&id](const auto& h) { return h->conflict_id() == id; });
+  held_.push_back(std::move(job));
+}
+
+void SearchWorker::release() {
+  if (held_.empty()) return;
   {
     const std::lock_guard lock(mutex_);
-    const std::string& id = job->conflict_id();
-    std::erase_if(queued_, [&id](const auto& q) { return q->conflict_id() == id; });
-    queued_.push_back(std::move(job));
+    for (std::unique_ptr<SearchJob>& job : held_) {
+      const std::string& id = job->conflict_id();
+      std::erase_if(queued_, [&id](const auto& q) { return q->conflict_id() == id; });
+      queued_.push_back(std::move(job));
+    }
   }
+  held_.clear();
   wake_.notify_one();
 }
 
 void SearchWorker::cancel(const std::string& conflict_id) {
+  std::erase_if(held_, [&conflict_id](const auto& h) { return h->conflict_id() == conflict_id; });
   const std::lock_guard lock(mutex_);
   std::erase_if(queued_, [&conflict_id](const auto& q) { return q->conflict_id() == conflict_id; });
   if (queued_.empty() && !running_) idle_.notify_all();
@@ -48,6 +59,7 @@ std::vector<std::unique_ptr<SearchJob>> SearchWorker::finished() {
 
 void SearchWorker::wait_idle() {
   if (!threaded_) return;
+  release();
   std::unique_lock lock(mutex_);
   idle_.wait(lock, [this] { return queued_.empty() && !running_; });
 }

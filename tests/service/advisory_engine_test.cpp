@@ -739,6 +739,25 @@ TEST(AdvisoryEngine, ASearchOnItsThreadReplacesTheAdvisoryWhenItFinishes) {
   EXPECT_TRUE(engine.collect_searches().empty());  // taken once
 }
 
+// A search started by a sample waits until the advice it came with is published
+// (release_searches), so that it does not take a core from that advice's computation and
+// publication: held, it does not run.
+TEST(AdvisoryEngine, ASearchRunsOnlyOnceItsAdviceIsOut) {
+  EngineSettings settings = immediate();
+  settings.search_on_thread = true;
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight;
+  const EngineOutput first = samples_only(engine, flight, 0.0);
+  ASSERT_EQ(first.advisories.size(), 1U);
+  ASSERT_EQ(first.advisories[0].basis, Basis::kPending);
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a search takes milliseconds
+  EXPECT_TRUE(engine.collect_searches().empty()) << "it ran before it was released";
+  EXPECT_EQ(engine.counters().searches_finished, 0U);
+  engine.release_searches();
+  engine.wait_for_searches();
+  EXPECT_EQ(engine.collect_searches().advisories.size(), 1U);
+}
+
 TEST(AdvisoryEngine, ASearchResultIsDroppedWhenTheConflictWasAdvisedAgainMeanwhile) {
   EngineSettings settings = immediate();
   settings.search_on_thread = true;

@@ -158,6 +158,9 @@ class AdvisoryEngine {
   EngineOutput collect_searches();
   /// Blocks until the search thread is idle (tests).
   void wait_for_searches() { searches_.wait_idle(); }
+  /// Lets the searches started since the last call run on the search thread: called once the
+  /// output that started them is published (SearchWorker::release).
+  void release_searches() { searches_.release(); }
 
   const TrackPicture& picture() const { return picture_; }
   const ConflictBook& book() const { return book_; }

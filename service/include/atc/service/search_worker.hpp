@@ -28,14 +28,19 @@ class SearchWorker {
   SearchWorker(const SearchWorker&) = delete;
   SearchWorker& operator=(const SearchWorker&) = delete;
 
-  /// Queues a search; a queued (not yet running) search of the same conflict is dropped.
+  /// Holds a search until release(); a held or queued (not yet running) search of the same
+  /// conflict is dropped.
   void submit(std::unique_ptr<SearchJob> job);
-  /// Drops the queued search of the conflict, if any (one running finishes; its result is the
-  /// caller's to drop).
+  /// Queues the searches held, for the thread: the caller releases them once it has published
+  /// the advice that started them, so that the search does not take a core from the advice's
+  /// computation and publication.
+  void release();
+  /// Drops the held or queued search of the conflict, if any (one running finishes; its result
+  /// is the caller's to drop).
   void cancel(const std::string& conflict_id);
   /// The searches finished since the last call, in the order they finished.
   std::vector<std::unique_ptr<SearchJob>> finished();
-  /// Blocks until no search is queued or running (tests).
+  /// Releases the held searches and blocks until none is queued or running (tests).
   void wait_idle();
 
  private:
@@ -45,6 +50,7 @@ class SearchWorker {
   bool threaded_;
   std::mutex mutex_;
   std::condition_variable wake_, idle_;
+  std::vector<std::unique_ptr<SearchJob>> held_;  ///< the caller's thread's only
   std::vector<std::unique_ptr<SearchJob>> queued_, done_;
   bool running_ = false;
   bool stop_ = false;
