@@ -54,7 +54,7 @@ struct AdvisorConfig {
   /// advice.pilot_reaction_s: a clearance is predicted flown this long after it was issued, until
   /// the aircraft's plan shows it
   double pilot_reaction_s = 5.0;
-  double settle_s = 1.0;      ///< advice.settle_s: both aircraft this long in the picture
+  double settle_s = 1.0;  ///< advice.settle_s: both aircraft this long in the picture
   // [separation]
   double separation_h_m = 10000.0;                  ///< separation.horizontal_m
   double separation_v_m = 300.0;                    ///< separation.vertical_m
