@@ -433,12 +433,6 @@ TEST(AdvisoryEngine, AConflictTooNearToActOnSaysSoAndIsCounted) {
   EXPECT_EQ(engine.unverified_conflicts(), 1U);
 }
 
-}  // namespace
-}  // namespace atc::service
-
-namespace atc::service {
-namespace {
-
 TEST(AdvisoryEngine, ProcessedThroughIsTheNewestAcceptedSample) {
   AdvisoryEngine engine(immediate(), nullptr);
   EXPECT_EQ(engine.processed_through_ns(kT0), 0);
@@ -479,12 +473,6 @@ TEST(AdvisoryEngine, ASearchUnderWayHoldsProcessedThroughToItsWallTime) {
   // Later on the wall clock, no further than the samples.
   EXPECT_EQ(engine.processed_through_ns(kT0 + 10 * kSecond), kT0 + 3 * kSecond);
 }
-
-}  // namespace
-}  // namespace atc::service
-
-namespace atc::service {
-namespace {
 
 // One second of the feed of the aircraft from index `from` on only.
 EngineOutput feed_from(AdvisoryEngine& engine, Flight& flight, double t_s, std::size_t from) {
@@ -697,12 +685,6 @@ TEST(AdvisoryEngine, ConflictsOfOneAircraftAreAdvisedInTheOrderOfTheirLosses) {
   EXPECT_EQ(ab_firsts.size(), 1U) << testing::PrintToString(ab_firsts);
 }
 
-}  // namespace
-}  // namespace atc::service
-
-namespace atc::service {
-namespace {
-
 // The samples of one second without the engine's tick (which takes the search thread's results).
 EngineOutput samples_only(AdvisoryEngine& engine, Flight& flight, double t_s) {
   flight.fly_to(t_s);
@@ -783,12 +765,6 @@ TEST(AdvisoryEngine, ASearchResultIsDroppedWhenTheConflictWasAdvisedAgainMeanwhi
   for (const AdvisoryUpdate& a : engine.collect_searches().advisories) EXPECT_TRUE(a.ended);
 }
 
-}  // namespace
-}  // namespace atc::service
-
-namespace atc::service {
-namespace {
-
 // A clearance is in its aircraft's prediction at once, not at its next sample: the conflict it
 // answers resolves in the clearance's own output (before, the conflicts around were advised
 // again from the prediction without it, "no further instruction" an instant before the end).
@@ -831,12 +807,6 @@ TEST(AdvisoryEngine, AConflictWaitsForTheAircraftNearItToSettle) {
   expect_advised_clear_of_the_neighbour(feed(engine, flight, 2.0));
   EXPECT_EQ(engine.counters().newcomers_reverified, 0U);
 }
-
-}  // namespace
-}  // namespace atc::service
-
-namespace atc::service {
-namespace {
 
 // A and B head on at 9200 m; P flies A's route 600 m above it, R 300 m above P (P cannot
 // climb), and Q flies B's route at P's level, 20 km nearer: P~Q's loss comes before A~B's. A
@@ -908,12 +878,6 @@ TEST(AdvisoryEngine, ALaterConflictsSearchResultWaitsForAnEarlierOnesNearIt) {
   }
 }
 
-}  // namespace
-}  // namespace atc::service
-
-namespace atc::service {
-namespace {
-
 // A plan that changes its aircraft's intent is predicted at once, as a clearance is, not at the
 // aircraft's next sample (a report period later: 4 to 5 s from a radar): here A's new plan
 // climbs it to 9800 m, and the head-on conflict ends when the plan comes.
@@ -940,12 +904,6 @@ TEST(AdvisoryEngine, ANewPlanIsPredictedWhenItComes) {
   EXPECT_TRUE(engine.predict_new_plans().empty());
   EXPECT_EQ(engine.counters().predictions, predictions + 1);
 }
-
-}  // namespace
-}  // namespace atc::service
-
-namespace atc::service {
-namespace {
 
 // P flies east and A north, to cross at X (30N 114E) 400 s from now at 9200 m; each first meets
 // an aircraft head on (R, B) at 9200 m, and is cleared 600 m away from it: P up, A down. Past
@@ -1009,12 +967,6 @@ TEST(AdvisoryEngine, TwoResumesIntoOneLevelAreNotBothVerified) {
   }
   EXPECT_TRUE(one) << "a resume was verified";
 }
-
-}  // namespace
-}  // namespace atc::service
-
-namespace atc::service {
-namespace {
 
 // A's altitude predicted `after_s` after a 600 m climb clearance issued at 0.5 s, with the
 // pilot's reaction `reaction_s` (the service's clock starts at the first sample, 0 s).
