@@ -124,6 +124,13 @@ ClearanceInForce clearance_of(const PublishedResolution& r, const std::string& c
           conflict_id, 0.0,        r.resolution.target,       r.resolution.waypoint};
 }
 
+// immediate(), with the searches on the engine's search thread, as the service runs them.
+EngineSettings threaded() {
+  EngineSettings s = immediate();
+  s.search_on_thread = true;
+  return s;
+}
+
 // The service's settings with its settling, each search run to its end when it starts.
 EngineSettings settling() {
   EngineSettings s;
@@ -450,9 +457,8 @@ TEST(AdvisoryEngine, ProcessedThroughIsTheNewestAcceptedSample) {
 TEST(AdvisoryEngine, ASearchUnderWayHoldsProcessedThroughToItsWallTime) {
   // Verified at 1,000 m vertically (detected at 300 m): the search runs on its thread, and its
   // result is not taken (no tick) while the samples come.
-  EngineSettings settings = immediate();
+  EngineSettings settings = threaded();
   settings.advice.minima.vertical_m = 1000.0;
-  settings.search_on_thread = true;
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
   EngineOutput first;  // the samples without the tick, which would take the search's result
@@ -697,8 +703,7 @@ EngineOutput samples_only(AdvisoryEngine& engine, Flight& flight, double t_s) {
 }
 
 TEST(AdvisoryEngine, ASearchOnItsThreadReplacesTheAdvisoryWhenItFinishes) {
-  EngineSettings settings = immediate();
-  settings.search_on_thread = true;
+  const EngineSettings settings = threaded();
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
   const EngineOutput first = samples_only(engine, flight, 0.0);
@@ -725,8 +730,7 @@ TEST(AdvisoryEngine, ASearchOnItsThreadReplacesTheAdvisoryWhenItFinishes) {
 // (release_searches), so that it does not take a core from that advice's computation and
 // publication: held, it does not run.
 TEST(AdvisoryEngine, ASearchRunsOnlyOnceItsAdviceIsOut) {
-  EngineSettings settings = immediate();
-  settings.search_on_thread = true;
+  const EngineSettings settings = threaded();
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
   const EngineOutput first = samples_only(engine, flight, 0.0);
@@ -741,8 +745,7 @@ TEST(AdvisoryEngine, ASearchRunsOnlyOnceItsAdviceIsOut) {
 }
 
 TEST(AdvisoryEngine, ASearchResultIsDroppedWhenTheConflictWasAdvisedAgainMeanwhile) {
-  EngineSettings settings = immediate();
-  settings.search_on_thread = true;
+  const EngineSettings settings = threaded();
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
   samples_only(engine, flight, 0.0);
@@ -833,8 +836,7 @@ simulator::Scenario stacked_encounters() {
 // is searched first; Q's sample then brings P~Q, with the earlier loss. Every verified first
 // resolution published stays first, and the two hold together.
 TEST(AdvisoryEngine, ALaterConflictsSearchResultWaitsForAnEarlierOnesNearIt) {
-  EngineSettings settings = immediate();
-  settings.search_on_thread = true;
+  const EngineSettings settings = threaded();
   AdvisoryEngine engine(settings, nullptr);
   Flight flight(stacked_encounters());
   const std::size_t q = flight.size() - 1;
