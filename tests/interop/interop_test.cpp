@@ -53,9 +53,11 @@ const char* state_name(atm::ConflictState s) {
 }
 
 // How many times a story of states went from open (predicted or resolving) to one of `end_marks`.
+// A story may begin with its end: a keep-last-1 reader (ICD) that takes the data after a conflict
+// both opened and ended reads only the end.
 std::size_t ends(const std::vector<std::string>& story, const std::set<std::string>& end_marks) {
   std::size_t n = 0;
-  bool open = false;
+  bool open = true;
   for (const std::string& s : story) {
     if (s == "CONFLICT_PREDICTED" || s == "CONFLICT_RESOLVING") {
       open = true;
@@ -167,8 +169,8 @@ TEST(CycloneInterop, TracksAndFlightPlansFlowBothWays) {
 // The main job over UDP (Cyclone cannot use Fast DDS shared memory): atc-sim flies a conflict
 // scenario, atc-advisor advises, atc-controller clears. A Cyclone reader cannot apply the
 // advisor's disposes (keys over 16 bytes, ICD), so it must see each end in the data: every
-// conflict and advisory that the advisor ended (as our reader saw it) is CONFLICT_ENDED after
-// CONFLICT_PREDICTED or CONFLICT_RESOLVING, as often as it ended; the reasons it reads for
+// conflict and advisory that the advisor ended (as our reader saw it) reads CONFLICT_ENDED as
+// often as it ended; the reasons it reads for
 // advisories without a verified resolution are reasons we published. Its health reader reads
 // the service's processed_through_ns within the data time flown, and no more unverified conflicts
 // than conflicts.
