@@ -233,6 +233,7 @@ void read_keys(FileReader& r, AdvisorConfig& c) {
 
   r.number("separation", "horizontal_m", c.separation_h_m, 1000.0, 100000.0);
   r.number("separation", "vertical_m", c.separation_v_m, 100.0, 1000.0);
+  r.number("separation", "buffer_h_m", c.separation_buffer_h_m, 0.0, kInf);
   r.choice("separation", "level_system", c.level_system, kLevelSystems);
 
   r.number("input", "max_ahead_s", c.max_ahead_s, 0.0, 3600.0);
@@ -278,6 +279,10 @@ void check_rules(const FileReader& r, const AdvisorConfig& c) {
   }
   if (c.conformance_h_m >= c.separation_h_m) {
     fail("input.conformance_h_m", c.conformance_h_m, "below", "separation.horizontal_m",
+         c.separation_h_m);
+  }
+  if (c.separation_buffer_h_m >= c.separation_h_m) {
+    fail("separation.buffer_h_m", c.separation_buffer_h_m, "below", "separation.horizontal_m",
          c.separation_h_m);
   }
   if (c.conformance_v_m >= c.separation_v_m) {
@@ -514,6 +519,7 @@ nlohmann::json to_json(const AdvisorConfig& c) {
       {"separation",
        {{"horizontal_m", c.separation_h_m},
         {"vertical_m", c.separation_v_m},
+        {"buffer_h_m", c.separation_buffer_h_m},
         {"level_system", to_string(c.level_system)}}},
       {"input",
        {{"max_ahead_s", c.max_ahead_s},

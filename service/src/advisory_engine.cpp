@@ -34,7 +34,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.advice.search_checks_per_s = c.search_checks_per_s;
   s.advice.act_delay_s = c.act_delay_s;
   s.advice.level_system = c.level_system;
-  s.advice.minima = s.monitor.minima;
+  s.advice.minima = {c.separation_h_m + c.separation_buffer_h_m, c.separation_v_m};
   s.predict_horizon_s = c.predict_horizon_s;
   s.advise_before_s = c.advise_before_s;
   s.settle_s = c.settle_s;
@@ -204,7 +204,8 @@ void AdvisoryEngine::reverify_near(const std::string& id, double t_now_s,
   if (prediction == nullptr) return;
   std::set<std::string> near;
   for (const Trajectory* t :
-       monitor_.near(*prediction, t_now_s, t_now_s + settings_.predict_horizon_s, {id}))
+       monitor_.near(*prediction, t_now_s, t_now_s + settings_.predict_horizon_s, {id},
+                     kSearchReachH_m, kSearchReachV_m))
     near.insert(t->id);
   std::vector<TrackedConflict> again;
   for (const auto& [conflict_id, a] : published_) {
@@ -415,17 +416,22 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   }
   const std::vector<std::string> pair{ids[0], ids[1]};
   const double window_end_s = p.window_end_s;
+  // What verifies keeps the buffer beyond the minima: the neighbours are those within it too.
+  const double buffer_h_m =
+      settings_.advice.minima.horizontal_m - settings_.monitor.minima.horizontal_m;
   // The aircraft a flight of the pair meets, each as flown: those near it by their predictions,
   // and the instructed ones whose instruction may bring them near (by a command's reach: a
   // resume back to the level another resumes to, 600 m from either's prediction, went unseen).
-  const auto meets = [this, &flown, pair, t_now_s, window_end_s](const Trajectory& subject) {
+  const auto meets = [this, &flown, pair, t_now_s, window_end_s,
+                      buffer_h_m](const Trajectory& subject) {
     std::vector<const Trajectory*> out;
     const auto add = [&](const Trajectory* t) {
       const Trajectory* instructed = flown_with_instruction(t->id, flown);
       const Trajectory* as_flown = instructed != nullptr ? instructed : t;
       if (std::find(out.begin(), out.end(), as_flown) == out.end()) out.push_back(as_flown);
     };
-    for (const Trajectory* t : monitor_.near(subject, t_now_s, window_end_s, pair)) add(t);
+    for (const Trajectory* t : monitor_.near(subject, t_now_s, window_end_s, pair, buffer_h_m))
+      add(t);
     if (!flown.instructed.empty())
       for (const Trajectory* t :
            monitor_.near(subject, t_now_s, window_end_s, pair, kSearchReachH_m, kSearchReachV_m))
@@ -572,7 +578,7 @@ void AdvisoryEngine::start_search(const TrackedConflict& c, const ConflictPictur
       .first->second.generation = generation;
   searches_.submit(std::make_unique<SearchJob>(id, generation, std::move(picture), pending,
                                                std::move(shared), std::move(owned), around,
-                                               settings_.monitor.minima));
+                                               settings_.advice.minima));
 }
 
 void AdvisoryEngine::stop_search(const std::string& conflict_id) {

@@ -88,6 +88,7 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_DOUBLE_EQ(c.reask_interval_s, 60.0);
   EXPECT_DOUBLE_EQ(c.separation_h_m, 10000.0);
   EXPECT_DOUBLE_EQ(c.separation_v_m, 300.0);
+  EXPECT_DOUBLE_EQ(c.separation_buffer_h_m, 500.0);
   EXPECT_EQ(c.level_system, LevelSystem::kMetric);
   EXPECT_EQ(c.k, 3);
   EXPECT_EQ(c.top_verified, 3);
@@ -123,7 +124,7 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
           << table << "." << key << " is missing from the shipped file";
     }
   }
-  EXPECT_EQ(keys, 27u);
+  EXPECT_EQ(keys, 28u);
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";
@@ -184,6 +185,8 @@ TEST(AdvisorConfig, AValueOutOfItsRangeIsNamedWithItsLineAndKey) {
   EXPECT_EQ(error_of("[advice]\nact_delay_s = 0\n"), "");
   EXPECT_EQ(error_of("[advice]\npilot_reaction_s = -1\n"),
             "t.toml:2: advice.pilot_reaction_s = -1: must be 0 to 120");
+  EXPECT_EQ(error_of("[separation]\nbuffer_h_m = -1\n"),
+            "t.toml:2: separation.buffer_h_m = -1: must be 0 or more");
 }
 
 TEST(AdvisorConfig, KeysThatDisagreeAreBothNamed) {
@@ -207,6 +210,10 @@ TEST(AdvisorConfig, KeysThatDisagreeAreBothNamed) {
             "10000");
   EXPECT_EQ(error_of("[input]\nconformance_v_m = 300\n"),
             "t.toml:2: input.conformance_v_m = 300 must be below separation.vertical_m = 300");
+  EXPECT_EQ(error_of("[separation]\nbuffer_h_m = 10000\n"),
+            "t.toml:2: separation.buffer_h_m = 10000 must be below separation.horizontal_m = "
+            "10000");
+  EXPECT_EQ(error_of("[separation]\nbuffer_h_m = 0\n"), "");
 }
 
 TEST_F(AdvisorConfigFiles, AFileThatCannotBeReadIsNamed) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -996,6 +997,91 @@ TEST(AdvisoryEngine, AClearanceIsPredictedFlownAPilotsReactionAfterIt) {
   EXPECT_GT(climb_predicted(10.0, 39.5), 9200.0 + 50.0) << "then climbing";
   EXPECT_GT(climb_predicted(0.0, 9.5), 9200.0 + 30.0) << "at once without a reaction";
   EXPECT_LT(climb_predicted(10.0, 39.5), climb_predicted(0.0, 39.5) - 30.0);
+}
+
+// The head-on encounter at 9200 m, and ALONG flying the route of the pair's `member` (0: A,
+// 1: B) `right_m` to its right, `above_m` above (or below): separated from the pair, but, if
+// right_m is under the minimum, not from that member changing level by 300 m towards it. (310 m
+// away, so that only the what-if of that level change comes near it.) `first`: ALONG's samples
+// come before the pair's, or else after them.
+simulator::Scenario head_on_with_one_alongside(std::size_t member, double right_m, double above_m,
+                                               bool first) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit n = s.aircraft.at(member);
+  n.callsign = "ALONG";
+  const double right_deg = std::fmod(n.heading_deg + 90.0, 360.0);
+  n.position = simulator::destination(n.position, right_deg, right_m);
+  for (simulator::Waypoint& w : n.route)
+    w.position = simulator::destination(w.position, right_deg, right_m);
+  n.alt_m = n.cleared_alt_m = n.alt_m + above_m;
+  s.aircraft.insert(first ? s.aircraft.begin() : s.aircraft.end(), n);
+  return s;
+}
+
+// The first resolution advised for the pair after the first second of `s`.
+Resolution first_advised(const EngineSettings& settings, const trainer::Policy* policy,
+                         simulator::Scenario s) {
+  AdvisoryEngine engine(settings, policy);
+  Flight flight(std::move(s));
+  feed(engine, flight, 0.0);
+  EXPECT_EQ(engine.book().conflicts().size(), 1U);  // ALONG is in conflict with no one
+  const auto advisory = engine.advisories().find("encounterA~encounterB");
+  EXPECT_NE(advisory, engine.advisories().end());
+  if (advisory == engine.advisories().end() || advisory->second.ranked.empty()) return {};
+  return advisory->second.ranked.front().resolution;
+}
+
+bool is(const Resolution& r, trainer::PairMember member, simulator::CommandKind kind,
+        double change) {
+  return r.member == member && r.command.kind == kind && r.command.change == change;
+}
+
+// A resolution is verified only if it keeps the buffer beyond the horizontal minimum (detection
+// stays at the minimum). The first choice, the search's A up 300 m or the network's B down
+// 300 m, would pass ALONG 10.25 km away: with a 500 m buffer it is not advised, with none it is.
+TEST(AdvisoryEngine, AResolutionKeepsTheBufferBeyondTheMinimum) {
+  struct Case {
+    const trainer::Policy* policy;
+    std::size_t member;
+    simulator::CommandKind kind;
+    double change_m;
+  };
+  const std::array<Case, 2> cases{
+      Case{nullptr, 0, simulator::CommandKind::kClimb, 300.0},
+      Case{&shipped_policy(), 1, simulator::CommandKind::kDescend, -300.0}};
+  for (const Case& c : cases) {
+    for (const double buffer_m : {0.0, 500.0}) {
+      AdvisorConfig config;
+      config.separation_buffer_h_m = buffer_m;
+      EngineSettings settings = EngineSettings::from(config);
+      settings.settle_s = 0.0;
+      settings.search_on_thread = false;
+      EXPECT_DOUBLE_EQ(settings.monitor.minima.horizontal_m, 10000.0);
+      const Resolution r =
+          first_advised(settings, c.policy,
+                        head_on_with_one_alongside(
+                            c.member, 10250.0, c.change_m + std::copysign(10.0, c.change_m), true));
+      EXPECT_TRUE(r.verified);
+      const trainer::PairMember m =
+          c.member == 0 ? trainer::PairMember::kA : trainer::PairMember::kB;
+      EXPECT_EQ(is(r, m, c.kind, c.change_m), buffer_m == 0.0)
+          << "buffer " << buffer_m << " m, " << (c.policy != nullptr ? "the network" : "search");
+    }
+  }
+}
+
+// An aircraft first seen after a conflict was advised has the advice verified again if it
+// flies within a command's reach of the pair: A up 300 m, advised before ALONG was known, would
+// pass it 9.9 km away.
+TEST(AdvisoryEngine, AnAircraftNewBesideAResolutionsPathHasItVerifiedAgain) {
+  const auto a_up_300 = [](const Resolution& r) {
+    return is(r, trainer::PairMember::kA, simulator::CommandKind::kClimb, 300.0);
+  };
+  EXPECT_TRUE(a_up_300(first_advised(immediate(), nullptr, simulator::make_encounter({}))));
+  const Resolution r =
+      first_advised(immediate(), nullptr, head_on_with_one_alongside(0, 9900.0, 310.0, false));
+  EXPECT_TRUE(r.verified);
+  EXPECT_FALSE(a_up_300(r));
 }
 
 }  // namespace

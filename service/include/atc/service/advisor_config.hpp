@@ -59,6 +59,8 @@ struct AdvisorConfig {
   double separation_h_m = 10000.0;                  ///< separation.horizontal_m
   double separation_v_m = 300.0;                    ///< separation.vertical_m
   LevelSystem level_system = LevelSystem::kMetric;  ///< separation.level_system
+  /// separation.buffer_h_m: a resolution verifies only if horizontal_m + this is kept
+  double separation_buffer_h_m = 500.0;
   // [input]
   double max_ahead_s = 30.0;          ///< input.max_ahead_s: data s ahead of the data clock
   double max_wall_ahead_s = 86400.0;  ///< input.max_wall_ahead_s: data s ahead of the wall clock

@@ -206,7 +206,9 @@ class AdvisoryEngine {
                            const std::set<std::string>& instructed, const TrackSample* trigger,
                            EngineOutput& out);
   /// Advises again the conflicts advised without aircraft `id` (first predicted now) whose pair
-  /// flies near its prediction: a resolution verified before it was known may lead into it.
+  /// flies within a command's reach of its prediction (kSearchReachH_m, kSearchReachV_m): a
+  /// resolution verified before it was known may lead into it (a climb into its level beside
+  /// the pair, though the pair's predictions never come near it).
   void reverify_near(const std::string& id, double t_now_s, const TrackSample* trigger,
                      EngineOutput& out);
   /// Earlier conflicts' first-ranked resolutions as flown, kept alive while a picture is used.

@@ -45,6 +45,8 @@ struct AdviceSettings {
   double act_delay_s = 10.0;
   LevelSystem level_system = LevelSystem::kMetric;
   simulator::LevelBand band;
+  /// The separation a what-if must keep to verify: the minima, with the service's buffer added
+  /// to the horizontal one (separation.buffer_h_m; conflicts are detected at the minima).
   simulator::SeparationMinima minima;
 };
 
