@@ -275,6 +275,15 @@ bool AdvisoryEngine::in_force(const std::string& callsign,
          same_command({given->second.kind, given->second.change}, command);
 }
 
+bool AdvisoryEngine::comes_before(const std::string& id, const AdvisoryUpdate& a,
+                                  const TrackedConflict& c) const {
+  const auto a_resume = resume_order_.find(id);
+  if (a_resume == resume_order_.end()) return c.resume_due || a.los_t_s < c.detected.loss.los_t_s;
+  if (!c.resume_due) return false;
+  const auto c_resume = resume_order_.find(c.detected.id);
+  return c_resume == resume_order_.end() || a_resume->second < c_resume->second;
+}
+
 AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     const TrackedConflict& c) const {
   EarlierInstructions out;
@@ -285,7 +294,7 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
   std::map<std::string, Plan> partner_commands;
   for (const auto& [id, a] : published_) {
     if (id == c.detected.id || a.ended || a.ranked.empty()) continue;
-    if (a.los_t_s >= c.detected.loss.los_t_s) continue;  // solved in order of their loss time
+    if (!comes_before(id, a, c)) continue;
     const PublishedResolution& first = a.ranked.front();
     if (!first.resolution.verified ||
         first.resolution.command.kind == simulator::CommandKind::kNone)
@@ -346,13 +355,19 @@ const Trajectory* AdvisoryEngine::flown_with_instruction(const std::string& id, 
   const TrackState* track = instruction == flown.instructed.end() ? nullptr : picture_.find(id);
   if (std::optional<simulator::TrafficAircraft> a =
           track == nullptr ? std::nullopt : aircraft_of(*track)) {
+    const double t_s = clock_s(track->sample.time_ns);
+    const simulator::PredictionSettings settings{settings_.predict_horizon_s, settings_.dt_s, true};
+    if (std::optional<Trajectory> late = predictor_.what_if_at(
+            *a, instruction->second, t_s, now_s() + settings_.advice.act_delay_s, settings, nullptr,
+            settings_.advice.band)) {
+      flown.trajectories.push_back(std::move(*late));
+      flown.late[id] = &flown.trajectories.back();
+    }
     const simulator::CommandOutcome o = simulator::apply_command(
         instruction->second, a->intent, a->state, *a->perf, settings_.advice.band);
     if (o.accepted()) {
       a->intent = *o.intent;
-      if (std::optional<Trajectory> t =
-              predictor_.predict(*a, clock_s(track->sample.time_ns),
-                                 {settings_.predict_horizon_s, settings_.dt_s, true})) {
+      if (std::optional<Trajectory> t = predictor_.predict(*a, t_s, settings)) {
         flown.trajectories.push_back(std::move(*t));
         flown.aircraft[id] = *a;
         out = &flown.trajectories.back();
@@ -420,22 +435,33 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   const double buffer_h_m =
       settings_.advice.minima.horizontal_m - settings_.monitor.minima.horizontal_m;
   // The aircraft a flight of the pair meets, each as flown: those near it by their predictions,
-  // and the instructed ones whose instruction may bring them near (by a command's reach: a
-  // resume back to the level another resumes to, 600 m from either's prediction, went unseen).
+  // and the instructed ones whose instruction may bring them near (within its reach: a resume
+  // back to the level another resumes to, 600 m from either's prediction, went unseen).
   const auto meets = [this, &flown, pair, t_now_s, window_end_s,
                       buffer_h_m](const Trajectory& subject) {
+    const simulator::SeparationMinima& minima = settings_.advice.minima;
     std::vector<const Trajectory*> out;
     const auto add = [&](const Trajectory* t) {
       const Trajectory* instructed = flown_with_instruction(t->id, flown);
-      const Trajectory* as_flown = instructed != nullptr ? instructed : t;
-      if (std::find(out.begin(), out.end(), as_flown) == out.end()) out.push_back(as_flown);
+      const auto late = flown.late.find(t->id);
+      for (const Trajectory* as_flown :
+           {instructed != nullptr ? instructed : t,
+            instructed != nullptr && late != flown.late.end() ? late->second : nullptr})
+        if (as_flown != nullptr && std::find(out.begin(), out.end(), as_flown) == out.end())
+          out.push_back(as_flown);
     };
     for (const Trajectory* t : monitor_.near(subject, t_now_s, window_end_s, pair, buffer_h_m))
       add(t);
     if (!flown.instructed.empty())
       for (const Trajectory* t :
-           monitor_.near(subject, t_now_s, window_end_s, pair, kSearchReachH_m, kSearchReachV_m))
-        if (flown.instructed.count(t->id) != 0) add(t);
+           monitor_.near(subject, t_now_s, window_end_s, pair, kSearchReachH_m, kSearchReachV_m)) {
+        const auto instruction = flown.instructed.find(t->id);
+        if (instruction == flown.instructed.end()) continue;
+        const Reach r = reach_of(instruction->second);
+        if (simulator::any_loss(subject, *t, t_now_s, window_end_s,
+                                {minima.horizontal_m + r.h_m, minima.vertical_m + r.v_m}))
+          add(t);
+      }
     return out;
   };
   std::vector<const Trajectory*> near;
@@ -565,12 +591,15 @@ void AdvisoryEngine::start_search(const TrackedConflict& c, const ConflictPictur
     for (const Trajectory* t :
          monitor_.near(*s, p.t_s, p.window_end_s, pair, kSearchReachH_m, kSearchReachV_m)) {
       const auto flown_copy = flown.substitute.find(t->id);
-      const Trajectory* as_flown =
-          flown_copy != flown.substitute.end() && flown_copy->second != nullptr ? flown_copy->second
-                                                                                : t;
-      const Trajectory* h = held(as_flown);
-      if (h != nullptr && std::find(around.begin(), around.end(), h) == around.end())
-        around.push_back(h);
+      const bool instructed = flown_copy != flown.substitute.end() && flown_copy->second != nullptr;
+      const auto late = flown.late.find(t->id);
+      for (const Trajectory* as_flown :
+           {instructed ? flown_copy->second : t,
+            instructed && late != flown.late.end() ? late->second : nullptr}) {
+        const Trajectory* h = held(as_flown);
+        if (h != nullptr && std::find(around.begin(), around.end(), h) == around.end())
+          around.push_back(h);
+      }
     }
   }
   // A search already under way for the conflict is replaced; the time it began at holds.
@@ -773,9 +802,6 @@ void AdvisoryEngine::search_cluster(const TrackedConflict& c, double t_now_s,
 
 namespace {
 
-// The track and command of an advisory's first-ranked verified resolution, if it has one.
-using Instructions = std::vector<std::pair<std::string, simulator::AtcCommand>>;
-
 // What an advisory instructs, by track: its first verified resolution's command, and the one
 // given with it while its conflict is predicted (instructions_before: once the first's clearance
 // resolves it, the second is nobody's instruction, and the conflicts that took it as flown must
@@ -826,33 +852,104 @@ void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
       update.republication = !update.trigger_track_id.empty();
     }
   }
+  std::set<std::string> after_it = followers(update.conflict_id);  // as it was
   published_[update.conflict_id] = update;
+  if (update.basis == Basis::kResume && !update.ranked.empty() &&
+      update.ranked.front().resolution.verified) {
+    if (resume_order_.count(update.conflict_id) == 0)
+      resume_order_[update.conflict_id] = ++resumes_published_;
+  } else {
+    resume_order_.erase(update.conflict_id);
+  }
+  after_it.merge(followers(update.conflict_id));
   const Instructions instructions = instructions_of(update);
   out.advisories.push_back(update);
   if (!same_instructions(instructions_before, instructions)) {
     // Whom it instructed before matters as much as whom it instructs now.
-    std::set<std::string> instructed;
-    for (const auto& [track, command] : instructions_before) instructed.insert(track);
-    for (const auto& [track, command] : instructions) instructed.insert(track);
+    Instructions changed = instructions_before;
+    changed.insert(changed.end(), instructions.begin(), instructions.end());
     TrackSample trigger;
     trigger.track_id = update.trigger_track_id;
     trigger.time_ns = update.trigger_time_ns;
     trigger.arrival_ns = update.trigger_arrival_ns;
-    reverify_dependants(update.conflict_id, update.los_t_s, instructed,
+    reverify_dependants(update.conflict_id, changed, after_it,
                         trigger.track_id.empty() ? nullptr : &trigger, out);
   }
 }
 
-void AdvisoryEngine::reverify_dependants(const std::string& conflict_id, double los_t_s,
-                                         const std::set<std::string>& instructed,
+AdvisoryEngine::Reach AdvisoryEngine::reach_of(const simulator::AtcCommand& command) {
+  switch (command.kind) {
+    case simulator::CommandKind::kNone:
+      return {};
+    case simulator::CommandKind::kClimb:
+    case simulator::CommandKind::kDescend:
+      return {kLevelChangeReachH * std::abs(command.change), std::abs(command.change)};
+    default:
+      return {kSearchReachH_m, kSearchReachV_m};
+  }
+}
+
+bool AdvisoryEngine::bears_on(const Instructions& changed, const AdvisoryUpdate& d,
+                              const std::map<std::string, Reach>& instructed_reach) const {
+  std::map<std::string, Reach> own{{d.track_a, {}}, {d.track_b, {}}};
+  if (d.ranked.empty() || !d.ranked.front().resolution.verified) {
+    for (auto& [track, reach] : own) reach = {kSearchReachH_m, kSearchReachV_m};
+  } else {
+    for (const PublishedResolution& r : d.ranked) {
+      if (!r.resolution.verified) continue;
+      own[r.track_id].grow(reach_of(r.resolution.command));
+      if (const std::optional<PartnerCommand>& with = r.resolution.with)
+        own[with->track_id].grow(reach_of(with->command));
+    }
+  }
+  for (auto& [track, reach] : own)
+    if (const auto f = instructed_reach.find(track); f != instructed_reach.end())
+      reach.grow(f->second);
+  const double t_now = now_s();
+  const double window_end_s =
+      std::max(d.los_t_s + ConflictBook::kEndAfterCpaS, t_now + settings_.monitor.detect_horizon_s);
+  const simulator::SeparationMinima& minima = settings_.advice.minima;
+  for (const auto& [track, command] : changed) {
+    if (own.count(track) != 0) return true;
+    const Trajectory* x = monitor_.prediction_of(track);
+    if (x == nullptr) continue;  // gone: it meets no one
+    const Reach rx = reach_of(command);
+    for (const auto& [id, reach] : own) {
+      const Trajectory* y = monitor_.prediction_of(id);
+      if (y == nullptr) continue;
+      const simulator::SeparationMinima grown{minima.horizontal_m + rx.h_m + reach.h_m,
+                                              minima.vertical_m + rx.v_m + reach.v_m};
+      if (simulator::any_loss(*x, *y, t_now, window_end_s, grown)) return true;
+    }
+  }
+  return false;
+}
+
+std::set<std::string> AdvisoryEngine::followers(const std::string& conflict_id) const {
+  std::set<std::string> out;
+  const auto x = published_.find(conflict_id);
+  if (x == published_.end()) return out;
+  for (const auto& [id, c] : book_.conflicts())
+    if (id != conflict_id && published_.count(id) != 0 && comes_before(conflict_id, x->second, c))
+      out.insert(id);
+  return out;
+}
+
+void AdvisoryEngine::reverify_dependants(const std::string& conflict_id,
+                                         const Instructions& changed,
+                                         const std::set<std::string>& after_it,
                                          const TrackSample* trigger, EngineOutput& out) {
   const double t_now = now_s();
-  const std::set<std::string> involved = involved_with(instructed);
+  std::map<std::string, Reach> instructed_reach;  // every other advisory's instructions
+  for (const auto& [id, a] : published_)
+    if (id != conflict_id)
+      for (const auto& [track, command] : instructions_of(a))
+        instructed_reach[track].grow(reach_of(command));
   std::vector<std::string> dependants;
-  for (const auto& [id, a] : published_) {
-    if (id == conflict_id || a.ended || a.los_t_s <= los_t_s) continue;
-    if (involved.count(a.track_a) == 0 && involved.count(a.track_b) == 0) continue;
-    dependants.push_back(id);
+  for (const std::string& id : after_it) {
+    const auto a = published_.find(id);
+    if (a != published_.end() && !a->second.ended && bears_on(changed, a->second, instructed_reach))
+      dependants.push_back(id);
   }
   for (const std::string& id : dependants) {
     const auto c = book_.conflicts().find(id);
@@ -873,15 +970,15 @@ void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& 
   generation_.erase(conflict_id);
   const auto known = published_.find(conflict_id);
   if (known == published_.end()) return;
-  std::set<std::string> instructed;  // its instructions no longer hold for them
-  for (const auto& [track, command] : instructions_of(known->second)) instructed.insert(track);
+  const Instructions lapsed = instructions_of(known->second);  // they hold no longer
+  const std::set<std::string> after_it = followers(conflict_id);
+  resume_order_.erase(conflict_id);
   AdvisoryUpdate ended = std::move(known->second);
   ended.state = ConflictState::kEnded;
   ended.ended = true;
   published_.erase(known);
   out.advisories.push_back(ended);
-  if (!instructed.empty())
-    reverify_dependants(ended.conflict_id, ended.los_t_s, instructed, nullptr, out);
+  if (!lapsed.empty()) reverify_dependants(ended.conflict_id, lapsed, after_it, nullptr, out);
 }
 
 namespace {

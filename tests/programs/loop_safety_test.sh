@@ -13,7 +13,10 @@
 # for: a command verified for any start in those 10 s must keep separation then too. A fourth
 # flies, with surveillance noise, the blocked scenario where a resolution's second command was
 # taken as flown by a later conflict after the first alone had resolved its own (it was never
-# cleared; the later conflict's loss came unresolved).
+# cleared; the later conflict's loss came unresolved), and where two resumes, 300 m apart, were
+# each verified with the other flown at once: cleared together, the upper one began first (2 of
+# 3 runs gave an induced loss before an instructed aircraft was flown from both ends of the time
+# to act).
 set -u
 loop="$1"
 sim="$2"

@@ -375,6 +375,42 @@ TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
   EXPECT_EQ(engine.counters().dependants_reverified, after.dependants_reverified);
 }
 
+// Two head-on encounters at one level, the second 30 km east of the first and 15 s later.
+simulator::Scenario two_encounters_30_km_apart() {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::EncounterSpec far;
+  far.id = "far";
+  far.centre = simulator::destination(far.centre, 90.0, 30e3);
+  far.t_centre_s += 15.0;
+  const simulator::Scenario f = simulator::make_encounter(far);
+  s.aircraft.insert(s.aircraft.end(), f.aircraft.begin(), f.aircraft.end());
+  return s;
+}
+
+// An instruction bears on a later conflict only as far as the commands can take the aircraft:
+// both conflicts advised a level change, the earlier one's going changes nothing 30 km away
+// (by a searched command's reach, 50 km, the later one was advised again).
+TEST(AdvisoryEngine, AnInstructionBeyondALaterConflictsReachLeavesItsAdviceAlone) {
+  AdvisoryEngine engine(immediate(), nullptr);
+  Flight flight(two_encounters_30_km_apart());
+  for (int t = 0; t <= 5; ++t) feed(engine, flight, t);
+  ASSERT_EQ(engine.advisories().count("encounterA~encounterB"), 1U);
+  ASSERT_EQ(engine.advisories().count("farA~farB"), 1U);
+  const AdvisoryUpdate& earlier = engine.advisories().at("encounterA~encounterB");
+  const AdvisoryUpdate& later = engine.advisories().at("farA~farB");
+  ASSERT_LT(earlier.los_t_s, later.los_t_s);
+  for (const AdvisoryUpdate* a : {&earlier, &later}) {
+    ASSERT_FALSE(a->ranked.empty());
+    ASSERT_TRUE(a->ranked.front().resolution.verified);
+    ASSERT_EQ(a->ranked.front().resolution.command.kind, simulator::CommandKind::kClimb);
+  }
+  const EngineCounters before = engine.counters();
+  engine.on_track_ended("encounterB");
+  EXPECT_EQ(engine.advisories().count("encounterA~encounterB"), 0U);
+  EXPECT_EQ(engine.counters().dependants_reverified, before.dependants_reverified);
+  EXPECT_EQ(engine.counters().advisories_computed, before.advisories_computed);
+}
+
 // Three aircraft converging on one point 120 degrees apart: three conflicts in mutual conflict,
 // a cluster. The network, trained on pairs, is not asked: each is searched and says so, or,
 // once the instructions advised for the earlier ones separate it, needs no further instruction.
@@ -936,10 +972,12 @@ simulator::Scenario two_resumes_into_one_level() {
 }
 
 // Two resumes, each verified with the other aircraft still at its cleared level, are not both
-// verified: the earlier conflict's resume is an instruction for the later one, which is
-// verified again when it comes (cleared together, two resumes flew both aircraft back to one
-// level: blocked set, no model, g2001_000034), and checked against the instructed aircraft as
-// it will fly, though 600 m from either's prediction now.
+// verified (cleared together, two resumes flew both aircraft back to one level: blocked set, no
+// model, g2001_000034): each is checked against the other instructed aircraft as it will fly,
+// though 600 m from either's prediction now. The one published first stays: the earlier
+// conflict's resume waits for the later one's, as for any resolution advised (verified without
+// it, it replaced the later one's a moment after it was published: held-out, no model,
+// g1001_000043).
 TEST(AdvisoryEngine, TwoResumesIntoOneLevelAreNotBothVerified) {
   AdvisoryEngine engine(immediate(), nullptr);
   Flight flight(two_resumes_into_one_level());
@@ -962,8 +1000,15 @@ TEST(AdvisoryEngine, TwoResumesIntoOneLevelAreNotBothVerified) {
            !a->second.ranked.empty() && a->second.ranked.front().resolution.verified;
   };
   bool one = false;
+  std::set<std::string> resume_published;  // a verified resume, by conflict
   for (int t = 1; t <= 240; ++t) {
-    feed(engine, flight, t);
+    for (const AdvisoryUpdate& u : feed(engine, flight, t).advisories) {
+      const bool verified_resume =
+          u.basis == Basis::kResume && !u.ranked.empty() && u.ranked.front().resolution.verified;
+      if (verified_resume) resume_published.insert(u.conflict_id);
+      EXPECT_TRUE(u.ended || verified_resume || resume_published.count(u.conflict_id) == 0)
+          << u.conflict_id << "'s verified resume withdrawn at " << t << " s";
+    }
     const bool p = resume_verified("P1~R1"), q = resume_verified("A1~B1");
     EXPECT_FALSE(p && q) << "both resumes verified at " << t << " s";
     one = one || p || q;

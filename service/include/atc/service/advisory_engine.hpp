@@ -2,6 +2,7 @@
 // clearance, the passing of time) in, the conflicts and advisories to publish out.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <deque>
 #include <iterator>
@@ -21,6 +22,10 @@
 #include "atc/trainer/policy.hpp"
 
 namespace atc::service {
+
+/// An advisory's instructions, by track id: its first-ranked verified command, and the command
+/// it was verified together with.
+using Instructions = std::vector<std::pair<std::string, simulator::AtcCommand>>;
 
 struct EngineSettings {
   PictureSettings picture;
@@ -199,12 +204,35 @@ class AdvisoryEngine {
   void publish(AdvisoryUpdate update, EngineOutput& out);
   void end_advisory(const std::string& conflict_id, EngineOutput& out);
   /// Advises again the conflicts verified with an earlier conflict's first-ranked instruction
-  /// that has changed or gone (the earlier one `conflict_id`, its loss at `los_t_s`): those
-  /// still predicted and advised, with a later loss, and a pair member that is one of the
-  /// `instructed` aircraft or near its prediction. `trigger`: the sample that changed it.
-  void reverify_dependants(const std::string& conflict_id, double los_t_s,
-                           const std::set<std::string>& instructed, const TrackSample* trigger,
+  /// that has changed or gone (the earlier one `conflict_id`; `changed`: its instructions before
+  /// and now): those of `after_it` (it came before them before or now) still predicted, or with
+  /// a resume due, that the change bears on (bears_on). `trigger`: the sample that changed it.
+  void reverify_dependants(const std::string& conflict_id, const Instructions& changed,
+                           const std::set<std::string>& after_it, const TrackSample* trigger,
                            EngineOutput& out);
+  /// The advised conflicts that conflict `conflict_id`'s advisory comes before (comes_before).
+  std::set<std::string> followers(const std::string& conflict_id) const;
+  /// How far an aircraft's instruction may take it from its prediction at any instant: a level
+  /// change by its change vertically, and kLevelChangeReachH times that along its track; no
+  /// command not at all; any other by a searched command's reach.
+  struct Reach {
+    double h_m = 0.0, v_m = 0.0;
+    void grow(const Reach& r) {
+      h_m = std::max(h_m, r.h_m);
+      v_m = std::max(v_m, r.v_m);
+    }
+  };
+  static Reach reach_of(const simulator::AtcCommand& command);
+  /// Whether instructions `changed` (to an aircraft, before or now) bear on advisory `d`: one is
+  /// to an aircraft d instructs or checks (its pair, the partners of its verified resolutions),
+  /// or its aircraft's prediction and one of those's come within the verification minima grown
+  /// by both reaches before d's window ends (at the latest, a resume's: the detection horizon).
+  /// d's aircraft reach by d's verified resolutions and by `instructed_reach`, the other
+  /// advisories' instructions to them; with none verified, by a searched command's. Each
+  /// aircraft flies within its reach of its prediction at every instant, so no other change can
+  /// make d's verified resolutions fail.
+  bool bears_on(const Instructions& changed, const AdvisoryUpdate& d,
+                const std::map<std::string, Reach>& instructed_reach) const;
   /// Advises again the conflicts advised without aircraft `id` (first predicted now) whose pair
   /// flies within a command's reach of its prediction (kSearchReachH_m, kSearchReachV_m): a
   /// resolution verified before it was known may lead into it (a climb into its level beside
@@ -218,13 +246,28 @@ class AdvisoryEngine {
     std::deque<simulator::Trajectory> trajectories;
     std::map<std::string, simulator::TrafficAircraft> aircraft;
     std::map<std::string, const simulator::Trajectory*> substitute;  ///< null: not flown
+    /// The same flights with the instruction begun the time to act after the picture's time,
+    /// when it may be cleared and flown at the latest (absent: not flown so).
+    std::map<std::string, const simulator::Trajectory*> late;
   };
-  /// The aircraft `id` flying its instruction in `flown` (flown on first need), or nullptr when
-  /// it has none or it cannot be flown.
+  /// The aircraft `id` flying its instruction in `flown` (flown on first need, from its sample
+  /// on and from the time to act later: flown.late), or nullptr when it has none or it cannot
+  /// be flown.
   const simulator::Trajectory* flown_with_instruction(const std::string& id, Flown& flown);
   /// Whether `command` is the clearance in force for `callsign` (it is in the aircraft's plan).
   bool in_force(const std::string& callsign, const simulator::AtcCommand& command) const;
-  /// What the advisories whose loss comes before c's instruct.
+  /// Whether advisory `a` (conflict `id`) is solved before conflict c, and c verified with its
+  /// instructions as flown: in the order of their losses; a resume after every other resolution
+  /// (it must not break what another conflict was advised, and waits until that is cleared),
+  /// and after the resumes published verified before it (an order that does not change: two
+  /// resumes verified each with the other as flown were cleared one without the other). The
+  /// others are not verified with an uncleared resume: it was verified with theirs.
+  bool comes_before(const std::string& id, const AdvisoryUpdate& a, const TrackedConflict& c) const;
+  /// The conflicts whose published first resolution is a verified resume, and the order in
+  /// which each was first published so (comes_before).
+  std::map<std::string, std::uint64_t> resume_order_;
+  std::uint64_t resumes_published_ = 0;
+  /// What the advisories that come before c (comes_before) instruct.
   struct EarlierInstructions {
     /// Their first-ranked verified commands, and the partner commands those were verified
     /// together with (a cluster), by the track they instruct.
@@ -274,11 +317,9 @@ class AdvisoryEngine {
   /// Finished searches whose results wait for an earlier conflict's search (waits_for_earlier),
   /// by conflict id.
   std::map<std::string, std::unique_ptr<SearchJob>> results_;
-  /// The aircraft an instruction to any of `instructed` may bear on: they and those whose
-  /// predictions come within a command's reach of theirs (kSearchReachH_m, kSearchReachV_m)
-  /// within the prediction horizon. The conflicts of these with a later loss are advised again
-  /// when the instruction changes (reverify_dependants). By the prediction alone, a descent
-  /// into the level another aircraft climbs to for a later conflict went unseen.
+  /// The aircraft that an instruction yet to be found for any of `instructed` may bear on: they
+  /// and those whose predictions come within a command's reach of theirs (kSearchReachH_m,
+  /// kSearchReachV_m) within the prediction horizon.
   std::set<std::string> involved_with(const std::set<std::string>& instructed) const;
   /// A conflict with an earlier loss is still being searched whose instruction, once published,
   /// would have c advised again (its pair involved with that conflict's): c's result waits for
@@ -306,6 +347,10 @@ class AdvisoryEngine {
   /// (a 6 NM offset, a direct-to cutting a corner; the largest level change, 1500 m). The result
   /// is checked again with the spatial index's neighbours before it is published.
   static constexpr double kSearchReachH_m = 50e3;
+  /// Metres along the track per metre of level change: at one CAS the true airspeed changes
+  /// about 1.8 % per 300 m at FL300 (ISA), 4.2 m/s of 240, 2.7 km over a window of 630 s; a
+  /// third more for the acceleration and the descent's schedule.
+  static constexpr double kLevelChangeReachH = 12.0;
   static constexpr double kSearchReachV_m = 1600.0;
   std::int64_t newest_accepted_ns_ = 0;  ///< data time of the newest accepted sample
   /// Both aircraft of the conflict, and every aircraft whose prediction comes near theirs before
