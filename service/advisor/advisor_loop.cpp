@@ -170,7 +170,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy
     }
     end_tracks_before(in.tracks.size());
     publish(engine.predict_new_plans());  // those whose plan changed and who did not report
-    publish(engine.collect_searches());   // the search thread's results, as soon as they come
+    publish(engine.collect_searches(1));  // a search thread's result, as soon as it comes
 
     const std::int64_t now = wall_now_ns();
     if (now - last_tick_ns >= kTickNs) {

@@ -616,7 +616,7 @@ void AdvisoryEngine::stop_search(const std::string& conflict_id) {
   if (searching_.erase(conflict_id) != 0) searches_.cancel(conflict_id);
 }
 
-EngineOutput AdvisoryEngine::collect_searches() {
+EngineOutput AdvisoryEngine::collect_searches(std::size_t at_most) {
   EngineOutput out;
   for (std::unique_ptr<SearchJob>& job : searches_.finished()) {
     const auto search = searching_.find(job->conflict_id());
@@ -637,7 +637,9 @@ EngineOutput AdvisoryEngine::collect_searches() {
     ++it;
   }
   std::sort(ready.begin(), ready.end());
+  std::size_t published = 0;
   for (const auto& [los_t_s, id] : ready) {
+    if (published == at_most) break;
     const auto held = results_.find(id);
     if (held == results_.end()) continue;
     const auto conflict = book_.conflicts().find(id);
@@ -679,6 +681,7 @@ EngineOutput AdvisoryEngine::collect_searches() {
     }
     u.republication = true;
     publish(std::move(u), out);
+    ++published;
   }
   return out;
 }

@@ -375,12 +375,12 @@ TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
   EXPECT_EQ(engine.counters().dependants_reverified, after.dependants_reverified);
 }
 
-// Two head-on encounters at one level, the second 30 km east of the first and 15 s later.
-simulator::Scenario two_encounters_30_km_apart() {
+// Two head-on encounters at one level, the second `east_m` east of the first and 15 s later.
+simulator::Scenario two_encounters_apart(double east_m) {
   simulator::Scenario s = simulator::make_encounter({});
   simulator::EncounterSpec far;
   far.id = "far";
-  far.centre = simulator::destination(far.centre, 90.0, 30e3);
+  far.centre = simulator::destination(far.centre, 90.0, east_m);
   far.t_centre_s += 15.0;
   const simulator::Scenario f = simulator::make_encounter(far);
   s.aircraft.insert(s.aircraft.end(), f.aircraft.begin(), f.aircraft.end());
@@ -392,7 +392,7 @@ simulator::Scenario two_encounters_30_km_apart() {
 // (by a searched command's reach, 50 km, the later one was advised again).
 TEST(AdvisoryEngine, AnInstructionBeyondALaterConflictsReachLeavesItsAdviceAlone) {
   AdvisoryEngine engine(immediate(), nullptr);
-  Flight flight(two_encounters_30_km_apart());
+  Flight flight(two_encounters_apart(30e3));
   for (int t = 0; t <= 5; ++t) feed(engine, flight, t);
   ASSERT_EQ(engine.advisories().count("encounterA~encounterB"), 1U);
   ASSERT_EQ(engine.advisories().count("farA~farB"), 1U);
@@ -779,6 +779,29 @@ TEST(AdvisoryEngine, ASearchRunsOnlyOnceItsAdviceIsOut) {
   engine.release_searches();
   engine.wait_for_searches();
   EXPECT_EQ(engine.collect_searches().advisories.size(), 1U);
+}
+
+// Results taken one at a time (the service's loop, one a batch) come in the order of their
+// losses, each at its own call (the conflicts 80 km apart: neither bears on the other).
+TEST(AdvisoryEngine, SearchResultsTakenOneAtATimeComeInTheOrderOfTheirLosses) {
+  const EngineSettings settings = threaded();
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight(two_encounters_apart(80e3));
+  const EngineOutput first = samples_only(engine, flight, 0.0);
+  ASSERT_EQ(first.advisories.size(), 2U);
+  std::vector<std::string> results;
+  engine.release_searches();
+  engine.wait_for_searches();
+  for (int call = 0; call < 3; ++call) {
+    std::size_t taken = 0;
+    for (const AdvisoryUpdate& a : engine.collect_searches(1).advisories) {
+      if (!a.republication) continue;
+      results.push_back(a.conflict_id);
+      ++taken;
+    }
+    EXPECT_LE(taken, 1U) << "call " << call;
+  }
+  EXPECT_EQ(results, (std::vector<std::string>{"encounterA~encounterB", "farA~farB"}));
 }
 
 TEST(AdvisoryEngine, ASearchResultIsDroppedWhenTheConflictWasAdvisedAgainMeanwhile) {

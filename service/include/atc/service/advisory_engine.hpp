@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <deque>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -159,8 +160,11 @@ class AdvisoryEngine {
   /// The results of the searches finished on the search thread (called by tick(), and by the
   /// service's loop as often as it can): each replaces its conflict's advisory unless the
   /// conflict was advised again since the search began; the verified resolution that would come
-  /// first is checked again on the picture of now (and the next, while one fails).
-  EngineOutput collect_searches();
+  /// first is checked again on the picture of now (and the next, while one fails). At most
+  /// `at_most` results are published, the rest wait for the next call in their order: the
+  /// service's loop takes one a batch (each may cost a picture, its checks and its dependants'
+  /// advice: three of a cluster at once held a batch of 5,000 aircraft's samples 22 ms).
+  EngineOutput collect_searches(std::size_t at_most = std::numeric_limits<std::size_t>::max());
   /// Blocks until the search thread is idle (tests).
   void wait_for_searches() { searches_.wait_idle(); }
   /// Lets the searches started since the last call run on the search thread: called once the
