@@ -347,6 +347,14 @@ std::map<std::string, int> AdvisoryEngine::conflict_partners(const TrackedConfli
   return partners;
 }
 
+std::array<const Trajectory*, 2> AdvisoryEngine::Flown::flights_of(
+    const std::string& id, const Trajectory* prediction) const {
+  const auto now = substitute.find(id);
+  if (now == substitute.end() || now->second == nullptr) return {prediction, nullptr};
+  const auto later = late.find(id);
+  return {now->second, later != late.end() ? later->second : nullptr};
+}
+
 const Trajectory* AdvisoryEngine::flown_with_instruction(const std::string& id, Flown& flown) {
   const auto known = flown.substitute.find(id);
   if (known != flown.substitute.end()) return known->second;
@@ -442,11 +450,8 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
     const simulator::SeparationMinima& minima = settings_.advice.minima;
     std::vector<const Trajectory*> out;
     const auto add = [&](const Trajectory* t) {
-      const Trajectory* instructed = flown_with_instruction(t->id, flown);
-      const auto late = flown.late.find(t->id);
-      for (const Trajectory* as_flown :
-           {instructed != nullptr ? instructed : t,
-            instructed != nullptr && late != flown.late.end() ? late->second : nullptr})
+      flown_with_instruction(t->id, flown);
+      for (const Trajectory* as_flown : flown.flights_of(t->id, t))
         if (as_flown != nullptr && std::find(out.begin(), out.end(), as_flown) == out.end())
           out.push_back(as_flown);
     };
@@ -590,12 +595,7 @@ void AdvisoryEngine::start_search(const TrackedConflict& c, const ConflictPictur
     if (s == nullptr) continue;
     for (const Trajectory* t :
          monitor_.near(*s, p.t_s, p.window_end_s, pair, kSearchReachH_m, kSearchReachV_m)) {
-      const auto flown_copy = flown.substitute.find(t->id);
-      const bool instructed = flown_copy != flown.substitute.end() && flown_copy->second != nullptr;
-      const auto late = flown.late.find(t->id);
-      for (const Trajectory* as_flown :
-           {instructed ? flown_copy->second : t,
-            instructed && late != flown.late.end() ? late->second : nullptr}) {
+      for (const Trajectory* as_flown : flown.flights_of(t->id, t)) {
         const Trajectory* h = held(as_flown);
         if (h != nullptr && std::find(around.begin(), around.end(), h) == around.end())
           around.push_back(h);

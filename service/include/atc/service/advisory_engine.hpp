@@ -3,6 +3,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <iterator>
@@ -253,6 +254,10 @@ class AdvisoryEngine {
     /// The same flights with the instruction begun the time to act after the picture's time,
     /// when it may be cleared and flown at the latest (absent: not flown so).
     std::map<std::string, const simulator::Trajectory*> late;
+    /// How aircraft `id` is checked against: its flights with its instruction, both, if flown
+    /// (the second may be null), else `prediction` alone.
+    std::array<const simulator::Trajectory*, 2> flights_of(
+        const std::string& id, const simulator::Trajectory* prediction) const;
   };
   /// The aircraft `id` flying its instruction in `flown` (flown on first need, from its sample
   /// on and from the time to act later: flown.late), or nullptr when it has none or it cannot
