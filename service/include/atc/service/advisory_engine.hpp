@@ -164,7 +164,8 @@ class AdvisoryEngine {
   /// first is checked again on the picture of now (and the next, while one fails). At most
   /// `at_most` results are published, the rest wait for the next call in their order: the
   /// service's loop takes one a batch (each may cost a picture, its checks and its dependants'
-  /// advice: three of a cluster at once held a batch of 5,000 aircraft's samples 22 ms).
+  /// advice: three of a cluster at once held a batch of 5,000 aircraft's samples 22 ms, two
+  /// loops running beside it).
   EngineOutput collect_searches(std::size_t at_most = std::numeric_limits<std::size_t>::max());
   /// Blocks until the search thread is idle (tests).
   void wait_for_searches() { searches_.wait_idle(); }
@@ -356,11 +357,11 @@ class AdvisoryEngine {
   /// (a 6 NM offset, a direct-to cutting a corner; the largest level change, 1500 m). The result
   /// is checked again with the spatial index's neighbours before it is published.
   static constexpr double kSearchReachH_m = 50e3;
+  static constexpr double kSearchReachV_m = 1600.0;
   /// Metres along the track per metre of level change: at one CAS the true airspeed changes
-  /// about 1.8 % per 300 m at FL300 (ISA), 4.2 m/s of 240, 2.7 km over a window of 630 s; a
+  /// about 1.8 % per 300 m at FL300 (ISA), 4.4 m/s of 240, 2.8 km over a window of 630 s; a
   /// third more for the acceleration and the descent's schedule.
   static constexpr double kLevelChangeReachH = 12.0;
-  static constexpr double kSearchReachV_m = 1600.0;
   std::int64_t newest_accepted_ns_ = 0;  ///< data time of the newest accepted sample
   /// Both aircraft of the conflict, and every aircraft whose prediction comes near theirs before
   /// the window's end, have been in the picture EngineSettings::settle_s: it may be advised.
