@@ -855,7 +855,12 @@ void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
       update.republication = !update.trigger_track_id.empty();
     }
   }
-  std::set<std::string> after_it = followers(update.conflict_id);  // as it was
+  const Instructions instructions = instructions_of(update);
+  const bool changed_instructions = !same_instructions(instructions_before, instructions);
+  // The conflicts it came before, as it was and as it is (its place among resumes changes only
+  // with its instructions).
+  std::set<std::string> after_it;
+  if (changed_instructions) after_it = followers(update.conflict_id);
   published_[update.conflict_id] = update;
   if (update.basis == Basis::kResume && !update.ranked.empty() &&
       update.ranked.front().resolution.verified) {
@@ -864,10 +869,9 @@ void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
   } else {
     resume_order_.erase(update.conflict_id);
   }
-  after_it.merge(followers(update.conflict_id));
-  const Instructions instructions = instructions_of(update);
   out.advisories.push_back(update);
-  if (!same_instructions(instructions_before, instructions)) {
+  if (changed_instructions) {
+    after_it.merge(followers(update.conflict_id));
     // Whom it instructed before matters as much as whom it instructs now.
     Instructions changed = instructions_before;
     changed.insert(changed.end(), instructions.begin(), instructions.end());
