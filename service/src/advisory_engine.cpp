@@ -68,14 +68,17 @@ double AdvisoryEngine::now_s() const {
   return t && epoch_ns_ ? seconds_since(*epoch_ns_, *t) : 0.0;
 }
 
+std::optional<double> AdvisoryEngine::filed_alt_of(const std::string& callsign) const {
+  const auto known = filed_alt_m_.find(callsign);
+  return known != filed_alt_m_.end() ? std::optional<double>(known->second.alt_m) : std::nullopt;
+}
+
 std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const TrackState& track) {
   const FlightPlanData* plan = picture_.flight_plan_of(track);
   if (plan == nullptr) return std::nullopt;
   const auto c = clearances_.find(track.sample.callsign);
   const ClearanceInForce* clearance = c != clearances_.end() ? &c->second : nullptr;
-  const auto known = filed_alt_m_.find(track.sample.callsign);
-  const std::optional<double> filed =
-      known != filed_alt_m_.end() ? std::optional<double>(known->second) : std::nullopt;
+  const std::optional<double> filed = filed_alt_of(track.sample.callsign);
   const bool held =
       clearance != nullptr && plan_holds(*plan, clock_s(plan->time_ns), *clearance, filed);
   return intent_aircraft(track.sample, *plan, clearance, held,
@@ -89,9 +92,7 @@ std::optional<Trajectory> AdvisoryEngine::flight_before_reaction(
   if (plan == nullptr || c == clearances_.end()) return std::nullopt;
   const ClearanceInForce& clearance = c->second;
   const double act_s = clearance.issued_t_s + settings_.pilot_reaction_s;
-  const auto known = filed_alt_m_.find(track.sample.callsign);
-  const std::optional<double> filed =
-      known != filed_alt_m_.end() ? std::optional<double>(known->second) : std::nullopt;
+  const std::optional<double> filed = filed_alt_of(track.sample.callsign);
   if (t_s >= act_s || plan_holds(*plan, clock_s(plan->time_ns), clearance, filed))
     return std::nullopt;
   return cleared_flight(predictor_, track.sample, *plan, clearance,
@@ -1018,7 +1019,13 @@ std::optional<std::string> AdvisoryEngine::on_flight_plan(const FlightPlanData& 
   if (std::optional<std::string> refused = picture_.set_flight_plan(plan)) return refused;
   clock_s(plan.time_ns);
   // With no clearance in force the plan's level is the filed one, which a resume returns to.
-  if (clearances_.count(plan.callsign) == 0) filed_alt_m_[plan.callsign] = plan.cleared_alt_m;
+  if (clearances_.count(plan.callsign) == 0) {
+    const auto known = filed_alt_m_.find(plan.callsign);
+    if (known == filed_alt_m_.end())
+      filed_alt_m_[plan.callsign] = {plan.cleared_alt_m, plan.time_ns, std::nullopt};
+    else if (known->second.alt_m != plan.cleared_alt_m)
+      known->second = {plan.cleared_alt_m, plan.time_ns, known->second.alt_m};
+  }
   if (changed) intent_changed_.insert(plan.callsign);
   return std::nullopt;
 }
@@ -1060,6 +1067,12 @@ EngineOutput AdvisoryEngine::on_clearance(const ClearanceInForce& clearance,
   ClearanceInForce c = clearance;
   c.issued_t_s = clock_s(issued_time_ns);
   clearances_[c.callsign] = c;
+  // A plan that already flew it may have come first (another topic, another writer): the level
+  // it showed is the clearance's, not the filed one.
+  if (const auto filed = filed_alt_m_.find(c.callsign); filed != filed_alt_m_.end() &&
+                                                        filed->second.before &&
+                                                        filed->second.since_ns >= issued_time_ns)
+    filed->second = {*filed->second.before, issued_time_ns, std::nullopt};
   intent_changed_.insert(c.callsign);
   EngineOutput out;
   const std::vector<BookEvent> events = book_.on_clearance(c);

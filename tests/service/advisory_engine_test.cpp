@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <thread>
@@ -219,6 +220,54 @@ TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
   EXPECT_FALSE(loss);
   EXPECT_TRUE(engine.book().conflicts().empty());
   EXPECT_TRUE(engine.advisories().empty());
+}
+
+// The simulator's plan and the controller's clearance come on two topics from two writers: the
+// plan showing a cleared level may be taken first (the service, busy for 1.4 s, took both in one
+// batch, plans first). Taken then as the filed level (no clearance known), the level made the
+// resume predicted to stay there: verified at once, it flew back down into the loss
+// (atc_loop_safety's quick controller, on a loaded machine).
+TEST(AdvisoryEngine, APlanHeardBeforeItsClearanceLeavesTheFiledLevelAlone) {
+  AdvisoryEngine engine(immediate(), &shipped_policy());
+  Flight flight;
+  const std::string id = "encounterA~encounterB";
+  const EngineOutput first = feed(engine, flight, 0.0);
+  ASSERT_EQ(first.advisories.size(), 1U);
+  const std::vector<PublishedResolution>& ranked = first.advisories[0].ranked;
+  const auto level = std::find_if(ranked.begin(), ranked.end(), [](const PublishedResolution& r) {
+    return r.resolution.verified && (r.resolution.command.kind == simulator::CommandKind::kClimb ||
+                                     r.resolution.command.kind == simulator::CommandKind::kDescend);
+  });
+  ASSERT_NE(level, ranked.end()) << "no verified level change to clear";
+  const PublishedResolution cleared = *level;
+  flight.obey(cleared.callsign, cleared.resolution.command);
+  const std::int64_t issued_ns = flight.now_ns();
+  // One batch a second later, as the service takes it from DDS: the plan first, then the clearance.
+  flight.fly_to(1.0);
+  for (std::size_t i = 0; i < flight.size(); ++i)
+    EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+  engine.on_clearance(clearance_of(cleared, id), issued_ns);
+  for (std::size_t i = 0; i < flight.size(); ++i)
+    engine.on_track(flight.sample(i), flight.now_ns());
+
+  std::optional<int> resumed_t;
+  bool loss = false;
+  for (int t = 2; t <= 900 && (!resumed_t || t <= *resumed_t + 300); ++t) {
+    const EngineOutput out = feed(engine, flight, t);
+    loss = loss || flight.in_loss();
+    for (const AdvisoryUpdate& a : out.advisories) {
+      if (resumed_t || a.basis != Basis::kResume || a.ended || a.ranked.empty() ||
+          !a.ranked[0].resolution.verified)
+        continue;
+      flight.obey(cleared.callsign, {simulator::CommandKind::kResume, 0.0});
+      engine.on_clearance({cleared.callsign, cleared.track_id, simulator::CommandKind::kResume, 0.0,
+                           id, 0.0, 0.0, ""},
+                          flight.now_ns());
+      resumed_t = t;
+    }
+  }
+  ASSERT_TRUE(resumed_t) << "no verified resume";
+  EXPECT_FALSE(loss) << "the resume, verified at the cleared level, flew back into the loss";
 }
 
 // A slow overtake on one track: B, faster, descends under A. At the closest approach of the

@@ -314,7 +314,13 @@ class AdvisoryEngine {
   std::set<std::string> intent_changed_;
   std::map<std::string, ClearanceInForce> clearances_;  ///< in force, by call sign
   /// The level of each plan as last seen with no clearance in force: what a resume returns to.
-  std::map<std::string, double> filed_alt_m_;
+  struct FiledLevel {
+    double alt_m = 0.0;
+    std::int64_t since_ns = 0;     ///< the time of the first plan that showed it
+    std::optional<double> before;  ///< the level it replaced
+  };
+  std::map<std::string, FiledLevel> filed_alt_m_;  ///< by call sign
+  std::optional<double> filed_alt_of(const std::string& callsign) const;
   std::map<std::string, AdvisoryUpdate> published_;  ///< by conflict id
   std::map<std::string, double> asked_t_s_;          ///< last advice computation
   /// A search under way on the search thread.
