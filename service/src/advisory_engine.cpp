@@ -130,13 +130,11 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
     if (!advisable(c, t_now) || since_s < settings_.reask_interval_s) continue;
     due.push_back(c);
   }
-  // In the order of the losses (DESIGN): the conflicts near them (of the same aircraft, or of
-  // aircraft within a command's reach) with an earlier loss that have not been advised yet go
-  // first, so that their instructions are in place (a later one advised first was advised again
-  // when they came, and its first resolution replaced).
+  // In the order of the losses (DESIGN): the conflicts of the same aircraft with an earlier loss
+  // that have not been advised yet go first, so that their instructions are in place (a later
+  // one advised first is advised again at once, and its first resolution replaced).
   std::set<std::string> aircraft;
   for (const TrackedConflict& c : due) aircraft.insert({c.detected.a, c.detected.b});
-  if (!due.empty()) aircraft = involved_with(aircraft);
   for (const auto& [id, c] : book_.conflicts()) {
     const bool shares = aircraft.count(c.detected.a) != 0 || aircraft.count(c.detected.b) != 0;
     const std::string& conflict_id = id;
@@ -308,10 +306,17 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
       out.by_track[first.track_id] = first.resolution.command;
     const std::optional<PartnerCommand>& with = first.resolution.with;
     if (!with || in_force(with->callsign, with->command)) continue;
-    partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s});
+    // Resolving under its first command's clearance, the conflict needs the other no more: it is
+    // nobody's instruction (later conflicts took it as flown, and it was never cleared).
+    if (a.state != ConflictState::kPredicted) continue;
+    // The other aircraft of that pair: its own conflict advises it (picture_of); every later
+    // conflict takes it as flown.
+    if (with->track_id == a.track_a || with->track_id == a.track_b)
+      out.by_track.emplace(with->track_id, with->command);
+    else
+      partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s});
   }
-  // A partner command (for the other aircraft of that pair too: its text alone names it, and
-  // nobody would clear it) is advised by one conflict, the partner's next by loss time; for every
+  // A partner command is advised by one conflict, the partner's next by loss time; for every
   // other the partner flies it.
   const auto advised_by = [this](const std::string& track, double after_los_s) {
     const TrackedConflict* next = nullptr;
@@ -525,22 +530,9 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     Advice advice = advisor_.advise(*p);
     // Stability: the verified first resolution a controller may be acting on stays first while it
     // verifies (a search under way for something else is then not needed).
-    const bool kept = keep_verified_first(id, *p, flown, advice.ranked);
-    // An earlier conflict near it is being searched: this one is verified with that one's
-    // instruction in place, once it is found. Verified without it, its first resolution would be
-    // withdrawn when it came.
-    const bool held =
-        !kept && advice.verified_found() && !verified_first_published(id) && waits_for_earlier(c);
-    if (kept) advice.basis = published_.at(id).basis;
-    if (held) {
-      for (Resolution& r : advice.ranked) r.verified = false;
-      advice.basis = Basis::kPending;
-      ++counters_.advice_held_for_earlier;
-    }
+    if (keep_verified_first(id, *p, flown, advice.ranked)) advice.basis = published_.at(id).basis;
     u.basis = advice.basis;
-    if (held) {
-      // Advised again when the earlier one's advice comes (a dependant) or at the next ask.
-    } else if (advice.basis == Basis::kPending) {
+    if (advice.basis == Basis::kPending) {
       start_search(c, *p, flown, advice);
       if (!settings_.search_on_thread) {  // it ran to its end: its result is the advice
         for (const std::unique_ptr<SearchJob>& job : searches_.finished()) advice = job->result();
@@ -706,12 +698,6 @@ std::set<std::string> AdvisoryEngine::involved_with(const std::set<std::string>&
   return involved;
 }
 
-bool AdvisoryEngine::verified_first_published(const std::string& conflict_id) const {
-  const auto a = published_.find(conflict_id);
-  return a != published_.end() && !a->second.ranked.empty() &&
-         a->second.ranked.front().resolution.verified;
-}
-
 bool AdvisoryEngine::waits_for_earlier(const TrackedConflict& c) const {
   for (const auto& [id, search] : searching_) {
     if (id == c.detected.id) continue;
@@ -821,13 +807,15 @@ void AdvisoryEngine::search_cluster(const TrackedConflict& c, double t_now_s,
 namespace {
 
 // What an advisory instructs, by track: its first verified resolution's command, and the one
-// given with it (the partner's next conflict advises it, instructions_before).
+// given with it while its conflict is predicted (instructions_before: once the first's clearance
+// resolves it, the second is nobody's instruction, and the conflicts that took it as flown must
+// be verified again).
 Instructions instructions_of(const AdvisoryUpdate& a) {
   Instructions out;
   if (a.ranked.empty() || !a.ranked.front().resolution.verified) return out;
   const PublishedResolution& first = a.ranked.front();
   out.emplace_back(first.track_id, first.resolution.command);
-  if (first.resolution.with)
+  if (first.resolution.with && a.state == ConflictState::kPredicted)
     out.emplace_back(first.resolution.with->track_id, first.resolution.with->command);
   return out;
 }

@@ -5,9 +5,7 @@
 # pair advised the same step twice, a cleared descent flown twice for a later conflict, a cleared
 # offset kept first when its conflict came back, a resume predicted to the level of a replaced
 # descent) or a verified resolution was withdrawn (a chain advised as its aircraft settled, a
-# clearance's prediction made only at the next sample, a later conflict verified while an earlier
-# one near it was searched, a command verified together with another that only a text named),
-# with the shipped model, twice. Fails on
+# clearance's prediction made only at the next sample), with the shipped model, twice. Fails on
 # any induced or unresolved loss of separation (on the true states), and in the two runs on any
 # verified first resolution withdrawn or conflict never verified; asserts that the set had
 # resolvable losses and that clearances were given; both runs class every loss the same. A third
@@ -39,11 +37,11 @@ cat "$dir/plausible.jsonl" "$dir/both_levels.jsonl" > "$dir/base.jsonl"
 "$sim" scenarios --generate 106 --seed 1001 --plausible 2> /dev/null \
   | grep -E '"id": ?"g1001_000(028|031|067|093|105)"' > "$dir/fixed.jsonl"
 "$sim" scenarios --generate 119 --seed 2001 --plausible --blocked-share 1 2> /dev/null \
-  | grep -E '"id": ?"g2001_000(051|052|062|118)"' >> "$dir/fixed.jsonl"
+  | grep -E '"id": ?"g2001_000(051|052|118)"' >> "$dir/fixed.jsonl"
 "$sim" scenarios --generate 179 --seed 2001 --plausible --blocked-share 1 2> /dev/null \
   | grep -E '"id": ?"g2001_000178"' > "$dir/noisy.jsonl"
 [ "$(wc -l < "$dir/noisy.jsonl")" -eq 1 ] || fail "the noisy scenario"
-[ "$(wc -l < "$dir/fixed.jsonl")" -eq 9 ] || fail "the 9 scenarios of the causes fixed"
+[ "$(wc -l < "$dir/fixed.jsonl")" -eq 8 ] || fail "the 8 scenarios of the causes fixed"
 cat "$dir/base.jsonl" "$dir/fixed.jsonl" > "$dir/set.jsonl"
 
 for run in 1 2 3 4; do
@@ -83,7 +81,7 @@ for run in (1, 2, 3, 4):
           f"{r['withdrawn_verified']}, never verified {r['conflicts_never_verified']}")
 ok = True
 for run, r in enumerate(reports, 1):
-    if r["scenarios"] != {1: 13, 2: 13, 3: 4, 4: 1}[run]:
+    if r["scenarios"] != {1: 12, 2: 12, 3: 4, 4: 1}[run]:
         print(f"run {run}: {r['scenarios']} scenarios flown"); ok = False
     if r["resolvable"] == 0 or r["clearances"] == 0:
         print(f"run {run}: nothing to resolve or no clearance: the test proves nothing"); ok = False

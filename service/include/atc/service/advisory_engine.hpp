@@ -123,9 +123,6 @@ struct EngineCounters {
   /// Verified resolutions of search results that did not verify on the picture of the time the
   /// result came, checked in turn while one would come first (published as not verified).
   std::uint64_t search_results_refuted = 0;
-  /// Verified first advice held back (published as not verified) while an earlier conflict near
-  /// it was searched.
-  std::uint64_t advice_held_for_earlier = 0;
 };
 
 /// Not thread-safe: the service's loop owns it. `policy` may be null (search only) and must
@@ -344,7 +341,6 @@ class AdvisoryEngine {
   /// would have c advised again (its pair involved with that conflict's): c's result waits for
   /// it (DESIGN's order of losses), rather than be published and replaced a moment later.
   bool waits_for_earlier(const TrackedConflict& c) const;
-  bool verified_first_published(const std::string& conflict_id) const;
   /// Advice computations (and ends) per conflict: a search's result is taken only if none came
   /// after the one that started it.
   std::map<std::string, std::uint64_t> generation_;
