@@ -19,6 +19,12 @@ bool same_command(const simulator::AtcCommand& a, const simulator::AtcCommand& b
   return a.kind == b.kind && std::abs(a.change - b.change) < 1e-3;
 }
 
+// DESIGN's order of losses, made total: losses at one time (three converging on one point) in
+// the order of their conflict ids, so that one of them comes first.
+bool loss_before(double x_los_s, const std::string& x_id, double y_los_s, const std::string& y_id) {
+  return x_los_s < y_los_s || (x_los_s == y_los_s && x_id < y_id);
+}
+
 }  // namespace
 
 EngineSettings EngineSettings::from(const AdvisorConfig& c) {
@@ -130,11 +136,13 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
     if (!advisable(c, t_now) || since_s < settings_.reask_interval_s) continue;
     due.push_back(c);
   }
-  // In the order of the losses (DESIGN): the conflicts of the same aircraft with an earlier loss
-  // that have not been advised yet go first, so that their instructions are in place (a later
-  // one advised first is advised again at once, and its first resolution replaced).
+  // In the order of the losses (DESIGN): the conflicts near them (of the same aircraft, or of
+  // aircraft within a command's reach) with an earlier loss that have not been advised yet go
+  // first, so that their instructions are in place (a later one advised first was advised again
+  // when they came, and its first resolution replaced).
   std::set<std::string> aircraft;
   for (const TrackedConflict& c : due) aircraft.insert({c.detected.a, c.detected.b});
+  if (!due.empty()) aircraft = involved_with(aircraft);
   for (const auto& [id, c] : book_.conflicts()) {
     const bool shares = aircraft.count(c.detected.a) != 0 || aircraft.count(c.detected.b) != 0;
     const std::string& conflict_id = id;
@@ -144,8 +152,9 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
         }))
       due.push_back(c);
   }
-  std::stable_sort(due.begin(), due.end(), [](const TrackedConflict& x, const TrackedConflict& y) {
-    return x.detected.loss.los_t_s < y.detected.loss.los_t_s;
+  std::sort(due.begin(), due.end(), [](const TrackedConflict& x, const TrackedConflict& y) {
+    return loss_before(x.detected.loss.los_t_s, x.detected.id, y.detected.loss.los_t_s,
+                       y.detected.id);
   });
   for (const TrackedConflict& c : due) {
     // Advising one may have advised, changed or ended another of the list.
@@ -279,7 +288,8 @@ bool AdvisoryEngine::in_force(const std::string& callsign,
 bool AdvisoryEngine::comes_before(const std::string& id, const AdvisoryUpdate& a,
                                   const TrackedConflict& c) const {
   const auto a_resume = resume_order_.find(id);
-  if (a_resume == resume_order_.end()) return c.resume_due || a.los_t_s < c.detected.loss.los_t_s;
+  if (a_resume == resume_order_.end())
+    return c.resume_due || loss_before(a.los_t_s, id, c.detected.loss.los_t_s, c.detected.id);
   if (!c.resume_due) return false;
   const auto c_resume = resume_order_.find(c.detected.id);
   return c_resume == resume_order_.end() || a_resume->second < c_resume->second;
@@ -290,7 +300,8 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
   EarlierInstructions out;
   struct Plan {
     simulator::AtcCommand command;
-    double after_los_s;  ///< the loss of the conflict whose resolution it was verified with
+    double after_los_s;    ///< the loss of the conflict whose resolution it was verified with
+    std::string after_id;  ///< that conflict
   };
   std::map<std::string, Plan> partner_commands;
   for (const auto& [id, a] : published_) {
@@ -306,31 +317,26 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
       out.by_track[first.track_id] = first.resolution.command;
     const std::optional<PartnerCommand>& with = first.resolution.with;
     if (!with || in_force(with->callsign, with->command)) continue;
-    // Resolving under its first command's clearance, the conflict needs the other no more: it is
-    // nobody's instruction (later conflicts took it as flown, and it was never cleared).
-    if (a.state != ConflictState::kPredicted) continue;
-    // The other aircraft of that pair: its own conflict advises it (picture_of); every later
-    // conflict takes it as flown.
-    if (with->track_id == a.track_a || with->track_id == a.track_b)
-      out.by_track.emplace(with->track_id, with->command);
-    else
-      partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s});
+    partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s, id});
   }
-  // A partner command is advised by one conflict, the partner's next by loss time; for every
+  // A partner command (for the other aircraft of that pair too: its text alone names it, and
+  // nobody would clear it) is advised by one conflict, the partner's next by loss time; for every
   // other the partner flies it.
-  const auto advised_by = [this](const std::string& track, double after_los_s) {
+  const auto advised_by = [this](const std::string& track, const Plan& after) {
     const TrackedConflict* next = nullptr;
     for (const auto& [id, k] : book_.conflicts()) {
       if ((k.detected.a != track && k.detected.b != track) ||
-          k.detected.loss.los_t_s <= after_los_s)
+          !loss_before(after.after_los_s, after.after_id, k.detected.loss.los_t_s, id))
         continue;
-      if (next == nullptr || k.detected.loss.los_t_s < next->detected.loss.los_t_s) next = &k;
+      if (next == nullptr ||
+          loss_before(k.detected.loss.los_t_s, id, next->detected.loss.los_t_s, next->detected.id))
+        next = &k;
     }
     return next == nullptr ? std::string() : next->detected.id;
   };
   for (const auto& [track, plan] : partner_commands) {
     if (out.by_track.count(track) != 0) continue;  // advised already, as its own
-    const bool advises_it = advised_by(track, plan.after_los_s) == c.detected.id;
+    const bool advises_it = advised_by(track, plan) == c.detected.id;
     (advises_it ? out.planned : out.by_track).emplace(track, plan.command);
   }
   return out;
@@ -348,12 +354,13 @@ std::map<std::string, int> AdvisoryEngine::conflict_partners(const TrackedConfli
   return partners;
 }
 
-std::array<const Trajectory*, 2> AdvisoryEngine::Flown::flights_of(
+std::array<const Trajectory*, 3> AdvisoryEngine::Flown::flights_of(
     const std::string& id, const Trajectory* prediction) const {
   const auto now = substitute.find(id);
-  if (now == substitute.end() || now->second == nullptr) return {prediction, nullptr};
+  if (now == substitute.end() || now->second == nullptr) return {prediction, nullptr, nullptr};
   const auto later = late.find(id);
-  return {now->second, later != late.end() ? later->second : nullptr};
+  return {now->second, later != late.end() ? later->second : nullptr,
+          answered.count(id) != 0 ? nullptr : prediction};
 }
 
 const Trajectory* AdvisoryEngine::flown_with_instruction(const std::string& id, Flown& flown) {
@@ -402,6 +409,13 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
   // check meets it (there may be many earlier advisories far away).
   const EarlierInstructions earlier = instructions_before(c);
   flown.instructed = earlier.by_track;
+  for (const auto& [id, k] : book_.conflicts()) {
+    if (!loss_before(k.detected.loss.los_t_s, id, c.detected.loss.los_t_s, c.detected.id)) continue;
+    for (const auto& [x, y] :
+         {std::pair{&k.detected.a, &k.detected.b}, {&k.detected.b, &k.detected.a}})
+      if ((*y == c.detected.a || *y == c.detected.b) && flown.instructed.count(*x) != 0)
+        flown.answered.insert(*x);
+  }
   const std::map<std::string, int> partners = conflict_partners(c);
   p.cluster = std::any_of(partners.begin(), partners.end(),
                           [](const auto& partner) { return partner.second == 3; });
@@ -530,9 +544,22 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     Advice advice = advisor_.advise(*p);
     // Stability: the verified first resolution a controller may be acting on stays first while it
     // verifies (a search under way for something else is then not needed).
-    if (keep_verified_first(id, *p, flown, advice.ranked)) advice.basis = published_.at(id).basis;
+    const bool kept = keep_verified_first(id, *p, flown, advice.ranked);
+    // An earlier conflict near it is being searched: this one is verified with that one's
+    // instruction in place, once it is found. Verified without it, its first resolution would be
+    // withdrawn when it came.
+    const bool held =
+        !kept && advice.verified_found() && !verified_first_published(id) && waits_for_earlier(c);
+    if (kept) advice.basis = published_.at(id).basis;
+    if (held) {
+      for (Resolution& r : advice.ranked) r.verified = false;
+      advice.basis = Basis::kPending;
+      ++counters_.advice_held_for_earlier;
+    }
     u.basis = advice.basis;
-    if (advice.basis == Basis::kPending) {
+    if (held) {
+      // Advised again when the earlier one's advice comes (a dependant) or at the next ask.
+    } else if (advice.basis == Basis::kPending) {
       start_search(c, *p, flown, advice);
       if (!settings_.search_on_thread) {  // it ran to its end: its result is the advice
         for (const std::unique_ptr<SearchJob>& job : searches_.finished()) advice = job->result();
@@ -698,12 +725,19 @@ std::set<std::string> AdvisoryEngine::involved_with(const std::set<std::string>&
   return involved;
 }
 
+bool AdvisoryEngine::verified_first_published(const std::string& conflict_id) const {
+  const auto a = published_.find(conflict_id);
+  return a != published_.end() && !a->second.ranked.empty() &&
+         a->second.ranked.front().resolution.verified;
+}
+
 bool AdvisoryEngine::waits_for_earlier(const TrackedConflict& c) const {
   for (const auto& [id, search] : searching_) {
     if (id == c.detected.id) continue;
     const auto earlier = book_.conflicts().find(id);
     if (earlier == book_.conflicts().end() ||
-        earlier->second.detected.loss.los_t_s >= c.detected.loss.los_t_s)
+        !loss_before(earlier->second.detected.loss.los_t_s, id, c.detected.loss.los_t_s,
+                     c.detected.id))
       continue;
     const std::set<std::string> involved =
         involved_with({earlier->second.detected.a, earlier->second.detected.b});
@@ -724,6 +758,18 @@ Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Flo
   const PairAircraft& own = picture.pair.at(m);
   const bool own_given = own.instructed && given(own.track_id, first.command);
   if (own.instructed && !own_given) return Resolution{};
+  // A command an earlier conflict's resolution was verified together with is this conflict's to
+  // give: a resolution that gives that aircraft another is not kept.
+  if (const std::optional<PlannedCommand>& planned = picture.planned) {
+    const std::string& track =
+        picture.pair.at(planned->member == trainer::PairMember::kA ? 0 : 1).track_id;
+    const auto other_command = [&](const std::string& id, const simulator::AtcCommand& c) {
+      return id == track && !same_command(c, planned->command);
+    };
+    if (other_command(own.track_id, first.command) ||
+        (first.with && other_command(first.with->track_id, first.with->command)))
+      return Resolution{};
+  }
   const bool with_pair = first.with && first.with->track_id == picture.pair.at(1 - m).track_id;
   const bool with_given = first.with && given(first.with->track_id, first.with->command);
   const trainer::PairMember other =
@@ -807,15 +853,13 @@ void AdvisoryEngine::search_cluster(const TrackedConflict& c, double t_now_s,
 namespace {
 
 // What an advisory instructs, by track: its first verified resolution's command, and the one
-// given with it while its conflict is predicted (instructions_before: once the first's clearance
-// resolves it, the second is nobody's instruction, and the conflicts that took it as flown must
-// be verified again).
+// given with it (the partner's next conflict advises it, instructions_before).
 Instructions instructions_of(const AdvisoryUpdate& a) {
   Instructions out;
   if (a.ranked.empty() || !a.ranked.front().resolution.verified) return out;
   const PublishedResolution& first = a.ranked.front();
   out.emplace_back(first.track_id, first.resolution.command);
-  if (first.resolution.with && a.state == ConflictState::kPredicted)
+  if (first.resolution.with)
     out.emplace_back(first.resolution.with->track_id, first.resolution.with->command);
   return out;
 }

@@ -989,6 +989,90 @@ TEST(AdvisoryEngine, ALaterConflictsSearchResultWaitsForAnEarlierOnesNearIt) {
   }
 }
 
+// The three converging (a cluster, searched) and a head-on pair 25 km east whose loss comes 8 s
+// after theirs: the network verifies the later pair's descent at once, but published while the
+// cluster was searched, it was verified without the cluster's instructions, and replaced when
+// they came (g2001_000062: an offset published, withdrawn a moment later for the other side's).
+// It is published as not verified until the cluster's advice is out, then verified, and stays.
+TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierSearchNearIt) {
+  simulator::Scenario s = test::three_converging();
+  simulator::EncounterSpec spec;
+  spec.id = "later";
+  spec.centre = simulator::destination(spec.centre, 90.0, 25e3);
+  spec.t_centre_s = 335.0;
+  for (const simulator::AircraftInit& a : simulator::make_encounter(spec).aircraft)
+    s.aircraft.push_back(a);
+  AdvisoryEngine engine(threaded(), &shipped_policy());
+  Flight flight(s);
+  const std::string later = "laterA~laterB";
+  std::set<std::string> verified;  // conflicts with a verified first resolution published
+  std::optional<std::string> first_verified;
+  for (double t = 0.0; t <= 10.0; t += 1.0) {
+    EngineOutput out = feed(engine, flight, t);
+    engine.wait_for_searches();
+    out.append(engine.collect_searches());
+    for (const AdvisoryUpdate& a : out.advisories) {
+      const bool v = !a.ranked.empty() && a.ranked.front().resolution.verified;
+      if (a.conflict_id != later) {
+        if (v) verified.insert(a.conflict_id);
+        continue;
+      }
+      ASSERT_FALSE(a.ended);
+      if (!v) {
+        EXPECT_FALSE(first_verified) << "withdrawn at " << t << " s";
+        continue;
+      }
+      if (!first_verified) {
+        EXPECT_EQ(verified.size(), 3U) << "verified before the cluster's advice was out";
+        first_verified = a.ranked.front().resolution.text;
+      }
+      EXPECT_EQ(a.ranked.front().resolution.text, *first_verified) << "replaced at " << t << " s";
+    }
+  }
+  ASSERT_LT(engine.advisories().at("encounterA~encounterB").los_t_s,
+            engine.advisories().at(later).los_t_s);
+  EXPECT_TRUE(first_verified) << "never verified";
+  EXPECT_GE(engine.counters().advice_held_for_earlier, 1U);
+}
+
+// Two aircraft head on at 9500 m, 7 km east of the head-on pair at 9200 m, 30 s earlier: the one
+// flying west crosses A~B's meeting point at 9500 m. Its conflict comes first and is advised
+// first: "crossA climb to 9800 m". A~B's climb to 9500 m is safe only if that is flown; the
+// conflict may end before it is cleared (resolved by another's clearance, or here its other
+// aircraft gone), and a resolution verified only with the instruction in place was withdrawn then
+// (g1001_000093 on a loaded machine). A~B is verified with crossA flying it or not.
+TEST(AdvisoryEngine, ALaterResolutionHoldsWhetherOrNotAnEarlierInstructionIsFlown) {
+  simulator::EncounterSpec cross;
+  cross.id = "cross";
+  cross.track_a_deg = 270.0;
+  cross.alt_a_m = cross.alt_b_m = cross.cleared_a_m = cross.cleared_b_m = 9500.0;
+  cross.centre = simulator::destination(cross.centre, 90.0, 7e3);
+  cross.t_centre_s = 300.0;
+  simulator::Scenario s = simulator::make_encounter(cross);
+  for (const simulator::AircraftInit& a : simulator::make_encounter({}).aircraft)
+    s.aircraft.push_back(a);
+  AdvisoryEngine engine(immediate(), nullptr);
+  Flight flight(s);
+  feed(engine, flight, 0.0);
+  const AdvisoryUpdate& earlier = engine.advisories().at("crossA~crossB");
+  ASSERT_FALSE(earlier.ranked.empty());
+  ASSERT_TRUE(earlier.ranked.front().resolution.verified);
+  ASSERT_EQ(earlier.ranked.front().resolution.text, "crossA climb to 9800 m");
+  const AdvisoryUpdate& later = engine.advisories().at("encounterA~encounterB");
+  ASSERT_LT(earlier.los_t_s, later.los_t_s);
+  ASSERT_FALSE(later.ranked.empty());
+  const Resolution first = later.ranked.front().resolution;
+  ASSERT_TRUE(first.verified);
+  EXPECT_NE(first.text, "encounterA climb to 9500 m") << "safe only if crossA climbs";
+
+  const EngineOutput gone = engine.on_track_ended("crossB");
+  EXPECT_EQ(engine.advisories().count("crossA~crossB"), 0U);
+  const AdvisoryUpdate& after = engine.advisories().at("encounterA~encounterB");
+  ASSERT_FALSE(after.ranked.empty());
+  EXPECT_TRUE(after.ranked.front().resolution.verified);
+  EXPECT_EQ(after.ranked.front().resolution.text, first.text) << "withdrawn";
+}
+
 // A plan that changes its aircraft's intent is predicted at once, as a clearance is, not at the
 // aircraft's next sample (a report period later: 4 to 5 s from a radar): here A's new plan
 // climbs it to 9800 m, and the head-on conflict ends when the plan comes.

@@ -123,6 +123,9 @@ struct EngineCounters {
   /// Verified resolutions of search results that did not verify on the picture of the time the
   /// result came, checked in turn while one would come first (published as not verified).
   std::uint64_t search_results_refuted = 0;
+  /// Verified first advice held back (published as not verified) while an earlier conflict near
+  /// it was searched.
+  std::uint64_t advice_held_for_earlier = 0;
 };
 
 /// Not thread-safe: the service's loop owns it. `policy` may be null (search only) and must
@@ -255,9 +258,14 @@ class AdvisoryEngine {
     /// The same flights with the instruction begun the time to act after the picture's time,
     /// when it may be cleared and flown at the latest (absent: not flown so).
     std::map<std::string, const simulator::Trajectory*> late;
-    /// How aircraft `id` is checked against: its flights with its instruction, both, if flown
-    /// (the second may be null), else `prediction` alone.
-    std::array<const simulator::Trajectory*, 2> flights_of(
+    /// Instructed aircraft in a conflict with a pair aircraft whose loss comes first: that
+    /// conflict's advice answers for the two, with the instruction in place.
+    std::set<std::string> answered;
+    /// How aircraft `id` is checked against: its flights with its instruction if flown (the
+    /// later may be null), and `prediction`, unless it is answered for. An instruction not
+    /// cleared yet may never be flown: its conflict may end first, resolved by another's
+    /// clearance, and a resolution verified only with it in place was lost then.
+    std::array<const simulator::Trajectory*, 3> flights_of(
         const std::string& id, const simulator::Trajectory* prediction) const;
   };
   /// The aircraft `id` flying its instruction in `flown` (flown on first need, from its sample
@@ -341,6 +349,7 @@ class AdvisoryEngine {
   /// would have c advised again (its pair involved with that conflict's): c's result waits for
   /// it (DESIGN's order of losses), rather than be published and replaced a moment later.
   bool waits_for_earlier(const TrackedConflict& c) const;
+  bool verified_first_published(const std::string& conflict_id) const;
   /// Advice computations (and ends) per conflict: a search's result is taken only if none came
   /// after the one that started it.
   std::map<std::string, std::uint64_t> generation_;
