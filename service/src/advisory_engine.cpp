@@ -552,24 +552,21 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
         !kept && advice.verified_found() && !verified_first_published(id) && waits_for_earlier(c);
     if (kept) advice.basis = published_.at(id).basis;
     if (held) {
+      // Advised again when the earlier one's advice comes (a dependant) or at the next ask.
       for (Resolution& r : advice.ranked) r.verified = false;
       advice.basis = Basis::kPending;
       ++counters_.advice_held_for_earlier;
-    }
-    u.basis = advice.basis;
-    if (held) {
-      // Advised again when the earlier one's advice comes (a dependant) or at the next ask.
     } else if (advice.basis == Basis::kPending) {
       start_search(c, *p, flown, advice);
       if (!settings_.search_on_thread) {  // it ran to its end: its result is the advice
         for (const std::unique_ptr<SearchJob>& job : searches_.finished()) advice = job->result();
         searching_.erase(id);
         ++counters_.searches_finished;
-        u.basis = advice.basis;
       }
     } else {
       stop_search(id);  // this advice supersedes a search under way
     }
+    u.basis = advice.basis;
     ranked = std::move(advice.ranked);
     const auto published = published_.find(id);
     if (published != published_.end()) {

@@ -346,9 +346,11 @@ class AdvisoryEngine {
   /// kSearchReachV_m) within the prediction horizon.
   std::set<std::string> involved_with(const std::set<std::string>& instructed) const;
   /// A conflict with an earlier loss is still being searched whose instruction, once published,
-  /// would have c advised again (its pair involved with that conflict's): c's result waits for
-  /// it (DESIGN's order of losses), rather than be published and replaced a moment later.
+  /// would have c advised again (its pair involved with that conflict's): c's first verified
+  /// advice and its search's result wait for it (DESIGN's order of losses), rather than be
+  /// published and replaced a moment later.
   bool waits_for_earlier(const TrackedConflict& c) const;
+  /// Whether conflict `conflict_id`'s advisory has a verified first resolution out.
   bool verified_first_published(const std::string& conflict_id) const;
   /// Advice computations (and ends) per conflict: a search's result is taken only if none came
   /// after the one that started it.
