@@ -320,8 +320,7 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s, id});
   }
   // A partner command (for the other aircraft of that pair too: its text alone names it, and
-  // nobody would clear it) is advised by one conflict, the partner's next by loss time; for every
-  // other the partner flies it.
+  // nobody would clear it) is advised by one conflict, the partner's next by loss time.
   const auto advised_by = [this](const std::string& track, const Plan& after) {
     const TrackedConflict* next = nullptr;
     for (const auto& [id, k] : book_.conflicts()) {
@@ -336,8 +335,20 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
   };
   for (const auto& [track, plan] : partner_commands) {
     if (out.by_track.count(track) != 0) continue;  // advised already, as its own
-    const bool advises_it = advised_by(track, plan) == c.detected.id;
-    (advises_it ? out.planned : out.by_track).emplace(track, plan.command);
+    const std::string advisor = advised_by(track, plan);
+    if (advisor == c.detected.id) {
+      out.planned.emplace(track, plan.command);
+      continue;
+    }
+    // Every other conflict takes it as flown once that conflict gives it (its first resolution
+    // may be another, or none may come to give it: then nobody would clear it).
+    const auto given = published_.find(advisor);
+    if (given != published_.end() && !given->second.ranked.empty()) {
+      const PublishedResolution& first = given->second.ranked.front();
+      if (first.resolution.verified && first.track_id == track &&
+          same_command(first.resolution.command, plan.command))
+        out.by_track.emplace(track, plan.command);
+    }
   }
   return out;
 }

@@ -303,6 +303,18 @@ Resolution ResolutionAdvisor::verify_both(const ConflictPicture& picture, traine
 
 Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
   Advice advice;
+  // A command an earlier conflict's resolution was verified together with: first, as that
+  // resolution holds only with it given.
+  if (picture.planned) {
+    Resolution planned = verify(picture, picture.planned->member, picture.planned->command);
+    ++advice.checks;
+    if (planned.verified) {
+      planned.action_index = actions_.index_of(picture.planned->member, planned.command);
+      advice.basis = Basis::kCluster;
+      advice.ranked.push_back(std::move(planned));
+      return advice;
+    }
+  }
   // The instructions advised for earlier conflicts may separate this pair already.
   const bool a_instructed = picture.pair[0].instructed, b_instructed = picture.pair[1].instructed;
   if (a_instructed || b_instructed) {
@@ -316,17 +328,6 @@ Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
                   ": no further instruction, separated by the instructions advised";
       advice.basis = Basis::kSearch;
       advice.ranked.push_back(std::move(none));
-      return advice;
-    }
-  }
-  // A command an earlier conflict's resolution was verified together with.
-  if (picture.planned) {
-    Resolution planned = verify(picture, picture.planned->member, picture.planned->command);
-    ++advice.checks;
-    if (planned.verified) {
-      planned.action_index = actions_.index_of(picture.planned->member, planned.command);
-      advice.basis = Basis::kCluster;
-      advice.ranked.push_back(std::move(planned));
       return advice;
     }
   }

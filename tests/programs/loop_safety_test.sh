@@ -19,7 +19,9 @@
 # first alone had resolved its own (it was never cleared; the later conflict's loss came
 # unresolved), and where two resumes, 300 m apart, were each verified with the other flown at once:
 # cleared together, the upper one began first (2 of 3 runs gave an induced loss before an
-# instructed aircraft was flown from both ends of the time to act).
+# instructed aircraft was flown from both ends of the time to act). And the dense scenario where a
+# resolution's second command for a partner was taken as flown by later conflicts though the
+# partner's next conflict, advising "no further instruction", never gave it (an unresolved loss).
 set -u
 loop="$1"
 sim="$2"
@@ -41,7 +43,9 @@ cat "$dir/plausible.jsonl" "$dir/both_levels.jsonl" > "$dir/base.jsonl"
   | grep -E '"id": ?"g2001_000(051|052|062|118)"' >> "$dir/fixed.jsonl"
 "$sim" scenarios --generate 179 --seed 2001 --plausible --blocked-share 1 2> /dev/null \
   | grep -E '"id": ?"g2001_000178"' > "$dir/noisy.jsonl"
-[ "$(wc -l < "$dir/noisy.jsonl")" -eq 1 ] || fail "the noisy scenario"
+"$sim" scenarios --generate 53 --seed 3001 --plausible --aircraft 25-30 2> /dev/null \
+  | grep -E '"id": ?"g3001_000052"' >> "$dir/noisy.jsonl"
+[ "$(wc -l < "$dir/noisy.jsonl")" -eq 2 ] || fail "the 2 noisy scenarios"
 [ "$(wc -l < "$dir/fixed.jsonl")" -eq 9 ] || fail "the 9 scenarios of the causes fixed"
 cat "$dir/base.jsonl" "$dir/fixed.jsonl" > "$dir/set.jsonl"
 
@@ -83,7 +87,7 @@ for run in (1, 2, 3, 4):
           f"{r['withdrawn_verified']}, never verified {r['conflicts_never_verified']}")
 ok = True
 for run, r in enumerate(reports, 1):
-    if r["scenarios"] != {1: 13, 2: 13, 3: 4, 4: 1}[run]:
+    if r["scenarios"] != {1: 13, 2: 13, 3: 4, 4: 2}[run]:
         print(f"run {run}: {r['scenarios']} scenarios flown"); ok = False
     if r["resolvable"] == 0 or r["clearances"] == 0:
         print(f"run {run}: nothing to resolve or no clearance: the test proves nothing"); ok = False

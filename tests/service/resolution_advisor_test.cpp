@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -340,6 +341,33 @@ TEST(ResolutionAdvisor, NothingIsVerifiedWhenTheLossIsNearerThanTheTimeToAct) {
   EXPECT_FALSE(none.verified_found());
   EXPECT_FALSE(none.ranked.empty());  // still shown, none verified
   EXPECT_EQ(late.why_unverified(p, none.basis, none.ranked), Unverified::kTooLate);
+}
+
+// A command an earlier resolution was verified together with comes first, before "no further
+// instruction" (g3001_000052, dense with --noise: the partner's next conflict advised "no further
+// instruction" and never gave the command; flown without it, the earlier resolution left a loss
+// unresolved).
+TEST(ResolutionAdvisor, APlannedCommandComesBeforeNoFurtherInstruction) {
+  const Traffic t(head_on());
+  ResolutionAdvisor advisor(nullptr, unlimited());
+  ConflictPicture p = t.picture();
+  // A flies an earlier conflict's climb: the pair is separated with no further command.
+  simulator::TrajectoryPredictor predictor;
+  const std::optional<simulator::Trajectory> climb =
+      predictor.what_if(p.pair[0].traffic, {CommandKind::kClimb, 300.0}, 0.0, {720.0, 5.0, true});
+  ASSERT_TRUE(climb);
+  p.pair[0].prediction = &*climb;
+  p.pair[0].instructed = true;
+  const Advice none = advised(advisor, p);
+  ASSERT_TRUE(none.verified_found());
+  ASSERT_EQ(none.ranked.front().command.kind, CommandKind::kNone);
+  // B's descent was verified with an earlier resolution: it is the advice, to be cleared.
+  p.planned = PlannedCommand{PairMember::kB, {CommandKind::kDescend, -300.0}};
+  const Advice planned = advised(advisor, p);
+  ASSERT_TRUE(planned.verified_found());
+  EXPECT_EQ(planned.basis, Basis::kCluster);
+  EXPECT_EQ(planned.ranked.front().member, PairMember::kB);
+  EXPECT_EQ(planned.ranked.front().command.kind, CommandKind::kDescend);
 }
 
 // Three aircraft converging on one point 120 degrees apart at one level. For the pair A~B, any

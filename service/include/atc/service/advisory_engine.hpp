@@ -292,7 +292,8 @@ class AdvisoryEngine {
     std::map<std::string, simulator::AtcCommand> by_track;
     /// Partner commands that c advises (c is the partner's next conflict by loss time after the
     /// one whose resolution was verified with it, and no earlier advisory gives it as its own):
-    /// it comes first when it verifies. Every other conflict takes it as flown (by_track).
+    /// it comes first when it verifies. Every other conflict takes it as flown (by_track) once
+    /// that conflict gives it.
     std::map<std::string, simulator::AtcCommand> planned;
   };
   EarlierInstructions instructions_before(const TrackedConflict& c) const;

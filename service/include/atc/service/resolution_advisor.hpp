@@ -142,10 +142,11 @@ class ResolutionAdvisor {
   /// `policy` may be null: search only. It must outlive the advisor.
   ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings);
 
-  /// The advice that needs no search. When an aircraft of the pair is instructed by an earlier
-  /// conflict and the pair is separated from everyone with no further command, that is the
-  /// advice: a verified resolution of kind kNone ("no further instruction"; basis kSearch).
-  /// Then the planned command, if any and if it verifies (basis kCluster). Then, with a policy,
+  /// The advice that needs no search. The planned command, if any and if it verifies (basis
+  /// kCluster: the earlier resolution it was verified with holds only with it given). Then,
+  /// when an aircraft of the pair is instructed by an earlier conflict and the pair is
+  /// separated from everyone with no further command, that is the advice: a verified
+  /// resolution of kind kNone ("no further instruction"; basis kSearch). Then, with a policy,
   /// the loss at least urgent_below_s ahead and no cluster, the top_verified best feasible
   /// commands by Q (no "no command"): basis kDqn if one verifies. Otherwise basis kPending with
   /// the commands checked so far, unverified: search() is to run, and search_basis says what
