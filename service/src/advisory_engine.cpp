@@ -142,16 +142,23 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
   // when they came, and its first resolution replaced).
   std::set<std::string> aircraft;
   for (const TrackedConflict& c : due) aircraft.insert({c.detected.a, c.detected.b});
-  if (!due.empty()) aircraft = involved_with(aircraft);
+  bool near_found = false;  // the aircraft near them, looked up once one is needed
+  std::vector<TrackedConflict> unasked;
   for (const auto& [id, c] : book_.conflicts()) {
-    const bool shares = aircraft.count(c.detected.a) != 0 || aircraft.count(c.detected.b) != 0;
     const std::string& conflict_id = id;
-    if (shares && asked_t_s_.count(id) == 0 && !c.resume_due && advisable(c, t_now) &&
-        std::none_of(due.begin(), due.end(), [&conflict_id](const TrackedConflict& d) {
+    if (due.empty() || asked_t_s_.count(id) != 0 || c.resume_due || !advisable(c, t_now) ||
+        std::any_of(due.begin(), due.end(), [&conflict_id](const TrackedConflict& d) {
           return d.detected.id == conflict_id;
         }))
-      due.push_back(c);
+      continue;
+    if (!near_found && aircraft.count(c.detected.a) == 0 && aircraft.count(c.detected.b) == 0) {
+      aircraft = involved_with(aircraft);
+      near_found = true;
+    }
+    if (aircraft.count(c.detected.a) != 0 || aircraft.count(c.detected.b) != 0)
+      unasked.push_back(c);
   }
+  due.insert(due.end(), unasked.begin(), unasked.end());
   std::sort(due.begin(), due.end(), [](const TrackedConflict& x, const TrackedConflict& y) {
     return loss_before(x.detected.loss.los_t_s, x.detected.id, y.detected.loss.los_t_s,
                        y.detected.id);
