@@ -25,6 +25,11 @@ bool loss_before(double x_los_s, const std::string& x_id, double y_los_s, const 
   return x_los_s < y_los_s || (x_los_s == y_los_s && x_id < y_id);
 }
 
+// An advisory's first resolution if it is verified, else null.
+const PublishedResolution* verified_first(const AdvisoryUpdate& a) {
+  return !a.ranked.empty() && a.ranked.front().resolution.verified ? &a.ranked.front() : nullptr;
+}
+
 }  // namespace
 
 EngineSettings EngineSettings::from(const AdvisorConfig& c) {
@@ -326,8 +331,9 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     if (!with || in_force(with->callsign, with->command)) continue;
     partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s, id});
   }
-  // A partner command (for the other aircraft of that pair too: its text alone names it, and
-  // nobody would clear it) is advised by one conflict, the partner's next by loss time.
+  // A partner command is advised by one conflict, the partner's next by loss time; so is the
+  // command for the pair's other aircraft (else its text alone would name it, and nobody would
+  // clear it).
   const auto advised_by = [this](const std::string& track, const Plan& after) {
     const TrackedConflict* next = nullptr;
     for (const auto& [id, k] : book_.conflicts()) {
@@ -350,12 +356,11 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     // Every other conflict takes it as flown once that conflict gives it (its first resolution
     // may be another, or none may come to give it: then nobody would clear it).
     const auto given = published_.find(advisor);
-    if (given != published_.end() && !given->second.ranked.empty()) {
-      const PublishedResolution& first = given->second.ranked.front();
-      if (first.resolution.verified && first.track_id == track &&
-          same_command(first.resolution.command, plan.command))
-        out.by_track.emplace(track, plan.command);
-    }
+    const PublishedResolution* first =
+        given != published_.end() ? verified_first(given->second) : nullptr;
+    if (first != nullptr && first->track_id == track &&
+        same_command(first->resolution.command, plan.command))
+      out.by_track.emplace(track, plan.command);
   }
   return out;
 }
@@ -742,8 +747,7 @@ std::set<std::string> AdvisoryEngine::involved_with(const std::set<std::string>&
 
 bool AdvisoryEngine::verified_first_published(const std::string& conflict_id) const {
   const auto a = published_.find(conflict_id);
-  return a != published_.end() && !a->second.ranked.empty() &&
-         a->second.ranked.front().resolution.verified;
+  return a != published_.end() && verified_first(a->second) != nullptr;
 }
 
 bool AdvisoryEngine::waits_for_earlier(const TrackedConflict& c) const {
@@ -871,11 +875,11 @@ namespace {
 // given with it (the partner's next conflict advises it, instructions_before).
 Instructions instructions_of(const AdvisoryUpdate& a) {
   Instructions out;
-  if (a.ranked.empty() || !a.ranked.front().resolution.verified) return out;
-  const PublishedResolution& first = a.ranked.front();
-  out.emplace_back(first.track_id, first.resolution.command);
-  if (first.resolution.with)
-    out.emplace_back(first.resolution.with->track_id, first.resolution.with->command);
+  const PublishedResolution* first = verified_first(a);
+  if (first == nullptr) return out;
+  out.emplace_back(first->track_id, first->resolution.command);
+  if (first->resolution.with)
+    out.emplace_back(first->resolution.with->track_id, first->resolution.with->command);
   return out;
 }
 
