@@ -534,6 +534,7 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
                             EngineOutput& out) {
   const std::string& id = c.detected.id;
   asked_t_s_[id] = t_now_s;
+  held_.erase(id);
   ++counters_.advisories_computed;
   AdvisoryUpdate u;
   u.conflict_id = id;
@@ -575,7 +576,9 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
         !kept && advice.verified_found() && !verified_first_published(id) && waits_for_earlier(c);
     if (kept) advice.basis = published_.at(id).basis;
     if (held) {
-      // Advised again when the earlier one's advice comes (a dependant) or at the next ask.
+      // Advised again once nothing earlier near it is to come (advise_held), or before as a
+      // dependant of the earlier one's advice.
+      held_.insert(id);
       for (Resolution& r : advice.ranked) r.verified = false;
       advice.basis = Basis::kPending;
       ++counters_.advice_held_for_earlier;
@@ -751,18 +754,44 @@ bool AdvisoryEngine::verified_first_published(const std::string& conflict_id) co
 }
 
 bool AdvisoryEngine::waits_for_earlier(const TrackedConflict& c) const {
-  for (const auto& [id, search] : searching_) {
-    if (id == c.detected.id) continue;
-    const auto earlier = book_.conflicts().find(id);
-    if (earlier == book_.conflicts().end() ||
-        !loss_before(earlier->second.detected.loss.los_t_s, id, c.detected.loss.los_t_s,
-                     c.detected.id))
+  const double t_now = now_s();
+  std::optional<std::set<std::string>> involved;  // c's pair and the aircraft near it, on need
+  for (const auto& [id, k] : book_.conflicts()) {
+    if (id == c.detected.id ||
+        !loss_before(k.detected.loss.los_t_s, id, c.detected.loss.los_t_s, c.detected.id))
       continue;
-    const std::set<std::string> involved =
-        involved_with({earlier->second.detected.a, earlier->second.detected.b});
-    if (involved.count(c.detected.a) != 0 || involved.count(c.detected.b) != 0) return true;
+    // Being searched, held itself, or within the advice horizon and not asked yet (an aircraft
+    // of it or near it still settling): its advice is still to come.
+    const bool to_come =
+        searching_.count(id) != 0 || held_.count(id) != 0 ||
+        (k.state == ConflictState::kPredicted && !k.resume_due && asked_t_s_.count(id) == 0 &&
+         k.detected.loss.los_t_s - t_now <= settings_.advise_before_s);
+    if (!to_come) continue;
+    if (!involved) involved = involved_with({c.detected.a, c.detected.b});
+    if (involved->count(k.detected.a) != 0 || involved->count(k.detected.b) != 0) return true;
   }
   return false;
+}
+
+EngineOutput AdvisoryEngine::advise_held() {
+  EngineOutput out;
+  const double t_now = now_s();
+  std::vector<TrackedConflict> ready;
+  for (const std::string& id : held_) {
+    const auto c = book_.conflicts().find(id);
+    if (c != book_.conflicts().end() && !waits_for_earlier(c->second)) ready.push_back(c->second);
+  }
+  std::sort(ready.begin(), ready.end(), [](const TrackedConflict& x, const TrackedConflict& y) {
+    return loss_before(x.detected.loss.los_t_s, x.detected.id, y.detected.loss.los_t_s,
+                       y.detected.id);
+  });
+  for (const TrackedConflict& c : ready) {
+    // Advising one may have advised or ended another of the list.
+    const auto now = book_.conflicts().find(c.detected.id);
+    if (now == book_.conflicts().end() || held_.count(c.detected.id) == 0) continue;
+    advise(now->second, t_now, nullptr, out);
+  }
+  return out;
 }
 
 Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Flown& flown,
@@ -1037,6 +1066,7 @@ void AdvisoryEngine::reverify_dependants(const std::string& conflict_id,
 
 void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& out) {
   asked_t_s_.erase(conflict_id);
+  held_.erase(conflict_id);
   stop_search(conflict_id);
   generation_.erase(conflict_id);
   const auto known = published_.find(conflict_id);
@@ -1208,6 +1238,7 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
   for (const std::string& id : silent) out.append(on_track_ended(id));
   apply(book_.advance(now_s()), out);
   out.append(collect_searches());
+  out.append(advise_held());
   return out;
 }
 

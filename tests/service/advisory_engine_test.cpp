@@ -1035,6 +1035,60 @@ TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierSearchNearIt) {
   EXPECT_GE(engine.counters().advice_held_for_earlier, 1U);
 }
 
+// The head-on pair at 9200 m, and 7 km east a pair head on at 9800 m whose loss comes 30 s
+// earlier, first reported half a second later (g2001_000035, g3001_000054: at a picture's first
+// second the later pair was advised a climb while the earlier one's aircraft were settling; 0.5
+// to 0.8 s later the earlier one was advised a descent into that level and the climb was
+// replaced). 600 m apart, neither pair is near the other by its prediction, but within a
+// command's reach: the later pair's first advice waits for the earlier's, then is verified.
+TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierOneSettling) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::EncounterSpec cross;
+  cross.id = "cross";
+  cross.track_a_deg = 270.0;
+  cross.alt_a_m = cross.alt_b_m = cross.cleared_a_m = cross.cleared_b_m = 9800.0;
+  cross.centre = simulator::destination(cross.centre, 90.0, 7e3);
+  cross.t_centre_s = 300.0;
+  for (const simulator::AircraftInit& a : simulator::make_encounter(cross).aircraft)
+    s.aircraft.push_back(a);
+  AdvisoryEngine engine(settling(), &shipped_policy());
+  Flight flight(s);
+  const std::string later = "encounterA~encounterB", earlier = "crossA~crossB";
+  std::vector<AdvisoryUpdate> published;
+  bool earlier_detected_first = false;
+  for (double t = 0.0; t <= 6.0; t += 0.5) {
+    flight.fly_to(t);
+    EngineOutput out;
+    for (std::size_t i = 0; i < flight.size(); ++i) {
+      if (i >= 2 && t < 0.5) continue;  // the cross pair is first reported at 0.5 s
+      EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
+      out.append(engine.on_track(flight.sample(i), flight.now_ns()));
+    }
+    out.append(engine.tick(flight.now_ns()));
+    for (const ConflictUpdate& c : out.conflicts)
+      if (c.conflict.detected.id == earlier && published.empty()) earlier_detected_first = true;
+    published.insert(published.end(), out.advisories.begin(), out.advisories.end());
+  }
+  ASSERT_TRUE(earlier_detected_first) << "the earlier conflict was known before any advice";
+  ASSERT_LT(engine.advisories().at(earlier).los_t_s, engine.advisories().at(later).los_t_s);
+  bool earlier_advised = false;
+  std::optional<std::string> first_verified;
+  for (const AdvisoryUpdate& a : published) {
+    if (a.conflict_id == earlier) earlier_advised = true;
+    if (a.conflict_id != later) continue;
+    const bool v = !a.ranked.empty() && a.ranked.front().resolution.verified;
+    if (!v) {
+      EXPECT_FALSE(first_verified) << "withdrawn";
+      continue;
+    }
+    EXPECT_TRUE(earlier_advised) << "verified before the earlier conflict was advised";
+    if (!first_verified) first_verified = a.ranked.front().resolution.text;
+    EXPECT_EQ(a.ranked.front().resolution.text, *first_verified) << "replaced";
+  }
+  EXPECT_TRUE(first_verified) << "never verified";
+  EXPECT_GE(engine.counters().advice_held_for_earlier, 1U);
+}
+
 // Two aircraft head on at 9500 m, 7 km east of the head-on pair at 9200 m, 30 s earlier: the one
 // flying west crosses A~B's meeting point at 9500 m. Its conflict comes first and is advised
 // first: "crossA climb to 9800 m". A~B's climb to 9500 m is safe only if that is flown; the

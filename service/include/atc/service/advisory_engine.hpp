@@ -346,11 +346,18 @@ class AdvisoryEngine {
   /// and those whose predictions come within a command's reach of theirs (kSearchReachH_m,
   /// kSearchReachV_m) within the prediction horizon.
   std::set<std::string> involved_with(const std::set<std::string>& instructed) const;
-  /// A conflict with an earlier loss is still being searched whose instruction, once published,
-  /// would have c advised again (its pair involved with that conflict's): c's first verified
-  /// advice and its search's result wait for it (DESIGN's order of losses), rather than be
-  /// published and replaced a moment later.
+  /// A conflict with an earlier loss near c (its pair involved with c's) has advice still to
+  /// come: it is being searched, its own first advice is held, or it is within the advice
+  /// horizon and not asked yet (an aircraft of it or near it settling: at a picture's first
+  /// second, a later conflict's climb was verified, and replaced 0.5 s later when the earlier
+  /// one's descent into that level came). c's first verified advice and its search's result
+  /// wait for it (DESIGN's order of losses), rather than be published and replaced a moment
+  /// later.
   bool waits_for_earlier(const TrackedConflict& c) const;
+  /// Conflicts whose first verified advice was held (waits_for_earlier), until advised again.
+  std::set<std::string> held_;
+  /// Advises again, in the order of their losses, the held conflicts that no longer wait.
+  EngineOutput advise_held();
   /// Whether conflict `conflict_id`'s advisory has a verified first resolution out.
   bool verified_first_published(const std::string& conflict_id) const;
   /// Advice computations (and ends) per conflict: a search's result is taken only if none came
