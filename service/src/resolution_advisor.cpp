@@ -127,45 +127,63 @@ Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::Pa
     r.prediction_ok = false;
     return r;
   }
-  const std::optional<std::vector<Trajectory>> flights =
-      fly_from_each_start(picture, picture.pair.at(m), r.command);
-  if (!flights) {
-    r.prediction_ok = false;
-    return r;
-  }
   // A resolution must be in time for the loss; a resume (the loss is behind) has none ahead, and
   // no further instruction needs no time to act.
   r.verified = command.kind == simulator::CommandKind::kResume ||
                command.kind == simulator::CommandKind::kNone ||
                picture.t_los_s - picture.t_s >= settings_.act_delay_s;
-  for (std::size_t i = 0; i < flights->size(); ++i) {
-    const Trajectory& commanded = (*flights)[i];
+  // The latest start first: it fails more often, and once one start fails the other need not be
+  // flown (the closest approach is then that start's).
+  const std::vector<double> starts = starts_of(picture, picture.pair.at(m));
+  for (std::size_t i = starts.size(); i-- > 0;) {
+    const std::optional<Trajectory> commanded =
+        fly_from(picture, picture.pair.at(m), r.command, starts[i]);
+    if (!commanded) {
+      r.verified = r.prediction_ok = false;
+      return r;
+    }
     const simulator::SeparationVerdict v = simulator::check_pair_separation(
-        m == 0 ? commanded : *other.prediction, m == 0 ? *other.prediction : commanded,
-        neighbours_for(picture, commanded), picture.t_s, picture.window_end_s, settings_.minima);
+        m == 0 ? *commanded : *other.prediction, m == 0 ? *other.prediction : *commanded,
+        neighbours_for(picture, *commanded), picture.t_s, picture.window_end_s, settings_.minima);
+    const bool first = i + 1 == starts.size();
     r.verified = r.verified && v.separated;
     r.prediction_ok = r.prediction_ok && v.prediction_ok;
-    r.min_h_m = i == 0 ? v.pair.min_h_m : nearer(r.min_h_m, v.pair.min_h_m);
-    r.min_v_m = i == 0 ? v.pair.min_v_m : nearer(r.min_v_m, v.pair.min_v_m);
+    r.min_h_m = first ? v.pair.min_h_m : nearer(r.min_h_m, v.pair.min_h_m);
+    r.min_v_m = first ? v.pair.min_v_m : nearer(r.min_v_m, v.pair.min_v_m);
+    if (!r.verified || !r.prediction_ok) break;
   }
   r.verified = r.verified && r.prediction_ok;
   return r;
 }
 
-std::optional<std::vector<Trajectory>> ResolutionAdvisor::fly_from_each_start(
-    const ConflictPicture& picture, const PairAircraft& who, const simulator::AtcCommand& command) {
-  // From the aircraft's own state time, onto the grid the pair's predictions share; given at the
-  // earliest when the picture is, at the latest the time to act later.
+std::vector<double> ResolutionAdvisor::starts_of(const ConflictPicture& picture,
+                                                 const PairAircraft& who) const {
+  // Given at the earliest when the picture is (from the aircraft's own state time on), at the
+  // latest the time to act later.
+  const double earliest = std::max(who.state_t_s, picture.t_s);
+  const double latest = picture.t_s + settings_.act_delay_s;
+  if (latest > earliest) return {earliest, latest};
+  return {earliest};
+}
+
+std::optional<Trajectory> ResolutionAdvisor::fly_from(const ConflictPicture& picture,
+                                                      const PairAircraft& who,
+                                                      const simulator::AtcCommand& command,
+                                                      double start_s) {
+  // From the aircraft's own state time, onto the grid the pair's predictions share.
   const double dt_s = picture.pair[0].prediction != nullptr ? picture.pair[0].prediction->dt_s
                                                             : picture.pair[1].prediction->dt_s;
   const simulator::PredictionSettings ps{std::max(picture.window_end_s - who.state_t_s, 0.0), dt_s,
                                          true};
-  const std::array<double, 2> starts{std::max(who.state_t_s, picture.t_s),
-                                     picture.t_s + settings_.act_delay_s};
+  return predictor_.what_if_at(who.traffic, command, who.state_t_s, start_s, ps, nullptr,
+                               settings_.band);
+}
+
+std::optional<std::vector<Trajectory>> ResolutionAdvisor::fly_from_each_start(
+    const ConflictPicture& picture, const PairAircraft& who, const simulator::AtcCommand& command) {
   std::vector<Trajectory> out;
-  for (std::size_t i = 0; i < (starts[1] > starts[0] ? 2U : 1U); ++i) {
-    std::optional<Trajectory> t = predictor_.what_if_at(who.traffic, command, who.state_t_s,
-                                                        starts.at(i), ps, nullptr, settings_.band);
+  for (const double start_s : starts_of(picture, who)) {
+    std::optional<Trajectory> t = fly_from(picture, who, command, start_s);
     if (!t) return std::nullopt;
     out.push_back(std::move(*t));
   }

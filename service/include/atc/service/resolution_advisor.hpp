@@ -215,8 +215,16 @@ class ResolutionAdvisor {
   Resolution jointly_described(const ConflictPicture& picture, trainer::PairMember member,
                                const simulator::AtcCommand& command, const PairAircraft& other,
                                const simulator::AtcCommand& other_command, float q_value) const;
-  // `who` flown with `command` from the picture's time and from act_delay_s later, onto the
-  // pair's grid to the window's end; nullopt if it cannot be flown.
+  // When `who` may start to fly a command: the picture's time (its own state time, if later) and
+  // act_delay_s later.
+  std::vector<double> starts_of(const ConflictPicture& picture, const PairAircraft& who) const;
+  // `who` flown with `command` begun at start_s, onto the pair's grid to the window's end;
+  // nullopt if it cannot be flown.
+  std::optional<simulator::Trajectory> fly_from(const ConflictPicture& picture,
+                                                const PairAircraft& who,
+                                                const simulator::AtcCommand& command,
+                                                double start_s);
+  // `who` flown with `command` from each of starts_of, in that order; nullopt if it cannot be.
   std::optional<std::vector<simulator::Trajectory>> fly_from_each_start(
       const ConflictPicture& picture, const PairAircraft& who,
       const simulator::AtcCommand& command);
