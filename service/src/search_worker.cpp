@@ -2,6 +2,7 @@
 #include "atc/service/search_worker.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 namespace atc::service {
 
@@ -40,6 +41,7 @@ void SearchWorker::release() {
       std::erase_if(queued_, [&id](const auto& q) { return q->conflict_id() == id; });
       queued_.push_back(std::move(job));
     }
+    start_after_ = std::chrono::steady_clock::now() + kDeliveryGrace;
   }
   held_.clear();
   wake_.notify_one();
@@ -69,6 +71,10 @@ void SearchWorker::run() {
   for (;;) {
     wake_.wait(lock, [this] { return stop_ || !queued_.empty(); });
     if (stop_) return;
+    if (std::chrono::steady_clock::now() < start_after_) {
+      wake_.wait_until(lock, start_after_);
+      continue;  // stopped, cancelled or released again meanwhile: look again
+    }
     const auto most_urgent =
         std::min_element(queued_.begin(), queued_.end(),
                          [](const auto& x, const auto& y) { return x->t_los_s() < y->t_los_s(); });

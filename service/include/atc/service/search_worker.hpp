@@ -2,6 +2,7 @@
 // with the samples (DESIGN.md: "on its own thread ... most urgent first").
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <memory>
@@ -33,8 +34,15 @@ class SearchWorker {
   void submit(std::unique_ptr<SearchJob> job);
   /// Queues the searches held, for the thread: the caller releases them once it has published
   /// the advice that started them, so that the search does not take a core from the advice's
-  /// computation and publication.
+  /// computation and publication. The thread starts none until kDeliveryGrace after the last
+  /// release.
   void release();
+  /// How long the searches released wait for the advice just published to be delivered. On this
+  /// 2-core VM a search started at once delayed the delivery of the advice that started it by 3
+  /// to 5.5 ms (a pair and a cluster advised by one sample: 30 aircraft p99 5.2-6.8 ms, the
+  /// single advisories' delivery 0.3 ms), whatever the search thread's nice level; 5 ms later,
+  /// p99 2.1-2.2 ms (BENCHMARKS.md).
+  static constexpr std::chrono::milliseconds kDeliveryGrace{5};
   /// Drops the held or queued search of the conflict, if any (one running finishes; its result
   /// is the caller's to drop).
   void cancel(const std::string& conflict_id);
@@ -54,7 +62,8 @@ class SearchWorker {
   std::vector<std::unique_ptr<SearchJob>> queued_, done_;
   bool running_ = false;
   bool stop_ = false;
-  std::thread thread_;  // last: started once the rest is built
+  std::chrono::steady_clock::time_point start_after_;  ///< no search starts before
+  std::thread thread_;                                 // last: started once the rest is built
 };
 
 }  // namespace atc::service
