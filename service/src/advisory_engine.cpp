@@ -968,12 +968,15 @@ void AdvisoryEngine::publish(AdvisoryUpdate update, EngineOutput& out) {
     // Whom it instructed before matters as much as whom it instructs now.
     Instructions changed = instructions_before;
     changed.insert(changed.end(), instructions.begin(), instructions.end());
+    // Its sample caused the dependants' new advice too; a republication's (a search's result, a
+    // held advice let go) did not cause theirs now: each keeps its own trigger (a dependant
+    // advised again with a sample 2.6 s old read as that sample's first advice).
     TrackSample trigger;
     trigger.track_id = update.trigger_track_id;
     trigger.time_ns = update.trigger_time_ns;
     trigger.arrival_ns = update.trigger_arrival_ns;
     reverify_dependants(update.conflict_id, changed, after_it,
-                        trigger.track_id.empty() ? nullptr : &trigger, out);
+                        trigger.track_id.empty() || update.republication ? nullptr : &trigger, out);
   }
 }
 

@@ -993,7 +993,8 @@ TEST(AdvisoryEngine, ALaterConflictsSearchResultWaitsForAnEarlierOnesNearIt) {
 // after theirs: the network verifies the later pair's descent at once, but published while the
 // cluster was searched, it was verified without the cluster's instructions, and replaced when
 // they came (g2001_000062: an offset published, withdrawn a moment later for the other side's).
-// It is published as not verified until the cluster's advice is out, then verified, and stays.
+// It is published as not verified until the cluster's advice is out, then verified, and stays,
+// with its own trigger.
 TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierSearchNearIt) {
   simulator::Scenario s = test::three_converging();
   simulator::EncounterSpec spec;
@@ -1018,6 +1019,10 @@ TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierSearchNearIt) {
         continue;
       }
       ASSERT_FALSE(a.ended);
+      // Advised again when the cluster's search result came, it keeps its own trigger: the
+      // cluster's (an older sample) made it read as that sample's first advice, late.
+      EXPECT_TRUE(a.trigger_track_id == "laterA" || a.trigger_track_id == "laterB")
+          << a.trigger_track_id << " at " << t << " s";
       if (!v) {
         EXPECT_FALSE(first_verified) << "withdrawn at " << t << " s";
         continue;
