@@ -29,7 +29,7 @@ std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& a
   };
   std::map<std::string, double> ended_t_s;
   for (const AdvisoryHeard& a : advisories)
-    if (a.ended) ended_t_s.try_emplace(a.conflict_id, a.t_s);
+    if (a.ended) ended_t_s.try_emplace(a.conflict_id, std::max(a.t_s, a.heard_t_s));
   std::vector<State> states;
   std::map<std::string, std::size_t> index;
   for (const AdvisoryHeard& a : advisories) {

@@ -30,6 +30,9 @@ struct AdvisoryHeard {
   bool resume = false;   ///< basis RESUME (the way back after the conflict, not a resolution)
   bool ended = false;    ///< state ENDED, or disposed
   std::optional<FirstResolution> first;
+  /// atc-loop's data time when it heard it: an end's time (an ended advisory's time_ns is its
+  /// last advice's, which may be seconds before the end).
+  double heard_t_s = 0.0;
 };
 
 /// One clearance heard.

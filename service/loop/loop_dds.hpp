@@ -27,6 +27,7 @@ struct ConflictSeen {
 struct AdvisorySeen {
   AdvisoryHeard heard;  ///< its times still to be made relative to the scenario (t_s = 0 here)
   std::int64_t time_ns = 0, los_time_ns = 0;
+  std::int64_t heard_ns = 0;  ///< the newest data time atc-loop knew when it took it
 };
 
 /// One atm/clearances sample.

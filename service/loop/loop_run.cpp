@@ -360,7 +360,9 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
     std::optional<ScenarioFlown> done;
     while (!done) {
       if (stop.load()) throw std::runtime_error("stopped (the programs were stopped too)");
-      heard.add(dds.take(std::chrono::milliseconds(20)));
+      LoopHeard more = dds.take(std::chrono::milliseconds(20));
+      for (AdvisorySeen& a : more.advisories) a.heard_ns = stream.newest_ns();
+      heard.add(std::move(more));
       check_programs();
       if (!end_asked && scenario_done(heard, *start_ns, floor_s, stream.newest_ns())) {
         sim.write_line("end " + s.id);
@@ -440,6 +442,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
     AdvisoryHeard h = a.heard;
     h.t_s = seconds(flown[k].start_ns, a.time_ns);
     h.los_t_s = seconds(flown[k].start_ns, a.los_time_ns);
+    h.heard_t_s = seconds(flown[k].start_ns, a.heard_ns);
     if (!h.ended) ++advisory_samples;
     advisories[k].push_back(std::move(h));
   }

@@ -16,7 +16,7 @@ FirstResolution offset(bool verified) {
 
 AdvisoryHeard advisory(double t_s, std::optional<FirstResolution> first, bool ended = false,
                        bool resume = false) {
-  return {"CCA1~CES2", t_s, 300.0, resume, ended, std::move(first)};
+  return {"CCA1~CES2", t_s, 300.0, resume, ended, std::move(first), t_s};
 }
 
 TEST(AdviceSummary, FirstVerifiedResolutionAndItsLeadBeforeThePredictedLoss) {
@@ -82,6 +82,19 @@ TEST(AdviceSummary, ChangesAfterAClearanceOrTheEndAreNoWithdrawal) {
             0U);
   EXPECT_EQ(summarize_advice({advisory(10.0, climb(true)), advisory(13.5, offset(true))},
                              {{"CCA1~CES2", 15.0}})[0]
+                .withdrawn_verified,
+            1U);
+}
+
+TEST(AdviceSummary, AnEndCountsFromWhenItWasHeard) {
+  // g1001_000105: no further instruction verified at 0 s, not verified at 2.0 s (the earlier
+  // conflict it relied on ended), verified again at 2.14 s; the conflict ended at 7.2 s (the
+  // clearance of the earlier one), its end carrying its last advice's time, 2.14 s.
+  AdvisoryHeard end = advisory(2.14, climb(true), true);
+  end.heard_t_s = 7.2;
+  EXPECT_EQ(summarize_advice({advisory(0.0, climb(true)), advisory(2.0, climb(false)),
+                              advisory(2.14, climb(true)), end},
+                             {})[0]
                 .withdrawn_verified,
             1U);
 }
