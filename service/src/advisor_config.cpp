@@ -219,6 +219,7 @@ void read_keys(FileReader& r, AdvisorConfig& c) {
 
   r.number("horizons", "detect_horizon_s", c.detect_horizon_s, 60.0, 3600.0);
   r.number("horizons", "predict_horizon_s", c.predict_horizon_s, 180.0, 7200.0);
+  r.number("horizons", "end_hold_s", c.end_hold_s, 0.0, 60.0);
 
   r.number("advice", "advise_before_s", c.advise_before_s, 1.0, 3600.0);
   r.number("advice", "urgent_below_s", c.urgent_below_s, 0.0, 3600.0);
@@ -504,7 +505,9 @@ nlohmann::json to_json(const AdvisorConfig& c) {
       {"dds", {{"domain", c.domain}, {"profile", c.profile}}},
       {"model", {{"path", c.model_path}}},
       {"horizons",
-       {{"detect_horizon_s", c.detect_horizon_s}, {"predict_horizon_s", c.predict_horizon_s}}},
+       {{"detect_horizon_s", c.detect_horizon_s},
+        {"predict_horizon_s", c.predict_horizon_s},
+        {"end_hold_s", c.end_hold_s}}},
       {"advice",
        {{"advise_before_s", c.advise_before_s},
         {"urgent_below_s", c.urgent_below_s},

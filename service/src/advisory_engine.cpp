@@ -49,6 +49,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.predict_horizon_s = c.predict_horizon_s;
   s.advise_before_s = c.advise_before_s;
   s.settle_s = c.settle_s;
+  s.end_hold_s = c.end_hold_s;
   s.pilot_reaction_s = c.pilot_reaction_s;
   s.reask_interval_s = c.reask_interval_s;
   s.conformance_h_m = c.conformance_h_m;
@@ -63,6 +64,7 @@ AdvisoryEngine::AdvisoryEngine(EngineSettings settings, const trainer::Policy* p
       policy_(policy),
       picture_(settings.picture),
       monitor_(settings.monitor),
+      book_(settings.end_hold_s),
       advisor_(policy, settings.advice),
       searches_(policy, settings.advice, settings.search_on_thread) {}
 
@@ -180,7 +182,7 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
 }
 
 bool AdvisoryEngine::advisable(const TrackedConflict& c, double t_now_s) const {
-  return c.state == ConflictState::kPredicted && settled(c) &&
+  return c.state == ConflictState::kPredicted && !c.cleared_t_s && settled(c) &&
          c.detected.loss.los_t_s - t_now_s <= settings_.advise_before_s;
 }
 
@@ -215,7 +217,12 @@ void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
   ++counters_.predictions;
   made_t_s = t;
   const std::vector<ConflictEvent> events = monitor_.update(id, std::move(*prediction), method, t);
-  apply(book_.on_detection(events), out, &track.sample);
+  // A prediction renewed for a new intent (a plan, a clearance) ends what it clears at once;
+  // one renewed for the track (its noise, its age) holds it (ConflictBook).
+  apply(
+      book_.on_detection(
+          events, t, intent_changed ? ConflictBook::Ends::kAtOnce : ConflictBook::Ends::kAfterHold),
+      out, &track.sample);
   // An aircraft new to the picture may stand in the way of advice verified without it.
   if (current == nullptr) reverify_near(id, t, &track.sample, out);
 }
@@ -764,8 +771,8 @@ bool AdvisoryEngine::waits_for_earlier(const TrackedConflict& c) const {
     // of it or near it still settling): its advice is still to come.
     const bool to_come =
         searching_.count(id) != 0 || held_.count(id) != 0 ||
-        (k.state == ConflictState::kPredicted && !k.resume_due && asked_t_s_.count(id) == 0 &&
-         k.detected.loss.los_t_s - t_now <= settings_.advise_before_s);
+        (k.state == ConflictState::kPredicted && !k.resume_due && !k.cleared_t_s &&
+         asked_t_s_.count(id) == 0 && k.detected.loss.los_t_s - t_now <= settings_.advise_before_s);
     if (!to_come) continue;
     if (!involved) involved = involved_with({c.detected.a, c.detected.b});
     if (involved->count(k.detected.a) != 0 || involved->count(k.detected.b) != 0) return true;
@@ -1105,7 +1112,8 @@ EngineOutput AdvisoryEngine::on_track_ended(const std::string& track_id) {
   EngineOutput out;
   picture_.remove_track(track_id);
   prediction_made_t_s_.erase(track_id);
-  apply(book_.on_detection(monitor_.remove(track_id)), out);
+  apply(book_.on_detection(monitor_.remove(track_id), now_s(), ConflictBook::Ends::kAtOnce), out);
+  apply(book_.on_aircraft_gone(track_id), out);
   return out;
 }
 
@@ -1229,7 +1237,8 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
   }
   for (const std::string& id : picture_.drop_stale()) {
     prediction_made_t_s_.erase(id);
-    apply(book_.on_detection(monitor_.remove(id)), out);
+    apply(book_.on_detection(monitor_.remove(id), now_s(), ConflictBook::Ends::kAtOnce), out);
+    apply(book_.on_aircraft_gone(id), out);
   }
   // A track silent for input_timeout_s of wall time is gone too, whatever the data clock says:
   // the median clock would otherwise stand still once most tracks fell silent.

@@ -16,7 +16,20 @@ std::optional<ClearanceInForce> ConflictBook::clearance_for(const DetectedConfli
   return std::nullopt;
 }
 
-std::vector<BookEvent> ConflictBook::on_detection(const std::vector<ConflictEvent>& events) {
+ConflictBook::ConflictBook(double end_hold_s) : end_hold_s_(end_hold_s) {}
+
+bool ConflictBook::resolving_by_clearance(TrackedConflict& c, std::vector<BookEvent>& out) const {
+  c.clearance = clearance_for(c.detected);
+  if (!c.clearance) return false;
+  c.state = ConflictState::kResolving;
+  c.cleared_t_s.reset();
+  out.push_back({BookEvent::Kind::kPublish, c});
+  return true;
+}
+
+std::vector<BookEvent> ConflictBook::on_detection(const std::vector<ConflictEvent>& events,
+                                                  double t_now_s, Ends ends) {
+  const bool hold = ends == Ends::kAfterHold && end_hold_s_ > 0.0;
   std::vector<BookEvent> out;
   for (const ConflictEvent& e : events) {
     const auto known = conflicts_.find(e.conflict.id);
@@ -26,16 +39,16 @@ std::vector<BookEvent> ConflictBook::on_detection(const std::vector<ConflictEven
       c.state = ConflictState::kPredicted;
       c.clearance.reset();
       c.resume_due = false;
+      c.cleared_t_s.reset();
       out.push_back({BookEvent::Kind::kPublish, c});
       continue;
     }
     if (known == conflicts_.end()) continue;
     TrackedConflict& c = known->second;
     if (c.state == ConflictState::kResolving) continue;  // cleared by its own resolution
-    c.clearance = clearance_for(c.detected);
-    if (c.clearance) {
-      c.state = ConflictState::kResolving;
-      out.push_back({BookEvent::Kind::kPublish, c});
+    if (resolving_by_clearance(c, out)) continue;
+    if (hold) {
+      if (!c.cleared_t_s) c.cleared_t_s = t_now_s;
       continue;
     }
     c.state = ConflictState::kEnded;
@@ -45,10 +58,29 @@ std::vector<BookEvent> ConflictBook::on_detection(const std::vector<ConflictEven
   return out;
 }
 
+std::vector<BookEvent> ConflictBook::on_aircraft_gone(const std::string& track_id) {
+  std::vector<BookEvent> out;
+  for (auto it = conflicts_.begin(); it != conflicts_.end();) {
+    TrackedConflict& c = it->second;
+    if (!c.cleared_t_s || (c.detected.a != track_id && c.detected.b != track_id)) {
+      ++it;
+      continue;
+    }
+    c.state = ConflictState::kEnded;
+    out.push_back({BookEvent::Kind::kEnd, c});
+    it = conflicts_.erase(it);
+  }
+  return out;
+}
+
 std::vector<BookEvent> ConflictBook::on_clearance(const ClearanceInForce& clearance) {
   clearances_[clearance.callsign] = clearance;
   std::vector<BookEvent> out;
-  if (clearance.kind != simulator::CommandKind::kResume) return out;
+  if (clearance.kind != simulator::CommandKind::kResume) {
+    for (auto& [id, c] : conflicts_)
+      if (c.cleared_t_s) resolving_by_clearance(c, out);
+    return out;
+  }
   for (auto it = conflicts_.begin(); it != conflicts_.end();) {
     TrackedConflict& c = it->second;
     const bool ours = c.clearance && c.clearance->callsign == clearance.callsign;
@@ -71,6 +103,13 @@ std::vector<BookEvent> ConflictBook::advance(double t_now_s) {
     TrackedConflict& c = it->second;
     const double cpa_t_s = c.detected.loss.cpa_t_s;
     if (t_now_s >= cpa_t_s + kEndAfterCpaS) {
+      c.state = ConflictState::kEnded;
+      out.push_back({BookEvent::Kind::kEnd, c});
+      it = conflicts_.erase(it);
+      continue;
+    }
+    if (c.cleared_t_s && t_now_s - *c.cleared_t_s >= end_hold_s_ &&
+        !resolving_by_clearance(c, out)) {
       c.state = ConflictState::kEnded;
       out.push_back({BookEvent::Kind::kEnd, c});
       it = conflicts_.erase(it);

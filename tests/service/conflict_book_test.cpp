@@ -27,11 +27,11 @@ ClearanceInForce clearance(CommandKind kind, double issued_t_s, std::string conf
 
 TEST(ConflictBook, AConflictThatClearsWithoutAClearanceEnds) {
   ConflictBook book;
-  std::vector<BookEvent> e = book.on_detection({event(ConflictChange::kAppeared, conflict())});
+  std::vector<BookEvent> e = book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
   ASSERT_EQ(e.size(), 1U);
   EXPECT_EQ(e[0].kind, BookEvent::Kind::kPublish);
   EXPECT_EQ(e[0].conflict.state, ConflictState::kPredicted);
-  e = book.on_detection({event(ConflictChange::kCleared, conflict())});
+  e = book.on_detection({event(ConflictChange::kCleared, conflict())}, 0.0);
   ASSERT_EQ(e.size(), 1U);
   EXPECT_EQ(e[0].kind, BookEvent::Kind::kEnd);
   EXPECT_EQ(e[0].conflict.state, ConflictState::kEnded);
@@ -40,9 +40,10 @@ TEST(ConflictBook, AConflictThatClearsWithoutAClearanceEnds) {
 
 TEST(ConflictBook, AClearedCommandResolvesItAndAResumeEndsIt) {
   ConflictBook book;
-  book.on_detection({event(ConflictChange::kAppeared, conflict(10.0))});
+  book.on_detection({event(ConflictChange::kAppeared, conflict(10.0))}, 0.0);
   EXPECT_TRUE(book.on_clearance(clearance(CommandKind::kClimb, 20.0)).empty());
-  std::vector<BookEvent> e = book.on_detection({event(ConflictChange::kCleared, conflict(10.0))});
+  std::vector<BookEvent> e =
+      book.on_detection({event(ConflictChange::kCleared, conflict(10.0))}, 0.0);
   ASSERT_EQ(e.size(), 1U);
   EXPECT_EQ(e[0].kind, BookEvent::Kind::kPublish);
   EXPECT_EQ(e[0].conflict.state, ConflictState::kResolving);
@@ -63,9 +64,9 @@ TEST(ConflictBook, AClearedCommandResolvesItAndAResumeEndsIt) {
 
 TEST(ConflictBook, AResolvingConflictEndsFiveMinutesAfterItsClosestApproach) {
   ConflictBook book;
-  book.on_detection({event(ConflictChange::kAppeared, conflict())});
+  book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
   book.on_clearance(clearance(CommandKind::kClimb, 5.0, "CCA1~CES2"));
-  book.on_detection({event(ConflictChange::kCleared, conflict())});
+  book.on_detection({event(ConflictChange::kCleared, conflict())}, 0.0);
   book.advance(301.0);
   EXPECT_TRUE(book.advance(599.0).empty());
   const std::vector<BookEvent> e = book.advance(600.0);
@@ -77,38 +78,103 @@ TEST(ConflictBook, OnlyAClearanceForTheConflictResolvesIt) {
   // Issued before the conflict was detected and naming no conflict: not for it.
   ConflictBook book;
   book.on_clearance(clearance(CommandKind::kClimb, 5.0));
-  book.on_detection({event(ConflictChange::kAppeared, conflict(10.0))});
-  std::vector<BookEvent> e = book.on_detection({event(ConflictChange::kCleared, conflict(10.0))});
+  book.on_detection({event(ConflictChange::kAppeared, conflict(10.0))}, 0.0);
+  std::vector<BookEvent> e =
+      book.on_detection({event(ConflictChange::kCleared, conflict(10.0))}, 0.0);
   ASSERT_EQ(e.size(), 1U);
   EXPECT_EQ(e[0].kind, BookEvent::Kind::kEnd);
 
   // Naming the conflict: for it, whenever issued. Withdrawn: no longer.
   ConflictBook named;
   named.on_clearance(clearance(CommandKind::kClimb, 5.0, "CCA1~CES2"));
-  named.on_detection({event(ConflictChange::kAppeared, conflict(10.0))});
-  e = named.on_detection({event(ConflictChange::kCleared, conflict(10.0))});
+  named.on_detection({event(ConflictChange::kAppeared, conflict(10.0))}, 0.0);
+  e = named.on_detection({event(ConflictChange::kCleared, conflict(10.0))}, 0.0);
   ASSERT_EQ(e.size(), 1U);
   EXPECT_EQ(e[0].conflict.state, ConflictState::kResolving);
 
   ConflictBook withdrawn;
   withdrawn.on_clearance(clearance(CommandKind::kClimb, 15.0));
   withdrawn.on_clearance_ended("CCA1");
-  withdrawn.on_detection({event(ConflictChange::kAppeared, conflict(10.0))});
-  e = withdrawn.on_detection({event(ConflictChange::kCleared, conflict(10.0))});
+  withdrawn.on_detection({event(ConflictChange::kAppeared, conflict(10.0))}, 0.0);
+  e = withdrawn.on_detection({event(ConflictChange::kCleared, conflict(10.0))}, 0.0);
   ASSERT_EQ(e.size(), 1U);
   EXPECT_EQ(e[0].kind, BookEvent::Kind::kEnd);
 }
 
 TEST(ConflictBook, ALossPredictedAgainUnderTheClearanceIsPredictedAgain) {
   ConflictBook book;
-  book.on_detection({event(ConflictChange::kAppeared, conflict())});
+  book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
   book.on_clearance(clearance(CommandKind::kClimb, 5.0, "CCA1~CES2"));
-  book.on_detection({event(ConflictChange::kCleared, conflict())});
+  book.on_detection({event(ConflictChange::kCleared, conflict())}, 0.0);
   const std::vector<BookEvent> e =
-      book.on_detection({event(ConflictChange::kAppeared, conflict())});
+      book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
   ASSERT_EQ(e.size(), 1U);
   EXPECT_EQ(e[0].conflict.state, ConflictState::kPredicted);
   EXPECT_FALSE(e[0].conflict.clearance);
+}
+
+// g1001_000105 with --noise: a conflict whose closest approach is 9,970 m cleared from the
+// prediction 0.9 s after it was detected and came back 4 s later. Ended at once, its advice
+// ended, and a later conflict's "no further instruction", which relied on that advice's descent,
+// was replaced. Held 5 s, it never ends.
+TEST(ConflictBook, AConflictThatFlickersOutAndBackWithinTheHoldNeverEnds) {
+  ConflictBook book(5.0);
+  book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.9);
+  EXPECT_TRUE(book.on_detection({event(ConflictChange::kCleared, conflict())}, 1.0).empty());
+  ASSERT_EQ(book.conflicts().size(), 1U);
+  EXPECT_EQ(book.conflicts().begin()->second.state, ConflictState::kPredicted);
+  EXPECT_TRUE(book.advance(4.9).empty());
+  const std::vector<BookEvent> back =
+      book.on_detection({event(ConflictChange::kAppeared, conflict())}, 4.9);
+  ASSERT_EQ(back.size(), 1U);
+  EXPECT_EQ(back[0].kind, BookEvent::Kind::kPublish);
+  EXPECT_FALSE(back[0].conflict.cleared_t_s);
+  EXPECT_TRUE(book.advance(20.0).empty()) << "held no more";
+}
+
+TEST(ConflictBook, AConflictNotPredictedAgainEndsOnceTheHoldHasPassed) {
+  ConflictBook book(5.0);
+  book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
+  book.on_detection({event(ConflictChange::kCleared, conflict())}, 10.0);
+  book.on_detection({event(ConflictChange::kCleared, conflict())}, 12.0);  // the hold counts on
+  EXPECT_TRUE(book.advance(14.9).empty());
+  const std::vector<BookEvent> e = book.advance(15.0);
+  ASSERT_EQ(e.size(), 1U);
+  EXPECT_EQ(e[0].kind, BookEvent::Kind::kEnd);
+  EXPECT_TRUE(book.conflicts().empty());
+}
+
+TEST(ConflictBook, AHeldConflictsClearanceMakesItResolving) {
+  ConflictBook book(5.0);
+  book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
+  book.on_detection({event(ConflictChange::kCleared, conflict())}, 1.0);
+  const std::vector<BookEvent> e =
+      book.on_clearance(clearance(CommandKind::kClimb, 2.0, "CCA1~CES2"));
+  ASSERT_EQ(e.size(), 1U);
+  EXPECT_EQ(e[0].conflict.state, ConflictState::kResolving);
+  EXPECT_FALSE(e[0].conflict.cleared_t_s);
+  EXPECT_TRUE(book.advance(10.0).empty()) << "resolving: its resume comes after the approach";
+}
+
+TEST(ConflictBook, AHeldConflictEndsWhenAnAircraftOfItIsGone) {
+  ConflictBook book(5.0);
+  book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
+  book.on_detection({event(ConflictChange::kCleared, conflict())}, 1.0);
+  EXPECT_TRUE(book.on_aircraft_gone("CSN3").empty());
+  const std::vector<BookEvent> e = book.on_aircraft_gone("CES2");
+  ASSERT_EQ(e.size(), 1U);
+  EXPECT_EQ(e[0].kind, BookEvent::Kind::kEnd);
+  EXPECT_TRUE(book.conflicts().empty());
+}
+
+TEST(ConflictBook, AConflictClearedForGoodEndsAtOnce) {
+  ConflictBook book(5.0);
+  book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
+  const std::vector<BookEvent> e = book.on_detection({event(ConflictChange::kCleared, conflict())},
+                                                     1.0, ConflictBook::Ends::kAtOnce);
+  ASSERT_EQ(e.size(), 1U);
+  EXPECT_EQ(e[0].kind, BookEvent::Kind::kEnd);
+  EXPECT_TRUE(book.conflicts().empty());
 }
 
 TEST(ConflictBook, WhenTheInputStopsEverythingEnds) {
@@ -117,7 +183,7 @@ TEST(ConflictBook, WhenTheInputStopsEverythingEnds) {
   other.id = "CCA1~CSN3";
   other.b = "CSN3";
   book.on_detection(
-      {event(ConflictChange::kAppeared, conflict()), event(ConflictChange::kAppeared, other)});
+      {event(ConflictChange::kAppeared, conflict()), event(ConflictChange::kAppeared, other)}, 0.0);
   const std::vector<BookEvent> e = book.end_all();
   ASSERT_EQ(e.size(), 2U);
   for (const BookEvent& x : e) {

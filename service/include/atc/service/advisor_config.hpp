@@ -40,6 +40,7 @@ struct AdvisorConfig {
   // [horizons], data seconds ahead of the data clock
   double detect_horizon_s = 600.0;   ///< horizons.detect_horizon_s: conflicts published to this
   double predict_horizon_s = 720.0;  ///< horizons.predict_horizon_s: >= detect_horizon_s + 120
+  double end_hold_s = 5.0;  ///< horizons.end_hold_s: a conflict no longer predicted ends after
   // [advice]
   double advise_before_s = 330.0;  ///< advice.advise_before_s: advise losses this near; <= detect
   double urgent_below_s = 60.0;    ///< advice.urgent_below_s: nearer: search only, BASIS_URGENT

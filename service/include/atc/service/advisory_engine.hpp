@@ -45,6 +45,8 @@ struct EngineSettings {
   /// (advice.pilot_reaction_s): applied at once, a lateral manoeuvre was predicted a pilot's
   /// reaction ahead of its flight, 1.1 km at 60 s (p95 of the held-out set's offsets and resumes).
   double pilot_reaction_s = 5.0;
+  /// A conflict no longer predicted ends this long after, unless predicted again (ConflictBook).
+  double end_hold_s = 5.0;
   double reask_interval_s = 60.0;
   double conformance_h_m = 500.0;
   double conformance_v_m = 60.0;

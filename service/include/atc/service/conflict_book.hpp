@@ -37,6 +37,9 @@ struct TrackedConflict {
   /// The clearance that resolves it (RESOLVING), when known.
   std::optional<ClearanceInForce> clearance;
   bool resume_due = false;  ///< RESOLVING and past the closest approach: advise a resume
+  /// PREDICTED, but its loss no longer predicted since this data time: it ends once the book's
+  /// end hold has passed, unless predicted again before (ConflictBook).
+  std::optional<double> cleared_t_s;
 };
 
 /// What a call did to a conflict: it is to be published (new, or its state or content
@@ -53,18 +56,34 @@ class ConflictBook {
   /// A conflict is resumed (ended) this long after its closest approach at the latest.
   static constexpr double kEndAfterCpaS = 300.0;
 
-  /// The monitor's events. Appeared or changed: published (PREDICTED; a RESOLVING conflict
-  /// whose loss is predicted again goes back to PREDICTED). Cleared: RESOLVING if a clearance
-  /// for it is in force (one naming its id, or one to either of its aircraft issued since it
-  /// was detected), else ENDED.
-  std::vector<BookEvent> on_detection(const std::vector<ConflictEvent>& events);
+  /// `end_hold_s`: how long a conflict whose loss is no longer predicted, with no clearance for
+  /// it, is kept before it ends (data seconds, >= 0; 0: at once). A marginal conflict (closest
+  /// approach 9,970 m) flickers out and back with the tracks' noise; ended at once, its advice
+  /// ended and the advice of a later conflict that relied on its instruction was replaced.
+  explicit ConflictBook(double end_hold_s = 0.0);
+
+  /// How a conflict that the monitor clears ends: after the end hold (its tracks' noise may
+  /// bring it back), or at once (an aircraft gone; a new intent, a plan or a clearance, that
+  /// clears it for good).
+  enum class Ends { kAfterHold, kAtOnce };
+  /// The monitor's events at data time t_now_s. Appeared or changed: published (PREDICTED; a
+  /// RESOLVING conflict whose loss is predicted again goes back to PREDICTED; a held one is
+  /// held no more, and published again). Cleared: RESOLVING if a clearance for it is in force
+  /// (one naming its id, or one to either of its aircraft issued since it was detected), else
+  /// held for the end hold (nothing published, then ENDED by advance()) or ENDED at once.
+  std::vector<BookEvent> on_detection(const std::vector<ConflictEvent>& events, double t_now_s,
+                                      Ends ends = Ends::kAfterHold);
+  /// Aircraft `track_id` is gone (its track ended or dropped): its held conflicts end now (the
+  /// monitor's events end the others).
+  std::vector<BookEvent> on_aircraft_gone(const std::string& track_id);
   /// A clearance given (or changed). A resume to an aircraft of a conflict whose resume is due
-  /// ends that conflict.
+  /// ends that conflict; a held conflict the clearance is for is RESOLVING.
   std::vector<BookEvent> on_clearance(const ClearanceInForce& clearance);
   /// A clearance withdrawn (disposed, or its aircraft's flight plan gone).
   void on_clearance_ended(const std::string& callsign);
   /// Time passes: a RESOLVING conflict past its closest approach has its resume due (published);
-  /// any conflict kEndAfterCpaS past its closest approach ends.
+  /// any conflict kEndAfterCpaS past its closest approach ends; a held one ends once held the
+  /// end hold (RESOLVING if a clearance for it came meanwhile).
   std::vector<BookEvent> advance(double t_now_s);
   /// Every conflict ends (the input stopped: no stale advice may stand).
   std::vector<BookEvent> end_all();
@@ -73,6 +92,11 @@ class ConflictBook {
 
  private:
   std::optional<ClearanceInForce> clearance_for(const DetectedConflict& c) const;
+  /// A conflict whose loss is no longer predicted: RESOLVING if a clearance is for it (true,
+  /// event added), else nothing (false).
+  bool resolving_by_clearance(TrackedConflict& c, std::vector<BookEvent>& out) const;
+
+  double end_hold_s_;
 
   std::map<std::string, TrackedConflict> conflicts_;
   std::map<std::string, ClearanceInForce> clearances_;  ///< in force, by call sign
