@@ -182,7 +182,7 @@ EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wa
 }
 
 bool AdvisoryEngine::advisable(const TrackedConflict& c, double t_now_s) const {
-  return c.state == ConflictState::kPredicted && !c.cleared_t_s && settled(c) &&
+  return c.state == ConflictState::kPredicted && !c.not_predicted_since_s && settled(c) &&
          c.detected.loss.los_t_s - t_now_s <= settings_.advise_before_s;
 }
 
@@ -771,7 +771,7 @@ bool AdvisoryEngine::waits_for_earlier(const TrackedConflict& c) const {
     // of it or near it still settling): its advice is still to come.
     const bool to_come =
         searching_.count(id) != 0 || held_.count(id) != 0 ||
-        (k.state == ConflictState::kPredicted && !k.resume_due && !k.cleared_t_s &&
+        (k.state == ConflictState::kPredicted && !k.resume_due && !k.not_predicted_since_s &&
          asked_t_s_.count(id) == 0 && k.detected.loss.los_t_s - t_now <= settings_.advise_before_s);
     if (!to_come) continue;
     if (!involved) involved = involved_with({c.detected.a, c.detected.b});

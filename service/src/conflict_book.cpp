@@ -22,7 +22,7 @@ bool ConflictBook::resolving_by_clearance(TrackedConflict& c, std::vector<BookEv
   c.clearance = clearance_for(c.detected);
   if (!c.clearance) return false;
   c.state = ConflictState::kResolving;
-  c.cleared_t_s.reset();
+  c.not_predicted_since_s.reset();
   out.push_back({BookEvent::Kind::kPublish, c});
   return true;
 }
@@ -39,7 +39,7 @@ std::vector<BookEvent> ConflictBook::on_detection(const std::vector<ConflictEven
       c.state = ConflictState::kPredicted;
       c.clearance.reset();
       c.resume_due = false;
-      c.cleared_t_s.reset();
+      c.not_predicted_since_s.reset();
       out.push_back({BookEvent::Kind::kPublish, c});
       continue;
     }
@@ -48,7 +48,7 @@ std::vector<BookEvent> ConflictBook::on_detection(const std::vector<ConflictEven
     if (c.state == ConflictState::kResolving) continue;  // cleared by its own resolution
     if (resolving_by_clearance(c, out)) continue;
     if (hold) {
-      if (!c.cleared_t_s) c.cleared_t_s = t_now_s;
+      if (!c.not_predicted_since_s) c.not_predicted_since_s = t_now_s;
       continue;
     }
     c.state = ConflictState::kEnded;
@@ -62,7 +62,7 @@ std::vector<BookEvent> ConflictBook::on_aircraft_gone(const std::string& track_i
   std::vector<BookEvent> out;
   for (auto it = conflicts_.begin(); it != conflicts_.end();) {
     TrackedConflict& c = it->second;
-    if (!c.cleared_t_s || (c.detected.a != track_id && c.detected.b != track_id)) {
+    if (!c.not_predicted_since_s || (c.detected.a != track_id && c.detected.b != track_id)) {
       ++it;
       continue;
     }
@@ -78,7 +78,7 @@ std::vector<BookEvent> ConflictBook::on_clearance(const ClearanceInForce& cleara
   std::vector<BookEvent> out;
   if (clearance.kind != simulator::CommandKind::kResume) {
     for (auto& [id, c] : conflicts_)
-      if (c.cleared_t_s) resolving_by_clearance(c, out);
+      if (c.not_predicted_since_s) resolving_by_clearance(c, out);
     return out;
   }
   for (auto it = conflicts_.begin(); it != conflicts_.end();) {
@@ -108,7 +108,7 @@ std::vector<BookEvent> ConflictBook::advance(double t_now_s) {
       it = conflicts_.erase(it);
       continue;
     }
-    if (c.cleared_t_s && t_now_s - *c.cleared_t_s >= end_hold_s_ &&
+    if (c.not_predicted_since_s && t_now_s - *c.not_predicted_since_s >= end_hold_s_ &&
         !resolving_by_clearance(c, out)) {
       c.state = ConflictState::kEnded;
       out.push_back({BookEvent::Kind::kEnd, c});

@@ -116,7 +116,7 @@ TEST(ConflictBook, ALossPredictedAgainUnderTheClearanceIsPredictedAgain) {
 // g1001_000105 with --noise: a conflict whose closest approach is 9,970 m cleared from the
 // prediction 0.9 s after it was detected and came back 4 s later. Ended at once, its advice
 // ended, and a later conflict's "no further instruction", which relied on that advice's descent,
-// was replaced. Held 5 s, it never ends.
+// was replaced. With an end hold of 5 s, it never ends.
 TEST(ConflictBook, AConflictThatFlickersOutAndBackWithinTheHoldNeverEnds) {
   ConflictBook book(5.0);
   book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.9);
@@ -128,8 +128,8 @@ TEST(ConflictBook, AConflictThatFlickersOutAndBackWithinTheHoldNeverEnds) {
       book.on_detection({event(ConflictChange::kAppeared, conflict())}, 4.9);
   ASSERT_EQ(back.size(), 1U);
   EXPECT_EQ(back[0].kind, BookEvent::Kind::kPublish);
-  EXPECT_FALSE(back[0].conflict.cleared_t_s);
-  EXPECT_TRUE(book.advance(20.0).empty()) << "held no more";
+  EXPECT_FALSE(back[0].conflict.not_predicted_since_s);
+  EXPECT_TRUE(book.advance(20.0).empty()) << "out of its end hold";
 }
 
 TEST(ConflictBook, AConflictNotPredictedAgainEndsOnceTheHoldHasPassed) {
@@ -144,7 +144,7 @@ TEST(ConflictBook, AConflictNotPredictedAgainEndsOnceTheHoldHasPassed) {
   EXPECT_TRUE(book.conflicts().empty());
 }
 
-TEST(ConflictBook, AHeldConflictsClearanceMakesItResolving) {
+TEST(ConflictBook, AClearanceInTheEndHoldMakesTheConflictResolving) {
   ConflictBook book(5.0);
   book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
   book.on_detection({event(ConflictChange::kCleared, conflict())}, 1.0);
@@ -152,11 +152,11 @@ TEST(ConflictBook, AHeldConflictsClearanceMakesItResolving) {
       book.on_clearance(clearance(CommandKind::kClimb, 2.0, "CCA1~CES2"));
   ASSERT_EQ(e.size(), 1U);
   EXPECT_EQ(e[0].conflict.state, ConflictState::kResolving);
-  EXPECT_FALSE(e[0].conflict.cleared_t_s);
+  EXPECT_FALSE(e[0].conflict.not_predicted_since_s);
   EXPECT_TRUE(book.advance(10.0).empty()) << "resolving: its resume comes after the approach";
 }
 
-TEST(ConflictBook, AHeldConflictEndsWhenAnAircraftOfItIsGone) {
+TEST(ConflictBook, AConflictInItsEndHoldEndsWhenAnAircraftOfItIsGone) {
   ConflictBook book(5.0);
   book.on_detection({event(ConflictChange::kAppeared, conflict())}, 0.0);
   book.on_detection({event(ConflictChange::kCleared, conflict())}, 1.0);

@@ -39,7 +39,7 @@ struct TrackedConflict {
   bool resume_due = false;  ///< RESOLVING and past the closest approach: advise a resume
   /// PREDICTED, but its loss no longer predicted since this data time: it ends once the book's
   /// end hold has passed, unless predicted again before (ConflictBook).
-  std::optional<double> cleared_t_s;
+  std::optional<double> not_predicted_since_s;
 };
 
 /// What a call did to a conflict: it is to be published (new, or its state or content
@@ -67,23 +67,23 @@ class ConflictBook {
   /// clears it for good).
   enum class Ends { kAfterHold, kAtOnce };
   /// The monitor's events at data time t_now_s. Appeared or changed: published (PREDICTED; a
-  /// RESOLVING conflict whose loss is predicted again goes back to PREDICTED; a held one is
-  /// held no more, and published again). Cleared: RESOLVING if a clearance for it is in force
-  /// (one naming its id, or one to either of its aircraft issued since it was detected), else
-  /// held for the end hold (nothing published, then ENDED by advance()) or ENDED at once.
+  /// RESOLVING conflict whose loss is predicted again goes back to PREDICTED; one in its end
+  /// hold is out of it, and published again). Cleared: RESOLVING if a clearance for it is in
+  /// force (one naming its id, or one to either of its aircraft issued since it was detected),
+  /// else in its end hold (nothing published, then ENDED by advance()) or ENDED at once.
   std::vector<BookEvent> on_detection(const std::vector<ConflictEvent>& events, double t_now_s,
                                       Ends ends = Ends::kAfterHold);
-  /// Aircraft `track_id` is gone (its track ended or dropped): its held conflicts end now (the
-  /// monitor's events end the others).
+  /// Aircraft `track_id` is gone (its track ended or dropped): its conflicts in their end hold end
+  /// now (the monitor's events end the others).
   std::vector<BookEvent> on_aircraft_gone(const std::string& track_id);
   /// A clearance given (or changed). A resume to an aircraft of a conflict whose resume is due
-  /// ends that conflict; a held conflict the clearance is for is RESOLVING.
+  /// ends that conflict; a conflict in its end hold that the clearance is for is RESOLVING.
   std::vector<BookEvent> on_clearance(const ClearanceInForce& clearance);
   /// A clearance withdrawn (disposed, or its aircraft's flight plan gone).
   void on_clearance_ended(const std::string& callsign);
   /// Time passes: a RESOLVING conflict past its closest approach has its resume due (published);
-  /// any conflict kEndAfterCpaS past its closest approach ends; a held one ends once held the
-  /// end hold (RESOLVING if a clearance for it came meanwhile).
+  /// any conflict kEndAfterCpaS past its closest approach ends; one in its end hold ends once
+  /// the hold has passed (RESOLVING if a clearance for it came meanwhile).
   std::vector<BookEvent> advance(double t_now_s);
   /// Every conflict ends (the input stopped: no stale advice may stand).
   std::vector<BookEvent> end_all();
