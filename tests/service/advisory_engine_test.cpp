@@ -1040,6 +1040,18 @@ TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierSearchNearIt) {
   EXPECT_GE(engine.counters().advice_held_for_earlier, 1U);
 }
 
+// "crossA~crossB": a pair head on at alt_m, crossA flying west, meeting 7 km east of the default
+// encounter's meeting point 30 s before it (t = 300 s).
+simulator::EncounterSpec cross_pair(double alt_m) {
+  simulator::EncounterSpec cross;
+  cross.id = "cross";
+  cross.track_a_deg = 270.0;
+  cross.alt_a_m = cross.alt_b_m = cross.cleared_a_m = cross.cleared_b_m = alt_m;
+  cross.centre = simulator::destination(cross.centre, 90.0, 7e3);
+  cross.t_centre_s = 300.0;
+  return cross;
+}
+
 // The head-on pair at 9200 m, and 7 km east a pair head on at 9800 m whose loss comes 30 s
 // earlier, first reported half a second later (g2001_000035, g3001_000054: at a picture's first
 // second the later pair was advised a climb while the earlier one's aircraft were settling; 0.5
@@ -1048,13 +1060,7 @@ TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierSearchNearIt) {
 // command's reach: the later pair's first advice waits for the earlier's, then is verified.
 TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierOneSettling) {
   simulator::Scenario s = simulator::make_encounter({});
-  simulator::EncounterSpec cross;
-  cross.id = "cross";
-  cross.track_a_deg = 270.0;
-  cross.alt_a_m = cross.alt_b_m = cross.cleared_a_m = cross.cleared_b_m = 9800.0;
-  cross.centre = simulator::destination(cross.centre, 90.0, 7e3);
-  cross.t_centre_s = 300.0;
-  for (const simulator::AircraftInit& a : simulator::make_encounter(cross).aircraft)
+  for (const simulator::AircraftInit& a : simulator::make_encounter(cross_pair(9800.0)).aircraft)
     s.aircraft.push_back(a);
   AdvisoryEngine engine(settling(), &shipped_policy());
   Flight flight(s);
@@ -1101,13 +1107,7 @@ TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierOneSettling) {
 // aircraft gone), and a resolution verified only with the instruction in place was withdrawn then
 // (g1001_000093 on a loaded machine). A~B is verified with crossA flying it or not.
 TEST(AdvisoryEngine, ALaterResolutionHoldsWhetherOrNotAnEarlierInstructionIsFlown) {
-  simulator::EncounterSpec cross;
-  cross.id = "cross";
-  cross.track_a_deg = 270.0;
-  cross.alt_a_m = cross.alt_b_m = cross.cleared_a_m = cross.cleared_b_m = 9500.0;
-  cross.centre = simulator::destination(cross.centre, 90.0, 7e3);
-  cross.t_centre_s = 300.0;
-  simulator::Scenario s = simulator::make_encounter(cross);
+  simulator::Scenario s = simulator::make_encounter(cross_pair(9500.0));
   for (const simulator::AircraftInit& a : simulator::make_encounter({}).aircraft)
     s.aircraft.push_back(a);
   AdvisoryEngine engine(immediate(), nullptr);
