@@ -14,13 +14,13 @@ bool same_instruction(const FirstResolution& a, const FirstResolution& b) {
 
 std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& advisories,
                                              const std::vector<ClearanceHeard>& clearances) {
-  std::map<std::string, double> first_not_predicted_since_s;
+  std::map<std::string, double> first_cleared_t_s;
   std::map<std::string, std::size_t> cleared;
   for (const ClearanceHeard& c : clearances) {
     ++cleared[c.conflict_id];
-    const auto known = first_not_predicted_since_s.find(c.conflict_id);
-    if (known == first_not_predicted_since_s.end() || c.issued_t_s < known->second)
-      first_not_predicted_since_s[c.conflict_id] = c.issued_t_s;
+    const auto known = first_cleared_t_s.find(c.conflict_id);
+    if (known == first_cleared_t_s.end() || c.issued_t_s < known->second)
+      first_cleared_t_s[c.conflict_id] = c.issued_t_s;
   }
   struct State {
     ConflictAdvice advice;
@@ -48,9 +48,9 @@ std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& a
     if (a.ended) s.ended = true;
     if (s.ended || a.resume) continue;
     constexpr double kNever = std::numeric_limits<double>::infinity();
-    const auto c = first_not_predicted_since_s.find(a.conflict_id);
+    const auto c = first_cleared_t_s.find(a.conflict_id);
     const auto e = ended_t_s.find(a.conflict_id);
-    const double changed_t_s = std::min(c != first_not_predicted_since_s.end() ? c->second : kNever,
+    const double changed_t_s = std::min(c != first_cleared_t_s.end() ? c->second : kNever,
                                         e != ended_t_s.end() ? e->second : kNever);
     const bool verified = a.first && a.first->verified;
     if (s.verified_first && a.t_s < changed_t_s - kProgramsSkewS &&
