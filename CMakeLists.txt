@@ -37,6 +37,7 @@ add_library(atc_git_revision INTERFACE)
 target_include_directories(atc_git_revision INTERFACE ${CMAKE_BINARY_DIR}/generated/revision)
 add_dependencies(atc_git_revision atc_git_revision_header)
 
+add_subdirectory(common)
 add_subdirectory(idl)
 add_subdirectory(simulator)
 add_subdirectory(trainer)

@@ -20,7 +20,7 @@ target_sources(atm_service PRIVATE
   src/track_picture.cpp
   src/track_prediction.cpp)
 target_link_libraries(atm_service PUBLIC atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json
-                      Threads::Threads PRIVATE atc_warnings tomlplusplus::tomlplusplus)
+                      Threads::Threads PRIVATE atm_common atc_warnings tomlplusplus::tomlplusplus)
 # --- end atm_service
 
 # --- atc-echo: prints any ICD topic as JSON lines (main.cpp thin; echo_json.cpp the one file
@@ -72,7 +72,7 @@ add_library(atc_latency_core STATIC
   latency/load_traffic.cpp
   latency/latency_record.cpp)
 target_include_directories(atc_latency_core PUBLIC latency)
-target_link_libraries(atc_latency_core PUBLIC atm_sim atm_traffic_dds PRIVATE atc_warnings)
+target_link_libraries(atc_latency_core PUBLIC atm_sim atm_traffic_dds PRIVATE atm_common atc_warnings)
 add_executable(atc-latency)
 target_sources(atc-latency PRIVATE
   latency/main.cpp

@@ -12,6 +12,10 @@ else()
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
+add_executable(atm_common_tests common/quantile_test.cpp)
+target_link_libraries(atm_common_tests PRIVATE atm_common atc_warnings GTest::gtest_main)
+gtest_discover_tests(atm_common_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 add_executable(atm_sim_tests)
 target_link_libraries(atm_sim_tests PRIVATE atm_sim atc_warnings GTest::gtest_main)
 target_compile_definitions(atm_sim_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}"

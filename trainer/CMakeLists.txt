@@ -49,7 +49,7 @@ add_custom_command(
 target_sources(atm_training PRIVATE
   src/training_config.cpp
   ${ATC_REFERENCE_PROFILE_CPP})
-target_link_libraries(atm_training PRIVATE tomlplusplus::tomlplusplus Threads::Threads)
+target_link_libraries(atm_training PRIVATE atm_common tomlplusplus::tomlplusplus Threads::Threads)
 
 # The decision process on the simulator.
 target_sources(atm_training PRIVATE

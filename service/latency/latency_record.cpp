@@ -6,6 +6,8 @@
 #include <set>
 #include <tuple>
 
+#include "atc/common/quantile.hpp"
+
 namespace atc::service::latency {
 
 void PublishLog::add(const std::string& track_id, std::int64_t time_ns, std::int64_t sent_ns) {
@@ -24,18 +26,13 @@ std::optional<std::int64_t> PublishLog::sent_ns(const std::string& track_id,
   return it->second;
 }
 
-Percentiles percentiles_of(std::vector<double> values_us) {
+Percentiles percentiles_of(const std::vector<double>& values_us) {
   Percentiles p;
   p.count = values_us.size();
   if (values_us.empty()) return p;
-  std::sort(values_us.begin(), values_us.end());
-  const auto rank = [&](double q) {
-    const auto k = static_cast<std::size_t>(std::ceil(q * static_cast<double>(values_us.size())));
-    return values_us[std::max<std::size_t>(k, 1) - 1];
-  };
-  p.p50_us = rank(0.50);
-  p.p99_us = rank(0.99);
-  p.max_us = values_us.back();
+  p.p50_us = *common::nearest_rank(values_us, 0.50);
+  p.p99_us = *common::nearest_rank(values_us, 0.99);
+  p.max_us = *common::nearest_rank(values_us, 1.0);
   return p;
 }
 
@@ -72,9 +69,9 @@ LatencyFigures analyse(const PublishLog& log, const std::vector<AdvisoryHeard>& 
     if (a.first_verified) ++f.first_verified;
     if (a.any_verified && !a.first_verified) ++f.verified_not_first;
   }
-  f.latency = percentiles_of(std::move(latency));
-  f.republication = percentiles_of(std::move(republication));
-  f.compute = percentiles_of(std::move(compute));
+  f.latency = percentiles_of(latency);
+  f.republication = percentiles_of(republication);
+  f.compute = percentiles_of(compute);
   return f;
 }
 

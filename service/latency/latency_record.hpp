@@ -48,7 +48,7 @@ struct Percentiles {
   std::uint64_t count = 0;
   double p50_us = 0, p99_us = 0, max_us = 0;
 };
-Percentiles percentiles_of(std::vector<double> values_us);
+Percentiles percentiles_of(const std::vector<double>& values_us);
 
 /// One counted advisory (a first publication for its trigger), as `--out` writes it.
 struct MeasuredAdvisory {

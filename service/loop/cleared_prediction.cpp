@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "atc/common/quantile.hpp"
 #include "atc/service/track_prediction.hpp"
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/performance.hpp"
@@ -38,12 +39,6 @@ std::optional<std::pair<simulator::LatLon, double>> at(const std::vector<Sample>
 
 double seconds(std::int64_t from_ns, std::int64_t to_ns) {
   return static_cast<double>(to_ns - from_ns) * 1e-9;
-}
-
-// The nearest-rank quantile of sorted values.
-double quantile(const std::vector<double>& sorted, double q) {
-  const auto rank = static_cast<std::size_t>(std::ceil(q * static_cast<double>(sorted.size())));
-  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
 }
 
 }  // namespace
@@ -90,17 +85,15 @@ nlohmann::ordered_json summarize_errors(const std::vector<PredictionError>& erro
       hs.push_back(e.h_m);
       vs.push_back(std::abs(e.v_m));
     }
-    std::sort(hs.begin(), hs.end());
-    std::sort(vs.begin(), vs.end());
     nlohmann::ordered_json j;
     j["n"] = hs.size();
     if (!hs.empty()) {
-      j["h_p50_m"] = quantile(hs, 0.5);
-      j["h_p95_m"] = quantile(hs, 0.95);
-      j["h_max_m"] = hs.back();
-      j["v_p50_m"] = quantile(vs, 0.5);
-      j["v_p95_m"] = quantile(vs, 0.95);
-      j["v_max_m"] = vs.back();
+      j["h_p50_m"] = *common::nearest_rank(hs, 0.5);
+      j["h_p95_m"] = *common::nearest_rank(hs, 0.95);
+      j["h_max_m"] = *common::nearest_rank(hs, 1.0);
+      j["v_p50_m"] = *common::nearest_rank(vs, 0.5);
+      j["v_p95_m"] = *common::nearest_rank(vs, 0.95);
+      j["v_max_m"] = *common::nearest_rank(vs, 1.0);
     }
     out[std::to_string(static_cast<int>(h))] = j;
   }

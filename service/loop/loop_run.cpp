@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "advice_summary.hpp"
+#include "atc/common/quantile.hpp"
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/scenario_file.hpp"
@@ -218,13 +219,6 @@ std::string optional_number(const std::optional<double>& v, int decimals) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", decimals, *v);
   return text;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0.0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 /// Per-scenario attribution: the index of the scenario whose flight contains data time t.
@@ -534,7 +528,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
   report["advisories"] = advisory_samples;
   report["clearances"] = heard.clearances.size();
   report["conflicts_never_verified"] = never_verified;
-  report["verified_lead_s_p50"] = median(leads);
+  report["verified_lead_s_p50"] = common::nearest_rank(std::move(leads), 0.5).value_or(0.0);
   report["withdrawn_verified"] = withdrawn;
   report["cleared_prediction_error"] = summarize_errors(prediction_errors);
   double data_s = 0.0;

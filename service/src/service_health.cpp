@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "atc/common/quantile.hpp"
+
 namespace atc::service {
 
 void ComputeTimes::add(std::int64_t wall_ns, std::uint32_t compute_us) {
@@ -22,10 +24,7 @@ std::optional<std::uint32_t> ComputeTimes::quantile(double q, std::int64_t wall_
   std::vector<std::uint32_t> v;
   v.reserve(samples_.size());
   for (const auto& s : samples_) v.push_back(s.second);
-  const auto rank = static_cast<std::size_t>(
-      std::clamp(std::ceil(q * static_cast<double>(v.size())), 1.0, static_cast<double>(v.size())));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(rank - 1), v.end());
-  return v[rank - 1];
+  return common::nearest_rank(std::move(v), q);
 }
 
 HealthMonitor::HealthMonitor(bool model_loaded, double input_timeout_s,

@@ -51,14 +51,6 @@ TEST(Evaluation, WilsonIntervalMatchesTheHandComputedValue) {
   EXPECT_EQ(wilson_interval(0, 0), std::make_pair(0.0, 1.0));
 }
 
-TEST(Evaluation, QuantilesInterpolateBetweenOrderStatistics) {
-  EXPECT_FALSE(quantile({}, 0.5).has_value());
-  EXPECT_DOUBLE_EQ(*quantile({4.0, 1.0, 3.0, 2.0}, 0.5), 2.5);
-  EXPECT_DOUBLE_EQ(*quantile({4.0, 1.0, 3.0, 2.0}, 0.0), 1.0);
-  EXPECT_DOUBLE_EQ(*quantile({4.0, 1.0, 3.0, 2.0}, 1.0), 4.0);
-  EXPECT_DOUBLE_EQ(*quantile({10.0, 20.0}, 0.05), 10.5);
-}
-
 TEST(Evaluation, TheReportsCountsAreConsistent) {
   RulesDecider rules(reference_table());
   const EvaluationReport r = evaluate(scenarios(), rules, {});

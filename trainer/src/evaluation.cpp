@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "atc/common/quantile.hpp"
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/units.hpp"
@@ -113,8 +114,8 @@ nlohmann::json distribution(const std::vector<double>& v) {
   if (v.empty()) return {{"count", 0}, {"min", nullptr}, {"p5", nullptr}, {"median", nullptr}};
   return {{"count", v.size()},
           {"min", *std::min_element(v.begin(), v.end())},
-          {"p5", *quantile(v, 0.05)},
-          {"median", *quantile(v, 0.5)}};
+          {"p5", *common::nearest_rank(v, 0.05)},
+          {"median", *common::nearest_rank(v, 0.5)}};
 }
 
 template <typename T>
@@ -133,16 +134,6 @@ std::pair<double, double> wilson_interval(std::size_t successes, std::size_t n, 
   const double centre = (p + z2 / (2.0 * nn)) / denominator;
   const double half = z * std::sqrt(p * (1.0 - p) / nn + z2 / (4.0 * nn * nn)) / denominator;
   return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
-}
-
-std::optional<double> quantile(std::vector<double> values, double q) {
-  if (values.empty()) return std::nullopt;
-  std::sort(values.begin(), values.end());
-  const double position = std::clamp(q, 0.0, 1.0) * static_cast<double>(values.size() - 1);
-  const auto below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  const double w = position - static_cast<double>(below);
-  return values[below] + w * (values[above] - values[below]);
 }
 
 EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Decider& decider,
@@ -308,8 +299,8 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
   j["neighbour_losses"] = r.neighbour_losses;
   j["neighbour_loss_scenarios"] = r.neighbour_loss_scenarios;
   j["decisions"] = r.decision_us.size();
-  j["decision_p50_us"] = or_null(quantile(r.decision_us, 0.5));
-  j["decision_p99_us"] = or_null(quantile(r.decision_us, 0.99));
+  j["decision_p50_us"] = or_null(common::nearest_rank(r.decision_us, 0.5));
+  j["decision_p99_us"] = or_null(common::nearest_rank(r.decision_us, 0.99));
   nlohmann::json periods = nlohmann::json::object();
   for (const auto& [k, count] : r.periods_used) periods[std::to_string(k)] = count;
   j["periods_used"] = std::move(periods);
@@ -321,8 +312,8 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
   j["verified_nominal_only"] = or_null(r.verified_nominal_only);
   j["none_verified"] = or_null(r.none_verified);
   j["verify_bounds"] = r.verify_bounds;
-  j["verification_p50_us"] = or_null(quantile(r.verification_us, 0.5));
-  j["verification_p99_us"] = or_null(quantile(r.verification_us, 0.99));
+  j["verification_p50_us"] = or_null(common::nearest_rank(r.verification_us, 0.5));
+  j["verification_p99_us"] = or_null(common::nearest_rank(r.verification_us, 0.99));
   j["reflown"] = or_null(r.reflown);
   j["reflown_losses"] = or_null(r.reflown_losses);
   j["reflown_solved"] = or_null(r.reflown_solved);

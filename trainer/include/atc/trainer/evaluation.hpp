@@ -140,8 +140,4 @@ nlohmann::json to_json(const EvaluationReport& report, bool with_episodes = fals
 std::pair<double, double> wilson_interval(std::size_t successes, std::size_t n,
                                           double z = 1.959963984540054);
 
-/// The q-quantile (0..1) of the values, linear between order statistics (numpy's default);
-/// empty for no values.
-std::optional<double> quantile(std::vector<double> values, double q);
-
 }  // namespace atc::trainer
