@@ -2,7 +2,6 @@
 #include "latency_record.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <set>
 #include <tuple>
 

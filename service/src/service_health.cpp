@@ -1,7 +1,6 @@
 // Compute-time percentiles over the last minute and the degraded verdict of atm/health.
 #include "atc/service/service_health.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <vector>
 

@@ -41,7 +41,7 @@ class SearchWorker {
   /// 2-core VM a search started at once delayed the delivery of the advice that started it by 3
   /// to 5.5 ms (a pair and a cluster advised by one sample: 30 aircraft p99 5.2-6.8 ms, the
   /// single advisories' delivery 0.3 ms), whatever the search thread's nice level; 5 ms later,
-  /// p99 2.1-2.2 ms (BENCHMARKS.md).
+  /// p99 2.0-3.1 ms in four runs (BENCHMARKS.md, 2026-12-24).
   static constexpr std::chrono::milliseconds kDeliveryGrace{5};
   /// Drops the held or queued search of the conflict, if any (one running finishes; its result
   /// is the caller's to drop).
