@@ -321,6 +321,7 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
     simulator::AtcCommand command;
     double after_los_s;    ///< the loss of the conflict whose resolution it was verified with
     std::string after_id;  ///< that conflict
+    std::string other;     ///< that conflict's pair aircraft not instructed ("" if it is this one)
   };
   std::map<std::string, Plan> partner_commands;
   for (const auto& [id, a] : published_) {
@@ -336,17 +337,23 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
       out.by_track[first.track_id] = first.resolution.command;
     const std::optional<PartnerCommand>& with = first.resolution.with;
     if (!with || in_force(with->callsign, with->command)) continue;
-    partner_commands.emplace(with->track_id, Plan{with->command, a.los_t_s, id});
+    const std::string& other = a.track_a == first.track_id ? a.track_b : a.track_a;
+    partner_commands.emplace(
+        with->track_id, Plan{with->command, a.los_t_s, id, other == with->track_id ? "" : other});
   }
-  // A partner command is advised by one conflict, the partner's next by loss time; so is the
-  // command for the pair's other aircraft (else its text alone would name it, and nobody would
-  // clear it).
+  // A partner command is advised by one conflict: the partner's with the pair aircraft not
+  // instructed, which the instructed one's command cannot end (the partner's conflict with that
+  // one may end once it is cleared, before the partner's is); else the partner's next by loss
+  // time, as is the command for the pair's other aircraft (else its text alone would name it,
+  // and nobody would clear it).
   const auto advised_by = [this](const std::string& track, const Plan& after) {
     const TrackedConflict* next = nullptr;
     for (const auto& [id, k] : book_.conflicts()) {
       if ((k.detected.a != track && k.detected.b != track) ||
           !loss_before(after.after_los_s, after.after_id, k.detected.loss.los_t_s, id))
         continue;
+      if (!after.other.empty() && (k.detected.a == after.other || k.detected.b == after.other))
+        return id;
       if (next == nullptr ||
           loss_before(k.detected.loss.los_t_s, id, next->detected.loss.los_t_s, next->detected.id))
         next = &k;
@@ -360,8 +367,15 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
       out.planned.emplace(track, plan.command);
       continue;
     }
-    // Every other conflict takes it as flown once that conflict gives it (its first resolution
-    // may be another, or none may come to give it: then nobody would clear it).
+    // The conflicts whose losses come before that conflict's take it as flown (it is advised
+    // after them); every other takes it as flown once that conflict gives it (its first
+    // resolution may be another, or none may come to give it: then nobody would clear it).
+    const auto k = book_.conflicts().find(advisor);
+    if (k != book_.conflicts().end() && loss_before(c.detected.loss.los_t_s, c.detected.id,
+                                                    k->second.detected.loss.los_t_s, advisor)) {
+      out.by_track.emplace(track, plan.command);
+      continue;
+    }
     const auto given = published_.find(advisor);
     const PublishedResolution* first =
         given != published_.end() ? verified_first(given->second) : nullptr;

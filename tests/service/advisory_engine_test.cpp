@@ -15,6 +15,7 @@
 #include <set>
 #include <string>
 #include <thread>
+#include <tuple>
 #include <vector>
 
 #include "atc/simulator/encounter.hpp"
@@ -463,14 +464,15 @@ TEST(AdvisoryEngine, AnInstructionBeyondALaterConflictsReachLeavesItsAdviceAlone
 // Three aircraft converging on one point 120 degrees apart: three conflicts in mutual conflict,
 // a cluster. The network, trained on pairs, is not asked: each is searched and says so, or,
 // once the instructions advised for the earlier ones separate it, needs no further instruction.
-// Every first resolution is verified, with one instruction per aircraft at most.
+// Every first resolution is verified, with one instruction per aircraft at most (two advisories
+// may advise one instruction: a first resolution kept while an earlier conflict's now gives it).
 TEST(AdvisoryEngine, AClusterOfThreeIsSolvedBySearchAndSaysSo) {
   const simulator::Scenario s = test::three_converging();
   AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight(s);
   for (int t = 0; t <= 5; ++t) feed(engine, flight, t);
   ASSERT_EQ(engine.advisories().size(), 3U) << "A~B, A~C and B~C";
-  std::set<std::string> instructed;
+  std::map<std::string, std::pair<simulator::CommandKind, double>> instructed;
   std::size_t instructions = 0;
   for (const auto& [id, a] : engine.advisories()) {
     ASSERT_FALSE(a.ranked.empty()) << id;
@@ -483,11 +485,66 @@ TEST(AdvisoryEngine, AClusterOfThreeIsSolvedBySearchAndSaysSo) {
       continue;
     }
     EXPECT_EQ(a.basis, Basis::kCluster) << id << " asked at " << a.t_s;
-    instructed.insert(first.track_id);
+    const std::pair command{first.resolution.command.kind, first.resolution.command.change};
+    const auto [given, added] = instructed.emplace(first.track_id, command);
+    EXPECT_TRUE(added || given->second == command) << first.track_id << " instructed twice";
     ++instructions;
   }
   EXPECT_GE(instructions, 1U);
-  EXPECT_EQ(instructed.size(), instructions) << "an aircraft instructed twice";
+}
+
+// Two commands together ("A climb, with C descend" for A~B): the other command was advised by
+// C's next conflict, A~C, which A's climb alone ends; B~C's "no further instruction", relying on
+// it, then advised C's descent as its own before the controller's second clearance came (the
+// dense loop set, g3001_000028: two clearances of one batch, heard one after the other). The
+// other command is the conflict's with the pair's other aircraft, B~C, and nothing advised
+// changes when only A's climb is cleared.
+TEST(AdvisoryEngine, TheOtherCommandOfTwoStaysAdvisedWhenTheFirstIsClearedAlone) {
+  AdvisoryEngine engine(immediate(), &shipped_policy());
+  Flight flight(test::three_converging());
+  for (int t = 0; t <= 5; ++t) feed(engine, flight, t);
+  const auto two =
+      std::find_if(engine.advisories().begin(), engine.advisories().end(), [](const auto& entry) {
+        return !entry.second.ranked.empty() && entry.second.ranked[0].resolution.verified &&
+               entry.second.ranked[0].resolution.with.has_value();
+      });
+  ASSERT_NE(two, engine.advisories().end()) << "no resolution of two commands";
+  const std::string cluster_id = two->first;
+  const PublishedResolution first = two->second.ranked[0];
+  const std::string other_pair_aircraft =
+      two->second.track_a == first.track_id ? two->second.track_b : two->second.track_a;
+  const std::string with_track = first.resolution.with->track_id;
+  ASSERT_NE(with_track, other_pair_aircraft) << "the other command is for a third aircraft";
+  const std::string gives_with =
+      std::min(with_track, other_pair_aircraft) + "~" + std::max(with_track, other_pair_aircraft);
+
+  // What each conflict advises first (aircraft, command kind, change), by conflict.
+  using Instruction = std::tuple<std::string, simulator::CommandKind, double>;
+  const auto firsts = [&engine] {
+    std::map<std::string, Instruction> out;
+    for (const auto& [id, a] : engine.advisories())
+      if (!a.ranked.empty() && a.ranked[0].resolution.verified)
+        out.emplace(id, Instruction{a.ranked[0].track_id, a.ranked[0].resolution.command.kind,
+                                    a.ranked[0].resolution.command.change});
+    return out;
+  };
+  const auto before = firsts();
+  ASSERT_EQ(before.size(), engine.advisories().size()) << "every conflict verified";
+  ASSERT_EQ(before.count(gives_with), 1U);
+  EXPECT_EQ(before.at(gives_with), (Instruction{with_track, first.resolution.with->command.kind,
+                                                first.resolution.with->command.change}));
+
+  flight.obey(first.callsign, first.resolution.command);
+  engine.on_clearance(clearance_of(first, cluster_id), flight.now_ns());
+  for (int t = 6; t <= 15; ++t) {
+    feed(engine, flight, t);
+    for (const auto& [id, advised] : firsts()) {
+      if (id == cluster_id) continue;  // cleared
+      ASSERT_EQ(before.count(id), 1U) << id << " is new";
+      EXPECT_EQ(advised, before.at(id)) << id << " at " << t << " s";
+    }
+  }
+  ASSERT_EQ(engine.advisories().count(gives_with), 1U) << "the other command is not advised";
 }
 
 TEST(AdvisoryEngine, ARejectedSampleIsCountedAndChangesNothing) {

@@ -292,10 +292,11 @@ class AdvisoryEngine {
     /// Their first-ranked verified commands, and the partner commands those were verified
     /// together with (a cluster), by the track they instruct.
     std::map<std::string, simulator::AtcCommand> by_track;
-    /// Partner commands that c advises (c is the partner's next conflict by loss time after the
-    /// one whose resolution was verified with it, and no earlier advisory gives it as its own):
-    /// it comes first when it verifies. Every other conflict takes it as flown (by_track) once
-    /// that conflict gives it.
+    /// Partner commands that c advises (c is the partner's conflict with the pair aircraft not
+    /// instructed by the resolution verified with it, else the partner's next conflict by loss
+    /// time after that one; no earlier advisory gives it as its own): it comes first when it
+    /// verifies. The conflicts whose losses come before c's take it as flown (by_track), every
+    /// other once c gives it.
     std::map<std::string, simulator::AtcCommand> planned;
   };
   EarlierInstructions instructions_before(const TrackedConflict& c) const;
