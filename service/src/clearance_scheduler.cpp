@@ -30,6 +30,11 @@ bool same_instruction(const ResolutionView& a, const ResolutionView& b) {
          std::abs(a.target - b.target) < 0.5 * std::abs(a.change) + kSameChange;
 }
 
+ResolutionView view_of(const ClearanceOrder& c) {
+  return {c.track_id, c.callsign,       c.kind, c.change, c.target,
+          c.waypoint, c.waypoint_index, true,   c.text};
+}
+
 std::string words_of(const ClearanceOrder& c) {
   if (!c.text.empty()) return c.text;
   return instruction_text(c.callsign, simulator::AtcCommand{c.kind, c.change}, c.target, c.waypoint,
@@ -122,6 +127,13 @@ std::vector<ClearanceOrder> ClearanceScheduler::advance(std::int64_t data_time_n
   std::vector<ClearanceOrder> issued;
   for (const Due& d : due) {
     const ResolutionView& r = *d.record->pending;
+    // Advised by two conflicts, the instruction in force is not given again: it is given.
+    if (const auto given = in_force_.find(r.callsign);
+        given != in_force_.end() && same_instruction(view_of(given->second), r)) {
+      d.record->cleared = std::move(d.record->pending);
+      d.record->pending.reset();
+      continue;
+    }
     ClearanceOrder order{r.callsign, r.track_id,       r.kind,   r.change,       r.target,
                          r.waypoint, r.waypoint_index, d.due_ns, *d.conflict_id, issued_by_,
                          r.text};

@@ -203,7 +203,10 @@ TEST(ClearanceScheduler, AnEndedConflictsHistoryIsForgotten) {
   ASSERT_EQ(s.advance(kT0 + 10 * kS).size(), 1U);
   s.on_advisory_ended(kConflict);
   EXPECT_NE(s.in_force("CCA1234"), nullptr) << "the clearance given stays in force";
-  // The pair conflicts again later: the same advice is new for the new conflict.
+  s.on_advisory(advisory(kT0 + 100 * kS, resume(), "A~C"));
+  ASSERT_EQ(s.advance(kT0 + 110 * kS).size(), 1U);
+  // The pair conflicts again later, back at its level: the same advice is new for the new
+  // conflict.
   s.on_advisory(advisory(kT0 + 500 * kS, climb()));
   EXPECT_EQ(s.advance(kT0 + 510 * kS).size(), 1U);
 }
@@ -260,6 +263,26 @@ TEST(ClearanceScheduler, ANewClearanceReplacesTheOneInForceForItsCallSign) {
   // The first conflict's advice is what it cleared: no ping-pong back to it.
   s.on_advisory(advisory(kT0 + 40 * kS, climb(), "A~B"));
   EXPECT_TRUE(s.advance(kT0 + 100 * kS).empty());
+}
+
+// Two conflicts advising one instruction: given once (a level change given again would be
+// flown again, from the level the first reached).
+TEST(ClearanceScheduler, AnInstructionInForceIsNotGivenAgainForAnotherConflict) {
+  ClearanceScheduler s(10.0, "x");
+  s.on_advisory(advisory(kT0, climb(), "A~B"));
+  s.on_advisory(advisory(kT0 + 3 * kS, climb(), "A~C"));
+  ASSERT_EQ(s.advance(kT0 + 10 * kS).size(), 1U);
+  EXPECT_TRUE(s.advance(kT0 + 13 * kS).empty());
+  EXPECT_EQ(s.pending(), 0U);
+  EXPECT_EQ(s.in_force("CCA1234")->conflict_id, "A~B");
+  // Cleared for A~C too: its republication is not new.
+  s.on_advisory(advisory(kT0 + 20 * kS, climb(), "A~C"));
+  EXPECT_EQ(s.pending(), 0U);
+  // The same step again, from the level the first reached, is another instruction.
+  ResolutionView further = climb();
+  further.target += further.change;
+  s.on_advisory(advisory(kT0 + 30 * kS, further, "A~C"));
+  ASSERT_EQ(s.advance(kT0 + 40 * kS).size(), 1U);
 }
 
 TEST(ClearanceScheduler, OfSeveralDueForOneCallSignAtOnceOnlyTheLastIsIssued) {

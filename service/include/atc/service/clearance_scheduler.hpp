@@ -67,7 +67,9 @@ struct ClearanceOrder {
 ///   "no further instruction" (kind kNone: nothing to clear), and
 ///   when the aircraft's flight plan ends before it is due.
 /// - One clearance per call sign (the Clearance topic is keyed by call sign): a new one replaces
-///   the one in force. When several fall due for one call sign in one advance(), only the last
+///   the one in force. One that falls due with the instruction in force for its call sign (two
+///   conflicts advising one instruction) is not issued again: it counts as cleared for its
+///   conflict. When several fall due for one call sign in one advance(), only the last
 ///   (by due time, then by arrival) is issued: a keep-last reader would see either.
 /// - When an aircraft's flight plan ends (disposed, or its writer gone), its clearance in force
 ///   is returned to be ended (disposed and unregistered, ICD "Time and identity"), and advisories
