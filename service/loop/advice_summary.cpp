@@ -8,6 +8,10 @@
 namespace atc::service::loop {
 
 bool same_instruction(const FirstResolution& a, const FirstResolution& b) {
+  // No further instruction, whichever pair member it names: nothing to clear in either.
+  if (a.command.kind == simulator::CommandKind::kNone &&
+      b.command.kind == simulator::CommandKind::kNone)
+    return true;
   return a.track_id == b.track_id && a.command.kind == b.command.kind &&
          std::abs(a.command.change - b.command.change) <= 1e-3;
 }

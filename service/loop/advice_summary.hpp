@@ -19,7 +19,8 @@ struct FirstResolution {
   bool verified = false;
 };
 
-/// The same instruction: one aircraft, one kind, the same change within 1e-3 (m or m/s).
+/// The same instruction: one aircraft, one kind, the same change within 1e-3 (m or m/s); or no
+/// further instruction in both (kNone), whichever pair member each names.
 bool same_instruction(const FirstResolution& a, const FirstResolution& b);
 
 /// One advisory sample heard (times in data seconds from the scenario's start).

@@ -58,6 +58,18 @@ TEST(AdviceSummary, TheSameInstructionRepublishedIsNotAWithdrawal) {
   EXPECT_EQ(s[0].withdrawn_verified, 0U);
 }
 
+// "No further instruction" names the pair member not instructed by an earlier conflict: which one
+// that is may change (the other's instruction cleared meanwhile), and there is nothing to clear in
+// either (g3001_000080 of the dense loop set). Replaced by a command, it is withdrawn.
+TEST(AdviceSummary, NoFurtherInstructionRepublishedForTheOtherMemberIsNotAWithdrawal) {
+  const FirstResolution none_a{"CCA1", {CommandKind::kNone, 0.0}, true};
+  const FirstResolution none_b{"CES2", {CommandKind::kNone, 0.0}, true};
+  const std::vector<ConflictAdvice> s = summarize_advice(
+      {advisory(10.0, none_a), advisory(13.0, none_b), advisory(15.0, climb(true))}, {});
+  ASSERT_EQ(s.size(), 1U);
+  EXPECT_EQ(s[0].withdrawn_verified, 1U) << "only the climb replacing it";
+}
+
 TEST(AdviceSummary, ChangesAfterAClearanceOrTheEndAreNoWithdrawal) {
   // Cleared at 15 (heard after the advisory that followed it), then the way back (a resume).
   const std::vector<ConflictAdvice> cleared = summarize_advice(
