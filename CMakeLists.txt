@@ -24,6 +24,7 @@ find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
 
 include(cmake/warnings.cmake)
+include(cmake/program.cmake)
 
 # The git revision for --version and model headers, refreshed at every build (a header, so that
 # only the programs that print it recompile when it changes): target atc_git_revision.

@@ -10,8 +10,7 @@ set(ATC_DOC_DIR ${CMAKE_INSTALL_FULL_DATADIR}/doc/atc)
 # systemd reads units from /usr/lib/systemd/system and /usr/local/lib/systemd/system.
 set(ATC_UNIT_DIR ${CMAKE_INSTALL_PREFIX}/lib/systemd/system)
 
-install(TARGETS atc-advisor atc-controller atc-echo atc-latency atc-sim atc-train atc-eval
-        RUNTIME DESTINATION ${ATC_BIN_DIR})
+# The programs install themselves (atc_program, cmake/program.cmake).
 install(FILES deploy/models/atc-dqn.bin deploy/models/atc-dqn.eval.json
               deploy/models/atc-dqn.verified.eval.json deploy/models/README.md
         DESTINATION ${ATC_DATA_DIR}/models)

@@ -1,3 +1,13 @@
-# atm_common: what every program and library shares and none owns (docs/ARCHITECTURE.md).
+# What every program and library shares and none owns (docs/ARCHITECTURE.md).
+
+# atm_common: headers only, for libraries and programs alike (the nearest-rank quantile, the
+# input error every library's derives from).
 add_library(atm_common INTERFACE)
 target_include_directories(atm_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+
+# atm_program: the programs' frame (the command line, --version, exit codes, stop signals);
+# programs link it through atc_program (cmake/program.cmake), libraries never.
+add_library(atm_program STATIC src/program.cpp src/stop_signal.cpp)
+target_link_libraries(atm_program PUBLIC atm_common PRIVATE CLI11::CLI11 atc_warnings)
+# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
+set_source_files_properties(src/program.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)

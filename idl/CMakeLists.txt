@@ -30,7 +30,7 @@ target_link_libraries(atm_idl PUBLIC fastrtps fastcdr)
 add_library(atm_dds STATIC)
 target_include_directories(atm_dds PUBLIC include)
 target_compile_features(atm_dds PUBLIC cxx_std_20)
-target_link_libraries(atm_dds PUBLIC atm_idl fastrtps fastcdr PRIVATE atc_warnings)
+target_link_libraries(atm_dds PUBLIC atm_idl atm_common fastrtps fastcdr PRIVATE atc_warnings)
 target_sources(atm_dds PRIVATE
   src/topics.cpp
   src/domain.cpp

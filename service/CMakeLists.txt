@@ -25,44 +25,25 @@ target_link_libraries(atm_service PUBLIC atm_sim atm_policy atm_dds nlohmann_jso
 
 # --- atc-echo: prints any ICD topic as JSON lines (main.cpp thin; echo_json.cpp the one file
 # that includes the generated types).
-add_executable(atc-echo)
-target_sources(atc-echo PRIVATE
-  echo/main.cpp
-  echo/echo_json.cpp)
-target_link_libraries(atc-echo PRIVATE atm_dds atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(atc-echo PRIVATE ATC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(atc-echo PRIVATE atc_git_revision)
-# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
-set_source_files_properties(echo/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+atc_program(atc-echo
+  SOURCES echo/main.cpp echo/echo_json.cpp
+  LINK atm_dds nlohmann_json::nlohmann_json)
 # --- end atc-echo
 
 # --- atc-controller: a scripted controller that clears verified advice after a delay (main.cpp
 # thin; controller_dds.cpp the one file that includes the generated types).
-add_executable(atc-controller)
-target_sources(atc-controller PRIVATE
-  controller/main.cpp
-  controller/controller_dds.cpp)
+atc_program(atc-controller
+  SOURCES controller/main.cpp controller/controller_dds.cpp
+  LINK atm_service atm_dds)
 target_include_directories(atc-controller PRIVATE edge)
-target_link_libraries(atc-controller PRIVATE atm_service atm_dds atc_warnings CLI11::CLI11
-                      atc_git_revision)
-target_compile_definitions(atc-controller PRIVATE ATC_VERSION="${PROJECT_VERSION}")
-# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
-set_source_files_properties(controller/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-controller
 
 # --- atc-advisor: the daemon (main.cpp thin; advisor_loop.cpp its loop; advisor_dds.cpp the one
 # file that includes the generated types).
-add_executable(atc-advisor)
-target_sources(atc-advisor PRIVATE
-  advisor/main.cpp
-  advisor/advisor_loop.cpp
-  advisor/advisor_dds.cpp)
+atc_program(atc-advisor
+  SOURCES advisor/main.cpp advisor/advisor_loop.cpp advisor/advisor_dds.cpp
+  LINK atm_service atm_dds)
 target_include_directories(atc-advisor PRIVATE edge)
-target_link_libraries(atc-advisor PRIVATE atm_service atm_dds atc_warnings CLI11::CLI11
-                      atc_git_revision)
-target_compile_definitions(atc-advisor PRIVATE ATC_VERSION="${PROJECT_VERSION}")
-# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
-set_source_files_properties(advisor/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-advisor
 
 # --- atc-latency: sample-to-advisory latency over real DDS under load (main.cpp thin; the
@@ -73,16 +54,9 @@ add_library(atc_latency_core STATIC
   latency/latency_record.cpp)
 target_include_directories(atc_latency_core PUBLIC latency)
 target_link_libraries(atc_latency_core PUBLIC atm_sim atm_traffic_dds PRIVATE atm_common atc_warnings)
-add_executable(atc-latency)
-target_sources(atc-latency PRIVATE
-  latency/main.cpp
-  latency/advisor_process.cpp
-  latency/latency_dds.cpp)
-target_link_libraries(atc-latency PRIVATE atc_latency_core atm_traffic_dds atm_dds atc_warnings
-                      CLI11::CLI11 nlohmann_json::nlohmann_json atc_git_revision)
-target_compile_definitions(atc-latency PRIVATE ATC_VERSION="${PROJECT_VERSION}")
+atc_program(atc-latency
+  SOURCES latency/main.cpp latency/advisor_process.cpp latency/latency_dds.cpp
+  LINK atc_latency_core atm_traffic_dds atm_dds nlohmann_json::nlohmann_json)
 add_dependencies(atc-latency atc-advisor)
-# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
-set_source_files_properties(latency/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-latency
 add_subdirectory(loop)

@@ -20,7 +20,7 @@ add_library(atm_sim STATIC $<TARGET_OBJECTS:atm_sim_data>)
 target_include_directories(atm_sim PUBLIC include)
 target_compile_features(atm_sim PUBLIC cxx_std_20)
 target_link_libraries(atm_sim
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen atm_common
   PRIVATE atc_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense)
 
 # World: units, atmosphere, geodesy, categories, trajectories.
@@ -75,15 +75,7 @@ target_include_directories(atm_traffic_dds PUBLIC edge)
 target_link_libraries(atm_traffic_dds PUBLIC atm_sim PRIVATE atm_dds atc_warnings)
 
 # atc-sim: thin main, one subcommand per file; DDS through atm_traffic_dds.
-add_executable(atc-sim
-  app/main.cpp
-  app/scenario_source.cpp
-  app/scenarios_command.cpp
-  app/detect_command.cpp
-  app/bench_command.cpp
-  app/run_command.cpp)
-target_link_libraries(atc-sim PRIVATE atm_sim atm_traffic_dds atm_dds atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(atc-sim PRIVATE ATC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(atc-sim PRIVATE atc_git_revision)
-# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
-set_source_files_properties(app/main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+atc_program(atc-sim
+  SOURCES app/main.cpp app/scenario_source.cpp app/scenarios_command.cpp app/detect_command.cpp
+          app/bench_command.cpp app/run_command.cpp
+  LINK atm_sim atm_traffic_dds atm_dds nlohmann_json::nlohmann_json)

@@ -67,13 +67,9 @@ target_sources(atm_training PRIVATE
   src/evaluation.cpp)
 
 # atc-eval: evaluates a policy or a baseline on scenarios (thin main over atm_training).
-add_executable(atc-eval app/eval_main.cpp)
-target_link_libraries(atc-eval PRIVATE atm_training atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(atc-eval PRIVATE ATC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(atc-eval PRIVATE atc_git_revision)
+atc_program(atc-eval SOURCES app/eval_main.cpp LINK atm_training nlohmann_json::nlohmann_json)
 
 # atc-train: trains a policy (thin main; the log, curves and plots in their own file).
-add_executable(atc-train app/train_main.cpp app/training_outputs.cpp)
-target_link_libraries(atc-train PRIVATE atm_training atc_warnings CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(atc-train PRIVATE ATC_VERSION="${PROJECT_VERSION}")
-target_link_libraries(atc-train PRIVATE atc_git_revision)
+atc_program(atc-train
+  SOURCES app/train_main.cpp app/training_outputs.cpp
+  LINK atm_training nlohmann_json::nlohmann_json)

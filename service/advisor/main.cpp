@@ -1,14 +1,13 @@
 // atc-advisor: the conflict advisory daemon (thin main: options, configuration, model, loop).
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
 
 #include "advisor_loop.hpp"
-#include "atc/dds/error.hpp"
+#include "atc/common/program.hpp"
+#include "atc/common/stop_signal.hpp"
 #include "atc/dds/profiles.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/service/advisor_config.hpp"
@@ -18,21 +17,18 @@
 namespace {
 
 constexpr const char* kProgram = "atc-advisor";
-std::atomic<bool> g_stop{false};
 
-extern "C" void on_signal(int /*signal*/) { g_stop.store(true); }
+constexpr std::string_view kAbout =
+    "atc-advisor: subscribes atm/tracks, atm/flight_plans and atm/clearances; detects "
+    "conflicts up to the detection horizon; publishes them on atm/conflicts, ranked and "
+    "verified resolution advisories on atm/advisories, and atm/health once a second. The "
+    "controller decides; the service advises. Configuration: --config, $ATC_CONFIG, "
+    "./deploy/config/advisor.toml, /etc/atc/advisor.toml (flags over environment over file). "
+    "SIGINT or SIGTERM stop it.";
 
-int run(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  CLI::App app{
-      "atc-advisor: subscribes atm/tracks, atm/flight_plans and atm/clearances; detects "
-      "conflicts up to the detection horizon; publishes them on atm/conflicts, ranked and "
-      "verified resolution advisories on atm/advisories, and atm/health once a second. The "
-      "controller decides; the service advises. Configuration: --config, $ATC_CONFIG, "
-      "./deploy/config/advisor.toml, /etc/atc/advisor.toml (flags over environment over file). "
-      "SIGINT or SIGTERM stop it.",
-      kProgram};
+// Declares the options, parses them, runs.
+int program(CLI::App& app, int argc, char** argv) {
+  const std::atomic<bool>& stop = atc::common::stop_on_signals();
   atc::service::ConfigOverrides o;
   bool check_config = false;
   app.add_option("--config", o.config_path, "configuration file (TOML)");
@@ -49,27 +45,8 @@ int run(int argc, char** argv) {
                  "its atm/health key (health.instance; default host name and process id)");
   app.add_flag("--check-config", check_config,
                "validate the configuration (and the model file), print it as JSON, exit");
-  app.set_version_flag("--version",
-                       std::string(kProgram) + " " + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, e.what());
-    return 2;
-  }
-
-  atc::service::AdvisorConfig config;
-  try {
-    config = atc::service::resolve_advisor_config(o);
-  } catch (const atc::service::ConfigError& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 2;
-  }
+  app.parse(argc, argv);
+  const atc::service::AdvisorConfig config = atc::service::resolve_advisor_config(o);
   // The model: none configured, or absent, is search only (said in health); a file that is
   // there but cannot be used is an error.
   std::optional<atc::trainer::Policy> policy;
@@ -79,24 +56,14 @@ int run(int argc, char** argv) {
       std::fprintf(stderr, "%s: no model file at %s: search only\n", kProgram,
                    config.model_path.c_str());
     } else {
-      try {
-        policy = atc::trainer::Policy::load(config.model_path);
-        model_id = atc::trainer::model_id_of_file(config.model_path);
-      } catch (const atc::trainer::ModelFileError& e) {
-        std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-        return 2;
-      }
+      policy = atc::trainer::Policy::load(config.model_path);
+      model_id = atc::trainer::model_id_of_file(config.model_path);
     }
   }
   // The DDS profile's file, found before anything starts: not there is a configuration error.
-  std::filesystem::path profile_file;
-  try {
-    const atc::dds::ParticipantOptions dds = atc::service::participant_options(config);
-    profile_file = atc::dds::find_profile_file(dds.profile, dds.profile_file);
-  } catch (const atc::dds::ConfigError& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 2;
-  }
+  const atc::dds::ParticipantOptions dds = atc::service::participant_options(config);
+  const std::filesystem::path profile_file =
+      atc::dds::find_profile_file(dds.profile, dds.profile_file);
   if (check_config) {
     nlohmann::json j = atc::service::to_json(config);
     j["dds"]["profile_file"] = profile_file.string();
@@ -104,23 +71,12 @@ int run(int argc, char** argv) {
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
-  try {
-    return atc::service::advisor::run_advisor(config, policy, model_id, g_stop);
-  } catch (const atc::dds::DdsError& e) {
-    std::fprintf(stderr, "%s: DDS: %s\n", kProgram, e.what());
-    return 1;
-  }
+  return atc::service::advisor::run_advisor(config, policy, model_id, stop);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-  } catch (...) {
-    std::fprintf(stderr, "%s: unknown error\n", kProgram);
-  }
-  return 1;
+  return atc::common::run_program(kProgram, kAbout, {ATC_VERSION, ATC_GIT_REVISION},
+                                  [&](CLI::App& app) { return program(app, argc, argv); });
 }

@@ -1,43 +1,37 @@
 // atc-controller: a scripted controller that clears verified advice after a delay (thin main).
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <cmath>
-#include <csignal>
 #include <cstdint>
-#include <cstdio>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <string>
 
+#include "atc/common/input_error.hpp"
+#include "atc/common/program.hpp"
+#include "atc/common/stop_signal.hpp"
 #include "atc/dds/domain.hpp"
-#include "atc/dds/error.hpp"
 #include "atc/git_revision.hpp"
 #include "controller_dds.hpp"
 
 namespace {
 
-std::atomic<bool> g_stop{false};
+constexpr std::string_view kAbout =
+    "A scripted controller for demos and tests. For each advisory on atm/advisories whose "
+    "first resolution is verified and new for its conflict (resume included), it publishes "
+    "that resolution on atm/clearances after --delay data seconds (the data clock: the newest "
+    "time on atm/tracks, atm/flight_plans and atm/advisories), as a controller accepting the "
+    "advice would; a pending one is dropped if the conflict ends or the advice changes first. "
+    "One clearance per call sign: a new one replaces the one in force. When an aircraft's "
+    "flight plan is disposed (or its writer is gone), its clearance is disposed and "
+    "unregistered. Stopping (SIGINT, SIGTERM) does not withdraw clearances already given: "
+    "they are instructions in force. Prints one line per clearance on stdout, "
+    "\"HH:MM:SS clear <instruction> (conflict <id>)\", and one per clearance ended, "
+    "\"HH:MM:SS end <instruction> (flight plan ended)\", in data time (UTC).";
 
-extern "C" void on_signal(int /*signal*/) { g_stop.store(true); }
-
-// The program; main only turns an escaping exception into exit code 1.
-int run(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-
-  CLI::App app{
-      "A scripted controller for demos and tests. For each advisory on atm/advisories whose "
-      "first resolution is verified and new for its conflict (resume included), it publishes "
-      "that resolution on atm/clearances after --delay data seconds (the data clock: the newest "
-      "time on atm/tracks, atm/flight_plans and atm/advisories), as a controller accepting the "
-      "advice would; a pending one is dropped if the conflict ends or the advice changes first. "
-      "One clearance per call sign: a new one replaces the one in force. When an aircraft's "
-      "flight plan is disposed (or its writer is gone), its clearance is disposed and "
-      "unregistered. Stopping (SIGINT, SIGTERM) does not withdraw clearances already given: "
-      "they are instructions in force. Prints one line per clearance on stdout, "
-      "\"HH:MM:SS clear <instruction> (conflict <id>)\", and one per clearance ended, "
-      "\"HH:MM:SS end <instruction> (flight plan ended)\", in data time (UTC).",
-      "atc-controller"};
+// Declares the options, parses them, runs.
+int program(CLI::App& app, int argc, char** argv) {
+  const std::atomic<bool>& stop = atc::common::stop_on_signals();
   double delay_s = 10.0;
   std::optional<std::int64_t> domain;
   std::string profile = atc::dds::kDefaultProfile;
@@ -57,51 +51,25 @@ int run(int argc, char** argv) {
                  "health, and publish this controller's own (instance: --issued-by) with the data "
                  "time through which it has acted, never ahead of the service's processed_through "
                  "(atc-loop; atc-sim run --paced-by)");
-  app.set_version_flag(
-      "--version", std::string("atc-controller ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "atc-controller: " << e.what() << " (see --help)\n";
-    return 2;
-  }
+  app.parse(argc, argv);
   if (!std::isfinite(delay_s) || delay_s < 0.0) {
-    std::cerr << "atc-controller: --delay: " << delay_s
-              << " is not a finite number of seconds >= 0 (see --help)\n";
-    return 2;
+    std::ostringstream given;
+    given << delay_s;
+    throw atc::common::UsageError("--delay: " + given.str() +
+                                  " is not a finite number of seconds >= 0");
   }
-
-  try {
-    const atc::service::controller::ControllerOptions options{
-        .domain_id = atc::dds::resolve_domain(domain),
-        .profile = profile,
-        .delay_s = delay_s,
-        .issued_by = issued_by,
-        .pace_with = pace_with};
-    atc::service::controller::run_controller(options, g_stop, std::cout);
-  } catch (const atc::dds::ConfigError& e) {
-    std::cerr << "atc-controller: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "atc-controller: " << e.what() << '\n';
-    return 1;
-  }
+  atc::service::controller::run_controller({.domain_id = atc::dds::resolve_domain(domain),
+                                            .profile = profile,
+                                            .delay_s = delay_s,
+                                            .issued_by = issued_by,
+                                            .pace_with = pace_with},
+                                           stop, std::cout);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "atc-controller: %s\n", e.what());
-  } catch (...) {
-    std::fprintf(stderr, "atc-controller: unknown error\n");
-  }
-  return 1;
+  return atc::common::run_program("atc-controller", kAbout, {ATC_VERSION, ATC_GIT_REVISION},
+                                  [&](CLI::App& app) { return program(app, argc, argv); });
 }

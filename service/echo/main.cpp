@@ -1,15 +1,15 @@
 // atc-echo: prints the samples of one ICD topic as JSON lines (thin main).
 #include <CLI/CLI.hpp>
-#include <atomic>
-#include <csignal>
 #include <cstdint>
-#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
+#include <string_view>
 
+#include "atc/common/input_error.hpp"
+#include "atc/common/program.hpp"
+#include "atc/common/stop_signal.hpp"
 #include "atc/dds/domain.hpp"
-#include "atc/dds/error.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/topics.hpp"
 #include "atc/git_revision.hpp"
@@ -17,9 +17,10 @@
 
 namespace {
 
-std::atomic<bool> g_stop{false};
-
-extern "C" void on_signal(int /*signal*/) { g_stop.store(true); }
+constexpr std::string_view kAbout =
+    "Prints the samples of one ICD topic as JSON lines (one object per sample, field names as in "
+    "atm.idl, enums by their IDL names, 64-bit integers as integers), reading the topic with its "
+    "ICD QoS. Ends after --count samples, after --duration wall seconds, or on SIGINT/SIGTERM.";
 
 std::string known_topics() {
   std::string out;
@@ -29,21 +30,9 @@ std::string known_topics() {
   return out;
 }
 
-}  // namespace
-
-namespace {
-
-// The program; main only turns an escaping exception into exit code 1.
-int run(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-
-  CLI::App app{
-      "Prints the samples of one ICD topic as JSON lines (one object per sample, field "
-      "names as in atm.idl, enums by their IDL names, 64-bit integers as integers), "
-      "reading the topic with its ICD QoS. Ends after --count samples, after "
-      "--duration wall seconds, or on SIGINT/SIGTERM.",
-      "atc-echo"};
+// Declares the options, parses them, runs.
+int program(CLI::App& app, int argc, char** argv) {
+  const std::atomic<bool>& stop = atc::common::stop_on_signals();
   std::string topic_arg;
   std::optional<std::int64_t> domain;
   std::string profile = atc::dds::kDefaultProfile;
@@ -59,49 +48,22 @@ int run(int argc, char** argv) {
   app.add_option("--duration", duration_s, "stop after S wall seconds (0: no limit)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.set_version_flag("--version",
-                       std::string("atc-echo ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "atc-echo: " << e.what() << " (see --help)\n";
-    return 2;
-  }
-
+  app.parse(argc, argv);
   const std::optional<atc::dds::Topic> topic = atc::dds::topic_from_name(topic_arg);
   if (!topic) {
-    std::cerr << "atc-echo: unknown topic '" << topic_arg << "' (known: " << known_topics()
-              << ")\n";
-    return 2;
+    throw atc::common::UsageError("unknown topic '" + topic_arg + "' (known: " + known_topics() +
+                                  ")");
   }
-  try {
-    const atc::dds::Participant participant(atc::dds::ParticipantOptions{
-        .domain_id = atc::dds::resolve_domain(domain), .profile = profile, .profile_file = {}});
-    atc::service::echo::run_echo(participant, *topic, {.count = count, .duration_s = duration_s},
-                                 g_stop, std::cout);
-  } catch (const atc::dds::ConfigError& e) {
-    std::cerr << "atc-echo: " << e.what() << '\n';
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "atc-echo: " << e.what() << '\n';
-    return 1;
-  }
+  const atc::dds::Participant participant(atc::dds::ParticipantOptions{
+      .domain_id = atc::dds::resolve_domain(domain), .profile = profile, .profile_file = {}});
+  atc::service::echo::run_echo(participant, *topic, {.count = count, .duration_s = duration_s},
+                               stop, std::cout);
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "atc-echo: %s\n", e.what());
-  } catch (...) {
-    std::fprintf(stderr, "atc-echo: unknown error\n");
-  }
-  return 1;
+  return atc::common::run_program("atc-echo", kAbout, {ATC_VERSION, ATC_GIT_REVISION},
+                                  [&](CLI::App& app) { return program(app, argc, argv); });
 }

@@ -6,7 +6,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -20,8 +19,10 @@
 #include <vector>
 
 #include "advisor_process.hpp"
+#include "atc/common/input_error.hpp"
+#include "atc/common/program.hpp"
+#include "atc/common/stop_signal.hpp"
 #include "atc/dds/domain.hpp"
-#include "atc/dds/error.hpp"
 #include "atc/git_revision.hpp"
 #include "latency_dds.hpp"
 #include "latency_record.hpp"
@@ -35,9 +36,6 @@ namespace lt = atc::service::latency;
 constexpr const char* kProgram = "atc-latency";
 constexpr auto kServiceTimeout = std::chrono::seconds(30);
 constexpr std::int64_t kNsPerS = 1'000'000'000;
-
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int /*signal*/) { g_stop.store(true); }
 
 struct Options {
   std::size_t aircraft = 0;
@@ -143,14 +141,11 @@ void write_measured(std::ostream& out, const std::vector<lt::MeasuredAdvisory>& 
         << ',' << m.compute_us << '\n';
 }
 
-int run_latency(const Options& o) {
+int run_latency(const Options& o, const std::atomic<bool>& stop) {
   std::ofstream csv;
   if (!o.out.empty()) {
     csv.open(o.out);
-    if (!csv) {
-      std::fprintf(stderr, "%s: --out %s: cannot be written\n", kProgram, o.out.c_str());
-      return 2;
-    }
+    if (!csv) throw atc::common::InputError("--out " + o.out + ": cannot be written");
   }
   const int domain = o.attach || o.domain ? atc::dds::resolve_domain(o.domain)
                                           : static_cast<int>(120 + getpid() % 100);
@@ -204,9 +199,9 @@ int run_latency(const Options& o) {
   lt::PublishLog log;
   std::int64_t max_lag_ns = 0;
   double next_progress_s = 10.0;
-  for (std::uint64_t cycle = 0; !g_stop; ++cycle) {
+  for (std::uint64_t cycle = 0; !stop; ++cycle) {
     if (traffic.slot_time_s(cycle, 0) >= end_s) break;
-    for (std::size_t slot = 0; slot < traffic.slots() && !g_stop; ++slot) {
+    for (std::size_t slot = 0; slot < traffic.slots() && !stop; ++slot) {
       const double t = traffic.slot_time_s(cycle, slot);
       if (t >= end_s) break;
       const auto due = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -305,23 +300,23 @@ int run_latency(const Options& o) {
   return advisor_exit == 0 ? 0 : 1;
 }
 
-int run(int argc, char** argv) {
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
-  CLI::App app{
-      "atc-latency: starts atc-advisor on a private domain (or, with --attach, uses one already "
-      "running), publishes over real DDS the tracks and flight plans of N aircraft flown by the "
-      "point-mass model in a box up to 1500 km wide (FL200-FL400), each reporting at --update-hz "
-      "spread evenly over the period, and plants conflict pairs (replaced by new ones, about 4 "
-      "per second; every third a cluster of three converging at one level, which only the "
-      "service's search, on its own thread, resolves) so that advisories and searches keep "
-      "coming. For each advisory it measures the time from "
-      "publishing its trigger sample (trigger_track_id, trigger_time_ns) to receiving it, on "
-      "this process's clock; republications (after a background search) are reported apart. "
-      "The first --warmup seconds (the service building its picture of N aircraft) are not "
-      "measured. --duration counts wall seconds after the warm-up. Progress on stderr; --json "
-      "prints the figures as one JSON object on stdout.",
-      kProgram};
+constexpr std::string_view kAbout =
+    "atc-latency: starts atc-advisor on a private domain (or, with --attach, uses one already "
+    "running), publishes over real DDS the tracks and flight plans of N aircraft flown by the "
+    "point-mass model in a box up to 1500 km wide (FL200-FL400), each reporting at --update-hz "
+    "spread evenly over the period, and plants conflict pairs (replaced by new ones, about 4 "
+    "per second; every third a cluster of three converging at one level, which only the "
+    "service's search, on its own thread, resolves) so that advisories and searches keep "
+    "coming. For each advisory it measures the time from "
+    "publishing its trigger sample (trigger_track_id, trigger_time_ns) to receiving it, on "
+    "this process's clock; republications (after a background search) are reported apart. "
+    "The first --warmup seconds (the service building its picture of N aircraft) are not "
+    "measured. --duration counts wall seconds after the warm-up. Progress on stderr; --json "
+    "prints the figures as one JSON object on stdout.";
+
+// Declares the options, parses them, runs.
+int program(CLI::App& app, int argc, char** argv) {
+  const std::atomic<bool>& stop = atc::common::stop_on_signals();
   Options o;
   app.add_option("--aircraft", o.aircraft, "aircraft in the traffic (>= 2)")->required();
   app.add_option("--update-hz", o.update_hz, "track reports per second per aircraft, (0, 10]")
@@ -345,45 +340,19 @@ int run(int argc, char** argv) {
                  "CSV file of the advisories measured, one row each: conflict_id, "
                  "trigger_track_id, trigger_time_ns, sent_ns and received_ns (this process's "
                  "monotonic clock), latency_us, compute_us (the service's own figure)");
-  app.set_version_flag("--version",
-                       std::string(kProgram) + " " + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+  app.parse(argc, argv);
+  if (const std::string error = usage_error(o); !error.empty())
+    throw atc::common::UsageError(error);
   try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, e.what());
-    return 2;
-  }
-  if (const std::string error = usage_error(o); !error.empty()) {
-    std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, error.c_str());
-    return 2;
-  }
-  try {
-    return run_latency(o);
-  } catch (const atc::dds::ConfigError& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 2;
+    return run_latency(o, stop);
   } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 2;
-  } catch (const atc::dds::DdsError& e) {
-    std::fprintf(stderr, "%s: DDS: %s\n", kProgram, e.what());
-    return 1;
+    throw atc::common::InputError(e.what());  // the traffic's settings
   }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-  } catch (...) {
-    std::fprintf(stderr, "%s: unknown error\n", kProgram);
-  }
-  return 1;
+  return atc::common::run_program(kProgram, kAbout, {ATC_VERSION, ATC_GIT_REVISION},
+                                  [&](CLI::App& app) { return program(app, argc, argv); });
 }

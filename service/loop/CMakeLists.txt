@@ -12,18 +12,9 @@ target_link_libraries(atc_loop_core PUBLIC atm_sim atm_service atm_common
 
 # --- atc-loop: the program (main.cpp thin; loop_run.cpp the run; loop_dds.cpp the one file that
 # includes the generated types).
-add_executable(atc-loop)
-target_sources(atc-loop PRIVATE
-  main.cpp
-  loop_run.cpp
-  loop_dds.cpp
-  sim_stream.cpp
-  child_process.cpp)
+atc_program(atc-loop
+  SOURCES main.cpp loop_run.cpp loop_dds.cpp sim_stream.cpp child_process.cpp
+  LINK atc_loop_core atm_dds nlohmann_json::nlohmann_json Threads::Threads)
 target_include_directories(atc-loop PRIVATE ${PROJECT_SOURCE_DIR}/service/edge)
-target_link_libraries(atc-loop PRIVATE atc_loop_core atm_dds atc_warnings
-                      CLI11::CLI11 nlohmann_json::nlohmann_json atc_git_revision Threads::Threads)
-target_compile_definitions(atc-loop PRIVATE ATC_VERSION="${PROJECT_VERSION}")
 add_dependencies(atc-loop atc-sim atc-advisor atc-controller)
-# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
-set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 # --- end atc-loop

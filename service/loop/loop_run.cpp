@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "advice_summary.hpp"
+#include "atc/common/input_error.hpp"
 #include "atc/common/quantile.hpp"
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/random.hpp"
@@ -47,13 +48,9 @@ double seconds(std::int64_t from_ns, std::int64_t to_ns) {
 
 std::vector<simulator::Scenario> load(const LoopOptions& o) {
   if (!o.scenarios_file.empty()) {
-    try {
-      const simulator::PerformanceTable& table = simulator::PerformanceTable::builtin();
-      return simulator::read_scenarios(o.scenarios_file,
-                                       [&](std::string_view t) { return table.contains(t); });
-    } catch (const simulator::ScenarioFileError& e) {
-      throw LoopInputError(e.what());
-    }
+    const simulator::PerformanceTable& table = simulator::PerformanceTable::builtin();
+    return simulator::read_scenarios(o.scenarios_file,
+                                     [&](std::string_view t) { return table.contains(t); });
   }
   std::vector<simulator::Scenario> out;
   simulator::ScenarioGenerator generator(
@@ -258,7 +255,7 @@ std::vector<std::string> program_args(const LoopOptions& o, const std::string& s
 nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& stop) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::vector<simulator::Scenario> scenarios = load(o);
-  if (scenarios.empty()) throw LoopInputError("no scenarios to fly");
+  if (scenarios.empty()) throw common::InputError("no scenarios to fly");
 
   // The working directory: --out, or a temporary one removed at the end.
   const bool temporary = o.out_dir.empty();
@@ -271,7 +268,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
   } else {
     std::error_code ec;
     fs::create_directories(dir, ec);
-    if (ec) throw LoopInputError("--out: cannot make " + dir + ": " + ec.message());
+    if (ec) throw common::InputError("--out: cannot make " + dir + ": " + ec.message());
   }
   // A temporary directory stays when the run fails: the error names the logs in it.
   struct Cleanup {

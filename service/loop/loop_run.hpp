@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <stdexcept>
 #include <string>
 
 namespace atc::service::loop {
@@ -35,13 +34,9 @@ struct LoopOptions {
   std::string bin_dir;             ///< where atc-sim, atc-advisor and atc-controller are
 };
 
-/// A usage or input error (exit code 2): a bad option, an unreadable scenario file.
-struct LoopInputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 /// Flies every scenario and returns the report (docs/ICD.md, atc-loop --json). Progress, one
-/// line a scenario, on stderr. Throws LoopInputError, or std::runtime_error when a program
+/// line a scenario, on stderr. Throws common::InputError (an unreadable scenario file, no
+/// scenarios, an --out that cannot be made), or std::runtime_error when a program
 /// fails or stops answering, or once `stop` is set (a signal): the programs it started are
 /// stopped on the way out.
 nlohmann::ordered_json run_loop(const LoopOptions& options, const std::atomic<bool>& stop);

@@ -3,23 +3,19 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <cmath>
 #include <csignal>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 
+#include "atc/common/input_error.hpp"
+#include "atc/common/program.hpp"
+#include "atc/common/stop_signal.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/simulator/scenario_generator.hpp"
 #include "loop_run.hpp"
 
 namespace {
-
-std::atomic<bool> g_stop{false};
-void on_stop_signal(int /*signal*/) { g_stop = true; }
-
-constexpr const char* kProgram = "atc-loop";
 
 // The directory of this executable: atc-sim, atc-advisor and atc-controller are beside it.
 std::string bin_dir() {
@@ -28,22 +24,27 @@ std::string bin_dir() {
   return ec ? std::string(".") : exe.parent_path().string();
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{
-      "atc-loop: flies each scenario with the real programs on a private loopback DDS domain "
-      "(atc-sim flying and obeying clearances after --reaction-delay, atc-advisor advising, "
-      "atc-controller clearing the first verified resolution after --delay), paced by the "
-      "service (atc-sim never more than 1 data second ahead of what atc-advisor and "
-      "atc-controller have done; the service's wall time counts one for one), and flies the "
-      "same scenario without advice in this process as its baseline. A scenario flies until "
-      "its last conflict has ended and 300 s past its last clearance's window (its loss + "
-      "300 s), and past its baseline's losses. Losses of separation (10 km, 300 m, on the true "
-      "states at every data second) are classed: present (a baseline loss of the pair began "
-      "within --min-warning of the start), unresolved (it overlaps a later baseline loss of the "
-      "pair), induced (otherwise); overlap within 30 s. --json prints the figures (docs/ICD.md); "
-      "--out DIR keeps conflicts.csv (a row per pair advised or in loss), the topics heard as "
-      "JSON Lines, the scenarios and the programs' logs.",
-      kProgram};
+constexpr std::string_view kAbout =
+    "atc-loop: flies each scenario with the real programs on a private loopback DDS domain "
+    "(atc-sim flying and obeying clearances after --reaction-delay, atc-advisor advising, "
+    "atc-controller clearing the first verified resolution after --delay), paced by the "
+    "service (atc-sim never more than 1 data second ahead of what atc-advisor and "
+    "atc-controller have done; the service's wall time counts one for one), and flies the "
+    "same scenario without advice in this process as its baseline. A scenario flies until "
+    "its last conflict has ended and 300 s past its last clearance's window (its loss + "
+    "300 s), and past its baseline's losses. Losses of separation (10 km, 300 m, on the true "
+    "states at every data second) are classed: present (a baseline loss of the pair began "
+    "within --min-warning of the start), unresolved (it overlaps a later baseline loss of the "
+    "pair), induced (otherwise); overlap within 30 s. --json prints the figures (docs/ICD.md); "
+    "--out DIR keeps conflicts.csv (a row per pair advised or in loss), the topics heard as "
+    "JSON Lines, the scenarios and the programs' logs.";
+
+// Declares the options, parses them, runs.
+int program(CLI::App& app, int argc, char** argv) {
+  // SIGINT and SIGTERM stop the run, and the programs it started with it. A broken pipe to a
+  // child that died is reported by its exit, not by this signal.
+  const std::atomic<bool>& stop = atc::common::stop_on_signals();
+  std::signal(SIGPIPE, SIG_IGN);
   atc::service::loop::LoopOptions o;
   bool json = false;
   std::optional<std::int64_t> domain;
@@ -87,46 +88,19 @@ int run(int argc, char** argv) {
       ->check(CLI::IsMember({"local", "local-udp"}));
   app.add_option("--out", o.out_dir, "directory for conflicts.csv, the topics and the logs");
   app.add_flag("--json", json, "the figures as one JSON object, the last line on stdout");
-  app.set_version_flag("--version",
-                       std::string(kProgram) + " " + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
-  try {
-    app.parse(argc, argv);
-    if (o.scenarios_file.empty() && !o.generate)
-      throw CLI::ValidationError("give --scenarios FILE or --generate N --seed S");
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, e.what());
-    return 2;
-  }
+  app.parse(argc, argv);
+  if (o.scenarios_file.empty() && !o.generate)
+    throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
   o.domain = domain ? static_cast<int>(*domain) : 220 + static_cast<int>(::getpid() % 12);
   o.bin_dir = bin_dir();
-  // A broken pipe to a child that died is reported by its exit, not by this signal. SIGINT and
-  // SIGTERM stop the run, and the programs it started with it.
-  std::signal(SIGPIPE, SIG_IGN);
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
-  try {
-    const nlohmann::ordered_json report = atc::service::loop::run_loop(o, g_stop);
-    if (json) std::cout << report.dump() << std::endl;
-  } catch (const atc::service::loop::LoopInputError& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 2;
-  }
+  const nlohmann::ordered_json report = atc::service::loop::run_loop(o, stop);
+  if (json) std::cout << report.dump() << std::endl;
   return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-  } catch (...) {
-    std::fprintf(stderr, "%s: unknown error\n", kProgram);
-  }
-  return 1;
+  return atc::common::run_program("atc-loop", kAbout, {ATC_VERSION, ATC_GIT_REVISION},
+                                  [&](CLI::App& app) { return program(app, argc, argv); });
 }

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "atc/common/input_error.hpp"
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
 #include "atc/simulator/state_detection.hpp"
@@ -13,10 +14,10 @@ namespace atc::simulator::app {
 
 int run_detect(const DetectOptions& options) {
   if (options.method != "intent" && options.method != "state") {
-    throw InputError("--method: '" + options.method + "' is not intent or state");
+    throw common::UsageError("--method: '" + options.method + "' is not intent or state");
   }
   if (!(options.horizon_s > 0.0 && options.horizon_s <= 3600.0)) {
-    throw InputError("--horizon: must be in (0, 3600] s");
+    throw common::UsageError("--horizon: must be in (0, 3600] s");
   }
   ScenarioSource source;
   source.file = options.scenarios;

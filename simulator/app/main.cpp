@@ -1,9 +1,9 @@
 // atc-sim: generate, fly, probe and benchmark conflict scenarios.
 #include <CLI/CLI.hpp>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 
+#include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/simulator/scenario_generator.hpp"
 #include "sim_commands.hpp"
@@ -30,17 +30,12 @@ void add_source(CLI::App* cmd, atc::simulator::app::ScenarioSource& source, bool
   cmd->add_flag("--plausible", source.generator.plausible, atc::simulator::kPlausibleHelp);
 }
 
-}  // namespace
+constexpr std::string_view kAbout =
+    "atc-sim: the point-mass flight model (CVODE), conflict scenarios, the pseudo-pilot";
 
-namespace {
-
-// The program; main only turns an escaping exception into exit code 1.
-int run(int argc, char** argv) {
+// Declares the options, parses them, runs.
+int program(CLI::App& app, int argc, char** argv) {
   using namespace atc::simulator::app;
-  CLI::App app{
-      "atc-sim: the point-mass flight model (CVODE), conflict scenarios, the pseudo-pilot"};
-  app.set_version_flag("--version",
-                       std::string("atc-sim ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
   app.require_subcommand(1);
 
   ScenariosOptions scen;
@@ -126,36 +121,16 @@ int run(int argc, char** argv) {
                     "\"state CALLSIGN T_NS LAT LON ALT_M\" per sample (the true state) and "
                     "\"end ID T_NS\"");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  try {
-    if (*scenarios) return run_scenarios(scen);
-    if (*detect) return run_detect(det);
-    if (*bench_cmd) return run_bench(bench);
-    if (*run_cmd) return run_run(run);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "atc-sim: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "atc-sim: %s\n", e.what());
-    return 1;
-  }
-  return 1;
+  app.parse(argc, argv);
+  if (*scenarios) return run_scenarios(scen);
+  if (*detect) return run_detect(det);
+  if (*bench_cmd) return run_bench(bench);
+  return run_run(run);  // require_subcommand(1): it is this one
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "atc-sim: %s\n", e.what());
-  } catch (...) {
-    std::fprintf(stderr, "atc-sim: unknown error\n");
-  }
-  return 1;
+  return atc::common::run_program("atc-sim", kAbout, {ATC_VERSION, ATC_GIT_REVISION},
+                                  [&](CLI::App& app) { return program(app, argc, argv); });
 }

@@ -14,6 +14,7 @@
 #include <thread>
 #include <utility>
 
+#include "atc/common/input_error.hpp"
 #include "atc/dds/domain.hpp"
 #include "atc/simulator/plan_route.hpp"
 #include "atc/simulator/random.hpp"
@@ -140,7 +141,7 @@ bool end_requested(const std::string& scenario_id) {
 int run_run(const RunOptions& options) {
   const int domain = dds::resolve_domain(options.domain);
   const std::vector<Scenario> scenarios = load_scenarios(options.source);
-  if (scenarios.empty()) throw InputError("no scenarios to fly");
+  if (scenarios.empty()) throw common::InputError("no scenarios to fly");
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   TrafficDds dds(domain, options.profile, "atc-sim");

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "atc/common/input_error.hpp"
 #include "atc/simulator/navdata_reader.hpp"
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/scenario_file.hpp"
@@ -28,8 +29,8 @@ std::optional<std::size_t> parse_count(std::string_view s) {
 double share(const std::optional<double>& value, double fallback, const char* option) {
   if (!value) return fallback;
   if (!(*value >= 0.0 && *value <= 1.0))  // also rejects NaN
-    throw InputError(std::string(option) + ": a share in 0..1 is required, got " +
-                     std::to_string(*value));
+    throw common::UsageError(std::string(option) + ": a share in 0..1 is required, got " +
+                             std::to_string(*value));
   return *value;
 }
 
@@ -46,8 +47,8 @@ ScenarioGeneratorConfig generator_config(const GeneratorOptions& options) {
                                               ? std::nullopt
                                               : parse_count(std::string_view(a).substr(dash + 1));
     if (!lo || !hi || *lo < 2 || *lo > *hi || *hi > kAircraftLimit)
-      throw InputError("--aircraft: MIN-MAX with 2 <= MIN <= MAX <= " +
-                       std::to_string(kAircraftLimit) + " is required, got '" + a + "'");
+      throw common::UsageError("--aircraft: MIN-MAX with 2 <= MIN <= MAX <= " +
+                               std::to_string(kAircraftLimit) + " is required, got '" + a + "'");
     config.aircraft_min = static_cast<int>(*lo);
     config.aircraft_max = static_cast<int>(*hi);
   }
@@ -74,17 +75,18 @@ std::vector<Category> mix_categories(const std::string& mix) {
     const std::optional<std::size_t> count =
         colon == std::string_view::npos ? std::nullopt : parse_count(item.substr(colon + 1));
     if (!category || !count)
-      throw InputError("--mix: same:A,reciprocal:B,crossing:C is required, got '" + mix +
-                       "' (bad item '" + std::string(item) + "')");
+      throw common::UsageError("--mix: same:A,reciprocal:B,crossing:C is required, got '" + mix +
+                               "' (bad item '" + std::string(item) + "')");
     std::optional<std::size_t>& slot = counts[static_cast<std::size_t>(*category)];
-    if (slot) throw InputError("--mix: " + std::string(to_string(*category)) + " given twice");
+    if (slot)
+      throw common::UsageError("--mix: " + std::string(to_string(*category)) + " given twice");
     slot = count;
     if (comma == std::string_view::npos) break;
     rest = rest.substr(comma + 1);
   }
   std::vector<Category> categories =
       interleaved_categories(counts[0].value_or(0), counts[1].value_or(0), counts[2].value_or(0));
-  if (categories.empty()) throw InputError("--mix: the counts sum to 0 scenarios");
+  if (categories.empty()) throw common::UsageError("--mix: the counts sum to 0 scenarios");
   return categories;
 }
 
@@ -92,9 +94,9 @@ std::optional<std::size_t> scenario_count(const ScenarioSource& source) {
   if (source.generator.mix.empty()) return source.generate;
   const std::size_t n = mix_categories(source.generator.mix).size();
   if (source.generate && *source.generate != n)
-    throw InputError("--mix: its counts sum to " + std::to_string(n) +
-                     " scenarios but --generate is " + std::to_string(*source.generate) +
-                     " (give one, or the same number)");
+    throw common::UsageError("--mix: its counts sum to " + std::to_string(n) +
+                             " scenarios but --generate is " + std::to_string(*source.generate) +
+                             " (give one, or the same number)");
   return n;
 }
 
@@ -105,27 +107,19 @@ ScenarioGenerator make_generator(const ScenarioSource& source) {
   try {
     if (!source.region.empty()) region = parse_region(source.region);
   } catch (const std::invalid_argument& e) {
-    throw InputError(std::string("--region: ") + e.what());
+    throw common::UsageError(std::string("--region: ") + e.what());
   }
-  try {
-    return ScenarioGenerator(source.seed, read_earth_awy(source.airways_file, region), config);
-  } catch (const NavdataError& e) {
-    throw InputError(e.what());
-  }
+  return ScenarioGenerator(source.seed, read_earth_awy(source.airways_file, region), config);
 }
 
 std::vector<Scenario> load_scenarios(const ScenarioSource& source,
                                      std::vector<ScenarioFacts>* facts) {
   if (!source.file.empty()) {
-    try {
-      const PerformanceTable& table = PerformanceTable::builtin();
-      return read_scenarios(source.file, [&](std::string_view t) { return table.contains(t); });
-    } catch (const ScenarioFileError& e) {
-      throw InputError(e.what());
-    }
+    const PerformanceTable& table = PerformanceTable::builtin();
+    return read_scenarios(source.file, [&](std::string_view t) { return table.contains(t); });
   }
   const std::optional<std::size_t> n = scenario_count(source);
-  if (!n) throw InputError("give --scenarios FILE or --generate N --seed S");
+  if (!n) throw common::UsageError("give --scenarios FILE or --generate N --seed S");
   ScenarioGenerator generator = make_generator(source);
   return generate_scenarios(generator, *n, facts, mix_categories(source.generator.mix));
 }

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "atc/common/input_error.hpp"
 #include "atc/simulator/navdata_reader.hpp"
 #include "atc/simulator/scenario_file.hpp"
 #include "scenario_source.hpp"
@@ -15,17 +16,13 @@ namespace atc::simulator::app {
 int run_scenarios(const ScenariosOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const std::optional<std::size_t> n = scenario_count(options.source);
-  if (!n) throw InputError("scenarios: --generate N (or --mix) is required");
+  if (!n) throw common::UsageError("scenarios: --generate N (or --mix) is required");
   ScenarioGenerator generator = make_generator(options.source);
   std::vector<ScenarioFacts> facts;
   const std::vector<Scenario> scenarios =
       generate_scenarios(generator, *n, &facts, mix_categories(options.source.generator.mix));
   if (!options.out.empty()) {
-    try {
-      write_scenarios(options.out, scenarios);
-    } catch (const ScenarioFileError& e) {
-      throw InputError(e.what());
-    }
+    write_scenarios(options.out, scenarios);
   } else if (!options.json) {
     for (const Scenario& s : scenarios) std::cout << to_json_line(s) << '\n';
   }

@@ -3,7 +3,6 @@
 
 #include <cstdint>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -70,10 +69,5 @@ struct RunOptions {
   bool controlled = false;
 };
 int run_run(const RunOptions& options);
-
-/// Thrown for usage and input errors (exit code 2).
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 }  // namespace atc::simulator::app

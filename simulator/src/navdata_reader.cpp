@@ -16,7 +16,7 @@ namespace {
 template <typename F>
 void for_each_line(const std::string& path, F&& f) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open");
+  if (!in) throw NavdataError(path, 0, "cannot open");
   std::string line;
   std::size_t number = 0;
   while (std::getline(in, line)) {
@@ -84,11 +84,6 @@ class FixTable {
 };
 
 }  // namespace
-
-NavdataError::NavdataError(const std::string& file, std::size_t line, const std::string& reason)
-    : std::runtime_error(file + ":" + std::to_string(line) + ": " + reason),
-      file_(file),
-      line_(line) {}
 
 std::vector<AirwayRow> read_earth_awy_rows(const std::string& path) {
   std::vector<AirwayRow> rows;

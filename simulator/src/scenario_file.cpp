@@ -528,14 +528,6 @@ std::string errno_text() { return std::error_code(errno, std::generic_category()
 
 }  // namespace
 
-ScenarioFileError::ScenarioFileError(std::string file, std::size_t line, std::string key,
-                                     const std::string& problem)
-    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " +
-                         (key.empty() ? std::string() : key + ": ") + problem),
-      file_(std::move(file)),
-      line_(line),
-      key_(std::move(key)) {}
-
 std::vector<Scenario> read_scenarios(std::istream& in, const std::string& name,
                                      const std::function<bool(std::string_view)>& is_known_type) {
   std::vector<Scenario> scenarios;

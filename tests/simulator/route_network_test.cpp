@@ -323,8 +323,8 @@ std::string navdata_error(F&& f, const std::string& file, std::size_t line) {
   try {
     f();
   } catch (const NavdataError& e) {
-    EXPECT_EQ(e.file(), file);
-    EXPECT_EQ(e.line(), line);
+    EXPECT_EQ(e.where().file, file);
+    EXPECT_EQ(e.where().line, line);
     std::string what = e.what();
     EXPECT_NE(what.find(file + ":" + std::to_string(line) + ": "), std::string::npos) << what;
     return what;

@@ -373,9 +373,9 @@ TEST(ScenarioFile, ErrorCarriesFileLineAndKey) {
     read_text(kFirstLine + "\n" + replaced(kBase, R"("lat_deg":29.5)", R"("lat_deg":123)"));
     FAIL() << "no error";
   } catch (const ScenarioFileError& e) {
-    EXPECT_EQ(e.file(), "test.jsonl");
-    EXPECT_EQ(e.line(), 2U);
-    EXPECT_EQ(e.key(), "aircraft[1].lat_deg");
+    EXPECT_EQ(e.where().file, "test.jsonl");
+    EXPECT_EQ(e.where().line, 2U);
+    EXPECT_EQ(e.where().key, "aircraft[1].lat_deg");
     EXPECT_STREQ(e.what(), "test.jsonl:2: aircraft[1].lat_deg: 123 is outside -90..90");
   }
 }
@@ -387,7 +387,7 @@ TEST(ScenarioFile, MissingFileIsAnError) {
   } catch (const ScenarioFileError& e) {
     EXPECT_EQ(std::string(e.what()).rfind("/nonexistent/scenarios.jsonl: cannot open", 0), 0U)
         << e.what();
-    EXPECT_EQ(e.line(), 0U);
+    EXPECT_EQ(e.where().line, 0U);
   }
 }
 

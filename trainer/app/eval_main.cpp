@@ -7,10 +7,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "atc/common/input_error.hpp"
+#include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/simulator/scenario_generator.hpp"
 #include "atc/trainer/baselines.hpp"
@@ -25,12 +26,6 @@ namespace {
 using namespace atc::trainer;
 
 constexpr const char* kProgram = "atc-eval";
-
-/// A usage or input error: exit code 2.
-class InputError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 struct Options {
   std::string model;
@@ -65,17 +60,13 @@ std::string default_model() {
     if (std::filesystem::is_regular_file(c, ec)) return c.string();
     looked += (looked.empty() ? "" : " and ") + c.string();
   }
-  throw InputError("no --model or --policy given and no model at " + looked);
+  throw atc::common::InputError("no --model or --policy given and no model at " + looked);
 }
 
 ScenarioPool load_scenarios(const Options& o) {
-  try {
-    if (!o.scenarios.empty()) return read_pool(o.scenarios);
-    if (o.generate) return generate_pool(*o.generate, *o.seed, kProgram, o.plausible);
-  } catch (const ScenarioPoolError& e) {
-    throw InputError(e.what());
-  }
-  throw InputError("give --scenarios FILE or --generate N --seed S");
+  if (!o.scenarios.empty()) return read_pool(o.scenarios);
+  if (o.generate) return generate_pool(*o.generate, *o.seed, kProgram, o.plausible);
+  throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
 }
 
 void print_progress(const EvaluationProgress& p) {
@@ -170,15 +161,11 @@ int evaluate_command(const Options& o) {
     if (o.policy == "rules") decider = std::make_unique<RulesDecider>(table);
     if (o.policy == "search")
       decider = std::make_unique<SearchDecider>(table, o.search_checks_per_s);
-    if (!decider) throw InputError("--policy: unknown policy '" + o.policy + "'");
+    if (!decider) throw atc::common::UsageError("--policy: unknown policy '" + o.policy + "'");
   } else {
     const std::string path = o.model.empty() ? default_model() : o.model;
-    try {
-      policy = Policy::load(path);
-      model_id = model_id_of_file(path);
-    } catch (const ModelFileError& e) {
-      throw InputError(e.what());
-    }
+    policy = Policy::load(path);
+    model_id = model_id_of_file(path);
     auto model_decider = std::make_unique<ModelDecider>(
         *policy, o.verify_top,
         o.verify_bounds ? Verification::kPerformanceBounds : Verification::kNominal);
@@ -189,7 +176,7 @@ int evaluate_command(const Options& o) {
   std::ofstream out;
   if (!o.out.empty()) {
     out.open(o.out);
-    if (!out) throw InputError("--out " + o.out + ": cannot be written");
+    if (!out) throw atc::common::InputError("--out " + o.out + ": cannot be written");
   }
 
   const ScenarioPool pool = load_scenarios(o);
@@ -205,10 +192,11 @@ int evaluate_command(const Options& o) {
       try {
         held = overlap(training.at("pool"), pool.scenarios);
       } catch (const nlohmann::json::exception& e) {
-        throw InputError("the model's training.pool cannot be read: " + std::string(e.what()));
+        throw atc::common::InputError("the model's training.pool cannot be read: " +
+                                      std::string(e.what()));
       }
       if (!held.empty())
-        throw InputError(
+        throw atc::common::InputError(
             std::to_string(held.size()) + " of the " + std::to_string(pool.scenarios.size()) +
             " test scenarios were in the model's training pool (first: " + held.front() +
             "); test on scenarios it was not trained on");
@@ -248,15 +236,14 @@ int evaluate_command(const Options& o) {
   return 0;
 }
 
-// The program; main only turns an escaping exception into exit code 1.
-int run(int argc, char** argv) {
-  CLI::App app{
-      "atc-eval: evaluates a trained policy (model file) or a baseline on conflict scenarios and "
-      "reports the figures of PAPER_NOTES: success and its 95 % interval, mean reward, the "
-      "command mix, the pair's closest approach, neighbour losses the commands cause, decision "
-      "time"};
-  app.set_version_flag("--version",
-                       std::string(kProgram) + " " + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+constexpr std::string_view kAbout =
+    "atc-eval: evaluates a trained policy (model file) or a baseline on conflict scenarios and "
+    "reports the figures of PAPER_NOTES: success and its 95 % interval, mean reward, the "
+    "command mix, the pair's closest approach, neighbour losses the commands cause, decision "
+    "time";
+
+// Declares the options, parses them, runs.
+int program(CLI::App& app, int argc, char** argv) {
   Options o;
   CLI::Option* model =
       app.add_option("--model", o.model,
@@ -306,40 +293,13 @@ int run(int argc, char** argv) {
       ->needs(verify_top);
   app.add_option("--out", o.out, "also write the report with every episode (JSON) to this file");
 
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) return app.exit(e);
-    std::fprintf(stderr, "%s: %s (see --help)\n", kProgram, e.what());
-    return 2;
-  }
-  try {
-    return evaluate_command(o);
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 2;
-  } catch (const EnvironmentError& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-    return 1;
-  }
+  app.parse(argc, argv);
+  return evaluate_command(o);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: %s\n", kProgram, e.what());
-  } catch (...) {
-    std::fprintf(stderr, "%s: unknown error\n", kProgram);
-  }
-  return 1;
+  return atc::common::run_program(kProgram, kAbout, {ATC_VERSION, ATC_GIT_REVISION},
+                                  [&](CLI::App& app) { return program(app, argc, argv); });
 }

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <optional>
 
+#include "atc/common/input_error.hpp"
+#include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/trainer/dqn_learner.hpp"
 #include "atc/trainer/model_file.hpp"
@@ -35,11 +37,6 @@ struct Options {
   bool no_plots = false;
 };
 
-/// A bad option or input: exit 2 with its message.
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 std::string format_duration(double s) {
   char text[32];
   if (s >= 3600.0)
@@ -52,25 +49,19 @@ std::string format_duration(double s) {
 }
 
 int train(const Options& o) {
-  TrainingConfig config;
-  try {
-    config = o.config.empty() ? reference_config() : read_training_config(o.config);
-  } catch (const TrainingConfigError& e) {
-    throw UsageError(e.what());
-  }
+  TrainingConfig config = o.config.empty() ? reference_config() : read_training_config(o.config);
   if (o.steps) config.learner.steps = *o.steps;
   if (!o.checkpoints.empty()) config.learner.checkpoints = o.checkpoints;
   std::error_code ec;
   std::filesystem::create_directories(o.out + "/checkpoints", ec);
-  if (ec) throw UsageError("--out " + o.out + ": cannot create the directory: " + ec.message());
-
-  ScenarioPool pool;
-  try {
-    pool = o.scenarios.empty() ? generate_pool(o.generate.value_or(kPaperPool), o.seed, "atc-train")
-                               : read_pool(o.scenarios);
-  } catch (const ScenarioPoolError& e) {
-    throw UsageError(e.what());
+  if (ec) {
+    throw atc::common::InputError("--out " + o.out +
+                                  ": cannot create the directory: " + ec.message());
   }
+
+  const ScenarioPool pool =
+      o.scenarios.empty() ? generate_pool(o.generate.value_or(kPaperPool), o.seed, "atc-train")
+                          : read_pool(o.scenarios);
 
   DqnLearner learner(config, o.seed);
   nlohmann::json training{{"config", to_json(config)},
@@ -128,10 +119,11 @@ int train(const Options& o) {
   return 0;
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{"atc-train: trains the paper's DQN conflict-resolution policy (CPU)"};
-  app.set_version_flag("--version",
-                       std::string("atc-train ") + ATC_VERSION + " (" + ATC_GIT_REVISION + ")");
+constexpr std::string_view kAbout =
+    "atc-train: trains the paper's DQN conflict-resolution policy (CPU)";
+
+// Declares the options, parses them, runs.
+int program(CLI::App& app, int argc, char** argv) {
   Options o;
   app.add_option("--config", o.config,
                  "TOML file overlaying the reference profile (trainer/profiles/reference.toml)")
@@ -157,30 +149,13 @@ int run(int argc, char** argv) {
       ->delimiter(',');
   app.add_flag("--no-plots", o.no_plots,
                "do not run gnuplot (curves.csv and curves.gp are still written)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
-  }
-  try {
-    return train(o);
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "atc-train: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "atc-train: %s\n", e.what());
-    return 1;
-  }
+  app.parse(argc, argv);
+  return train(o);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return run(argc, argv);
-  } catch (...) {
-    std::fprintf(stderr, "atc-train: unexpected failure\n");
-  }
-  return 1;
+  return atc::common::run_program("atc-train", kAbout, {ATC_VERSION, ATC_GIT_REVISION},
+                                  [&](CLI::App& app) { return program(app, argc, argv); });
 }

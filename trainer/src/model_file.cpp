@@ -179,7 +179,7 @@ std::vector<std::uint8_t> read_bytes(const std::string& path) {
 }  // namespace
 
 ModelFileError::ModelFileError(const std::string& file, const std::string& problem)
-    : std::runtime_error(file.empty() ? problem : file + ": " + problem) {}
+    : common::InputError(common::InputLocation{file, 0, ""}, problem) {}
 
 std::vector<std::uint8_t> serialize(const Model& model) { return serialize_named(model, ""); }
 

@@ -3,13 +3,15 @@
 
 #include <stdexcept>
 
+#include "atc/common/input_error.hpp"
+
 namespace atc::dds {
 
 /// A bad value given by the user or the configuration (a domain id, a profile name, a missing
 /// profile file): programs map it to exit code 2.
-class ConfigError : public std::runtime_error {
+class ConfigError : public common::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using common::InputError::InputError;
 };
 
 /// Fast DDS refused to create an entity: programs map it to exit code 1.

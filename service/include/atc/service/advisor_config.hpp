@@ -6,11 +6,11 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "atc/common/input_error.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/service/phraseology.hpp"
 
@@ -19,9 +19,9 @@ namespace atc::service {
 /// A configuration that cannot be used. The message names where the bad value came from: the
 /// file, its line and the full key ("advisor.toml:12: advice.k = 9: must be 1 to 8"), the
 /// environment variable, or the command-line flag. Programs map it to exit code 2.
-class ConfigError : public std::runtime_error {
+class ConfigError : public common::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using common::InputError::InputError;
 };
 
 /// The least severe messages logged.

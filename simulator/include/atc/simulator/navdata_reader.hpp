@@ -3,24 +3,20 @@
 
 #include <cstddef>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "atc/common/input_error.hpp"
 #include "atc/simulator/route_network.hpp"
 
 namespace atc::simulator {
 
-/// A malformed line of a navigation data file; what() reads "<file>:<line>: <reason>".
-class NavdataError : public std::runtime_error {
+/// A malformed line of a navigation data file; what() reads "<file>:<line>: <reason>", where()
+/// gives the file and the 1-based line.
+class NavdataError : public common::InputError {
  public:
-  NavdataError(const std::string& file, std::size_t line, const std::string& reason);
-  const std::string& file() const { return file_; }
-  std::size_t line() const { return line_; }  ///< 1-based
-
- private:
-  std::string file_;
-  std::size_t line_;
+  NavdataError(const std::string& file, std::size_t line, const std::string& reason)
+      : common::InputError({file, line, ""}, reason) {}
 };
 
 /// One row of `earth_awy.dat`: `ROUTE SEQ FIX LAT LON`.
@@ -42,7 +38,7 @@ inline constexpr double kSameFixTolerance_m = 20.0e3;
 /// Reads every row of an `earth_awy.dat` (space separated, CRLF or LF, bytes kept as they are).
 /// Blank lines are skipped.
 /// @throws NavdataError for a line that is not 5 fields, an unparsable SEQ or coordinate, or a
-///         coordinate out of range; std::runtime_error if the file cannot be opened.
+///         coordinate out of range, or a file that cannot be opened (line 0).
 std::vector<AirwayRow> read_earth_awy_rows(const std::string& path);
 
 /// Builds a network from airway rows: a row starts a new airway when its designator differs from
@@ -59,7 +55,7 @@ RouteNetwork read_earth_awy(const std::string& path, const std::optional<Region>
 /// Reads an X-Plane `fix.dat` (FixXP700: a header of two lines, then `lat lon IDENT`, ended by a
 /// line `99`; CRLF or LF, Latin-1 kept as bytes), keeping the fixes inside `region` if given.
 /// @throws NavdataError for a malformed line, a coordinate out of range, or a missing `99` end
-///         line; std::runtime_error if the file cannot be opened.
+///         line, or a file that cannot be opened (line 0).
 std::vector<Fix> read_fix_dat(const std::string& path, const std::optional<Region>& region);
 
 /// Where the real airway list lies below the shared directory.

@@ -4,11 +4,12 @@
 #include <cstddef>
 #include <functional>
 #include <iosfwd>
-#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
+#include "atc/common/input_error.hpp"
 #include "atc/simulator/scenario.hpp"
 
 namespace atc::simulator {
@@ -17,22 +18,13 @@ namespace atc::simulator {
 /// "scenarios.jsonl:3: aircraft[2].lat_deg: 123 is outside -90..90"; the line part is left out
 /// when the error is not about one line (the file cannot be opened), the key part when the
 /// whole line is at fault (a syntax error outside any key).
-class ScenarioFileError : public std::runtime_error {
+/// where(): the file name as given to the reader, the 1-based line (0 when the error is not about
+/// one line), the path of the offending value ("aircraft[2].route[0].name", 0-based indices; may
+/// be empty).
+class ScenarioFileError : public common::InputError {
  public:
-  ScenarioFileError(std::string file, std::size_t line, std::string key,
-                    const std::string& problem);
-
-  /// The file name as given to the reader.
-  const std::string& file() const noexcept { return file_; }
-  /// 1-based line number; 0 when the error is not about one line.
-  std::size_t line() const noexcept { return line_; }
-  /// Path of the offending value, "aircraft[2].route[0].name" (0-based indices); may be empty.
-  const std::string& key() const noexcept { return key_; }
-
- private:
-  std::string file_;
-  std::size_t line_;
-  std::string key_;
+  ScenarioFileError(std::string file, std::size_t line, std::string key, const std::string& problem)
+      : common::InputError({std::move(file), line, std::move(key)}, problem) {}
 };
 
 /// Reads every scenario of a scenario file, in file order, checking each line completely.

@@ -7,9 +7,9 @@
 #include <cstddef>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <vector>
 
+#include "atc/common/input_error.hpp"
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/random.hpp"
@@ -23,9 +23,9 @@
 namespace atc::trainer {
 
 /// A scenario the environment cannot fly: no pair, an unknown call sign, a pair not in conflict.
-class EnvironmentError : public std::runtime_error {
+class EnvironmentError : public common::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using common::InputError::InputError;
 };
 
 /// How an episode is flown. Without uncertainty (training) the flight is the model's: the

@@ -15,9 +15,10 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <span>
-#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "atc/common/input_error.hpp"
 
 namespace atc::trainer {
 
@@ -29,7 +30,7 @@ inline constexpr std::uint32_t kMaxHeaderBytes = 16U * 1024U * 1024U;
 /// An invalid, unreadable or unwritable model file, or a model that cannot be written.
 /// what() reads "file: problem", e.g. "model.bin: truncated: 1234 bytes, the header declares
 /// 5678"; without a file (serialize()) it is just the problem.
-class ModelFileError : public std::runtime_error {
+class ModelFileError : public common::InputError {
  public:
   ModelFileError(const std::string& file, const std::string& problem);
 };

@@ -7,19 +7,19 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "atc/common/input_error.hpp"
 #include "atc/simulator/scenario.hpp"
 
 namespace atc::trainer {
 
 /// A scenario source that cannot be used (unreadable file, bad line, empty set): the message
 /// names the file, line and key.
-class ScenarioPoolError : public std::runtime_error {
+class ScenarioPoolError : public common::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using common::InputError::InputError;
 };
 
 /// The scenarios and their provenance. The model header's "pool" object is

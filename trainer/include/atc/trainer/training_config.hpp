@@ -3,11 +3,11 @@
 #pragma once
 
 #include <nlohmann/json.hpp>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "atc/common/input_error.hpp"
 #include "atc/trainer/action_table.hpp"
 #include "atc/trainer/environment_settings.hpp"
 #include "atc/trainer/optimisation.hpp"
@@ -16,9 +16,9 @@
 namespace atc::trainer {
 
 /// A configuration file that cannot be used: names the file, the line and the key.
-class TrainingConfigError : public std::runtime_error {
+class TrainingConfigError : public common::InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using common::InputError::InputError;
 };
 
 /// Stable-Baselines 2's prioritised replay (Schaul et al.): priorities |TD error| + epsilon
