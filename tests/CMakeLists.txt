@@ -143,15 +143,15 @@ set_tests_properties(atc_sim_scenarios_cli PROPERTIES LABELS integration TIMEOUT
 add_executable(atm_policy_tests)
 # Checksums and the model file.
 target_sources(atm_policy_tests PRIVATE
-  trainer/model_file_test.cpp
-  trainer/checksums_test.cpp)
+  policy/model_file_test.cpp
+  policy/checksums_test.cpp)
 target_sources(atm_policy_tests PRIVATE
-  trainer/action_table_test.cpp
-  trainer/grid_encoder_test.cpp
-  trainer/q_network_test.cpp
-  trainer/policy_test.cpp
-  trainer/gradient_check_test.cpp
-  trainer/resolution_search_test.cpp)
+  policy/action_table_test.cpp
+  policy/grid_encoder_test.cpp
+  policy/q_network_test.cpp
+  policy/policy_test.cpp
+  policy/gradient_check_test.cpp
+  policy/resolution_search_test.cpp)
 target_link_libraries(atm_policy_tests PRIVATE atm_policy atc_warnings GTest::gtest_main)
 
 # Training code (trainer/atm_training).

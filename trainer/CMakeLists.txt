@@ -1,34 +1,9 @@
-# atm_policy: what the service needs to use a policy (action table, state encoder, Q-network, model file).
-add_library(atm_policy STATIC)
-target_include_directories(atm_policy PUBLIC include)
-target_compile_features(atm_policy PUBLIC cxx_std_20)
-target_link_libraries(atm_policy PUBLIC atm_sim Eigen3::Eigen PRIVATE atc_warnings)
-
-# Actions and the grid state encoder.
-target_sources(atm_policy PRIVATE
-  src/action_table.cpp
-  src/grid_encoder.cpp)
-
-# Checksums and the model file.
-target_sources(atm_policy PRIVATE
-  src/checksums.cpp
-  src/model_file.cpp)
-target_link_libraries(atm_policy PUBLIC nlohmann_json::nlohmann_json)
-
-# The Q-network (inference).
-target_sources(atm_policy PRIVATE
-  src/q_network.cpp)
-
-# The policy: model file, encoder, action table and network together.
-target_sources(atm_policy PRIVATE
-  src/policy.cpp)
-
-# The search for a resolution, one command per aircraft (atc-eval's baseline, atc-advisor).
-target_sources(atm_policy PRIVATE
-  src/resolution_search.cpp)
+# atm_policy (trainer/policy/, headers atc/policy/): what the service needs to use a policy.
+add_subdirectory(policy)
 
 # Training code (not needed by the service): the reward, the learner's numerics.
 add_library(atm_training STATIC)
+target_include_directories(atm_training PUBLIC include)
 target_compile_features(atm_training PUBLIC cxx_std_20)
 target_link_libraries(atm_training PUBLIC atm_policy PRIVATE atc_warnings)
 target_sources(atm_training PRIVATE

@@ -59,7 +59,7 @@ std::unique_ptr<AdvisorDds> open_dds(const AdvisorConfig& config) {
 
 }  // namespace
 
-int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy>& policy,
+int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>& policy,
                 const std::string& model_id, const std::atomic<bool>& stop) {
   const std::unique_ptr<AdvisorDds> opened = open_dds(config);
   AdvisorDds& dds = *opened;

@@ -6,15 +6,15 @@
 #include <optional>
 #include <string>
 
+#include "atc/policy/policy.hpp"
 #include "atc/service/advisor_config.hpp"
-#include "atc/trainer/policy.hpp"
 
 namespace atc::service::advisor {
 
 /// Runs until `stop` is set (checked at least every 100 ms); returns the exit code. `policy`
 /// may be empty (search only, health degraded "no model"). Throws dds::DdsError when the
 /// participant or an endpoint cannot be created.
-int run_advisor(const AdvisorConfig& config, const std::optional<trainer::Policy>& policy,
+int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>& policy,
                 const std::string& model_id, const std::atomic<bool>& stop);
 
 }  // namespace atc::service::advisor

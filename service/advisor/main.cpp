@@ -10,9 +10,9 @@
 #include "atc/common/stop_signal.hpp"
 #include "atc/dds/profiles.hpp"
 #include "atc/git_revision.hpp"
+#include "atc/policy/model_file.hpp"
+#include "atc/policy/policy.hpp"
 #include "atc/service/advisor_config.hpp"
-#include "atc/trainer/model_file.hpp"
-#include "atc/trainer/policy.hpp"
 
 namespace {
 
@@ -49,15 +49,15 @@ int program(CLI::App& app, int argc, char** argv) {
   const atc::service::AdvisorConfig config = atc::service::resolve_advisor_config(o);
   // The model: none configured, or absent, is search only (said in health); a file that is
   // there but cannot be used is an error.
-  std::optional<atc::trainer::Policy> policy;
+  std::optional<atc::policy::Policy> policy;
   std::string model_id;
   if (!config.model_path.empty()) {
     if (!std::filesystem::exists(config.model_path)) {
       std::fprintf(stderr, "%s: no model file at %s: search only\n", kProgram,
                    config.model_path.c_str());
     } else {
-      policy = atc::trainer::Policy::load(config.model_path);
-      model_id = atc::trainer::model_id_of_file(config.model_path);
+      policy = atc::policy::Policy::load(config.model_path);
+      model_id = atc::policy::model_id_of_file(config.model_path);
     }
   }
   // The DDS profile's file, found before anything starts: not there is a configuration error.

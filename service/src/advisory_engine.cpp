@@ -59,7 +59,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   return s;
 }
 
-AdvisoryEngine::AdvisoryEngine(EngineSettings settings, const trainer::Policy* policy)
+AdvisoryEngine::AdvisoryEngine(EngineSettings settings, const policy::Policy* policy)
     : settings_(settings),
       policy_(policy),
       picture_(settings.picture),
@@ -288,7 +288,7 @@ void AdvisoryEngine::apply(const std::vector<BookEvent>& events, EngineOutput& o
   }
 }
 
-trainer::Observation AdvisoryEngine::observation_of(const TrackState& track) const {
+policy::Observation AdvisoryEngine::observation_of(const TrackState& track) const {
   const TrackSample& s = track.sample;
   // The type as reported (the track's, else its plan's): the encoder marks an unknown one.
   std::string type = s.aircraft_type;
@@ -480,8 +480,8 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
                                 own != nullptr};
     p.observations.push_back(observation_of(*track));
     if (const auto planned = earlier.planned.find(ids.at(m)); planned != earlier.planned.end())
-      p.planned = PlannedCommand{m == 0 ? trainer::PairMember::kA : trainer::PairMember::kB,
-                                 planned->second};
+      p.planned =
+          PlannedCommand{m == 0 ? policy::PairMember::kA : policy::PairMember::kB, planned->second};
   }
   // This conflict's own first resolution, a command for each aircraft of the pair: once the
   // first is cleared, the other is advised (and checked again first).
@@ -493,7 +493,7 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
         !in_force(with->callsign, with->command))
       for (std::size_t m = 0; m < 2; ++m)
         if (ids.at(m) == with->track_id)
-          p.planned = PlannedCommand{m == 0 ? trainer::PairMember::kA : trainer::PairMember::kB,
+          p.planned = PlannedCommand{m == 0 ? policy::PairMember::kA : policy::PairMember::kB,
                                      with->command};
   }
   const std::vector<std::string> pair{ids[0], ids[1]};
@@ -580,8 +580,8 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
   }
   std::vector<Resolution> ranked;
   if (c.resume_due && c.clearance) {
-    const trainer::PairMember member =
-        c.clearance->track_id == c.detected.a ? trainer::PairMember::kA : trainer::PairMember::kB;
+    const policy::PairMember member =
+        c.clearance->track_id == c.detected.a ? policy::PairMember::kA : policy::PairMember::kB;
     ranked.push_back(advisor_.verify(*p, member, {simulator::CommandKind::kResume, 0.0}));
     u.basis = Basis::kResume;
     stop_search(id);
@@ -624,7 +624,7 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
   }
   u.unverified = advisor_.why_unverified(*p, u.basis, ranked);
   for (Resolution& r : ranked) {
-    const PairAircraft& who = p->pair.at(r.member == trainer::PairMember::kA ? 0 : 1);
+    const PairAircraft& who = p->pair.at(r.member == policy::PairMember::kA ? 0 : 1);
     u.ranked.push_back({who.track_id, who.callsign, std::move(r)});
   }
   publish(std::move(u), out);
@@ -748,7 +748,7 @@ EngineOutput AdvisoryEngine::collect_searches(std::size_t at_most) {
     u.unverified = advisor_.why_unverified(*p, advice.basis, advice.ranked);
     u.ranked.clear();
     for (const Resolution& r : advice.ranked) {
-      const PairAircraft& who = p->pair.at(r.member == trainer::PairMember::kA ? 0 : 1);
+      const PairAircraft& who = p->pair.at(r.member == policy::PairMember::kA ? 0 : 1);
       u.ranked.push_back({who.track_id, who.callsign, r});
     }
     u.republication = true;
@@ -817,7 +817,7 @@ EngineOutput AdvisoryEngine::advise_held() {
 
 Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Flown& flown,
                                        const Resolution& first) {
-  const std::size_t m = first.member == trainer::PairMember::kA ? 0 : 1;
+  const std::size_t m = first.member == policy::PairMember::kA ? 0 : 1;
   // An aircraft an earlier conflict now instructs with the very command this one gives it: that
   // part is given already (and flown in the picture); the rest is checked with it in place.
   const auto given = [&flown](const std::string& track_id, const simulator::AtcCommand& c) {
@@ -831,7 +831,7 @@ Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Flo
   // give: a resolution that gives that aircraft another is not kept.
   if (const std::optional<PlannedCommand>& planned = picture.planned) {
     const std::string& track =
-        picture.pair.at(planned->member == trainer::PairMember::kA ? 0 : 1).track_id;
+        picture.pair.at(planned->member == policy::PairMember::kA ? 0 : 1).track_id;
     const auto other_command = [&](const std::string& id, const simulator::AtcCommand& c) {
       return id == track && !same_command(c, planned->command);
     };
@@ -841,8 +841,8 @@ Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Flo
   }
   const bool with_pair = first.with && first.with->track_id == picture.pair.at(1 - m).track_id;
   const bool with_given = first.with && given(first.with->track_id, first.with->command);
-  const trainer::PairMember other =
-      first.member == trainer::PairMember::kA ? trainer::PairMember::kB : trainer::PairMember::kA;
+  const policy::PairMember other =
+      first.member == policy::PairMember::kA ? policy::PairMember::kB : policy::PairMember::kA;
   const simulator::AtcCommand none{simulator::CommandKind::kNone, 0.0};
   Resolution again;
   if (!first.with || with_given) {

@@ -8,9 +8,9 @@
 #include <map>
 #include <utility>
 
+#include "atc/policy/resolution_search.hpp"
 #include "atc/simulator/plan_route.hpp"
 #include "atc/simulator/separation_check.hpp"
-#include "atc/trainer/resolution_search.hpp"
 
 namespace atc::service {
 
@@ -52,10 +52,10 @@ std::optional<double> nearer(std::optional<double> a, std::optional<double> b) {
 
 }  // namespace
 
-ResolutionAdvisor::ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings)
+ResolutionAdvisor::ResolutionAdvisor(const policy::Policy* policy, AdviceSettings settings)
     : policy_(policy),
       settings_(settings),
-      actions_(policy != nullptr ? policy->actions() : trainer::ActionTable::paper()),
+      actions_(policy != nullptr ? policy->actions() : policy::ActionTable::paper()),
       predictor_(simulator::kVerificationTolerances) {}
 
 std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
@@ -66,8 +66,8 @@ std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
   // An offset is absolute: the one in force again changes nothing (it would be "verified" on a
   // fresher prediction than the conflict's, and then not cleared, being the same instruction).
   for (std::size_t i = 0; i < mask.size(); ++i) {
-    const trainer::PolicyAction a = actions_.action(i);
-    const std::size_t m = a.member == trainer::PairMember::kA ? 0 : 1;
+    const policy::PolicyAction a = actions_.action(i);
+    const std::size_t m = a.member == policy::PairMember::kA ? 0 : 1;
     const bool offset =
         a.command.kind == CommandKind::kOffsetLeft || a.command.kind == CommandKind::kOffsetRight;
     const double in_force = picture.pair.at(m).traffic.intent.offset_m;
@@ -78,8 +78,8 @@ std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
   const bool urgent = picture.t_los_s - picture.t_s < settings_.urgent_below_s;
   if (policy_ != nullptr && !urgent && !picture.cluster) {
     basis = Basis::kDqn;
-    const trainer::SparseState state = policy_->encoder().encode(picture.observations, 0, 1);
-    for (const trainer::RankedAction& r : policy_->rank(state, mask, scratch_))
+    const policy::SparseState state = policy_->encoder().encode(picture.observations, 0, 1);
+    for (const policy::RankedAction& r : policy_->rank(state, mask, scratch_))
       if (r.action.command.kind != CommandKind::kNone) out.push_back({r.index, r.q});
     return out;
   }
@@ -99,16 +99,16 @@ std::vector<const Trajectory*> ResolutionAdvisor::neighbours_for(const ConflictP
 }
 
 Resolution ResolutionAdvisor::check(const ConflictPicture& picture, const Candidate& c) {
-  const trainer::PolicyAction act = actions_.action(c.index);
+  const policy::PolicyAction act = actions_.action(c.index);
   Resolution r =
       verify(picture, act.member, flown_command(act.command, settings_.level_system), c.q);
   r.action_index = c.index;
   return r;
 }
 
-Resolution ResolutionAdvisor::described(const ConflictPicture& picture, trainer::PairMember member,
+Resolution ResolutionAdvisor::described(const ConflictPicture& picture, policy::PairMember member,
                                         const simulator::AtcCommand& command, float q_value) const {
-  const PairAircraft& own = picture.pair.at(member == trainer::PairMember::kA ? 0 : 1);
+  const PairAircraft& own = picture.pair.at(member == policy::PairMember::kA ? 0 : 1);
   Resolution r;
   r.member = member;
   r.command = command;
@@ -118,9 +118,9 @@ Resolution ResolutionAdvisor::described(const ConflictPicture& picture, trainer:
   return r;
 }
 
-Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, trainer::PairMember member,
+Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, policy::PairMember member,
                                      const simulator::AtcCommand& command, float q_value) {
-  const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
+  const std::size_t m = member == policy::PairMember::kA ? 0 : 1;
   const PairAircraft& other = picture.pair.at(1 - m);
   Resolution r = described(picture, member, command, q_value);
   if (other.prediction == nullptr) {
@@ -224,7 +224,7 @@ void ResolutionAdvisor::judge_jointly(const ConflictPicture& picture, std::size_
 }
 
 Resolution ResolutionAdvisor::jointly_described(const ConflictPicture& picture,
-                                                trainer::PairMember member,
+                                                policy::PairMember member,
                                                 const simulator::AtcCommand& command,
                                                 const PairAircraft& partner,
                                                 const simulator::AtcCommand& partner_command,
@@ -239,13 +239,10 @@ Resolution ResolutionAdvisor::jointly_described(const ConflictPicture& picture,
   return r;
 }
 
-Resolution ResolutionAdvisor::verify_jointly(const ConflictPicture& picture,
-                                             trainer::PairMember member,
-                                             const simulator::AtcCommand& command,
-                                             const PairAircraft& partner,
-                                             const simulator::AtcCommand& partner_command,
-                                             float q_value) {
-  const std::size_t m = member == trainer::PairMember::kA ? 0 : 1;
+Resolution ResolutionAdvisor::verify_jointly(
+    const ConflictPicture& picture, policy::PairMember member, const simulator::AtcCommand& command,
+    const PairAircraft& partner, const simulator::AtcCommand& partner_command, float q_value) {
+  const std::size_t m = member == policy::PairMember::kA ? 0 : 1;
   Resolution r = jointly_described(picture, member, command, partner, partner_command, q_value);
   if (picture.pair.at(1 - m).prediction == nullptr || partner.prediction == nullptr) {
     r.prediction_ok = false;
@@ -266,11 +263,11 @@ Resolution ResolutionAdvisor::verify_jointly(const ConflictPicture& picture,
 std::vector<simulator::AtcCommand> ResolutionAdvisor::partner_commands() const {
   std::vector<simulator::AtcCommand> out;
   for (const std::size_t i : actions_.controller_order()) {
-    const trainer::PolicyAction a = actions_.action(i);
+    const policy::PolicyAction a = actions_.action(i);
     const bool small_level_change =
         (a.command.kind == CommandKind::kClimb || a.command.kind == CommandKind::kDescend) &&
         std::abs(a.command.change) <= 600.0 + 1e-6;
-    if (small_level_change && a.member == trainer::PairMember::kA)
+    if (small_level_change && a.member == policy::PairMember::kA)
       out.push_back(flown_command(a.command, settings_.level_system));
   }
   return out;
@@ -298,10 +295,10 @@ void ResolutionAdvisor::judge_both(const ConflictPicture& picture,
   r.verified = r.verified && r.prediction_ok;
 }
 
-Resolution ResolutionAdvisor::verify_both(const ConflictPicture& picture, trainer::PairMember first,
+Resolution ResolutionAdvisor::verify_both(const ConflictPicture& picture, policy::PairMember first,
                                           const simulator::AtcCommand& first_command,
                                           const simulator::AtcCommand& second_command) {
-  const std::size_t m = first == trainer::PairMember::kA ? 0 : 1;
+  const std::size_t m = first == policy::PairMember::kA ? 0 : 1;
   Resolution r = jointly_described(picture, first, first_command, picture.pair.at(1 - m),
                                    second_command, 0.0F);
   std::optional<std::vector<Trajectory>> own =
@@ -336,8 +333,7 @@ Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
   // The instructions advised for earlier conflicts may separate this pair already.
   const bool a_instructed = picture.pair[0].instructed, b_instructed = picture.pair[1].instructed;
   if (a_instructed || b_instructed) {
-    const trainer::PairMember free =
-        a_instructed ? trainer::PairMember::kB : trainer::PairMember::kA;
+    const policy::PairMember free = a_instructed ? policy::PairMember::kB : policy::PairMember::kA;
     Resolution none = verify(picture, free, {CommandKind::kNone, 0.0});
     ++advice.checks;
     if (none.verified) {
@@ -373,12 +369,12 @@ Advice ResolutionAdvisor::search(const ConflictPicture& picture, const Advice& p
   const std::vector<Candidate> order = candidates(picture, order_basis);
   // The search space: the pair's commands in that order, its small level changes and the
   // partners' with them (each partner command before the partners' next).
-  trainer::SearchSpace space;
+  policy::SearchSpace space;
   const std::vector<simulator::AtcCommand> partner_cmds = partner_commands();
   std::map<std::size_t, float> q_of;
   for (const Candidate& c : order) {
-    const trainer::PolicyAction a = actions_.action(c.index);
-    const trainer::SearchMove move{a.member == trainer::PairMember::kA ? 0U : 1U, c.index};
+    const policy::PolicyAction a = actions_.action(c.index);
+    const policy::SearchMove move{a.member == policy::PairMember::kA ? 0U : 1U, c.index};
     space.pair_moves.push_back(move);
     q_of[c.index] = c.q;
     const simulator::AtcCommand flown = flown_command(a.command, settings_.level_system);
@@ -394,7 +390,7 @@ Advice ResolutionAdvisor::search(const ConflictPicture& picture, const Advice& p
   // Each command's flights, flown once for every plan that gives it (null: cannot be flown).
   std::map<std::pair<std::size_t, std::size_t>, std::optional<std::vector<Trajectory>>> flights;
   const auto flights_of =
-      [&](const trainer::SearchMove& m) -> const std::optional<std::vector<Trajectory>>& {
+      [&](const policy::SearchMove& m) -> const std::optional<std::vector<Trajectory>>& {
     const auto key = std::make_pair(m.aircraft, m.option);
     const auto known = flights.find(key);
     if (known != flights.end()) return known->second;
@@ -406,16 +402,16 @@ Advice ResolutionAdvisor::search(const ConflictPicture& picture, const Advice& p
     return flights.emplace(key, fly_from_each_start(picture, who, command)).first->second;
   };
   const auto member_of = [](std::size_t aircraft) {
-    return aircraft == 0 ? trainer::PairMember::kA : trainer::PairMember::kB;
+    return aircraft == 0 ? policy::PairMember::kA : policy::PairMember::kB;
   };
-  const auto command_of = [this](const trainer::SearchMove& m) {
+  const auto command_of = [this](const policy::SearchMove& m) {
     return flown_command(actions_.action(m.option).command, settings_.level_system);
   };
 
   std::map<std::size_t, Resolution> known;  // the single commands advise() checked
   for (const Resolution& r : pending.ranked) known.emplace(r.action_index, r);
   std::vector<Resolution> verified, unverified;
-  const auto check = [&](const trainer::SearchPlan& plan) {
+  const auto check = [&](const policy::SearchPlan& plan) {
     Resolution r;
     if (!plan.second) {
       const auto before = known.find(plan.first.option);
@@ -428,8 +424,8 @@ Advice ResolutionAdvisor::search(const ConflictPicture& picture, const Advice& p
       if (!r.verified) unverified.push_back(r);
     } else {
       ++advice.checks;
-      const trainer::SearchMove& x = plan.first;
-      const trainer::SearchMove& y = *plan.second;
+      const policy::SearchMove& x = plan.first;
+      const policy::SearchMove& y = *plan.second;
       const PairAircraft& other =
           y.aircraft < 2 ? picture.pair.at(y.aircraft) : picture.partners.at(y.aircraft - 2);
       const simulator::AtcCommand other_command =
@@ -453,9 +449,9 @@ Advice ResolutionAdvisor::search(const ConflictPicture& picture, const Advice& p
     if (r.verified) verified.push_back(r);
     return r.verified;
   };
-  trainer::ResolutionSearch plans(space, settings_.k);
-  plans.run(check, trainer::search_budget(picture.t_los_s - picture.t_s - settings_.act_delay_s,
-                                          settings_.search_checks_per_s, space.pair_moves.size()));
+  policy::ResolutionSearch plans(space, settings_.k);
+  plans.run(check, policy::search_budget(picture.t_los_s - picture.t_s - settings_.act_delay_s,
+                                         settings_.search_checks_per_s, space.pair_moves.size()));
   verified.insert(verified.end(), std::make_move_iterator(unverified.begin()),
                   std::make_move_iterator(unverified.end()));
   return ranked(std::move(advice), std::move(verified));

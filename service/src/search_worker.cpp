@@ -6,7 +6,7 @@
 
 namespace atc::service {
 
-SearchWorker::SearchWorker(const trainer::Policy* policy, AdviceSettings settings, bool threaded)
+SearchWorker::SearchWorker(const policy::Policy* policy, AdviceSettings settings, bool threaded)
     : advisor_(policy, settings), threaded_(threaded) {
   if (threaded_) thread_ = std::thread([this] { run(); });
 }

@@ -1,11 +1,11 @@
 // Decision time of the policy: grid encoding and the Q-network's forward pass (30 aircraft).
 #include <benchmark/benchmark.h>
 
+#include "atc/policy/q_network.hpp"
 #include "atc/simulator/scenario_generator.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
-#include "atc/trainer/q_network.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 // The 30 aircraft of generated scenario g7_000000 as the encoder sees them at its start.
@@ -70,4 +70,4 @@ void BM_Decision(benchmark::State& state) {
 BENCHMARK(BM_Decision)->Arg(0)->Arg(1)->ArgName("dueling");
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

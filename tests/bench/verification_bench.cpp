@@ -129,7 +129,7 @@ void BM_VerifyCommand(benchmark::State& state) {
   for (auto _ : state) {
     const Encounter& e = *all()[i % all().size()];
     const AtcCommand& c = kCommands[(i / all().size()) % kCommands.size()];
-    benchmark::DoNotOptimize(advisor.verify(e.picture, trainer::PairMember::kA, c));
+    benchmark::DoNotOptimize(advisor.verify(e.picture, policy::PairMember::kA, c));
     ++i;
   }
 }
@@ -149,7 +149,7 @@ void BM_VerifyCommandOfKind(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const Encounter& e = *all()[(i / 2) % all().size()];
-    const auto member = i % 2 == 0 ? trainer::PairMember::kA : trainer::PairMember::kB;
+    const auto member = i % 2 == 0 ? policy::PairMember::kA : policy::PairMember::kB;
     benchmark::DoNotOptimize(advisor.verify(e.picture, member, c));
     ++i;
   }

@@ -21,7 +21,7 @@ struct Outcome {
 };
 
 // Runs a program with one option, --n, and the given arguments; `then` runs after parsing.
-Outcome run(std::vector<std::string> args, const std::function<int(int)>& then) {
+Outcome run(const std::vector<std::string>& args, const std::function<int(int)>& then) {
   std::vector<const char*> argv{"atc-test"};
   for (const std::string& a : args) argv.push_back(a.c_str());
   testing::internal::CaptureStdout();

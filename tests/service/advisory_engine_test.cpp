@@ -31,9 +31,9 @@ namespace {
 constexpr std::int64_t kT0 = 1'750'000'000'000'000'000;  // data time of t = 0 s, ns
 constexpr std::int64_t kSecond = 1'000'000'000;
 
-const trainer::Policy& shipped_policy() {
-  static const trainer::Policy policy =
-      trainer::Policy::load(std::string(ATC_PROJECT_DIR) + "/deploy/models/atc-dqn.bin");
+const policy::Policy& shipped_policy() {
+  static const policy::Policy policy =
+      policy::Policy::load(std::string(ATC_PROJECT_DIR) + "/deploy/models/atc-dqn.bin");
   return policy;
 }
 
@@ -1336,7 +1336,7 @@ simulator::Scenario head_on_with_one_alongside(std::size_t member, double right_
 }
 
 // The first resolution advised for the pair after the first second of `s`.
-Resolution first_advised(const EngineSettings& settings, const trainer::Policy* policy,
+Resolution first_advised(const EngineSettings& settings, const policy::Policy* policy,
                          simulator::Scenario s) {
   AdvisoryEngine engine(settings, policy);
   Flight flight(std::move(s));
@@ -1348,7 +1348,7 @@ Resolution first_advised(const EngineSettings& settings, const trainer::Policy* 
   return advisory->second.ranked.front().resolution;
 }
 
-bool is(const Resolution& r, trainer::PairMember member, simulator::CommandKind kind,
+bool is(const Resolution& r, policy::PairMember member, simulator::CommandKind kind,
         double change) {
   return r.member == member && r.command.kind == kind && r.command.change == change;
 }
@@ -1358,7 +1358,7 @@ bool is(const Resolution& r, trainer::PairMember member, simulator::CommandKind 
 // 300 m, would pass ALONG 10.25 km away: with a 500 m buffer it is not advised, with none it is.
 TEST(AdvisoryEngine, AResolutionKeepsTheBufferBeyondTheMinimum) {
   struct Case {
-    const trainer::Policy* policy;
+    const policy::Policy* policy;
     std::size_t member;
     simulator::CommandKind kind;
     double change_m;
@@ -1379,8 +1379,7 @@ TEST(AdvisoryEngine, AResolutionKeepsTheBufferBeyondTheMinimum) {
                         head_on_with_one_alongside(
                             c.member, 10250.0, c.change_m + std::copysign(10.0, c.change_m), true));
       EXPECT_TRUE(r.verified);
-      const trainer::PairMember m =
-          c.member == 0 ? trainer::PairMember::kA : trainer::PairMember::kB;
+      const policy::PairMember m = c.member == 0 ? policy::PairMember::kA : policy::PairMember::kB;
       EXPECT_EQ(is(r, m, c.kind, c.change_m), buffer_m == 0.0)
           << "buffer " << buffer_m << " m, " << (c.policy != nullptr ? "the network" : "search");
     }
@@ -1392,7 +1391,7 @@ TEST(AdvisoryEngine, AResolutionKeepsTheBufferBeyondTheMinimum) {
 // pass it 9.9 km away.
 TEST(AdvisoryEngine, AnAircraftNewBesideAResolutionsPathHasItVerifiedAgain) {
   const auto a_up_300 = [](const Resolution& r) {
-    return is(r, trainer::PairMember::kA, simulator::CommandKind::kClimb, 300.0);
+    return is(r, policy::PairMember::kA, simulator::CommandKind::kClimb, 300.0);
   };
   EXPECT_TRUE(a_up_300(first_advised(immediate(), nullptr, simulator::make_encounter({}))));
   const Resolution r =

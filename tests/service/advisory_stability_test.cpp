@@ -6,8 +6,8 @@
 namespace atc::service {
 namespace {
 
+using policy::PairMember;
 using simulator::CommandKind;
-using trainer::PairMember;
 
 Resolution resolution(PairMember m, CommandKind kind, double change, float q, bool verified) {
   Resolution r;

@@ -18,8 +18,8 @@
 namespace atc::service {
 namespace {
 
+using policy::PairMember;
 using simulator::CommandKind;
-using trainer::PairMember;
 
 // A scenario's traffic predicted from t = 0, and the picture of its conflict at t = 0.
 struct Traffic {
@@ -46,8 +46,8 @@ struct Traffic {
     }
     const auto observe = [&](std::size_t i) {
       const simulator::AircraftState& st = traffic[i].state;
-      return trainer::Observation{st.position,    st.alt_m, st.tas_mps,
-                                  st.heading_deg, 0.0,      scenario.aircraft[i].type};
+      return policy::Observation{st.position,    st.alt_m, st.tas_mps,
+                                 st.heading_deg, 0.0,      scenario.aircraft[i].type};
     };
     for (const PairAircraft& a : p.pair)
       for (std::size_t i = 0; i < traffic.size(); ++i)
@@ -93,15 +93,15 @@ std::array<std::size_t, 2> commands_of(const ResolutionAdvisor& advisor, const C
   const std::vector<bool> mask = advisor.actions().feasible(p.pair[0].traffic, p.pair[1].traffic);
   std::array<std::size_t, 2> n{};
   for (std::size_t i = 0; i < mask.size(); ++i) {
-    const trainer::PolicyAction a = advisor.actions().action(i);
+    const policy::PolicyAction a = advisor.actions().action(i);
     if (mask[i] && a.command.kind != CommandKind::kNone) ++n.at(a.member == PairMember::kA ? 0 : 1);
   }
   return n;
 }
 
-const trainer::Policy& shipped_policy() {
-  static const trainer::Policy policy =
-      trainer::Policy::load(std::string(ATC_PROJECT_DIR) + "/deploy/models/atc-dqn.bin");
+const policy::Policy& shipped_policy() {
+  static const policy::Policy policy =
+      policy::Policy::load(std::string(ATC_PROJECT_DIR) + "/deploy/models/atc-dqn.bin");
   return policy;
 }
 

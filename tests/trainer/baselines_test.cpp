@@ -17,16 +17,16 @@ namespace {
 
 using simulator::CommandKind;
 
-ActionTable reference_table() { return action_table_of(reference_config()); }
+policy::ActionTable reference_table() { return action_table_of(reference_config()); }
 
 // 200 m level changes only: too small alone for a pair at one level.
-ActionTable small_steps() {
-  return ActionTable(
+policy::ActionTable small_steps() {
+  return policy::ActionTable(
       "small-steps",
       {{CommandKind::kNone, 0.0}, {CommandKind::kClimb, 200.0}, {CommandKind::kDescend, -200.0}});
 }
 
-ConflictEnvironment reference_environment(const ActionTable& table) {
+ConflictEnvironment reference_environment(const policy::ActionTable& table) {
   return ConflictEnvironment(table, reference_config().environment);
 }
 
@@ -57,18 +57,18 @@ std::vector<std::size_t> fly(ConflictEnvironment& env, Decider& decider,
 
 TEST(Baselines, RulesTryTheSmallestLevelChangeFirstAndSpeedLast) {
   const RulesDecider rules(reference_table());
-  const ActionTable& t = rules.actions();
+  const policy::ActionTable& t = rules.actions();
   const std::vector<std::size_t>& order = rules.preference();
   ASSERT_EQ(order.size(), t.size() - 2);  // every command but the two "no command" outputs
   const auto at = [&](std::size_t k) { return t.action(order.at(k)); };
-  EXPECT_EQ(at(0).member, PairMember::kA);
+  EXPECT_EQ(at(0).member, policy::PairMember::kA);
   EXPECT_EQ(at(0).command.kind, CommandKind::kClimb);
   EXPECT_DOUBLE_EQ(at(0).command.change, 300.0);
   EXPECT_EQ(at(1).command.kind, CommandKind::kDescend);
   EXPECT_DOUBLE_EQ(at(1).command.change, -300.0);
-  EXPECT_EQ(at(2).member, PairMember::kB);
+  EXPECT_EQ(at(2).member, policy::PairMember::kB);
   EXPECT_EQ(at(2).command.kind, CommandKind::kClimb);
-  EXPECT_EQ(at(3).member, PairMember::kB);
+  EXPECT_EQ(at(3).member, policy::PairMember::kB);
   EXPECT_DOUBLE_EQ(at(4).command.change, 600.0);
   // 5 sizes x 2 directions x 2 aircraft of level changes, then 4 offsets, then 2 direct-to.
   EXPECT_EQ(at(20).command.kind, CommandKind::kOffsetLeft);
@@ -152,14 +152,14 @@ TEST(Baselines, SearchFindsTwoCommandsWhenNoSingleOneSeparates) {
   // A head-on pair at one level, and a table of 200 m level changes: one leaves the pair 200 m
   // apart (a loss), one for each aircraft in opposite senses 400 m.
   const simulator::Scenario s = simulator::make_encounter({});
-  const ActionTable table = small_steps();
+  const policy::ActionTable table = small_steps();
   SearchDecider search(table);
   ConflictEnvironment env = reference_environment(table);
   fly(env, search, s);
   ASSERT_EQ(search.plan().size(), 2U);
   EXPECT_EQ(env.outcome(), PeriodOutcome::kSuccess);
-  const PolicyAction first = table.action(search.plan()[0]),
-                     second = table.action(search.plan()[1]);
+  const policy::PolicyAction first = table.action(search.plan()[0]),
+                             second = table.action(search.plan()[1]);
   EXPECT_NE(first.member, second.member);
   EXPECT_NE(first.command.kind, second.command.kind);  // one climbs, the other descends
 }
@@ -197,7 +197,7 @@ TEST(Baselines, SearchReplaysItsNominalPlanUnderUncertainty) {
 }
 
 TEST(Baselines, TheModelRanksFeasibleActionsAndTimesEachDecision) {
-  const Policy policy = test::tiny_policy();
+  const policy::Policy policy = test::tiny_policy();
   ModelDecider model(policy);
   ConflictEnvironment env = reference_environment(model.actions());
   const std::vector<std::size_t> chosen = fly(env, model, simulator::make_encounter({}));
@@ -213,19 +213,19 @@ TEST(Baselines, TheModelRanksFeasibleActionsAndTimesEachDecision) {
 // verifies, every command it gives keeps separation, so each episode ends in the first period,
 // and the first-ranked command is given whenever it verifies.
 TEST(Baselines, TheVerifiedModelGivesTheBestRankedCommandThatKeepsSeparation) {
-  const Policy policy = test::tiny_policy();
+  const policy::Policy policy = test::tiny_policy();
   ModelDecider verified(policy, 3, Verification::kPerformanceBounds);
   EXPECT_EQ(verified.name(), "model-verified");
   ConflictEnvironment env = reference_environment(verified.actions());
-  QNetwork::Activations scratch;
+  policy::QNetwork::Activations scratch;
   for (const simulator::Scenario& s : generated()) {
     env.reset(s);
-    const std::vector<RankedAction> ranked =
+    const std::vector<policy::RankedAction> ranked =
         policy.rank(policy.encoder().encode(env.observations(), 0, 1), env.mask(), scratch);
     const std::size_t chosen = verified.decide(env);
     ASSERT_FALSE(ranked.empty());
     EXPECT_TRUE(env.verdict_if(chosen, Verification::kPerformanceBounds).separated) << s.id;
-    for (const RankedAction& r : ranked) {
+    for (const policy::RankedAction& r : ranked) {
       if (r.index == chosen) break;
       EXPECT_FALSE(env.verdict_if(r.index, Verification::kPerformanceBounds).separated)
           << s.id << ": a better-ranked command " << r.index << " keeps separation";

@@ -16,10 +16,11 @@ using simulator::AtcCommand;
 using simulator::CommandKind;
 
 ConflictEnvironment paper_environment() {
-  return ConflictEnvironment(ActionTable::paper(), EnvironmentSettings{});
+  return ConflictEnvironment(policy::ActionTable::paper(), EnvironmentSettings{});
 }
 
-std::size_t index_of(const ActionTable& t, PairMember m, CommandKind kind, double change) {
+std::size_t index_of(const policy::ActionTable& t, policy::PairMember m, CommandKind kind,
+                     double change) {
   const std::size_t i = t.index_of(m, AtcCommand{kind, change});
   EXPECT_LT(i, t.size());
   return i;
@@ -47,7 +48,8 @@ TEST(ConflictEnvironment, A300mClimbInTheFirstMinuteEarnsOnePointFour) {
   const simulator::Scenario s = simulator::make_encounter({});
   ConflictEnvironment env = paper_environment();
   env.reset(s);
-  const std::size_t climb = index_of(env.actions(), PairMember::kA, CommandKind::kClimb, 300.0);
+  const std::size_t climb =
+      index_of(env.actions(), policy::PairMember::kA, CommandKind::kClimb, 300.0);
   EXPECT_TRUE(env.verdict_if(climb).separated);
   EXPECT_FALSE(env.verdict_if(0).separated);
   const StepResult r = env.step(climb);
@@ -67,8 +69,8 @@ TEST(ConflictEnvironment, AnUnsolvedEpisodeScoresItsCommandsAndTheFailure) {
   ConflictEnvironment env = paper_environment();
   env.reset(s);
   for (int k = 0; k < 4; ++k) env.step(0);
-  const std::size_t slow =
-      index_of(env.actions(), PairMember::kB, CommandKind::kSlowDown, -simulator::kt_to_mps(10.0));
+  const std::size_t slow = index_of(env.actions(), policy::PairMember::kB, CommandKind::kSlowDown,
+                                    -simulator::kt_to_mps(10.0));
   const StepResult r = env.step(slow);
   EXPECT_EQ(r.outcome, PeriodOutcome::kFailure);
   EXPECT_NEAR(r.reward, (30.0 - 100.0) / 100.0, 1e-12);
@@ -96,7 +98,8 @@ TEST(ConflictEnvironment, MaskedActionsAreRefused) {
   const simulator::Scenario s = simulator::make_encounter(spec);
   ConflictEnvironment env = paper_environment();
   env.reset(s);
-  const std::size_t climb600 = index_of(env.actions(), PairMember::kA, CommandKind::kClimb, 600.0);
+  const std::size_t climb600 =
+      index_of(env.actions(), policy::PairMember::kA, CommandKind::kClimb, 600.0);
   EXPECT_FALSE(env.mask()[climb600]);  // 12,500 m: outside the band
   EXPECT_THROW(env.step(climb600), std::invalid_argument);
   EXPECT_THROW(env.step(env.actions().size()), std::invalid_argument);
@@ -118,7 +121,7 @@ TEST(ConflictEnvironment, GeneratedScenariosAreSolvableAndDeterministic) {
     EXPECT_EQ(first.outcome, PeriodOutcome::kSuccess) << s.id << " action " << chosen;
     solved += first.outcome == PeriodOutcome::kSuccess;
     env.reset(s);
-    const SparseState before = env.state();
+    const policy::SparseState before = env.state();
     const StepResult again = env.step(chosen);
     EXPECT_EQ(again.reward, first.reward);
     env.reset(s);
@@ -153,7 +156,7 @@ TEST(ConflictEnvironment, WithoutADesignatedPairTheFirstPredictedLossIsTaken) {
   ConflictEnvironment env = paper_environment();
   env.reset(s);
   EXPECT_NEAR(env.first_loss_s(), t_los, 1e-6);
-  EXPECT_EQ(env.pair_index(PairMember::kA), 0u);
+  EXPECT_EQ(env.pair_index(policy::PairMember::kA), 0u);
 }
 
 TEST(ConflictEnvironment, ScenariosWithoutAPairToResolveAreRefusedByName) {
@@ -177,10 +180,10 @@ TEST(ConflictEnvironment, PerturbedFlightDiffersFromTheNominalOne) {
   ConflictEnvironment env = paper_environment();
   env.reset(s);
   for (int k = 0; k < 5 && !env.done(); ++k) env.step(0);
-  const simulator::TrajectorySample nominal = env.flown(PairMember::kA).samples.back();
+  const simulator::TrajectorySample nominal = env.flown(policy::PairMember::kA).samples.back();
   env.reset(s, Uncertainty{true, true, 3});
   for (int k = 0; k < 5 && !env.done(); ++k) env.step(0);
-  const simulator::TrajectorySample perturbed = env.flown(PairMember::kA).samples.back();
+  const simulator::TrajectorySample perturbed = env.flown(policy::PairMember::kA).samples.back();
   EXPECT_EQ(nominal.t_s, perturbed.t_s);
   EXPECT_GT(simulator::distance_m(nominal.position, perturbed.position), 10.0);
 }
@@ -193,7 +196,8 @@ TEST(ConflictEnvironment, TheCheckAtThePerformanceBoundsIsStricter) {
   const simulator::Scenario s = generator.generate(239);
   ConflictEnvironment env = paper_environment();
   env.reset(s);
-  const std::size_t climb = index_of(env.actions(), PairMember::kB, CommandKind::kClimb, 300.0);
+  const std::size_t climb =
+      index_of(env.actions(), policy::PairMember::kB, CommandKind::kClimb, 300.0);
   EXPECT_TRUE(env.verdict_if(climb).separated);
   EXPECT_FALSE(env.verdict_if(climb, Verification::kPerformanceBounds).separated);
   std::size_t robust = 0;

@@ -36,9 +36,9 @@ std::vector<simulator::Scenario> head_on_pool(std::size_t n, std::uint64_t seed)
 }
 
 /// Share of the scenarios the greedy policy solves.
-double greedy_success(const Policy& policy, const std::vector<simulator::Scenario>& tests) {
+double greedy_success(const policy::Policy& policy, const std::vector<simulator::Scenario>& tests) {
   ConflictEnvironment env(policy.actions(), reference_config().environment);
-  QNetwork::Activations scratch;
+  policy::QNetwork::Activations scratch;
   int solved = 0;
   for (const simulator::Scenario& s : tests) {
     env.reset(s);
@@ -74,7 +74,7 @@ TEST(DqnLearner, TheSameSeedGivesTheSameNetworkBitForBit) {
   config.learner.steps = 300;
   config.learner.learning_starts = 50;
   config.learner.target_update_interval = 40;
-  std::vector<std::vector<Tensor>> runs;
+  std::vector<std::vector<policy::Tensor>> runs;
   for (const std::uint64_t seed : {5u, 5u, 6u}) {
     DqnLearner learner(config, seed);
     learner.train(pool, {});

@@ -21,7 +21,7 @@
 namespace atc::trainer {
 namespace {
 
-ActionTable reference_table() { return action_table_of(reference_config()); }
+policy::ActionTable reference_table() { return action_table_of(reference_config()); }
 
 // Generated scenarios 0..2 of seed 7, and the designed head-on encounter.
 const std::vector<simulator::Scenario>& scenarios() {
@@ -160,7 +160,7 @@ TEST(Evaluation, TheSearchReportsWhatItSolvesAsSolvable) {
 }
 
 TEST(Evaluation, AModelReportsItsDecisionTimes) {
-  const Policy policy = tiny_policy(nlohmann::json::object());
+  const policy::Policy policy = tiny_policy(nlohmann::json::object());
   ModelDecider model(policy);
   const std::vector<simulator::Scenario> one{scenarios().back()};
   int progress_calls = 0;
@@ -216,7 +216,7 @@ TEST(Evaluation, AtcEvalRefusesTheModelsTrainingPool) {
   const nlohmann::json j = nlohmann::json::parse(last);
   EXPECT_EQ(j["policy"], "model");
   EXPECT_TRUE(j["model_id"].is_string());
-  EXPECT_EQ(j["model_id"].get<std::string>(), model_id_of_file(unknown));
+  EXPECT_EQ(j["model_id"].get<std::string>(), policy::model_id_of_file(unknown));
   std::filesystem::remove_all(dir);
 }
 

@@ -8,15 +8,15 @@
 namespace atc::trainer {
 namespace {
 
-QNetwork tiny(std::uint64_t seed) {
-  QNetwork net(QNetworkShape{20, 6, 5, 3, false});
+policy::QNetwork tiny(std::uint64_t seed) {
+  policy::QNetwork net(policy::QNetworkShape{20, 6, 5, 3, false});
   simulator::Rng rng(seed);
   net.initialise(rng);
   return net;
 }
 
-SparseState state_of(std::vector<std::uint32_t> index, std::vector<float> value) {
-  SparseState s;
+policy::SparseState state_of(std::vector<std::uint32_t> index, std::vector<float> value) {
+  policy::SparseState s;
   s.index = std::move(index);
   s.value = std::move(value);
   return s;
@@ -32,8 +32,8 @@ TEST(Huber, QuadraticInsideLinearOutside) {
 }
 
 TEST(ClipEachTensor, ScalesOnlyTensorsAboveTheNormEachOnItsOwn) {
-  const QNetwork net = tiny(1);
-  QNetwork::Gradients g = net.zero_gradients();
+  const policy::QNetwork net = tiny(1);
+  policy::QNetwork::Gradients g = net.zero_gradients();
   g.layers[0].rows = {3, 9};
   g.layers[0].row_values = {Eigen::VectorXf::Constant(6, 6.0f),
                             Eigen::VectorXf::Constant(6, 6.0f)};  // norm 20.8
@@ -49,9 +49,9 @@ TEST(ClipEachTensor, ScalesOnlyTensorsAboveTheNormEachOnItsOwn) {
 }
 
 TEST(Adam, FirstStepMovesEachParameterByTheLearningRateAgainstItsGradient) {
-  QNetwork net = tiny(2);
-  const QNetwork before = tiny(2);
-  QNetwork::Gradients g = net.zero_gradients();
+  policy::QNetwork net = tiny(2);
+  const policy::QNetwork before = tiny(2);
+  policy::QNetwork::Gradients g = net.zero_gradients();
   g.layers[0].rows = {4};
   g.layers[0].row_values = {Eigen::VectorXf::LinSpaced(6, -3.0f, 2.0f)};
   g.layers[2].weights.setConstant(-0.01f);
@@ -75,14 +75,14 @@ TEST(Adam, FirstStepMovesEachParameterByTheLearningRateAgainstItsGradient) {
 }
 
 TEST(Adam, HuberRegressionOfQValuesConverges) {
-  QNetwork net = tiny(3);
+  policy::QNetwork net = tiny(3);
   Adam adam(net, {1e-2, 0.9, 0.999, 1e-8});
-  const std::vector<SparseState> states{state_of({1, 5, 17}, {1.0f, 0.5f, 0.2f}),
-                                        state_of({2, 5, 11}, {0.3f, 0.9f, 0.7f})};
+  const std::vector<policy::SparseState> states{state_of({1, 5, 17}, {1.0f, 0.5f, 0.2f}),
+                                                state_of({2, 5, 11}, {0.3f, 0.9f, 0.7f})};
   const std::vector<Eigen::Vector3f> targets{{1.0f, -0.5f, 2.0f}, {0.2f, 1.5f, -1.0f}};
   const auto total_loss = [&] {
     double l = 0.0;
-    QNetwork::Activations act;
+    policy::QNetwork::Activations act;
     for (std::size_t i = 0; i < states.size(); ++i) {
       net.forward(states[i], act);
       for (int j = 0; j < 3; ++j) l += huber(static_cast<double>(act.q(j) - targets[i](j)));
@@ -90,9 +90,9 @@ TEST(Adam, HuberRegressionOfQValuesConverges) {
     return l;
   };
   const double start = total_loss();
-  QNetwork::Activations act;
+  policy::QNetwork::Activations act;
   for (int step = 0; step < 500; ++step) {
-    QNetwork::Gradients g = net.zero_gradients();
+    policy::QNetwork::Gradients g = net.zero_gradients();
     for (std::size_t i = 0; i < states.size(); ++i) {
       net.forward(states[i], act);
       Eigen::VectorXf d(3);

@@ -5,19 +5,19 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "atc/policy/policy.hpp"
 #include "atc/simulator/random.hpp"
-#include "atc/trainer/policy.hpp"
 
 namespace atc::trainer::test {
 
-inline Policy tiny_policy(nlohmann::json training = nlohmann::json::object()) {
-  QNetworkShape shape;
+inline policy::Policy tiny_policy(nlohmann::json training = nlohmann::json::object()) {
+  policy::QNetworkShape shape;
   shape.hidden1 = 4;
   shape.hidden2 = 4;
-  QNetwork net(shape);
+  policy::QNetwork net(shape);
   simulator::Rng rng(5);
   net.initialise(rng);
-  return Policy(ActionTable::paper(), std::move(net), std::move(training));
+  return policy::Policy(policy::ActionTable::paper(), std::move(net), std::move(training));
 }
 
 }  // namespace atc::trainer::test

@@ -13,11 +13,11 @@
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
+#include "atc/policy/model_file.hpp"
+#include "atc/policy/policy.hpp"
 #include "atc/simulator/scenario_generator.hpp"
 #include "atc/trainer/baselines.hpp"
 #include "atc/trainer/evaluation.hpp"
-#include "atc/trainer/model_file.hpp"
-#include "atc/trainer/policy.hpp"
 #include "atc/trainer/scenario_pool.hpp"
 #include "atc/trainer/training_config.hpp"
 
@@ -151,11 +151,11 @@ void print_summary(const nlohmann::json& j) {
 int evaluate_command(const Options& o) {
   const TrainingConfig reference = reference_config();
   std::unique_ptr<Decider> decider;
-  std::optional<Policy> policy;
+  std::optional<atc::policy::Policy> policy;
   std::optional<std::string> model_id;
   const ModelDecider* verified = nullptr;  // the model's decider, for its verification figures
   if (!o.policy.empty()) {
-    const ActionTable table = action_table_of(reference);
+    const atc::policy::ActionTable table = action_table_of(reference);
     if (o.policy == "noop") decider = std::make_unique<NoopDecider>(table);
     if (o.policy == "random") decider = std::make_unique<RandomDecider>(table, o.policy_seed);
     if (o.policy == "rules") decider = std::make_unique<RulesDecider>(table);
@@ -164,8 +164,8 @@ int evaluate_command(const Options& o) {
     if (!decider) throw atc::common::UsageError("--policy: unknown policy '" + o.policy + "'");
   } else {
     const std::string path = o.model.empty() ? default_model() : o.model;
-    policy = Policy::load(path);
-    model_id = model_id_of_file(path);
+    policy = atc::policy::Policy::load(path);
+    model_id = atc::policy::model_id_of_file(path);
     auto model_decider = std::make_unique<ModelDecider>(
         *policy, o.verify_top,
         o.verify_bounds ? Verification::kPerformanceBounds : Verification::kNominal);

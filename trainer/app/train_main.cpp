@@ -10,8 +10,8 @@
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
+#include "atc/policy/model_file.hpp"
 #include "atc/trainer/dqn_learner.hpp"
-#include "atc/trainer/model_file.hpp"
 #include "atc/trainer/scenario_pool.hpp"
 #include "atc/trainer/training_config.hpp"
 #include "training_outputs.hpp"
@@ -114,7 +114,7 @@ int train(const Options& o) {
   std::fprintf(stderr, "atc-train: %ld steps in %s (%.0f steps/s); model %s/model.bin (%s)\n",
                config.learner.steps, format_duration(elapsed).c_str(),
                static_cast<double>(config.learner.steps) / elapsed, o.out.c_str(),
-               model_id_of_file(o.out + "/model.bin").c_str());
+               atc::policy::model_id_of_file(o.out + "/model.bin").c_str());
   write_curves(log.episodes(), o.out, !o.no_plots);
   return 0;
 }

@@ -5,7 +5,7 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "atc/trainer/resolution_search.hpp"
+#include "atc/policy/resolution_search.hpp"
 #include "atc/trainer/reward.hpp"
 
 namespace atc::trainer {
@@ -17,13 +17,14 @@ const std::vector<double>& Decider::decision_us() const {
   return kNone;
 }
 
-ModelDecider::ModelDecider(const Policy& policy, std::size_t verify_top, Verification verification)
+ModelDecider::ModelDecider(const policy::Policy& policy, std::size_t verify_top,
+                           Verification verification)
     : policy_(&policy), verify_top_(verify_top), verification_(verification) {}
 
 std::size_t ModelDecider::decide(ConflictEnvironment& env) {
   const auto t0 = std::chrono::steady_clock::now();
-  const SparseState state = policy_->encoder().encode(env.observations(), 0, 1);
-  const std::vector<RankedAction> ranked = policy_->rank(state, env.mask(), scratch_);
+  const policy::SparseState state = policy_->encoder().encode(env.observations(), 0, 1);
+  const std::vector<policy::RankedAction> ranked = policy_->rank(state, env.mask(), scratch_);
   const auto t1 = std::chrono::steady_clock::now();
   decision_us_.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
   if (ranked.empty()) return 0;
@@ -51,11 +52,11 @@ std::size_t ModelDecider::decide(ConflictEnvironment& env) {
   return ranked.front().index;
 }
 
-NoopDecider::NoopDecider(ActionTable actions) : actions_(std::move(actions)) {}
+NoopDecider::NoopDecider(policy::ActionTable actions) : actions_(std::move(actions)) {}
 
 std::size_t NoopDecider::decide(ConflictEnvironment& /*env*/) { return 0; }
 
-RandomDecider::RandomDecider(ActionTable actions, std::uint64_t seed)
+RandomDecider::RandomDecider(policy::ActionTable actions, std::uint64_t seed)
     : actions_(std::move(actions)), rng_(simulator::derive_seed(seed, "random-policy")) {}
 
 std::size_t RandomDecider::decide(ConflictEnvironment& env) {
@@ -68,7 +69,7 @@ std::size_t RandomDecider::decide(ConflictEnvironment& env) {
   return feasible[static_cast<std::size_t>(k)];
 }
 
-RulesDecider::RulesDecider(ActionTable actions)
+RulesDecider::RulesDecider(policy::ActionTable actions)
     : actions_(std::move(actions)), preference_(actions_.controller_order()) {}
 
 std::size_t RulesDecider::decide(ConflictEnvironment& env) {
@@ -78,7 +79,7 @@ std::size_t RulesDecider::decide(ConflictEnvironment& env) {
   return 0;
 }
 
-SearchDecider::SearchDecider(ActionTable actions, double checks_per_s)
+SearchDecider::SearchDecider(policy::ActionTable actions, double checks_per_s)
     : actions_(std::move(actions)), checks_per_s_(checks_per_s) {}
 
 std::size_t SearchDecider::decide(ConflictEnvironment& env) {
@@ -102,7 +103,7 @@ std::vector<std::size_t> SearchDecider::choices(const ConflictEnvironment& env) 
   std::vector<std::pair<double, std::size_t>> scored;
   for (std::size_t i = 0; i < mask.size(); ++i) {
     if (!mask[i]) continue;
-    const PolicyAction a = actions_.action(i);
+    const policy::PolicyAction a = actions_.action(i);
     if (a.command.kind == CommandKind::kNone) continue;
     scored.emplace_back(period_points(env.settings().reward, a.command, std::nullopt,
                                       PeriodOutcome::kSuccess, env.period() + 1),
@@ -145,19 +146,19 @@ void SearchDecider::search(ConflictEnvironment& env) {
   const bool alone = fly(env, {});
   env.restore(*root);
   if (alone) return;
-  SearchSpace space;
+  policy::SearchSpace space;
   for (const std::size_t i : choices(env))
-    space.pair_moves.push_back({actions_.action(i).member == PairMember::kA ? 0U : 1U, i});
-  ResolutionSearch plans(space, 1);
-  const auto check = [&](const SearchPlan& p) {
+    space.pair_moves.push_back({actions_.action(i).member == policy::PairMember::kA ? 0U : 1U, i});
+  policy::ResolutionSearch plans(space, 1);
+  const auto check = [&](const policy::SearchPlan& p) {
     std::vector<std::size_t> outputs{p.first.option};
     if (p.second) outputs.push_back(p.second->option);
     const bool success = fly(env, outputs);
     env.restore(*root);
     return success;
   };
-  const std::size_t budget =
-      search_budget(env.first_loss_s() - env.time_s(), checks_per_s_, space.pair_moves.size());
+  const std::size_t budget = policy::search_budget(env.first_loss_s() - env.time_s(), checks_per_s_,
+                                                   space.pair_moves.size());
   if (!plans.run(check, budget)) ++budget_hits_;
 }
 

@@ -43,7 +43,7 @@ struct ConflictEnvironment::Snapshot {
   simulator::Rng noise_rng;
 };
 
-ConflictEnvironment::ConflictEnvironment(ActionTable actions, EnvironmentSettings settings)
+ConflictEnvironment::ConflictEnvironment(policy::ActionTable actions, EnvironmentSettings settings)
     : actions_(std::move(actions)), settings_(settings) {}
 
 ConflictEnvironment::~ConflictEnvironment() = default;
@@ -176,12 +176,12 @@ TrafficAircraft ConflictEnvironment::observed(const Flight& f) {
 
 void ConflictEnvironment::observe() {
   const double t = time_s();
-  std::vector<Observation>& traffic = episode_.observations;
+  std::vector<policy::Observation>& traffic = episode_.observations;
   traffic.clear();
   traffic.reserve(scenario_->aircraft.size());
   const auto observation_of = [](const TrafficAircraft& a, const std::string& type, double vs) {
     const double gs = std::sqrt(std::max(0.0, a.state.tas_mps * a.state.tas_mps - vs * vs));
-    return Observation{a.state.position, a.state.alt_m, gs, a.state.heading_deg, vs, type};
+    return policy::Observation{a.state.position, a.state.alt_m, gs, a.state.heading_deg, vs, type};
   };
   episode_.observed_pair.clear();
   for (const Flight& f : pair_) {
@@ -206,8 +206,8 @@ void ConflictEnvironment::observe() {
     const auto k = static_cast<std::size_t>(std::lround(t / kSampleDt_s));
     for (std::size_t n = 0; n < neighbours_flown_.size(); ++n) {
       const simulator::TrajectorySample& s = neighbours_flown_[n].samples.at(k);
-      traffic.push_back(Observation{s.position, s.alt_m, s.gs_mps, s.track_deg, s.vs_mps,
-                                    scenario_->aircraft[neighbour_index_[n]].type});
+      traffic.push_back(policy::Observation{s.position, s.alt_m, s.gs_mps, s.track_deg, s.vs_mps,
+                                            scenario_->aircraft[neighbour_index_[n]].type});
     }
   }
   episode_.state = encoder_.encode(traffic, 0, 1);
@@ -232,24 +232,25 @@ std::vector<const Trajectory*> ConflictEnvironment::flown_neighbours() const {
   return out;
 }
 
-const Trajectory& ConflictEnvironment::flown(PairMember m) const {
-  return pair_[m == PairMember::kA ? 0 : 1].flown;
+const Trajectory& ConflictEnvironment::flown(policy::PairMember m) const {
+  return pair_[m == policy::PairMember::kA ? 0 : 1].flown;
 }
 
-TrafficAircraft ConflictEnvironment::pair_aircraft(PairMember m) const {
-  return episode_.observed_pair[m == PairMember::kA ? 0 : 1];
+TrafficAircraft ConflictEnvironment::pair_aircraft(policy::PairMember m) const {
+  return episode_.observed_pair[m == policy::PairMember::kA ? 0 : 1];
 }
 
 StepResult ConflictEnvironment::step(std::size_t index) {
   if (done()) throw std::logic_error("ConflictEnvironment::step after the episode ended");
   if (index >= episode_.mask.size() || !episode_.mask[index])
     throw std::invalid_argument("action " + std::to_string(index) + " is not feasible now");
-  const PolicyAction act = actions_.action(index);
+  const policy::PolicyAction act = actions_.action(index);
   const double t0 = time_s(), t1 = t0 + settings_.period_s;
   if (act.command.kind != simulator::CommandKind::kNone) {
     // In uncertain mode the pilot may still be unable (the mask saw a surveilled state): the
     // period is then flown without it, and the command still counts as given.
-    pair_[act.member == PairMember::kA ? 0 : 1].integrator.apply(act.command, settings_.band);
+    pair_[act.member == policy::PairMember::kA ? 0 : 1].integrator.apply(act.command,
+                                                                         settings_.band);
     episode_.commands.push_back({episode_.period, index, act});
   }
   fly_period(t1);
@@ -311,7 +312,7 @@ const ConflictEnvironment::NeighbourBounds& ConflictEnvironment::neighbours_at_b
 
 simulator::SeparationVerdict ConflictEnvironment::verdict_if(std::size_t index,
                                                              Verification verification) {
-  const PolicyAction act = actions_.action(index);
+  const policy::PolicyAction act = actions_.action(index);
   const double t = time_s();
   const simulator::PredictionSettings ps{on_grid_after(window_end_s_ - t), kSampleDt_s};
   // The pair member m predicted at performance p (0 nominal, 1 slowest, 2 fastest), under the
@@ -326,7 +327,7 @@ simulator::SeparationVerdict ConflictEnvironment::verdict_if(std::size_t index,
     TrafficAircraft aircraft = episode_.observed_pair[m];
     aircraft.performance = kPerformance.at(p);
     if (act.command.kind != simulator::CommandKind::kNone &&
-        (act.member == PairMember::kA) == (m == 0)) {
+        (act.member == policy::PairMember::kA) == (m == 0)) {
       commanded.at(p) = predictor_.what_if(aircraft, act.command, t, ps, nullptr, settings_.band);
       return commanded.at(p) ? &*commanded.at(p) : nullptr;
     }

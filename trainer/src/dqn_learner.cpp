@@ -84,8 +84,8 @@ double DqnLearner::epsilon_at(long step) const {
          fraction * (l.exploration_final_eps - l.exploration_initial_eps);
 }
 
-std::size_t DqnLearner::act(const SparseState& state, const std::vector<bool>& mask, double epsilon,
-                            double* max_q) {
+std::size_t DqnLearner::act(const policy::SparseState& state, const std::vector<bool>& mask,
+                            double epsilon, double* max_q) {
   online_.forward(state, act_);
   const std::size_t greedy = masked_argmax(act_.q, mask);
   *max_q = act_.q[static_cast<Eigen::Index>(greedy)];
@@ -172,7 +172,7 @@ void DqnLearner::train(const std::vector<simulator::Scenario>& pool, const Callb
   };
 
   struct Pending {
-    SparseState state;
+    policy::SparseState state;
     std::size_t action;
     double reward;
   };
@@ -244,8 +244,8 @@ void DqnLearner::train(const std::vector<simulator::Scenario>& pool, const Callb
   }
 }
 
-Policy DqnLearner::policy(nlohmann::json training) const {
-  return Policy(actions_, online_, std::move(training));
+policy::Policy DqnLearner::policy(nlohmann::json training) const {
+  return atc::policy::Policy(actions_, online_, std::move(training));
 }
 
 double DqnLearner::recent_mean_reward() const {

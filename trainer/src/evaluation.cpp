@@ -40,7 +40,8 @@ std::vector<std::pair<int, std::size_t>> neighbour_losses_flown(const ConflictEn
   std::vector<std::pair<int, std::size_t>> out;
   const std::vector<const simulator::Trajectory*> others = env.flown_neighbours();
   for (int m = 0; m < 2; ++m) {
-    const simulator::Trajectory& own = env.flown(m == 0 ? PairMember::kA : PairMember::kB);
+    const simulator::Trajectory& own =
+        env.flown(m == 0 ? policy::PairMember::kA : policy::PairMember::kB);
     for (std::size_t n = 0; n < others.size(); ++n)
       if (simulator::any_loss(own, *others[n], 0.0, env.window_end_s())) out.emplace_back(m, n);
   }
@@ -53,18 +54,18 @@ std::vector<std::pair<int, std::size_t>> neighbour_losses_flown(const ConflictEn
 std::optional<EvaluatedEpisode::ReflownLoss> first_loss(
     const ConflictEnvironment& env, const std::vector<std::pair<int, std::size_t>>& anyway) {
   std::optional<EvaluatedEpisode::ReflownLoss> first;
-  const auto consider = [&](PairMember m, const simulator::Trajectory& other) {
+  const auto consider = [&](policy::PairMember m, const simulator::Trajectory& other) {
     const simulator::PairSeparation s =
         simulator::analyze_pair(env.flown(m), other, 0.0, env.window_end_s());
     if (s.loss && (!first || s.loss->los_t_s < first->loss.los_t_s))
       first = EvaluatedEpisode::ReflownLoss{m, other.id, *s.loss};
   };
-  consider(PairMember::kA, env.flown(PairMember::kB));
+  consider(policy::PairMember::kA, env.flown(policy::PairMember::kB));
   const std::vector<const simulator::Trajectory*> neighbours = env.flown_neighbours();
   for (int m = 0; m < 2; ++m)
     for (std::size_t n = 0; n < neighbours.size(); ++n)
       if (std::find(anyway.begin(), anyway.end(), std::pair{m, n}) == anyway.end())
-        consider(m == 0 ? PairMember::kA : PairMember::kB, *neighbours[n]);
+        consider(m == 0 ? policy::PairMember::kA : policy::PairMember::kB, *neighbours[n]);
   return first;
 }
 
@@ -72,7 +73,7 @@ nlohmann::json commands_json(const std::vector<GivenCommand>& commands) {
   nlohmann::json out = nlohmann::json::array();
   for (const GivenCommand& c : commands)
     out.push_back({{"period", c.period},
-                   {"aircraft", c.action.member == PairMember::kA ? "A" : "B"},
+                   {"aircraft", c.action.member == policy::PairMember::kA ? "A" : "B"},
                    {"kind", std::string(simulator::to_string(c.action.command.kind))},
                    {"change", c.action.command.change}});
   return out;
@@ -167,8 +168,9 @@ EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Dec
     if (s.conflict) {
       e.category = s.conflict->category;
     } else {
-      const simulator::PairSeparation p = simulator::analyze_pair(
-          env.flown(PairMember::kA), env.flown(PairMember::kB), 0.0, env.window_end_s());
+      const simulator::PairSeparation p =
+          simulator::analyze_pair(env.flown(policy::PairMember::kA),
+                                  env.flown(policy::PairMember::kB), 0.0, env.window_end_s());
       if (p.loss) e.category = p.loss->category;
     }
 
@@ -191,8 +193,9 @@ EvaluationReport evaluate(const std::vector<simulator::Scenario>& scenarios, Dec
       ++r.solved;
       ++category.solved;
       count_first_command(e, r.actions);
-      const simulator::PairSeparation p = simulator::analyze_pair(
-          env.flown(PairMember::kA), env.flown(PairMember::kB), 0.0, env.window_end_s());
+      const simulator::PairSeparation p =
+          simulator::analyze_pair(env.flown(policy::PairMember::kA),
+                                  env.flown(policy::PairMember::kB), 0.0, env.window_end_s());
       if (p.min_h_m) r.min_h_m.push_back(*p.min_h_m);
       if (p.min_v_m) r.min_v_m.push_back(*p.min_v_m);
       e.min_h_m = p.min_h_m;
@@ -337,7 +340,7 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
       if (e.reflown_first_loss) {
         const EvaluatedEpisode::ReflownLoss& l = *e.reflown_first_loss;
         episodes.back()["reflown_first_loss"] = {
-            {"aircraft", l.member == PairMember::kA ? "A" : "B"},
+            {"aircraft", l.member == policy::PairMember::kA ? "A" : "B"},
             {"other", l.other},
             {"t_s", l.loss.los_t_s},
             {"cpa_t_s", l.loss.cpa_t_s},

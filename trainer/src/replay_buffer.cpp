@@ -33,7 +33,7 @@ std::vector<std::size_t> ReplayBuffer::sample(std::size_t batch, simulator::Rng&
 std::size_t ReplayBuffer::state_bytes() const {
   std::size_t bytes = 0;
   for (const Transition& t : items_) {
-    for (const SparseState* s : {&t.state, &t.next_state}) {
+    for (const policy::SparseState* s : {&t.state, &t.next_state}) {
       bytes += s->index.capacity() * sizeof(std::uint32_t) + s->value.capacity() * sizeof(float);
     }
   }

@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <thread>
 
+#include "atc/policy/checksums.hpp"
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/scenario_file.hpp"
 #include "atc/simulator/scenario_generator.hpp"
-#include "atc/trainer/checksums.hpp"
 
 namespace atc::trainer {
 
@@ -68,7 +68,8 @@ std::string pool_digest(const std::vector<simulator::Scenario>& scenarios) {
     text += simulator::to_json_line(s);
     text += '\n';
   }
-  return to_hex(sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}));
+  return policy::to_hex(
+      policy::sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}));
 }
 
 nlohmann::json describe(const ScenarioPool& pool) {

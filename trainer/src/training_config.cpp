@@ -10,8 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include "atc/policy/checksums.hpp"
 #include "atc/simulator/units.hpp"
-#include "atc/trainer/checksums.hpp"
 
 namespace atc::trainer {
 namespace detail {
@@ -323,18 +323,19 @@ nlohmann::json to_json(const TrainingConfig& c) {
 
 std::string config_hash(const TrainingConfig& config) {
   const std::string text = to_json(config).dump();
-  return to_hex(sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}));
+  return policy::to_hex(
+      policy::sha256({reinterpret_cast<const std::uint8_t*>(text.data()), text.size()}));
 }
 
-ActionTable action_table_of(const TrainingConfig& config) {
-  if (config.action_table == "paper") return ActionTable::paper();
+policy::ActionTable action_table_of(const TrainingConfig& config) {
+  if (config.action_table == "paper") return policy::ActionTable::paper();
   throw TrainingConfigError("environment.action_table: unknown table \"" + config.action_table +
                             "\"");
 }
 
-QNetworkShape network_shape_of(const TrainingConfig& config) {
-  QNetworkShape shape;
-  shape.inputs = GridEncoder::kSize;
+policy::QNetworkShape network_shape_of(const TrainingConfig& config) {
+  policy::QNetworkShape shape;
+  shape.inputs = policy::GridEncoder::kSize;
   shape.hidden1 = static_cast<std::size_t>(config.hidden1);
   shape.hidden2 = static_cast<std::size_t>(config.hidden2);
   shape.outputs = action_table_of(config).size();

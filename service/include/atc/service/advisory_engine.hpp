@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "atc/policy/policy.hpp"
 #include "atc/service/advisor_config.hpp"
 #include "atc/service/conflict_book.hpp"
 #include "atc/service/conflict_monitor.hpp"
@@ -21,7 +22,6 @@
 #include "atc/service/search_worker.hpp"
 #include "atc/service/track_picture.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
-#include "atc/trainer/policy.hpp"
 
 namespace atc::service {
 
@@ -134,7 +134,7 @@ struct EngineCounters {
 /// outlive the engine.
 class AdvisoryEngine {
  public:
-  AdvisoryEngine(EngineSettings settings, const trainer::Policy* policy);
+  AdvisoryEngine(EngineSettings settings, const policy::Policy* policy);
 
   /// A track sample (arrival_ns set): validated; if accepted, its aircraft predicted again
   /// unless the sample conforms to its current prediction, checked against its neighbours, and
@@ -308,11 +308,11 @@ class AdvisoryEngine {
   /// now (those advised before the cluster formed were asked of the network), each once.
   void search_cluster(const TrackedConflict& c, double t_now_s, const TrackSample* trigger,
                       EngineOutput& out);
-  trainer::Observation observation_of(const TrackState& track) const;
+  policy::Observation observation_of(const TrackState& track) const;
   double now_s() const;
 
   EngineSettings settings_;
-  const trainer::Policy* policy_;
+  const policy::Policy* policy_;
   TrackPicture picture_;
   ConflictMonitor monitor_;
   ConflictBook book_;

@@ -1,6 +1,6 @@
 // The advice for one conflict: the network's commands ranked by Q-value, each verified in fast
 // time against the neighbours; when none of the best verifies, the search of atc-eval
-// (trainer::ResolutionSearch: one command per aircraft, with a partner's level change in a
+// (policy::ResolutionSearch: one command per aircraft, with a partner's level change in a
 // cluster) with a budget in checks; "no further instruction" when earlier conflicts'
 // instructions separate the pair (DESIGN.md, "What gets advised, and when" and "Every advisory
 // is checked before it is published"; docs/ICD.md, "What an advisory's first resolution
@@ -14,15 +14,15 @@
 #include <string>
 #include <vector>
 
+#include "atc/policy/action_table.hpp"
+#include "atc/policy/grid_encoder.hpp"
+#include "atc/policy/policy.hpp"
+#include "atc/policy/q_network.hpp"
 #include "atc/service/phraseology.hpp"
 #include "atc/simulator/atc_command.hpp"
 #include "atc/simulator/separation_minima.hpp"
 #include "atc/simulator/trajectory.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
-#include "atc/trainer/action_table.hpp"
-#include "atc/trainer/grid_encoder.hpp"
-#include "atc/trainer/policy.hpp"
-#include "atc/trainer/q_network.hpp"
 
 namespace atc::service {
 
@@ -37,7 +37,7 @@ struct AdviceSettings {
   std::size_t top_verified = 3;  ///< the network's best commands verified before searching
   double urgent_below_s = 60.0;  ///< loss nearer than this: search alone (basis kUrgent)
   /// The search's budget: checks per data second from the time to act to the loss, at least
-  /// one per single command (trainer::search_budget).
+  /// one per single command (policy::search_budget).
   double search_checks_per_s = 2.0;
   /// The time to act (controller and pilot): a command is verified only if it keeps separation
   /// when it starts at the picture's time and when it starts this much later, and never when the
@@ -68,7 +68,7 @@ struct PairAircraft {
 /// A command for an aircraft of the pair that an earlier conflict's resolution was verified
 /// together with (that conflict's cluster partner).
 struct PlannedCommand {
-  trainer::PairMember member = trainer::PairMember::kA;
+  policy::PairMember member = policy::PairMember::kA;
   simulator::AtcCommand command;  ///< as flown
 };
 
@@ -95,7 +95,7 @@ struct ConflictPicture {
   std::function<std::vector<const simulator::Trajectory*>(const simulator::Trajectory& what_if)>
       neighbours_of;
   /// What the network's encoder sees: the pair first (A, B), then every other aircraft.
-  std::vector<trainer::Observation> observations;
+  std::vector<policy::Observation> observations;
   /// The pair is part of a cluster of more than two aircraft in mutual conflict: the network
   /// (trained on pairs) is not asked; the commands are searched (basis kCluster).
   bool cluster = false;
@@ -111,7 +111,7 @@ struct ConflictPicture {
 
 /// One ranked resolution.
 struct Resolution {
-  trainer::PairMember member = trainer::PairMember::kA;
+  policy::PairMember member = policy::PairMember::kA;
   std::size_t action_index = 0;    ///< the network output it is (the policy's action table)
   simulator::AtcCommand command;   ///< as flown (in feet, level changes of 1000 ft steps)
   double target = 0.0;             ///< the level (m) or CAS (m/s) it leads to; 0 otherwise
@@ -140,7 +140,7 @@ struct Advice {
 class ResolutionAdvisor {
  public:
   /// `policy` may be null: search only. It must outlive the advisor.
-  ResolutionAdvisor(const trainer::Policy* policy, AdviceSettings settings);
+  ResolutionAdvisor(const policy::Policy* policy, AdviceSettings settings);
 
   /// The advice that needs no search. The planned command, if any and if it verifies (basis
   /// kCluster: the earlier resolution it was verified with holds only with it given). Then,
@@ -154,10 +154,10 @@ class ResolutionAdvisor {
   /// urgent_below_s, kSearch without a policy).
   Advice advise(const ConflictPicture& picture);
   /// The search that `pending` (advise()'s kPending on the same picture) calls for: the plans of
-  /// trainer::search_order over the feasible commands of the pair (in the network's order, or a
+  /// policy::search_order over the feasible commands of the pair (in the network's order, or a
   /// controller's order), each alone, then one for each aircraft of the pair, then a level change
   /// of 300 or 600 m of a pair aircraft with one of a partner; until k verify, within
-  /// trainer::search_budget(loss - picture time - act_delay_s, search_checks_per_s, the number of
+  /// policy::search_budget(loss - picture time - act_delay_s, search_checks_per_s, the number of
   /// single commands) checks (the commands advise() checked are not flown again). Ranked: the
   /// verified ones in the order found, then the unverified single commands checked, at most k;
   /// basis pending.search_basis.
@@ -168,7 +168,7 @@ class ResolutionAdvisor {
   /// one keeps both pair aircraft and the partner separated from each other and from everyone to
   /// the window's end, and the loss is at least act_delay_s away. The closest approach is the
   /// pair's, the nearest of the combinations flown.
-  Resolution verify_jointly(const ConflictPicture& picture, trainer::PairMember member,
+  Resolution verify_jointly(const ConflictPicture& picture, policy::PairMember member,
                             const simulator::AtcCommand& command, const PairAircraft& partner,
                             const simulator::AtcCommand& partner_command, float q_value = 0.0F);
 
@@ -176,7 +176,7 @@ class ResolutionAdvisor {
   /// and from act_delay_s later (the four combinations), verified only if every one keeps the
   /// pair separated from each other and from everyone to the window's end, and the loss is at
   /// least act_delay_s away. The resolution is `first`'s (member A or B), `with` the other's.
-  Resolution verify_both(const ConflictPicture& picture, trainer::PairMember first,
+  Resolution verify_both(const ConflictPicture& picture, policy::PairMember first,
                          const simulator::AtcCommand& first_command,
                          const simulator::AtcCommand& second_command);
 
@@ -185,7 +185,7 @@ class ResolutionAdvisor {
   /// flown), verified only if both keep the pair separated from everyone to the window's end and
   /// the loss is at least act_delay_s away (a resume: whatever the loss behind it); the closest
   /// approach is the nearer of the two.
-  Resolution verify(const ConflictPicture& picture, trainer::PairMember member,
+  Resolution verify(const ConflictPicture& picture, policy::PairMember member,
                     const simulator::AtcCommand& command, float q_value = 0.0F);
 
   /// Why `ranked`, advised on `picture` with `basis`, has no verified resolution first: kNone
@@ -195,7 +195,7 @@ class ResolutionAdvisor {
   Unverified why_unverified(const ConflictPicture& picture, Basis basis,
                             const std::vector<Resolution>& ranked) const;
 
-  const trainer::ActionTable& actions() const { return actions_; }
+  const policy::ActionTable& actions() const { return actions_; }
 
  private:
   struct Candidate {
@@ -209,10 +209,10 @@ class ResolutionAdvisor {
   // The partners' commands a joint plan may give: level changes of 300 and 600 m (as flown).
   std::vector<simulator::AtcCommand> partner_commands() const;
   // A resolution of `command` for `member`, described (target, fix, text), not yet checked.
-  Resolution described(const ConflictPicture& picture, trainer::PairMember member,
+  Resolution described(const ConflictPicture& picture, policy::PairMember member,
                        const simulator::AtcCommand& command, float q_value) const;
   // The same with another aircraft's command (`with`, and both in the text).
-  Resolution jointly_described(const ConflictPicture& picture, trainer::PairMember member,
+  Resolution jointly_described(const ConflictPicture& picture, policy::PairMember member,
                                const simulator::AtcCommand& command, const PairAircraft& other,
                                const simulator::AtcCommand& other_command, float q_value) const;
   // When `who` may start to fly a command: the picture's time (its own state time, if later) and
@@ -238,11 +238,11 @@ class ResolutionAdvisor {
                   Resolution& r) const;
   Advice ranked(Advice advice, std::vector<Resolution> checked) const;
 
-  const trainer::Policy* policy_;
+  const policy::Policy* policy_;
   AdviceSettings settings_;
-  trainer::ActionTable actions_;
+  policy::ActionTable actions_;
   simulator::TrajectoryPredictor predictor_;
-  trainer::QNetwork::Activations scratch_;
+  policy::QNetwork::Activations scratch_;
 };
 
 }  // namespace atc::service

@@ -11,9 +11,9 @@
 #include <thread>
 #include <vector>
 
+#include "atc/policy/policy.hpp"
 #include "atc/service/resolution_advisor.hpp"
 #include "atc/service/search_job.hpp"
-#include "atc/trainer/policy.hpp"
 
 namespace atc::service {
 
@@ -24,7 +24,7 @@ namespace atc::service {
 class SearchWorker {
  public:
   /// `policy` may be null; it must outlive the worker.
-  SearchWorker(const trainer::Policy* policy, AdviceSettings settings, bool threaded);
+  SearchWorker(const policy::Policy* policy, AdviceSettings settings, bool threaded);
   ~SearchWorker();
   SearchWorker(const SearchWorker&) = delete;
   SearchWorker& operator=(const SearchWorker&) = delete;

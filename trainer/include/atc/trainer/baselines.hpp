@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "atc/policy/action_table.hpp"
+#include "atc/policy/policy.hpp"
+#include "atc/policy/q_network.hpp"
 #include "atc/simulator/random.hpp"
-#include "atc/trainer/action_table.hpp"
 #include "atc/trainer/conflict_environment.hpp"
-#include "atc/trainer/policy.hpp"
-#include "atc/trainer/q_network.hpp"
 
 namespace atc::trainer {
 
@@ -26,7 +26,7 @@ class Decider {
   /// "model", "noop", "random", "rules", "search".
   virtual std::string name() const = 0;
   /// The action table the indices refer to.
-  virtual const ActionTable& actions() const = 0;
+  virtual const policy::ActionTable& actions() const = 0;
   /// The action for the period that starts now (env not done). May step, snapshot and restore
   /// env on the way (search), but returns with env in the state it was called with.
   virtual std::size_t decide(ConflictEnvironment& env) = 0;
@@ -49,10 +49,10 @@ class Decider {
 class ModelDecider : public Decider {
  public:
   /// `policy` must outlive the decider.
-  explicit ModelDecider(const Policy& policy, std::size_t verify_top = 0,
+  explicit ModelDecider(const policy::Policy& policy, std::size_t verify_top = 0,
                         Verification verification = Verification::kNominal);
   std::string name() const override { return verify_top_ == 0 ? "model" : "model-verified"; }
-  const ActionTable& actions() const override { return policy_->actions(); }
+  const policy::ActionTable& actions() const override { return policy_->actions(); }
   std::size_t decide(ConflictEnvironment& env) override;
   const std::vector<double>& decision_us() const override { return decision_us_; }
   /// Verified mode: decisions whose command was not among the k best (found by the fallback
@@ -65,10 +65,10 @@ class ModelDecider : public Decider {
   std::size_t none_verified() const { return none_verified_; }
 
  private:
-  const Policy* policy_;
+  const policy::Policy* policy_;
   std::size_t verify_top_;
   Verification verification_;
-  QNetwork::Activations scratch_;
+  policy::QNetwork::Activations scratch_;
   std::vector<double> decision_us_, verification_us_;
   std::size_t beyond_top_ = 0, nominal_only_ = 0, none_verified_ = 0;
 };
@@ -76,13 +76,13 @@ class ModelDecider : public Decider {
 /// Never gives a command (output 0, A's "no command").
 class NoopDecider : public Decider {
  public:
-  explicit NoopDecider(ActionTable actions);
+  explicit NoopDecider(policy::ActionTable actions);
   std::string name() const override { return "noop"; }
-  const ActionTable& actions() const override { return actions_; }
+  const policy::ActionTable& actions() const override { return actions_; }
   std::size_t decide(ConflictEnvironment& env) override;
 
  private:
-  ActionTable actions_;
+  policy::ActionTable actions_;
 };
 
 /// Uniform among the feasible outputs (both "no command" outputs included, as the network sees
@@ -90,13 +90,13 @@ class NoopDecider : public Decider {
 /// the same decisions.
 class RandomDecider : public Decider {
  public:
-  RandomDecider(ActionTable actions, std::uint64_t seed);
+  RandomDecider(policy::ActionTable actions, std::uint64_t seed);
   std::string name() const override { return "random"; }
-  const ActionTable& actions() const override { return actions_; }
+  const policy::ActionTable& actions() const override { return actions_; }
   std::size_t decide(ConflictEnvironment& env) override;
 
  private:
-  ActionTable actions_;
+  policy::ActionTable actions_;
   simulator::Rng rng_;
 };
 
@@ -105,15 +105,15 @@ class RandomDecider : public Decider {
 /// env.verdict_if() judges separated (no command if none is).
 class RulesDecider : public Decider {
  public:
-  explicit RulesDecider(ActionTable actions);
+  explicit RulesDecider(policy::ActionTable actions);
   std::string name() const override { return "rules"; }
-  const ActionTable& actions() const override { return actions_; }
+  const policy::ActionTable& actions() const override { return actions_; }
   std::size_t decide(ConflictEnvironment& env) override;
   /// The outputs in the order they are tried (no "no command" among them).
   const std::vector<std::size_t>& preference() const { return preference_; }
 
  private:
-  ActionTable actions_;
+  policy::ActionTable actions_;
   std::vector<std::size_t> preference_;
 };
 
@@ -146,10 +146,10 @@ class RulesDecider : public Decider {
 class SearchDecider : public Decider {
  public:
   /// `checks_per_s`: checks per data second between the decision and the first loss.
-  SearchDecider(ActionTable actions, double checks_per_s = kChecksPerS);
+  SearchDecider(policy::ActionTable actions, double checks_per_s = kChecksPerS);
   static constexpr double kChecksPerS = 2.0;
   std::string name() const override { return "search"; }
-  const ActionTable& actions() const override { return actions_; }
+  const policy::ActionTable& actions() const override { return actions_; }
   std::size_t decide(ConflictEnvironment& env) override;
 
   /// Searches stopped by the budget before they were finished.
@@ -168,7 +168,7 @@ class SearchDecider : public Decider {
   bool fly(ConflictEnvironment& env, const std::vector<std::size_t>& outputs);
   std::vector<std::size_t> choices(const ConflictEnvironment& env) const;
 
-  ActionTable actions_;
+  policy::ActionTable actions_;
   double checks_per_s_;
   std::size_t budget_hits_ = 0;
   std::vector<std::size_t> plan_;

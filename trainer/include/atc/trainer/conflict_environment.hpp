@@ -10,15 +10,15 @@
 #include <vector>
 
 #include "atc/common/input_error.hpp"
+#include "atc/policy/action_table.hpp"
+#include "atc/policy/grid_encoder.hpp"
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/scenario.hpp"
 #include "atc/simulator/separation_check.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
-#include "atc/trainer/action_table.hpp"
 #include "atc/trainer/environment_settings.hpp"
-#include "atc/trainer/grid_encoder.hpp"
 
 namespace atc::trainer {
 
@@ -49,7 +49,7 @@ enum class Verification {
 struct GivenCommand {
   int period = 0;  ///< 0-based: given at period * period_s
   std::size_t index = 0;
-  PolicyAction action;
+  policy::PolicyAction action;
 };
 
 /// What one period gave.
@@ -63,7 +63,7 @@ struct StepResult {
 /// environment per thread.
 class ConflictEnvironment {
  public:
-  ConflictEnvironment(ActionTable actions, EnvironmentSettings settings);
+  ConflictEnvironment(policy::ActionTable actions, EnvironmentSettings settings);
   ~ConflictEnvironment();
   ConflictEnvironment(const ConflictEnvironment&) = delete;
   ConflictEnvironment& operator=(const ConflictEnvironment&) = delete;
@@ -76,9 +76,9 @@ class ConflictEnvironment {
   StepResult step(std::size_t index);
 
   /// The encoded state now and which actions are feasible now.
-  const SparseState& state() const { return episode_.state; }
+  const policy::SparseState& state() const { return episode_.state; }
   /// What the state encodes: every aircraft as surveillance sees it now, the pair first (A, B).
-  const std::vector<Observation>& observations() const { return episode_.observations; }
+  const std::vector<policy::Observation>& observations() const { return episode_.observations; }
   const std::vector<bool>& mask() const { return episode_.mask; }
   bool done() const { return episode_.outcome != PeriodOutcome::kContinue; }
   PeriodOutcome outcome() const { return episode_.outcome; }
@@ -90,14 +90,16 @@ class ConflictEnvironment {
   bool uncertain() const { return uncertain_; }  ///< reset with --noise and/or --perturb
   double episode_reward() const { return episode_.reward; }
   const std::vector<GivenCommand>& commands() const { return episode_.commands; }
-  const ActionTable& actions() const { return actions_; }
+  const policy::ActionTable& actions() const { return actions_; }
   const EnvironmentSettings& settings() const { return settings_; }
   const simulator::Scenario& scenario() const { return *scenario_; }
   /// Indices of the pair in the scenario's aircraft.
-  std::size_t pair_index(PairMember m) const { return m == PairMember::kA ? a_ : b_; }
+  std::size_t pair_index(policy::PairMember m) const {
+    return m == policy::PairMember::kA ? a_ : b_;
+  }
 
   /// The pair aircraft as flown now (state and intent with the commands in force).
-  simulator::TrafficAircraft pair_aircraft(PairMember m) const;
+  simulator::TrafficAircraft pair_aircraft(policy::PairMember m) const;
   /// Whether giving action `index` now would be judged a success at once, i.e. the pair under it
   /// (and the commands already in force) keeps separation to the window end by the separation
   /// check, from the state now. With Verification::kPerformanceBounds it must also keep
@@ -118,7 +120,7 @@ class ConflictEnvironment {
   }
   /// The pair as flown so far from the start (5 s samples), and the neighbours as flown. After
   /// fly_to_window_end() the pair's trajectories reach the window end.
-  const simulator::Trajectory& flown(PairMember m) const;
+  const simulator::Trajectory& flown(policy::PairMember m) const;
   std::vector<const simulator::Trajectory*> flown_neighbours() const;
   /// Flies the pair on, commands in force, to the window end (for the figures of atc-eval).
   void fly_to_window_end();
@@ -137,9 +139,9 @@ class ConflictEnvironment {
   std::vector<const simulator::Trajectory*> predicted_neighbours() const;
   simulator::TrafficAircraft observed(const Flight& f);  // draws noise in --noise mode
 
-  ActionTable actions_;
+  policy::ActionTable actions_;
   EnvironmentSettings settings_;
-  GridEncoder encoder_;
+  policy::GridEncoder encoder_;
   simulator::TrajectoryPredictor predictor_;
   simulator::Rng noise_rng_;
 
@@ -181,8 +183,8 @@ class ConflictEnvironment {
     std::vector<GivenCommand> commands;
     std::optional<simulator::AtcCommand> previous_command;
     std::optional<simulator::PairSeparation> resolved;
-    std::vector<Observation> observations;
-    SparseState state;
+    std::vector<policy::Observation> observations;
+    policy::SparseState state;
     std::vector<bool> mask;
     std::vector<simulator::TrafficAircraft> observed_pair;        // A, B as surveillance sees them
     std::vector<simulator::TrafficAircraft> observed_neighbours;  // under uncertainty only

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "atc/policy/policy.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/scenario.hpp"
 #include "atc/trainer/conflict_environment.hpp"
 #include "atc/trainer/optimisation.hpp"
-#include "atc/trainer/policy.hpp"
 #include "atc/trainer/replay_buffer.hpp"
 #include "atc/trainer/training_config.hpp"
 
@@ -62,8 +62,8 @@ class DqnLearner {
   void train(const std::vector<simulator::Scenario>& pool, const Callbacks& callbacks);
 
   /// The online network with the configuration's action table; `training` goes in the header.
-  Policy policy(nlohmann::json training) const;
-  const QNetwork& online() const { return online_; }
+  policy::Policy policy(nlohmann::json training) const;
+  const policy::QNetwork& online() const { return online_; }
   double epsilon_at(long step) const;
   long steps_done() const { return steps_done_; }
   const TrainingSeeds& seeds() const { return seeds_; }
@@ -74,19 +74,19 @@ class DqnLearner {
  private:
   struct Replay;
   double update(long step);  // one gradient step; returns the batch's mean Huber loss
-  std::size_t act(const SparseState& state, const std::vector<bool>& mask, double epsilon,
+  std::size_t act(const policy::SparseState& state, const std::vector<bool>& mask, double epsilon,
                   double* max_q);
   void store(Transition t);
 
   TrainingConfig config_;
   TrainingSeeds seeds_;
-  ActionTable actions_;
-  QNetwork online_, target_;
+  policy::ActionTable actions_;
+  policy::QNetwork online_, target_;
   Adam adam_;
   simulator::Rng exploration_rng_, replay_rng_, scenario_rng_;
   std::unique_ptr<Replay> replay_;
-  QNetwork::Activations act_, act_next_, act_next_online_;
-  QNetwork::Gradients grads_;
+  policy::QNetwork::Activations act_, act_next_, act_next_online_;
+  policy::QNetwork::Gradients grads_;
   long steps_done_ = 0;
   std::vector<EpisodeRecord> recent_;
 };

@@ -62,7 +62,7 @@ struct EvaluatedEpisode {
   /// pair member, the other aircraft's call sign, the loss), if any.
   std::vector<GivenCommand> reflown_commands;
   struct ReflownLoss {
-    PairMember member = PairMember::kA;
+    policy::PairMember member = policy::PairMember::kA;
     std::string other;
     simulator::LossOfSeparation loss;
   };

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "atc/trainer/q_network.hpp"
+#include "atc/policy/q_network.hpp"
 
 namespace atc::trainer {
 
@@ -16,7 +16,7 @@ double huber_derivative(double x, double delta = 1.0);
 /// Scales each gradient tensor (every layer's weights, every layer's bias, separately) whose
 /// L2 norm exceeds max_norm down to max_norm (tf.clip_by_norm per tensor, SB2's
 /// grad_norm_clipping = 10).
-void clip_each_tensor(QNetwork::Gradients& g, double max_norm);
+void clip_each_tensor(policy::QNetwork::Gradients& g, double max_norm);
 
 /// TensorFlow's Adam (lr_t = lr sqrt(1 - b2^t) / (1 - b1^t); theta -= lr_t m / (sqrt(v) + eps)),
 /// applied to every parameter at every step as TF does for a dense layer: the moments of
@@ -29,17 +29,17 @@ class Adam {
     double beta2 = 0.999;
     double epsilon = 1e-8;
   };
-  Adam(const QNetwork& net, Settings settings);
-  Adam(const QNetwork& net) : Adam(net, Settings{}) {}
+  Adam(const policy::QNetwork& net, Settings settings);
+  Adam(const policy::QNetwork& net) : Adam(net, Settings{}) {}
 
   /// One update of `net` with the gradient `g` (laid out as net.zero_gradients()).
-  void step(QNetwork& net, const QNetwork::Gradients& g);
+  void step(policy::QNetwork& net, const policy::QNetwork::Gradients& g);
   long steps() const { return t_; }
 
  private:
   Settings s_;
   long t_ = 0;
-  std::vector<RowMatrix> m_w_, v_w_;
+  std::vector<policy::RowMatrix> m_w_, v_w_;
   std::vector<Eigen::VectorXf> m_b_, v_b_;
   std::vector<int> touched_;  // per first-layer row: its index in the sparse gradient, or -1
 };

@@ -4,17 +4,17 @@
 #include <cstddef>
 #include <vector>
 
+#include "atc/policy/grid_encoder.hpp"
 #include "atc/simulator/random.hpp"
-#include "atc/trainer/grid_encoder.hpp"
 
 namespace atc::trainer {
 
 /// One transition of the decision process.
 struct Transition {
-  SparseState state;
+  policy::SparseState state;
   std::size_t action = 0;
   double reward = 0.0;
-  SparseState next_state;
+  policy::SparseState next_state;
   std::vector<bool> next_mask;  ///< feasible actions in next_state (for the masked max)
   bool done = false;
   int horizon =

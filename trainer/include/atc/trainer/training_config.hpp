@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "atc/common/input_error.hpp"
-#include "atc/trainer/action_table.hpp"
+#include "atc/policy/action_table.hpp"
+#include "atc/policy/q_network.hpp"
 #include "atc/trainer/environment_settings.hpp"
 #include "atc/trainer/optimisation.hpp"
-#include "atc/trainer/q_network.hpp"
 
 namespace atc::trainer {
 
@@ -77,8 +77,8 @@ nlohmann::json to_json(const TrainingConfig& config);
 std::string config_hash(const TrainingConfig& config);
 
 /// The action table the configuration names ("paper").
-ActionTable action_table_of(const TrainingConfig& config);
+policy::ActionTable action_table_of(const TrainingConfig& config);
 /// The network shape the configuration gives for that table and the grid encoder.
-QNetworkShape network_shape_of(const TrainingConfig& config);
+policy::QNetworkShape network_shape_of(const TrainingConfig& config);
 
 }  // namespace atc::trainer

@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "atc/trainer/action_table.hpp"
-#include "atc/trainer/grid_encoder.hpp"
-#include "atc/trainer/q_network.hpp"
+#include "atc/policy/action_table.hpp"
+#include "atc/policy/grid_encoder.hpp"
+#include "atc/policy/q_network.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 
 /// One feasible action with its Q-value.
 struct RankedAction {
@@ -60,4 +60,4 @@ class Policy {
 nlohmann::json to_json(const ActionTable& table);
 ActionTable action_table_from_json(const nlohmann::json& j, const std::string& source);
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

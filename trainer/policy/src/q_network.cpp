@@ -1,9 +1,9 @@
 // The Q-network: parameters, initialisation, the sparse forward pass, tensors for the model file.
-#include "atc/trainer/q_network.hpp"
+#include "atc/policy/q_network.hpp"
 
 #include <cmath>
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 DenseLayer make_layer(std::size_t in, std::size_t out) {
@@ -210,4 +210,4 @@ QNetwork QNetwork::from_tensors(const QNetworkShape& shape, const std::vector<Te
   return net;
 }
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

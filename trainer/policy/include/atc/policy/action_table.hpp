@@ -8,7 +8,7 @@
 #include "atc/simulator/atc_command.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 
 /// Which aircraft of the designated pair a command is for.
 enum class PairMember { kA, kB };
@@ -60,4 +60,4 @@ class ActionTable {
   std::vector<simulator::AtcCommand> per_aircraft_;
 };
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -1,5 +1,5 @@
 // A policy saved and loaded as a model file, checked against its header, ranking feasible actions.
-#include "atc/trainer/policy.hpp"
+#include "atc/policy/policy.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <fstream>
 #include <functional>
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 class PolicyFile : public ::testing::Test {
@@ -128,4 +128,4 @@ TEST_F(PolicyFile, ACorruptFileIsRefused) {
 }
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

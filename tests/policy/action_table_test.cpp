@@ -1,5 +1,5 @@
 // The action table: Table 1's commands in the paper's output order, and the feasibility mask.
-#include "atc/trainer/action_table.hpp"
+#include "atc/policy/action_table.hpp"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include "atc/simulator/guidance.hpp"
 #include "atc/simulator/units.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 using simulator::AtcCommand;
@@ -98,4 +98,4 @@ TEST(ActionTable, MaskFollowsTheBandTheCeilingTheEnvelopeAndTheRoute) {
 }
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -1,5 +1,5 @@
 // CRC-32 and SHA-256 against published test vectors.
-#include "atc/trainer/checksums.hpp"
+#include "atc/policy/checksums.hpp"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 std::vector<std::uint8_t> bytes_of(std::string_view text) { return {text.begin(), text.end()}; }
@@ -60,4 +60,4 @@ TEST(ToHex, LowercaseTwoDigitsPerByte) {
 }
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -1,12 +1,12 @@
 // The grid encoder: cells around the pair, features normalised with fixed bounds, sparse output.
-#include "atc/trainer/grid_encoder.hpp"
+#include "atc/policy/grid_encoder.hpp"
 
 #include <algorithm>
 #include <cmath>
 
 #include "atc/simulator/units.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 constexpr double kRoleA = 1.0, kRoleB = 2.0 / 3.0, kRoleNeighbour = 1.0 / 3.0;
@@ -90,4 +90,4 @@ SparseState GridEncoder::encode(std::span<const Observation> traffic, std::size_
   return out;
 }
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

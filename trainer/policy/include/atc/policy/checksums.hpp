@@ -6,7 +6,7 @@
 #include <span>
 #include <string>
 
-namespace atc::trainer {
+namespace atc::policy {
 
 /// A SHA-256 digest, most significant byte first (as printed in hex).
 using Sha256Digest = std::array<std::uint8_t, 32>;
@@ -22,4 +22,4 @@ Sha256Digest sha256(std::span<const std::uint8_t> bytes) noexcept;
 /// `bytes` as lowercase hexadecimal, two digits per byte, in order.
 std::string to_hex(std::span<const std::uint8_t> bytes);
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

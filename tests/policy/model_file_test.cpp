@@ -1,5 +1,5 @@
 // The model file: round trip, model_id, and rejection of truncated, corrupted or wrong files.
-#include "atc/trainer/model_file.hpp"
+#include "atc/policy/model_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
-#include "atc/trainer/checksums.hpp"
+#include "atc/policy/checksums.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 Model small_model() {
@@ -292,4 +292,4 @@ TEST(ModelFile, ReadingAMissingFileNamesIt) {
 }
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -1,10 +1,10 @@
 // CRC-32 (table-driven, reflected) and SHA-256 (FIPS 180-4), written from the specifications.
-#include "atc/trainer/checksums.hpp"
+#include "atc/policy/checksums.hpp"
 
 #include <bit>
 #include <cstddef>
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 constexpr std::array<std::uint32_t, 256> make_crc32_table() {
@@ -127,4 +127,4 @@ std::string to_hex(std::span<const std::uint8_t> bytes) {
   return hex;
 }
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -1,12 +1,12 @@
 // The plans of a resolution search in their order, and the search run a budget at a time.
-#include "atc/trainer/resolution_search.hpp"
+#include "atc/policy/resolution_search.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
 
-namespace atc::trainer {
+namespace atc::policy {
 
 namespace {
 
@@ -61,4 +61,4 @@ bool ResolutionSearch::run(const Check& check, std::size_t budget) {
   return finished();
 }
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

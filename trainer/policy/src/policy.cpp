@@ -1,10 +1,10 @@
 // Loading, checking, saving and querying a policy.
-#include "atc/trainer/policy.hpp"
+#include "atc/policy/policy.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
-namespace atc::trainer {
+namespace atc::policy {
 
 nlohmann::json to_json(const ActionTable& table) {
   nlohmann::json commands = nlohmann::json::array();
@@ -115,4 +115,4 @@ std::vector<RankedAction> Policy::rank(const SparseState& state, const std::vect
   return out;
 }
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

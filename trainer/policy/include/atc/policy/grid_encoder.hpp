@@ -10,7 +10,7 @@
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/performance.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 
 /// One aircraft as the encoder sees it (surveillance-like: no intent).
 struct Observation {
@@ -65,4 +65,4 @@ class GridEncoder {
   const simulator::PerformanceTable* types_;
 };
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

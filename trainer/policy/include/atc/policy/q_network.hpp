@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "atc/policy/grid_encoder.hpp"
+#include "atc/policy/model_file.hpp"
 #include "atc/simulator/random.hpp"
-#include "atc/trainer/grid_encoder.hpp"
-#include "atc/trainer/model_file.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 
 /// Layer sizes. `dueling`: Q = V + A - mean(A), with V from a second input -> h1 -> h2 -> 1 tower
 /// (Stable-Baselines 2's dueling head as PAPER_NOTES reads it: 8.2 M weights at 64,000 inputs).
@@ -90,4 +90,4 @@ class QNetwork {
   DenseLayer value1_, value2_, value3_;  // dueling only
 };
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -1,11 +1,11 @@
 // The Q-network's sparse forward pass against a dense reference, dueling, and its tensors.
-#include "atc/trainer/q_network.hpp"
+#include "atc/policy/q_network.hpp"
 
 #include <gtest/gtest.h>
 
 #include "atc/simulator/geodesy.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 // A state of 30 aircraft around 30N 114E, encoded by the grid encoder.
@@ -120,4 +120,4 @@ TEST(QNetwork, MismatchedTensorsAreRefusedWithTheirNames) {
 }
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -8,7 +8,7 @@
 #include <optional>
 #include <vector>
 
-namespace atc::trainer {
+namespace atc::policy {
 
 /// A command for one aircraft. Aircraft 0 and 1 are the conflict's pair (A, B); 2 and on are
 /// partners (aircraft of the conflicts around the pair that may take a command together with a
@@ -80,4 +80,4 @@ class ResolutionSearch {
   std::vector<SearchPlan> found_;
 };
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -20,7 +20,7 @@
 
 #include "atc/common/input_error.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 
 /// The format version this code writes and the only one it reads.
 inline constexpr std::uint32_t kModelFormatVersion = 1;
@@ -81,4 +81,4 @@ std::string model_id(std::span<const std::uint8_t> file_bytes);
 /// model_id() of the bytes of the file at `path`; throws ModelFileError if it cannot be read.
 std::string model_id_of_file(const std::string& path);
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

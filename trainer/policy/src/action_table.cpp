@@ -1,5 +1,5 @@
 // The action table: Table 1 of the paper, other tables, and the feasibility mask.
-#include "atc/trainer/action_table.hpp"
+#include "atc/policy/action_table.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 
 #include "atc/simulator/units.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 
 using simulator::AtcCommand;
 using simulator::CommandKind;
@@ -115,4 +115,4 @@ std::vector<std::size_t> ActionTable::controller_order() const {
   return order;
 }
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "atc/trainer/q_network.hpp"
+#include "atc/policy/q_network.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 SparseState small_state() {
@@ -83,4 +83,4 @@ TEST(GradientCheck, BackPropagationMatchesFiniteDifferences) { check_gradients(f
 TEST(GradientCheck, DuelingBackPropagationMatchesFiniteDifferences) { check_gradients(true); }
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

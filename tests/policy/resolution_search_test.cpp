@@ -1,11 +1,11 @@
 // The resolution search's order of plans, its budget in checks, and a search run in slices.
-#include "atc/trainer/resolution_search.hpp"
+#include "atc/policy/resolution_search.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 SearchMove a(std::size_t option) { return {0, option}; }
@@ -94,4 +94,4 @@ TEST(ResolutionSearch, ExhaustedWithoutEnough) {
 }
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -1,5 +1,5 @@
 // Writing and checked reading of the policy model file (layout in model_file.hpp).
-#include "atc/trainer/model_file.hpp"
+#include "atc/policy/model_file.hpp"
 
 #include <array>
 #include <bit>
@@ -14,9 +14,9 @@
 #include <string_view>
 #include <system_error>
 
-#include "atc/trainer/checksums.hpp"
+#include "atc/policy/checksums.hpp"
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 constexpr std::array<std::uint8_t, 8> kMagic = {'A', 'T', 'C', 'D', 'Q', 'N', 0, 1};
@@ -310,4 +310,4 @@ std::string model_id(std::span<const std::uint8_t> file_bytes) {
 
 std::string model_id_of_file(const std::string& path) { return model_id(read_bytes(path)); }
 
-}  // namespace atc::trainer
+}  // namespace atc::policy

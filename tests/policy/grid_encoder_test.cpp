@@ -1,11 +1,11 @@
 // The grid encoder: cells, level centring, features and bounds, roles, collisions, sparsity.
-#include "atc/trainer/grid_encoder.hpp"
+#include "atc/policy/grid_encoder.hpp"
 
 #include <gtest/gtest.h>
 
 #include <map>
 
-namespace atc::trainer {
+namespace atc::policy {
 namespace {
 
 using simulator::destination;
@@ -118,4 +118,4 @@ TEST(GridEncoder, ThirtyAircraftGiveAtMost240NonZerosOf64000) {
 }
 
 }  // namespace
-}  // namespace atc::trainer
+}  // namespace atc::policy

@@ -1,0 +1,16 @@
+# atm_policy: the inference side of the policy, all the service needs to use one (namespace
+# atc::policy, headers atc/policy/): the action table, the grid state encoder, the Q-network's
+# forward pass, the model file, the policy that ties them together, and the search for a
+# resolution (one command per aircraft; atc-eval's baseline and atc-advisor's search).
+add_library(atm_policy STATIC
+  src/action_table.cpp
+  src/grid_encoder.cpp
+  src/checksums.cpp
+  src/model_file.cpp
+  src/q_network.cpp
+  src/policy.cpp
+  src/resolution_search.cpp)
+target_include_directories(atm_policy PUBLIC include)
+target_compile_features(atm_policy PUBLIC cxx_std_20)
+target_link_libraries(atm_policy PUBLIC atm_sim Eigen3::Eigen nlohmann_json::nlohmann_json
+                      PRIVATE atc_warnings)
