@@ -22,6 +22,21 @@ target_link_libraries(atm_common_tests PRIVATE atm_common atm_program CLI11::CLI
 set_source_files_properties(common/program_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
 gtest_discover_tests(atm_common_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The layers (docs/ARCHITECTURE.md, label layering): what each library links as CMake has it
+# (written at generation), and the includes of the sources; the rules are in the script.
+set(ATC_LAYERED_LIBRARIES atm_common atm_program atm_sim atm_policy atm_training atm_idl atm_dds
+    atm_traffic_dds atm_service)
+set(ATC_LAYER_LINKS "")
+foreach(library IN LISTS ATC_LAYERED_LIBRARIES)
+  string(APPEND ATC_LAYER_LINKS "${library}: $<TARGET_PROPERTY:${library},LINK_LIBRARIES>;"
+         "$<TARGET_PROPERTY:${library},INTERFACE_LINK_LIBRARIES>\n")
+endforeach()
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/layering/links.txt CONTENT "${ATC_LAYER_LINKS}")
+add_test(NAME layering
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/layering/layering_test.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/layering/links.txt)
+set_tests_properties(layering PROPERTIES LABELS layering TIMEOUT 60)
+
 add_executable(atm_sim_tests)
 target_link_libraries(atm_sim_tests PRIVATE atm_sim atc_warnings GTest::gtest_main)
 target_compile_definitions(atm_sim_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}"

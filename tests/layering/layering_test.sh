@@ -1,0 +1,84 @@
+#!/bin/sh
+# The layers of docs/ARCHITECTURE.md, checked on the sources and on CMake's own link information:
+# the project headers each part's sources include, and what each library links, directly or
+# through the project's other libraries. Arguments: the source directory, the links file the
+# build wrote (one line per library: "name: its LINK_LIBRARIES and INTERFACE_LINK_LIBRARIES").
+set -u
+src="$1"
+links="$2"
+report=$(mktemp)
+trap 'rm -f "$report"' EXIT
+
+[ -s "$links" ] || { echo "FAIL no link information in $links"; exit 1; }
+
+# includes DIRS ALLOWED: every project header ("atc/...") included under DIRS starts with one of
+# the ALLOWED prefixes (space separated).
+includes() {
+  for dir in $1; do
+    [ -d "$src/$dir" ] || { echo "FAIL no directory $dir"; continue; }
+    grep -rnoE '#include "atc/[^"]+"' "$src/$dir" --include='*.cpp' --include='*.hpp' |
+      while IFS= read -r hit; do
+        header=${hit#*#include \"}
+        header=${header%\"}
+        ok=no
+        for prefix in $2; do
+          case "$header" in "$prefix"*) ok=yes ;; esac
+        done
+        [ "$ok" = yes ] || echo "FAIL ${hit#"$src/"}: $dir includes only $2"
+      done
+  done
+}
+
+# The names LIBRARY links, directly or through the project's libraries of the links file.
+linked() {
+  awk -v start="$1" '
+    { name = $1; sub(":$", "", name); line = $0; sub("^[^:]*:", "", line)
+      gsub(/\$<[A-Z_]+:/, " ", line); gsub(/[>;,]/, " ", line); deps[name] = line }
+    END {
+      todo[start] = 1
+      for (more = 1; more;) {
+        more = 0
+        for (t in todo) {
+          delete todo[t]
+          if (t in seen) continue
+          seen[t] = 1
+          if (!(t in deps)) continue
+          k = split(deps[t], d, " ")
+          for (i = 1; i <= k; i++) {
+            x = d[i]; sub("::@.*", "", x)
+            if (x != "" && !(x in seen)) { out[x] = 1; todo[x] = 1; more = 1 }
+          }
+        }
+      }
+      for (x in out) print x
+    }' "$links"
+}
+
+# links_none LIBRARY FORBIDDEN: LIBRARY links none of the FORBIDDEN names (space separated).
+links_none() {
+  grep -q "^$1:" "$links" || { echo "FAIL $1 is not in $links"; return; }
+  all=$(linked "$1")
+  for f in $2; do
+    if echo "$all" | grep -qE "(^|/)(lib)?$f([.:]|$)"; then
+      echo "FAIL $1 links $f (it links $(echo "$all" | tr '\n' ' '))"
+    fi
+  done
+}
+
+# The rules, a table that grows with each library and each move.
+fastdds="fastrtps fastcdr atm_dds atm_idl"
+{
+  includes "common" "atc/common/"
+  includes "simulator/include simulator/src" "atc/simulator/ atc/common/"
+  includes "trainer/policy" "atc/policy/ atc/simulator/ atc/common/"
+  includes "trainer/include trainer/src" "atc/trainer/ atc/policy/ atc/simulator/ atc/common/"
+  includes "service" "atc/service/ atc/policy/ atc/simulator/ atc/common/ atc/dds/ atc/git_revision.hpp"
+  links_none atm_common "$fastdds atm_sim atm_policy atm_training atm_service atm_program"
+  links_none atm_program "$fastdds atm_sim atm_policy atm_training atm_service"
+  links_none atm_sim "$fastdds atm_policy atm_training atm_service atm_program"
+  links_none atm_policy "$fastdds atm_training atm_service atm_program"
+  links_none atm_training "$fastdds atm_service atm_program"
+} > "$report"
+cat "$report"
+if grep -q '^FAIL' "$report"; then exit 1; fi
+echo "ok: the layers hold"
