@@ -46,16 +46,18 @@ atc_program(atc-advisor
 target_include_directories(atc-advisor PRIVATE edge)
 # --- end atc-advisor
 
-# --- atc-latency: sample-to-advisory latency over real DDS under load (main.cpp thin; the
-# traffic and the bookkeeping in atc_latency_core, which the tests link; latency_dds.cpp the one
-# file that includes the generated types; tracks and plans go out through atm_traffic_dds).
+# --- atc-latency: sample-to-advisory latency over real DDS under load (main.cpp thin, the run in
+# latency_run.cpp; the traffic and the bookkeeping in atc_latency_core, which the tests link;
+# latency_dds.cpp the one file that includes the generated types; tracks and plans go out through
+# atm_traffic_dds).
 add_library(atc_latency_core STATIC
   latency/load_traffic.cpp
   latency/latency_record.cpp)
 target_include_directories(atc_latency_core PUBLIC latency)
 target_link_libraries(atc_latency_core PUBLIC atm_sim atm_traffic_dds PRIVATE atm_common atc_warnings)
 atc_program(atc-latency
-  SOURCES latency/main.cpp latency/advisor_process.cpp latency/latency_dds.cpp
+  SOURCES latency/main.cpp latency/latency_run.cpp latency/advisor_process.cpp
+          latency/latency_dds.cpp
   LINK atc_latency_core atm_traffic_dds atm_dds nlohmann_json::nlohmann_json)
 add_dependencies(atc-latency atc-advisor)
 # --- end atc-latency
