@@ -368,11 +368,13 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
       continue;
     }
     // The conflicts whose losses come before that conflict's take it as flown (it is advised
-    // after them); every other takes it as flown once that conflict gives it (its first
-    // resolution may be another, or none may come to give it: then nobody would clear it).
+    // after them); every other, and a resume (advised after every conflict), takes it as flown
+    // once that conflict gives it (its first resolution may be another, or none may come to
+    // give it: then nobody would clear it).
     const auto k = book_.conflicts().find(advisor);
-    if (k != book_.conflicts().end() && loss_before(c.detected.loss.los_t_s, c.detected.id,
-                                                    k->second.detected.loss.los_t_s, advisor)) {
+    if (k != book_.conflicts().end() && !c.resume_due &&
+        loss_before(c.detected.loss.los_t_s, c.detected.id, k->second.detected.loss.los_t_s,
+                    advisor)) {
       out.by_track.emplace(track, plan.command);
       continue;
     }
