@@ -4,7 +4,6 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -15,6 +14,7 @@
 #include <utility>
 
 #include "atc/common/input_error.hpp"
+#include "atc/common/stop_signal.hpp"
 #include "atc/dds/domain.hpp"
 #include "atc/simulator/plan_route.hpp"
 #include "atc/simulator/random.hpp"
@@ -33,8 +33,9 @@ using edge::PlanReport;
 using edge::TrackReport;
 using edge::TrafficDds;
 
-std::atomic<bool> g_stop{false};
-extern "C" void on_signal(int) { g_stop = true; }
+// The run stops on SIGINT or SIGTERM, or (--controlled) at the end of its control input.
+std::atomic<bool> g_input_ended{false};
+bool stopping() { return common::stop_on_signals() || g_input_ended; }
 
 // How long a paced run waits for its pacers before it says so on stderr.
 constexpr auto kPaceWarnAfter = std::chrono::seconds(10);
@@ -93,7 +94,7 @@ class Pacer {
     const auto started = std::chrono::steady_clock::now();
     bool warned = false;
     while (!done()) {
-      if (g_stop) return false;
+      if (stopping()) return false;
       for (const auto& [instance, t] : dds_.take_progress(std::chrono::milliseconds(100))) {
         const auto known = through_ns_.find(instance);
         if (known != through_ns_.end()) known->second = std::max(known->second, t);
@@ -129,7 +130,7 @@ void read_control_lines() {
                    line.c_str());
     }
   }
-  g_stop = true;
+  g_input_ended = true;
 }
 bool end_requested(const std::string& scenario_id) {
   const std::lock_guard<std::mutex> lock(g_end_mutex);
@@ -142,8 +143,7 @@ int run_run(const RunOptions& options) {
   const int domain = dds::resolve_domain(options.domain);
   const std::vector<Scenario> scenarios = load_scenarios(options.source);
   if (scenarios.empty()) throw common::InputError("no scenarios to fly");
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  common::stop_on_signals();
   TrafficDds dds(domain, options.profile, "atc-sim");
   const PerformanceTable& table = PerformanceTable::builtin();
   Rng noise_rng(derive_seed(options.source.seed, "surveillance-noise"));
@@ -163,7 +163,7 @@ int run_run(const RunOptions& options) {
   const bool sleeps = !options.fast && !pacer.active();
 
   for (const Scenario& scenario : scenarios) {
-    if (g_stop) break;
+    if (stopping()) break;
     const std::int64_t scenario_start_ns = clock_ns;
     ScenarioFlight flight(scenario, table, options.perturb ? &perturb_rng : nullptr);
     std::vector<TrackReport> last_tracks(flight.size());
@@ -179,7 +179,7 @@ int run_run(const RunOptions& options) {
     double second = 0.0;
     std::vector<PilotAction> actions;
     std::int64_t last_sample_ns = -1;
-    for (; second < options.duration_s && !g_stop &&
+    for (; second < options.duration_s && !stopping() &&
            !(options.controlled && end_requested(scenario.id));
          second += 1.0) {
       // Clearances: obeyed the reaction delay after they were issued (at once if that has
@@ -191,7 +191,7 @@ int run_run(const RunOptions& options) {
         const double issued_s = static_cast<double>(c.issued_time_ns - scenario_start_ns) / 1e9;
         flight.obey_at(i, issued_s + options.reaction_delay_s, c.command);
       }
-      for (std::size_t i = 0; i < flight.size() && !g_stop; ++i) {
+      for (std::size_t i = 0; i < flight.size() && !stopping(); ++i) {
         const double t = flight.sample_time_s(second, i);
         const std::int64_t time_ns =
             scenario_start_ns + static_cast<std::int64_t>(std::llround(t * 1e9));
