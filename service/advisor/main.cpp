@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "advisor_loop.hpp"
 #include "atc/common/program.hpp"

@@ -6,6 +6,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"

@@ -3,10 +3,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <csignal>
 #include <filesystem>
 #include <iostream>
+#include <string_view>
 
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"

@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <filesystem>
+#include <string_view>
 
 #include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"

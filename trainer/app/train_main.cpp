@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <string_view>
 
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"
