@@ -65,15 +65,15 @@ struct Baseline {
 };
 
 /// Flies every scenario without clearances through ScenarioFlight, as atc-sim run does (the
-/// same perturbation stream, drawn in scenario order), for max_duration_s.
+/// same perturbation stream of each scenario), for max_duration_s.
 std::vector<Baseline> fly_baselines(const std::vector<simulator::Scenario>& scenarios,
                                     const LoopOptions& o, const std::atomic<bool>& stop) {
   const simulator::PerformanceTable& table = simulator::PerformanceTable::builtin();
-  simulator::Rng perturb(simulator::derive_seed(o.seed, "performance-perturbation"));
   std::vector<Baseline> out;
   out.reserve(scenarios.size());
   for (const simulator::Scenario& s : scenarios) {
     if (stop.load()) throw std::runtime_error("stopped");
+    simulator::Rng perturb(simulator::scenario_seed(o.seed, "performance-perturbation", s.id));
     simulator::ScenarioFlight flight(s, table, o.perturb ? &perturb : nullptr);
     std::vector<FlownTrack> tracks(flight.size());
     for (std::size_t i = 0; i < flight.size(); ++i) tracks[i].id = flight.callsign(i);

@@ -146,8 +146,6 @@ int run_run(const RunOptions& options) {
   common::stop_on_signals();
   TrafficDds dds(domain, options.profile, "atc-sim");
   const PerformanceTable& table = PerformanceTable::builtin();
-  Rng noise_rng(derive_seed(options.source.seed, "surveillance-noise"));
-  Rng perturb_rng(derive_seed(options.source.seed, "performance-perturbation"));
   Pacer pacer(dds, options.paced_by, options.pace_margin_s);
   if (options.controlled) std::thread(read_control_lines).detach();
   if (pacer.active()) {
@@ -165,6 +163,9 @@ int run_run(const RunOptions& options) {
   for (const Scenario& scenario : scenarios) {
     if (stopping()) break;
     const std::int64_t scenario_start_ns = clock_ns;
+    // Each scenario's own streams: flown alone, it meets the same errors as in its set.
+    Rng noise_rng(scenario_seed(options.source.seed, "surveillance-noise", scenario.id));
+    Rng perturb_rng(scenario_seed(options.source.seed, "performance-perturbation", scenario.id));
     ScenarioFlight flight(scenario, table, options.perturb ? &perturb_rng : nullptr);
     std::vector<TrackReport> last_tracks(flight.size());
     aircraft_flown += flight.size();

@@ -81,5 +81,21 @@ TEST(ScenarioFlight, TheSameStreamGivesTheSamePerturbedAircraft) {
   EXPECT_DOUBLE_EQ(a.fly_to(1, 30.0).state.alt_m, b.fly_to(1, 30.0).state.alt_m);
 }
 
+TEST(ScenarioFlight, AScenariosStreamFollowsFromTheRunSeedAndItsIdAlone) {
+  // atc-sim run and atc-loop draw each scenario's errors from its own stream, so that a scenario
+  // flown alone meets the errors it met in its set.
+  const Scenario s = make_encounter({});
+  Rng in_set(scenario_seed(11, "performance-perturbation", "g11_000001"));
+  Rng alone(scenario_seed(11, "performance-perturbation", "g11_000001"));
+  Rng other(scenario_seed(11, "performance-perturbation", "g11_000000"));
+  ScenarioFlight a(s, table(), &in_set), b(s, table(), &alone), c(s, table(), &other);
+  EXPECT_DOUBLE_EQ(a.integrator(0).state().mass_kg, b.integrator(0).state().mass_kg);
+  EXPECT_NE(a.integrator(0).state().mass_kg, c.integrator(0).state().mass_kg);
+  EXPECT_NE(scenario_seed(11, "performance-perturbation", "g11_000001"),
+            scenario_seed(11, "surveillance-noise", "g11_000001"));
+  EXPECT_NE(scenario_seed(11, "surveillance-noise", "g11_000001"),
+            scenario_seed(12, "surveillance-noise", "g11_000001"));
+}
+
 }  // namespace
 }  // namespace atc::simulator

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
 
 namespace atc::simulator {
 
@@ -40,6 +41,14 @@ inline std::uint64_t derive_seed(std::uint64_t seed, const char* stream) {
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
   return z ^ (z >> 31);
+}
+
+/// The seed of one scenario's stream of a run: the same run seed, stream name and scenario id
+/// give the same draws whichever scenarios are flown before it, so that a scenario flown alone
+/// meets the same surveillance errors and performance errors as in its set.
+inline std::uint64_t scenario_seed(std::uint64_t seed, const char* stream,
+                                   const std::string& scenario_id) {
+  return derive_seed(derive_seed(seed, stream), scenario_id.c_str());
 }
 
 }  // namespace atc::simulator
