@@ -36,6 +36,14 @@ std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& a
     if (a.ended) ended_t_s.try_emplace(a.conflict_id, std::max(a.t_s, a.heard_t_s));
   std::vector<State> states;
   std::map<std::string, std::size_t> index;
+  // The last verified first resolution each conflict advised (kept after its end).
+  std::map<std::string, FirstResolution> last_verified;
+  const auto advised_elsewhere = [&last_verified](const std::string& id,
+                                                  const FirstResolution& r) {
+    return std::any_of(last_verified.begin(), last_verified.end(), [&](const auto& other) {
+      return other.first != id && same_instruction(other.second, r);
+    });
+  };
   for (const AdvisoryHeard& a : advisories) {
     // A conflict is advised here from its first resolution advisory on: the end (or the resume)
     // of one advised before the scenario began is not its advice.
@@ -57,10 +65,14 @@ std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& a
     const double changed_t_s = std::min(c != first_cleared_t_s.end() ? c->second : kNever,
                                         e != ended_t_s.end() ? e->second : kNever);
     const bool verified = a.first && a.first->verified;
-    if (s.verified_first && a.t_s < changed_t_s - kProgramsSkewS &&
+    const bool taken_over = verified && s.verified_first &&
+                            s.verified_first->command.kind == simulator::CommandKind::kNone &&
+                            advised_elsewhere(a.conflict_id, *a.first);
+    if (s.verified_first && a.t_s < changed_t_s - kProgramsSkewS && !taken_over &&
         (!verified || !same_instruction(*a.first, *s.verified_first)))
       ++s.advice.withdrawn_verified;
     s.verified_first = verified ? a.first : std::nullopt;
+    if (verified) last_verified[a.conflict_id] = *a.first;
     if (verified && !s.advice.first_verified_t_s) {
       s.advice.first_verified_t_s = a.t_s;
       s.advice.verified_lead_s = a.los_t_s - a.t_s;

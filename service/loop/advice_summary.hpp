@@ -64,7 +64,10 @@ inline constexpr double kProgramsSkewS = 1.0;
 /// issue time less kProgramsSkewS (whatever order the two topics were heard in), and so does the
 /// conflict's end: a replacement that close to either is part of that change. Resume advisories
 /// are not resolutions: they neither make a conflict verified nor withdraw anything; a conflict
-/// heard only ended or resuming (advised before the advisories given) is not summarized.
+/// heard only ended or resuming (advised before the advisories given) is not summarized. A "no
+/// further instruction" replaced by the instruction another conflict's advisory last advised
+/// verified first (one of those it was separated by, now the conflict's own) withdraws nothing:
+/// the instruction to give is the same.
 std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& advisories,
                                              const std::vector<ClearanceHeard>& clearances);
 

@@ -577,6 +577,7 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
   if (!p) {
     u.basis = Basis::kSearch;  // nothing can be verified without both aircraft's intent
     u.unverified = Unverified::kNoIntent;
+    relied_on_.erase(id);
     publish(std::move(u), out);
     return;
   }
@@ -625,6 +626,7 @@ void AdvisoryEngine::advise(const TrackedConflict& c, double t_now_s, const Trac
     }
   }
   u.unverified = advisor_.why_unverified(*p, u.basis, ranked);
+  remember_relied_on(id, *p, flown, ranked);
   for (Resolution& r : ranked) {
     const PairAircraft& who = p->pair.at(r.member == policy::PairMember::kA ? 0 : 1);
     u.ranked.push_back({who.track_id, who.callsign, std::move(r)});
@@ -817,6 +819,53 @@ EngineOutput AdvisoryEngine::advise_held() {
   return out;
 }
 
+bool AdvisoryEngine::advise_relied_on(const std::string& conflict_id,
+                                      const ConflictPicture& picture, const Flown& flown,
+                                      std::vector<Resolution>& ranked) {
+  const auto relied = relied_on_.find(conflict_id);
+  if (relied == relied_on_.end()) return false;
+  if (!ranked.empty() && ranked.front().verified &&
+      ranked.front().command.kind == simulator::CommandKind::kNone)
+    return false;  // still separated by the instructions advised
+  for (const auto& [track_id, command] : relied->second) {
+    // Still advised by an earlier conflict (or another instruction now): nothing went.
+    if (flown.instructed.count(track_id) != 0) continue;
+    const std::size_t m = picture.pair[0].track_id == track_id ? 0 : 1;
+    const PairAircraft& own = picture.pair.at(m);
+    if (own.track_id != track_id || in_force(own.callsign, command)) continue;
+    Resolution r = advisor_.verify(
+        picture, m == 0 ? policy::PairMember::kA : policy::PairMember::kB, command);
+    if (!r.verified) continue;
+    const auto same = [&r](const Resolution& x) {
+      return x.member == r.member && same_command(x.command, r.command);
+    };
+    ranked.erase(std::remove_if(ranked.begin(), ranked.end(), same), ranked.end());
+    ranked.insert(ranked.begin(), std::move(r));
+    if (ranked.size() > settings_.advice.k) ranked.resize(settings_.advice.k);
+    ++counters_.verified_kept;
+    return true;
+  }
+  ++counters_.verified_lost;
+  return false;
+}
+
+void AdvisoryEngine::remember_relied_on(const std::string& conflict_id,
+                                        const ConflictPicture& picture, const Flown& flown,
+                                        const std::vector<Resolution>& ranked) {
+  if (ranked.empty() || !ranked.front().verified ||
+      ranked.front().command.kind != simulator::CommandKind::kNone) {
+    relied_on_.erase(conflict_id);
+    return;
+  }
+  Instructions relied;
+  for (const PairAircraft& m : picture.pair) {
+    const auto i = flown.instructed.find(m.track_id);
+    if (m.instructed && i != flown.instructed.end() && !in_force(m.callsign, i->second))
+      relied.emplace_back(m.track_id, i->second);
+  }
+  relied_on_[conflict_id] = std::move(relied);
+}
+
 Resolution AdvisoryEngine::check_again(const ConflictPicture& picture, const Flown& flown,
                                        const Resolution& first) {
   const std::size_t m = first.member == policy::PairMember::kA ? 0 : 1;
@@ -880,10 +929,10 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   const Resolution& first = published->second.ranked.front().resolution;
   // Cleared already, it is in the plan the conflict is predicted with: not a resolution any more.
   if (in_force(published->second.ranked.front().callsign, first.command)) return false;
-  // A resume, or no further instruction, is advised again as it comes.
-  if (!first.verified || first.command.kind == simulator::CommandKind::kResume ||
-      first.command.kind == simulator::CommandKind::kNone)
-    return false;
+  if (first.verified && first.command.kind == simulator::CommandKind::kNone)
+    return advise_relied_on(conflict_id, picture, flown, ranked);
+  // A resume is advised again as it comes.
+  if (!first.verified || first.command.kind == simulator::CommandKind::kResume) return false;
   const auto is_first = [&first](const Resolution& r) {
     return r.member == first.member && same_command(r.command, first.command);
   };
@@ -1093,6 +1142,7 @@ void AdvisoryEngine::reverify_dependants(const std::string& conflict_id,
 void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& out) {
   asked_t_s_.erase(conflict_id);
   held_.erase(conflict_id);
+  relied_on_.erase(conflict_id);
   stop_search(conflict_id);
   generation_.erase(conflict_id);
   const auto known = published_.find(conflict_id);

@@ -70,6 +70,30 @@ TEST(AdviceSummary, NoFurtherInstructionRepublishedForTheOtherMemberIsNotAWithdr
   EXPECT_EQ(s[0].withdrawn_verified, 1U) << "only the climb replacing it";
 }
 
+// A "no further instruction" relying on another conflict's instruction: when that conflict ends
+// uncleared, the instruction becomes this conflict's own (the engine's advise_relied_on). The
+// instruction to give is the same: nothing is withdrawn. Replaced by one no advisory gave, it is.
+TEST(AdviceSummary, NoFurtherInstructionReplacedByTheInstructionItReliedOnIsNotAWithdrawal) {
+  const FirstResolution none{"CES2", {CommandKind::kNone, 0.0}, true};
+  const auto of = [](const char* id, double t_s, std::optional<FirstResolution> first,
+                     bool ended = false) {
+    return AdvisoryHeard{id, t_s, 300.0, false, ended, std::move(first), t_s};
+  };
+  const std::vector<ConflictAdvice> taken = summarize_advice(
+      {of("CCA1~CHH3", 10.0, climb(true)), of("CCA1~CES2", 10.0, none),
+       of("CCA1~CHH3", 14.0, climb(true), true), of("CCA1~CES2", 14.0, climb(true))},
+      {});
+  ASSERT_EQ(taken.size(), 2U);
+  EXPECT_EQ(taken[0].withdrawn_verified + taken[1].withdrawn_verified, 0U);
+  const std::vector<ConflictAdvice> other = summarize_advice(
+      {of("CCA1~CHH3", 10.0, climb(true)), of("CCA1~CES2", 10.0, none),
+       of("CCA1~CHH3", 14.0, climb(true), true), of("CCA1~CES2", 14.0, offset(true))},
+      {});
+  ASSERT_EQ(other.size(), 2U);
+  EXPECT_EQ(other[1].conflict_id, "CCA1~CES2");
+  EXPECT_EQ(other[1].withdrawn_verified, 1U);
+}
+
 TEST(AdviceSummary, ChangesAfterAClearanceOrTheEndAreNoWithdrawal) {
   // Cleared at 15 (heard after the advisory that followed it), then the way back (a resume).
   const std::vector<ConflictAdvice> cleared = summarize_advice(

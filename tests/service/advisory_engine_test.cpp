@@ -834,6 +834,46 @@ TEST(AdvisoryEngine, ConflictsOfOneAircraftAreAdvisedInTheOrderOfTheirLosses) {
   EXPECT_EQ(ab_firsts.size(), 1U) << testing::PrintToString(ab_firsts);
 }
 
+// "No further instruction" relies on the instructions advised for the earlier conflicts: when
+// one of them goes uncleared with its conflict, the relying conflict advises it as its own while
+// it verifies (the held-out loop set, g1001_000028: the conflict ended by another clearance).
+// B meets C (on A's route, 80 s ahead of A) before it meets A. B~C is advised B's climb (a
+// controller's first without a model); A~B, with it in place, no further instruction. C's track
+// ends: A~B's own search would put A's climb first, a withdrawal of the instruction the
+// controller was about to give; it advises B's climb.
+TEST(AdvisoryEngine, AnInstructionReliedOnIsAdvisedByTheRelyingConflictWhenItsOwnEnds) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit c = s.aircraft.at(0);
+  c.callsign = "encounterC";
+  c.position = simulator::destination(c.position, c.heading_deg, c.tas_mps * 80.0);
+  s.aircraft.insert(s.aircraft.begin(), c);  // first, so that feed_from(.., 1) leaves it out
+  AdvisoryEngine engine(immediate(), nullptr);
+  Flight flight(s);
+  for (int t = 0; t <= 3; ++t) feed(engine, flight, t);
+  ASSERT_EQ(engine.advisories().count("encounterB~encounterC"), 1U);
+  ASSERT_EQ(engine.advisories().count("encounterA~encounterB"), 1U);
+  const PublishedResolution relied = engine.advisories().at("encounterB~encounterC").ranked.at(0);
+  ASSERT_TRUE(relied.resolution.verified);
+  ASSERT_EQ(relied.resolution.text, "encounterB climb to 9500 m");
+  const PublishedResolution none = engine.advisories().at("encounterA~encounterB").ranked.at(0);
+  ASSERT_TRUE(none.resolution.verified);
+  ASSERT_EQ(none.resolution.command.kind, simulator::CommandKind::kNone);
+
+  const EngineOutput out = engine.on_track_ended("encounterC");
+  EXPECT_EQ(engine.advisories().count("encounterB~encounterC"), 0U);
+  const AdvisoryUpdate* ab = advisory_of(out, "encounterA~encounterB");
+  ASSERT_NE(ab, nullptr) << "A~B not advised again";
+  ASSERT_FALSE(ab->ranked.empty());
+  EXPECT_TRUE(ab->ranked[0].resolution.verified);
+  EXPECT_EQ(ab->ranked[0].resolution.text, "encounterB climb to 9500 m");
+  for (int t = 4; t <= 8; ++t) {
+    feed_from(engine, flight, t, 1);
+    EXPECT_EQ(engine.advisories().at("encounterA~encounterB").ranked.at(0).resolution.text,
+              "encounterB climb to 9500 m")
+        << t << " s";
+  }
+}
+
 // The samples of one second without the engine's tick (which takes the search thread's results).
 EngineOutput samples_only(AdvisoryEngine& engine, Flight& flight, double t_s) {
   flight.fly_to(t_s);

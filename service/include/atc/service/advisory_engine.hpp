@@ -212,6 +212,17 @@ class AdvisoryEngine {
   /// put back first of `ranked`.
   bool keep_verified_first(const std::string& conflict_id, const ConflictPicture& picture,
                            const Flown& flown, std::vector<Resolution>& ranked);
+  /// A published "no further instruction" that no longer holds because an instruction it relied
+  /// on went uncleared with its conflict (relied_on_): that instruction is put first of `ranked`
+  /// as this conflict's own if it verifies (the controller was about to give it; another
+  /// would withdraw it). True if it was.
+  bool advise_relied_on(const std::string& conflict_id, const ConflictPicture& picture,
+                        const Flown& flown, std::vector<Resolution>& ranked);
+  /// Records what `ranked`, about to be published for conflict `conflict_id` on `picture`,
+  /// relies on when its first is a verified "no further instruction": the uncleared
+  /// instructions of the pair aircraft in `flown`.
+  void remember_relied_on(const std::string& conflict_id, const ConflictPicture& picture,
+                          const Flown& flown, const std::vector<Resolution>& ranked);
   void publish(AdvisoryUpdate update, EngineOutput& out);
   void end_advisory(const std::string& conflict_id, EngineOutput& out);
   /// Advises again the conflicts verified with an earlier conflict's first-ranked instruction
@@ -359,6 +370,9 @@ class AdvisoryEngine {
   bool waits_for_earlier(const TrackedConflict& c) const;
   /// Conflicts whose first verified advice was held (waits_for_earlier), until advised again.
   std::set<std::string> held_;
+  /// By conflict id: the uncleared instructions of its pair aircraft that its published "no
+  /// further instruction" relies on (remember_relied_on).
+  std::map<std::string, Instructions> relied_on_;
   /// Advises again, in the order of their losses, the held conflicts that no longer wait.
   EngineOutput advise_held();
   /// Whether conflict `conflict_id`'s advisory has a verified first resolution out.
