@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "atc/service/advisory_stability.hpp"
+#include "atc/service/same_instruction.hpp"
 #include "atc/service/track_prediction.hpp"
 
 namespace atc::service {
@@ -297,11 +298,12 @@ policy::Observation AdvisoryEngine::observation_of(const TrackState& track) cons
   return {{s.lat_deg, s.lon_deg}, s.alt_m, s.gs_mps, s.track_deg, s.vs_mps, std::move(type)};
 }
 
-bool AdvisoryEngine::in_force(const std::string& callsign,
-                              const simulator::AtcCommand& command) const {
+bool AdvisoryEngine::in_force(const std::string& callsign, const simulator::AtcCommand& command,
+                              double target) const {
   const auto given = clearances_.find(callsign);
   return given != clearances_.end() &&
-         same_command({given->second.kind, given->second.change}, command);
+         same_instruction({given->second.kind, given->second.change}, given->second.target,
+                          command, target);
 }
 
 bool AdvisoryEngine::comes_before(const std::string& id, const AdvisoryUpdate& a,
@@ -333,10 +335,10 @@ AdvisoryEngine::EarlierInstructions AdvisoryEngine::instructions_before(
       continue;
     // A command already cleared is in the aircraft's intent: applied again, it would be flown
     // twice (a second descent, a further speed change).
-    if (!in_force(first.callsign, first.resolution.command))
+    if (!in_force(first.callsign, first.resolution.command, first.resolution.target))
       out.by_track[first.track_id] = first.resolution.command;
     const std::optional<PartnerCommand>& with = first.resolution.with;
-    if (!with || in_force(with->callsign, with->command)) continue;
+    if (!with || in_force(with->callsign, with->command, with->target)) continue;
     const std::string& other = a.track_a == first.track_id ? a.track_b : a.track_a;
     partner_commands.emplace(
         with->track_id, Plan{with->command, a.los_t_s, id, other == with->track_id ? "" : other});
@@ -491,8 +493,9 @@ std::optional<ConflictPicture> AdvisoryEngine::picture_of(const TrackedConflict&
       !p.planned && own != published_.end() && !own->second.ranked.empty()) {
     const PublishedResolution& first = own->second.ranked.front();
     const std::optional<PartnerCommand>& with = first.resolution.with;
-    if (first.resolution.verified && with && in_force(first.callsign, first.resolution.command) &&
-        !in_force(with->callsign, with->command))
+    if (first.resolution.verified && with &&
+        in_force(first.callsign, first.resolution.command, first.resolution.target) &&
+        !in_force(with->callsign, with->command, with->target))
       for (std::size_t m = 0; m < 2; ++m)
         if (ids.at(m) == with->track_id)
           p.planned = PlannedCommand{m == 0 ? policy::PairMember::kA : policy::PairMember::kB,
@@ -928,7 +931,8 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   if (published == published_.end() || published->second.ranked.empty()) return false;
   const Resolution& first = published->second.ranked.front().resolution;
   // Cleared already, it is in the plan the conflict is predicted with: not a resolution any more.
-  if (in_force(published->second.ranked.front().callsign, first.command)) return false;
+  if (in_force(published->second.ranked.front().callsign, first.command, first.target))
+    return false;
   if (first.verified && first.command.kind == simulator::CommandKind::kNone)
     return advise_relied_on(conflict_id, picture, flown, ranked);
   // A resume is advised again as it comes.

@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "atc/service/phraseology.hpp"
+#include "atc/service/same_instruction.hpp"
 
 namespace atc::service {
 
@@ -18,16 +19,9 @@ constexpr std::int64_t kNsPerSecond = 1'000'000'000;
 constexpr std::int64_t kSecondsPerDay = 86'400;
 /// A plan's end is remembered this long (data time) to recognise advisories older than it.
 constexpr std::int64_t kPlanEndMemory_ns = 3600 * kNsPerSecond;
-/// Changes closer than this (m or m/s) are the same instruction.
-constexpr double kSameChange = 1e-3;
-
 bool same_instruction(const ResolutionView& a, const ResolutionView& b) {
-  // A target half a step or more away is another step of the same size ("reduce speed by
-  // 30 knots" again, once the first is flown); less is the same target drifting with the
-  // aircraft's state between publications.
-  return a.callsign == b.callsign && a.kind == b.kind &&
-         std::abs(a.change - b.change) < kSameChange && a.waypoint == b.waypoint &&
-         std::abs(a.target - b.target) < 0.5 * std::abs(a.change) + kSameChange;
+  return a.callsign == b.callsign && a.waypoint == b.waypoint &&
+         service::same_instruction({a.kind, a.change}, a.target, {b.kind, b.change}, b.target);
 }
 
 ResolutionView view_of(const ClearanceOrder& c) {

@@ -230,10 +230,10 @@ Resolution ResolutionAdvisor::jointly_described(const ConflictPicture& picture,
                                                 const simulator::AtcCommand& partner_command,
                                                 float q_value) const {
   Resolution r = described(picture, member, command, q_value);
-  r.with = PartnerCommand{partner.track_id, partner.callsign, partner_command};
   Resolution partner_part;
   partner_part.command = partner_command;
   describe_target(partner.traffic, partner_part);
+  r.with = PartnerCommand{partner.track_id, partner.callsign, partner_command, partner_part.target};
   r.text += ", with " + instruction_text(partner.callsign, partner_command, partner_part.target,
                                          partner_part.waypoint, settings_.level_system);
   return r;

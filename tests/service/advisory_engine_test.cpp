@@ -885,6 +885,55 @@ EngineOutput samples_only(AdvisoryEngine& engine, Flight& flight, double t_s) {
   return all;
 }
 
+// A second level change of the same size is another instruction than the one in force: A, cleared
+// to climb 300 m to 9500 m for A~B, meets D there and is advised to climb 300 m again, to 9800 m.
+// Taken for the clearance in force, that advice was not kept when advised again: a search ran
+// and the advisory went pending meanwhile (the blocked loop set, g2001_000140, without the
+// model: a verified first resolution withdrawn).
+TEST(AdvisoryEngine, ASecondClimbOfTheSameSizeIsNotTheClearanceInForce) {
+  simulator::Scenario s = simulator::make_encounter({});
+  simulator::AircraftInit d = s.aircraft.at(1);  // as in AClearedCommandIsNotFlownAgain...
+  d.callsign = "encounterD";
+  d.alt_m = d.cleared_alt_m = 9500.0;
+  d.position = simulator::destination(d.position, d.heading_deg + 180.0, d.tas_mps * 640.0);
+  s.aircraft.push_back(d);
+  EngineSettings settings = threaded();
+  settings.reask_interval_s = 0.0;  // advised again at every sample
+  AdvisoryEngine engine(settings, nullptr);
+  Flight flight(s);
+  const auto settle = [&engine] {
+    engine.wait_for_searches();
+    engine.collect_searches();
+  };
+  feed(engine, flight, 0.0);
+  settle();
+  const PublishedResolution cleared = engine.advisories().at("encounterA~encounterB").ranked.at(0);
+  ASSERT_EQ(cleared.resolution.text, "encounterA climb to 9500 m");
+  flight.obey(cleared.callsign, cleared.resolution.command);
+  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB"), flight.now_ns());
+  std::optional<int> verified_at;
+  for (int t = 1; t <= 400 && !verified_at; ++t) {
+    feed(engine, flight, t);
+    settle();
+    const auto ad = engine.advisories().find("encounterA~encounterD");
+    if (ad != engine.advisories().end() && !ad->second.ranked.empty() &&
+        ad->second.ranked[0].resolution.verified)
+      verified_at = t;
+  }
+  ASSERT_TRUE(verified_at) << "A~D never verified";
+  ASSERT_EQ(engine.advisories().at("encounterA~encounterD").ranked[0].resolution.text,
+            "encounterA climb to 9800 m");
+  for (int t = *verified_at + 1; t <= *verified_at + 5; ++t) {
+    samples_only(engine, flight, t);
+    const AdvisoryUpdate& ad = engine.advisories().at("encounterA~encounterD");
+    EXPECT_NE(ad.basis, Basis::kPending) << t << " s";
+    ASSERT_FALSE(ad.ranked.empty()) << t << " s";
+    EXPECT_EQ(ad.ranked[0].resolution.text, "encounterA climb to 9800 m") << t << " s";
+    EXPECT_TRUE(ad.ranked[0].resolution.verified) << t << " s";
+    settle();
+  }
+}
+
 TEST(AdvisoryEngine, ASearchOnItsThreadReplacesTheAdvisoryWhenItFinishes) {
   const EngineSettings settings = threaded();
   AdvisoryEngine engine(settings, nullptr);

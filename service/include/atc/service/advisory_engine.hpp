@@ -285,8 +285,11 @@ class AdvisoryEngine {
   /// on and from the time to act later: flown.late), or nullptr when it has none or it cannot
   /// be flown.
   const simulator::Trajectory* flown_with_instruction(const std::string& id, Flown& flown);
-  /// Whether `command` is the clearance in force for `callsign` (it is in the aircraft's plan).
-  bool in_force(const std::string& callsign, const simulator::AtcCommand& command) const;
+  /// Whether `command`, leading to `target` (0: not known or none), is the clearance in force
+  /// for `callsign` (it is in the aircraft's plan): same_instruction. A second climb of the same
+  /// size to the next level is not the first.
+  bool in_force(const std::string& callsign, const simulator::AtcCommand& command,
+                double target = 0.0) const;
   /// Whether advisory `a` (conflict `id`) is solved before conflict c, and c verified with its
   /// instructions as flown: in the order of their losses; a resume after every other resolution
   /// (it must not break what another conflict was advised, and waits until that is cleared),

@@ -78,6 +78,7 @@ struct PartnerCommand {
   std::string track_id;
   std::string callsign;
   simulator::AtcCommand command;  ///< as flown
+  double target = 0.0;            ///< the level (m) or CAS (m/s) it leads to; 0 otherwise
 };
 
 /// What one conflict's advice is computed from. Times are data seconds on the service's clock.
