@@ -1,9 +1,10 @@
 # What every program and library shares and none owns (docs/ARCHITECTURE.md).
 
-# atm_common: headers only, for libraries and programs alike (the nearest-rank quantile, the
-# input error every library's derives from).
-add_library(atm_common INTERFACE)
-target_include_directories(atm_common INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# atm_common: for libraries and programs alike (the nearest-rank quantile, the input error every
+# library's derives from, logging through spdlog, the contract failure).
+add_library(atm_common STATIC src/log.cpp src/contract.cpp)
+target_include_directories(atm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(atm_common PUBLIC fmt::fmt PRIVATE spdlog::spdlog atc_warnings)
 
 # atm_program: the programs' frame (the command line, --version, exit codes, stop signals);
 # programs link it through atc_program (cmake/program.cmake), libraries never.

@@ -3,9 +3,9 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <optional>
 
+#include "atc/common/log.hpp"
 #include "atc/dds/bound_check.hpp"
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
@@ -100,8 +100,7 @@ class RefusalLog {
 
   void update(std::uint64_t refused, std::chrono::steady_clock::time_point now) {
     if (refused == logged_ || (logged_at_ && now - *logged_at_ < std::chrono::minutes(1))) return;
-    std::fprintf(stderr, "atc-advisor: %llu %s rejected (too_long)\n",
-                 static_cast<unsigned long long>(refused - logged_), what_);
+    common::log_warn("{} {} rejected (too_long)", refused - logged_, what_);
     logged_ = refused;
     logged_at_ = now;
   }
@@ -137,7 +136,7 @@ struct AdvisorDds::Impl {
 
   static bool report(const dds::WriteResult& r, const char* what) {
     if (r.ok()) return true;
-    std::fprintf(stderr, "atc-advisor: %s not written: %s\n", what, r.message.c_str());
+    common::log_warn("{} not written: {}", what, r.message);
     return false;
   }
 };

@@ -4,11 +4,11 @@
 #include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
 #include <map>
 #include <memory>
 
 #include "advisor_dds.hpp"
+#include "atc/common/log.hpp"
 #include "atc/dds/error.hpp"
 #include "atc/service/advisory_engine.hpp"
 #include "atc/service/service_health.hpp"
@@ -32,10 +32,6 @@ std::int64_t wall_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
       .count();
-}
-
-bool logs(LogLevel config, LogLevel message) {
-  return static_cast<int>(message) <= static_cast<int>(config);
 }
 
 // The participant on an id of its own, from the process id: a service restarted after a crash
@@ -71,8 +67,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
   std::map<RejectReason, std::int64_t> logged_ns;  // last log line per rejection reason
   RejectionCounts reported{};
   std::int64_t last_tick_ns = 0, last_health_ns = 0, last_links_ns = 0, last_progress_ns = 0;
-  HealthReport health_report;       // the last one published; its figures are renewed each second
-  std::uint64_t reported_lost = 0;  // verified first resolutions lost, as last logged
+  HealthReport health_report;  // the last one published; its figures are renewed each second
   const auto publish_health = [&](std::int64_t now, std::int64_t through) {
     HealthReport& h = health_report;
     h.time_ns = now;
@@ -105,10 +100,8 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
       if (counts.at(i) == reported.at(i)) continue;
       const auto last = logged_ns.find(reason);
       if (last != logged_ns.end() && now - last->second < kLogIntervalNs) continue;
-      if (logs(config.log_level, LogLevel::kWarn))
-        std::fprintf(stderr, "atc-advisor: %llu track samples rejected (%s)\n",
-                     static_cast<unsigned long long>(counts.at(i) - reported.at(i)),
-                     std::string(to_string(reason)).c_str());
+      common::log_warn("{} track samples rejected ({})", counts.at(i) - reported.at(i),
+                       to_string(reason));
       reported.at(i) = counts.at(i);
       logged_ns[reason] = now;
     }
@@ -123,9 +116,9 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     const auto report = [&](const char* topic, std::size_t before, std::size_t after, bool feed) {
       if (before == after) return;
       const bool lost = feed && after == 0;
-      if (logs(config.log_level, lost ? LogLevel::kWarn : LogLevel::kInfo))
-        std::fprintf(stderr, "atc-advisor: %s: %zu writer%s matched%s\n", topic, after,
-                     after == 1 ? "" : "s", lost ? ", no feed" : "");
+      common::log_at(lost ? common::LogLevel::kWarn : common::LogLevel::kInfo,
+                     "{}: {} writer{} matched{}", topic, after, after == 1 ? "" : "s",
+                     lost ? ", no feed" : "");
     };
     report("atm/tracks", links.tracks, now.tracks, true);
     report("atm/flight_plans", links.plans, now.plans, true);
@@ -133,10 +126,8 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     links = now;
   };
 
-  if (logs(config.log_level, LogLevel::kInfo))
-    std::fprintf(stderr, "atc-advisor: running on domain %d, profile %s, %s\n", config.domain,
-                 config.profile.c_str(),
-                 policy ? ("model " + model_id).c_str() : "no model (search only)");
+  common::log_info("running on domain {}, profile {}, {}", config.domain, config.profile,
+                   policy ? "model " + model_id : std::string("no model (search only)"));
   while (!stop.load()) {
     InputBatch in = dds.take(kTakeTimeout);
     if (const std::int64_t t = wall_now_ns(); t - last_links_ns >= kLinksNs) {
@@ -146,10 +137,8 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     for (std::uint64_t i = 0; i < in.tracks_too_long; ++i)
       engine.on_rejected_track(RejectReason::kTooLong);
     for (const FlightPlanData& p : in.plans)
-      if (const std::optional<std::string> refused = engine.on_flight_plan(p);
-          refused && logs(config.log_level, LogLevel::kWarn))
-        std::fprintf(stderr, "atc-advisor: flight plan %s refused: %s\n", p.callsign.c_str(),
-                     refused->c_str());
+      if (const std::optional<std::string> refused = engine.on_flight_plan(p); refused)
+        common::log_warn("flight plan {} refused: {}", p.callsign, *refused);
     for (const std::string& c : in.plans_ended) engine.on_flight_plan_ended(c);
     for (const auto& [clearance, issued_ns] : in.clearances)
       publish(engine.on_clearance(clearance, issued_ns));
@@ -185,17 +174,6 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     const bool progressed = through != health_report.processed_through_ns;
     const bool second_passed = through / kNsPerS != health_report.processed_through_ns / kNsPerS;
     if (now - last_health_ns >= kHealthNs) {
-      // A verified first resolution that stops verifying is replaced: a controller may have
-      // been about to clear it.
-      if (const std::uint64_t lost = engine.counters().verified_lost; lost != reported_lost) {
-        if (logs(config.log_level, LogLevel::kInfo))
-          std::fprintf(stderr,
-                       "atc-advisor: %llu verified first resolutions no longer verified and were "
-                       "replaced (%llu so far)\n",
-                       static_cast<unsigned long long>(lost - reported_lost),
-                       static_cast<unsigned long long>(lost));
-        reported_lost = lost;
-      }
       HealthReport& h = health_report;
       h.instance = config.instance;
       h.tracks = static_cast<std::uint32_t>(engine.picture().size());
@@ -215,10 +193,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
       publish_health(now, through);
     }
   }
-  if (logs(config.log_level, LogLevel::kInfo))
-    std::fprintf(stderr, "atc-advisor: stopped after %llu samples, %llu advisories\n",
-                 static_cast<unsigned long long>(processed),
-                 static_cast<unsigned long long>(advisories));
+  common::log_info("stopped after {} samples, {} advisories", processed, advisories);
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "advisor_loop.hpp"
+#include "atc/common/log.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
 #include "atc/dds/profiles.hpp"
@@ -37,7 +38,6 @@ int program(CLI::App& app, int argc, char** argv) {
   app.add_option("--profile", o.profile, "Fast DDS XML profile name or file");
   app.add_option("--model", o.model_path, "model file (\"\": search only)");
   app.add_flag("--no-model", o.no_model, "search only, whatever the configuration says");
-  app.add_option("--log-level", o.log_level, "error, warn, info or debug");
   app.add_option("--act-delay", o.act_delay_s,
                  "seconds a controller and a pilot take to act on advice (advice.act_delay_s)");
   app.add_option("--pilot-reaction", o.pilot_reaction_s,
@@ -47,15 +47,17 @@ int program(CLI::App& app, int argc, char** argv) {
   app.add_flag("--check-config", check_config,
                "validate the configuration (and the model file), print it as JSON, exit");
   app.parse(argc, argv);
+  // --log-level is every program's (run_program's); here it is one of the configuration's layers.
+  if (app.count("--log-level") != 0) o.log_level = app["--log-level"]->as<std::string>();
   const atc::service::AdvisorConfig config = atc::service::resolve_advisor_config(o);
+  atc::common::set_log_level(config.log_level);
   // The model: none configured, or absent, is search only (said in health); a file that is
   // there but cannot be used is an error.
   std::optional<atc::policy::Policy> policy;
   std::string model_id;
   if (!config.model_path.empty()) {
     if (!std::filesystem::exists(config.model_path)) {
-      std::fprintf(stderr, "%s: no model file at %s: search only\n", kProgram,
-                   config.model_path.c_str());
+      atc::common::log_warn("no model file at {}: search only", config.model_path);
     } else {
       policy = atc::policy::Policy::load(config.model_path);
       model_id = atc::policy::model_id_of_file(config.model_path);

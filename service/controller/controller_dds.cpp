@@ -5,13 +5,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdint>
-#include <cstdio>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "atc/common/log.hpp"
 #include "atc/dds/bound_check.hpp"
 #include "atc/dds/error.hpp"
 #include "atc/dds/participant.hpp"
@@ -178,10 +178,8 @@ class ControllerDds {
       ++wall_ahead_;
       if (wall_ns - last_wall_ahead_log_ns_ >= kLogInterval_ns) {
         last_wall_ahead_log_ns_ = wall_ns;
-        std::fprintf(stderr,
-                     "atc-controller: ignoring data times more than 24 h ahead of the wall clock "
-                     "(%llu so far)\n",
-                     static_cast<unsigned long long>(wall_ahead_));
+        common::log_warn("ignoring data times more than 24 h ahead of the wall clock ({} so far)",
+                         wall_ahead_);
       }
       return;
     }
@@ -195,19 +193,15 @@ class ControllerDds {
     if (refused == refused_logged_) return;
     const std::int64_t wall_ns = wall_now_ns();
     if (wall_ns - last_refused_log_ns_ < kLogInterval_ns) return;
-    std::fprintf(stderr,
-                 "atc-controller: advisories refused, a string or sequence over its IDL bound: "
-                 "%llu (%llu so far)\n",
-                 static_cast<unsigned long long>(refused - refused_logged_),
-                 static_cast<unsigned long long>(refused));
+    common::log_warn("advisories refused, a string or sequence over its IDL bound: {} ({} so far)",
+                     refused - refused_logged_, refused);
     refused_logged_ = refused;
     last_refused_log_ns_ = wall_ns;
   }
 
   static bool report(const dds::WriteResult& r, const char* what, const std::string& callsign) {
     if (r.ok()) return true;
-    std::fprintf(stderr, "atc-controller: %s for %s not written: %s\n", what, callsign.c_str(),
-                 r.message.c_str());
+    common::log_warn("{} for {} not written: {}", what, callsign, r.message);
     return false;
   }
 
@@ -240,11 +234,10 @@ void run_controller(const ControllerOptions& options, const std::atomic<bool>& s
   check_issued_by(options.issued_by);
   ClearanceScheduler scheduler(options.delay_s, options.issued_by);
   ControllerDds dds(options.domain_id, options.profile, options.pace_with);
-  std::fprintf(stderr,
-               "atc-controller: domain %d, profile %s: clearing the first verified resolution of "
-               "each advisory %g data s after it, as %s\n",
-               options.domain_id, options.profile.c_str(), options.delay_s,
-               options.issued_by.c_str());
+  common::log_info(
+      "domain {}, profile {}: clearing the first verified resolution of each advisory {} data s "
+      "after it, as {}",
+      options.domain_id, options.profile, options.delay_s, options.issued_by);
 
   std::int64_t clock_ns = 0, service_through_ns = 0, reported_ns = 0, reported_wall_ns = 0;
   std::size_t given = 0, ended = 0;
@@ -281,9 +274,7 @@ void run_controller(const ControllerOptions& options, const std::atomic<bool>& s
       }
     }
   }
-  std::fprintf(stderr,
-               "atc-controller: %zu clearances given, %zu ended; those in force stay in force\n",
-               given, ended);
+  common::log_info("{} clearances given, {} ended; those in force stay in force", given, ended);
 }
 
 }  // namespace atc::service::controller

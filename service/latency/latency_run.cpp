@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "atc/common/input_error.hpp"
+#include "atc/common/log.hpp"
 #include "atc/dds/domain.hpp"
 #include "latency_dds.hpp"
 #include "latency_record.hpp"
@@ -30,7 +31,6 @@ namespace atc::service::latency {
 
 namespace {
 
-constexpr const char* kProgram = "atc-latency";
 constexpr auto kServiceTimeout = std::chrono::seconds(30);
 constexpr std::int64_t kNsPerS = 1'000'000'000;
 
@@ -140,13 +140,11 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
   settings.seed = o.seed;
   LoadTraffic traffic(settings);
   const LoadLayout& layout = traffic.layout();
-  std::fprintf(stderr,
-               "%s: %zu aircraft (%zu planted pairs, %zu of them clusters of three, replaced every "
-               "%.1f s; %zu background) in a %.0f km box, %g Hz, %g s warm-up + %g s measured, "
-               "domain %d, profile %s\n",
-               kProgram, o.aircraft, layout.planted_pairs, layout.clusters, layout.pair_life_s,
-               layout.background, layout.box_m / 1000.0, o.update_hz, o.warmup_s, o.duration_s,
-               domain, o.profile.c_str());
+  common::log_info(
+      "{} aircraft ({} planted pairs, {} of them clusters of three, replaced every {:.1f} s; {} "
+      "background) in a {:.0f} km box, {} Hz, {} s warm-up + {} s measured, domain {}, profile {}",
+      o.aircraft, layout.planted_pairs, layout.clusters, layout.pair_life_s, layout.background,
+      layout.box_m / 1000.0, o.update_hz, o.warmup_s, o.duration_s, domain, o.profile);
 
   std::unique_ptr<AdvisorProcess> advisor;
   if (!o.attach) {
@@ -158,18 +156,17 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
     advisor = std::make_unique<AdvisorProcess>(argv);
   }
   LatencyDds listening(domain, o.profile);
-  atc::simulator::edge::TrafficDds publishing(domain, o.profile, kProgram);
+  atc::simulator::edge::TrafficDds publishing(domain, o.profile);
   if (!listening.wait_for_service(kServiceTimeout) ||
       !publishing.wait_for_readers(kServiceTimeout)) {
-    std::fprintf(stderr, "%s: no atc-advisor on domain %d within %lld s\n", kProgram, domain,
-                 static_cast<long long>(kServiceTimeout.count()));
+    common::log_error("no atc-advisor on domain {} within {} s", domain, kServiceTimeout.count());
     return 1;
   }
   Listener listener(listening);
   const std::optional<HealthHeard> before =
       health_after(listener, 0, std::chrono::milliseconds(3000));
   if (!before) {
-    std::fprintf(stderr, "%s: no atm/health from the service within 3 s\n", kProgram);
+    common::log_error("no atm/health from the service within 3 s");
     return 1;
   }
 
@@ -205,8 +202,8 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
       }
     }
     if (traffic.slot_time_s(cycle + 1, 0) >= next_progress_s) {
-      std::fprintf(stderr, "%s: %.0f of %.0f s, %llu samples published\n", kProgram,
-                   next_progress_s, end_s, static_cast<unsigned long long>(log.size()));
+      common::log_info("{:.0f} of {:.0f} s, {} samples published", next_progress_s, end_s,
+                       log.size());
       next_progress_s += 10.0;
     }
   }
@@ -215,7 +212,7 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
   listener.stop();
   const int advisor_exit = advisor ? advisor->stop(std::chrono::milliseconds(5000)) : 0;
   if (!after) {
-    std::fprintf(stderr, "%s: no atm/health from the service after the run\n", kProgram);
+    common::log_error("no atm/health from the service after the run");
     return 1;
   }
 
@@ -223,25 +220,21 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
   const auto received =
       static_cast<std::int64_t>(after->samples_received - before->samples_received);
   const std::int64_t lost = static_cast<std::int64_t>(log.size()) - received;
-  std::fprintf(stderr,
-               "%s: %llu samples published, %lld lost; %llu advisories: p50 %.0f us, p99 %.0f us, "
-               "max %.0f us; %llu republications; %llu excluded, %llu in the warm-up\n",
-               kProgram, static_cast<unsigned long long>(log.size()), static_cast<long long>(lost),
-               static_cast<unsigned long long>(f.latency.count), f.latency.p50_us, f.latency.p99_us,
-               f.latency.max_us, static_cast<unsigned long long>(f.republication.count),
-               static_cast<unsigned long long>(f.excluded),
-               static_cast<unsigned long long>(f.warmup));
+  common::log_info(
+      "{} samples published, {} lost; {} advisories: p50 {:.0f} us, p99 {:.0f} us, max {:.0f} us; "
+      "{} republications; {} excluded, {} in the warm-up",
+      log.size(), lost, f.latency.count, f.latency.p50_us, f.latency.p99_us, f.latency.max_us,
+      f.republication.count, f.excluded, f.warmup);
   if (f.latency.count < 200)
-    std::fprintf(stderr, "%s: only %llu advisories were measured (200 make a run; %s)\n", kProgram,
-                 static_cast<unsigned long long>(f.latency.count),
-                 "a 60 s run plants about 240 conflicts");
-  if (advisor_exit != 0)
-    std::fprintf(stderr, "%s: atc-advisor exited with %d\n", kProgram, advisor_exit);
+    common::log_warn(
+        "only {} advisories were measured (200 make a run; a 60 s run plants about 240 conflicts)",
+        f.latency.count);
+  if (advisor_exit != 0) common::log_error("atc-advisor exited with {}", advisor_exit);
   if (csv.is_open()) {
     write_measured(csv, f.measured);
     csv.close();
     if (csv.fail()) {
-      std::fprintf(stderr, "%s: --out %s: writing failed\n", kProgram, o.out.c_str());
+      common::log_error("--out {}: writing failed", o.out);
       return 1;
     }
   }

@@ -38,8 +38,7 @@ std::vector<ConflictAdvice> summarize_advice(const std::vector<AdvisoryHeard>& a
   std::map<std::string, std::size_t> index;
   // The last verified first resolution each conflict advised (kept after its end).
   std::map<std::string, FirstResolution> last_verified;
-  const auto advised_elsewhere = [&last_verified](const std::string& id,
-                                                  const FirstResolution& r) {
+  const auto advised_elsewhere = [&last_verified](const std::string& id, const FirstResolution& r) {
     return std::any_of(last_verified.begin(), last_verified.end(), [&](const auto& other) {
       return other.first != id && same_instruction(other.second, r);
     });

@@ -17,6 +17,7 @@
 
 #include "advice_summary.hpp"
 #include "atc/common/input_error.hpp"
+#include "atc/common/log.hpp"
 #include "atc/common/quantile.hpp"
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/random.hpp"
@@ -282,8 +283,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
   const std::string scenarios_path = dir + "/scenarios.jsonl";
   simulator::write_scenarios(scenarios_path, scenarios);
 
-  std::fprintf(stderr, "atc-loop: %zu scenarios; flying the baselines (no advice)\n",
-               scenarios.size());
+  common::log_info("{} scenarios; flying the baselines (no advice)", scenarios.size());
   const std::vector<Baseline> baselines = fly_baselines(scenarios, o, stop);
   // The service's prediction of each cleared aircraft against its flight.
   std::vector<PredictionError> prediction_errors;
@@ -387,12 +387,10 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
                     << optional_number(e.h_m, 0) << ',' << optional_number(e.v_m, 0) << '\n';
       prediction_errors.push_back(std::move(e));
     }
-    std::fprintf(
-        stderr,
-        "atc-loop: %zu/%zu %s: %.0f s flown in %.1f s; baseline losses %zu (%zu "
-        "resolvable, %zu resolved); loop losses present %zu, unresolved %zu, induced "
-        "%zu\n",
-        k + 1, scenarios.size(), s.id.c_str(), flown_s,
+    common::log_info(
+        "{}/{} {}: {:.0f} s flown in {:.1f} s; baseline losses {} ({} resolvable, {} resolved); "
+        "loop losses present {}, unresolved {}, induced {}",
+        k + 1, scenarios.size(), s.id, flown_s,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - scenario_wall).count(),
         baseline.size(), outcome.losses.resolvable(), outcome.losses.resolved(),
         outcome.losses.count(LossClass::kPresent), outcome.losses.count(LossClass::kUnresolved),

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "atc/common/log.hpp"
 #include "atc/service/advisory_stability.hpp"
 #include "atc/service/same_instruction.hpp"
 #include "atc/service/track_prediction.hpp"
@@ -301,9 +302,8 @@ policy::Observation AdvisoryEngine::observation_of(const TrackState& track) cons
 bool AdvisoryEngine::in_force(const std::string& callsign, const simulator::AtcCommand& command,
                               double target) const {
   const auto given = clearances_.find(callsign);
-  return given != clearances_.end() &&
-         same_instruction({given->second.kind, given->second.change}, given->second.target,
-                          command, target);
+  return given != clearances_.end() && same_instruction({given->second.kind, given->second.change},
+                                                        given->second.target, command, target);
 }
 
 bool AdvisoryEngine::comes_before(const std::string& id, const AdvisoryUpdate& a,
@@ -836,8 +836,8 @@ bool AdvisoryEngine::advise_relied_on(const std::string& conflict_id,
     const std::size_t m = picture.pair[0].track_id == track_id ? 0 : 1;
     const PairAircraft& own = picture.pair.at(m);
     if (own.track_id != track_id || in_force(own.callsign, command)) continue;
-    Resolution r = advisor_.verify(
-        picture, m == 0 ? policy::PairMember::kA : policy::PairMember::kB, command);
+    Resolution r =
+        advisor_.verify(picture, m == 0 ? policy::PairMember::kA : policy::PairMember::kB, command);
     if (!r.verified) continue;
     const auto same = [&r](const Resolution& x) {
       return x.member == r.member && same_command(x.command, r.command);
@@ -849,6 +849,8 @@ bool AdvisoryEngine::advise_relied_on(const std::string& conflict_id,
     return true;
   }
   ++counters_.verified_lost;
+  common::log_warn("{}: \"{}\" no longer holds: replaced", conflict_id,
+                   published_.at(conflict_id).ranked.front().resolution.text);
   return false;
 }
 
@@ -946,6 +948,11 @@ bool AdvisoryEngine::keep_verified_first(const std::string& conflict_id,
   Resolution again = check_again(picture, flown, first);
   if (!again.verified) {
     ++counters_.verified_lost;
+    // A controller may have been about to clear it.
+    common::log_warn(
+        "{}: \"{}\" no longer verifies (the pair's closest approach with it {:.0f} m, "
+        "{:.0f} m): replaced",
+        conflict_id, first.text, again.min_h_m.value_or(-1.0), again.min_v_m.value_or(-1.0));
     return false;
   }
   ranked.erase(std::remove_if(ranked.begin(), ranked.end(), is_first), ranked.end());

@@ -2,11 +2,10 @@
 #include "atc/service/alpha_beta_filter.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
+#include "atc/common/contract.hpp"
 #include "atc/simulator/units.hpp"
 
 namespace atc::service {
@@ -16,8 +15,7 @@ namespace {
 constexpr double kBetaTolerance = 0.005;
 
 [[noreturn]] void filter_contract_failure(const char* what) noexcept {
-  std::fprintf(stderr, "atc::service::AlphaBetaFilter: %s\n", what);
-  std::abort();
+  common::contract_failure("atc::service::AlphaBetaFilter", what);
 }
 
 bool gains_valid(const AlphaBetaGains& g) noexcept {

@@ -2,17 +2,16 @@
 #include "atc/service/track_picture.hpp"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <stdexcept>
+
+#include "atc/common/contract.hpp"
 
 namespace atc::service {
 namespace {
 
 [[noreturn]] void picture_contract_failure(const char* what) noexcept {
-  std::fprintf(stderr, "atc::service track picture: %s\n", what);
-  std::abort();
+  common::contract_failure("atc::service track picture", what);
 }
 
 /// a + b, saturated to the int64 range (times from outside may be anything).

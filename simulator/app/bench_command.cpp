@@ -2,10 +2,10 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "atc/common/log.hpp"
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/scenario_generator.hpp"
@@ -54,8 +54,8 @@ int run_bench(const BenchOptions& options) {
   const Scenario scenario = generator.generate(0);
   const PerformanceTable& table = PerformanceTable::builtin();
   const std::vector<TrafficAircraft> traffic = traffic_of(scenario, table);
-  std::fprintf(stderr, "atc-sim bench: %zu aircraft of scenario %s, %d repeats\n", traffic.size(),
-               scenario.id.c_str(), options.repeats);
+  common::log_info("bench: {} aircraft of scenario {}, {} repeats", traffic.size(), scenario.id,
+                   options.repeats);
 
   // Simulation: every aircraft sampled at 1 Hz for an hour, as atc-sim run flies them.
   constexpr double kSimulated_s = 3600.0;

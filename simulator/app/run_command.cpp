@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "atc/common/input_error.hpp"
+#include "atc/common/log.hpp"
 #include "atc/common/stop_signal.hpp"
 #include "atc/dds/domain.hpp"
 #include "atc/simulator/plan_route.hpp"
@@ -102,8 +103,7 @@ class Pacer {
       if (!warned && std::chrono::steady_clock::now() - started >= kPaceWarnAfter) {
         warned = true;
         for (const auto& [instance, t] : through_ns_)
-          std::fprintf(stderr, "atc-sim: waiting for %s %s (processed through %lld ns)\n",
-                       instance.c_str(), what, static_cast<long long>(t));
+          common::log_warn("waiting for {} {} (processed through {} ns)", instance, what, t);
       }
     }
     return true;
@@ -126,8 +126,7 @@ void read_control_lines() {
       const std::lock_guard<std::mutex> lock(g_end_mutex);
       g_end_requests.insert(line.substr(4));
     } else if (!line.empty()) {
-      std::fprintf(stderr, "atc-sim: control line not understood (want \"end ID\"): %s\n",
-                   line.c_str());
+      common::log_warn("control line not understood (want \"end ID\"): {}", line);
     }
   }
   g_input_ended = true;
@@ -144,7 +143,7 @@ int run_run(const RunOptions& options) {
   const std::vector<Scenario> scenarios = load_scenarios(options.source);
   if (scenarios.empty()) throw common::InputError("no scenarios to fly");
   common::stop_on_signals();
-  TrafficDds dds(domain, options.profile, "atc-sim");
+  TrafficDds dds(domain, options.profile);
   const PerformanceTable& table = PerformanceTable::builtin();
   Pacer pacer(dds, options.paced_by, options.pace_margin_s);
   if (options.controlled) std::thread(read_control_lines).detach();
@@ -170,8 +169,8 @@ int run_run(const RunOptions& options) {
     std::vector<TrackReport> last_tracks(flight.size());
     aircraft_flown += flight.size();
     for (std::size_t i = 0; i < flight.size(); ++i) dds.publish(plan_of(flight, i, clock_ns));
-    std::fprintf(stderr, "atc-sim: scenario %s, %zu aircraft, %g s of data time\n",
-                 scenario.id.c_str(), flight.size(), options.duration_s);
+    common::log_info("scenario {}, {} aircraft, {} s of data time", scenario.id, flight.size(),
+                     options.duration_s);
     if (options.controlled) {
       std::printf("start %s %lld\n", scenario.id.c_str(),
                   static_cast<long long>(scenario_start_ns));
@@ -202,11 +201,10 @@ int run_run(const RunOptions& options) {
         for (const PilotAction& a : actions) {
           if (a.outcome.accepted()) {
             ++clearances_obeyed;
-            std::fprintf(stderr, "atc-sim: %s %s %.1f\n", flight.callsign(i).c_str(),
-                         std::string(to_string(a.command.kind)).c_str(), a.command.change);
+            common::log_info("{} {} {:.1f}", flight.callsign(i), to_string(a.command.kind),
+                             a.command.change);
           } else {
-            std::fprintf(stderr, "atc-sim: %s unable: %s\n", flight.callsign(i).c_str(),
-                         a.outcome.refusal.c_str());
+            common::log_warn("{} unable: {}", flight.callsign(i), a.outcome.refusal);
           }
         }
         if (step.plan_changed) dds.publish(plan_of(flight, i, time_ns));
@@ -261,11 +259,9 @@ int run_run(const RunOptions& options) {
       std::fflush(stdout);
     }
   }
-  std::fprintf(stderr,
-               "atc-sim: %zu aircraft flown, %zu tracks published, %zu clearances obeyed, %llu "
-               "samples refused\n",
-               aircraft_flown, tracks_published, clearances_obeyed,
-               static_cast<unsigned long long>(dds.refused()));
+  common::log_info(
+      "{} aircraft flown, {} tracks published, {} clearances obeyed, {} samples refused",
+      aircraft_flown, tracks_published, clearances_obeyed, dds.refused());
   return 0;
 }
 

@@ -3,11 +3,11 @@
 
 #include <array>
 #include <charconv>
-#include <cstdio>
 #include <stdexcept>
 #include <string_view>
 
 #include "atc/common/input_error.hpp"
+#include "atc/common/log.hpp"
 #include "atc/simulator/navdata_reader.hpp"
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/scenario_file.hpp"
@@ -136,8 +136,7 @@ std::vector<Scenario> generate_scenarios(ScenarioGenerator& generator, std::size
     out.push_back(categories.empty() ? generator.generate(i, &f)
                                      : generator.generate(i, categories[i], &f));
     if (facts != nullptr) facts->push_back(f);
-    if (n >= 50 && (i + 1) % 50 == 0)
-      std::fprintf(stderr, "atc-sim: %zu / %zu scenarios\n", i + 1, n);
+    if (n >= 50 && (i + 1) % 50 == 0) common::log_info("{} / {} scenarios", i + 1, n);
   }
   return out;
 }

@@ -1,11 +1,11 @@
 // atc-sim scenarios: generate conflict scenarios, write them, and report their statistics.
 #include <algorithm>
 #include <chrono>
-#include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "atc/common/input_error.hpp"
+#include "atc/common/log.hpp"
 #include "atc/simulator/navdata_reader.hpp"
 #include "atc/simulator/scenario_file.hpp"
 #include "scenario_source.hpp"
@@ -72,10 +72,8 @@ int run_scenarios(const ScenariosOptions& options) {
   } else {
     j["real_china_leg_km_median"] = nullptr;
     j["real_china_crossing_deg_median"] = nullptr;
-    std::fprintf(
-        stderr,
-        "atc-sim: %s/realdata/airways_traffic/earth_awy.dat not found: no real-airway figures\n",
-        options.shared_dir.c_str());
+    common::log_warn("{}/realdata/airways_traffic/earth_awy.dat not found: no real-airway figures",
+                     options.shared_dir);
   }
   j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.json) {

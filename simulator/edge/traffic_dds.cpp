@@ -3,10 +3,10 @@
 
 #include <atomic>
 #include <chrono>
-#include <cstdio>
 #include <optional>
 #include <utility>
 
+#include "atc/common/log.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
@@ -21,19 +21,17 @@ struct TrafficDds::Impl {
   dds::Reader<atm::Clearance> clearances;
   std::optional<dds::Reader<atm::ServiceHealth>> health;  ///< created when pacing asks for it
   std::atomic<std::uint64_t> refused{0};
-  std::string program;
 
-  Impl(int domain, const std::string& profile, std::string program_name)
+  Impl(int domain, const std::string& profile)
       : participant(dds::ParticipantOptions{domain, profile, {}}),
         tracks(participant),
         plans(participant),
-        clearances(participant),
-        program(std::move(program_name)) {}
+        clearances(participant) {}
 
   bool report(const dds::WriteResult& r, const char* what) {
     if (r.ok()) return true;
     ++refused;
-    std::fprintf(stderr, "%s: %s not written: %s\n", program.c_str(), what, r.message.c_str());
+    common::log_warn("{} not written: {}", what, r.message);
     return false;
   }
 
@@ -101,8 +99,8 @@ struct TrafficDds::Impl {
   }
 };
 
-TrafficDds::TrafficDds(int domain, const std::string& profile, std::string program)
-    : impl_(std::make_unique<Impl>(domain, profile, std::move(program))) {}
+TrafficDds::TrafficDds(int domain, const std::string& profile)
+    : impl_(std::make_unique<Impl>(domain, profile)) {}
 TrafficDds::~TrafficDds() = default;
 
 bool TrafficDds::publish(const TrackReport& track) {

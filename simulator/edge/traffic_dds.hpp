@@ -40,10 +40,10 @@ struct ClearanceReport {
 };
 
 /// One participant with the track and flight-plan writers and the clearance reader; refusals
-/// are logged on stderr under the `program` name.
+/// are logged (warn).
 class TrafficDds {
  public:
-  TrafficDds(int domain, const std::string& profile, std::string program);
+  TrafficDds(int domain, const std::string& profile);
   ~TrafficDds();
   /// Each returns false (with the reason on stderr, counted) when the sample is refused.
   bool publish(const TrackReport& track);

@@ -1,15 +1,16 @@
 // Trajectory-based conflict detection: per-interval closed form, block boxes and a spatial index.
 #include "atc/simulator/conflict_detection.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
-#include <cstdlib>
 #include <limits>
 #include <optional>
 #include <utility>
 
+#include "atc/common/contract.hpp"
 #include "atc/simulator/spatial_index.hpp"
 #include "atc/simulator/units.hpp"
 #include "linear_encounter.hpp"
@@ -28,18 +29,18 @@ constexpr std::int64_t kCheckBlock = 8;
 constexpr std::int64_t kIndexBlock = 12;
 
 [[noreturn]] void grid_failure(const Trajectory& a, const Trajectory& b) noexcept {
-  std::fprintf(stderr,
-               "atm_sim conflict detection: trajectories '%s' (t0 %.9g s, dt %.9g s) and '%s' "
-               "(t0 %.9g s, dt %.9g s) are not on one time grid: equal dt_s > 0 and t0_s "
-               "differing by whole steps are required\n",
-               a.id.c_str(), a.t0_s, a.dt_s, b.id.c_str(), b.t0_s, b.dt_s);
-  std::abort();
+  common::contract_failure(
+      "atm_sim conflict detection",
+      fmt::format(
+          "trajectories '{}' (t0 {:.9g} s, dt {:.9g} s) and '{}' (t0 {:.9g} s, dt {:.9g} s) "
+          "are not on one time grid: equal dt_s > 0 and t0_s differing by whole steps "
+          "are required",
+          a.id, a.t0_s, a.dt_s, b.id, b.t0_s, b.dt_s));
 }
 
 [[noreturn]] void index_failure(std::size_t index, std::size_t size) noexcept {
-  std::fprintf(stderr, "atm_sim conflict detection: subject index %zu out of range (%zu)\n", index,
-               size);
-  std::abort();
+  common::contract_failure("atm_sim conflict detection",
+                           fmt::format("subject index {} out of range ({})", index, size));
 }
 
 std::int64_t floor_div(std::int64_t n, std::int64_t d) noexcept {

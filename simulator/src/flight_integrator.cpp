@@ -2,14 +2,14 @@
 #include "atc/simulator/flight_integrator.hpp"
 
 #include <cvode/cvode.h>
+#include <fmt/format.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
+#include "atc/common/contract.hpp"
 #include "atc/simulator/point_mass_model.hpp"
 #include "atc/simulator/units.hpp"
 #include "newton_lu_solver.hpp"
@@ -23,10 +23,8 @@ enum Index : sunindextype { kDLat = 0, kDLon, kAlt, kTas, kHeading, kMass, kStat
 static_assert(kStates == detail::kNewtonSize);
 
 void check(int flag, const char* what) {
-  if (flag < 0) {
-    std::fprintf(stderr, "atm_sim: CVODE %s failed with flag %d\n", what, flag);
-    std::abort();
-  }
+  if (flag < 0)
+    common::contract_failure("atm_sim", fmt::format("CVODE {} failed with flag {}", what, flag));
 }
 
 }  // namespace

@@ -3,8 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
+
+#include "atc/common/contract.hpp"
 
 namespace atc::simulator {
 namespace {
@@ -14,8 +14,7 @@ constexpr std::size_t kCellsPerObject = 4;
 constexpr std::size_t kMinCells = 64;
 
 [[noreturn]] void index_failure(const char* what) noexcept {
-  std::fprintf(stderr, "atm_sim spatial index: %s\n", what);
-  std::abort();
+  common::contract_failure("atm_sim spatial index", what);
 }
 
 /// One slice's grid: origin, cell size and dimensions.

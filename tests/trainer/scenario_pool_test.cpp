@@ -14,7 +14,7 @@ namespace atc::trainer {
 namespace {
 
 TEST(ScenarioPool, AGeneratedPoolIsTheGeneratorsScenariosInOrderWhateverTheThreads) {
-  const ScenarioPool pool = generate_pool(128, 7, "test");  // two threads on a 2-core machine
+  const ScenarioPool pool = generate_pool(128, 7);  // two threads on a 2-core machine
   ASSERT_EQ(pool.scenarios.size(), 128u);
   simulator::ScenarioGenerator generator(7);
   for (const std::size_t i : {0u, 1u, 2u, 63u, 64u, 127u})
@@ -30,19 +30,19 @@ TEST(ScenarioPool, AGeneratedPoolIsTheGeneratorsScenariosInOrderWhateverTheThrea
 }
 
 TEST(ScenarioPool, TheDigestSeesEveryChange) {
-  ScenarioPool pool = generate_pool(3, 9, "test");
+  ScenarioPool pool = generate_pool(3, 9);
   const std::string digest = pool.digest;
   pool.scenarios[1].aircraft[0].alt_m += 1.0;
   EXPECT_NE(pool_digest(pool.scenarios), digest);
-  pool = generate_pool(3, 9, "test");
+  pool = generate_pool(3, 9);
   pool.scenarios[2].id = "other";
   EXPECT_NE(pool_digest(pool.scenarios), digest);
 }
 
 TEST(ScenarioPool, OverlapFindsTheTrainingScenariosOfATestSet) {
-  const ScenarioPool training = generate_pool(4, 5, "test");
-  const ScenarioPool other_seed = generate_pool(2, 6, "test");
-  const ScenarioPool larger = generate_pool(6, 5, "test");  // its first 4 are the training pool
+  const ScenarioPool training = generate_pool(4, 5);
+  const ScenarioPool other_seed = generate_pool(2, 6);
+  const ScenarioPool larger = generate_pool(6, 5);  // its first 4 are the training pool
   EXPECT_TRUE(overlap(describe(training), other_seed.scenarios).empty());
   EXPECT_EQ(overlap(describe(training), larger.scenarios),
             (std::vector<std::string>{"g5_000000", "g5_000001", "g5_000002", "g5_000003"}));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "atc/common/input_error.hpp"
+#include "atc/common/log.hpp"
 #include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/policy/model_file.hpp"
@@ -66,7 +67,7 @@ std::string default_model() {
 
 ScenarioPool load_scenarios(const Options& o) {
   if (!o.scenarios.empty()) return read_pool(o.scenarios);
-  if (o.generate) return generate_pool(*o.generate, *o.seed, kProgram, o.plausible);
+  if (o.generate) return generate_pool(*o.generate, *o.seed, o.plausible);
   throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
 }
 
@@ -75,9 +76,9 @@ void print_progress(const EvaluationProgress& p) {
   if (p.total < 50 && p.done != p.total) return;
   const double rate = p.done == 0 ? 0.0 : p.elapsed_s / static_cast<double>(p.done);
   const double eta_s = rate * static_cast<double>(p.total - p.done);
-  std::fprintf(
-      stderr, "%s: %s %zu / %zu scenarios, %zu solved (%.1f %%), ETA %.0f s\n", kProgram,
-      p.phase.c_str(), p.done, p.total, p.solved,
+  atc::common::log_info(
+      "{} {} / {} scenarios, {} solved ({:.1f} %), ETA {:.0f} s", p.phase, p.done, p.total,
+      p.solved,
       p.done == 0 ? 0.0 : 100.0 * static_cast<double>(p.solved) / static_cast<double>(p.done),
       eta_s);
 }
@@ -184,10 +185,9 @@ int evaluate_command(const Options& o) {
   if (policy) {
     const nlohmann::json& training = policy->training();
     if (!training.is_object() || !training.contains("pool")) {
-      std::fprintf(stderr,
-                   "%s: the model header records no training pool: cannot check that the test "
-                   "scenarios were held out\n",
-                   kProgram);
+      atc::common::log_warn(
+          "the model header records no training pool: cannot check that the test scenarios "
+          "were held out");
     } else {
       std::vector<std::string> held;
       try {

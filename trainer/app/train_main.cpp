@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "atc/common/input_error.hpp"
+#include "atc/common/log.hpp"
 #include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/policy/model_file.hpp"
@@ -60,9 +61,9 @@ int train(const Options& o) {
                                   ": cannot create the directory: " + ec.message());
   }
 
-  const ScenarioPool pool =
-      o.scenarios.empty() ? generate_pool(o.generate.value_or(kPaperPool), o.seed, "atc-train")
-                          : read_pool(o.scenarios);
+  const ScenarioPool pool = o.scenarios.empty()
+                                ? generate_pool(o.generate.value_or(kPaperPool), o.seed)
+                                : read_pool(o.scenarios);
 
   DqnLearner learner(config, o.seed);
   nlohmann::json training{{"config", to_json(config)},
@@ -78,9 +79,8 @@ int train(const Options& o) {
     run << training.dump(2) << '\n';
     if (!run) throw std::runtime_error(o.out + "/run.json: cannot write");
   }
-  std::fprintf(stderr, "atc-train: %zu scenarios (%s), %ld steps, configuration %s\n",
-               pool.scenarios.size(), pool.source.c_str(), config.learner.steps,
-               config_hash(config).substr(0, 12).c_str());
+  atc::common::log_info("{} scenarios ({}), {} steps, configuration {}", pool.scenarios.size(),
+                        pool.source, config.learner.steps, config_hash(config).substr(0, 12));
 
   TrainingLog log(o.out + "/train.csv");
   const auto start = Clock::now();
@@ -102,20 +102,20 @@ int train(const Options& o) {
     last_report = now;
     const double elapsed = std::chrono::duration<double>(now - start).count();
     const double rate = static_cast<double>(step) / elapsed;
-    std::fprintf(stderr,
-                 "atc-train: step %ld/%ld, %.0f steps/s, epsilon %.3f, last 100 episodes: mean "
-                 "reward %.3f, success %.1f %%, ETA %s\n",
-                 step, config.learner.steps, rate, l.epsilon_at(step), l.recent_mean_reward(),
-                 100.0 * l.recent_success_rate(),
-                 format_duration(static_cast<double>(config.learner.steps - step) / rate).c_str());
+    atc::common::log_info(
+        "step {}/{}, {:.0f} steps/s, epsilon {:.3f}, last 100 episodes: mean reward {:.3f}, "
+        "success {:.1f} %, ETA {}",
+        step, config.learner.steps, rate, l.epsilon_at(step), l.recent_mean_reward(),
+        100.0 * l.recent_success_rate(),
+        format_duration(static_cast<double>(config.learner.steps - step) / rate));
   };
   learner.train(pool.scenarios, callbacks);
   const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
   learner.policy(training).save(o.out + "/model.bin");
-  std::fprintf(stderr, "atc-train: %ld steps in %s (%.0f steps/s); model %s/model.bin (%s)\n",
-               config.learner.steps, format_duration(elapsed).c_str(),
-               static_cast<double>(config.learner.steps) / elapsed, o.out.c_str(),
-               atc::policy::model_id_of_file(o.out + "/model.bin").c_str());
+  atc::common::log_info("{} steps in {} ({:.0f} steps/s); model {}/model.bin ({})",
+                        config.learner.steps, format_duration(elapsed),
+                        static_cast<double>(config.learner.steps) / elapsed, o.out,
+                        atc::policy::model_id_of_file(o.out + "/model.bin"));
   write_curves(log.episodes(), o.out, !o.no_plots);
   return 0;
 }

@@ -5,6 +5,8 @@
 #include <cstdlib>
 #include <stdexcept>
 
+#include "atc/common/log.hpp"
+
 namespace atc::trainer::app {
 
 TrainingLog::TrainingLog(const std::string& path) : path_(path), out_(path) {
@@ -68,8 +70,7 @@ bool write_curves(const std::vector<EpisodeRecord>& episodes, const std::string&
   if (!plot) return true;
   const std::string command = "gnuplot '" + script + "' 2>&1";
   if (std::system(command.c_str()) != 0) {
-    std::fprintf(stderr, "atc-train: gnuplot failed or is missing: no PNG plots (%s)\n",
-                 script.c_str());
+    atc::common::log_warn("gnuplot failed or is missing: no PNG plots ({})", script);
     return false;
   }
   return true;

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <atomic>
-#include <cstdio>
 #include <thread>
 
+#include "atc/common/log.hpp"
 #include "atc/policy/checksums.hpp"
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/scenario_file.hpp"
@@ -13,8 +13,7 @@
 
 namespace atc::trainer {
 
-ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string& program,
-                           bool plausible) {
+ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, bool plausible) {
   ScenarioPool pool;
   pool.source = "generate";
   pool.seed = seed;
@@ -32,8 +31,7 @@ ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string&
     for (std::size_t i = first; i < n; i += threads) {
       pool.scenarios[i] = generator.generate(i);
       const std::size_t count = ++done;
-      if (n >= 500 && count % 500 == 0)
-        std::fprintf(stderr, "%s: %zu / %zu scenarios generated\n", program.c_str(), count, n);
+      if (n >= 500 && count % 500 == 0) common::log_info("{} / {} scenarios generated", count, n);
     }
   };
   std::vector<std::thread> workers;

@@ -16,7 +16,8 @@ struct ProgramVersion {
   std::string_view revision;  ///< the git revision it was built from (ATC_GIT_REVISION)
 };
 
-/// Runs a program: makes its command line (`name`, `description`, --version), and calls
+/// Runs a program: starts its log ("<name>: <text>" on stderr, common/log.hpp), makes its
+/// command line (`name`, `description`, --version, --log-level), and calls
 /// `program`, which declares its options on it, parses `argv` with it (app.parse(argc, argv)),
 /// runs, and returns the exit code. What escapes becomes the ICD's exit code with one line on
 /// stderr, "<name>: <message>": 2 for a command-line error (CLI11's, or UsageError, followed by

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "atc/common/input_error.hpp"
+#include "atc/common/log.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/service/phraseology.hpp"
 
@@ -24,8 +25,8 @@ class ConfigError : public common::InputError {
   using common::InputError::InputError;
 };
 
-/// The least severe messages logged.
-enum class LogLevel { kError, kWarn, kInfo, kDebug };
+/// The least severe messages logged (log.level).
+using common::LogLevel;
 
 /// The service's settings, SI units, every default the shipped deploy/config/advisor.toml holds.
 /// The comments give each key's TOML table and name.

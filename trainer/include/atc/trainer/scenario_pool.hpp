@@ -36,10 +36,8 @@ struct ScenarioPool {
 };
 
 /// Scenarios 0..n-1 of `atc-sim scenarios --generate n --seed seed` (the same scenarios; with
-/// `plausible`, those of --plausible); progress on stderr for large sets, each line prefixed with
-/// `program`.
-ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, const std::string& program,
-                           bool plausible = false);
+/// `plausible`, those of --plausible); progress in the log (info) for large sets.
+ScenarioPool generate_pool(std::size_t n, std::uint64_t seed, bool plausible = false);
 /// A scenario file (ICD); ScenarioPoolError on any bad line, or if it holds no scenario.
 ScenarioPool read_pool(const std::string& path);
 
