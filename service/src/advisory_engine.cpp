@@ -48,6 +48,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.advice.act_delay_s = c.act_delay_s;
   s.advice.level_system = c.level_system;
   s.advice.minima = {c.separation_h_m + c.separation_buffer_h_m, c.separation_v_m};
+  s.advice.detection_minima = s.monitor.minima;
   s.predict_horizon_s = c.predict_horizon_s;
   s.advise_before_s = c.advise_before_s;
   s.settle_s = c.settle_s;

@@ -142,9 +142,14 @@ Resolution ResolutionAdvisor::verify(const ConflictPicture& picture, policy::Pai
       r.verified = r.prediction_ok = false;
       return r;
     }
+    // What flies something new keeps the buffer: the commanded aircraft, or, with no further
+    // instruction, the other (flying an earlier conflict's instruction); the aircraft as
+    // predicted is judged with the neighbours as the detection judges it.
+    const bool none = command.kind == simulator::CommandKind::kNone;
     const simulator::SeparationVerdict v = simulator::check_pair_separation(
-        m == 0 ? *commanded : *other.prediction, m == 0 ? *other.prediction : *commanded,
-        neighbours_for(picture, *commanded), picture.t_s, picture.window_end_s, settings_.minima);
+        none ? *other.prediction : *commanded, none ? *commanded : *other.prediction,
+        neighbours_for(picture, *commanded), picture.t_s, picture.window_end_s, settings_.minima,
+        settings_.detection_minima);
     const bool first = i + 1 == starts.size();
     r.verified = r.verified && v.separated;
     r.prediction_ok = r.prediction_ok && v.prediction_ok;
@@ -208,9 +213,10 @@ void ResolutionAdvisor::judge_jointly(const ConflictPicture& picture, std::size_
       std::erase(around, partner.prediction);
       around.push_back(&q);
       // The pair with each other and with everyone, then the partner with everyone else.
+      // The pair aircraft not commanded flies as predicted (the partner is checked below).
       const simulator::SeparationVerdict pair =
-          simulator::check_pair_separation(m == 0 ? o : other, m == 0 ? other : o, around,
-                                           picture.t_s, picture.window_end_s, settings_.minima);
+          simulator::check_pair_separation(o, other, around, picture.t_s, picture.window_end_s,
+                                           settings_.minima, settings_.detection_minima);
       around.back() = &other;
       const simulator::SeparationVerdict with_partner = simulator::check_pair_separation(
           o, q, around, picture.t_s, picture.window_end_s, settings_.minima);

@@ -18,6 +18,20 @@ SeparationVerdict check_pair_separation(const Trajectory& a, const Trajectory& b
   return verdict;
 }
 
+SeparationVerdict check_pair_separation(const Trajectory& a, const Trajectory& b,
+                                        std::span<const Trajectory* const> neighbours,
+                                        double t_from_s, double t_to_s,
+                                        const SeparationMinima& minima,
+                                        const SeparationMinima& b_minima) {
+  SeparationVerdict verdict;
+  verdict.pair = analyze_pair(a, b, t_from_s, t_to_s, minima);
+  if (verdict.pair.loss) return verdict;
+  const std::array<const Trajectory*, 1> what_if{&a}, as_predicted{&b};
+  verdict.separated = !any_loss(what_if, neighbours, t_from_s, t_to_s, minima) &&
+                      !any_loss(as_predicted, neighbours, t_from_s, t_to_s, b_minima);
+  return verdict;
+}
+
 SeparationVerdict check_pair_separation(TrajectoryPredictor& predictor, const TrafficAircraft& a,
                                         const TrafficAircraft& b,
                                         std::span<const Trajectory* const> neighbours, double t0_s,

@@ -323,6 +323,34 @@ TEST(ResolutionAdvisor, ACommandMustKeepSeparationWhenItStartsTheTimeToActLater)
   EXPECT_LT(*r_late.min_v_m, *r_now.min_v_m);  // the nearer of the two starts
 }
 
+// What a command changes keeps the buffer; what it does not is judged as the detection judges
+// it. C flies beside B, 10.3 km to its right at its level: no conflict at 10 km (B~C is not one),
+// inside the buffer of 500 m (the both-levels loop set, g4001_000191: every resolution that left
+// B as predicted was withdrawn when the noise moved B~C inside 10.5 km). A's climb verifies; B's
+// own climb, which passes C within the buffer while it climbs, does not.
+TEST(ResolutionAdvisor, TheAircraftNotCommandedIsJudgedWithItsNeighboursAtTheDetectionMinima) {
+  simulator::Scenario s = head_on();
+  simulator::AircraftInit c = s.aircraft.at(1);
+  c.callsign = "BESIDE";
+  const double right_deg = std::fmod(c.heading_deg + 90.0, 360.0);
+  c.position = simulator::destination(c.position, right_deg, 10300.0);
+  for (simulator::Waypoint& w : c.route)
+    w.position = simulator::destination(w.position, right_deg, 10300.0);
+  s.aircraft.push_back(c);
+  const Traffic t(s);
+  const ConflictPicture p = t.picture();
+  AdviceSettings buffered = unlimited();
+  buffered.minima = {10500.0, 300.0};
+  buffered.detection_minima = {10000.0, 300.0};
+  ResolutionAdvisor advisor(nullptr, buffered);
+  EXPECT_TRUE(advisor.verify(p, PairMember::kA, {CommandKind::kClimb, 300.0}).verified);
+  EXPECT_FALSE(advisor.verify(p, PairMember::kB, {CommandKind::kClimb, 300.0}).verified);
+  AdviceSettings everyone_buffered = buffered;
+  everyone_buffered.detection_minima = everyone_buffered.minima;
+  ResolutionAdvisor strict(nullptr, everyone_buffered);
+  EXPECT_FALSE(strict.verify(p, PairMember::kA, {CommandKind::kClimb, 300.0}).verified);
+}
+
 TEST(ResolutionAdvisor, NothingIsVerifiedWhenTheLossIsNearerThanTheTimeToAct) {
   simulator::EncounterSpec spec;
   spec.t_centre_s = 120.0;

@@ -10,6 +10,7 @@
 
 #include "all_pairs.hpp"
 #include "atc/simulator/random.hpp"
+#include "atc/simulator/separation_check.hpp"
 #include "atc/simulator/spatial_index.hpp"
 #include "atc/simulator/units.hpp"
 
@@ -448,6 +449,21 @@ TEST(SpatialIndex, OverlappingPairsEqualAllPairsBoxTest) {
   }
   EXPECT_GT(brute.size(), 50u);
   EXPECT_EQ(overlapping_pairs(boxes, n), brute);
+}
+
+// The pair check with two minima: the what-if (a) and the pair with each other at the first, the
+// aircraft as predicted (b) with the neighbours at the second. C flies 10.3 km beside B.
+TEST(SeparationCheck, TheAircraftAsPredictedMeetsTheNeighboursAtItsOwnMinima) {
+  const LocalFrame frame({47.0, 8.0});
+  const Trajectory a = frame_line(frame, "A", 0.0, 60, 0.0, 0.0, 0.0, 200.0, 9000.0);
+  const Trajectory b = frame_line(frame, "B", 0.0, 60, 30000.0, 0.0, 0.0, 200.0, 9000.0);
+  const Trajectory c = frame_line(frame, "C", 0.0, 60, 40300.0, 0.0, 0.0, 200.0, 9000.0);
+  const std::vector<const Trajectory*> neighbours{&c};
+  const SeparationMinima buffered{10500.0, 300.0}, detection{10000.0, 300.0};
+  EXPECT_TRUE(check_pair_separation(a, b, neighbours, 0.0, 250.0, buffered, detection).separated);
+  EXPECT_FALSE(check_pair_separation(a, b, neighbours, 0.0, 250.0, buffered, buffered).separated);
+  EXPECT_FALSE(check_pair_separation(b, a, neighbours, 0.0, 250.0, buffered, detection).separated);
+  EXPECT_FALSE(check_pair_separation(a, b, neighbours, 0.0, 250.0, buffered).separated);
 }
 
 }  // namespace

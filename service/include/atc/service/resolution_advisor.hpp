@@ -48,6 +48,9 @@ struct AdviceSettings {
   /// The separation a what-if must keep to verify: the minima, with the service's buffer added
   /// to the horizontal one (separation.buffer_h_m; conflicts are detected at the minima).
   simulator::SeparationMinima minima;
+  /// The minima conflicts are detected at: what a command does not change (the pair aircraft not
+  /// commanded, with the neighbours) is judged at these, as the detection judges it.
+  simulator::SeparationMinima detection_minima;
 };
 
 /// One aircraft of the conflict's pair.

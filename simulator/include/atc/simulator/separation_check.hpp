@@ -34,4 +34,16 @@ SeparationVerdict check_pair_separation(const Trajectory& a, const Trajectory& b
                                         double t_from_s, double t_to_s,
                                         const SeparationMinima& minima = {});
 
+/// The same where only `a` flies something new (a command, or an instruction not yet flown):
+/// the pair with each other and `a` with the neighbours are judged at `minima`, and `b`, which
+/// flies as predicted, with the neighbours at `b_minima`. A service verifies a what-if with a
+/// buffer beyond the minima and judges what the command does not change as its detection does:
+/// b passing a neighbour inside the buffer but outside the minima is no conflict, and no command
+/// to a must resolve it.
+SeparationVerdict check_pair_separation(const Trajectory& a, const Trajectory& b,
+                                        std::span<const Trajectory* const> neighbours,
+                                        double t_from_s, double t_to_s,
+                                        const SeparationMinima& minima,
+                                        const SeparationMinima& b_minima);
+
 }  // namespace atc::simulator
