@@ -275,10 +275,9 @@ SlotOutput LoadTraffic::step(std::size_t slot, double t_s, std::int64_t epoch_ns
     throw std::runtime_error("integration failed for " + a.callsign);
   const simulator::AircraftState s = a.integrator.state();
   const double vs = a.integrator.controls().vs_mps;
-  TrackReport r{
-      a.callsign,    a.callsign, a.type, time_ns,
-      s.position,    s.alt_m,    0.0,    std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
-      s.heading_deg, vs};
+  TrackReport r{a.callsign,    a.callsign, a.type, time_ns,
+                s.position,    s.alt_m,    0.0,    simulator::ground_speed_mps(s, vs),
+                s.heading_deg, vs};
   a.last_report = r;
   out.track = std::move(r);
   return out;

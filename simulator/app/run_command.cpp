@@ -218,7 +218,7 @@ int run_run(const RunOptions& options) {
                       s.position,
                       s.alt_m,
                       options.noise ? ft_to_m(25.0) : scenario.aircraft[i].alt_quantum_m,
-                      std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
+                      ground_speed_mps(s, vs),
                       s.heading_deg,
                       vs};
         if (options.controlled)

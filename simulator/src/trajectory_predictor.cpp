@@ -7,8 +7,7 @@
 namespace atc::simulator {
 
 TrajectorySample sample_of(double t_s, const AircraftState& s, double vs_mps) {
-  const double gs = std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs_mps * vs_mps));
-  return make_sample(t_s, s.position, s.alt_m, gs, s.heading_deg, vs_mps);
+  return make_sample(t_s, s.position, s.alt_m, ground_speed_mps(s, vs_mps), s.heading_deg, vs_mps);
 }
 
 TrajectorySample sample_of(const FlightIntegrator& integrator, double t_s) {

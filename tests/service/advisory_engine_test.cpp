@@ -19,10 +19,9 @@
 #include <vector>
 
 #include "atc/simulator/encounter.hpp"
-#include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/plan_route.hpp"
-#include "atc/simulator/scenario_traffic.hpp"
+#include "atc/simulator/scenario_flight.hpp"
 #include "three_converging.hpp"
 
 namespace atc::service {
@@ -37,45 +36,41 @@ const policy::Policy& shipped_policy() {
   return policy;
 }
 
-// The encounter flown by the simulator's integrators: the pseudo-pilot obeys clearances.
+// The encounter flown as atc-sim flies it (simulator::ScenarioFlight): the pseudo-pilot obeys
+// each clearance at the next step.
 class Flight {
  public:
-  explicit Flight(simulator::Scenario s = simulator::make_encounter({})) : scenario_(std::move(s)) {
-    for (const simulator::AircraftInit& init : scenario_.aircraft) {
-      const simulator::TrafficAircraft a =
-          simulator::traffic_of(init, simulator::PerformanceTable::builtin());
-      aircraft_.emplace_back(*a.perf);
-      aircraft_.back().reset(0.0, a.state, a.intent);
-      ids_.push_back(init.callsign);
-      types_.push_back(init.type);
-    }
-  }
+  explicit Flight(simulator::Scenario s = simulator::make_encounter({}))
+      : flight_(s, simulator::PerformanceTable::builtin()) {}
   void fly_to(double t_s) {
-    for (simulator::FlightIntegrator& f : aircraft_)
-      ASSERT_EQ(f.advance_to(t_s), simulator::IntegrationStatus::kOk);
+    std::vector<simulator::PilotAction> actions;
+    for (std::size_t i = 0; i < flight_.size(); ++i) flight_.fly_to(i, t_s, &actions);
+    for (const simulator::PilotAction& a : actions)
+      ASSERT_TRUE(a.outcome.accepted())
+          << flight_.callsign(a.aircraft) << ": " << a.outcome.refusal;
     t_s_ = t_s;
   }
   TrackSample sample(std::size_t i) const {
-    const simulator::AircraftState s = aircraft_[i].state();
-    const double vs = aircraft_[i].vertical_speed_mps();
+    const simulator::AircraftState s = flight_.integrator(i).state();
+    const double vs = flight_.integrator(i).vertical_speed_mps();
     TrackSample out;
-    out.track_id = out.callsign = ids_[i];
-    out.aircraft_type = types_[i];
-    out.time_ns = kT0 + std::llround(t_s_ * 1e9);
+    out.track_id = out.callsign = flight_.callsign(i);
+    out.aircraft_type = flight_.type(i);
+    out.time_ns = now_ns();
     out.arrival_ns = out.time_ns;
     out.lat_deg = s.position.lat_deg;
     out.lon_deg = s.position.lon_deg;
     out.alt_m = s.alt_m;
-    out.gs_mps = std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs));
+    out.gs_mps = simulator::ground_speed_mps(s, vs);
     out.track_deg = s.heading_deg;
     out.vs_mps = vs;
     return out;
   }
   FlightPlanData plan(std::size_t i) const {
-    const simulator::FlightIntent& intent = aircraft_[i].intent();
+    const simulator::FlightIntent& intent = flight_.integrator(i).intent();
     FlightPlanData p;
-    p.callsign = ids_[i];
-    p.aircraft_type = types_[i];
+    p.callsign = flight_.callsign(i);
+    p.aircraft_type = flight_.type(i);
     const simulator::PlanRoute shown = simulator::plan_route(intent);
     for (const simulator::Waypoint& w : shown.route)
       p.route.push_back({w.name, w.position.lat_deg, w.position.lon_deg});
@@ -83,32 +78,27 @@ class Flight {
     p.cleared_alt_m = intent.cleared_alt_m;
     p.cleared_cas_mps = intent.cleared_cas_mps;
     p.offset_m = intent.offset_m;
-    p.time_ns = kT0 + std::llround(t_s_ * 1e9);
+    p.time_ns = now_ns();
     return p;
   }
+  /// Obeyed at the next fly_to (refused: the test fails there).
   void obey(const std::string& callsign, const simulator::AtcCommand& command) {
-    for (std::size_t i = 0; i < ids_.size(); ++i) {
-      if (ids_[i] != callsign) continue;
-      const simulator::CommandOutcome o = simulator::apply_command(
-          command, aircraft_[i].intent(), aircraft_[i].state(),
-          simulator::PerformanceTable::builtin().find_or_fallback(types_[i]));
-      ASSERT_TRUE(o.accepted()) << o.refusal;
-      aircraft_[i].set_intent(*o.intent);
-    }
+    const std::size_t i = flight_.index_of(callsign);
+    ASSERT_LT(i, flight_.size()) << callsign;
+    flight_.obey_at(i, t_s_, command);
   }
   /// Whether the pair is in loss of separation now.
   bool in_loss() const {
-    const simulator::AircraftState a = aircraft_[0].state(), b = aircraft_[1].state();
+    const simulator::AircraftState a = flight_.integrator(0).state();
+    const simulator::AircraftState b = flight_.integrator(1).state();
     return simulator::distance_m(a.position, b.position) < 10000.0 &&
            std::abs(a.alt_m - b.alt_m) < 300.0;
   }
-  std::size_t size() const { return ids_.size(); }
+  std::size_t size() const { return flight_.size(); }
   std::int64_t now_ns() const { return kT0 + std::llround(t_s_ * 1e9); }
 
  private:
-  simulator::Scenario scenario_;
-  std::vector<simulator::FlightIntegrator> aircraft_;
-  std::vector<std::string> ids_, types_;
+  simulator::ScenarioFlight flight_;
   double t_s_ = 0.0;
 };
 

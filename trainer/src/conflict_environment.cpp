@@ -154,8 +154,7 @@ void ConflictEnvironment::fly_period(double t_to_s) {
 TrafficAircraft ConflictEnvironment::observed(const Flight& f) {
   const simulator::AircraftState s = f.integrator.state();
   const double vs = f.integrator.vertical_speed_mps();
-  simulator::SurveilledState seen{s.position, s.alt_m,
-                                  std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs * vs)),
+  simulator::SurveilledState seen{s.position, s.alt_m, simulator::ground_speed_mps(s, vs),
                                   s.heading_deg};
   TrafficAircraft t = f.nominal;
   if (noise_) {
@@ -180,8 +179,12 @@ void ConflictEnvironment::observe() {
   traffic.clear();
   traffic.reserve(scenario_->aircraft.size());
   const auto observation_of = [](const TrafficAircraft& a, const std::string& type, double vs) {
-    const double gs = std::sqrt(std::max(0.0, a.state.tas_mps * a.state.tas_mps - vs * vs));
-    return policy::Observation{a.state.position, a.state.alt_m, gs, a.state.heading_deg, vs, type};
+    return policy::Observation{a.state.position,
+                               a.state.alt_m,
+                               simulator::ground_speed_mps(a.state, vs),
+                               a.state.heading_deg,
+                               vs,
+                               type};
   };
   episode_.observed_pair.clear();
   for (const Flight& f : pair_) {

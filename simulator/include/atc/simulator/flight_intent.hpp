@@ -1,6 +1,8 @@
 // What an aircraft is flying: its state, its flight plan and the ATC commands in force.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <optional>
 #include <vector>
@@ -18,6 +20,12 @@ struct AircraftState {
   double heading_deg = 0.0;  ///< true heading, [0, 360)
   double mass_kg = 0.0;
 };
+
+/// The ground speed of `s` climbing or descending at vs_mps, m/s: with no wind, TAS cos(gamma)
+/// with sin(gamma) = vs / TAS (0 if |vs| exceeds the TAS).
+inline double ground_speed_mps(const AircraftState& s, double vs_mps) {
+  return std::sqrt(std::max(0.0, s.tas_mps * s.tas_mps - vs_mps * vs_mps));
+}
 
 /// The flight plan with the ATC commands in force: what guidance flies.
 struct FlightIntent {
