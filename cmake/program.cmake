@@ -13,11 +13,10 @@ function(atc_program name)
   target_link_libraries(${name} PRIVATE ${arg_LINK} atm_program atc_git_revision CLI11::CLI11
                         atc_warnings)
   target_compile_definitions(${name} PRIVATE ATC_VERSION="${PROJECT_VERSION}")
-  # GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting, in the
-  # files that declare the options.
+  # The mains declare the options.
   foreach(source IN LISTS arg_SOURCES)
     if(source MATCHES "main\\.cpp$")
-      set_source_files_properties(${source} PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+      atc_cli11_sources(${source})
     endif()
   endforeach()
   install(TARGETS ${name} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -10,5 +10,4 @@ target_link_libraries(atm_common PUBLIC fmt::fmt PRIVATE spdlog::spdlog atc_warn
 # programs link it through atc_program (cmake/program.cmake), libraries never.
 add_library(atm_program STATIC src/program.cpp src/stop_signal.cpp)
 target_link_libraries(atm_program PUBLIC atm_common PRIVATE CLI11::CLI11 atc_warnings)
-# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
-set_source_files_properties(src/program.cpp PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+atc_cli11_sources(src/program.cpp)

@@ -19,9 +19,7 @@ add_executable(atm_common_tests
   common/program_test.cpp)
 target_link_libraries(atm_common_tests PRIVATE atm_common atm_program CLI11::CLI11 atc_warnings
                       GTest::gtest_main)
-# GCC 12 reports a false -Wnull-dereference inside CLI11's inlined string splitting.
-set_source_files_properties(common/program_test.cpp common/log_test.cpp
-                            PROPERTIES COMPILE_OPTIONS -Wno-null-dereference)
+atc_cli11_sources(common/program_test.cpp common/log_test.cpp)
 gtest_discover_tests(atm_common_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The layers (docs/ARCHITECTURE.md, label layering): what each library links as CMake has it
