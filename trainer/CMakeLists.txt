@@ -42,7 +42,8 @@ target_sources(atm_training PRIVATE
   src/evaluation.cpp)
 
 # atc-eval: evaluates a policy or a baseline on scenarios (thin main over atm_training).
-atc_program(atc-eval SOURCES app/eval_main.cpp LINK atm_training nlohmann_json::nlohmann_json)
+atc_program(atc-eval SOURCES app/eval_main.cpp app/eval_run.cpp
+  LINK atm_training nlohmann_json::nlohmann_json)
 
 # atc-train: trains a policy (thin main; the log, curves and plots in their own file).
 atc_program(atc-train
