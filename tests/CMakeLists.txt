@@ -13,6 +13,7 @@ endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
 add_executable(atm_common_tests
+  common/config_keys_test.cpp
   common/quantile_test.cpp
   common/input_error_test.cpp
   common/log_test.cpp

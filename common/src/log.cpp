@@ -4,7 +4,6 @@
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include <array>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -13,13 +12,6 @@
 namespace atc::common {
 
 namespace {
-
-constexpr std::array<std::pair<std::string_view, LogLevel>, 4> kNames{{
-    {"error", LogLevel::kError},
-    {"warn", LogLevel::kWarn},
-    {"info", LogLevel::kInfo},
-    {"debug", LogLevel::kDebug},
-}};
 
 std::atomic<LogLevel> g_level{LogLevel::kInfo};
 
@@ -58,16 +50,10 @@ std::shared_ptr<spdlog::logger> logger() {
 
 }  // namespace
 
-std::string_view log_level_name(LogLevel level) {
-  for (const auto& [name, l] : kNames)
-    if (l == level) return name;
-  return "info";
-}
+std::string_view log_level_name(LogLevel level) { return name_of<LogLevel>(kLogLevelNames, level); }
 
 std::optional<LogLevel> parse_log_level(std::string_view name) {
-  for (const auto& [n, level] : kNames)
-    if (n == name) return level;
-  return std::nullopt;
+  return value_named<LogLevel>(kLogLevelNames, name);
 }
 
 void start_log(std::string_view program) {

@@ -33,6 +33,7 @@ int program(CLI::App& app, int argc, char** argv) {
   const std::atomic<bool>& stop = atc::common::stop_on_signals();
   atc::service::ConfigOverrides o;
   bool check_config = false;
+  bool default_config = false;
   app.add_option("--config", o.config_path, "configuration file (TOML)");
   app.add_option("--domain", o.domain, "DDS domain id 0..232 (over $ATC_DOMAIN and the file)");
   app.add_option("--profile", o.profile, "Fast DDS XML profile name or file");
@@ -46,7 +47,14 @@ int program(CLI::App& app, int argc, char** argv) {
                  "its atm/health key (health.instance; default host name and process id)");
   app.add_flag("--check-config", check_config,
                "validate the configuration (and the model file), print it as JSON, exit");
+  app.add_flag("--default-config", default_config,
+               "print the commented default configuration file (deploy/config/advisor.toml), "
+               "exit");
   app.parse(argc, argv);
+  if (default_config) {
+    std::printf("%s", atc::service::default_config_file().c_str());
+    return 0;
+  }
   // --log-level is every program's (run_program's); here it is one of the configuration's layers.
   if (app.count("--log-level") != 0) o.log_level = app["--log-level"]->as<std::string>();
   const atc::service::AdvisorConfig config = atc::service::resolve_advisor_config(o);

@@ -1,17 +1,15 @@
 // The advisory service's configuration: file search, strict TOML reading, flags and environment.
 #include "atc/service/advisor_config.hpp"
 
-#include <toml++/toml.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <limits>
-#include <set>
+#include <span>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -35,228 +33,173 @@ constexpr std::int64_t kMaxRanked = 8;
 /// A resolution is verified to 120 s beyond the detection horizon (DESIGN.md, "Horizons").
 constexpr double kVerifyMarginS = 120.0;
 
-template <class E>
-struct Named {
-  std::string_view name;
-  E value;
-};
-constexpr std::array<Named<LevelSystem>, 2> kLevelSystems{{
+constexpr std::array<common::Named<LevelSystem>, 2> kLevelSystems{{
     {"metric", LevelSystem::kMetric},
     {"feet", LevelSystem::kFeet},
 }};
-constexpr std::array<Named<LogLevel>, 4> kLogLevels{{
-    {"error", LogLevel::kError},
-    {"warn", LogLevel::kWarn},
-    {"info", LogLevel::kInfo},
-    {"debug", LogLevel::kDebug},
-}};
 
-template <class E, std::size_t N>
-std::optional<E> value_named(const std::array<Named<E>, N>& names, std::string_view text) {
-  for (const Named<E>& n : names) {
-    if (n.name == text) return n.value;
-  }
-  return std::nullopt;
-}
-
-template <class E, std::size_t N>
-std::string_view name_of(const std::array<Named<E>, N>& names, E value) {
-  for (const Named<E>& n : names) {
-    if (n.value == value) return n.name;
-  }
-  return "?";
-}
-
-template <class E, std::size_t N>
-std::string one_of(const std::array<Named<E>, N>& names) {
+std::string one_of(std::span<const common::Named<LogLevel>> names) {
   std::string text = "must be one of ";
-  for (std::size_t i = 0; i < N; ++i) {
+  for (std::size_t i = 0; i < names.size(); ++i)
     text += (i == 0 ? "" : ", ") + std::string(names[i].name);
-  }
   return text;
 }
 
-/// A number as people write it: whole numbers without exponent or decimals, others shortest.
-std::string number_text(double v) {
-  if (v == kInf) return "inf";
-  if (std::floor(v) == v && std::fabs(v) < 1e15) {
-    return std::to_string(static_cast<long long>(v));
-  }
-  std::array<char, 32> buffer{};
-  const auto result = std::to_chars(buffer.data(), buffer.data() + buffer.size(), v);
-  return {buffer.data(), result.ptr};
-}
+using common::number_text;
 
-std::string range_text(double lo, double hi) {
-  if (hi == kInf) return "must be " + number_text(lo) + " or more";
-  return "must be " + number_text(lo) + " to " + number_text(hi);
-}
+/// The key table: every key of the file, once, with its range and its comment in the default
+/// file (common/config_keys.hpp). `C` is AdvisorConfig, or const AdvisorConfig for the writers.
+template <class V, class C>
+void advisor_keys(V& v, C& c) {
+  constexpr auto kAny = std::numeric_limits<std::size_t>::max();
+  v.integer({"dds", "domain", "DDS domain id", "",
+             "--domain and $ATC_DOMAIN override it (in that order)"},
+            c.domain, 0, dds::kMaxDomainId);
+  v.text({"dds", "profile",
+          "Fast DDS participant profile: a name, found as <name>.xml in $ATC_DDS_PROFILES, "
+          "<program>/../../deploy/dds or /usr/share/atc/dds (local, local-udp, multihost, "
+          "discovery-client), or a path to an XML file (contains '/' or ends in .xml) whose "
+          "profile is named after the file",
+          "", "--profile and $ATC_PROFILE override it"},
+         c.profile, kAny, false);
 
-/// The value of a node as it appears in an error message.
-std::string value_text(const toml::node& n) {
-  if (const auto s = n.value_exact<std::string>()) return '"' + *s + '"';
-  if (const auto i = n.value_exact<std::int64_t>()) return std::to_string(*i);
-  if (const auto d = n.value_exact<double>()) return number_text(*d);
-  if (const auto b = n.value_exact<bool>()) return *b ? "true" : "false";
-  if (n.is_array()) return "[...]";
-  if (n.is_table()) return "{...}";
-  return "a date or time";
-}
+  v.text({"model", "path",
+          "The Q-network model file, relative to the working directory; \"\" = no model: "
+          "search-only advisories and health degraded (\"no model\")",
+          "", "--model and $ATC_MODEL override it; --no-model forces \"\""},
+         c.model_path, kAny, true);
 
-/// Reads the keys a file sets, remembering every key it was asked for, so that finish() can
-/// name any table or key that is not one of them, and the line of each key for later checks.
-class FileReader {
- public:
-  FileReader(const toml::table& root, std::string source)
-      : root_(root), source_(std::move(source)) {}
+  v.number({"horizons", "detect_horizon_s",
+            "Conflicts are detected and published up to this far ahead", "data seconds"},
+           c.detect_horizon_s, 60.0, 3600.0);
+  v.number(
+      {"horizons", "predict_horizon_s", "Trajectories are predicted this far ahead", "data seconds",
+       "at least detect_horizon_s + 120 (resolutions are verified beyond the detection "
+       "horizon)"},
+      c.predict_horizon_s, 180.0, 7200.0);
+  v.number({"horizons", "end_hold_s",
+            "A conflict whose loss is no longer predicted, and no clearance is for, ends this long "
+            "after, unless it is predicted again meanwhile (one whose closest approach is near "
+            "the minimum flickers out and back with the tracks' noise, and its advice, and what "
+            "later advice relied on, would go with it); an aircraft gone ends its conflicts at "
+            "once",
+            "data seconds", "0: at once"},
+           c.end_hold_s, 0.0, 60.0);
 
-  template <class T>
-  void number(const std::string& table, const std::string& key, T& out, double lo, double hi) {
-    const toml::node* n = find(table, key);
-    if (n == nullptr) return;
-    if (!n->is_floating_point() && !n->is_integer()) fail(*n, table, key, "expected a number");
-    const double v = n->value<double>().value_or(0.0);
-    if (!std::isfinite(v) || v < lo || v > hi) fail(*n, table, key, range_text(lo, hi));
-    out = static_cast<T>(v);
-  }
+  v.number({"advice", "advise_before_s",
+            "An advisory is computed for a conflict whose loss is at most this far ahead",
+            "data seconds", "at most horizons.detect_horizon_s"},
+           c.advise_before_s, 1.0, 3600.0);
+  v.number({"advice", "urgent_below_s",
+            "A loss nearer than this is advised by search alone (basis URGENT)", "data seconds",
+            "below advise_before_s"},
+           c.urgent_below_s, 0.0, 3600.0);
+  v.number({"advice", "reask_interval_s",
+            "The network is asked again about a conflict at most once per this interval (unless "
+            "the conflict changes materially)",
+            "data seconds", "0: at every sample"},
+           c.reask_interval_s, 0.0, 3600.0);
+  v.integer({"advice", "k", "Resolutions per advisory, best first", "",
+             "Advisory.ranked holds at most 8"},
+            c.k, 1, kMaxRanked);
+  v.integer({"advice", "top_verified",
+             "How many of the network's best commands are verified before the fallback search", "",
+             "more than the action table holds verifies them all"},
+            c.top_verified, 1, kIntMax);
+  v.number({"advice", "hysteresis_q",
+            "A new ranking that differs from the published one only by Q-value differences below "
+            "this keeps the published order",
+            "Q-value units (dimensionless)", "0: always reorder"},
+           c.hysteresis_q, 0.0, kInf);
+  v.number({"advice", "search_checks_per_s",
+            "The budget of the search that runs (on its own thread) when none of the network's "
+            "best commands verifies: checks per second of the time between the time to act and "
+            "the loss (a loss 300 s away, 10 s to act: 580 checks), at least one per single "
+            "command; a check is one command, or one pair of commands, flown from both ends of "
+            "the time to act",
+            "checks per data second"},
+           c.search_checks_per_s, 0.01, 1000.0);
+  v.number({"advice", "act_delay_s",
+            "The time to act, counted from an advisory's time: the controller's and the pilot's "
+            "delays. A command is verified only if it keeps separation whether it starts at once "
+            "or this much later, and never when the loss is nearer than this",
+            "seconds", "--act-delay overrides it"},
+           c.act_delay_s, 0.0, kMaxActDelayS);
+  v.number({"advice", "pilot_reaction_s",
+            "The pilot's part of it: a clearance is predicted flown this long after it was issued, "
+            "until the aircraft's flight plan shows it (then as the plan says)",
+            "seconds", "--pilot-reaction overrides it"},
+           c.pilot_reaction_s, 0.0, kMaxActDelayS);
+  v.number(
+      {"advice", "settle_s",
+       "No advice for a conflict until both its aircraft have been in the picture this long "
+       "in data time, so that their neighbours have reported at least once too: advice "
+       "computed from the first samples, before a neighbour's, would change as soon as it "
+       "came",
+       "seconds", "at least the feed's update interval (advice after a restart waits as long)"},
+      c.settle_s, 0.0, 60.0);
 
-  template <class T>
-  void integer(const std::string& table, const std::string& key, T& out, std::int64_t lo,
-               std::int64_t hi) {
-    const toml::node* n = find(table, key);
-    if (n == nullptr) return;
-    if (!n->is_integer()) fail(*n, table, key, "expected an integer");
-    const std::int64_t v = n->value_exact<std::int64_t>().value_or(0);
-    if (v < lo || v > hi) {
-      fail(*n, table, key, range_text(static_cast<double>(lo), static_cast<double>(hi)));
-    }
-    out = static_cast<T>(v);
-  }
+  v.number({"separation", "horizontal_m", "Horizontal separation minimum", "metres"},
+           c.separation_h_m, 1000.0, 100000.0);
+  v.number({"separation", "vertical_m", "Vertical separation minimum", "metres"}, c.separation_v_m,
+           100.0, 1000.0);
+  v.number({"separation", "buffer_h_m",
+            "A resolution is verified only if the what-if keeps the commanded aircraft at least "
+            "horizontal_m + this from the other pair aircraft and from everyone horizontally (or "
+            "vertical_m vertically): the margin for the tracks' error and the prediction's (a "
+            "prediction is kept while samples are within input.conformance_h_m of it). Conflicts "
+            "are detected at horizontal_m, and the pair aircraft not commanded is judged with the "
+            "others as detection judges it",
+            "metres", "below horizontal_m"},
+           c.separation_buffer_h_m, 0.0, kInf);
+  v.choice({"separation", "level_system", "Level system of advised levels", "",
+            "metric: 300 m levels, metres in phraseology; feet: 1000 ft levels, flight levels in "
+            "phraseology"},
+           c.level_system, std::span<const common::Named<LevelSystem>>(kLevelSystems));
 
-  /// A string of at most `max_chars` characters; `what_if_empty` rejects the empty string.
-  void text(const std::string& table, const std::string& key, std::string& out,
-            std::size_t max_chars, std::string_view what_if_empty = {}) {
-    const toml::node* n = find(table, key);
-    if (n == nullptr) return;
-    if (!n->is_string()) fail(*n, table, key, "expected a string");
-    std::string v = n->value_exact<std::string>().value_or("");
-    if (v.empty() && !what_if_empty.empty()) fail(*n, table, key, std::string(what_if_empty));
-    if (v.size() > max_chars) {
-      fail(*n, table, key, "must be at most " + std::to_string(max_chars) + " characters");
-    }
-    out = std::move(v);
-  }
+  v.number({"input", "max_ahead_s",
+            "A sample more than this far ahead of the data clock is rejected", "data seconds"},
+           c.max_ahead_s, 0.0, 3600.0);
+  v.number({"input", "max_wall_ahead_s",
+            "A sample more than this far ahead of the wall clock is rejected", "seconds"},
+           c.max_wall_ahead_s, 1.0, 604800.0);
+  v.number({"input", "input_timeout_s",
+            "With no accepted sample for this long, every conflict and advisory is ended and "
+            "health turns degraded",
+            "wall seconds"},
+           c.input_timeout_s, 1.0, 3600.0);
+  v.number({"input", "track_timeout_s",
+            "A track with no update for this long is dropped from the picture", "data seconds"},
+           c.track_timeout_s, 1.0, 3600.0);
+  v.number({"input", "conformance_h_m",
+            "A sample within this horizontal distance of its aircraft's current prediction needs "
+            "no new prediction",
+            "metres", "below separation.horizontal_m"},
+           c.conformance_h_m, 0.0, kInf);
+  v.number(
+      {"input", "conformance_v_m", "The same vertically", "metres", "below separation.vertical_m"},
+      c.conformance_v_m, 0.0, kInf);
 
-  template <class E, std::size_t N>
-  void choice(const std::string& table, const std::string& key, E& out,
-              const std::array<Named<E>, N>& names) {
-    const toml::node* n = find(table, key);
-    if (n == nullptr) return;
-    if (!n->is_string()) fail(*n, table, key, "expected a string");
-    const std::optional<E> v = value_named(names, n->value_exact<std::string>().value_or(""));
-    if (!v) fail(*n, table, key, one_of(names));
-    out = *v;
-  }
+  v.text({"health", "instance", "The ServiceHealth instance name; \"\" = \"<hostname>-<pid>\"", "",
+          "--instance overrides it"},
+         c.instance, kInstanceMaxChars, true);
+  v.integer({"health", "compute_budget_us",
+             "Health turns degraded when the p99 compute time (sample arrival to done, over the "
+             "last minute) exceeds this for a minute",
+             "microseconds"},
+            c.compute_budget_us, 100, 10'000'000);
 
-  /// Fails on the first table or key of the file that no reader asked for.
-  void finish() const {
-    for (const auto& [table_key, table_node] : root_) {
-      const std::string table(table_key.str());
-      const auto known = known_.find(table);
-      if (known == known_.end()) {
-        fail(table_node, table, "", table_node.is_table() ? "unknown table" : "unknown key");
-      }
-      if (!table_node.is_table()) fail(table_node, table, "", "expected a table");
-      for (const auto& [key, node] : *table_node.as_table()) {
-        if (!known->second.contains(std::string(key.str()))) {
-          fail(node, table, std::string(key.str()), "unknown key");
-        }
-      }
-    }
-  }
-
-  /// The line of `full_key` ("advice.k") if the file sets it.
-  std::optional<std::int64_t> line_of(const std::string& full_key) const {
-    const auto it = lines_.find(full_key);
-    if (it == lines_.end()) return std::nullopt;
-    return it->second;
-  }
-
-  const std::string& source() const { return source_; }
-
- private:
-  const toml::node* find(const std::string& table, const std::string& key) {
-    known_[table].insert(key);
-    const toml::node* t = root_.get(table);
-    if (t == nullptr) return nullptr;
-    if (!t->is_table()) fail(*t, table, "", "expected a table");
-    const toml::node* n = t->as_table()->get(key);
-    if (n != nullptr) lines_[table + "." + key] = n->source().begin.line;
-    return n;
-  }
-
-  [[noreturn]] void fail(const toml::node& n, const std::string& table, const std::string& key,
-                         const std::string& what) const {
-    std::ostringstream os;
-    os << source_ << ':' << n.source().begin.line << ": " << table << (key.empty() ? "" : ".")
-       << key;
-    if (!n.is_table()) os << " = " << value_text(n);
-    os << ": " << what;
-    throw ConfigError(os.str());
-  }
-
-  const toml::table& root_;
-  std::string source_;
-  std::map<std::string, std::set<std::string>> known_;
-  std::map<std::string, std::int64_t> lines_;
-};
-
-void read_keys(FileReader& r, AdvisorConfig& c) {
-  r.integer("dds", "domain", c.domain, 0, dds::kMaxDomainId);
-  r.text("dds", "profile", c.profile, std::numeric_limits<std::size_t>::max(), "must not be empty");
-
-  r.text("model", "path", c.model_path, std::numeric_limits<std::size_t>::max());
-
-  r.number("horizons", "detect_horizon_s", c.detect_horizon_s, 60.0, 3600.0);
-  r.number("horizons", "predict_horizon_s", c.predict_horizon_s, 180.0, 7200.0);
-  r.number("horizons", "end_hold_s", c.end_hold_s, 0.0, 60.0);
-
-  r.number("advice", "advise_before_s", c.advise_before_s, 1.0, 3600.0);
-  r.number("advice", "urgent_below_s", c.urgent_below_s, 0.0, 3600.0);
-  r.number("advice", "reask_interval_s", c.reask_interval_s, 0.0, 3600.0);
-  r.integer("advice", "k", c.k, 1, kMaxRanked);
-  r.integer("advice", "top_verified", c.top_verified, 1, kIntMax);
-  r.number("advice", "hysteresis_q", c.hysteresis_q, 0.0, kInf);
-  r.number("advice", "search_checks_per_s", c.search_checks_per_s, 0.01, 1000.0);
-  r.number("advice", "act_delay_s", c.act_delay_s, 0.0, kMaxActDelayS);
-  r.number("advice", "pilot_reaction_s", c.pilot_reaction_s, 0.0, kMaxActDelayS);
-  r.number("advice", "settle_s", c.settle_s, 0.0, 60.0);
-
-  r.number("separation", "horizontal_m", c.separation_h_m, 1000.0, 100000.0);
-  r.number("separation", "vertical_m", c.separation_v_m, 100.0, 1000.0);
-  r.number("separation", "buffer_h_m", c.separation_buffer_h_m, 0.0, kInf);
-  r.choice("separation", "level_system", c.level_system, kLevelSystems);
-
-  r.number("input", "max_ahead_s", c.max_ahead_s, 0.0, 3600.0);
-  r.number("input", "max_wall_ahead_s", c.max_wall_ahead_s, 1.0, 604800.0);
-  r.number("input", "input_timeout_s", c.input_timeout_s, 1.0, 3600.0);
-  r.number("input", "track_timeout_s", c.track_timeout_s, 1.0, 3600.0);
-  r.number("input", "conformance_h_m", c.conformance_h_m, 0.0, kInf);
-  r.number("input", "conformance_v_m", c.conformance_v_m, 0.0, kInf);
-
-  r.text("health", "instance", c.instance, kInstanceMaxChars);
-  r.integer("health", "compute_budget_us", c.compute_budget_us, 100, 10'000'000);
-
-  r.choice("log", "level", c.log_level, kLogLevels);
-  r.finish();
+  v.choice({"log", "level", "The least severe messages logged", "",
+            "--log-level and $ATC_LOG_LEVEL override it"},
+           c.log_level, std::span<const common::Named<LogLevel>>(common::kLogLevelNames));
 }
 
 /// The rules between keys, once every key is read. The error names both keys and the line of
 /// the first of them the file sets.
-void check_rules(const FileReader& r, const AdvisorConfig& c) {
+void check_rules(const common::TomlReader& r, const AdvisorConfig& c) {
   const auto fail = [&](const std::string& first, double first_value, const std::string& rule,
                         const std::string& second, double second_value) {
-    std::optional<std::int64_t> line = r.line_of(first);
+    std::optional<std::size_t> line = r.line_of(first);
     if (!line) line = r.line_of(second);
     std::ostringstream os;
     os << r.source();
@@ -331,8 +274,8 @@ std::optional<std::string> model_value(const std::string& text, std::string& /*e
 }
 
 std::optional<LogLevel> log_level_value(const std::string& text, std::string& error) {
-  std::optional<LogLevel> level = value_named(kLogLevels, text);
-  if (!level) error = one_of(kLogLevels);
+  std::optional<LogLevel> level = common::parse_log_level(text);
+  if (!level) error = one_of(common::kLogLevelNames);
   return level;
 }
 
@@ -382,18 +325,11 @@ std::optional<fs::path> find_config_file(const std::optional<std::string>& flag)
 }
 
 AdvisorConfig parse_advisor_config(std::string_view toml_text, const std::string& source) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, source);
-  } catch (const toml::parse_error& e) {
-    std::ostringstream os;
-    os << source << ':' << e.source().begin.line << ": " << e.description();
-    throw ConfigError(os.str());
-  }
+  common::TomlReader reader(toml_text, source);
   AdvisorConfig c;
   c.source = source;
-  FileReader reader(root, source);
-  read_keys(reader, c);
+  advisor_keys(reader, c);
+  reader.finish();
   check_rules(reader, c);
   return c;
 }
@@ -494,48 +430,32 @@ dds::ParticipantOptions participant_options(const AdvisorConfig& config) {
 }
 
 std::string_view to_string(LevelSystem level_system) {
-  return name_of(kLevelSystems, level_system);
+  return common::name_of<LevelSystem>(kLevelSystems, level_system);
 }
 
-std::string_view to_string(LogLevel log_level) { return name_of(kLogLevels, log_level); }
+std::string_view to_string(LogLevel log_level) { return common::log_level_name(log_level); }
 
 nlohmann::json to_json(const AdvisorConfig& c) {
-  using nlohmann::json;
-  return json{
-      {"dds", {{"domain", c.domain}, {"profile", c.profile}}},
-      {"model", {{"path", c.model_path}}},
-      {"horizons",
-       {{"detect_horizon_s", c.detect_horizon_s},
-        {"predict_horizon_s", c.predict_horizon_s},
-        {"end_hold_s", c.end_hold_s}}},
-      {"advice",
-       {{"advise_before_s", c.advise_before_s},
-        {"urgent_below_s", c.urgent_below_s},
-        {"reask_interval_s", c.reask_interval_s},
-        {"k", c.k},
-        {"top_verified", c.top_verified},
-        {"hysteresis_q", c.hysteresis_q},
-        {"search_checks_per_s", c.search_checks_per_s},
-        {"act_delay_s", c.act_delay_s},
-        {"pilot_reaction_s", c.pilot_reaction_s},
-        {"settle_s", c.settle_s}}},
-      {"separation",
-       {{"horizontal_m", c.separation_h_m},
-        {"vertical_m", c.separation_v_m},
-        {"buffer_h_m", c.separation_buffer_h_m},
-        {"level_system", to_string(c.level_system)}}},
-      {"input",
-       {{"max_ahead_s", c.max_ahead_s},
-        {"max_wall_ahead_s", c.max_wall_ahead_s},
-        {"input_timeout_s", c.input_timeout_s},
-        {"track_timeout_s", c.track_timeout_s},
-        {"conformance_h_m", c.conformance_h_m},
-        {"conformance_v_m", c.conformance_v_m}}},
-      {"health", {{"instance", c.instance}, {"compute_budget_us", c.compute_budget_us}}},
-      {"log", {{"level", to_string(c.log_level)}}},
-      {"source", c.source},
-      {"overridden_by", c.overridden_by},
-  };
+  common::JsonWriter writer;
+  advisor_keys(writer, c);
+  nlohmann::json j = std::move(writer.json());
+  j["source"] = c.source;
+  j["overridden_by"] = c.overridden_by;
+  return j;
+}
+
+std::string default_config_file() {
+  common::DefaultFileWriter writer(
+      "atc-advisor's default configuration: every key with its built-in default, written by "
+      "atc-advisor --default-config (a test checks that this file is what it writes). Found in "
+      "this order: --config PATH, $ATC_CONFIG, ./deploy/config/advisor.toml, "
+      "/etc/atc/advisor.toml; with none, the same defaults are built in. Unknown tables or "
+      "keys, wrong types and values out of range are errors naming file, line, key. Units are "
+      "SI; data seconds count the data clock (ICD \"Time and identity\"), wall seconds the "
+      "computer's clock.");
+  const AdvisorConfig defaults;
+  advisor_keys(writer, defaults);
+  return writer.text();
 }
 
 }  // namespace atc::service

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -128,6 +129,19 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";
+}
+
+// The shipped file is what the key table writes (atc-advisor --default-config > the file).
+TEST(AdvisorConfig, TheShippedFileIsTheKeyTablesDefaultFile) {
+  const fs::path path = fs::path(ATC_PROJECT_DIR) / "deploy/config/advisor.toml";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  std::ostringstream shipped;
+  shipped << in.rdbuf();
+  EXPECT_EQ(shipped.str(), default_config_file())
+      << "regenerate it: ./build/bin/atc-advisor --default-config > deploy/config/advisor.toml";
+  EXPECT_TRUE(parse_advisor_config(default_config_file(), "defaults") ==
+              parse_advisor_config("", "defaults"));
 }
 
 TEST(AdvisorConfig, AFileChangesOnlyTheKeysItSets) {

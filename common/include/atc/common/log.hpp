@@ -4,15 +4,26 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <optional>
 #include <string_view>
 #include <utility>
+
+#include "atc/common/named.hpp"
 
 namespace atc::common {
 
 /// The levels of --log-level, the most severe first: a level shows its own messages and those
 /// of the levels before it.
 enum class LogLevel { kError, kWarn, kInfo, kDebug };
+
+/// Their names, the most severe first.
+inline constexpr std::array<Named<LogLevel>, 4> kLogLevelNames{{
+    {"error", LogLevel::kError},
+    {"warn", LogLevel::kWarn},
+    {"info", LogLevel::kInfo},
+    {"debug", LogLevel::kDebug},
+}};
 
 /// "error", "warn", "info" or "debug".
 std::string_view log_level_name(LogLevel level);

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "atc/common/config_keys.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/dds/participant.hpp"
@@ -20,10 +21,7 @@ namespace atc::service {
 /// A configuration that cannot be used. The message names where the bad value came from: the
 /// file, its line and the full key ("advisor.toml:12: advice.k = 9: must be 1 to 8"), the
 /// environment variable, or the command-line flag. Programs map it to exit code 2.
-class ConfigError : public common::InputError {
- public:
-  using common::InputError::InputError;
-};
+using common::ConfigError;
 
 /// The least severe messages logged (log.level).
 using common::LogLevel;
@@ -161,5 +159,9 @@ std::string_view to_string(LogLevel log_level);
 /// file values came from) and "overridden_by" (key: flag or variable). For the start-up log line
 /// and --check-config.
 nlohmann::json to_json(const AdvisorConfig& config);
+
+/// The commented default configuration file: every key at its built-in default, with its
+/// range, unit and meaning (atc-advisor --default-config; deploy/config/advisor.toml is it).
+std::string default_config_file();
 
 }  // namespace atc::service

@@ -1,0 +1,135 @@
+// A configuration declared once, key by key. The configuration's key table is a function that
+// walks its keys with a visitor, `keys(visitor, config)`, calling for each key
+// visitor.number(doc, field, lo, hi), .integer(...), .text(...) or .choice(...). The strict TOML
+// reader, the JSON of --check-config and the commented default file are three visitors of that
+// one table: a key's name, type, range, unit and comment are written once.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "atc/common/input_error.hpp"
+#include "atc/common/named.hpp"
+
+namespace atc::common {
+
+/// A configuration value that cannot be used: what() reads "file:line: table.key = value:
+/// problem" (the parts known).
+class ConfigError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+/// One key as the default file documents it. Its comment reads "<what>; <unit>, <range>; <more>."
+/// (a number), "<what>; <range>; <more>." (a string), "<what>: <names>; <more>." (a choice),
+/// each part only where given.
+struct KeyDoc {
+  std::string_view table;
+  std::string_view key;
+  std::string_view what;       ///< what it sets, without the final full stop
+  std::string_view unit = {};  ///< "data seconds", "metres"; a number's
+  std::string_view more = {};  ///< what else bounds it, or what a special value means
+};
+
+/// A number as people write it: whole numbers without exponent or decimals, others shortest;
+/// "inf" for infinity.
+std::string number_text(double v);
+
+/// Reads a TOML document strictly: every key a visit asks for, with its type and range; finish()
+/// refuses any table or key no visit asked for. Errors are ConfigError naming the file, the line
+/// and the key.
+class TomlReader {
+ public:
+  /// Parses `text`, named `source` in errors (ConfigError on a syntax error).
+  TomlReader(std::string_view text, std::string source);
+  ~TomlReader();
+  TomlReader(const TomlReader&) = delete;
+  TomlReader& operator=(const TomlReader&) = delete;
+
+  void number(const KeyDoc& doc, double& out, double lo, double hi);
+  template <class T>
+  void integer(const KeyDoc& doc, T& out, std::int64_t lo, std::int64_t hi) {
+    if (const std::optional<std::int64_t> v = integer_value(doc, lo, hi)) out = static_cast<T>(*v);
+  }
+  /// A string of at most `max_chars` characters, not empty unless `may_be_empty`.
+  void text(const KeyDoc& doc, std::string& out, std::size_t max_chars, bool may_be_empty);
+  template <class E>
+  void choice(const KeyDoc& doc, E& out, std::span<const Named<E>> names) {
+    std::vector<std::string_view> all;
+    for (const Named<E>& n : names) all.push_back(n.name);
+    if (const std::optional<std::size_t> i = choice_index(doc, all)) out = names[*i].value;
+  }
+
+  /// Refuses the first table or key of the document that no visit asked for.
+  void finish() const;
+  /// The line of `full_key` ("advice.k") if the document sets it.
+  std::optional<std::size_t> line_of(std::string_view full_key) const;
+  const std::string& source() const;
+
+ private:
+  struct Impl;
+  std::optional<std::int64_t> integer_value(const KeyDoc& doc, std::int64_t lo, std::int64_t hi);
+  std::optional<std::size_t> choice_index(const KeyDoc& doc,
+                                          const std::vector<std::string_view>& names);
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The configuration as JSON: {"table": {"key": value}}, choices by name.
+class JsonWriter {
+ public:
+  void number(const KeyDoc& doc, const double& v, double, double) { at(doc) = v; }
+  template <class T>
+  void integer(const KeyDoc& doc, const T& v, std::int64_t, std::int64_t) {
+    at(doc) = v;
+  }
+  void text(const KeyDoc& doc, const std::string& v, std::size_t, bool) { at(doc) = v; }
+  template <class E>
+  void choice(const KeyDoc& doc, const E& v, std::span<const Named<E>> names) {
+    at(doc) = name_of(names, v);
+  }
+  nlohmann::json& json() { return json_; }
+
+ private:
+  nlohmann::json& at(const KeyDoc& doc) {
+    return json_[std::string(doc.table)][std::string(doc.key)];
+  }
+  nlohmann::json json_ = nlohmann::json::object();
+};
+
+/// The commented default file: `header` (as # lines), then each table and each key with its
+/// comment and value, lines wrapped at 100 columns.
+class DefaultFileWriter {
+ public:
+  explicit DefaultFileWriter(std::string_view header);
+
+  void number(const KeyDoc& doc, const double& v, double lo, double hi);
+  template <class T>
+  void integer(const KeyDoc& doc, const T& v, std::int64_t lo, std::int64_t hi) {
+    write_integer(doc, static_cast<std::int64_t>(v), lo, hi);
+  }
+  void text(const KeyDoc& doc, const std::string& v, std::size_t max_chars, bool may_be_empty);
+  template <class E>
+  void choice(const KeyDoc& doc, const E& v, std::span<const Named<E>> names) {
+    std::vector<std::string_view> all;
+    for (const Named<E>& n : names) all.push_back(n.name);
+    write_choice(doc, name_of(names, v), all);
+  }
+  const std::string& text() const { return out_; }
+
+ private:
+  void write_integer(const KeyDoc& doc, std::int64_t v, std::int64_t lo, std::int64_t hi);
+  void write_choice(const KeyDoc& doc, std::string_view v,
+                    const std::vector<std::string_view>& names);
+  void write(const KeyDoc& doc, const std::string& comment, const std::string& value);
+  std::string out_;
+  std::string table_;
+};
+
+}  // namespace atc::common
