@@ -29,10 +29,11 @@ std::string integer_range_text(std::int64_t lo, std::int64_t hi) {
   return "integer " + std::to_string(lo) + " to " + std::to_string(hi);
 }
 
-std::string names_text(const std::vector<std::string_view>& names, std::string_view last_join) {
+// "a", "b" or "c".
+std::string names_text(const std::vector<std::string_view>& names) {
   std::string text;
   for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i > 0) text += i + 1 == names.size() ? std::string(last_join) : std::string(", ");
+    if (i > 0) text += i + 1 == names.size() ? " or " : ", ";
     text += '"' + std::string(names[i]) + '"';
   }
   return text;
@@ -231,7 +232,7 @@ void DefaultFileWriter::text(const KeyDoc& doc, const std::string& v, std::size_
 
 void DefaultFileWriter::write_choice(const KeyDoc& doc, std::string_view v,
                                      const std::vector<std::string_view>& names) {
-  std::string text = std::string(doc.what) + ": " + names_text(names, " or ");
+  std::string text = std::string(doc.what) + ": " + names_text(names);
   if (!doc.more.empty()) text += "; " + std::string(doc.more);
   write(doc, text + '.', toml_string(v));
 }
