@@ -81,22 +81,26 @@ int run_bench(const BenchOptions& options) {
   // What-if: each aircraft in turn re-predicted under a 300 m climb (a descent where the climb
   // leaves the level band) and checked against the other 29 cached predictions; the figure is
   // the mean over the 30 aircraft.
-  const std::vector<Trajectory> cached_720 = predictor.predict_all(traffic, 0.0, {720.0, 5.0});
+  const std::vector<Trajectory> neighbours =
+      predictor.predict_all(traffic, 0.0, {kPredictionHorizonS, 5.0});
   std::vector<std::vector<const Trajectory*>> others(traffic.size());
   for (std::size_t i = 0; i < traffic.size(); ++i) {
     for (std::size_t j = 0; j < traffic.size(); ++j) {
-      if (j != i) others[i].push_back(&cached_720[j]);
+      if (j != i) others[i].push_back(&neighbours[j]);
     }
   }
   std::size_t whatif_losses = 0;
   const double whatif_s = median_s(options.repeats, [&] {
     whatif_losses = 0;
     for (std::size_t i = 0; i < traffic.size(); ++i) {
-      auto t = predictor.what_if(traffic[i], {CommandKind::kClimb, 300.0}, 0.0, {720.0, 5.0});
-      if (!t) t = predictor.what_if(traffic[i], {CommandKind::kDescend, -300.0}, 0.0, {720.0, 5.0});
+      auto t = predictor.what_if(traffic[i], {CommandKind::kClimb, 300.0}, 0.0,
+                                 {kPredictionHorizonS, 5.0});
+      if (!t)
+        t = predictor.what_if(traffic[i], {CommandKind::kDescend, -300.0}, 0.0,
+                              {kPredictionHorizonS, 5.0});
       if (!t) std::abort();
       const std::array<const Trajectory*, 1> subject{&*t};
-      if (any_loss(subject, others[i], 0.0, 720.0)) ++whatif_losses;
+      if (any_loss(subject, others[i], 0.0, kPredictionHorizonS)) ++whatif_losses;
     }
   });
 

@@ -17,7 +17,6 @@
 namespace atc::simulator {
 namespace {
 
-constexpr double kHorizon_s = 720.0;
 constexpr int kAttempts = 400;
 constexpr std::array<const char*, 10> kAirlines{"CCA", "CES", "CSN", "CHH", "CXA",
                                                 "CSC", "CDG", "CQH", "CSZ", "CHB"};
@@ -63,7 +62,7 @@ class Builder {
   std::optional<Pair> place_pair(Category category, bool level_change);
   /// Separation window of the scenario: to 5 min after the pair's first loss.
   static double window_end(const Pair& pair) {
-    return std::min(kHorizon_s, pair.loss.los_t_s + 300.0);
+    return std::min(kPredictionHorizonS, pair.loss.los_t_s + 300.0);
   }
   /// In the box at the conflict time, never in loss with the pair in the window and, in a
   /// plausible set, with no other neighbour within plausible_within_s.
@@ -122,7 +121,7 @@ class Builder {
   }
 
   std::optional<Trajectory> predict(const AircraftInit& a) {
-    return predictor_.predict(traffic_of(a, table_), 0.0, {kHorizon_s, 5.0});
+    return predictor_.predict(traffic_of(a, table_), 0.0, {kPredictionHorizonS, 5.0});
   }
 
   bool in_box(const Trajectory& t, double t_s, LatLon centre) const {
@@ -207,7 +206,7 @@ std::optional<Builder::Pair> Builder::place_pair(Category category, bool level_c
     if (!a || !b) return std::nullopt;
     std::optional<Trajectory> ta = predict(*a), tb = predict(*b);
     if (!ta || !tb) return std::nullopt;
-    const PairSeparation sep = analyze_pair(*ta, *tb, 0.0, kHorizon_s);
+    const PairSeparation sep = analyze_pair(*ta, *tb, 0.0, kPredictionHorizonS);
     if (!sep.loss) return std::nullopt;
     loss = sep.loss;
     pair.a = std::move(*a);
@@ -304,9 +303,10 @@ Builder::BlockedChanges Builder::blocked_level_changes(const Pair& pair, const T
   for (std::size_t x = 0; x < 2; ++x) {
     for (std::size_t d = 0; d < 2; ++d) {
       const double change = d == 0 ? 300.0 : -300.0;
-      const std::optional<Trajectory> what_if = predictor_.what_if(
-          traffic_of(traffic.aircraft[x], table_),
-          {d == 0 ? CommandKind::kClimb : CommandKind::kDescend, change}, 0.0, {kHorizon_s, 5.0});
+      const std::optional<Trajectory> what_if =
+          predictor_.what_if(traffic_of(traffic.aircraft[x], table_),
+                             {d == 0 ? CommandKind::kClimb : CommandKind::kDescend, change}, 0.0,
+                             {kPredictionHorizonS, 5.0});
       if (!what_if) continue;
       const std::array<const Trajectory*, 1> subject{&*what_if};
       blocked[x][d] = any_loss(subject, neighbours, 0.0, window_end(pair));

@@ -15,6 +15,7 @@
 #include "atc/common/log.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/service/phraseology.hpp"
+#include "atc/simulator/trajectory_predictor.hpp"
 
 namespace atc::service {
 
@@ -37,8 +38,9 @@ struct AdvisorConfig {
   /// model, search-only advisories and health degraded ("no model").
   std::string model_path = "deploy/models/atc-dqn.bin";
   // [horizons], data seconds ahead of the data clock
-  double detect_horizon_s = 600.0;   ///< horizons.detect_horizon_s: conflicts published to this
-  double predict_horizon_s = 720.0;  ///< horizons.predict_horizon_s: >= detect_horizon_s + 120
+  double detect_horizon_s = 600.0;  ///< horizons.detect_horizon_s: conflicts published to this
+  double predict_horizon_s =
+      simulator::kPredictionHorizonS;  ///< horizons.predict_horizon_s: >= detect_horizon_s + 120
   double end_hold_s = 5.0;  ///< horizons.end_hold_s: a conflict no longer predicted ends after
   // [advice]
   double advise_before_s = 330.0;  ///< advice.advise_before_s: advise losses this near; <= detect

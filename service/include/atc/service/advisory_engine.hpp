@@ -33,7 +33,7 @@ struct EngineSettings {
   PictureSettings picture;
   MonitorSettings monitor;
   AdviceSettings advice;
-  double predict_horizon_s = 720.0;
+  double predict_horizon_s = simulator::kPredictionHorizonS;
   double dt_s = 5.0;  ///< the predictions' time grid
   double advise_before_s = 330.0;
   /// No advice for a conflict until both its aircraft have been in the picture this long in

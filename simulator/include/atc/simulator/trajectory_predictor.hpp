@@ -27,9 +27,13 @@ struct TrafficAircraft {
   PerformanceScaling performance{};
 };
 
-/// Horizon and sampling (DESIGN.md Horizons: 720 s, samples at most 5 s apart).
+/// DESIGN.md, Horizons: trajectories are predicted 720 s ahead (a loss advised 330 s ahead,
+/// verified to 300 s after it, from a prediction a few seconds old).
+inline constexpr double kPredictionHorizonS = 720.0;
+
+/// Horizon and sampling (samples at most 5 s apart).
 struct PredictionSettings {
-  double horizon_s = 720.0;  ///< from the state's time t0_s
+  double horizon_s = kPredictionHorizonS;  ///< from the state's time t0_s
   double dt_s = 5.0;
   /// false: samples at t0_s + k dt_s. true: at the multiples of dt_s from the first at or after
   /// t0_s (the state is flown to it), so that predictions made from states of different times
