@@ -322,6 +322,27 @@ Resolution ResolutionAdvisor::verify_both(const ConflictPicture& picture, policy
   return r;
 }
 
+Resolution ResolutionAdvisor::verify_as_instructed(const ConflictPicture& picture) {
+  Resolution r = described(picture, policy::PairMember::kA, {CommandKind::kNone, 0.0}, 0.0F);
+  const Trajectory* a = picture.pair[0].prediction;
+  const Trajectory* b = picture.pair[1].prediction;
+  if (a == nullptr || b == nullptr) {
+    r.prediction_ok = false;
+    return r;
+  }
+  // Both fly an earlier conflict's instruction: both keep the buffer.
+  std::vector<const Trajectory*> around = neighbours_for(picture, *a);
+  for (const Trajectory* t : neighbours_for(picture, *b))
+    if (std::find(around.begin(), around.end(), t) == around.end()) around.push_back(t);
+  const simulator::SeparationVerdict v = simulator::check_pair_separation(
+      *a, *b, around, picture.t_s, picture.window_end_s, settings_.minima);
+  r.verified = v.separated && v.prediction_ok;
+  r.prediction_ok = v.prediction_ok;
+  r.min_h_m = v.pair.min_h_m;
+  r.min_v_m = v.pair.min_v_m;
+  return r;
+}
+
 Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
   Advice advice;
   // A command an earlier conflict's resolution was verified together with: first, as that
@@ -340,7 +361,9 @@ Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
   const bool a_instructed = picture.pair[0].instructed, b_instructed = picture.pair[1].instructed;
   if (a_instructed || b_instructed) {
     const policy::PairMember free = a_instructed ? policy::PairMember::kB : policy::PairMember::kA;
-    Resolution none = verify(picture, free, {CommandKind::kNone, 0.0});
+    Resolution none = a_instructed && b_instructed
+                          ? verify_as_instructed(picture)
+                          : verify(picture, free, {CommandKind::kNone, 0.0});
     ++advice.checks;
     if (none.verified) {
       none.action_index = 0;  // the table's "no command"

@@ -351,6 +351,35 @@ TEST(ResolutionAdvisor, TheAircraftNotCommandedIsJudgedWithItsNeighboursAtTheDet
   EXPECT_FALSE(strict.verify(p, PairMember::kA, {CommandKind::kClimb, 300.0}).verified);
 }
 
+// Both aircraft instructed by earlier conflicts (the two commands of a cluster's resolution: the
+// dense loop set, g3001_000155, published UNVERIFIED_INSTRUCTED until the clearance came, and
+// counted never verified): the pair as instructed is checked, and separated it needs no further
+// instruction. Instructed into one level, it is not verified.
+TEST(ResolutionAdvisor, BothAircraftInstructedAndSeparatedNeedNoFurtherInstruction) {
+  const Traffic t(head_on());
+  ConflictPicture p = t.picture();
+  const simulator::Trajectory* b_as_filed = p.pair[1].prediction;
+  simulator::TrajectoryPredictor predictor;
+  const simulator::PredictionSettings ps{720.0, 5.0, true};
+  // A's instruction alone does not separate them (a head-on at one level); B's descent does.
+  const std::optional<simulator::Trajectory> a_slows =
+      predictor.what_if(p.pair[0].traffic, {CommandKind::kSlowDown, -10.0}, 0.0, ps);
+  const std::optional<simulator::Trajectory> b_descends =
+      predictor.what_if(p.pair[1].traffic, {CommandKind::kDescend, -300.0}, 0.0, ps);
+  ASSERT_TRUE(a_slows && b_descends);
+  p.pair[0].prediction = &*a_slows;
+  p.pair[1].prediction = &*b_descends;
+  p.pair[0].instructed = p.pair[1].instructed = true;
+  ResolutionAdvisor advisor(nullptr, unlimited());
+  const Advice separated = advisor.advise(p);
+  ASSERT_FALSE(separated.ranked.empty());
+  EXPECT_TRUE(separated.ranked[0].verified);
+  EXPECT_EQ(separated.ranked[0].command.kind, CommandKind::kNone);
+  EXPECT_EQ(separated.basis, Basis::kSearch);
+  p.pair[1].prediction = b_as_filed;  // B's instruction changes nothing: still in conflict
+  EXPECT_FALSE(advisor.advise(p).verified_found());
+}
+
 TEST(ResolutionAdvisor, NothingIsVerifiedWhenTheLossIsNearerThanTheTimeToAct) {
   simulator::EncounterSpec spec;
   spec.t_centre_s = 120.0;

@@ -148,8 +148,9 @@ class ResolutionAdvisor {
 
   /// The advice that needs no search. The planned command, if any and if it verifies (basis
   /// kCluster: the earlier resolution it was verified with holds only with it given). Then,
-  /// when an aircraft of the pair is instructed by an earlier conflict and the pair is
-  /// separated from everyone with no further command, that is the advice: a verified
+  /// when one or both aircraft of the pair are instructed by earlier conflicts and the pair is
+  /// separated from everyone with no further command (verify, or verify_as_instructed when both
+  /// are), that is the advice: a verified
   /// resolution of kind kNone ("no further instruction"; basis kSearch). Then, with a policy,
   /// the loss at least urgent_below_s ahead and no cluster, the top_verified best feasible
   /// commands by Q (no "no command"): basis kDqn if one verifies. Otherwise basis kPending with
@@ -191,6 +192,11 @@ class ResolutionAdvisor {
   /// approach is the nearer of the two.
   Resolution verify(const ConflictPicture& picture, policy::PairMember member,
                     const simulator::AtcCommand& command, float q_value = 0.0F);
+
+  /// Both aircraft of the pair instructed by earlier conflicts: their predictions (with those
+  /// instructions) checked as they are, verified only if they keep the pair separated from each
+  /// other and from everyone to the window's end ("no further instruction"; kind kNone).
+  Resolution verify_as_instructed(const ConflictPicture& picture);
 
   /// Why `ranked`, advised on `picture` with `basis`, has no verified resolution first: kNone
   /// if it has one; kSearching for a search under way (kPending); kTooLate when the loss is
