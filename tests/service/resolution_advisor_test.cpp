@@ -76,6 +76,16 @@ simulator::Scenario head_on(const std::vector<double>& blocking_levels_m = {}) {
   return s;
 }
 
+// `a` renamed `callsign`, flying `m` metres to the right of its route (the route moved too).
+simulator::AircraftInit beside(simulator::AircraftInit a, const std::string& callsign, double m) {
+  a.callsign = callsign;
+  const double right_deg = std::fmod(a.heading_deg + 90.0, 360.0);
+  a.position = simulator::destination(a.position, right_deg, m);
+  for (simulator::Waypoint& w : a.route)
+    w.position = simulator::destination(w.position, right_deg, m);
+  return a;
+}
+
 AdviceSettings unlimited() {
   AdviceSettings s;
   s.search_checks_per_s = 1e6;  // searched to the end
@@ -279,13 +289,7 @@ TEST(ResolutionAdvisor, StatesBetweenGridTimesArePredictedOntoTheGrid) {
 // offset to the right takes A within 10 km of it: the what-if's own neighbours are asked for.
 TEST(ResolutionAdvisor, EachWhatIfIsCheckedAgainstTheNeighboursOfItsOwnPath) {
   simulator::Scenario s = head_on();
-  simulator::AircraftInit n = s.aircraft.at(0);
-  n.callsign = "RIGHT";
-  const double right_deg = std::fmod(n.heading_deg + 90.0, 360.0);
-  n.position = simulator::destination(n.position, right_deg, 16000.0);
-  for (simulator::Waypoint& w : n.route)
-    w.position = simulator::destination(w.position, right_deg, 16000.0);
-  s.aircraft.push_back(n);
+  s.aircraft.push_back(beside(s.aircraft.at(0), "RIGHT", 16000.0));
   const Traffic t(s);
   ConflictPicture p = t.picture();
   const simulator::Trajectory* right = p.neighbours.at(0);
@@ -330,13 +334,7 @@ TEST(ResolutionAdvisor, ACommandMustKeepSeparationWhenItStartsTheTimeToActLater)
 // own climb, which passes C within the buffer while it climbs, does not.
 TEST(ResolutionAdvisor, TheAircraftNotCommandedIsJudgedWithItsNeighboursAtTheDetectionMinima) {
   simulator::Scenario s = head_on();
-  simulator::AircraftInit c = s.aircraft.at(1);
-  c.callsign = "BESIDE";
-  const double right_deg = std::fmod(c.heading_deg + 90.0, 360.0);
-  c.position = simulator::destination(c.position, right_deg, 10300.0);
-  for (simulator::Waypoint& w : c.route)
-    w.position = simulator::destination(w.position, right_deg, 10300.0);
-  s.aircraft.push_back(c);
+  s.aircraft.push_back(beside(s.aircraft.at(1), "BESIDE", 10300.0));
   const Traffic t(s);
   const ConflictPicture p = t.picture();
   AdviceSettings buffered = unlimited();
