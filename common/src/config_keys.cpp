@@ -89,6 +89,13 @@ std::string comment_of(const KeyDoc& doc, const std::string& parts) {
 
 }  // namespace
 
+std::string one_of(const std::vector<std::string_view>& names) {
+  std::string text = "must be one of ";
+  for (std::size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "" : ", ") + std::string(names[i]);
+  return text;
+}
+
 std::string number_text(double v) {
   if (v == kInf) return "inf";
   if (v == -kInf) return "-inf";
@@ -181,9 +188,7 @@ std::optional<std::size_t> TomlReader::choice_index(const KeyDoc& doc,
   const std::string v = n->value_exact<std::string>().value_or("");
   for (std::size_t i = 0; i < names.size(); ++i)
     if (names[i] == v) return i;
-  std::string all;
-  for (const std::string_view name : names) all += (all.empty() ? "" : ", ") + std::string(name);
-  impl_->fail(*n, doc.table, doc.key, "must be one of " + all);
+  impl_->fail(*n, doc.table, doc.key, one_of(names));
 }
 
 void TomlReader::finish() const {

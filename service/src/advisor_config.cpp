@@ -38,13 +38,6 @@ constexpr std::array<common::Named<LevelSystem>, 2> kLevelSystems{{
     {"feet", LevelSystem::kFeet},
 }};
 
-std::string one_of(std::span<const common::Named<LogLevel>> names) {
-  std::string text = "must be one of ";
-  for (std::size_t i = 0; i < names.size(); ++i)
-    text += (i == 0 ? "" : ", ") + std::string(names[i].name);
-  return text;
-}
-
 using common::number_text;
 
 /// The key table: every key of the file, once, with its range and its comment in the default
@@ -275,7 +268,7 @@ std::optional<std::string> model_value(const std::string& text, std::string& /*e
 
 std::optional<LogLevel> log_level_value(const std::string& text, std::string& error) {
   std::optional<LogLevel> level = common::parse_log_level(text);
-  if (!level) error = one_of(common::kLogLevelNames);
+  if (!level) error = common::one_of<LogLevel>(common::kLogLevelNames);
   return level;
 }
 

@@ -38,6 +38,17 @@ struct KeyDoc {
   std::string_view more = {};  ///< what else bounds it, or what a special value means
 };
 
+/// "must be one of a, b, c": what a choice's error says.
+std::string one_of(const std::vector<std::string_view>& names);
+
+/// The same for an enumeration's names.
+template <class E>
+std::string one_of(std::span<const Named<E>> names) {
+  std::vector<std::string_view> all;
+  for (const Named<E>& n : names) all.push_back(n.name);
+  return one_of(all);
+}
+
 /// A number as people write it: whole numbers without exponent or decimals, others shortest;
 /// "inf" for infinity.
 std::string number_text(double v);
