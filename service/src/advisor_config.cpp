@@ -58,8 +58,8 @@ void advisor_keys(V& v, C& c) {
 
   v.text({"model", "path",
           "The Q-network model file, relative to the working directory; \"\" = no model: "
-          "search-only advisories and health degraded (\"no model\")",
-          "", "--model and $ATC_MODEL override it; --no-model forces \"\""},
+          R"(search-only advisories and health degraded ("no model"))",
+          "", R"(--model and $ATC_MODEL override it; --no-model forces "")"},
          c.model_path, kAny, true);
 
   v.number({"horizons", "detect_horizon_s",
@@ -173,7 +173,7 @@ void advisor_keys(V& v, C& c) {
       {"input", "conformance_v_m", "The same vertically", "metres", "below separation.vertical_m"},
       c.conformance_v_m, 0.0, kInf);
 
-  v.text({"health", "instance", "The ServiceHealth instance name; \"\" = \"<hostname>-<pid>\"", "",
+  v.text({"health", "instance", R"(The ServiceHealth instance name; "" = "<hostname>-<pid>")", "",
           "--instance overrides it"},
          c.instance, kInstanceMaxChars, true);
   v.integer({"health", "compute_budget_us",
@@ -444,7 +444,7 @@ std::string default_config_file() {
       "this order: --config PATH, $ATC_CONFIG, ./deploy/config/advisor.toml, "
       "/etc/atc/advisor.toml; with none, the same defaults are built in. Unknown tables or "
       "keys, wrong types and values out of range are errors naming file, line, key. Units are "
-      "SI; data seconds count the data clock (ICD \"Time and identity\"), wall seconds the "
+      R"(SI; data seconds count the data clock (ICD "Time and identity"), wall seconds the )"
       "computer's clock.");
   const AdvisorConfig defaults;
   advisor_keys(writer, defaults);
