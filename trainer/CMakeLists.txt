@@ -11,19 +11,8 @@ target_sources(atm_training PRIVATE
   src/optimisation.cpp
   src/replay_buffer.cpp)
 
-# The training configuration: the reference profile compiled in, overlaid by a TOML file.
-set(ATC_REFERENCE_PROFILE ${CMAKE_CURRENT_SOURCE_DIR}/profiles/reference.toml)
-set(ATC_REFERENCE_PROFILE_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/reference_profile.cpp)
-add_custom_command(
-  OUTPUT ${ATC_REFERENCE_PROFILE_CPP}
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${ATC_REFERENCE_PROFILE} -DOUTPUT=${ATC_REFERENCE_PROFILE_CPP}
-          -DNAMESPACE=atc::trainer::detail -DSYMBOL=kReferenceProfileToml
-          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  DEPENDS ${ATC_REFERENCE_PROFILE} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
-  COMMENT "Embedding the reference training profile")
-target_sources(atm_training PRIVATE
-  src/training_config.cpp
-  ${ATC_REFERENCE_PROFILE_CPP})
+# The training configuration: the reference profile overlaid by a TOML file, on a key table.
+target_sources(atm_training PRIVATE src/training_config.cpp)
 target_link_libraries(atm_training PRIVATE atm_common tomlplusplus::tomlplusplus Threads::Threads)
 
 # The decision process on the simulator.

@@ -3,6 +3,7 @@
 
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -23,10 +24,11 @@ std::string range_text(double lo, double hi) {
   return number_text(lo) + " to " + number_text(hi);
 }
 
+// "1 or more", "1 to 8".
 std::string integer_range_text(std::int64_t lo, std::int64_t hi) {
   if (hi == std::numeric_limits<std::int64_t>::max() || hi == std::numeric_limits<int>::max())
-    return "integer " + std::to_string(lo) + " or more";
-  return "integer " + std::to_string(lo) + " to " + std::to_string(hi);
+    return std::to_string(lo) + " or more";
+  return std::to_string(lo) + " to " + std::to_string(hi);
 }
 
 // "a", "b" or "c".
@@ -45,7 +47,12 @@ std::string value_text(const toml::node& n) {
   if (const auto i = n.value_exact<std::int64_t>()) return std::to_string(*i);
   if (const auto d = n.value_exact<double>()) return number_text(*d);
   if (const auto b = n.value_exact<bool>()) return *b ? "true" : "false";
-  if (n.is_array()) return "[...]";
+  if (const toml::array* a = n.as_array()) {
+    std::string text = "[";
+    for (std::size_t i = 0; i < a->size(); ++i)
+      text += (i == 0 ? "" : ", ") + value_text(*a->get(i));
+    return text + ']';
+  }
   if (n.is_table()) return "{...}";
   return "a date or time";
 }
@@ -108,6 +115,8 @@ std::string number_text(double v) {
 struct TomlReader::Impl {
   toml::table root;
   std::string source;
+  /// The keys asked for, by table ("learner", "learner.prioritized_replay"); a nested table's
+  /// parents are known tables too.
   std::map<std::string, std::set<std::string>, std::less<>> known;
   std::map<std::string, std::size_t, std::less<>> lines;
 
@@ -120,14 +129,34 @@ struct TomlReader::Impl {
   }
 
   const toml::node* find(const KeyDoc& doc) {
-    known[std::string(doc.table)].insert(std::string(doc.key));
-    const toml::node* t = root.get(doc.table);
+    const std::string table(doc.table);
+    known[table].insert(std::string(doc.key));
+    for (std::size_t dot = table.find('.'); dot != std::string::npos;
+         dot = table.find('.', dot + 1))
+      known[table.substr(0, dot)];
+    const toml::node* t = root.at_path(table).node();
     if (t == nullptr) return nullptr;
-    if (!t->is_table()) fail(*t, doc.table, "", "expected a table");
+    if (!t->is_table()) fail(*t, table, "", "expected a table");
     const toml::node* n = t->as_table()->get(doc.key);
-    if (n != nullptr)
-      lines[std::string(doc.table) + "." + std::string(doc.key)] = n->source().begin.line;
+    if (n != nullptr) lines[table + "." + std::string(doc.key)] = n->source().begin.line;
     return n;
+  }
+
+  // Refuses the first table or key under `table` (path `path`, "" for the root) not asked for.
+  void check_known(const toml::table& table, const std::string& path) const {
+    const auto keys = known.find(path);
+    for (const auto& [key_name, node] : table) {
+      const std::string key(key_name.str());
+      const std::string full = path.empty() ? key : path + "." + key;
+      if (known.contains(full)) {
+        if (!node.is_table()) fail(node, full, "", "expected a table");
+        check_known(*node.as_table(), full);
+      } else if (path.empty()) {
+        fail(node, key, "", node.is_table() ? "unknown table" : "unknown key");
+      } else if (keys == known.end() || !keys->second.contains(key)) {
+        fail(node, path, key, node.is_table() ? "unknown table" : "unknown key");
+      }
+    }
   }
 };
 
@@ -191,18 +220,39 @@ std::optional<std::size_t> TomlReader::choice_index(const KeyDoc& doc,
   impl_->fail(*n, doc.table, doc.key, one_of(names));
 }
 
-void TomlReader::finish() const {
-  for (const auto& [table_key, table_node] : impl_->root) {
-    const std::string table(table_key.str());
-    const auto known = impl_->known.find(table);
-    if (known == impl_->known.end())
-      impl_->fail(table_node, table, "", table_node.is_table() ? "unknown table" : "unknown key");
-    if (!table_node.is_table()) impl_->fail(table_node, table, "", "expected a table");
-    for (const auto& [key, node] : *table_node.as_table())
-      if (known->second.count(std::string(key.str())) == 0)
-        impl_->fail(node, table, key.str(), "unknown key");
+std::optional<std::vector<std::int64_t>> TomlReader::integers_value(const KeyDoc& doc,
+                                                                    std::int64_t lo,
+                                                                    std::int64_t hi,
+                                                                    std::size_t count) {
+  const toml::node* n = impl_->find(doc);
+  if (n == nullptr) return std::nullopt;
+  const toml::array* a = n->as_array();
+  const bool integers = a != nullptr && std::all_of(a->begin(), a->end(), [](const toml::node& e) {
+                          return e.is_integer();
+                        });
+  if (!integers) impl_->fail(*n, doc.table, doc.key, "expected an array of integers");
+  if (count != 0 && a->size() != count)
+    impl_->fail(*n, doc.table, doc.key, "must hold " + std::to_string(count) + " integers");
+  std::vector<std::int64_t> values;
+  for (const toml::node& e : *a) {
+    const std::int64_t v = e.value_exact<std::int64_t>().value_or(0);
+    if (v < lo || v > hi)
+      impl_->fail(
+          *n, doc.table, doc.key,
+          "every value must be " + range_text(static_cast<double>(lo), static_cast<double>(hi)));
+    values.push_back(v);
   }
+  return values;
 }
+
+void TomlReader::boolean(const KeyDoc& doc, bool& out) {
+  const toml::node* n = impl_->find(doc);
+  if (n == nullptr) return;
+  if (!n->is_boolean()) impl_->fail(*n, doc.table, doc.key, "expected true or false");
+  out = n->value_exact<bool>().value_or(false);
+}
+
+void TomlReader::finish() const { impl_->check_known(impl_->root, ""); }
 
 std::optional<std::size_t> TomlReader::line_of(std::string_view full_key) const {
   const auto it = impl_->lines.find(full_key);
@@ -211,6 +261,24 @@ std::optional<std::size_t> TomlReader::line_of(std::string_view full_key) const 
 }
 
 const std::string& TomlReader::source() const { return impl_->source; }
+
+ConfigError TomlReader::rule_error(std::initializer_list<std::string_view> keys,
+                                   const std::string& problem) const {
+  for (const std::string_view key : keys)
+    if (const std::optional<std::size_t> line = line_of(key))
+      return ConfigError({impl_->source, *line, ""}, problem);
+  return ConfigError({impl_->source, 0, ""}, problem);
+}
+
+nlohmann::json& JsonWriter::at(const KeyDoc& doc) {
+  nlohmann::json* table = &json_;
+  std::string_view rest = doc.table;
+  for (std::size_t dot = rest.find('.'); dot != std::string_view::npos; dot = rest.find('.')) {
+    table = &(*table)[std::string(rest.substr(0, dot))];
+    rest.remove_prefix(dot + 1);
+  }
+  return (*table)[std::string(rest)][std::string(doc.key)];
+}
 
 DefaultFileWriter::DefaultFileWriter(std::string_view header) : out_(comment_lines(header)) {}
 
@@ -223,8 +291,22 @@ void DefaultFileWriter::number(const KeyDoc& doc, const double& v, double lo, do
 void DefaultFileWriter::write_integer(const KeyDoc& doc, std::int64_t v, std::int64_t lo,
                                       std::int64_t hi) {
   std::string parts(doc.unit);
-  parts += (parts.empty() ? "" : ", ") + integer_range_text(lo, hi);
+  parts += (parts.empty() ? "" : ", ") + ("integer " + integer_range_text(lo, hi));
   write(doc, comment_of(doc, parts), std::to_string(v));
+}
+
+void DefaultFileWriter::write_integers(const KeyDoc& doc, const std::vector<std::int64_t>& v,
+                                       std::int64_t lo, std::int64_t hi, std::size_t count) {
+  std::string parts(doc.unit);
+  parts += (parts.empty() ? "" : ", ") + (count == 0 ? "" : std::to_string(count) + " ") +
+           "integers, each " + integer_range_text(lo, hi);
+  std::string value = "[";
+  for (std::size_t i = 0; i < v.size(); ++i) value += (i == 0 ? "" : ", ") + std::to_string(v[i]);
+  write(doc, comment_of(doc, parts), value + ']');
+}
+
+void DefaultFileWriter::boolean(const KeyDoc& doc, const bool& v) {
+  write(doc, comment_of(doc, "true or false"), v ? "true" : "false");
 }
 
 void DefaultFileWriter::text(const KeyDoc& doc, const std::string& v, std::size_t max_chars,

@@ -192,14 +192,9 @@ void advisor_keys(V& v, C& c) {
 void check_rules(const common::TomlReader& r, const AdvisorConfig& c) {
   const auto fail = [&](const std::string& first, double first_value, const std::string& rule,
                         const std::string& second, double second_value) {
-    std::optional<std::size_t> line = r.line_of(first);
-    if (!line) line = r.line_of(second);
-    std::ostringstream os;
-    os << r.source();
-    if (line) os << ':' << *line;
-    os << ": " << first << " = " << number_text(first_value) << " must be " << rule << ' ' << second
-       << " = " << number_text(second_value);
-    throw ConfigError(os.str());
+    throw r.rule_error({first, second}, first + " = " + number_text(first_value) + " must be " +
+                                            rule + ' ' + second + " = " +
+                                            number_text(second_value));
   };
   if (c.predict_horizon_s < c.detect_horizon_s + kVerifyMarginS) {
     fail("horizons.predict_horizon_s", c.predict_horizon_s,

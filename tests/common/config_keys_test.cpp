@@ -7,6 +7,7 @@
 #include <limits>
 #include <span>
 #include <string>
+#include <vector>
 
 namespace atc::common {
 namespace {
@@ -114,9 +115,98 @@ TEST(ConfigKeys, TheDefaultFileCommentsEveryKeyAndReadsBackAsTheDefaults) {
 TEST(ConfigKeys, LongCommentsWrapAtOneHundredColumns) {
   DefaultFileWriter w(std::string(30, 'a') + " " + std::string(30, 'b') + " " +
                       std::string(30, 'c') + " " + std::string(30, 'd'));
-  const std::string text = w.text();
+  const std::string& text = w.text();
   EXPECT_EQ(text, "# " + std::string(30, 'a') + " " + std::string(30, 'b') + " " +
                       std::string(30, 'c') + "\n# " + std::string(30, 'd') + "\n");
+}
+
+// Booleans, arrays of integers and a nested table.
+struct Schedule {
+  std::vector<long> steps{10, 20};
+  std::vector<int> shape{4, 4};
+  bool replay = false;
+  double alpha = 0.5;
+  bool operator==(const Schedule&) const = default;
+};
+
+template <class V, class C>
+void schedule_keys(V& v, C& c) {
+  v.integers({"run", "steps", "Checkpoints", "steps"}, c.steps, 1, 1000);
+  v.integers({"run", "shape", "Layers"}, c.shape, 1, std::numeric_limits<int>::max(), 2);
+  v.boolean({"run.replay", "enabled", "Prioritised replay", "", "off by default"}, c.replay);
+  v.number({"run.replay", "alpha", "Its exponent"}, c.alpha, 0.0, 1.0);
+}
+
+Schedule read_schedule(const std::string& text) {
+  TomlReader r(text, "run.toml");
+  Schedule run;
+  schedule_keys(r, run);
+  r.finish();
+  return run;
+}
+
+std::string schedule_error_of(const std::string& text) {
+  try {
+    read_schedule(text);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ConfigKeys, ArraysBooleansAndNestedTablesAreReadStrictly) {
+  const Schedule run = read_schedule("[run]\nsteps = [5]\n[run.replay]\nenabled = true\n");
+  EXPECT_EQ(run.steps, std::vector<long>{5});
+  EXPECT_EQ(run.shape, (std::vector<int>{4, 4}));
+  EXPECT_TRUE(run.replay);
+  EXPECT_DOUBLE_EQ(run.alpha, 0.5);
+  EXPECT_DOUBLE_EQ(read_schedule("[run.replay]\nalpha = 1\n").alpha, 1.0);
+
+  EXPECT_EQ(schedule_error_of("[run]\nsteps = [5, 0]\n"),
+            "run.toml:2: run.steps = [5, 0]: every value must be 1 to 1000");
+  EXPECT_EQ(schedule_error_of("[run]\nsteps = [5, \"x\"]\n"),
+            "run.toml:2: run.steps = [5, \"x\"]: expected an array of integers");
+  EXPECT_EQ(schedule_error_of("[run]\nshape = [8]\n"),
+            "run.toml:2: run.shape = [8]: must hold 2 integers");
+  EXPECT_EQ(schedule_error_of("[run.replay]\nenabled = 1\n"),
+            "run.toml:2: run.replay.enabled = 1: expected true or false");
+  EXPECT_EQ(schedule_error_of("[run.replay]\nbeta = 1\n"),
+            "run.toml:2: run.replay.beta = 1: unknown key");
+  EXPECT_EQ(schedule_error_of("[run.other]\n"), "run.toml:1: run.other: unknown table");
+  EXPECT_EQ(schedule_error_of("[run]\nreplay = 3\n"),
+            "run.toml:2: run.replay = 3: expected a table");
+}
+
+TEST(ConfigKeys, NestedTablesNestInTheJsonAndTheDefaultFileReadsBack) {
+  JsonWriter j;
+  const Schedule run;
+  schedule_keys(j, run);
+  EXPECT_EQ(j.json().dump(),
+            R"({"run":{"replay":{"alpha":0.5,"enabled":false},"shape":[4,4],"steps":[10,20]}})");
+  DefaultFileWriter w("Runs.");
+  schedule_keys(w, run);
+  EXPECT_EQ(w.text(),
+            "# Runs.\n"
+            "\n[run]\n"
+            "# Checkpoints; steps, integers, each 1 to 1000.\n"
+            "steps = [10, 20]\n"
+            "# Layers; 2 integers, each 1 or more.\n"
+            "shape = [4, 4]\n"
+            "\n[run.replay]\n"
+            "# Prioritised replay; true or false; off by default.\n"
+            "enabled = false\n"
+            "# Its exponent; 0 to 1.\n"
+            "alpha = 0.5\n");
+  EXPECT_TRUE(read_schedule(w.text()) == Schedule{});
+}
+
+TEST(ConfigKeys, ARuleErrorNamesTheLineOfTheFirstKeyTheFileSets) {
+  TomlReader r("[timing]\ncount = 2\n\nperiod_s = 0\n", "demo.toml");
+  Demo d;
+  demo_keys(r, d);
+  EXPECT_STREQ(r.rule_error({"timing.period_s", "timing.count"}, "period_s and count").what(),
+               "demo.toml:4: period_s and count");
+  EXPECT_STREQ(r.rule_error({"id.name"}, "no name").what(), "demo.toml: no name");
 }
 
 TEST(ConfigKeys, NumbersAreWrittenAsPeopleWriteThem) {

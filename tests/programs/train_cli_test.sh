@@ -19,12 +19,17 @@ expect_usage_error() {  # expect_usage_error "what it should name" args...
 "$train" --help > "$dir/help" || fail "--help exited $?"
 grep -q -- "--seed" "$dir/help" || fail "--help does not document --seed"
 "$train" --version | grep -q "^atc-train " || fail "--version does not name atc-train"
+# --default-config needs neither --seed nor --out: it prints the reference profile and exits.
+"$train" --default-config > "$dir/reference.toml" || fail "--default-config exited $?"
+grep -qx "\[learner.prioritized_replay\]" "$dir/reference.toml" &&
+  grep -qx "steps = 30000" "$dir/reference.toml" ||
+  fail "--default-config does not print the reference profile: $(head -n 3 "$dir/reference.toml")"
 
 expect_usage_error "seed" --generate 5 --out "$dir/x"
 expect_usage_error "excludes" --generate 5 --scenarios /dev/null --seed 1 --out "$dir/x"
 expect_usage_error "steps" --generate 5 --seed 1 --steps 0 --out "$dir/x"
 printf '[learner]\nlearning_rat = 1e-3\n' > "$dir/typo.toml"
-expect_usage_error "typo.toml:2: learner.learning_rat: unknown key" --config "$dir/typo.toml" \
+expect_usage_error "typo.toml:2: learner.learning_rat = 0.001: unknown key" --config "$dir/typo.toml" \
   --generate 5 --seed 1 --out "$dir/x"
 printf '{"id": "s1", "aircraft": []}\n' > "$dir/bad.jsonl"
 expect_usage_error "bad.jsonl:1" --scenarios "$dir/bad.jsonl" --seed 1 --out "$dir/x"

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "atc/simulator/units.hpp"
 
@@ -58,25 +60,39 @@ TEST(TrainingConfig, AFileChangesOnlyTheKeysItSets) {
 
 TEST(TrainingConfig, ErrorsNameTheLineAndTheKey) {
   EXPECT_EQ(error_of("[learner]\nlearning_rat = 1e-3\n"),
-            "t.toml:2: learner.learning_rat: unknown key");
-  EXPECT_EQ(error_of("[learnr]\nsteps = 1\n"), "t.toml:1: learnr: unknown table or key");
+            "t.toml:2: learner.learning_rat = 0.001: unknown key");
+  EXPECT_EQ(error_of("[learnr]\nsteps = 1\n"), "t.toml:1: learnr: unknown table");
   EXPECT_EQ(error_of("\n[learner]\nsteps = \"many\"\n"),
-            "t.toml:3: learner.steps: expected an integer");
-  EXPECT_EQ(error_of("[learner]\ngamma = 1.5\n"),
-            "t.toml:2: learner.gamma: must be in [0, 1.000000]");
+            "t.toml:3: learner.steps = \"many\": expected an integer");
+  EXPECT_EQ(error_of("[learner]\ngamma = 1.5\n"), "t.toml:2: learner.gamma = 1.5: must be 0 to 1");
   EXPECT_EQ(error_of("[learner]\ndouble_q = 1\n"),
-            "t.toml:2: learner.double_q: expected true or false");
+            "t.toml:2: learner.double_q = 1: expected true or false");
   EXPECT_EQ(error_of("[network]\nhidden = [64]\n"),
-            "network.hidden: the paper's network has two hidden layers, got 1");
+            "t.toml:2: network.hidden = [64]: must hold 2 integers");
   EXPECT_EQ(error_of("[learner]\ncheckpoints = [5, 3]\n"),
-            "t.toml: learner.checkpoints must be increasing");
+            "t.toml:2: learner.checkpoints must be increasing");
   EXPECT_EQ(error_of("[environment]\naction_table = \"mine\"\n"),
-            "t.toml: environment.action_table: unknown table \"mine\" (known: paper)");
+            "t.toml:2: environment.action_table: unknown table \"mine\" (known: paper)");
   EXPECT_NE(error_of("[learner\nsteps = 1\n").find("t.toml:1: "), std::string::npos);
   EXPECT_EQ(error_of("[reward]\ncommand_reward = \"always\"\n"),
-            R"(reward.command_reward: "always" is neither "final_period" nor "every_period")");
+            "t.toml:2: reward.command_reward = \"always\": must be one of final_period, "
+            "every_period");
   EXPECT_EQ(error_of("[learner.prioritized_replay]\nalpha = -1\n"),
-            "t.toml:2: learner.prioritized_replay.alpha: must be in [0, 1.000000]");
+            "t.toml:2: learner.prioritized_replay.alpha = -1: must be 0 to 1");
+  EXPECT_EQ(error_of("[reward]\nv_min_kt = 40\n"),
+            "t.toml:2: reward.v_min_kt = 40 must be below reward.v_max_kt = 30");
+  EXPECT_EQ(error_of("[learner]\nn_step = 3\n[learner.prioritized_replay]\nenabled = true\n"),
+            "t.toml:2: learner.n_step > 1 with prioritised replay is not supported: choose one");
+}
+
+TEST(TrainingConfig, TheReferenceProfileFileIsTheKeyTablesDefaultFile) {
+  // trainer/profiles/reference.toml: the profile as researchers read it, every key commented.
+  std::ifstream in(std::string(ATC_PROFILES_DIR) + "/reference.toml");
+  ASSERT_TRUE(in) << "trainer/profiles/reference.toml";
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(file, default_training_file());
+  const TrainingConfig read = parse_training_config(file, "reference.toml", TrainingConfig{});
+  EXPECT_EQ(config_hash(read), config_hash(reference_config()));
 }
 
 TEST(TrainingConfig, AMissingFileIsNamed) {

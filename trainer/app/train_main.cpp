@@ -150,6 +150,15 @@ int program(CLI::App& app, int argc, char** argv) {
       ->delimiter(',');
   app.add_flag("--no-plots", o.no_plots,
                "do not run gnuplot (curves.csv and curves.gp are still written)");
+  app.add_flag_callback(
+         "--default-config",
+         [] {
+           std::printf("%s", atc::trainer::default_training_file().c_str());
+           throw CLI::Success();
+         },
+         "print the reference profile as its commented TOML file (every key, its range and "
+         "meaning) and exit")
+      ->trigger_on_parse();
   app.parse(argc, argv);
   return train(o);
 }

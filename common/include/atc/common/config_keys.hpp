@@ -1,12 +1,14 @@
 // A configuration declared once, key by key. The configuration's key table is a function that
 // walks its keys with a visitor, `keys(visitor, config)`, calling for each key
-// visitor.number(doc, field, lo, hi), .integer(...), .text(...) or .choice(...). The strict TOML
-// reader, the JSON of --check-config and the commented default file are three visitors of that
-// one table: a key's name, type, range, unit and comment are written once.
+// visitor.number(doc, field, lo, hi), .integer(...), .integers(...), .boolean(...), .text(...)
+// or .choice(...). The strict TOML reader, the configuration's JSON and the commented default
+// file are three visitors of that one table: a key's name, type, range, unit and comment are
+// written once. A table may be nested ("learner.prioritized_replay").
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <initializer_list>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -69,6 +71,14 @@ class TomlReader {
   void integer(const KeyDoc& doc, T& out, std::int64_t lo, std::int64_t hi) {
     if (const std::optional<std::int64_t> v = integer_value(doc, lo, hi)) out = static_cast<T>(*v);
   }
+  /// An array of integers, each in [lo, hi]; exactly `count` of them unless `count` is 0.
+  template <class T>
+  void integers(const KeyDoc& doc, std::vector<T>& out, std::int64_t lo, std::int64_t hi,
+                std::size_t count = 0) {
+    if (const std::optional<std::vector<std::int64_t>> v = integers_value(doc, lo, hi, count))
+      out.assign(v->begin(), v->end());
+  }
+  void boolean(const KeyDoc& doc, bool& out);
   /// A string of at most `max_chars` characters, not empty unless `may_be_empty`.
   void text(const KeyDoc& doc, std::string& out, std::size_t max_chars, bool may_be_empty);
   template <class E>
@@ -83,16 +93,22 @@ class TomlReader {
   /// The line of `full_key` ("advice.k") if the document sets it.
   std::optional<std::size_t> line_of(std::string_view full_key) const;
   const std::string& source() const;
+  /// A rule between keys broken: "source:line: problem", the line of the first of `keys` the
+  /// document sets (none if it sets none of them).
+  ConfigError rule_error(std::initializer_list<std::string_view> keys,
+                         const std::string& problem) const;
 
  private:
   struct Impl;
   std::optional<std::int64_t> integer_value(const KeyDoc& doc, std::int64_t lo, std::int64_t hi);
+  std::optional<std::vector<std::int64_t>> integers_value(const KeyDoc& doc, std::int64_t lo,
+                                                          std::int64_t hi, std::size_t count);
   std::optional<std::size_t> choice_index(const KeyDoc& doc,
                                           const std::vector<std::string_view>& names);
   std::unique_ptr<Impl> impl_;
 };
 
-/// The configuration as JSON: {"table": {"key": value}}, choices by name.
+/// The configuration as JSON: {"table": {"key": value}} (a nested table nested), choices by name.
 class JsonWriter {
  public:
   void number(const KeyDoc& doc, const double& v, double, double) { at(doc) = v; }
@@ -100,6 +116,12 @@ class JsonWriter {
   void integer(const KeyDoc& doc, const T& v, std::int64_t, std::int64_t) {
     at(doc) = v;
   }
+  template <class T>
+  void integers(const KeyDoc& doc, const std::vector<T>& v, std::int64_t, std::int64_t,
+                std::size_t = 0) {
+    at(doc) = v;
+  }
+  void boolean(const KeyDoc& doc, const bool& v) { at(doc) = v; }
   void text(const KeyDoc& doc, const std::string& v, std::size_t, bool) { at(doc) = v; }
   template <class E>
   void choice(const KeyDoc& doc, const E& v, std::span<const Named<E>> names) {
@@ -108,9 +130,7 @@ class JsonWriter {
   nlohmann::json& json() { return json_; }
 
  private:
-  nlohmann::json& at(const KeyDoc& doc) {
-    return json_[std::string(doc.table)][std::string(doc.key)];
-  }
+  nlohmann::json& at(const KeyDoc& doc);
   nlohmann::json json_ = nlohmann::json::object();
 };
 
@@ -125,6 +145,12 @@ class DefaultFileWriter {
   void integer(const KeyDoc& doc, const T& v, std::int64_t lo, std::int64_t hi) {
     write_integer(doc, static_cast<std::int64_t>(v), lo, hi);
   }
+  template <class T>
+  void integers(const KeyDoc& doc, const std::vector<T>& v, std::int64_t lo, std::int64_t hi,
+                std::size_t count = 0) {
+    write_integers(doc, std::vector<std::int64_t>(v.begin(), v.end()), lo, hi, count);
+  }
+  void boolean(const KeyDoc& doc, const bool& v);
   void text(const KeyDoc& doc, const std::string& v, std::size_t max_chars, bool may_be_empty);
   template <class E>
   void choice(const KeyDoc& doc, const E& v, std::span<const Named<E>> names) {
@@ -136,6 +162,8 @@ class DefaultFileWriter {
 
  private:
   void write_integer(const KeyDoc& doc, std::int64_t v, std::int64_t lo, std::int64_t hi);
+  void write_integers(const KeyDoc& doc, const std::vector<std::int64_t>& v, std::int64_t lo,
+                      std::int64_t hi, std::size_t count);
   void write_choice(const KeyDoc& doc, std::string_view v,
                     const std::vector<std::string_view>& names);
   void write(const KeyDoc& doc, const std::string& comment, const std::string& value);

@@ -1,5 +1,6 @@
-// The training configuration: the reference profile (trainer/profiles/reference.toml, compiled in)
-// overlaid by an optional TOML file, checked key by key, and its hash.
+// The training configuration: the reference profile (the defaults below; its commented file is
+// trainer/profiles/reference.toml) overlaid by an optional TOML file, checked key by key, and its
+// hash.
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -7,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "atc/common/input_error.hpp"
+#include "atc/common/config_keys.hpp"
 #include "atc/policy/action_table.hpp"
 #include "atc/policy/q_network.hpp"
 #include "atc/trainer/environment_settings.hpp"
@@ -16,10 +17,7 @@
 namespace atc::trainer {
 
 /// A configuration file that cannot be used: names the file, the line and the key.
-class TrainingConfigError : public common::InputError {
- public:
-  using common::InputError::InputError;
-};
+using TrainingConfigError = common::ConfigError;
 
 /// Stable-Baselines 2's prioritised replay (Schaul et al.): priorities |TD error| + epsilon
 /// raised to alpha, importance weights with an exponent rising linearly from beta0 to 1.
@@ -48,7 +46,7 @@ struct LearnerSettings {
   Adam::Settings adam;  ///< learning_rate is copied from above
   bool double_q = true;
   long n_step = 1;
-  std::vector<long> checkpoints;
+  std::vector<long> checkpoints{1000, 5000, 10000, 20000, 30000};
   PrioritizedReplaySettings prioritized_replay;
 };
 
@@ -61,11 +59,13 @@ struct TrainingConfig {
   std::string action_table = "paper";
 };
 
-/// The reference profile: the compiled-in trainer/profiles/reference.toml.
+/// The reference profile: TrainingConfig's defaults.
 TrainingConfig reference_config();
+/// The reference profile as its commented TOML file (trainer/profiles/reference.toml).
+std::string default_training_file();
 /// The reference profile overlaid by the TOML file at `path` (only the keys it sets change).
 /// @throws TrainingConfigError naming the file, line and key: unreadable or malformed file,
-/// unknown key, wrong type, or a value out of range.
+/// unknown key, wrong type, a value out of range, or a rule between keys broken.
 TrainingConfig read_training_config(const std::string& path);
 /// The same from text; `source` names it in errors.
 TrainingConfig parse_training_config(std::string_view toml_text, const std::string& source,
