@@ -1,4 +1,14 @@
-# atm_idl: the types fastddsgen generates from atm.idl at build time; atm_dds: our DDS layer.
+# atm_icd: the ICD's messages as plain C++ (no DDS); atm_idl: the types fastddsgen generates from
+# atm.idl at build time; atm_dds: our DDS layer, converting the one to the other per topic.
+
+add_library(atm_icd STATIC)
+target_include_directories(atm_icd PUBLIC icd/include)
+target_compile_features(atm_icd PUBLIC cxx_std_20)
+target_link_libraries(atm_icd PUBLIC nlohmann_json::nlohmann_json PRIVATE atc_warnings)
+target_sources(atm_icd PRIVATE
+  icd/src/names.cpp
+  icd/src/json.cpp)
+set_target_properties(atm_icd PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
@@ -30,7 +40,8 @@ target_link_libraries(atm_idl PUBLIC fastrtps fastcdr)
 add_library(atm_dds STATIC)
 target_include_directories(atm_dds PUBLIC include)
 target_compile_features(atm_dds PUBLIC cxx_std_20)
-target_link_libraries(atm_dds PUBLIC atm_idl atm_common fastrtps fastcdr PRIVATE atc_warnings)
+# The generated types and Fast DDS stay inside: programs see the plain ICD types only.
+target_link_libraries(atm_dds PUBLIC atm_icd atm_common PRIVATE atm_idl fastrtps fastcdr atc_warnings)
 target_sources(atm_dds PRIVATE
   src/topics.cpp
   src/domain.cpp
@@ -38,9 +49,17 @@ target_sources(atm_dds PRIVATE
   src/participant.cpp
   src/bound_check.cpp
   src/type_support.cpp
-  src/endpoint.cpp
-  src/icd_json.cpp)
-target_link_libraries(atm_dds PUBLIC nlohmann_json::nlohmann_json)
+  src/endpoint.cpp)
+# One converter per topic between the plain ICD types and the generated ones.
+target_sources(atm_dds PRIVATE
+  src/track_codec.cpp
+  src/flight_plan_codec.cpp
+  src/clearance_codec.cpp
+  src/conflict_codec.cpp
+  src/advisory_codec.cpp
+  src/health_codec.cpp)
+# The traffic side of the contract, for the programs that fly or replay traffic.
+target_sources(atm_dds PRIVATE src/traffic.cpp)
 
 # The IDL itself, for programs built by other DDS implementations (tests/interop).
 set(ATM_IDL_FILE ${ATM_IDL_FILE} CACHE INTERNAL "The normative IDL of the ATM topics")

@@ -19,46 +19,42 @@ target_sources(atm_service PRIVATE
   src/swept_region.cpp
   src/track_picture.cpp
   src/track_prediction.cpp)
-target_link_libraries(atm_service PUBLIC atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json
+target_link_libraries(atm_service PUBLIC atm_icd atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json
                       Threads::Threads PRIVATE atm_common atc_warnings tomlplusplus::tomlplusplus)
 # --- end atm_service
 
-# --- atc-echo: prints any ICD topic as JSON lines (main.cpp thin; echo_json.cpp the one file
-# that includes the generated types).
+# --- atc-echo: prints any ICD topic as JSON lines (main.cpp thin; echo_json.cpp its reading).
 atc_program(atc-echo
   SOURCES echo/main.cpp echo/echo_json.cpp
   LINK atm_dds nlohmann_json::nlohmann_json)
 # --- end atc-echo
 
 # --- atc-controller: a scripted controller that clears verified advice after a delay (main.cpp
-# thin; controller_dds.cpp the one file that includes the generated types).
+# thin; controller_dds.cpp its DDS edge and loop).
 atc_program(atc-controller
   SOURCES controller/main.cpp controller/controller_dds.cpp
   LINK atm_service atm_dds)
-target_include_directories(atc-controller PRIVATE edge)
 # --- end atc-controller
 
-# --- atc-advisor: the daemon (main.cpp thin; advisor_loop.cpp its loop; advisor_dds.cpp the one
-# file that includes the generated types).
+# --- atc-advisor: the daemon (main.cpp thin; advisor_loop.cpp its loop; advisor_dds.cpp its DDS
+# edge).
 atc_program(atc-advisor
   SOURCES advisor/main.cpp advisor/advisor_loop.cpp advisor/advisor_dds.cpp
   LINK atm_service atm_dds)
-target_include_directories(atc-advisor PRIVATE edge)
 # --- end atc-advisor
 
 # --- atc-latency: sample-to-advisory latency over real DDS under load (main.cpp thin, the run in
 # latency_run.cpp; the traffic and the bookkeeping in atc_latency_core, which the tests link;
-# latency_dds.cpp the one file that includes the generated types; tracks and plans go out through
-# atm_traffic_dds).
+# latency_dds.cpp its listening side; tracks and plans go out through dds::TrafficDds).
 add_library(atc_latency_core STATIC
   latency/load_traffic.cpp
   latency/latency_record.cpp)
 target_include_directories(atc_latency_core PUBLIC latency)
-target_link_libraries(atc_latency_core PUBLIC atm_sim atm_traffic_dds PRIVATE atm_common atc_warnings)
+target_link_libraries(atc_latency_core PUBLIC atm_sim atm_icd PRIVATE atm_common atc_warnings)
 atc_program(atc-latency
   SOURCES latency/main.cpp latency/latency_run.cpp latency/advisor_process.cpp
           latency/latency_dds.cpp
-  LINK atc_latency_core atm_traffic_dds atm_dds nlohmann_json::nlohmann_json)
+  LINK atc_latency_core atm_dds nlohmann_json::nlohmann_json)
 add_dependencies(atc-latency atc-advisor)
 # --- end atc-latency
 add_subdirectory(loop)

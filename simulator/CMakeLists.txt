@@ -20,7 +20,7 @@ add_library(atm_sim STATIC $<TARGET_OBJECTS:atm_sim_data>)
 target_include_directories(atm_sim PUBLIC include)
 target_compile_features(atm_sim PUBLIC cxx_std_20)
 target_link_libraries(atm_sim
-  PUBLIC Eigen3::Eigen atm_common
+  PUBLIC Eigen3::Eigen atm_common atm_icd
   PRIVATE atc_warnings SUNDIALS::cvode SUNDIALS::nvecserial SUNDIALS::sunmatrixdense)
 
 # World: units, atmosphere, geodesy, categories, trajectories.
@@ -43,6 +43,7 @@ target_sources(atm_sim PRIVATE
   src/point_mass_model.cpp
   src/atc_command.cpp
   src/plan_route.cpp
+  src/icd_reports.cpp
   src/newton_lu_solver.cpp
   src/flight_integrator.cpp)
 
@@ -68,14 +69,8 @@ target_sources(atm_sim PRIVATE
   src/state_detection.cpp
   src/spatial_index.cpp)
 
-# The traffic side of the DDS contract (tracks and flight plans out, clearances in), the one
-# conversion file of atc-sim and atc-latency.
-add_library(atm_traffic_dds STATIC edge/traffic_dds.cpp)
-target_include_directories(atm_traffic_dds PUBLIC edge)
-target_link_libraries(atm_traffic_dds PUBLIC atm_sim PRIVATE atm_dds atc_warnings)
-
-# atc-sim: thin main, one subcommand per file; DDS through atm_traffic_dds.
+# atc-sim: thin main, one subcommand per file; DDS through atm_dds's TrafficDds.
 atc_program(atc-sim
   SOURCES app/main.cpp app/scenario_source.cpp app/scenarios_command.cpp app/detect_command.cpp
           app/bench_command.cpp app/run_command.cpp
-  LINK atm_sim atm_traffic_dds atm_dds nlohmann_json::nlohmann_json)
+  LINK atm_sim atm_dds nlohmann_json::nlohmann_json)

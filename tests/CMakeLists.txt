@@ -25,8 +25,8 @@ gtest_discover_tests(atm_common_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 
 # The layers (docs/ARCHITECTURE.md, label layering): what each library links as CMake has it
 # (written at generation), and the includes of the sources; the rules are in the script.
-set(ATC_LAYERED_LIBRARIES atm_common atm_program atm_sim atm_policy atm_training atm_idl atm_dds
-    atm_traffic_dds atm_service)
+set(ATC_LAYERED_LIBRARIES atm_common atm_program atm_icd atm_sim atm_policy atm_training atm_idl
+    atm_dds atm_service)
 set(ATC_LAYER_LINKS "")
 foreach(library IN LISTS ATC_LAYERED_LIBRARIES)
   string(APPEND ATC_LAYER_LINKS "${library}: $<TARGET_PROPERTY:${library},LINK_LIBRARIES>;"
@@ -110,6 +110,7 @@ target_sources(atm_dds_tests PRIVATE
   dds/test_support.cpp
   dds/config_test.cpp
   dds/roundtrip_test.cpp
+  dds/codec_test.cpp
   dds/instances_test.cpp
   dds/bounds_test.cpp
   dds/end_instance_test.cpp
@@ -120,8 +121,10 @@ target_sources(atm_dds_tests PRIVATE
   dds/advisor_input_test.cpp
   dds/too_long_test.cpp
   dds/advisor_restart_test.cpp)
-target_link_libraries(atm_dds_tests PRIVATE atm_dds atc_warnings GTest::gtest_main
+target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl fastrtps atc_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
+# The converters' own header (tests/dds/codec_test.cpp checks them both ways).
+target_include_directories(atm_dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/idl/src)
 target_compile_definitions(atm_dds_tests PRIVATE
   ATC_TEST_DOMAIN_BASE=${ATC_TEST_DOMAIN_BASE}
   ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds"

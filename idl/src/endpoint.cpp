@@ -30,16 +30,16 @@ namespace {
 void check_sequences(Topic topic, const void* sample, BoundCheck& check) {
   switch (topic) {
     case Topic::kFlightPlans:
-      check.check_size(static_cast<const atm::FlightPlan*>(sample)->route().size(), kRouteBound,
-                       "FlightPlan.route");
+      check.check_size(static_cast<const atm::FlightPlan*>(sample)->route().size(),
+                       icd::kRouteWaypoints, "FlightPlan.route");
       break;
     case Topic::kAdvisories:
-      check.check_size(static_cast<const atm::Advisory*>(sample)->ranked().size(), kRankedBound,
-                       "Advisory.ranked");
+      check.check_size(static_cast<const atm::Advisory*>(sample)->ranked().size(),
+                       icd::kRankedResolutions, "Advisory.ranked");
       break;
     case Topic::kHealth:
       check.check_size(static_cast<const atm::ServiceHealth*>(sample)->rejected_by_reason().size(),
-                       kReasonsBound, "ServiceHealth.rejected_by_reason");
+                       icd::kReasonCounts, "ServiceHealth.rejected_by_reason");
       break;
     case Topic::kTracks:
     case Topic::kClearances:

@@ -61,7 +61,7 @@ bool track_fits(BoundsWalk& w, const atm::Track& sample) {
 bool flight_plan_fits(BoundsWalk& w, const atm::FlightPlan& sample) {
   std::uint32_t waypoints = 0;
   if (!(w.string(sample.callsign()) && w.string(sample.aircraft_type()) &&
-        w.sequence(kRouteBound, waypoints))) {
+        w.sequence(icd::kRouteWaypoints, waypoints))) {
     return false;
   }
   const atm::Waypoint waypoint;
@@ -103,7 +103,7 @@ bool advisory_fits(BoundsWalk& w, const atm::Advisory& sample) {
         w.skip<std::int64_t>() /* los_time */ && w.skip<std::uint32_t>() /* category */ &&
         w.skip<std::uint32_t>() /* state */ && w.skip<std::uint32_t>() /* basis */ &&
         w.skip<std::uint32_t>() /* unverified */ && w.string(sample.trigger_track_id()) &&
-        w.skip<std::int64_t>() /* trigger_time */ && w.sequence(kRankedBound, ranked))) {
+        w.skip<std::int64_t>() /* trigger_time */ && w.sequence(icd::kRankedResolutions, ranked))) {
     return false;
   }
   const atm::Resolution resolution;
@@ -122,7 +122,7 @@ bool health_fits(BoundsWalk& w, const atm::ServiceHealth& sample) {
         w.skip<std::uint32_t>() /* tracks */ && w.skip<std::uint32_t>() /* conflicts */ &&
         w.skip<std::uint32_t>() /* conflicts_unverified */ &&
         w.skip<std::uint64_t>() /* received */ && w.skip<std::uint64_t>() /* processed */ &&
-        w.skip<std::uint64_t>() /* rejected */ && w.sequence(kReasonsBound, reasons))) {
+        w.skip<std::uint64_t>() /* rejected */ && w.sequence(icd::kReasonCounts, reasons))) {
     return false;
   }
   const atm::ReasonCount reason;

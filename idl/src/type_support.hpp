@@ -7,13 +7,9 @@
 #include <fastdds/dds/topic/TopicDataType.hpp>
 
 #include "atc/dds/topics.hpp"
+#include "atc/icd/limits.hpp"
 
 namespace atc::dds::detail {
-
-/// IDL sequence bounds (atm.idl): the generated std::vector does not carry them.
-inline constexpr std::size_t kRouteBound = 128;
-inline constexpr std::size_t kRankedBound = 8;
-inline constexpr std::size_t kReasonsBound = 16;
 
 /// A new type support for `topic`, owned by the caller (a TypeSupport). Same type name, wire
 /// format (plain CDR) and key as the generated one. On every topic, deserialize() first reads

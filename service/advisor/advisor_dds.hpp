@@ -24,7 +24,7 @@ struct InputBatch {
   /// before its end: the two are handled in the order they came (a scenario's tracks end
   /// before the next one's first samples, which must find the picture empty).
   std::vector<std::pair<std::size_t, std::string>> tracks_ended;
-  std::vector<FlightPlanData> plans;
+  std::vector<icd::FlightPlan> plans;
   std::vector<std::string> plans_ended;
   std::vector<std::pair<ClearanceInForce, std::int64_t>> clearances;  ///< with issued_time_ns
   std::vector<std::string> clearances_ended;

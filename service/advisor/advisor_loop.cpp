@@ -136,7 +136,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     }
     for (std::uint64_t i = 0; i < in.tracks_too_long; ++i)
       engine.on_rejected_track(RejectReason::kTooLong);
-    for (const FlightPlanData& p : in.plans)
+    for (const icd::FlightPlan& p : in.plans)
       if (const std::optional<std::string> refused = engine.on_flight_plan(p); refused)
         common::log_warn("flight plan {} refused: {}", p.callsign, *refused);
     for (const std::string& c : in.plans_ended) engine.on_flight_plan_ended(c);

@@ -1,5 +1,5 @@
-// atc-controller's one conversion file between the scheduler's structs and the generated DDS
-// types, and its loop on the program's own thread.
+// atc-controller's DDS edge (the ICD samples as the scheduler's views and orders), and its loop
+// on the program's own thread.
 #include "controller_dds.hpp"
 
 #include <algorithm>
@@ -12,20 +12,16 @@
 #include <vector>
 
 #include "atc/common/log.hpp"
-#include "atc/dds/bound_check.hpp"
 #include "atc/dds/error.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
+#include "atc/icd/limits.hpp"
 #include "atc/service/clearance_scheduler.hpp"
-#include "atm.h"
-#include "command_kind_idl.hpp"
 
 namespace atc::service::controller {
 
 namespace {
-
-using simulator::CommandKind;
 
 constexpr auto kTakeTimeout = std::chrono::milliseconds(100);
 constexpr std::size_t kMaxTracksPerTake = 16384;
@@ -40,49 +36,20 @@ std::int64_t wall_now_ns() {
       .count();
 }
 
-AdvisoryState state_of(atm::ConflictState s) {
-  switch (s) {
-    case atm::CONFLICT_RESOLVING:
-      return AdvisoryState::kResolving;
-    case atm::CONFLICT_ENDED:
-      return AdvisoryState::kEnded;
-    case atm::CONFLICT_PREDICTED:
-      break;
-  }
-  return AdvisoryState::kPredicted;
+ResolutionView view_of(const icd::Resolution& r) {
+  return {r.track_id, r.callsign,       r.kind,     r.change, r.target,
+          r.waypoint, r.waypoint_index, r.verified, r.text};
 }
 
-ResolutionView view_of(const atm::Resolution& r) {
-  return {r.track_id().to_string(),
-          r.callsign().to_string(),
-          edge::kind_of(r.kind()),
-          r.change(),
-          r.target(),
-          r.waypoint().to_string(),
-          r.waypoint_index(),
-          r.verified(),
-          r.text().to_string()};
-}
-
-AdvisoryView view_of(const atm::Advisory& a) {
-  AdvisoryView v{a.conflict_id().to_string(), state_of(a.state()), a.time_ns(), std::nullopt};
-  if (!a.ranked().empty()) v.first = view_of(a.ranked().front());
+AdvisoryView view_of(const icd::Advisory& a) {
+  AdvisoryView v{a.conflict_id, a.state, a.time_ns, std::nullopt};
+  if (!a.ranked.empty()) v.first = view_of(a.ranked.front());
   return v;
 }
 
-atm::Clearance to_idl(const ClearanceOrder& c, dds::BoundCheck& check) {
-  atm::Clearance s;
-  check.set(s.callsign(), c.callsign, "Clearance.callsign");
-  check.set(s.track_id(), c.track_id, "Clearance.track_id");
-  s.kind(edge::idl_kind(c.kind));
-  s.change(c.change);
-  s.target(c.target);
-  check.set(s.waypoint(), c.waypoint, "Clearance.waypoint");
-  s.waypoint_index(c.waypoint_index);
-  s.issued_time_ns(c.issued_time_ns);
-  check.set(s.conflict_id(), c.conflict_id, "Clearance.conflict_id");
-  check.set(s.issued_by(), c.issued_by, "Clearance.issued_by");
-  return s;
+icd::Clearance clearance_of(const ClearanceOrder& c) {
+  return {c.callsign, c.track_id,       c.kind,           c.change,      c.target,
+          c.waypoint, c.waypoint_index, c.issued_time_ns, c.conflict_id, c.issued_by};
 }
 
 /// What one pass over the readers brought.
@@ -117,58 +84,52 @@ class ControllerDds {
     Input in;
     if (health_in_) {
       for (const auto& r : health_in_->take(timeout))
-        if (r.meta.valid_data && r.data.instance().to_string() == pace_with_)
+        if (r.meta.valid_data && r.data.instance == pace_with_)
           in.service_through_ns =
-              std::max(in.service_through_ns.value_or(0), r.data.processed_through_ns());
+              std::max(in.service_through_ns.value_or(0), r.data.processed_through_ns);
       timeout = std::chrono::nanoseconds(0);
     }
     for (const auto& r : advisories_.take(timeout)) {
       if (r.meta.valid_data) {
-        note_time(in, r.data.time_ns());
+        note_time(in, r.data.time_ns);
         in.advisories.push_back(view_of(r.data));
       } else if (r.known) {  // disposed, or its writer gone: the advisory is over
-        in.advisories.push_back(
-            {r.data.conflict_id().to_string(), AdvisoryState::kEnded, r.data.time_ns(), {}});
+        in.advisories.push_back({r.data.conflict_id, AdvisoryState::kEnded, r.data.time_ns, {}});
       }
     }
     note_refused();
     for (const auto& r : plans_.take(std::chrono::nanoseconds(0))) {
       if (r.meta.valid_data) {
-        note_time(in, r.data.time_ns());
+        note_time(in, r.data.time_ns);
       } else if (r.known) {  // disposed, or its writer gone: the aircraft is no longer planned
-        in.ended_plans.emplace_back(r.data.callsign().to_string(), r.data.time_ns());
+        in.ended_plans.emplace_back(r.data.callsign, r.data.time_ns);
       }
     }
     for (const auto& r : tracks_.take(std::chrono::nanoseconds(0), kMaxTracksPerTake)) {
-      if (r.meta.valid_data) note_time(in, r.data.time_ns());
+      if (r.meta.valid_data) note_time(in, r.data.time_ns);
     }
     return in;
   }
 
   bool publish(const ClearanceOrder& c) {
-    dds::BoundCheck check;
-    const atm::Clearance s = to_idl(c, check);
-    return report(clearances_.write(s, check), "clearance", c.callsign);
+    return report(clearances_.write(clearance_of(c)), "clearance", c.callsign);
   }
 
   /// The controller's own atm/health (pacing only): its clock, and the data time through which
   /// it has acted.
   void publish_progress(const std::string& instance, std::int64_t clock_ns,
                         std::int64_t through_ns) {
-    atm::ServiceHealth h;
-    dds::BoundCheck check;
-    check.set(h.instance(), instance, "ServiceHealth.instance");
-    h.time_ns(wall_now_ns());
-    h.data_time_ns(clock_ns);
-    h.processed_through_ns(through_ns);
-    h.state(atm::HEALTH_RUNNING);
-    report(health_out_->write(h, check), "health", instance);
+    icd::ServiceHealth h;
+    h.instance = instance;
+    h.time_ns = wall_now_ns();
+    h.data_time_ns = clock_ns;
+    h.processed_through_ns = through_ns;
+    h.state = icd::HealthState::kRunning;
+    report(health_out_->write(h), "health", instance);
   }
 
   bool end(const ClearanceOrder& c) {
-    dds::BoundCheck check;
-    const atm::Clearance s = to_idl(c, check);
-    return report(clearances_.end_instance(s, check), "clearance end", c.callsign);
+    return report(clearances_.end_instance(clearance_of(c)), "clearance end", c.callsign);
   }
 
  private:
@@ -206,13 +167,13 @@ class ControllerDds {
   }
 
   dds::Participant participant_;
-  dds::Reader<atm::Advisory> advisories_;
-  dds::Reader<atm::FlightPlan> plans_;
-  dds::Reader<atm::Track> tracks_;
-  dds::Writer<atm::Clearance> clearances_;
+  dds::Reader<icd::Advisory> advisories_;
+  dds::Reader<icd::FlightPlan> plans_;
+  dds::Reader<icd::Track> tracks_;
+  dds::Writer<icd::Clearance> clearances_;
   std::string pace_with_;
-  std::optional<dds::Reader<atm::ServiceHealth>> health_in_;
-  std::optional<dds::Writer<atm::ServiceHealth>> health_out_;
+  std::optional<dds::Reader<icd::ServiceHealth>> health_in_;
+  std::optional<dds::Writer<icd::ServiceHealth>> health_out_;
   std::uint64_t wall_ahead_ = 0;
   std::int64_t last_wall_ahead_log_ns_ = -kLogInterval_ns;
   std::uint64_t refused_logged_ = 0;
@@ -220,11 +181,9 @@ class ControllerDds {
 };
 
 void check_issued_by(const std::string& issued_by) {
-  dds::BoundCheck check;
-  atm::Clearance probe;
-  if (!check.set(probe.issued_by(), issued_by, "--issued-by")) {
-    throw dds::ConfigError(check.message());
-  }
+  if (issued_by.size() > icd::kIssuedByChars)
+    throw dds::ConfigError("--issued-by: " + std::to_string(issued_by.size()) +
+                           " characters, bound " + std::to_string(icd::kIssuedByChars));
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The one file of atc-echo that sees the generated types: atm:: samples to JSON lines.
+// atc-echo's reading: ICD samples to JSON lines.
 #include "echo_json.hpp"
 
 #include <chrono>
@@ -6,9 +6,8 @@
 #include <ostream>
 #include <string>
 
-#include "atc/dds/icd_json.hpp"
 #include "atc/dds/reader.hpp"
-#include "atm.h"
+#include "atc/icd/json.hpp"
 
 namespace atc::service::echo {
 namespace {
@@ -40,7 +39,7 @@ std::uint64_t echo(const dds::Participant& participant, const EchoLimits& limits
       if (!r.meta.valid_data) {
         continue;
       }
-      out << dds::to_json(r.data).dump() << '\n' << std::flush;
+      out << icd::to_json(r.data).dump() << '\n' << std::flush;
       ++printed;
     }
   }
@@ -53,17 +52,17 @@ std::uint64_t run_echo(const dds::Participant& participant, dds::Topic topic,
                        const EchoLimits& limits, const std::atomic<bool>& stop, std::ostream& out) {
   switch (topic) {
     case dds::Topic::kTracks:
-      return echo<atm::Track>(participant, limits, stop, out);
+      return echo<icd::Track>(participant, limits, stop, out);
     case dds::Topic::kFlightPlans:
-      return echo<atm::FlightPlan>(participant, limits, stop, out);
+      return echo<icd::FlightPlan>(participant, limits, stop, out);
     case dds::Topic::kClearances:
-      return echo<atm::Clearance>(participant, limits, stop, out);
+      return echo<icd::Clearance>(participant, limits, stop, out);
     case dds::Topic::kConflicts:
-      return echo<atm::Conflict>(participant, limits, stop, out);
+      return echo<icd::Conflict>(participant, limits, stop, out);
     case dds::Topic::kAdvisories:
-      return echo<atm::Advisory>(participant, limits, stop, out);
+      return echo<icd::Advisory>(participant, limits, stop, out);
     case dds::Topic::kHealth:
-      return echo<atm::ServiceHealth>(participant, limits, stop, out);
+      return echo<icd::ServiceHealth>(participant, limits, stop, out);
   }
   return 0;
 }

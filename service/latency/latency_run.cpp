@@ -22,14 +22,27 @@
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/dds/domain.hpp"
+#include "atc/dds/traffic.hpp"
 #include "latency_dds.hpp"
 #include "latency_record.hpp"
 #include "load_traffic.hpp"
-#include "traffic_dds.hpp"
 
 namespace atc::service::latency {
 
 namespace {
+
+// The report's name of the service's state.
+std::string health_state_name(icd::HealthState s) {
+  switch (s) {
+    case icd::HealthState::kRunning:
+      return "running";
+    case icd::HealthState::kDegraded:
+      return "degraded";
+    case icd::HealthState::kStarting:
+      break;
+  }
+  return "starting";
+}
 
 constexpr auto kServiceTimeout = std::chrono::seconds(30);
 constexpr std::int64_t kNsPerS = 1'000'000'000;
@@ -52,7 +65,7 @@ class Listener {
     stop_ = true;
     if (thread_.joinable()) thread_.join();
   }
-  std::optional<HealthHeard> health() const {
+  std::optional<icd::ServiceHealth> health() const {
     const std::lock_guard lock(mutex_);
     return health_;
   }
@@ -65,7 +78,7 @@ class Listener {
       std::vector<AdvisoryHeard> batch = dds_.take_advisories(std::chrono::milliseconds(20));
       advisories_.insert(advisories_.end(), std::make_move_iterator(batch.begin()),
                          std::make_move_iterator(batch.end()));
-      if (std::optional<HealthHeard> h = dds_.take_health()) {
+      if (std::optional<icd::ServiceHealth> h = dds_.take_health()) {
         const std::lock_guard lock(mutex_);
         health_ = std::move(h);
       }
@@ -75,17 +88,17 @@ class Listener {
   LatencyDds& dds_;
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;
-  std::optional<HealthHeard> health_;
+  std::optional<icd::ServiceHealth> health_;
   std::vector<AdvisoryHeard> advisories_;
   std::thread thread_;
 };
 
 /// Waits up to `timeout` for a health sample sent at or after `after_wall_ns`.
-std::optional<HealthHeard> health_after(const Listener& listener, std::int64_t after_wall_ns,
-                                        std::chrono::milliseconds timeout) {
+std::optional<icd::ServiceHealth> health_after(const Listener& listener, std::int64_t after_wall_ns,
+                                               std::chrono::milliseconds timeout) {
   const auto until = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < until) {
-    std::optional<HealthHeard> h = listener.health();
+    std::optional<icd::ServiceHealth> h = listener.health();
     if (h && h->time_ns >= after_wall_ns) return h;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
@@ -156,14 +169,14 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
     advisor = std::make_unique<AdvisorProcess>(argv);
   }
   LatencyDds listening(domain, o.profile);
-  atc::simulator::edge::TrafficDds publishing(domain, o.profile);
+  atc::dds::TrafficDds publishing(domain, o.profile);
   if (!listening.wait_for_service(kServiceTimeout) ||
       !publishing.wait_for_readers(kServiceTimeout)) {
     common::log_error("no atc-advisor on domain {} within {} s", domain, kServiceTimeout.count());
     return 1;
   }
   Listener listener(listening);
-  const std::optional<HealthHeard> before =
+  const std::optional<icd::ServiceHealth> before =
       health_after(listener, 0, std::chrono::milliseconds(3000));
   if (!before) {
     common::log_error("no atm/health from the service within 3 s");
@@ -172,8 +185,7 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
 
   // Data time = this machine's wall clock from the start; the plans first, then the reports.
   const std::int64_t epoch_ns = wall_now_ns() + kNsPerS;
-  for (const atc::simulator::edge::PlanReport& p : traffic.initial_plans(epoch_ns))
-    publishing.publish(p);
+  for (const atc::icd::FlightPlan& p : traffic.initial_plans(epoch_ns)) publishing.publish(p);
   const auto start = std::chrono::steady_clock::now() + std::chrono::seconds(1);
   const double end_s = o.warmup_s + o.duration_s;
   const std::int64_t measured_from_ns = epoch_ns + std::llround(o.warmup_s * 1e9);
@@ -207,7 +219,7 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
       next_progress_s += 10.0;
     }
   }
-  const std::optional<HealthHeard> after =
+  const std::optional<icd::ServiceHealth> after =
       health_after(listener, wall_now_ns() + kNsPerS, std::chrono::milliseconds(5000));
   listener.stop();
   const int advisor_exit = advisor ? advisor->stop(std::chrono::milliseconds(5000)) : 0;
@@ -268,7 +280,7 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
                            {"compute_p99_us", f.compute.p99_us},
                            {"service_p50_compute_us", after->p50_compute_us},
                            {"service_p99_compute_us", after->p99_compute_us},
-                           {"service_state", after->state},
+                           {"service_state", health_state_name(after->state)},
                            {"service_state_reason", after->state_reason},
                            {"publish_lag_max_us", static_cast<double>(max_lag_ns) / 1000.0},
                            {"advisor_exit", advisor_exit}};

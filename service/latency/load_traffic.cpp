@@ -8,13 +8,11 @@
 #include <utility>
 
 #include "atc/simulator/guidance.hpp"
+#include "atc/simulator/icd_reports.hpp"
 
 namespace atc::service::latency {
 
 namespace {
-
-using simulator::edge::PlanReport;
-using simulator::edge::TrackReport;
 
 constexpr double kMaxBoxM = 1'500'000.0;
 constexpr double kMinBoxM = 300'000.0;
@@ -226,14 +224,12 @@ double LoadTraffic::slot_time_s(std::uint64_t cycle, std::size_t slot) const {
          settings_.update_hz;
 }
 
-PlanReport LoadTraffic::plan_of(const Aircraft& a, std::int64_t time_ns) const {
-  const simulator::FlightIntent& in = a.integrator.intent();
-  return {a.callsign,         a.type,      in.route, in.active_waypoint, in.cleared_alt_m,
-          in.cleared_cas_mps, in.offset_m, time_ns};
+icd::FlightPlan LoadTraffic::plan_of(const Aircraft& a, std::int64_t time_ns) const {
+  return simulator::flight_plan_report(a.callsign, a.type, a.integrator.intent(), time_ns);
 }
 
-std::vector<PlanReport> LoadTraffic::initial_plans(std::int64_t epoch_ns) const {
-  std::vector<PlanReport> out;
+std::vector<icd::FlightPlan> LoadTraffic::initial_plans(std::int64_t epoch_ns) const {
+  std::vector<icd::FlightPlan> out;
   out.reserve(aircraft_.size());
   for (const Aircraft& a : aircraft_) out.push_back(plan_of(a, epoch_ns));
   return out;
@@ -275,11 +271,8 @@ SlotOutput LoadTraffic::step(std::size_t slot, double t_s, std::int64_t epoch_ns
     throw std::runtime_error("integration failed for " + a.callsign);
   const simulator::AircraftState s = a.integrator.state();
   const double vs = a.integrator.controls().vs_mps;
-  TrackReport r{a.callsign,    a.callsign, a.type, time_ns,
-                s.position,    s.alt_m,    0.0,    simulator::ground_speed_mps(s, vs),
-                s.heading_deg, vs};
-  a.last_report = r;
-  out.track = std::move(r);
+  a.last_report = simulator::track_report(a.callsign, a.type, time_ns, s, vs, 0.0);
+  out.track = a.last_report;
   return out;
 }
 

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "atc/icd/types.hpp"
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/performance.hpp"
 #include "atc/simulator/random.hpp"
-#include "traffic_dds.hpp"
 
 namespace atc::service::latency {
 
@@ -62,10 +62,10 @@ inline constexpr double kPlantedCpaMaxS = 320.0;
 
 /// What one slot publishes at its time.
 struct SlotOutput {
-  std::vector<simulator::edge::TrackReport> ended_tracks;  ///< aircraft replaced now
-  std::vector<simulator::edge::PlanReport> ended_plans;
-  std::vector<simulator::edge::PlanReport> new_plans;  ///< their replacements' flight plans
-  std::optional<simulator::edge::TrackReport> track;   ///< this slot's report
+  std::vector<icd::Track> ended_tracks;  ///< aircraft replaced now
+  std::vector<icd::FlightPlan> ended_plans;
+  std::vector<icd::FlightPlan> new_plans;  ///< their replacements' flight plans
+  std::optional<icd::Track> track;         ///< this slot's report
 };
 
 /// The traffic. Slot i reports at (cycle + i / N) / update_hz. Not thread-safe.
@@ -80,7 +80,7 @@ class LoadTraffic {
   double slot_time_s(std::uint64_t cycle, std::size_t slot) const;
   /// Every aircraft's flight plan at time 0, of data time `epoch_ns` (publish before the first
   /// cycle).
-  std::vector<simulator::edge::PlanReport> initial_plans(std::int64_t epoch_ns) const;
+  std::vector<icd::FlightPlan> initial_plans(std::int64_t epoch_ns) const;
   /// Flies slot `slot` to `t_s` (non-decreasing per slot) and says what to publish: the end of
   /// its planted aircraft once the pair's life is over, then the new pair's plans (it reports
   /// from its next cycle on), else its track report. `epoch_ns` is the data time of t = 0. Throws
@@ -104,7 +104,7 @@ class LoadTraffic {
     simulator::FlightIntegrator integrator;
     double first_report_s = 0.0;
     std::optional<std::size_t> pair;  ///< index into pairs_
-    std::optional<simulator::edge::TrackReport> last_report;
+    std::optional<icd::Track> last_report;
     bool ended = false;  ///< its track and plan have ended (a planted aircraft being replaced)
   };
   struct Pair {
@@ -115,7 +115,7 @@ class LoadTraffic {
   Aircraft background_aircraft(std::size_t index, std::size_t count);
   /// A new pair (or cluster) in its slots, flying from t_s, reporting from `first_report_s`.
   void plant(std::size_t pair, double t_s, double first_report_s);
-  simulator::edge::PlanReport plan_of(const Aircraft& a, std::int64_t time_ns) const;
+  icd::FlightPlan plan_of(const Aircraft& a, std::int64_t time_ns) const;
   const simulator::AircraftPerformance& type_for(double level_m, std::size_t index) const;
 
   LoadSettings settings_;

@@ -10,11 +10,9 @@ target_link_libraries(atc_loop_core PUBLIC atm_sim atm_service atm_common
                       nlohmann_json::nlohmann_json PRIVATE atc_warnings)
 # --- end atc_loop_core
 
-# --- atc-loop: the program (main.cpp thin; loop_run.cpp the run; loop_dds.cpp the one file that
-# includes the generated types).
+# --- atc-loop: the program (main.cpp thin; loop_run.cpp the run; loop_dds.cpp what it hears).
 atc_program(atc-loop
   SOURCES main.cpp loop_run.cpp loop_dds.cpp sim_stream.cpp child_process.cpp
   LINK atc_loop_core atm_dds nlohmann_json::nlohmann_json Threads::Threads)
-target_include_directories(atc-loop PRIVATE ${PROJECT_SOURCE_DIR}/service/edge)
 add_dependencies(atc-loop atc-sim atc-advisor atc-controller)
 # --- end atc-loop

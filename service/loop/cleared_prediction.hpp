@@ -21,7 +21,7 @@ inline constexpr double kPredictionHorizonsS[] = {60.0, 120.0, 300.0};
 /// What the service had of a cleared aircraft when its clearance came.
 struct ClearedAircraft {
   TrackSample sample;                 ///< the newest heard at or before the clearance
-  FlightPlanData plan;                ///< the newest heard at or before it (does not hold it yet)
+  icd::FlightPlan plan;               ///< the newest heard at or before it (does not hold it yet)
   ClearanceInForce clearance;         ///< issued_t_s on the service's clock below (t0_ns)
   std::optional<double> filed_alt_m;  ///< the plan's level as first heard, for a resume
   double pilot_reaction_s = 0.0;      ///< after the clearance, as the service predicts it

@@ -1,15 +1,12 @@
-// atc-loop's one conversion file between the generated DDS types and its own structs.
+// atc-loop's reading of the topics: the ICD samples as its own summaries, and their record.
 #include "loop_dds.hpp"
 
 #include <fstream>
 #include <stdexcept>
 
-#include "atc/dds/icd_json.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/reader.hpp"
-#include "atm.h"
-#include "command_kind_idl.hpp"
-#include "track_plan_idl.hpp"
+#include "atc/icd/json.hpp"
 
 namespace atc::service::loop {
 
@@ -29,11 +26,11 @@ std::ofstream open_record(const std::string& dir, const std::string& name) {
 
 struct LoopDds::Impl {
   dds::Participant participant;
-  dds::Reader<atm::Conflict> conflicts;
-  dds::Reader<atm::Advisory> advisories;
-  dds::Reader<atm::Clearance> clearances;
-  dds::Reader<atm::Track> tracks;
-  dds::Reader<atm::FlightPlan> plans;
+  dds::Reader<icd::Conflict> conflicts;
+  dds::Reader<icd::Advisory> advisories;
+  dds::Reader<icd::Clearance> clearances;
+  dds::Reader<icd::Track> tracks;
+  dds::Reader<icd::FlightPlan> plans;
   std::ofstream conflicts_out, advisories_out, clearances_out;
 
   Impl(int domain, const std::string& profile, const std::string& record_dir)
@@ -49,7 +46,7 @@ struct LoopDds::Impl {
 
   template <class T>
   static void record(std::ofstream& out, const T& sample) {
-    if (out.is_open()) out << dds::to_json(sample).dump() << '\n';
+    if (out.is_open()) out << icd::to_json(sample).dump() << '\n';
   }
 };
 
@@ -67,45 +64,42 @@ LoopHeard LoopDds::take(std::chrono::milliseconds timeout) {
   LoopHeard heard;
   for (const auto& r : impl_->advisories.take(timeout)) {
     if (!r.meta.valid_data && !r.known) continue;
-    const atm::Advisory& a = r.data;
+    const icd::Advisory& a = r.data;
     if (r.meta.valid_data) Impl::record(impl_->advisories_out, a);
     AdvisorySeen s;
-    s.heard.conflict_id = a.conflict_id().to_string();
-    s.heard.resume = a.basis() == atm::BASIS_RESUME;
-    s.heard.ended = !r.meta.valid_data || a.state() == atm::CONFLICT_ENDED;
-    if (!a.ranked().empty()) {
-      const atm::Resolution& first = a.ranked().front();
-      s.heard.first = FirstResolution{first.track_id().to_string(),
-                                      {edge::kind_of(first.kind()), first.change()},
-                                      first.verified()};
+    s.heard.conflict_id = a.conflict_id;
+    s.heard.resume = a.basis == icd::Basis::kResume;
+    s.heard.ended = !r.meta.valid_data || a.state == icd::ConflictState::kEnded;
+    if (!a.ranked.empty()) {
+      const icd::Resolution& first = a.ranked.front();
+      s.heard.first = FirstResolution{first.track_id, {first.kind, first.change}, first.verified};
     }
-    s.time_ns = a.time_ns();
-    s.los_time_ns = a.los_time_ns();
+    s.time_ns = a.time_ns;
+    s.los_time_ns = a.los_time_ns;
     heard.advisories.push_back(std::move(s));
   }
   for (const auto& r : impl_->conflicts.take(std::chrono::nanoseconds(0))) {
     if (!r.meta.valid_data && !r.known) continue;
     if (r.meta.valid_data) Impl::record(impl_->conflicts_out, r.data);
-    heard.conflicts.push_back({r.data.conflict_id().to_string(), r.data.detected_time_ns(),
-                               r.data.los_time_ns(),
-                               !r.meta.valid_data || r.data.state() == atm::CONFLICT_ENDED});
+    heard.conflicts.push_back({r.data.conflict_id, r.data.detected_time_ns, r.data.los_time_ns,
+                               !r.meta.valid_data || r.data.state == icd::ConflictState::kEnded});
   }
   for (const auto& r : impl_->clearances.take(std::chrono::nanoseconds(0))) {
     if (!r.meta.valid_data) continue;  // a clearance ended is not a clearance given
     Impl::record(impl_->clearances_out, r.data);
-    heard.clearances.push_back({r.data.callsign().to_string(),
-                                r.data.track_id().to_string(),
-                                r.data.conflict_id().to_string(),
-                                {edge::kind_of(r.data.kind()), r.data.change()},
-                                r.data.issued_time_ns()});
+    heard.clearances.push_back({r.data.callsign,
+                                r.data.track_id,
+                                r.data.conflict_id,
+                                {r.data.kind, r.data.change},
+                                r.data.issued_time_ns});
   }
   for (const auto& r : impl_->tracks.take(std::chrono::nanoseconds(0), kMaxTracksPerTake)) {
     if (!r.meta.valid_data) continue;
-    heard.tracks.push_back(edge::sample_of(r.data, r.meta.reception_time_ns));
+    heard.tracks.push_back({r.data, r.meta.reception_time_ns});
   }
   for (const auto& r : impl_->plans.take(std::chrono::nanoseconds(0))) {
     if (!r.meta.valid_data) continue;
-    heard.plans.push_back(edge::plan_of(r.data));
+    heard.plans.push_back(r.data);
   }
   return heard;
 }

@@ -1,5 +1,5 @@
-// atc-loop's DDS edge: what the service and the controller published, heard as a display would
-// (no DDS types here; loop_dds.cpp is the one file that includes them), and recorded.
+// atc-loop's DDS edge: what the service and the controller published, heard as a display would,
+// and recorded.
 #pragma once
 
 #include <chrono>
@@ -44,7 +44,7 @@ struct LoopHeard {
   std::vector<AdvisorySeen> advisories;
   std::vector<ClearanceSeen> clearances;
   std::vector<TrackSample> tracks;
-  std::vector<FlightPlanData> plans;
+  std::vector<icd::FlightPlan> plans;
 };
 
 /// A participant with readers of atm/conflicts, atm/advisories and atm/clearances that keep

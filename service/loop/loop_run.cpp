@@ -101,7 +101,7 @@ struct Heard {
   std::map<std::string, std::vector<TrackSample>> samples;
   std::int64_t tracks_from_ns = 0;
   /// The flight plans, by call sign, in arrival order.
-  std::map<std::string, std::vector<FlightPlanData>> plans;
+  std::map<std::string, std::vector<icd::FlightPlan>> plans;
   void add(LoopHeard more) {
     for (ConflictSeen& c : more.conflicts) conflicts.push_back(std::move(c));
     for (AdvisorySeen& a : more.advisories) advisories.push_back(std::move(a));
@@ -115,7 +115,7 @@ struct Heard {
           {seconds(tracks_from_ns, t.time_ns), {t.lat_deg, t.lon_deg}, t.alt_m});
       samples[t.callsign].push_back(std::move(t));
     }
-    for (FlightPlanData& p : more.plans) plans[p.callsign].push_back(std::move(p));
+    for (icd::FlightPlan& p : more.plans) plans[p.callsign].push_back(std::move(p));
   }
 };
 
@@ -174,7 +174,7 @@ std::vector<PredictionError> cleared_predictions(const Heard& heard, const Scena
       return best;
     };
     const TrackSample* sample = newest(samples->second);
-    const FlightPlanData* plan = newest(plans->second);
+    const icd::FlightPlan* plan = newest(plans->second);
     if (sample == nullptr || plan == nullptr) continue;
     ClearedAircraft a{*sample, *plan, {}, std::nullopt, pilot_reaction_s, std::nullopt};
     a.clearance.callsign = c.callsign;
@@ -183,7 +183,7 @@ std::vector<PredictionError> cleared_predictions(const Heard& heard, const Scena
     a.clearance.change = c.command.change;
     a.clearance.conflict_id = c.conflict_id;
     a.clearance.issued_t_s = seconds(f.start_ns, c.issued_time_ns);
-    for (const FlightPlanData& p : plans->second)
+    for (const icd::FlightPlan& p : plans->second)
       if (p.time_ns >= f.start_ns) {
         a.filed_alt_m = p.cleared_alt_m;
         break;
@@ -382,7 +382,7 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
                                           baseline, o.min_warning_s);
     for (PredictionError& e : cleared_predictions(heard, outcome, o.reaction_delay_s)) {
       if (predictions.is_open())
-        predictions << s.id << ',' << e.callsign << ',' << to_string(e.kind) << ','
+        predictions << s.id << ',' << e.callsign << ',' << simulator::to_string(e.kind) << ','
                     << optional_number(e.issued_s, 1) << ',' << e.horizon_s << ','
                     << optional_number(e.h_m, 0) << ',' << optional_number(e.v_m, 0) << '\n';
       prediction_errors.push_back(std::move(e));

@@ -90,7 +90,7 @@ std::optional<double> AdvisoryEngine::filed_alt_of(const std::string& callsign) 
 }
 
 std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const TrackState& track) {
-  const FlightPlanData* plan = picture_.flight_plan_of(track);
+  const icd::FlightPlan* plan = picture_.flight_plan_of(track);
   if (plan == nullptr) return std::nullopt;
   const auto c = clearances_.find(track.sample.callsign);
   const ClearanceInForce* clearance = c != clearances_.end() ? &c->second : nullptr;
@@ -103,7 +103,7 @@ std::optional<simulator::TrafficAircraft> AdvisoryEngine::aircraft_of(const Trac
 
 std::optional<Trajectory> AdvisoryEngine::flight_before_reaction(
     const TrackState& track, double t_s, const simulator::PredictionSettings& settings) {
-  const FlightPlanData* plan = picture_.flight_plan_of(track);
+  const icd::FlightPlan* plan = picture_.flight_plan_of(track);
   const auto c = clearances_.find(track.sample.callsign);
   if (plan == nullptr || c == clearances_.end()) return std::nullopt;
   const ClearanceInForce& clearance = c->second;
@@ -295,7 +295,7 @@ policy::Observation AdvisoryEngine::observation_of(const TrackState& track) cons
   const TrackSample& s = track.sample;
   // The type as reported (the track's, else its plan's): the encoder marks an unknown one.
   std::string type = s.aircraft_type;
-  if (const FlightPlanData* plan = picture_.flight_plan_of(track); type.empty() && plan != nullptr)
+  if (const icd::FlightPlan* plan = picture_.flight_plan_of(track); type.empty() && plan != nullptr)
     type = plan->aircraft_type;
   return {{s.lat_deg, s.lon_deg}, s.alt_m, s.gs_mps, s.track_deg, s.vs_mps, std::move(type)};
 }
@@ -1173,7 +1173,7 @@ void AdvisoryEngine::end_advisory(const std::string& conflict_id, EngineOutput& 
 namespace {
 
 // Whether two plans give the predictor the same intent (their times may differ).
-bool same_intent(const FlightPlanData& a, const FlightPlanData& b) {
+bool same_intent(const icd::FlightPlan& a, const icd::FlightPlan& b) {
   if (a.route.size() != b.route.size()) return false;
   for (std::size_t i = 0; i < a.route.size(); ++i)
     if (a.route[i].name != b.route[i].name || a.route[i].lat_deg != b.route[i].lat_deg ||
@@ -1195,8 +1195,8 @@ EngineOutput AdvisoryEngine::on_track_ended(const std::string& track_id) {
   return out;
 }
 
-std::optional<std::string> AdvisoryEngine::on_flight_plan(const FlightPlanData& plan) {
-  const FlightPlanData* before = picture_.flight_plan(plan.callsign);
+std::optional<std::string> AdvisoryEngine::on_flight_plan(const icd::FlightPlan& plan) {
+  const icd::FlightPlan* before = picture_.flight_plan(plan.callsign);
   const bool changed = before == nullptr || !same_intent(*before, plan);
   if (std::optional<std::string> refused = picture_.set_flight_plan(plan)) return refused;
   clock_s(plan.time_ns);

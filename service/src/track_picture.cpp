@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "atc/common/contract.hpp"
+#include "atc/icd/limits.hpp"
 
 namespace atc::service {
 namespace {
@@ -37,7 +38,8 @@ bool finite_numbers(const TrackSample& s) noexcept {
 }
 
 bool valid_lat_lon(double lat_deg, double lon_deg) noexcept {
-  return lat_deg >= -90.0 && lat_deg <= 90.0 && lon_deg >= -180.0 && lon_deg <= 180.0;
+  return lat_deg >= icd::kMinLatDeg && lat_deg <= icd::kMaxLatDeg && lon_deg >= icd::kMinLonDeg &&
+         lon_deg <= icd::kMaxLonDeg;
 }
 
 FilterFix fix_of(const TrackSample& s) noexcept {
@@ -78,23 +80,27 @@ std::string_view to_string(RejectReason reason) noexcept {
   picture_contract_failure("RejectReason out of range");
 }
 
-std::optional<std::string> flight_plan_error(const FlightPlanData& plan) {
+std::optional<std::string> flight_plan_error(const icd::FlightPlan& plan) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (plan.callsign.empty()) return "callsign: empty";
   if (plan.route.size() < 2)
     return "route: " + std::to_string(plan.route.size()) + " points, at least 2 needed";
   for (std::size_t i = 0; i < plan.route.size(); ++i) {
     const std::string where = "route[" + std::to_string(i) + "]";
-    if (auto p = number_problem(where + ".lat_deg", plan.route[i].lat_deg, -90.0, 90.0); !p.empty())
+    if (auto p = number_problem(where + ".lat_deg", plan.route[i].lat_deg, icd::kMinLatDeg,
+                                icd::kMaxLatDeg);
+        !p.empty())
       return p;
-    if (auto p = number_problem(where + ".lon_deg", plan.route[i].lon_deg, -180.0, 180.0);
+    if (auto p = number_problem(where + ".lon_deg", plan.route[i].lon_deg, icd::kMinLonDeg,
+                                icd::kMaxLonDeg);
         !p.empty())
       return p;
   }
   if (plan.active_waypoint >= plan.route.size())
     return "active_waypoint: " + std::to_string(plan.active_waypoint) + " not in a route of " +
            std::to_string(plan.route.size()) + " points";
-  if (auto p = number_problem("cleared_alt_m", plan.cleared_alt_m, kMinAltM, kMaxAltM); !p.empty())
+  if (auto p = number_problem("cleared_alt_m", plan.cleared_alt_m, icd::kMinAltM, icd::kMaxAltM);
+      !p.empty())
     return p;
   if (auto p = number_problem("cleared_cas_mps", plan.cleared_cas_mps, 0.0, kInf); !p.empty())
     return p;
@@ -168,8 +174,8 @@ std::optional<RejectReason> TrackPicture::check(const TrackSample& s, const Trac
   if (s.track_id.empty()) return RejectReason::kEmptyId;
   if (!finite_numbers(s)) return RejectReason::kNan;
   if (!valid_lat_lon(s.lat_deg, s.lon_deg)) return RejectReason::kLatLon;
-  if (s.alt_m < kMinAltM || s.alt_m > kMaxAltM) return RejectReason::kAltitude;
-  if (s.gs_mps < 0.0 || s.gs_mps > kMaxGsMps) return RejectReason::kSpeed;
+  if (s.alt_m < icd::kMinAltM || s.alt_m > icd::kMaxAltM) return RejectReason::kAltitude;
+  if (s.gs_mps < 0.0 || s.gs_mps > icd::kMaxGsMps) return RejectReason::kSpeed;
   if (track != nullptr && s.time_ns <= track->sample.time_ns) return RejectReason::kTimeBackwards;
   if (const auto clock_ns = clock_.median_ns();
       clock_ns && s.time_ns > add_saturated(*clock_ns, max_ahead_ns_))
@@ -250,7 +256,7 @@ const TrackState* TrackPicture::find(std::string_view track_id) const noexcept {
   return it == tracks_.end() ? nullptr : &it->second;
 }
 
-std::optional<std::string> TrackPicture::set_flight_plan(FlightPlanData plan) {
+std::optional<std::string> TrackPicture::set_flight_plan(icd::FlightPlan plan) {
   if (auto error = flight_plan_error(plan)) {
     ++rejected_plans_;
     return error;
@@ -267,18 +273,18 @@ bool TrackPicture::remove_flight_plan(std::string_view callsign) {
   return true;
 }
 
-const FlightPlanData* TrackPicture::flight_plan(std::string_view callsign) const noexcept {
+const icd::FlightPlan* TrackPicture::flight_plan(std::string_view callsign) const noexcept {
   const auto it = plans_.find(callsign);
   return it == plans_.end() ? nullptr : &it->second;
 }
 
-const FlightPlanData* TrackPicture::flight_plan_of(const TrackState& track) const noexcept {
+const icd::FlightPlan* TrackPicture::flight_plan_of(const TrackState& track) const noexcept {
   return track.sample.callsign.empty() ? nullptr : flight_plan(track.sample.callsign);
 }
 
 TrackPerformance TrackPicture::performance_of(const TrackState& track) const noexcept {
   if (const auto* own = table_->find(track.sample.aircraft_type)) return {*own, TypeSource::kTrack};
-  if (const FlightPlanData* plan = flight_plan_of(track))
+  if (const icd::FlightPlan* plan = flight_plan_of(track))
     if (const auto* planned = table_->find(plan->aircraft_type))
       return {*planned, TypeSource::kFlightPlan};
   return {table_->fallback(), TypeSource::kFallback};

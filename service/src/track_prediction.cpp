@@ -15,7 +15,7 @@ double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns) {
 }
 
 std::optional<simulator::TrafficAircraft> intent_aircraft(
-    const TrackSample& s, const FlightPlanData& plan, const ClearanceInForce* clearance,
+    const TrackSample& s, const icd::FlightPlan& plan, const ClearanceInForce* clearance,
     bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
     std::string* refusal, std::optional<double> filed_alt_m) {
   simulator::TrafficAircraft a;
@@ -28,7 +28,7 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
              s.track_deg,
              performance.typical_mass_kg};
   simulator::PlanRoute route;
-  for (const PlanWaypoint& w : plan.route) route.route.push_back({w.name, {w.lat_deg, w.lon_deg}});
+  for (const icd::Waypoint& w : plan.route) route.route.push_back({w.name, {w.lat_deg, w.lon_deg}});
   route.active_waypoint = plan.active_waypoint;
   simulator::set_route_from_plan(a.intent, std::move(route));  // a direct-to's turn point
   a.intent.filed_alt_m = plan.cleared_alt_m;
@@ -55,7 +55,7 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
   return a;
 }
 
-bool plan_holds(const FlightPlanData& plan, double plan_t_s, const ClearanceInForce& clearance,
+bool plan_holds(const icd::FlightPlan& plan, double plan_t_s, const ClearanceInForce& clearance,
                 std::optional<double> filed_alt_m) {
   using simulator::CommandKind;
   if (plan_t_s < clearance.issued_t_s) return false;
@@ -89,7 +89,7 @@ bool plan_holds(const FlightPlanData& plan, double plan_t_s, const ClearanceInFo
 
 std::optional<simulator::Trajectory> cleared_flight(
     simulator::TrajectoryPredictor& predictor, const TrackSample& sample,
-    const FlightPlanData& plan, const ClearanceInForce& clearance,
+    const icd::FlightPlan& plan, const ClearanceInForce& clearance,
     const simulator::AircraftPerformance& performance, std::optional<double> filed_alt_m,
     double t_s, double act_s, const simulator::PredictionSettings& settings,
     simulator::LevelBand band, std::string* refusal) {

@@ -17,22 +17,19 @@
 #include "atc/common/log.hpp"
 #include "atc/common/stop_signal.hpp"
 #include "atc/dds/domain.hpp"
-#include "atc/simulator/plan_route.hpp"
+#include "atc/dds/traffic.hpp"
+#include "atc/simulator/icd_reports.hpp"
 #include "atc/simulator/random.hpp"
 #include "atc/simulator/scenario_flight.hpp"
 #include "atc/simulator/uncertainty.hpp"
 #include "atc/simulator/units.hpp"
 #include "scenario_source.hpp"
 #include "sim_commands.hpp"
-#include "traffic_dds.hpp"
 
 namespace atc::simulator::app {
 namespace {
 
-using edge::ClearanceReport;
-using edge::PlanReport;
-using edge::TrackReport;
-using edge::TrafficDds;
+using dds::TrafficDds;
 
 // The run stops on SIGINT or SIGTERM, or (--controlled) at the end of its control input.
 std::atomic<bool> g_input_ended{false};
@@ -47,12 +44,9 @@ std::int64_t wall_now_ns() {
       .count();
 }
 
-PlanReport plan_of(const ScenarioFlight& flight, std::size_t i, std::int64_t time_ns) {
-  const FlightIntent& in = flight.integrator(i).intent();
-  PlanRoute shown = plan_route(in);
-  return {flight.callsign(i),    flight.type(i),   std::move(shown.route),
-          shown.active_waypoint, in.cleared_alt_m, in.cleared_cas_mps,
-          in.offset_m,           time_ns};
+icd::FlightPlan plan_of(const ScenarioFlight& flight, std::size_t i, std::int64_t time_ns) {
+  return flight_plan_report(flight.callsign(i), flight.type(i), flight.integrator(i).intent(),
+                            time_ns);
 }
 
 // --paced-by: the data time through which each named program has done its work (its
@@ -166,7 +160,7 @@ int run_run(const RunOptions& options) {
     Rng noise_rng(scenario_seed(options.source.seed, "surveillance-noise", scenario.id));
     Rng perturb_rng(scenario_seed(options.source.seed, "performance-perturbation", scenario.id));
     ScenarioFlight flight(scenario, table, options.perturb ? &perturb_rng : nullptr);
-    std::vector<TrackReport> last_tracks(flight.size());
+    std::vector<icd::Track> last_tracks(flight.size());
     aircraft_flown += flight.size();
     for (std::size_t i = 0; i < flight.size(); ++i) dds.publish(plan_of(flight, i, clock_ns));
     common::log_info("scenario {}, {} aircraft, {} s of data time", scenario.id, flight.size(),
@@ -184,12 +178,12 @@ int run_run(const RunOptions& options) {
          second += 1.0) {
       // Clearances: obeyed the reaction delay after they were issued (at once if that has
       // passed); those issued before this scenario are ignored.
-      for (const ClearanceReport& c : dds.take_clearances()) {
-        if (c.disposed || c.issued_time_ns < scenario_start_ns) continue;
+      for (const icd::Clearance& c : dds.take_clearances()) {
+        if (c.issued_time_ns < scenario_start_ns) continue;
         const std::size_t i = flight.index_of(c.callsign);
         if (i == flight.size()) continue;
         const double issued_s = static_cast<double>(c.issued_time_ns - scenario_start_ns) / 1e9;
-        flight.obey_at(i, issued_s + options.reaction_delay_s, c.command);
+        flight.obey_at(i, issued_s + options.reaction_delay_s, {c.kind, c.change});
       }
       for (std::size_t i = 0; i < flight.size() && !stopping(); ++i) {
         const double t = flight.sample_time_s(second, i);
@@ -211,24 +205,18 @@ int run_run(const RunOptions& options) {
 
         const AircraftState& s = step.state;
         const double vs = step.vs_mps;
-        TrackReport r{flight.callsign(i),
-                      flight.callsign(i),
-                      flight.type(i),
-                      time_ns,
-                      s.position,
-                      s.alt_m,
-                      options.noise ? ft_to_m(25.0) : scenario.aircraft[i].alt_quantum_m,
-                      ground_speed_mps(s, vs),
-                      s.heading_deg,
-                      vs};
+        icd::Track r =
+            track_report(flight.callsign(i), flight.type(i), time_ns, s, vs,
+                         options.noise ? ft_to_m(25.0) : scenario.aircraft[i].alt_quantum_m);
         if (options.controlled)
           std::printf("state %s %lld %.9f %.9f %.3f\n", r.callsign.c_str(),
                       static_cast<long long>(time_ns), s.position.lat_deg, s.position.lon_deg,
                       s.alt_m);
         if (options.noise) {
-          const SurveilledState seen =
-              add_surveillance_error({r.position, r.alt_m, r.gs_mps, r.track_deg}, noise_rng);
-          r.position = seen.position;
+          const SurveilledState seen = add_surveillance_error(
+              {{r.lat_deg, r.lon_deg}, r.alt_m, r.gs_mps, r.track_deg}, noise_rng);
+          r.lat_deg = seen.position.lat_deg;
+          r.lon_deg = seen.position.lon_deg;
           r.alt_m = seen.alt_m;
           r.gs_mps = seen.gs_mps;
           r.track_deg = seen.track_deg;

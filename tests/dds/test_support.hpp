@@ -49,7 +49,8 @@ enum DomainOffset : int {
   kSimPaced = 31,     ///< atc-sim run --paced-by
   kLoopSafety = 32,   ///< tests/programs/loop_safety_test.sh: atc-loop's two runs
   kSimPacedEnd = 33,  ///< atc-sim run --paced-by, a scenario's end
-  kOffsetsEnd = 34,   ///< a run's base owns 40 ids (tests/CMakeLists.txt)
+  kPlainTypes = 34,   ///< the ICD's plain types through Writer and Reader
+  kOffsetsEnd = 35,   ///< a run's base owns 40 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

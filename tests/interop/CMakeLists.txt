@@ -12,7 +12,7 @@ target_sources(atm_interop_tests PRIVATE
   ../dds/test_support.cpp
   interop_test.cpp)
 target_include_directories(atm_interop_tests PRIVATE ../dds)
-target_link_libraries(atm_interop_tests PRIVATE atm_dds atc_warnings GTest::gtest_main)
+target_link_libraries(atm_interop_tests PRIVATE atm_dds atm_idl fastrtps atc_warnings GTest::gtest_main)
 target_compile_definitions(atm_interop_tests PRIVATE
   ATC_TEST_DOMAIN_BASE=${ATC_TEST_DOMAIN_BASE}
   ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds"

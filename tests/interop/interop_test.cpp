@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "atc/dds/bound_check.hpp"
-#include "atc/dds/icd_json.hpp"
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
+#include "atc/icd/names.hpp"
 #include "atm.h"
 #include "test_support.hpp"
 
@@ -38,18 +38,6 @@ std::vector<std::string> words(const std::string& line) {
     out.push_back(w);
   }
   return out;
-}
-
-const char* state_name(atm::ConflictState s) {
-  switch (s) {
-    case atm::CONFLICT_PREDICTED:
-      return "CONFLICT_PREDICTED";
-    case atm::CONFLICT_RESOLVING:
-      return "CONFLICT_RESOLVING";
-    case atm::CONFLICT_ENDED:
-      return "CONFLICT_ENDED";
-  }
-  return "UNKNOWN";
 }
 
 // How many times a story of states went from open (predicted or resolving) to one of `end_marks`.
@@ -177,8 +165,8 @@ TEST(CycloneInterop, TracksAndFlightPlansFlowBothWays) {
 TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   const int domain = domain_id(kInteropAdvisorEnd);
   Participant display(local_options(domain, "local-udp"));
-  Reader<atm::Conflict> conflicts(display);
-  Reader<atm::Advisory> advisories(display);
+  Reader<icd::Conflict> conflicts(display);
+  Reader<icd::Advisory> advisories(display);
   const std::vector<std::string> env{"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR};
   const std::string d = std::to_string(domain);
   Child advisor({ATC_ADVISOR_PATH, "--domain", d, "--profile", "local-udp", "--model",
@@ -206,18 +194,18 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   std::size_t health_read = 0, health_unverified_over_conflicts = 0;
   const auto record = [&ours](const std::string& key, const auto& r) {
     if (r.meta.valid_data) {
-      ours[key].emplace_back(state_name(r.data.state()));
+      ours[key].emplace_back(icd::idl_name(r.data.state));
     } else if (r.known && r.meta.state == InstanceState::kDisposed) {
       ours[key].emplace_back("DISPOSED");
     }
   };
   const auto read_all = [&] {
     for (const auto& r : conflicts.take(10ms)) {
-      record("conflict " + r.data.conflict_id().to_string(), r);
+      record("conflict " + r.data.conflict_id, r);
     }
     for (const auto& r : advisories.take(0ms)) {
-      record("advisory " + r.data.conflict_id().to_string(), r);
-      if (r.meta.valid_data) our_reasons.insert(to_json(r.data)["unverified"].get<std::string>());
+      record("advisory " + r.data.conflict_id, r);
+      if (r.meta.valid_data) our_reasons.insert(std::string(icd::idl_name(r.data.unverified)));
     }
     while (peer.read_line(line, 1ms)) {
       const std::vector<std::string> w = words(line);

@@ -54,6 +54,15 @@ linked() {
     }' "$links"
 }
 
+# generated_nowhere DIRS: no source under DIRS includes the generated types ("atm.h",
+# "atmPubSubTypes.h"): atm_dds converts the plain ICD types, one converter per topic.
+generated_nowhere() {
+  for dir in $1; do
+    grep -rnoE '#include "atm(PubSubTypes)?\.h"' "$src/$dir" --include='*.cpp' --include='*.hpp' |
+      while IFS= read -r hit; do echo "FAIL ${hit#"$src/"}: only idl/src/ sees the generated types"; done
+  done
+}
+
 # links_none LIBRARY FORBIDDEN: LIBRARY links none of the FORBIDDEN names (space separated).
 links_none() {
   grep -q "^$1:" "$links" || { echo "FAIL $1 is not in $links"; return; }
@@ -69,11 +78,14 @@ links_none() {
 fastdds="fastrtps fastcdr atm_dds atm_idl"
 {
   includes "common" "atc/common/"
-  includes "simulator/include simulator/src" "atc/simulator/ atc/common/"
-  includes "trainer/policy" "atc/policy/ atc/simulator/ atc/common/"
-  includes "trainer/include trainer/src" "atc/trainer/ atc/policy/ atc/simulator/ atc/common/"
-  includes "service" "atc/service/ atc/policy/ atc/simulator/ atc/common/ atc/dds/ atc/git_revision.hpp"
+  includes "idl/icd" "atc/icd/"
+  includes "simulator/include simulator/src" "atc/simulator/ atc/icd/ atc/common/"
+  includes "trainer/policy" "atc/policy/ atc/simulator/ atc/icd/ atc/common/"
+  includes "trainer/include trainer/src" "atc/trainer/ atc/policy/ atc/simulator/ atc/icd/ atc/common/"
+  includes "service" "atc/service/ atc/policy/ atc/simulator/ atc/icd/ atc/common/ atc/dds/ atc/git_revision.hpp"
+  generated_nowhere "common idl/icd idl/include simulator trainer service"
   links_none atm_common "$fastdds atm_sim atm_policy atm_training atm_service atm_program"
+  links_none atm_icd "$fastdds atm_common atm_sim atm_policy atm_training atm_service atm_program"
   links_none atm_program "$fastdds atm_sim atm_policy atm_training atm_service"
   links_none atm_sim "$fastdds atm_policy atm_training atm_service atm_program"
   links_none atm_policy "$fastdds atm_training atm_service atm_program"

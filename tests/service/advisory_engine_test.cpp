@@ -40,7 +40,7 @@ const policy::Policy& shipped_policy() {
 // each clearance at the next step.
 class Flight {
  public:
-  explicit Flight(simulator::Scenario s = simulator::make_encounter({}))
+  explicit Flight(const simulator::Scenario& s = simulator::make_encounter({}))
       : flight_(s, simulator::PerformanceTable::builtin()) {}
   void fly_to(double t_s) {
     std::vector<simulator::PilotAction> actions;
@@ -66,9 +66,9 @@ class Flight {
     out.vs_mps = vs;
     return out;
   }
-  FlightPlanData plan(std::size_t i) const {
+  icd::FlightPlan plan(std::size_t i) const {
     const simulator::FlightIntent& intent = flight_.integrator(i).intent();
-    FlightPlanData p;
+    icd::FlightPlan p;
     p.callsign = flight_.callsign(i);
     p.aircraft_type = flight_.type(i);
     const simulator::PlanRoute shown = simulator::plan_route(intent);
@@ -1276,7 +1276,7 @@ TEST(AdvisoryEngine, ANewPlanIsPredictedWhenItComes) {
   Flight flight;
   feed(engine, flight, 0.0);
   ASSERT_EQ(engine.book().conflicts().size(), 1U);
-  FlightPlanData climbing = flight.plan(0);
+  icd::FlightPlan climbing = flight.plan(0);
   climbing.cleared_alt_m = 9800.0;
   climbing.time_ns += kSecond / 2;
   EXPECT_FALSE(engine.on_flight_plan(climbing));
@@ -1416,9 +1416,9 @@ simulator::Scenario head_on_with_one_alongside(std::size_t member, double right_
 
 // The first resolution advised for the pair after the first second of `s`.
 Resolution first_advised(const EngineSettings& settings, const policy::Policy* policy,
-                         simulator::Scenario s) {
+                         const simulator::Scenario& s) {
   AdvisoryEngine engine(settings, policy);
-  Flight flight(std::move(s));
+  Flight flight(s);
   feed(engine, flight, 0.0);
   EXPECT_EQ(engine.book().conflicts().size(), 1U);  // ALONG is in conflict with no one
   const auto advisory = engine.advisories().find("encounterA~encounterB");

@@ -97,7 +97,7 @@ TEST(LoadTraffic, EachSlotReportsOncePerPeriodAtItsTime) {
   s.update_hz = 2.0;
   s.first_replacement_s = 100.0;  // no replacement in this test
   LoadTraffic traffic(s);
-  const std::vector<simulator::edge::PlanReport> plans = traffic.initial_plans(kEpochNs);
+  const std::vector<icd::FlightPlan> plans = traffic.initial_plans(kEpochNs);
   ASSERT_EQ(plans.size(), 40U);
   EXPECT_EQ(plans[0].time_ns, kEpochNs);
   for (std::uint64_t cycle = 0; cycle < 3; ++cycle) {

@@ -42,7 +42,7 @@ TrackSample sample(const std::string& id, double t_s) {
   s.gs_mps = 230.0;
   s.track_deg = 90.0;
   s.vs_mps = 0.0;
-  s.source = TrackSource::kAdsb;
+  s.source = icd::TrackSource::kAdsb;
   s.arrival_ns = kWallNs;
   return s;
 }
@@ -453,8 +453,8 @@ TEST(TrackPicture, IteratesTracksById) {
   EXPECT_EQ(picture.size(), 3u);
 }
 
-FlightPlanData plan(const std::string& callsign) {
-  FlightPlanData p;
+icd::FlightPlan plan(const std::string& callsign) {
+  icd::FlightPlan p;
   p.callsign = callsign;
   p.aircraft_type = "B738";
   p.route = {{"P1", 30.0, 113.0}, {"P2", 30.2, 116.0}};
@@ -480,14 +480,14 @@ TEST(TrackPicture, JoinsFlightPlansByCallSign) {
   other.callsign = "CSN3001";
   accept(picture, other);
 
-  const FlightPlanData* joined = picture.flight_plan_of(*picture.find("4CA7A8"));
+  const icd::FlightPlan* joined = picture.flight_plan_of(*picture.find("4CA7A8"));
   ASSERT_NE(joined, nullptr);
   EXPECT_EQ(joined->callsign, "CCA1234");
   EXPECT_EQ(picture.flight_plan_of(*picture.find("7801F0")), nullptr);  // no call sign
   EXPECT_EQ(picture.flight_plan_of(*picture.find("780ABC")), nullptr);  // no plan
 
   // Replaced by a newer plan, then removed.
-  FlightPlanData newer = plan("CCA1234");
+  icd::FlightPlan newer = plan("CCA1234");
   newer.cleared_alt_m = 9800.0;
   EXPECT_FALSE(picture.set_flight_plan(newer).has_value());
   EXPECT_EQ(picture.flight_plan_of(*picture.find("4CA7A8"))->cleared_alt_m, 9800.0);
@@ -498,27 +498,27 @@ TEST(TrackPicture, JoinsFlightPlansByCallSign) {
 }
 
 TEST(TrackPicture, RefusesBadFlightPlansNamingTheField) {
-  const std::vector<std::pair<std::string, std::function<void(FlightPlanData&)>>> cases{
-      {"callsign", [](FlightPlanData& p) { p.callsign.clear(); }},
-      {"route", [](FlightPlanData& p) { p.route.pop_back(); }},
-      {"route", [](FlightPlanData& p) { p.route.clear(); }},
-      {"route[1].lat_deg", [](FlightPlanData& p) { p.route[1].lat_deg = 91.0; }},
-      {"route[0].lat_deg", [](FlightPlanData& p) { p.route[0].lat_deg = kNan; }},
-      {"route[1].lon_deg", [](FlightPlanData& p) { p.route[1].lon_deg = -180.5; }},
-      {"route[0].lon_deg", [](FlightPlanData& p) { p.route[0].lon_deg = kInf; }},
-      {"active_waypoint", [](FlightPlanData& p) { p.active_waypoint = 2; }},
-      {"cleared_alt_m", [](FlightPlanData& p) { p.cleared_alt_m = 20000.5; }},
-      {"cleared_alt_m", [](FlightPlanData& p) { p.cleared_alt_m = -501.0; }},
-      {"cleared_alt_m", [](FlightPlanData& p) { p.cleared_alt_m = kNan; }},
-      {"cleared_cas_mps", [](FlightPlanData& p) { p.cleared_cas_mps = -0.1; }},
-      {"cleared_cas_mps", [](FlightPlanData& p) { p.cleared_cas_mps = kNan; }},
-      {"offset_m", [](FlightPlanData& p) { p.offset_m = kNan; }},
+  const std::vector<std::pair<std::string, std::function<void(icd::FlightPlan&)>>> cases{
+      {"callsign", [](icd::FlightPlan& p) { p.callsign.clear(); }},
+      {"route", [](icd::FlightPlan& p) { p.route.pop_back(); }},
+      {"route", [](icd::FlightPlan& p) { p.route.clear(); }},
+      {"route[1].lat_deg", [](icd::FlightPlan& p) { p.route[1].lat_deg = 91.0; }},
+      {"route[0].lat_deg", [](icd::FlightPlan& p) { p.route[0].lat_deg = kNan; }},
+      {"route[1].lon_deg", [](icd::FlightPlan& p) { p.route[1].lon_deg = -180.5; }},
+      {"route[0].lon_deg", [](icd::FlightPlan& p) { p.route[0].lon_deg = kInf; }},
+      {"active_waypoint", [](icd::FlightPlan& p) { p.active_waypoint = 2; }},
+      {"cleared_alt_m", [](icd::FlightPlan& p) { p.cleared_alt_m = 20000.5; }},
+      {"cleared_alt_m", [](icd::FlightPlan& p) { p.cleared_alt_m = -501.0; }},
+      {"cleared_alt_m", [](icd::FlightPlan& p) { p.cleared_alt_m = kNan; }},
+      {"cleared_cas_mps", [](icd::FlightPlan& p) { p.cleared_cas_mps = -0.1; }},
+      {"cleared_cas_mps", [](icd::FlightPlan& p) { p.cleared_cas_mps = kNan; }},
+      {"offset_m", [](icd::FlightPlan& p) { p.offset_m = kNan; }},
   };
   TrackPicture picture;
   ASSERT_FALSE(picture.set_flight_plan(plan("CCA1234")).has_value());
   std::uint64_t refused = 0;
   for (const auto& [field, spoil] : cases) {
-    FlightPlanData bad = plan("CCA1234");
+    icd::FlightPlan bad = plan("CCA1234");
     spoil(bad);
     const std::optional<std::string> reason = picture.set_flight_plan(bad);
     ASSERT_TRUE(reason.has_value()) << field;
@@ -527,16 +527,16 @@ TEST(TrackPicture, RefusesBadFlightPlansNamingTheField) {
   }
   // The good plan stood through all of it; bad plans under new call signs were not stored.
   EXPECT_EQ(picture.flight_plan_count(), 1u);
-  FlightPlanData fresh = plan("CES5678");
+  icd::FlightPlan fresh = plan("CES5678");
   fresh.active_waypoint = 7;
   EXPECT_TRUE(picture.set_flight_plan(fresh).has_value());
   EXPECT_EQ(picture.flight_plan_count(), 1u);
   accept(picture, sample("4CA7A8", 0.0));
-  const FlightPlanData* kept = picture.flight_plan_of(*picture.find("4CA7A8"));
+  const icd::FlightPlan* kept = picture.flight_plan_of(*picture.find("4CA7A8"));
   ASSERT_NE(kept, nullptr);
   EXPECT_EQ(kept->cleared_alt_m, 8900.0);
   // Boundary values are fine.
-  FlightPlanData edge = plan("CSN3001");
+  icd::FlightPlan edge = plan("CSN3001");
   edge.cleared_alt_m = 20000.0;
   edge.route[0] = {"N", 90.0, -180.0};
   edge.active_waypoint = 0;
@@ -570,7 +570,7 @@ TEST(TrackPicture, PerformanceFromTrackThenPlanThenFallback) {
   EXPECT_EQ(known.performance.icao_type, "B738");
 
   // The plan's type where the track's is empty or unknown; the track's own wins when known.
-  FlightPlanData p = plan("CCA1234");
+  icd::FlightPlan p = plan("CCA1234");
   p.aircraft_type = "B77W";
   ASSERT_FALSE(picture.set_flight_plan(p).has_value());
   const TrackPerformance from_plan = picture.performance_of(track_of_type("T4", "", "CCA1234"));

@@ -32,8 +32,8 @@ TrackSample sample(std::int64_t t_ns, simulator::LatLon at, double alt_m = 9200.
   return s;
 }
 
-FlightPlanData plan() {
-  FlightPlanData p;
+icd::FlightPlan plan() {
+  icd::FlightPlan p;
   p.callsign = "CCA1234";
   p.aircraft_type = "A320";
   p.route = {{"WEST", 30.0, 113.0}, {"EAST", 30.0, 116.0}};
@@ -79,7 +79,7 @@ TEST(TrackPrediction, APlanThatHoldsTheClearanceGivesTheFiledLevelBeforeIt) {
   TrackPicture picture;
   const TrackState& track = picture.offer(sample(kT0, {30.0, 114.0}), kWall).track();
   const simulator::AircraftPerformance& a320 = picture.performance_of(track).performance;
-  FlightPlanData held = plan();
+  icd::FlightPlan held = plan();
   held.cleared_alt_m = 8900.0;  // descended by 300 m
   ClearanceInForce descend{"CCA1234", "CCA1234", simulator::CommandKind::kDescend, -300.0, "", 0.0,
                            0.0,       ""};
@@ -174,7 +174,7 @@ TEST(TrackPrediction, ADirectToAndAnOffsetArePredictedFromThePlanAsFlown) {
   const simulator::FlightIntegrator& pilot = flight.integrator(0);
   ASSERT_TRUE(pilot.intent().direct_from.has_value());
 
-  FlightPlanData published;  // as atc-sim's plan_of makes it
+  icd::FlightPlan published;  // as atc-sim's plan_of makes it
   published.callsign = flight.callsign(0);
   published.aircraft_type = flight.type(0);
   const simulator::PlanRoute shown = simulator::plan_route(pilot.intent());
@@ -231,11 +231,11 @@ TEST(TrackPrediction, ADirectToAndAnOffsetArePredictedFromThePlanAsFlown) {
 // back 1 s after it resolved, until the pilot's own plan came: both-levels set, g4001_000011).
 TEST(TrackPrediction, APlanHoldsAClearanceOnlyOnceItShowsIt) {
   using simulator::CommandKind;
-  const FlightPlanData before = plan();  // at 9200 m, published at 12 s (a leg's end)
+  const icd::FlightPlan before = plan();  // at 9200 m, published at 12 s (a leg's end)
   const ClearanceInForce descend{"CCA1234", "CCA1234", CommandKind::kDescend, -600.0, "", 10.0,
                                  8600.0,    ""};
   EXPECT_FALSE(plan_holds(before, 12.0, descend, 9200.0)) << "the pilot had not acted yet";
-  FlightPlanData after = before;
+  icd::FlightPlan after = before;
   after.cleared_alt_m = 8600.0;
   EXPECT_TRUE(plan_holds(after, 15.0, descend, 9200.0));
   EXPECT_FALSE(plan_holds(after, 9.0, descend, 9200.0)) << "older than the clearance";
@@ -253,7 +253,7 @@ TEST(TrackPrediction, APlanHoldsAClearanceOnlyOnceItShowsIt) {
   EXPECT_FALSE(plan_holds(before, 15.0, offset, 9200.0));
   EXPECT_TRUE(plan_holds(after, 15.0, offset, 9200.0));
 
-  FlightPlanData three = before;
+  icd::FlightPlan three = before;
   three.route.push_back({"NEXT", 30.5, 117.0});
   const ClearanceInForce direct{"CCA1234", "CCA1234", CommandKind::kDirectTo, 0.0, "", 10.0,
                                 0.0,       "NEXT"};
@@ -264,7 +264,7 @@ TEST(TrackPrediction, APlanHoldsAClearanceOnlyOnceItShowsIt) {
   EXPECT_TRUE(plan_holds(after, 15.0, direct, 9200.0));
 
   const ClearanceInForce resume{"CCA1234", "CCA1234", CommandKind::kResume, 0.0, "", 20.0, 0.0, ""};
-  FlightPlanData descended = before;
+  icd::FlightPlan descended = before;
   descended.cleared_alt_m = 8600.0;
   EXPECT_FALSE(plan_holds(descended, 25.0, resume, 9200.0)) << "still at the cleared level";
   EXPECT_TRUE(plan_holds(before, 25.0, resume, 9200.0));

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "atc/dds/codec.hpp"
 #include "atc/dds/endpoint.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/topics.hpp"
@@ -28,11 +29,11 @@ struct Received {
   bool known = true;  ///< false only for a state change of an instance never seen with data
 };
 
-/// Reads the generated type T on TopicOf<T>::value with the topic's ICD QoS. Nothing runs on
-/// DDS threads: the caller's thread waits and takes. When the last writer of an instance goes
-/// away (deleted, crashed, lost), take() reports the instance once with state kNoWriters and
-/// forgets it, so that readers can drop it (ICD). take() from one thread at a time; wake()
-/// from any thread.
+/// Reads T (an ICD message, converted here, or the generated type) on TopicOf<T>::value with the
+/// topic's ICD QoS. Nothing runs on DDS threads: the caller's thread waits and takes. When the last
+/// writer of an instance goes away (deleted, crashed, lost), take() reports the instance once with
+/// state kNoWriters and forgets it, so that readers can drop it (ICD). take() from one thread at a
+/// time; wake() from any thread.
 template <class T>
 class Reader {
  public:
@@ -85,9 +86,13 @@ class Reader {
   void take_into(std::vector<Received<T>>& out, std::size_t max_samples) {
     while (out.size() < max_samples) {
       Received<T> r;
-      if (!core_.take_next(&r.data, r.meta)) {
-        break;
+      bool taken = false;
+      if constexpr (PlainMessage<T>) {
+        taken = detail::take_next(core_, r.data, r.meta);
+      } else {
+        taken = core_.take_next(&r.data, r.meta);
       }
+      if (!taken) break;
       if (r.meta.valid_data) {
         Entry& e = last_[r.meta.instance];
         e.data = r.data;

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string_view>
 
+#include "atc/icd/types.hpp"
+
 namespace atm {
 class Track;
 class FlightPlan;
@@ -44,9 +46,47 @@ TopicQos topic_qos(Topic topic) noexcept;
 /// The topic called `name` ("atm/tracks"), or nothing when the ICD has no such topic.
 std::optional<Topic> topic_from_name(std::string_view name) noexcept;
 
-/// The topic that carries the generated type T (specialised below for each ICD type).
+/// The topic that carries T: an ICD message (atc/icd/types.hpp, `plain`) or the generated type
+/// (specialised below for each).
 template <class T>
 struct TopicOf;
+
+/// An ICD message in its plain type, which Writer and Reader convert per topic (atc/dds/codec.hpp).
+template <class T>
+concept PlainMessage = requires {
+  requires TopicOf<T>::plain;
+};
+
+template <>
+struct TopicOf<icd::Track> {
+  static constexpr Topic value = Topic::kTracks;
+  static constexpr bool plain = true;
+};
+template <>
+struct TopicOf<icd::FlightPlan> {
+  static constexpr Topic value = Topic::kFlightPlans;
+  static constexpr bool plain = true;
+};
+template <>
+struct TopicOf<icd::Clearance> {
+  static constexpr Topic value = Topic::kClearances;
+  static constexpr bool plain = true;
+};
+template <>
+struct TopicOf<icd::Conflict> {
+  static constexpr Topic value = Topic::kConflicts;
+  static constexpr bool plain = true;
+};
+template <>
+struct TopicOf<icd::Advisory> {
+  static constexpr Topic value = Topic::kAdvisories;
+  static constexpr bool plain = true;
+};
+template <>
+struct TopicOf<icd::ServiceHealth> {
+  static constexpr Topic value = Topic::kHealth;
+  static constexpr bool plain = true;
+};
 template <>
 struct TopicOf<atm::Track> {
   static constexpr Topic value = Topic::kTracks;

@@ -147,7 +147,7 @@ class AdvisoryEngine {
   EngineOutput on_track_ended(const std::string& track_id);
   /// A flight plan: nullopt if taken, else why it was refused (the field). Its track is
   /// predicted again with it by predict_new_plans(), or at its next sample.
-  std::optional<std::string> on_flight_plan(const FlightPlanData& plan);
+  std::optional<std::string> on_flight_plan(const icd::FlightPlan& plan);
   /// The aircraft whose plan changed since the last call are predicted with it now, from their
   /// newest samples, as a clearance is: a manoeuvre or a resume that brings a conflict is seen
   /// when its plan comes, not a report later (DESIGN's pop-up conflicts). One whose plan ended is

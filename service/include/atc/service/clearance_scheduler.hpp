@@ -8,12 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "atc/icd/types.hpp"
 #include "atc/simulator/atc_command.hpp"
 
 namespace atc::service {
 
-/// A conflict's state as its advisory reports it (the IDL's ConflictState).
-enum class AdvisoryState { kPredicted, kResolving, kEnded };
+/// A conflict's state as its advisory reports it.
+using AdvisoryState = icd::ConflictState;
 
 /// The part of a ranked resolution a controller acts on (the IDL's Resolution).
 struct ResolutionView {

@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "atc/icd/types.hpp"
 #include "atc/service/conflict_monitor.hpp"
 #include "atc/simulator/atc_command.hpp"
 
 namespace atc::service {
 
-/// The IDL's ConflictState.
-enum class ConflictState { kPredicted, kResolving, kEnded };
+using icd::ConflictState;
 
 /// A clearance in force (ICD Clearance), as the book needs it.
 struct ClearanceInForce {

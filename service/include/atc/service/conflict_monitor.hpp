@@ -12,6 +12,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "atc/icd/types.hpp"
 #include "atc/service/swept_region.hpp"
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/separation_minima.hpp"
@@ -19,9 +20,9 @@
 
 namespace atc::service {
 
-/// How a prediction was made (the IDL's Method): the flight plan's intent, or a straight line
+/// How a prediction was made (the ICD's Method): the flight plan's intent, or a straight line
 /// from the track's state where no plan is known.
-enum class DetectionMethod { kIntent, kState };
+using DetectionMethod = icd::Method;
 
 struct MonitorSettings {
   double detect_horizon_s = 600.0;  ///< conflicts are looked for from now to now + this

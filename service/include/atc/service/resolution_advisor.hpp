@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "atc/icd/types.hpp"
 #include "atc/policy/action_table.hpp"
 #include "atc/policy/grid_encoder.hpp"
 #include "atc/policy/policy.hpp"
@@ -26,11 +27,8 @@
 
 namespace atc::service {
 
-/// How a ranking was found (the IDL's Basis).
-enum class Basis { kDqn, kSearch, kUrgent, kCluster, kPending, kResume };
-
-/// Why an advice has no verified resolution first (the IDL's Unverified).
-enum class Unverified { kNone, kSearching, kTooLate, kNoSeparation, kInstructed, kNoIntent };
+using icd::Basis;
+using icd::Unverified;
 
 struct AdviceSettings {
   std::size_t k = 3;             ///< resolutions per advisory

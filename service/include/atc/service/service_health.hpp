@@ -7,10 +7,11 @@
 #include <optional>
 #include <string>
 
+#include "atc/icd/types.hpp"
+
 namespace atc::service {
 
-/// The IDL's HealthState.
-enum class HealthState { kStarting, kRunning, kDegraded };
+using icd::HealthState;
 
 /// The compute time (sample arrival to done) of each processed sample, kept for one minute of
 /// wall time.

@@ -13,29 +13,14 @@
 #include <utility>
 #include <vector>
 
+#include "atc/icd/types.hpp"
 #include "atc/service/alpha_beta_filter.hpp"
 #include "atc/simulator/performance.hpp"
 
 namespace atc::service {
 
-/// Where a track comes from (the ICD's TrackSource).
-enum class TrackSource { kSimulated, kAdsb, kRadar, kFused };
-
-/// The service's copy of one ICD Track sample (SI units, WGS-84).
-struct TrackSample {
-  std::string track_id;       ///< the DDS key: ADS-B address in hex, SAC/SIC/number, call sign
-  std::string callsign;       ///< empty until identified
-  std::uint32_t icao24 = 0;   ///< 0 if unknown
-  std::string aircraft_type;  ///< ICAO designator, empty if unknown
-  std::int64_t time_ns = 0;   ///< data time of the position, ns since the Unix epoch
-  double lat_deg = 0.0;
-  double lon_deg = 0.0;
-  double alt_m = 0.0;          ///< pressure altitude, m
-  double alt_quantum_m = 0.0;  ///< reporting resolution of alt_m, m (0 = exact)
-  double gs_mps = 0.0;         ///< ground speed, m/s
-  double track_deg = 0.0;      ///< true track, degrees
-  double vs_mps = 0.0;         ///< vertical speed, m/s, + up
-  TrackSource source = TrackSource::kSimulated;
+/// One ICD Track sample as the service received it: the track, and when it arrived.
+struct TrackSample : icd::Track {
   std::int64_t arrival_ns = 0;  ///< DDS reception time, wall clock ns (latency is measured from it)
 };
 
@@ -64,35 +49,11 @@ std::string_view to_string(RejectReason reason) noexcept;
 /// Rejected samples by reason, indexed by static_cast<std::size_t>(RejectReason).
 using RejectionCounts = std::array<std::uint64_t, kRejectReasonCount>;
 
-/// Validity bounds on track samples (and flight plans), SI.
-inline constexpr double kMinAltM = -500.0;
-inline constexpr double kMaxAltM = 20000.0;
-inline constexpr double kMaxGsMps = 400.0;
-
-/// One waypoint of a flight plan's route.
-struct PlanWaypoint {
-  std::string name;
-  double lat_deg = 0.0;
-  double lon_deg = 0.0;
-};
-
-/// The service's copy of an ICD FlightPlan.
-struct FlightPlanData {
-  std::string callsign;       ///< the key; tracks join by it
-  std::string aircraft_type;  ///< ICAO designator, empty if unknown
-  std::vector<PlanWaypoint> route;
-  std::uint16_t active_waypoint = 0;  ///< 0-based index of the TO waypoint
-  double cleared_alt_m = 0.0;
-  double cleared_cas_mps = 0.0;  ///< 0 = the aircraft's own speed schedule
-  double offset_m = 0.0;         ///< lateral offset in force, m, + right of track
-  std::int64_t time_ns = 0;      ///< data time at which the plan holds, ns since the Unix epoch
-};
-
 /// Why a plan is unusable: "<field>: <problem>", e.g. "route[2].lat_deg: outside [-90, 90]";
 /// nullopt when it is fine. Checks: empty call sign, NaN or infinite numbers, waypoints outside
 /// [-90, 90] / [-180, 180], a route of fewer than 2 points, active_waypoint not in the route,
 /// cleared_alt_m outside [-500, 20000], negative cleared_cas_mps.
-std::optional<std::string> flight_plan_error(const FlightPlanData& plan);
+std::optional<std::string> flight_plan_error(const icd::FlightPlan& plan);
 
 /// The data clock: the median of one time per track, O(log n) per change.
 ///
@@ -235,13 +196,13 @@ class TrackPicture {
 
   /// Stores (or replaces) the plan for its call sign, or returns flight_plan_error() and keeps
   /// nothing (counted in rejected_plans()).
-  std::optional<std::string> set_flight_plan(FlightPlanData plan);
+  std::optional<std::string> set_flight_plan(icd::FlightPlan plan);
   /// Removes the plan of a call sign (disposed); false if there was none.
   bool remove_flight_plan(std::string_view callsign);
   /// The plan joined to the track by call sign; nullptr when none or the call sign is empty.
   /// The plan filed under `callsign`, if any.
-  const FlightPlanData* flight_plan(std::string_view callsign) const noexcept;
-  const FlightPlanData* flight_plan_of(const TrackState& track) const noexcept;
+  const icd::FlightPlan* flight_plan(std::string_view callsign) const noexcept;
+  const icd::FlightPlan* flight_plan_of(const TrackState& track) const noexcept;
   std::size_t flight_plan_count() const noexcept { return plans_.size(); }
   std::uint64_t rejected_plans() const noexcept { return rejected_plans_; }
 
@@ -265,7 +226,7 @@ class TrackPicture {
   DataClock clock_;
   /// (newest accepted time, track id) of every track, oldest first; the ids view tracks_' keys.
   std::set<std::pair<std::int64_t, std::string_view>> by_time_;
-  std::map<std::string, FlightPlanData, std::less<>> plans_;
+  std::map<std::string, icd::FlightPlan, std::less<>> plans_;
 
   std::uint64_t accepted_ = 0;
   RejectionCounts rejected_by_reason_{};

@@ -29,7 +29,7 @@ double seconds_since(std::int64_t epoch_ns, std::int64_t time_ns);
 /// of another kind replaces a level change without the plan saying which level was filed. nullopt
 /// with the reason in *refusal when the clearance cannot be applied to this aircraft.
 std::optional<simulator::TrafficAircraft> intent_aircraft(
-    const TrackSample& sample, const FlightPlanData& plan, const ClearanceInForce* clearance,
+    const TrackSample& sample, const icd::FlightPlan& plan, const ClearanceInForce* clearance,
     bool plan_holds_clearance, const simulator::AircraftPerformance& performance,
     std::string* refusal = nullptr, std::optional<double> filed_alt_m = std::nullopt);
 
@@ -39,7 +39,7 @@ std::optional<simulator::TrafficAircraft> intent_aircraft(
 /// cleared level or CAS at the clearance's target, the offset, the direct leg to its fix, or a
 /// resume's own navigation (no offset, own speed, no direct leg, at `filed_alt_m` when known). A
 /// level or speed clearance without its target (0) is taken as held by the first plan after it.
-bool plan_holds(const FlightPlanData& plan, double plan_t_s, const ClearanceInForce& clearance,
+bool plan_holds(const icd::FlightPlan& plan, double plan_t_s, const ClearanceInForce& clearance,
                 std::optional<double> filed_alt_m);
 
 /// The flight of an aircraft whose plan does not show its clearance yet: the plan's intent
@@ -48,7 +48,7 @@ bool plan_holds(const FlightPlanData& plan, double plan_t_s, const ClearanceInFo
 /// reason in *refusal, when the aircraft could not fly it then.
 std::optional<simulator::Trajectory> cleared_flight(
     simulator::TrajectoryPredictor& predictor, const TrackSample& sample,
-    const FlightPlanData& plan, const ClearanceInForce& clearance,
+    const icd::FlightPlan& plan, const ClearanceInForce& clearance,
     const simulator::AircraftPerformance& performance, std::optional<double> filed_alt_m,
     double t_s, double act_s, const simulator::PredictionSettings& settings,
     simulator::LevelBand band = {}, std::string* refusal = nullptr);

@@ -5,22 +5,14 @@
 #include <string>
 #include <string_view>
 
+#include "atc/icd/types.hpp"
 #include "atc/simulator/flight_intent.hpp"
 #include "atc/simulator/performance.hpp"
 
 namespace atc::simulator {
 
-enum class CommandKind {
-  kNone,
-  kClimb,        ///< change = + metres from the cleared level
-  kDescend,      ///< change = - metres from the cleared level
-  kSpeedUp,      ///< change = + m/s of the CAS target
-  kSlowDown,     ///< change = - m/s of the CAS target
-  kDirectTo,     ///< skip the active waypoint, fly direct to the one after it
-  kOffsetLeft,   ///< change = - metres: parallel offset left of the route
-  kOffsetRight,  ///< change = + metres: parallel offset right of the route
-  kResume,       ///< resume own navigation: route, filed level, own speed schedule
-};
+/// The ICD's command kinds (the reference paper's Table 1 plus resume own navigation).
+using CommandKind = icd::CommandKind;
 
 /// One instruction, in SI: metres for levels and offsets, m/s of CAS for speeds.
 struct AtcCommand {

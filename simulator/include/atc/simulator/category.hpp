@@ -4,9 +4,12 @@
 #include <optional>
 #include <string_view>
 
+#include "atc/icd/types.hpp"
+
 namespace atc::simulator {
 
-enum class Category { kSame, kReciprocal, kCrossing };
+/// The ICD's encounter categories.
+using Category = icd::Category;
 
 /// same-track below 45 degrees between the tracks, reciprocal above 135, crossing otherwise.
 Category categorize(double track_a_deg, double track_b_deg);
