@@ -44,7 +44,6 @@ target_compile_features(atm_dds PUBLIC cxx_std_20)
 target_link_libraries(atm_dds PUBLIC atm_icd atm_common PRIVATE atm_idl fastrtps fastcdr atc_warnings)
 target_sources(atm_dds PRIVATE
   src/topics.cpp
-  src/domain.cpp
   src/profiles.cpp
   src/participant.cpp
   src/bound_check.cpp

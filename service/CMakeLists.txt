@@ -1,6 +1,7 @@
 # The advisory service and the tools around it.
 
-# --- atm_service: the daemon's logic, without DDS (the programs convert at their edge).
+# --- atm_service: the daemon's logic on the plain ICD types, without DDS (the programs read and
+# write the topics).
 add_library(atm_service STATIC)
 target_include_directories(atm_service PUBLIC include)
 target_sources(atm_service PRIVATE
@@ -19,7 +20,7 @@ target_sources(atm_service PRIVATE
   src/swept_region.cpp
   src/track_picture.cpp
   src/track_prediction.cpp)
-target_link_libraries(atm_service PUBLIC atm_icd atm_sim atm_policy atm_dds nlohmann_json::nlohmann_json
+target_link_libraries(atm_service PUBLIC atm_icd atm_sim atm_policy nlohmann_json::nlohmann_json
                       Threads::Threads PRIVATE atm_common atc_warnings tomlplusplus::tomlplusplus)
 # --- end atm_service
 

@@ -6,7 +6,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
 
-#include "atc/dds/domain.hpp"
+#include "atc/common/domain.hpp"
 #include "atc/dds/error.hpp"
 #include "participant_impl.hpp"
 #include "type_support.hpp"
@@ -48,11 +48,20 @@ fdds::Topic* ParticipantImpl::topic(Topic topic) {
 
 }  // namespace detail
 
+ParticipantOptions participant_options(int domain, const std::string& profile) {
+  const bool names_file = profile.find('/') != std::string::npos || profile.ends_with(".xml");
+  if (!names_file)
+    return ParticipantOptions{.domain_id = domain, .profile = profile, .profile_file = {}};
+  const std::filesystem::path file(profile);
+  return ParticipantOptions{
+      .domain_id = domain, .profile = file.stem().string(), .profile_file = file};
+}
+
 Participant::Participant(const ParticipantOptions& options)
     : impl_(std::make_shared<detail::ParticipantImpl>()) {
-  if (options.domain_id < 0 || options.domain_id > kMaxDomainId) {
+  if (options.domain_id < 0 || options.domain_id > common::kMaxDomainId) {
     throw ConfigError("DDS domain id " + std::to_string(options.domain_id) + " is outside 0.." +
-                      std::to_string(kMaxDomainId));
+                      std::to_string(common::kMaxDomainId));
   }
   impl_->domain_id = options.domain_id;
   impl_->profile = options.profile;

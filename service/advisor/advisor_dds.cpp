@@ -181,29 +181,8 @@ bool AdvisorDds::publish(const AdvisoryUpdate& u, std::int64_t epoch_ns,
                       "advisory");
 }
 
-bool AdvisorDds::publish(const HealthReport& h) {
-  icd::ServiceHealth s;
-  s.instance = h.instance;
-  s.time_ns = h.time_ns;
-  s.data_time_ns = h.data_time_ns;
-  s.processed_through_ns = h.processed_through_ns;
-  s.tracks = h.tracks;
-  s.conflicts = h.conflicts;
-  s.conflicts_unverified = h.conflicts_unverified;
-  s.samples_received = h.samples_received;
-  s.samples_processed = h.samples_processed;
-  s.rejected_samples = h.rejected_samples;
-  for (const RejectReason reason : kAllRejectReasons) {
-    const std::uint64_t n = h.rejected_by_reason.at(static_cast<std::size_t>(reason));
-    if (n != 0) s.rejected_by_reason.push_back({std::string(to_string(reason)), n});
-  }
-  s.advisories_published = h.advisories_published;
-  s.p50_compute_us = h.p50_compute_us;
-  s.p99_compute_us = h.p99_compute_us;
-  s.model_id = h.model_id;
-  s.state = h.state;
-  s.state_reason = h.state_reason;
-  return Impl::report(impl_->health.write(s), "health");
+bool AdvisorDds::publish(const icd::ServiceHealth& health) {
+  return Impl::report(impl_->health.write(health), "health");
 }
 
 }  // namespace atc::service::advisor

@@ -1,5 +1,5 @@
 // The DDS edge of atc-advisor: tracks, flight plans and clearances in; conflicts, advisories and
-// health out (no DDS types here; advisor_dds.cpp is the one file that includes them).
+// health out, as the engine takes and gives them.
 #pragma once
 
 #include <chrono>
@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "atc/dds/participant.hpp"
+#include "atc/icd/types.hpp"
 #include "atc/service/advisory_engine.hpp"
 #include "atc/service/service_health.hpp"
 #include "atc/service/track_picture.hpp"
@@ -38,23 +39,6 @@ struct InputLinks {
   bool operator==(const InputLinks&) const = default;
 };
 
-/// One atm/health sample.
-struct HealthReport {
-  std::string instance;
-  std::int64_t time_ns = 0;
-  std::int64_t data_time_ns = 0;
-  std::int64_t processed_through_ns = 0;  ///< done with all input through this data time
-  std::uint32_t tracks = 0, conflicts = 0;
-  std::uint32_t conflicts_unverified = 0;  ///< advisories with no verified first resolution
-  std::uint64_t samples_received = 0, samples_processed = 0, rejected_samples = 0;
-  RejectionCounts rejected_by_reason{};
-  std::uint64_t advisories_published = 0;
-  std::uint32_t p50_compute_us = 0, p99_compute_us = 0;
-  std::string model_id;
-  HealthState state = HealthState::kStarting;
-  std::string state_reason;
-};
-
 /// Readers and writers on one participant. Nothing runs on DDS threads: take() waits on the
 /// track reader's wait-set from the caller's thread. Not thread-safe except wake().
 class AdvisorDds {
@@ -76,7 +60,7 @@ class AdvisorDds {
   bool publish(const ConflictUpdate& update, std::int64_t epoch_ns);
   bool publish(const AdvisoryUpdate& update, std::int64_t epoch_ns, const std::string& model_id,
                std::uint32_t compute_us);
-  bool publish(const HealthReport& report);
+  bool publish(const icd::ServiceHealth& health);
 
  private:
   struct Impl;

@@ -42,7 +42,7 @@ std::int64_t wall_now_ns() {
 // leave the displays within 5 s.
 std::unique_ptr<AdvisorDds> open_dds(const AdvisorConfig& config) {
   constexpr int kFirstId = 10, kIds = 100;  // ids 10..109 keep the ports in the domain's range
-  dds::ParticipantOptions options = participant_options(config);
+  dds::ParticipantOptions options = dds::participant_options(config.domain, config.profile);
   options.participant_id = kFirstId + static_cast<int>(getpid() % kIds);
   options.lease = std::chrono::seconds(5);
   try {
@@ -67,9 +67,9 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
   std::map<RejectReason, std::int64_t> logged_ns;  // last log line per rejection reason
   RejectionCounts reported{};
   std::int64_t last_tick_ns = 0, last_health_ns = 0, last_links_ns = 0, last_progress_ns = 0;
-  HealthReport health_report;  // the last one published; its figures are renewed each second
+  icd::ServiceHealth health_report;  // the last one published; its figures renewed each second
   const auto publish_health = [&](std::int64_t now, std::int64_t through) {
-    HealthReport& h = health_report;
+    icd::ServiceHealth& h = health_report;
     h.time_ns = now;
     if (engine.picture().data_time_ns()) h.data_time_ns = *engine.picture().data_time_ns();
     h.processed_through_ns = through;
@@ -174,12 +174,12 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     const bool progressed = through != health_report.processed_through_ns;
     const bool second_passed = through / kNsPerS != health_report.processed_through_ns / kNsPerS;
     if (now - last_health_ns >= kHealthNs) {
-      HealthReport& h = health_report;
+      icd::ServiceHealth& h = health_report;
       h.instance = config.instance;
       h.tracks = static_cast<std::uint32_t>(engine.picture().size());
       h.conflicts = static_cast<std::uint32_t>(engine.book().conflicts().size());
       h.conflicts_unverified = static_cast<std::uint32_t>(engine.unverified_conflicts());
-      h.rejected_by_reason = engine.picture().rejected_by_reason();
+      h.rejected_by_reason = reason_counts(engine.picture().rejected_by_reason());
       h.p50_compute_us = times.quantile(0.5, now).value_or(0);
       const std::optional<std::uint32_t> p99 = times.quantile(0.99, now);
       h.p99_compute_us = p99.value_or(0);

@@ -10,6 +10,7 @@
 #include "atc/common/log.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
+#include "atc/dds/participant.hpp"
 #include "atc/dds/profiles.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/policy/model_file.hpp"
@@ -72,7 +73,8 @@ int program(CLI::App& app, int argc, char** argv) {
     }
   }
   // The DDS profile's file, found before anything starts: not there is a configuration error.
-  const atc::dds::ParticipantOptions dds = atc::service::participant_options(config);
+  const atc::dds::ParticipantOptions dds =
+      atc::dds::participant_options(config.domain, config.profile);
   const std::filesystem::path profile_file =
       atc::dds::find_profile_file(dds.profile, dds.profile_file);
   if (check_config) {

@@ -36,26 +36,10 @@ std::int64_t wall_now_ns() {
       .count();
 }
 
-ResolutionView view_of(const icd::Resolution& r) {
-  return {r.track_id, r.callsign,       r.kind,     r.change, r.target,
-          r.waypoint, r.waypoint_index, r.verified, r.text};
-}
-
-AdvisoryView view_of(const icd::Advisory& a) {
-  AdvisoryView v{a.conflict_id, a.state, a.time_ns, std::nullopt};
-  if (!a.ranked.empty()) v.first = view_of(a.ranked.front());
-  return v;
-}
-
-icd::Clearance clearance_of(const ClearanceOrder& c) {
-  return {c.callsign, c.track_id,       c.kind,           c.change,      c.target,
-          c.waypoint, c.waypoint_index, c.issued_time_ns, c.conflict_id, c.issued_by};
-}
-
 /// What one pass over the readers brought.
 struct Input {
   /// In arrival order; a disposed advisory (or one whose writer is gone) comes as state kEnded.
-  std::vector<AdvisoryView> advisories;
+  std::vector<icd::Advisory> advisories;
   std::vector<std::pair<std::string, std::int64_t>> ended_plans;  ///< call sign, last time_ns
   std::optional<std::int64_t> newest_ns;  ///< the newest data time seen (bounded by the wall)
   /// The paced-with service's newest processed_through_ns, if a health sample of it came.
@@ -89,12 +73,13 @@ class ControllerDds {
               std::max(in.service_through_ns.value_or(0), r.data.processed_through_ns);
       timeout = std::chrono::nanoseconds(0);
     }
-    for (const auto& r : advisories_.take(timeout)) {
+    for (auto& r : advisories_.take(timeout)) {
       if (r.meta.valid_data) {
         note_time(in, r.data.time_ns);
-        in.advisories.push_back(view_of(r.data));
+        in.advisories.push_back(std::move(r.data));
       } else if (r.known) {  // disposed, or its writer gone: the advisory is over
-        in.advisories.push_back({r.data.conflict_id, AdvisoryState::kEnded, r.data.time_ns, {}});
+        r.data.state = icd::ConflictState::kEnded;
+        in.advisories.push_back(std::move(r.data));
       }
     }
     note_refused();
@@ -112,7 +97,7 @@ class ControllerDds {
   }
 
   bool publish(const ClearanceOrder& c) {
-    return report(clearances_.write(clearance_of(c)), "clearance", c.callsign);
+    return report(clearances_.write(c), "clearance", c.callsign);
   }
 
   /// The controller's own atm/health (pacing only): its clock, and the data time through which
@@ -129,7 +114,7 @@ class ControllerDds {
   }
 
   bool end(const ClearanceOrder& c) {
-    return report(clearances_.end_instance(clearance_of(c)), "clearance end", c.callsign);
+    return report(clearances_.end_instance(c), "clearance end", c.callsign);
   }
 
  private:
@@ -205,7 +190,7 @@ void run_controller(const ControllerOptions& options, const std::atomic<bool>& s
     if (in.newest_ns) clock_ns = std::max(clock_ns, *in.newest_ns);
     if (in.service_through_ns)
       service_through_ns = std::max(service_through_ns, *in.service_through_ns);
-    for (const AdvisoryView& a : in.advisories) scheduler.on_advisory(a);
+    for (const icd::Advisory& a : in.advisories) scheduler.on_advisory(a);
     for (const auto& [callsign, end_ns] : in.ended_plans) {
       if (const std::optional<ClearanceOrder> c = scheduler.on_flight_plan_ended(callsign, end_ns);
           c && dds.end(*c)) {

@@ -11,7 +11,7 @@ namespace atc::service::controller {
 
 /// What the controller runs with (its command line, resolved).
 struct ControllerOptions {
-  int domain_id = 0;                           ///< resolved by dds::resolve_domain()
+  int domain_id = 0;                           ///< resolved by common::resolve_domain()
   std::string profile = dds::kDefaultProfile;  ///< Fast DDS XML participant profile
   double delay_s = 10.0;  ///< data seconds from an advisory to its clearance, >= 0
   std::string issued_by = "atc-controller";  ///< Clearance.issued_by (at most its IDL bound)

@@ -8,10 +8,10 @@
 #include <string>
 #include <string_view>
 
+#include "atc/common/domain.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
-#include "atc/dds/domain.hpp"
 #include "atc/git_revision.hpp"
 #include "controller_dds.hpp"
 
@@ -59,7 +59,7 @@ int program(CLI::App& app, int argc, char** argv) {
     throw atc::common::UsageError("--delay: " + given.str() +
                                   " is not a finite number of seconds >= 0");
   }
-  atc::service::controller::run_controller({.domain_id = atc::dds::resolve_domain(domain),
+  atc::service::controller::run_controller({.domain_id = atc::common::resolve_domain(domain),
                                             .profile = profile,
                                             .delay_s = delay_s,
                                             .issued_by = issued_by,

@@ -6,10 +6,10 @@
 #include <string>
 #include <string_view>
 
+#include "atc/common/domain.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
-#include "atc/dds/domain.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/topics.hpp"
 #include "atc/git_revision.hpp"
@@ -55,7 +55,7 @@ int program(CLI::App& app, int argc, char** argv) {
                                   ")");
   }
   const atc::dds::Participant participant(atc::dds::ParticipantOptions{
-      .domain_id = atc::dds::resolve_domain(domain), .profile = profile, .profile_file = {}});
+      .domain_id = atc::common::resolve_domain(domain), .profile = profile, .profile_file = {}});
   atc::service::echo::run_echo(participant, *topic, {.count = count, .duration_s = duration_s},
                                stop, std::cout);
   return 0;

@@ -19,9 +19,9 @@
 #include <thread>
 #include <vector>
 
+#include "atc/common/domain.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
-#include "atc/dds/domain.hpp"
 #include "atc/dds/traffic.hpp"
 #include "latency_dds.hpp"
 #include "latency_record.hpp"
@@ -144,7 +144,7 @@ int run_latency(const LatencyOptions& o, const std::atomic<bool>& stop) {
     csv.open(o.out);
     if (!csv) throw atc::common::InputError("--out " + o.out + ": cannot be written");
   }
-  const int domain = o.attach || o.domain ? atc::dds::resolve_domain(o.domain)
+  const int domain = o.attach || o.domain ? atc::common::resolve_domain(o.domain)
                                           : static_cast<int>(120 + getpid() % 100);
   LoadSettings settings;
   settings.aircraft = o.aircraft;

@@ -14,8 +14,7 @@
 #include <system_error>
 #include <utility>
 
-#include "atc/dds/domain.hpp"
-#include "atc/dds/error.hpp"
+#include "atc/common/domain.hpp"
 
 namespace atc::service {
 namespace {
@@ -47,7 +46,7 @@ void advisor_keys(V& v, C& c) {
   constexpr auto kAny = std::numeric_limits<std::size_t>::max();
   v.integer({"dds", "domain", "DDS domain id", "",
              "--domain and $ATC_DOMAIN override it (in that order)"},
-            c.domain, 0, dds::kMaxDomainId);
+            c.domain, 0, common::kMaxDomainId);
   v.text({"dds", "profile",
           "Fast DDS participant profile: a name, found as <name>.xml in $ATC_DDS_PROFILES, "
           "<program>/../../deploy/dds or /usr/share/atc/dds (local, local-udp, multihost, "
@@ -345,12 +344,8 @@ AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides,
       find_config_file(overrides.config_path, environment.config, default_places);
   AdvisorConfig c = file ? read_advisor_config(*file) : AdvisorConfig{};
 
-  try {
-    c.domain = dds::resolve_domain(dds::DomainSources{
-        .flag = overrides.domain, .environment = environment.domain, .config = c.domain});
-  } catch (const dds::ConfigError& e) {
-    throw ConfigError(e.what());
-  }
+  c.domain = common::resolve_domain(common::DomainSources{
+      .flag = overrides.domain, .environment = environment.domain, .config = c.domain});
   if (overrides.domain) {
     c.overridden_by["dds.domain"] = "--domain";
   } else if (environment.domain) {
@@ -404,17 +399,6 @@ std::string default_instance() {
   }
   name.resize(std::min(name.size(), kInstanceMaxChars - pid.size()));
   return name + pid;
-}
-
-dds::ParticipantOptions participant_options(const AdvisorConfig& config) {
-  const std::string& p = config.profile;
-  const bool names_file = p.find('/') != std::string::npos || p.ends_with(".xml");
-  if (names_file) {
-    const fs::path file(p);
-    return dds::ParticipantOptions{
-        .domain_id = config.domain, .profile = file.stem().string(), .profile_file = file};
-  }
-  return dds::ParticipantOptions{.domain_id = config.domain, .profile = p, .profile_file = {}};
 }
 
 std::string_view to_string(LevelSystem level_system) {

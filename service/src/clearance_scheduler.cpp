@@ -19,14 +19,15 @@ constexpr std::int64_t kNsPerSecond = 1'000'000'000;
 constexpr std::int64_t kSecondsPerDay = 86'400;
 /// A plan's end is remembered this long (data time) to recognise advisories older than it.
 constexpr std::int64_t kPlanEndMemory_ns = 3600 * kNsPerSecond;
-bool same_instruction(const ResolutionView& a, const ResolutionView& b) {
+bool same_instruction(const icd::Resolution& a, const icd::Resolution& b) {
   return a.callsign == b.callsign && a.waypoint == b.waypoint &&
          service::same_instruction({a.kind, a.change}, a.target, {b.kind, b.change}, b.target);
 }
 
-ResolutionView view_of(const ClearanceOrder& c) {
-  return {c.track_id, c.callsign,       c.kind, c.change, c.target,
-          c.waypoint, c.waypoint_index, true,   c.text};
+bool same_instruction(const icd::Clearance& given, const icd::Resolution& r) {
+  return given.callsign == r.callsign && given.waypoint == r.waypoint &&
+         service::same_instruction({given.kind, given.change}, given.target, {r.kind, r.change},
+                                   r.target);
 }
 
 std::string words_of(const ClearanceOrder& c) {
@@ -48,21 +49,21 @@ std::int64_t delay_ns_of(double delay_s) {
 ClearanceScheduler::ClearanceScheduler(double delay_s, std::string issued_by)
     : delay_ns_(delay_ns_of(delay_s)), issued_by_(std::move(issued_by)) {}
 
-bool ClearanceScheduler::stale_for_callsign(const ResolutionView& r,
+bool ClearanceScheduler::stale_for_callsign(const icd::Resolution& r,
                                             std::int64_t advisory_time_ns) const {
   const auto ended = plan_ended_ns_.find(r.callsign);
   return ended != plan_ended_ns_.end() && advisory_time_ns < ended->second;
 }
 
-void ClearanceScheduler::on_advisory(const AdvisoryView& advisory) {
-  if (advisory.state == AdvisoryState::kEnded) {
+void ClearanceScheduler::on_advisory(const icd::Advisory& advisory) {
+  if (advisory.state == icd::ConflictState::kEnded) {
     on_advisory_ended(advisory.conflict_id);
     return;
   }
   ConflictRecord& record = conflicts_[advisory.conflict_id];
-  const std::optional<ResolutionView>& first = advisory.first;
+  const icd::Resolution* first = advisory.ranked.empty() ? nullptr : &advisory.ranked.front();
   // No further instruction (kNone) has nothing to clear.
-  if (!first || !first->verified || first->kind == simulator::CommandKind::kNone ||
+  if (first == nullptr || !first->verified || first->kind == icd::CommandKind::kNone ||
       stale_for_callsign(*first, advisory.time_ns)) {
     record.pending.reset();
     return;
@@ -72,10 +73,10 @@ void ClearanceScheduler::on_advisory(const AdvisoryView& advisory) {
     return;
   }
   if (record.pending && same_instruction(*record.pending, *first)) {
-    record.pending = first;  // the latest words and target; the due time stays
+    record.pending = *first;  // the latest words and target; the due time stays
     return;
   }
-  record.pending = first;
+  record.pending = *first;
   record.due_ns = advisory.time_ns + delay_ns_;
   record.sequence = next_sequence_++;
 }
@@ -120,16 +121,16 @@ std::vector<ClearanceOrder> ClearanceScheduler::advance(std::int64_t data_time_n
 
   std::vector<ClearanceOrder> issued;
   for (const Due& d : due) {
-    const ResolutionView& r = *d.record->pending;
+    const icd::Resolution& r = *d.record->pending;
     // Advised by two conflicts, the instruction in force is not given again: it is given.
     if (const auto given = in_force_.find(r.callsign);
-        given != in_force_.end() && same_instruction(view_of(given->second), r)) {
+        given != in_force_.end() && same_instruction(given->second, r)) {
       d.record->cleared = std::move(d.record->pending);
       d.record->pending.reset();
       continue;
     }
-    ClearanceOrder order{r.callsign, r.track_id,       r.kind,   r.change,       r.target,
-                         r.waypoint, r.waypoint_index, d.due_ns, *d.conflict_id, issued_by_,
+    ClearanceOrder order{{r.callsign, r.track_id, r.kind, r.change, r.target, r.waypoint,
+                          r.waypoint_index, d.due_ns, *d.conflict_id, issued_by_},
                          r.text};
     // A later one for the same call sign in this batch replaces it before anyone heard it.
     std::erase_if(issued, [&](const ClearanceOrder& o) { return o.callsign == order.callsign; });

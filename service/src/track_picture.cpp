@@ -80,6 +80,15 @@ std::string_view to_string(RejectReason reason) noexcept {
   picture_contract_failure("RejectReason out of range");
 }
 
+std::vector<icd::ReasonCount> reason_counts(const RejectionCounts& counts) {
+  std::vector<icd::ReasonCount> out;
+  for (const RejectReason reason : kAllRejectReasons) {
+    const std::uint64_t n = counts.at(static_cast<std::size_t>(reason));
+    if (n != 0) out.push_back({std::string(to_string(reason)), n});
+  }
+  return out;
+}
+
 std::optional<std::string> flight_plan_error(const icd::FlightPlan& plan) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   if (plan.callsign.empty()) return "callsign: empty";

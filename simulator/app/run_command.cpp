@@ -13,10 +13,10 @@
 #include <thread>
 #include <utility>
 
+#include "atc/common/domain.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/common/stop_signal.hpp"
-#include "atc/dds/domain.hpp"
 #include "atc/dds/traffic.hpp"
 #include "atc/simulator/icd_reports.hpp"
 #include "atc/simulator/random.hpp"
@@ -133,7 +133,7 @@ bool end_requested(const std::string& scenario_id) {
 }  // namespace
 
 int run_run(const RunOptions& options) {
-  const int domain = dds::resolve_domain(options.domain);
+  const int domain = common::resolve_domain(options.domain);
   const std::vector<Scenario> scenarios = load_scenarios(options.source);
   if (scenarios.empty()) throw common::InputError("no scenarios to fly");
   common::stop_on_signals();

@@ -2,8 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
 
-#include "atc/dds/domain.hpp"
+#include "atc/common/domain.hpp"
 #include "atc/dds/error.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/profiles.hpp"
@@ -13,12 +14,26 @@
 namespace atc::dds::test {
 namespace {
 
+using common::DomainSources;
+using common::resolve_domain;
+
 TEST(DdsDomain, FlagThenEnvironmentThenConfigThenZero) {
   EXPECT_EQ(resolve_domain(DomainSources{.flag = 7, .environment = "8", .config = 9}), 7);
   EXPECT_EQ(resolve_domain(DomainSources{.flag = {}, .environment = "8", .config = 9}), 8);
   EXPECT_EQ(resolve_domain(DomainSources{.flag = {}, .environment = {}, .config = 9}), 9);
   EXPECT_EQ(resolve_domain(DomainSources{}), 0);
   EXPECT_EQ(resolve_domain(DomainSources{.flag = 232, .environment = {}, .config = {}}), 232);
+}
+
+TEST(DdsProfiles, AProfileNamesAProfileOrAFile) {
+  ParticipantOptions o = participant_options(12, "multihost");
+  EXPECT_EQ(o.domain_id, 12);
+  EXPECT_EQ(o.profile, "multihost");
+  EXPECT_TRUE(o.profile_file.empty());
+  o = participant_options(12, "/opt/atc/dds/site-a.xml");
+  EXPECT_EQ(o.profile, "site-a");
+  EXPECT_EQ(o.profile_file, std::filesystem::path("/opt/atc/dds/site-a.xml"));
+  EXPECT_EQ(participant_options(0, "mine.xml").profile_file, std::filesystem::path("mine.xml"));
 }
 
 TEST(DdsDomain, OutOfRangeOrGarbageIsAClearError) {

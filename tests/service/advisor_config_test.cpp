@@ -415,22 +415,6 @@ TEST_F(AdvisorConfigFiles, AnEmptyInstanceBecomesHostnameAndPid) {
   EXPECT_EQ(resolve("[health]\ninstance = \"atc-1\"\n", {}, {}).instance, "atc-1");
 }
 
-TEST(AdvisorConfig, TheProfileNamesAProfileOrAFile) {
-  AdvisorConfig c;
-  c.domain = 12;
-  c.profile = "multihost";
-  dds::ParticipantOptions o = participant_options(c);
-  EXPECT_EQ(o.domain_id, 12);
-  EXPECT_EQ(o.profile, "multihost");
-  EXPECT_TRUE(o.profile_file.empty());
-  c.profile = "/opt/atc/dds/site-a.xml";
-  o = participant_options(c);
-  EXPECT_EQ(o.profile, "site-a");
-  EXPECT_EQ(o.profile_file, fs::path("/opt/atc/dds/site-a.xml"));
-  c.profile = "mine.xml";
-  EXPECT_EQ(participant_options(c).profile_file, fs::path("mine.xml"));
-}
-
 TEST(AdvisorConfig, EnumsHaveTheirFileNames) {
   EXPECT_EQ(to_string(LevelSystem::kMetric), "metric");
   EXPECT_EQ(to_string(LevelSystem::kFeet), "feet");

@@ -19,34 +19,49 @@ constexpr std::int64_t kS = 1'000'000'000;
 constexpr std::int64_t kT0 = 1'527'840'000 * kS;  // 2018-06-01T08:00:00Z
 constexpr const char* kConflict = "CCA1234~CES5678";
 
-ResolutionView climb(const std::string& callsign = "CCA1234", double change = 600.0) {
-  return {callsign,
-          callsign,
-          CommandKind::kClimb,
-          change,
-          9200.0 + change,
-          "",
-          0,
-          true,
-          callsign + " climb to " + std::to_string(static_cast<int>(9200.0 + change)) + " m"};
+icd::Resolution resolution(const std::string& track_id, const std::string& callsign,
+                           CommandKind kind, double change, double target,
+                           const std::string& waypoint, std::uint16_t waypoint_index, bool verified,
+                           const std::string& text) {
+  icd::Resolution r;
+  r.track_id = track_id;
+  r.callsign = callsign;
+  r.kind = kind;
+  r.change = change;
+  r.target = target;
+  r.waypoint = waypoint;
+  r.waypoint_index = waypoint_index;
+  r.verified = verified;
+  r.text = text;
+  return r;
 }
 
-ResolutionView resume(const std::string& callsign = "CCA1234") {
-  return {callsign, callsign, CommandKind::kResume,
-          0.0,      0.0,      "",
-          0,        true,     callsign + " resume own navigation"};
+icd::Resolution climb(const std::string& callsign = "CCA1234", double change = 600.0) {
+  return resolution(
+      callsign, callsign, CommandKind::kClimb, change, 9200.0 + change, "", 0, true,
+      callsign + " climb to " + std::to_string(static_cast<int>(9200.0 + change)) + " m");
 }
 
-AdvisoryView advisory(std::int64_t time_ns, std::optional<ResolutionView> first,
-                      const std::string& id = kConflict,
-                      AdvisoryState state = AdvisoryState::kPredicted) {
-  return {id, state, time_ns, std::move(first)};
+icd::Resolution resume(const std::string& callsign = "CCA1234") {
+  return resolution(callsign, callsign, CommandKind::kResume, 0.0, 0.0, "", 0, true,
+                    callsign + " resume own navigation");
+}
+
+icd::Advisory advisory(std::int64_t time_ns, const std::optional<icd::Resolution>& first,
+                       const std::string& id = kConflict,
+                       icd::ConflictState state = icd::ConflictState::kPredicted) {
+  icd::Advisory a;
+  a.conflict_id = id;
+  a.state = state;
+  a.time_ns = time_ns;
+  if (first) a.ranked.push_back(*first);
+  return a;
 }
 
 TEST(ClearanceScheduler, ClearsAVerifiedFirstResolutionOnlyOnceTheDelayHasPassed) {
   ClearanceScheduler s(10.0, "atc-controller");
-  ResolutionView direct{"4CA7A8", "CCA1234", CommandKind::kDirectTo,        0.0, 0.0, "PIKAS",
-                        3,        true,      "CCA1234 proceed direct PIKAS"};
+  const icd::Resolution direct = resolution("4CA7A8", "CCA1234", CommandKind::kDirectTo, 0.0, 0.0,
+                                            "PIKAS", 3, true, "CCA1234 proceed direct PIKAS");
   s.on_advisory(advisory(kT0 + kS, direct));
   EXPECT_EQ(s.pending(), 1U);
   EXPECT_TRUE(s.advance(kT0 + 11 * kS - 1).empty());
@@ -87,7 +102,7 @@ TEST(ClearanceScheduler, ZeroDelayClearsAtTheAdvisorysOwnTime) {
 
 TEST(ClearanceScheduler, AnUnverifiedOrMissingFirstResolutionIsNeverCleared) {
   ClearanceScheduler s(0.0, "x");
-  ResolutionView unverified = climb();
+  icd::Resolution unverified = climb();
   unverified.verified = false;
   s.on_advisory(advisory(kT0, unverified, "A~B"));
   s.on_advisory(advisory(kT0, std::nullopt, "C~D"));
@@ -101,9 +116,8 @@ TEST(ClearanceScheduler, NoFurtherInstructionIsNotClearedAndDropsThePendingOne) 
   ClearanceScheduler s(5.0, "x");
   s.on_advisory(advisory(kT0, climb(), "A~B"));
   ASSERT_EQ(s.pending(), 1U);
-  ResolutionView none{"4CA7A8", "CCA1234", CommandKind::kNone,
-                      0.0,      0.0,       "",
-                      0,        true,      "CCA1234 and CES5678: no further instruction"};
+  const icd::Resolution none = resolution("4CA7A8", "CCA1234", CommandKind::kNone, 0.0, 0.0, "", 0,
+                                          true, "CCA1234 and CES5678: no further instruction");
   s.on_advisory(advisory(kT0 + kS, none, "A~B"));
   EXPECT_EQ(s.pending(), 0U);
   EXPECT_TRUE(s.advance(kT0 + 1000 * kS).empty());
@@ -112,7 +126,7 @@ TEST(ClearanceScheduler, NoFurtherInstructionIsNotClearedAndDropsThePendingOne) 
 TEST(ClearanceScheduler, ARepublicationOfThePendingInstructionKeepsItsDueTimeAndTakesItsWords) {
   ClearanceScheduler s(10.0, "x");
   s.on_advisory(advisory(kT0, climb()));
-  ResolutionView again = climb();
+  icd::Resolution again = climb();
   again.change = 600.0004;  // the same instruction within 1e-3 m
   again.text = "CCA1234 climb to 9800 m, expedite";
   s.on_advisory(advisory(kT0 + 5 * kS, again));
@@ -126,7 +140,7 @@ TEST(ClearanceScheduler, TheInstructionAlreadyClearedIsNotClearedAgain) {
   s.on_advisory(advisory(kT0, climb()));
   ASSERT_EQ(s.advance(kT0 + 10 * kS).size(), 1U);
   // RESOLVING: the advisory stays with the cleared command first.
-  s.on_advisory(advisory(kT0 + 20 * kS, climb(), kConflict, AdvisoryState::kResolving));
+  s.on_advisory(advisory(kT0 + 20 * kS, climb(), kConflict, icd::ConflictState::kResolving));
   EXPECT_EQ(s.pending(), 0U);
   EXPECT_TRUE(s.advance(kT0 + 100 * kS).empty());
 }
@@ -135,7 +149,7 @@ TEST(ClearanceScheduler, ResumeAfterTheClearedCommandIsCleared) {
   ClearanceScheduler s(10.0, "x");
   s.on_advisory(advisory(kT0, climb()));
   ASSERT_EQ(s.advance(kT0 + 10 * kS).size(), 1U);
-  s.on_advisory(advisory(kT0 + 200 * kS, resume(), kConflict, AdvisoryState::kResolving));
+  s.on_advisory(advisory(kT0 + 200 * kS, resume(), kConflict, icd::ConflictState::kResolving));
   EXPECT_TRUE(s.advance(kT0 + 210 * kS - 1).empty());
   const std::vector<ClearanceOrder> due = s.advance(kT0 + 210 * kS);
   ASSERT_EQ(due.size(), 1U);
@@ -147,20 +161,21 @@ TEST(ClearanceScheduler, ResumeAfterTheClearedCommandIsCleared) {
 // same-track pair's "reduce speed by 30 knots", advised again once the first is flown and the
 // pair closes in after its window).
 TEST(ClearanceScheduler, EachOfCallSignKindChangeWaypointAndTargetMakesAnInstructionNew) {
-  ResolutionView other_cs = climb("CES5678");
-  ResolutionView next_step = climb();
+  icd::Resolution other_cs = climb("CES5678");
+  icd::Resolution next_step = climb();
   next_step.target += next_step.change;
-  ResolutionView other_kind = climb();
+  icd::Resolution other_kind = climb();
   other_kind.kind = CommandKind::kDescend;
-  ResolutionView other_change = climb("CCA1234", 300.0);
-  ResolutionView direct_a{"CCA1234", "CCA1234", CommandKind::kDirectTo, 0, 0, "P1", 1, true, ""};
-  ResolutionView direct_b = direct_a;
+  icd::Resolution other_change = climb("CCA1234", 300.0);
+  const icd::Resolution direct_a =
+      resolution("CCA1234", "CCA1234", CommandKind::kDirectTo, 0, 0, "P1", 1, true, "");
+  icd::Resolution direct_b = direct_a;
   direct_b.waypoint = "P2";
-  const std::vector<std::pair<ResolutionView, ResolutionView>> pairs{{climb(), other_cs},
-                                                                     {climb(), other_kind},
-                                                                     {climb(), other_change},
-                                                                     {direct_a, direct_b},
-                                                                     {climb(), next_step}};
+  const std::vector<std::pair<icd::Resolution, icd::Resolution>> pairs{{climb(), other_cs},
+                                                                       {climb(), other_kind},
+                                                                       {climb(), other_change},
+                                                                       {direct_a, direct_b},
+                                                                       {climb(), next_step}};
   for (const auto& [first, second] : pairs) {
     ClearanceScheduler s(10.0, "x");
     s.on_advisory(advisory(kT0, first));
@@ -180,7 +195,7 @@ TEST(ClearanceScheduler, ATargetDriftingLessThanHalfAStepIsTheSameInstruction) {
   ClearanceScheduler s(10.0, "x");
   s.on_advisory(advisory(kT0, climb()));
   ASSERT_EQ(s.advance(kT0 + 10 * kS).size(), 1U);
-  ResolutionView drifted = climb();
+  icd::Resolution drifted = climb();
   drifted.target += 0.4 * drifted.change;
   s.on_advisory(advisory(kT0 + 20 * kS, drifted));
   EXPECT_EQ(s.pending(), 0U);
@@ -192,7 +207,7 @@ TEST(ClearanceScheduler, APendingOneIsDroppedWhenItsConflictEnds) {
   s.on_advisory(advisory(kT0, climb(), "A~B"));
   s.on_advisory(advisory(kT0, climb("CES5678"), "C~D"));
   s.on_advisory_ended("A~B");
-  s.on_advisory(advisory(kT0 + kS, climb("CES5678"), "C~D", AdvisoryState::kEnded));
+  s.on_advisory(advisory(kT0 + kS, climb("CES5678"), "C~D", icd::ConflictState::kEnded));
   EXPECT_EQ(s.pending(), 0U);
   EXPECT_TRUE(s.advance(kT0 + 100 * kS).empty());
 }
@@ -214,7 +229,7 @@ TEST(ClearanceScheduler, AnEndedConflictsHistoryIsForgotten) {
 TEST(ClearanceScheduler, APendingOneIsDroppedWhenTheAdviceTurnsUnverifiedAndStartsAfresh) {
   ClearanceScheduler s(10.0, "x");
   s.on_advisory(advisory(kT0, climb()));
-  ResolutionView unverified = climb();
+  icd::Resolution unverified = climb();
   unverified.verified = false;
   s.on_advisory(advisory(kT0 + 2 * kS, unverified));
   EXPECT_TRUE(s.advance(kT0 + 10 * kS).empty());
@@ -229,7 +244,7 @@ TEST(ClearanceScheduler, APendingOneIsDroppedWhenTheAdviceTurnsUnverifiedAndStar
 TEST(ClearanceScheduler, APendingOneIsReplacedByADifferentFirstResolution) {
   ClearanceScheduler s(10.0, "x");
   s.on_advisory(advisory(kT0, climb()));
-  ResolutionView descend = climb();
+  icd::Resolution descend = climb();
   descend.kind = CommandKind::kDescend;
   descend.change = -600.0;
   s.on_advisory(advisory(kT0 + 4 * kS, descend));
@@ -279,7 +294,7 @@ TEST(ClearanceScheduler, AnInstructionInForceIsNotGivenAgainForAnotherConflict) 
   s.on_advisory(advisory(kT0 + 20 * kS, climb(), "A~C"));
   EXPECT_EQ(s.pending(), 0U);
   // The same step again, from the level the first reached, is another instruction.
-  ResolutionView further = climb();
+  icd::Resolution further = climb();
   further.target += further.change;
   s.on_advisory(advisory(kT0 + 30 * kS, further, "A~C"));
   ASSERT_EQ(s.advance(kT0 + 40 * kS).size(), 1U);

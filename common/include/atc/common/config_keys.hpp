@@ -22,13 +22,6 @@
 
 namespace atc::common {
 
-/// A configuration value that cannot be used: what() reads "file:line: table.key = value:
-/// problem" (the parts known).
-class ConfigError : public InputError {
- public:
-  using InputError::InputError;
-};
-
 /// One key as the default file documents it. Its comment reads "<what>; <unit>, <range>; <more>."
 /// (a number), "<what>; <range>; <more>." (a string), "<what>: <names>; <more>." (a choice),
 /// each part only where given.

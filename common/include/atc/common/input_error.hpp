@@ -39,6 +39,13 @@ class InputError : public std::runtime_error {
   InputLocation where_;
 };
 
+/// A configuration value that cannot be used (a file's key, an environment variable, a DDS domain
+/// id or profile): what() reads "file:line: table.key = value: problem" (the parts known).
+class ConfigError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 /// A wrong option or argument on the command line; programs add "(see --help)".
 class UsageError : public InputError {
  public:

@@ -7,12 +7,9 @@
 
 namespace atc::dds {
 
-/// A bad value given by the user or the configuration (a domain id, a profile name, a missing
-/// profile file): programs map it to exit code 2.
-class ConfigError : public common::InputError {
- public:
-  using common::InputError::InputError;
-};
+/// A bad value given by the user or the configuration (a profile name, a missing profile file):
+/// programs map it to exit code 2.
+using ConfigError = common::ConfigError;
 
 /// Fast DDS refused to create an entity: programs map it to exit code 1.
 class DdsError : public std::runtime_error {

@@ -28,6 +28,11 @@ struct ParticipantOptions {
   std::chrono::milliseconds lease{0};
 };
 
+/// The participant of `domain` with `profile`: a profile naming a file (it contains '/' or ends
+/// in ".xml") loads that file's profile named after the file's stem; a plain name is found by
+/// find_profile_file() when the participant is created.
+ParticipantOptions participant_options(int domain, const std::string& profile);
+
 /// Owns the Fast DDS participant, its publisher, subscriber and topics. The XML profiles are
 /// loaded before any QoS is read, so transports come from the XML, never from code.
 /// Writers and readers keep the underlying participant alive, so destruction order does not

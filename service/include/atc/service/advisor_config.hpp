@@ -13,7 +13,6 @@
 #include "atc/common/config_keys.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
-#include "atc/dds/participant.hpp"
 #include "atc/service/phraseology.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
 
@@ -134,7 +133,7 @@ AdvisorConfig read_advisor_config(const std::filesystem::path& path);
 
 /// The configuration the service runs with: the file find_config_file() chooses (or the
 /// built-in defaults), then per key the environment over the file and the flag over the
-/// environment (domain through atc::dds::resolve_domain); `no_model` empties model_path; an
+/// environment (domain through atc::common::resolve_domain); `no_model` empties model_path; an
 /// empty instance becomes default_instance().
 /// @throws ConfigError naming the file and key, the variable or the flag of a bad value.
 AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides,
@@ -146,11 +145,6 @@ AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides);
 /// "<hostname>-<pid>", the hostname shortened so that the whole fits ServiceHealth.instance
 /// (64 characters).
 std::string default_instance();
-
-/// The participant the configuration asks for: a profile naming a file (it contains '/' or
-/// ends in ".xml") loads that file's profile named after the file's stem; a plain name is
-/// found by atc::dds::find_profile_file() when the participant is created.
-dds::ParticipantOptions participant_options(const AdvisorConfig& config);
 
 /// "metric" or "feet".
 std::string_view to_string(LevelSystem level_system);

@@ -13,43 +13,10 @@
 
 namespace atc::service {
 
-/// A conflict's state as its advisory reports it.
-using AdvisoryState = icd::ConflictState;
-
-/// The part of a ranked resolution a controller acts on (the IDL's Resolution).
-struct ResolutionView {
-  std::string track_id;  ///< the aircraft to instruct
-  std::string callsign;
-  simulator::CommandKind kind = simulator::CommandKind::kNone;
-  double change = 0.0;   ///< signed, SI: m (climb +), m/s of CAS (faster +), m (right +)
-  double target = 0.0;   ///< the resulting level (m) or CAS (m/s); 0 where not applicable
-  std::string waypoint;  ///< direct-to: the fix to fly to
-  std::uint16_t waypoint_index = 0;  ///< its index in the flight plan's route
-  bool verified = false;             ///< fast-time prediction keeps separation with it
-  std::string text;                  ///< as a controller says it: "CCA1234 climb to 9800 m"
-};
-
-/// The part of an advisory a controller acts on (the IDL's Advisory).
-struct AdvisoryView {
-  std::string conflict_id;
-  AdvisoryState state = AdvisoryState::kPredicted;
-  std::int64_t time_ns = 0;             ///< data time of the picture it was computed from
-  std::optional<ResolutionView> first;  ///< the first-ranked resolution; none when none ranked
-};
-
-/// An instruction given (the IDL's Clearance), with the words said for it.
-struct ClearanceOrder {
-  std::string callsign;  ///< the Clearance topic's key
-  std::string track_id;
-  simulator::CommandKind kind = simulator::CommandKind::kNone;
-  double change = 0.0;
-  double target = 0.0;
-  std::string waypoint;
-  std::uint16_t waypoint_index = 0;
-  std::int64_t issued_time_ns = 0;  ///< data time at which it fell due
-  std::string conflict_id;          ///< the advisory it answers
-  std::string issued_by;
-  std::string text;  ///< the resolution's text ("CCA1234 climb to 9800 m")
+/// An instruction given (an ICD Clearance), with the words said for it (the resolution's text,
+/// "CCA1234 climb to 9800 m").
+struct ClearanceOrder : icd::Clearance {
+  std::string text;
 };
 
 /// Decides, on data time, what a controller who accepts the advice clears. No DDS, no I/O.
@@ -89,8 +56,9 @@ class ClearanceScheduler {
   /// std::invalid_argument). `issued_by`: the name written into each clearance.
   ClearanceScheduler(double delay_s, std::string issued_by);
 
-  /// Takes a new or republished advisory (state kEnded: as on_advisory_ended).
-  void on_advisory(const AdvisoryView& advisory);
+  /// Takes a new or republished advisory (state kEnded: as on_advisory_ended); its first ranked
+  /// resolution is what a controller acts on.
+  void on_advisory(const icd::Advisory& advisory);
   /// The conflict ended or its advisory was disposed: its pending clearance is dropped and its
   /// history forgotten. The clearance in force stays (it is an instruction given).
   void on_advisory_ended(const std::string& conflict_id);
@@ -112,13 +80,13 @@ class ClearanceScheduler {
  private:
   /// What the controller did and will do about one conflict.
   struct ConflictRecord {
-    std::optional<ResolutionView> pending;
+    std::optional<icd::Resolution> pending;
     std::int64_t due_ns = 0;
     std::uint64_t sequence = 0;  ///< arrival order of the pending one, to break due-time ties
-    std::optional<ResolutionView> cleared;
+    std::optional<icd::Resolution> cleared;
   };
 
-  bool stale_for_callsign(const ResolutionView& r, std::int64_t advisory_time_ns) const;
+  bool stale_for_callsign(const icd::Resolution& r, std::int64_t advisory_time_ns) const;
 
   std::int64_t delay_ns_;
   std::string issued_by_;

@@ -49,6 +49,10 @@ std::string_view to_string(RejectReason reason) noexcept;
 /// Rejected samples by reason, indexed by static_cast<std::size_t>(RejectReason).
 using RejectionCounts = std::array<std::uint64_t, kRejectReasonCount>;
 
+/// The counts as ServiceHealth.rejected_by_reason carries them: the reasons with any, in
+/// kAllRejectReasons' order.
+std::vector<icd::ReasonCount> reason_counts(const RejectionCounts& counts);
+
 /// Why a plan is unusable: "<field>: <problem>", e.g. "route[2].lat_deg: outside [-90, 90]";
 /// nullopt when it is fine. Checks: empty call sign, NaN or infinite numbers, waypoints outside
 /// [-90, 90] / [-180, 180], a route of fewer than 2 points, active_waypoint not in the route,

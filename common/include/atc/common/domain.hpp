@@ -1,11 +1,12 @@
-// DDS domain id selection: --domain, then ATC_DOMAIN, then the configuration, then 0.
+// DDS domain id selection, the same in every DDS program: --domain, then ATC_DOMAIN, then the
+// configuration, then 0. No DDS here (the service's configuration chooses a domain too).
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
-namespace atc::dds {
+namespace atc::common {
 
 /// Highest domain id we accept (Fast DDS's UDP port formula leaves room for 232).
 inline constexpr std::int64_t kMaxDomainId = 232;
@@ -25,4 +26,4 @@ int resolve_domain(const DomainSources& sources);
 /// Thread safe as long as nothing modifies the environment concurrently.
 int resolve_domain(std::optional<std::int64_t> flag, std::optional<std::int64_t> config = {});
 
-}  // namespace atc::dds
+}  // namespace atc::common

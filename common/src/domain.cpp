@@ -1,13 +1,13 @@
 // Domain id precedence and validation.
-#include "atc/dds/domain.hpp"
+#include "atc/common/domain.hpp"
 
 #include <charconv>
 #include <cstdlib>
 #include <string>
 
-#include "atc/dds/error.hpp"
+#include "atc/common/input_error.hpp"
 
-namespace atc::dds {
+namespace atc::common {
 namespace {
 
 int checked(std::int64_t value, const char* source) {
@@ -49,4 +49,4 @@ int resolve_domain(std::optional<std::int64_t> flag, std::optional<std::int64_t>
   return resolve_domain(sources);
 }
 
-}  // namespace atc::dds
+}  // namespace atc::common
