@@ -1,11 +1,9 @@
 // The converters between the ICD's plain types and the generated ones (idl/src/*_codec.cpp),
-// both ways, with the bounds they check; and the plain types through real DDS.
+// both ways, with the bounds they check (roundtrip_test.cpp sends the plain types through DDS).
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <string>
 
-#include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
 #include "codecs.hpp"
 #include "samples.hpp"
@@ -16,7 +14,6 @@ namespace {
 
 using detail::from_idl;
 using detail::to_idl;
-using namespace std::chrono_literals;
 
 // idl -> plain -> idl gives the generated sample back, and plain -> idl -> plain the plain one.
 template <class Idl>
@@ -84,38 +81,9 @@ TEST(DdsCodec, AValueOverItsBoundIsNamedAndNotConverted) {
   EXPECT_EQ(text_check.violations()[0].field, "Advisory.ranked[0].text");
 }
 
-// The plain types through a real Writer and Reader.
-template <class T>
-void expect_plain_round_trip(const Participant& writer_side, const Participant& reader_side,
-                             const T& sample) {
-  Writer<T> writer(writer_side);
-  Reader<T> reader(reader_side);
-  ASSERT_TRUE(writer.wait_for_readers(1, 5s)) << topic_name(TopicOf<T>::value);
-  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
-  bool seen = false;
-  // Best-effort topics may lose the very first sample right after matching: write until seen.
-  for (int attempt = 0; attempt < 20 && !seen; ++attempt) {
-    ASSERT_TRUE(writer.write(sample).ok());
-    for (const Received<T>& r : reader.take(250ms)) {
-      if (!r.meta.valid_data) continue;
-      EXPECT_TRUE(r.data == sample) << topic_name(TopicOf<T>::value);
-      seen = true;
-    }
-  }
-  EXPECT_TRUE(seen) << topic_name(TopicOf<T>::value);
-}
-
-TEST(DdsCodec, ThePlainTypesCrossDdsUnchangedAndOverLongIsRefused) {
-  const int domain = domain_id(kPlainTypes);
+TEST(DdsCodec, APlainSampleOverItsBoundIsRefusedByTheWriter) {
+  const int domain = domain_id(kPlainTooLong);
   Participant a(local_options(domain));
-  Participant b(local_options(domain));
-  expect_plain_round_trip(a, b, from_idl(make_track("4CA7A8")));
-  expect_plain_round_trip(a, b, from_idl(make_flight_plan("CCA1234")));
-  expect_plain_round_trip(a, b, from_idl(make_clearance("CCA1234")));
-  expect_plain_round_trip(a, b, from_idl(make_conflict("CCA1234~CES5678", atm::CONFLICT_ENDED)));
-  expect_plain_round_trip(a, b, from_idl(make_advisory("CCA1234~CES5678")));
-  expect_plain_round_trip(a, b, from_idl(make_health("advisor-1")));
-
   Writer<icd::Track> writer(a);
   icd::Track t = from_idl(make_track("4CA7A8"));
   t.track_id = std::string(icd::kTrackIdChars + 1, '7');

@@ -9,6 +9,7 @@
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
 #include "atmPubSubTypes.h"
+#include "codecs.hpp"
 #include "raw_probe.hpp"
 #include "samples.hpp"
 #include "test_support.hpp"
@@ -73,6 +74,19 @@ TEST(DdsRoundTrip, EveryTopicDeliversTheSampleUnchanged) {
   too_late.ranked().front().verified(false);
   expect_round_trip(a, b, too_late);
   expect_round_trip(a, b, make_health("advisor-1"));
+}
+
+TEST(DdsRoundTrip, ThePlainTypesCrossUnchanged) {
+  // The ICD's plain types, converted by atm_dds on the way out and on the way in.
+  const int domain = domain_id(kPlainTypes);
+  Participant a(local_options(domain));
+  Participant b(local_options(domain));
+  expect_round_trip(a, b, detail::from_idl(make_track("4CA7A8")));
+  expect_round_trip(a, b, detail::from_idl(make_flight_plan("CCA1234")));
+  expect_round_trip(a, b, detail::from_idl(make_clearance("CCA1234")));
+  expect_round_trip(a, b, detail::from_idl(make_conflict("CCA1234~CES5678", atm::CONFLICT_ENDED)));
+  expect_round_trip(a, b, detail::from_idl(make_advisory("CCA1234~CES5678")));
+  expect_round_trip(a, b, detail::from_idl(make_health("advisor-1")));
 }
 
 TEST(DdsQos, TransientLocalTopicsReachALateJoiningReader) {

@@ -45,12 +45,13 @@ enum DomainOffset : int {
   kInstalled = 27,  ///< tests/programs/install_test.sh: the installed atc-advisor
   kTooLongDisplay = 28,
   kTooLongController = 29,
-  kLoop = 30,         ///< tests/programs/loop_cli_test.sh: atc-loop's run
-  kSimPaced = 31,     ///< atc-sim run --paced-by
-  kLoopSafety = 32,   ///< tests/programs/loop_safety_test.sh: atc-loop's two runs
-  kSimPacedEnd = 33,  ///< atc-sim run --paced-by, a scenario's end
-  kPlainTypes = 34,   ///< the ICD's plain types through Writer and Reader
-  kOffsetsEnd = 35,   ///< a run's base owns 40 ids (tests/CMakeLists.txt)
+  kLoop = 30,          ///< tests/programs/loop_cli_test.sh: atc-loop's run
+  kSimPaced = 31,      ///< atc-sim run --paced-by
+  kLoopSafety = 32,    ///< tests/programs/loop_safety_test.sh: atc-loop's two runs
+  kSimPacedEnd = 33,   ///< atc-sim run --paced-by, a scenario's end
+  kPlainTypes = 34,    ///< the ICD's plain types through Writer and Reader
+  kPlainTooLong = 35,  ///< a plain sample over its bound refused by the Writer
+  kOffsetsEnd = 36,    ///< a run's base owns 40 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.
