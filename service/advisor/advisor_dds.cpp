@@ -87,20 +87,12 @@ InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
       in.plans_ended.push_back(r.data.callsign);
     }
   }
-  for (const auto& r : impl_->clearances.take(std::chrono::nanoseconds(0))) {
+  for (auto& r : impl_->clearances.take(std::chrono::nanoseconds(0))) {
     if (!r.meta.valid_data) {
       if (r.known) in.clearances_ended.push_back(r.data.callsign);
       continue;
     }
-    ClearanceInForce c;
-    c.callsign = r.data.callsign;
-    c.track_id = r.data.track_id;
-    c.kind = r.data.kind;
-    c.change = r.data.change;
-    c.conflict_id = r.data.conflict_id;
-    c.target = r.data.target;
-    c.waypoint = r.data.waypoint;
-    in.clearances.emplace_back(std::move(c), r.data.issued_time_ns);
+    in.clearances.push_back(std::move(r.data));
   }
   for (const auto& r : impl_->tracks.take(timeout)) {
     if (r.meta.valid_data) {

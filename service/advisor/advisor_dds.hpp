@@ -27,7 +27,7 @@ struct InputBatch {
   std::vector<std::pair<std::size_t, std::string>> tracks_ended;
   std::vector<icd::FlightPlan> plans;
   std::vector<std::string> plans_ended;
-  std::vector<std::pair<ClearanceInForce, std::int64_t>> clearances;  ///< with issued_time_ns
+  std::vector<icd::Clearance> clearances;
   std::vector<std::string> clearances_ended;
   /// Track samples the reader refused since the last take: a string over its bound.
   std::uint64_t tracks_too_long = 0;

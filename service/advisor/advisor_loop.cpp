@@ -140,8 +140,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
       if (const std::optional<std::string> refused = engine.on_flight_plan(p); refused)
         common::log_warn("flight plan {} refused: {}", p.callsign, *refused);
     for (const std::string& c : in.plans_ended) engine.on_flight_plan_ended(c);
-    for (const auto& [clearance, issued_ns] : in.clearances)
-      publish(engine.on_clearance(clearance, issued_ns));
+    for (const icd::Clearance& clearance : in.clearances) publish(engine.on_clearance(clearance));
     for (const std::string& c : in.clearances_ended) engine.on_clearance_ended(c);
     std::size_t ended = 0;  // the ends taken before sample i are handled before it
     const auto end_tracks_before = [&](std::size_t i) {

@@ -1244,10 +1244,11 @@ void AdvisoryEngine::on_flight_plan_ended(const std::string& callsign) {
   intent_changed_.insert(callsign);
 }
 
-EngineOutput AdvisoryEngine::on_clearance(const ClearanceInForce& clearance,
-                                          std::int64_t issued_time_ns) {
-  ClearanceInForce c = clearance;
-  c.issued_t_s = clock_s(issued_time_ns);
+EngineOutput AdvisoryEngine::on_clearance(const icd::Clearance& clearance) {
+  const std::int64_t issued_time_ns = clearance.issued_time_ns;
+  const ClearanceInForce c{clearance.callsign, clearance.track_id,    clearance.kind,
+                           clearance.change,   clearance.conflict_id, clock_s(issued_time_ns),
+                           clearance.target,   clearance.waypoint};
   clearances_[c.callsign] = c;
   // A plan that already flew it may have come first (another topic, another writer): the level
   // it showed is the clearance's, not the filed one.

@@ -111,10 +111,29 @@ EngineSettings immediate() {
   return s;
 }
 
+// A clearance given at data time `issued_ns`.
+icd::Clearance clearance(const std::string& callsign, const std::string& track_id,
+                         simulator::CommandKind kind, double change, const std::string& conflict_id,
+                         double target, std::int64_t issued_ns) {
+  icd::Clearance c;
+  c.callsign = callsign;
+  c.track_id = track_id;
+  c.kind = kind;
+  c.change = change;
+  c.target = target;
+  c.issued_time_ns = issued_ns;
+  c.conflict_id = conflict_id;
+  return c;
+}
+
 // The clearance of a published resolution, answering conflict `conflict_id`.
-ClearanceInForce clearance_of(const PublishedResolution& r, const std::string& conflict_id) {
-  return {r.callsign,  r.track_id, r.resolution.command.kind, r.resolution.command.change,
-          conflict_id, 0.0,        r.resolution.target,       r.resolution.waypoint};
+icd::Clearance clearance_of(const PublishedResolution& r, const std::string& conflict_id,
+                            std::int64_t issued_ns) {
+  icd::Clearance c =
+      clearance(r.callsign, r.track_id, r.resolution.command.kind, r.resolution.command.change,
+                conflict_id, r.resolution.target, issued_ns);
+  c.waypoint = r.resolution.waypoint;
+  return c;
 }
 
 // immediate(), with the searches on the engine's search thread, as the service runs them.
@@ -174,7 +193,7 @@ TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
   const PublishedResolution cleared = first.advisories[0].ranked.at(0);
   ASSERT_TRUE(cleared.resolution.verified);
   flight.obey(cleared.callsign, cleared.resolution.command);
-  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB"), flight.now_ns());
+  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB", flight.now_ns()));
 
   bool resolving = false, resume = false, ended = false, loss = false;
   int resumes_not_yet = 0;  // resume advisories not verified yet, checked again each 5 s
@@ -193,10 +212,9 @@ TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
       }
       resume = true;
       flight.obey(cleared.callsign, {simulator::CommandKind::kResume, 0.0});
-      const EngineOutput after =
-          engine.on_clearance({cleared.callsign, cleared.track_id, simulator::CommandKind::kResume,
-                               0.0, "encounterA~encounterB", 0.0, 0.0, ""},
-                              flight.now_ns());
+      const EngineOutput after = engine.on_clearance(
+          clearance(cleared.callsign, cleared.track_id, simulator::CommandKind::kResume, 0.0,
+                    "encounterA~encounterB", 0.0, flight.now_ns()));
       ASSERT_EQ(after.conflicts.size(), 1U);
       EXPECT_TRUE(after.conflicts[0].ended);
       ASSERT_EQ(after.advisories.size(), 1U);
@@ -237,7 +255,7 @@ TEST(AdvisoryEngine, APlanHeardBeforeItsClearanceLeavesTheFiledLevelAlone) {
   flight.fly_to(1.0);
   for (std::size_t i = 0; i < flight.size(); ++i)
     EXPECT_FALSE(engine.on_flight_plan(flight.plan(i)));
-  engine.on_clearance(clearance_of(cleared, id), issued_ns);
+  engine.on_clearance(clearance_of(cleared, id, issued_ns));
   for (std::size_t i = 0; i < flight.size(); ++i)
     engine.on_track(flight.sample(i), flight.now_ns());
 
@@ -251,9 +269,9 @@ TEST(AdvisoryEngine, APlanHeardBeforeItsClearanceLeavesTheFiledLevelAlone) {
           !a.ranked[0].resolution.verified)
         continue;
       flight.obey(cleared.callsign, {simulator::CommandKind::kResume, 0.0});
-      engine.on_clearance({cleared.callsign, cleared.track_id, simulator::CommandKind::kResume, 0.0,
-                           id, 0.0, 0.0, ""},
-                          flight.now_ns());
+      engine.on_clearance(clearance(cleared.callsign, cleared.track_id,
+                                    simulator::CommandKind::kResume, 0.0, id, 0.0,
+                                    flight.now_ns()));
       resumed_t = t;
     }
   }
@@ -289,7 +307,7 @@ TEST(AdvisoryEngine, AClearedResumeDoesNotLeadBackIntoTheConflict) {
       const bool resume = a.basis == Basis::kResume;
       if (cleared && !resume) continue;
       flight.obey(first.callsign, first.resolution.command);
-      engine.on_clearance(clearance_of(first, id), flight.now_ns());
+      engine.on_clearance(clearance_of(first, id, flight.now_ns()));
       cleared = true;
       resumed = resumed || resume;
     }
@@ -525,7 +543,7 @@ TEST(AdvisoryEngine, TheOtherCommandOfTwoStaysAdvisedWhenTheFirstIsClearedAlone)
                                                 first.resolution.with->command.change}));
 
   flight.obey(first.callsign, first.resolution.command);
-  engine.on_clearance(clearance_of(first, cluster_id), flight.now_ns());
+  engine.on_clearance(clearance_of(first, cluster_id, flight.now_ns()));
   for (int t = 6; t <= 15; ++t) {
     feed(engine, flight, t);
     for (const auto& [id, advised] : firsts()) {
@@ -778,7 +796,7 @@ TEST(AdvisoryEngine, AClearedCommandIsNotFlownAgainForALaterConflict) {
   ASSERT_TRUE(cleared.resolution.verified);
   ASSERT_EQ(cleared.resolution.text, "encounterA climb to 9500 m");
   flight.obey(cleared.callsign, cleared.resolution.command);
-  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB"), flight.now_ns());
+  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB", flight.now_ns()));
   const AdvisoryUpdate* ad = nullptr;
   for (int t = 1; t <= 400 && ad == nullptr; ++t) {
     feed(engine, flight, t);
@@ -900,7 +918,7 @@ TEST(AdvisoryEngine, ASecondClimbOfTheSameSizeIsNotTheClearanceInForce) {
   const PublishedResolution cleared = engine.advisories().at("encounterA~encounterB").ranked.at(0);
   ASSERT_EQ(cleared.resolution.text, "encounterA climb to 9500 m");
   flight.obey(cleared.callsign, cleared.resolution.command);
-  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB"), flight.now_ns());
+  engine.on_clearance(clearance_of(cleared, "encounterA~encounterB", flight.now_ns()));
   std::optional<int> verified_at;
   for (int t = 1; t <= 400 && !verified_at; ++t) {
     feed(engine, flight, t);
@@ -1025,8 +1043,8 @@ TEST(AdvisoryEngine, AClearanceIsPredictedAtOnce) {
   ASSERT_TRUE(cleared.resolution.verified);
   const std::uint64_t predictions = engine.counters().predictions;
   // Issued after the plan the service holds (which therefore does not hold it yet).
-  const EngineOutput out = engine.on_clearance(clearance_of(cleared, "encounterA~encounterB"),
-                                               flight.now_ns() + kSecond / 2);
+  const EngineOutput out = engine.on_clearance(
+      clearance_of(cleared, "encounterA~encounterB", flight.now_ns() + kSecond / 2));
   EXPECT_EQ(engine.counters().predictions, predictions + 1);
   const auto resolving = std::find_if(
       out.conflicts.begin(), out.conflicts.end(),
@@ -1340,8 +1358,8 @@ TEST(AdvisoryEngine, TwoResumesIntoOneLevelAreNotBothVerified) {
   const auto clear = [&](const char* callsign, simulator::CommandKind kind, double change,
                          const char* conflict_id) {
     flight.obey(callsign, {kind, change});
-    engine.on_clearance({callsign, callsign, kind, change, conflict_id, 0.0, 9200.0 + change, ""},
-                        flight.now_ns());
+    engine.on_clearance(
+        clearance(callsign, callsign, kind, change, conflict_id, 9200.0 + change, flight.now_ns()));
   };
   clear("P1", simulator::CommandKind::kClimb, 600.0, "P1~R1");
   clear("A1", simulator::CommandKind::kDescend, -600.0, "A1~B1");
@@ -1375,9 +1393,8 @@ double climb_predicted(double reaction_s, double after_s) {
   AdvisoryEngine engine(settings, nullptr);
   Flight flight;
   feed(engine, flight, 0.0);
-  engine.on_clearance(
-      {"encounterA", "encounterA", simulator::CommandKind::kClimb, 600.0, "", 0.0, 9800.0, ""},
-      flight.now_ns() + kSecond / 2);
+  engine.on_clearance(clearance("encounterA", "encounterA", simulator::CommandKind::kClimb, 600.0,
+                                "", 9800.0, flight.now_ns() + kSecond / 2));
   const simulator::Trajectory* p = engine.monitor().prediction_of("encounterA");
   EXPECT_NE(p, nullptr);
   if (p == nullptr) return 0.0;

@@ -154,9 +154,9 @@ class AdvisoryEngine {
   /// predicted at its next sample.
   EngineOutput predict_new_plans();
   void on_flight_plan_ended(const std::string& callsign);
-  /// A clearance given (issued_time_ns in data time): its aircraft is predicted with it at once
-  /// (from its newest sample), and its conflicts change accordingly.
-  EngineOutput on_clearance(const ClearanceInForce& clearance, std::int64_t issued_time_ns);
+  /// A clearance given (its issued_time_ns in data time): its aircraft is predicted with it at
+  /// once (from its newest sample), and its conflicts change accordingly.
+  EngineOutput on_clearance(const icd::Clearance& clearance);
   void on_clearance_ended(const std::string& callsign);
   /// Time passes (call at least once a second): no input for input_timeout_s of wall time ends
   /// every conflict and advisory; stale tracks (track_timeout_s data seconds behind the data
