@@ -4,7 +4,9 @@
 #include <chrono>
 #include <memory>
 #include <optional>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
@@ -87,6 +89,31 @@ TEST(DdsRoundTrip, ThePlainTypesCrossUnchanged) {
   expect_round_trip(a, b, detail::from_idl(make_conflict("CCA1234~CES5678", atm::CONFLICT_ENDED)));
   expect_round_trip(a, b, detail::from_idl(make_advisory("CCA1234~CES5678")));
   expect_round_trip(a, b, detail::from_idl(make_health("advisor-1")));
+}
+
+TEST(DdsReader, SamplesWaitingTogetherAreTakenInTheOrderTheyArrived) {
+  // Fast DDS hands them over by instance, in key order: written in the reverse of that order,
+  // a take in key order would give them backwards (a newer report of one aircraft before an
+  // older one of another, the picture built out of data-time order).
+  const int domain = domain_id(kTakeOrder);
+  Participant a(local_options(domain));
+  Participant b(local_options(domain));
+  Writer<icd::FlightPlan> writer(a);
+  Reader<icd::FlightPlan> reader(b);
+  ASSERT_TRUE(writer.wait_for_readers(1, 5s));
+  ASSERT_TRUE(reader.wait_for_writers(1, 5s));
+  icd::FlightPlan plan = detail::from_idl(make_flight_plan("CCA1234"));
+  std::vector<std::string> written;
+  for (int i = 19; i >= 0; --i) {
+    plan.callsign = "P" + std::to_string(10 + i);
+    ASSERT_TRUE(writer.write(plan).ok());
+    written.push_back(plan.callsign);
+    std::this_thread::sleep_for(2ms);
+  }
+  std::this_thread::sleep_for(300ms);  // all of them waiting in the reader
+  std::vector<std::string> taken;
+  for (const Received<icd::FlightPlan>& r : reader.take(0ms)) taken.push_back(r.data.callsign);
+  EXPECT_EQ(taken, written);
 }
 
 TEST(DdsQos, TransientLocalTopicsReachALateJoiningReader) {

@@ -51,7 +51,8 @@ enum DomainOffset : int {
   kSimPacedEnd = 33,   ///< atc-sim run --paced-by, a scenario's end
   kPlainTypes = 34,    ///< the ICD's plain types through Writer and Reader
   kPlainTooLong = 35,  ///< a plain sample over its bound refused by the Writer
-  kOffsetsEnd = 36,    ///< a run's base owns 40 ids (tests/CMakeLists.txt)
+  kTakeOrder = 36,     ///< several waiting samples taken in the order they arrived
+  kOffsetsEnd = 37,    ///< a run's base owns 40 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

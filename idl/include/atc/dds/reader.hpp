@@ -45,15 +45,20 @@ class Reader {
   explicit Reader(const Participant& participant, std::size_t history_depth = 1)
       : core_(participant, kTopic, history_depth) {}
 
-  /// Takes up to `max_samples` samples (plus any writer-gone notifications); when none is
-  /// waiting, first blocks up to `timeout` (or until wake()). Returns an empty vector on
-  /// timeout. Never throws except std::bad_alloc.
+  /// Takes up to `max_samples` samples (plus any writer-gone notifications), in the order they
+  /// arrived (their reception timestamps; Fast DDS hands several waiting samples over instance
+  /// by instance, in key order, so that a newer sample of one aircraft came before an older one
+  /// of another); when none is waiting, first blocks up to `timeout` (or until wake()). Returns
+  /// an empty vector on timeout. Never throws except std::bad_alloc.
   std::vector<Received<T>> take(std::chrono::nanoseconds timeout, std::size_t max_samples = 1024) {
     std::vector<Received<T>> out;
     take_into(out, max_samples);
     if (out.empty() && core_.wait(timeout)) {
       take_into(out, max_samples);
     }
+    std::stable_sort(out.begin(), out.end(), [](const Received<T>& a, const Received<T>& b) {
+      return a.meta.reception_time_ns < b.meta.reception_time_ns;
+    });
     return out;
   }
 
