@@ -63,6 +63,24 @@ generated_nowhere() {
   done
 }
 
+# own_headers_only DIRS: a library's sources under DIRS include, besides "atc/..." headers, only
+# private headers beside them in their own folder (and idl/src/ the generated types): never a
+# program's header.
+own_headers_only() {
+  for dir in $1; do
+    grep -rnoE '#include "[^"]+"' "$src/$dir" --include='*.cpp' --include='*.hpp' |
+      while IFS= read -r hit; do
+        file=${hit%%:*}
+        header=${hit#*#include \"}
+        header=${header%\"}
+        case "$header" in atc/*) continue ;; esac
+        case "$file:$header" in "$src"/idl/src/*:atm.h | "$src"/idl/src/*:atmPubSubTypes.h) continue ;; esac
+        [ -f "$(dirname "$file")/$header" ] ||
+          echo "FAIL ${hit#"$src/"}: a library includes only atc/ headers and its own private ones"
+      done
+  done
+}
+
 # links_none LIBRARY FORBIDDEN: LIBRARY links none of the FORBIDDEN names (space separated).
 links_none() {
   grep -q "^$1:" "$links" || { echo "FAIL $1 is not in $links"; return; }
@@ -85,6 +103,7 @@ fastdds="fastrtps fastcdr atm_dds atm_idl"
   includes "service/src service/include" "atc/service/ atc/policy/ atc/simulator/ atc/icd/ atc/common/"
   includes "service" "atc/service/ atc/policy/ atc/simulator/ atc/icd/ atc/common/ atc/dds/ atc/git_revision.hpp"
   generated_nowhere "common idl/icd idl/include simulator trainer service"
+  own_headers_only "common idl/icd idl/include idl/src simulator/include simulator/src trainer/policy trainer/include trainer/src service/src service/include"
   links_none atm_common "$fastdds atm_sim atm_policy atm_training atm_service atm_program"
   links_none atm_icd "$fastdds atm_common atm_sim atm_policy atm_training atm_service atm_program"
   links_none atm_program "$fastdds atm_sim atm_policy atm_training atm_service"
