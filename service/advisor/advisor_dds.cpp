@@ -15,10 +15,6 @@ namespace atc::service::advisor {
 
 namespace {
 
-std::int64_t data_ns(std::int64_t epoch_ns, double t_s) {
-  return epoch_ns + std::llround(t_s * 1e9);
-}
-
 // Logs what a reader refused as too long (ICD: counted and logged), at most once a minute.
 class RefusalLog {
  public:
@@ -110,27 +106,10 @@ InputBatch AdvisorDds::take(std::chrono::milliseconds timeout) {
   return in;
 }
 
-bool AdvisorDds::publish(const ConflictUpdate& u, std::int64_t epoch_ns) {
-  const DetectedConflict& d = u.conflict.detected;
-  icd::Conflict c;
-  c.conflict_id = d.id;
-  c.track_a = d.a;
-  c.track_b = d.b;
-  c.callsign_a = u.callsign_a;
-  c.callsign_b = u.callsign_b;
-  c.detected_time_ns = data_ns(epoch_ns, d.detected_t_s);
-  c.los_time_ns = data_ns(epoch_ns, d.loss.los_t_s);
-  c.los_end_time_ns = data_ns(epoch_ns, d.loss.los_end_t_s);
-  c.cpa_time_ns = data_ns(epoch_ns, d.loss.cpa_t_s);
-  c.cpa_h_m = d.loss.cpa_h_m;
-  c.cpa_v_m = d.loss.cpa_v_m;
-  c.los_lat_deg = d.loss.los_position.lat_deg;
-  c.los_lon_deg = d.loss.los_position.lon_deg;
-  c.los_alt_m = d.loss.los_alt_m;
-  c.category = d.loss.category;
-  c.method = d.method;
-  c.state = u.ended ? icd::ConflictState::kEnded : u.conflict.state;
-  return Impl::report(u.ended ? impl_->conflicts.end_instance(c) : impl_->conflicts.write(c),
+bool AdvisorDds::publish(const icd::Conflict& conflict) {
+  return Impl::report(conflict.state == icd::ConflictState::kEnded
+                          ? impl_->conflicts.end_instance(conflict)
+                          : impl_->conflicts.write(conflict),
                       "conflict");
 }
 
@@ -140,8 +119,8 @@ bool AdvisorDds::publish(const AdvisoryUpdate& u, std::int64_t epoch_ns,
   a.conflict_id = u.conflict_id;
   a.track_a = u.track_a;
   a.track_b = u.track_b;
-  a.time_ns = data_ns(epoch_ns, u.t_s);
-  a.los_time_ns = data_ns(epoch_ns, u.los_t_s);
+  a.time_ns = data_time_ns(epoch_ns, u.t_s);
+  a.los_time_ns = data_time_ns(epoch_ns, u.los_t_s);
   a.category = u.category;
   a.state = u.ended ? icd::ConflictState::kEnded : u.state;
   a.basis = u.basis;

@@ -57,7 +57,7 @@ class AdvisorDds {
   /// Writes (or ends: written ENDED, then disposed and unregistered) one conflict or advisory.
   /// Times on the service clock become data time with `epoch_ns`. False, with the reason on
   /// stderr, when a sample is refused (a string over its bound).
-  bool publish(const ConflictUpdate& update, std::int64_t epoch_ns);
+  bool publish(const icd::Conflict& conflict);
   bool publish(const AdvisoryUpdate& update, std::int64_t epoch_ns, const std::string& model_id,
                std::uint32_t compute_us);
   bool publish(const icd::ServiceHealth& health);

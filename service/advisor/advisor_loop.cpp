@@ -83,7 +83,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
 
   const auto publish = [&](const EngineOutput& out) {
     const std::int64_t epoch = engine.epoch_ns().value_or(0);
-    for (const ConflictUpdate& c : out.conflicts) dds.publish(c, epoch);
+    for (const icd::Conflict& c : out.conflicts) dds.publish(c);
     for (const AdvisoryUpdate& a : out.advisories) {
       const std::int64_t now = wall_now_ns();
       const std::int64_t us = a.trigger_arrival_ns > 0 ? (now - a.trigger_arrival_ns) / 1000 : 0;

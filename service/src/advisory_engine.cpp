@@ -255,15 +255,37 @@ void AdvisoryEngine::reverify_near(const std::string& id, double t_now_s,
   }
 }
 
+icd::Conflict AdvisoryEngine::conflict_sample(const TrackedConflict& c, bool ended) const {
+  const DetectedConflict& d = c.detected;
+  const std::int64_t epoch = epoch_ns_.value_or(0);
+  const auto data_ns = [epoch](double t_s) { return data_time_ns(epoch, t_s); };
+  icd::Conflict s;
+  s.conflict_id = d.id;
+  s.track_a = d.a;
+  s.track_b = d.b;
+  if (const TrackState* a = picture_.find(d.a)) s.callsign_a = a->sample.callsign;
+  if (const TrackState* b = picture_.find(d.b)) s.callsign_b = b->sample.callsign;
+  s.detected_time_ns = data_ns(d.detected_t_s);
+  s.los_time_ns = data_ns(d.loss.los_t_s);
+  s.los_end_time_ns = data_ns(d.loss.los_end_t_s);
+  s.cpa_time_ns = data_ns(d.loss.cpa_t_s);
+  s.cpa_h_m = d.loss.cpa_h_m;
+  s.cpa_v_m = d.loss.cpa_v_m;
+  s.los_lat_deg = d.loss.los_position.lat_deg;
+  s.los_lon_deg = d.loss.los_position.lon_deg;
+  s.los_alt_m = d.loss.los_alt_m;
+  s.category = d.loss.category;
+  s.method = d.method;
+  s.state = ended ? icd::ConflictState::kEnded : c.state;
+  return s;
+}
+
 void AdvisoryEngine::apply(const std::vector<BookEvent>& events, EngineOutput& out,
                            const TrackSample* trigger) {
   const double t_now = now_s();
   for (const BookEvent& e : events) {
     const TrackedConflict& c = e.conflict;
-    ConflictUpdate u{c, {}, {}, e.kind == BookEvent::Kind::kEnd};
-    if (const TrackState* a = picture_.find(c.detected.a)) u.callsign_a = a->sample.callsign;
-    if (const TrackState* b = picture_.find(c.detected.b)) u.callsign_b = b->sample.callsign;
-    out.conflicts.push_back(std::move(u));
+    out.conflicts.push_back(conflict_sample(c, e.kind == BookEvent::Kind::kEnd));
     if (e.kind == BookEvent::Kind::kEnd) {
       end_advisory(c.detected.id, out);
       continue;

@@ -167,10 +167,9 @@ TEST(AdvisoryEngine, AHeadOnConflictGetsAVerifiedAdvisoryAtOnce) {
   Flight flight;
   const EngineOutput out = feed(engine, flight, 0.0);
   ASSERT_EQ(out.conflicts.size(), 1U);
-  const ConflictUpdate& c = out.conflicts[0];
-  EXPECT_FALSE(c.ended);
-  EXPECT_EQ(c.conflict.state, ConflictState::kPredicted);
-  EXPECT_EQ(c.conflict.detected.id, "encounterA~encounterB");
+  const icd::Conflict& c = out.conflicts[0];
+  EXPECT_EQ(c.state, ConflictState::kPredicted);
+  EXPECT_EQ(c.conflict_id, "encounterA~encounterB");
   EXPECT_EQ(c.callsign_a, "encounterA");
   ASSERT_EQ(out.advisories.size(), 1U);
   const AdvisoryUpdate& a = out.advisories[0];
@@ -216,7 +215,7 @@ TEST(AdvisoryEngine, TheClearedResolutionResolvesTheConflictAndAResumeEndsIt) {
           clearance(cleared.callsign, cleared.track_id, simulator::CommandKind::kResume, 0.0,
                     "encounterA~encounterB", 0.0, flight.now_ns()));
       ASSERT_EQ(after.conflicts.size(), 1U);
-      EXPECT_TRUE(after.conflicts[0].ended);
+      EXPECT_EQ(after.conflicts[0].state, ConflictState::kEnded);
       ASSERT_EQ(after.advisories.size(), 1U);
       EXPECT_TRUE(after.advisories[0].ended);
       ended = true;
@@ -297,9 +296,8 @@ TEST(AdvisoryEngine, AClearedResumeDoesNotLeadBackIntoTheConflict) {
   for (int t = 0; t <= 1800; ++t) {
     const EngineOutput out = feed(engine, flight, t);
     loss = loss || flight.in_loss();
-    for (const ConflictUpdate& c : out.conflicts)
-      if (resumed && !c.ended && c.conflict.state == ConflictState::kPredicted)
-        predicted_after_resume = true;
+    for (const icd::Conflict& c : out.conflicts)
+      if (resumed && c.state == ConflictState::kPredicted) predicted_after_resume = true;
     for (const AdvisoryUpdate& a : out.advisories) {
       if (a.ended || a.conflict_id != id || a.ranked.empty()) continue;
       const PublishedResolution& first = a.ranked[0];
@@ -327,8 +325,7 @@ TEST(AdvisoryEngine, AStoppedFeedEndsEveryConflictAndAdvisory) {
   EXPECT_TRUE(engine.tick(flight.now_ns() + 9 * kSecond).empty());
   const EngineOutput out = engine.tick(flight.now_ns() + 10 * kSecond);
   ASSERT_EQ(out.conflicts.size(), 1U);
-  EXPECT_TRUE(out.conflicts[0].ended);
-  EXPECT_EQ(out.conflicts[0].conflict.state, ConflictState::kEnded);
+  EXPECT_EQ(out.conflicts[0].state, ConflictState::kEnded);
   ASSERT_EQ(out.advisories.size(), 1U);
   EXPECT_TRUE(out.advisories[0].ended);
   EXPECT_TRUE(engine.input_timed_out());
@@ -342,7 +339,7 @@ TEST(AdvisoryEngine, AnEndedTrackEndsItsConflicts) {
   ASSERT_EQ(engine.book().conflicts().size(), 1U);
   const EngineOutput out = engine.on_track_ended("encounterB");
   ASSERT_EQ(out.conflicts.size(), 1U);
-  EXPECT_TRUE(out.conflicts[0].ended);
+  EXPECT_EQ(out.conflicts[0].state, ConflictState::kEnded);
   ASSERT_EQ(out.advisories.size(), 1U);
   EXPECT_TRUE(out.advisories[0].ended);
   EXPECT_EQ(engine.picture().find("encounterB"), nullptr);
@@ -365,7 +362,7 @@ TEST(AdvisoryEngine, ATrackSilentForTheInputTimeoutIsDropped) {
   }
   EXPECT_EQ(engine.picture().find("encounterB"), nullptr);
   ASSERT_EQ(out.conflicts.size(), 1U);
-  EXPECT_TRUE(out.conflicts[0].ended);
+  EXPECT_EQ(out.conflicts[0].state, ConflictState::kEnded);
   EXPECT_FALSE(engine.input_timed_out());  // A still reports
 }
 
@@ -1046,9 +1043,9 @@ TEST(AdvisoryEngine, AClearanceIsPredictedAtOnce) {
   const EngineOutput out = engine.on_clearance(
       clearance_of(cleared, "encounterA~encounterB", flight.now_ns() + kSecond / 2));
   EXPECT_EQ(engine.counters().predictions, predictions + 1);
-  const auto resolving = std::find_if(
-      out.conflicts.begin(), out.conflicts.end(),
-      [](const ConflictUpdate& c) { return c.conflict.state == ConflictState::kResolving; });
+  const auto resolving =
+      std::find_if(out.conflicts.begin(), out.conflicts.end(),
+                   [](const icd::Conflict& c) { return c.state == ConflictState::kResolving; });
   EXPECT_NE(resolving, out.conflicts.end()) << "the conflict resolves with the clearance";
 }
 
@@ -1230,8 +1227,8 @@ TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierOneSettling) {
       out.append(engine.on_track(flight.sample(i), flight.now_ns()));
     }
     out.append(engine.tick(flight.now_ns()));
-    for (const ConflictUpdate& c : out.conflicts)
-      if (c.conflict.detected.id == earlier && published.empty()) earlier_detected_first = true;
+    for (const icd::Conflict& c : out.conflicts)
+      if (c.conflict_id == earlier && published.empty()) earlier_detected_first = true;
     published.insert(published.end(), out.advisories.begin(), out.advisories.end());
   }
   ASSERT_TRUE(earlier_detected_first) << "the earlier conflict was known before any advice";
@@ -1302,7 +1299,7 @@ TEST(AdvisoryEngine, ANewPlanIsPredictedWhenItComes) {
   const EngineOutput out = engine.predict_new_plans();
   EXPECT_EQ(engine.counters().predictions, predictions + 1);
   ASSERT_EQ(out.conflicts.size(), 1U);
-  EXPECT_TRUE(out.conflicts[0].ended);
+  EXPECT_EQ(out.conflicts[0].state, ConflictState::kEnded);
   EXPECT_TRUE(engine.book().conflicts().empty());
   EXPECT_TRUE(engine.predict_new_plans().empty()) << "predicted once";
   // A plan that ends brings no manoeuvre: its aircraft is predicted at its next sample, not

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <iterator>
@@ -71,12 +72,11 @@ struct PublishedResolution {
   Resolution resolution;
 };
 
-/// A conflict to publish (or end: written once with state ENDED, then disposed).
-struct ConflictUpdate {
-  TrackedConflict conflict;
-  std::string callsign_a, callsign_b;
-  bool ended = false;
-};
+/// The data time (ns since the Unix epoch) of `t_s` on the service clock whose zero is
+/// `epoch_ns`.
+inline std::int64_t data_time_ns(std::int64_t epoch_ns, double t_s) {
+  return epoch_ns + std::llround(t_s * 1e9);
+}
 
 /// An advisory to publish (or end).
 struct AdvisoryUpdate {
@@ -96,7 +96,8 @@ struct AdvisoryUpdate {
 };
 
 struct EngineOutput {
-  std::vector<ConflictUpdate> conflicts;
+  /// atm/conflicts samples: state kEnded is written once, then disposed and unregistered.
+  std::vector<icd::Conflict> conflicts;
   std::vector<AdvisoryUpdate> advisories;
   bool empty() const { return conflicts.empty() && advisories.empty(); }
   /// Adds `more` after what is here.
@@ -205,6 +206,8 @@ class AdvisoryEngine {
   void predict(const TrackState& track, EngineOutput& out);
   void apply(const std::vector<BookEvent>& events, EngineOutput& out,
              const TrackSample* trigger = nullptr);
+  /// Conflict c as its atm/conflicts sample (times on the data clock; `ended`: state kEnded).
+  icd::Conflict conflict_sample(const TrackedConflict& c, bool ended) const;
   void advise(const TrackedConflict& c, double t_now_s, const TrackSample* trigger,
               EngineOutput& out);
   /// A published verified first resolution stays first while it still verifies (checked again
