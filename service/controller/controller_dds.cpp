@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "atc/common/log.hpp"
+#include "atc/dds/bound_check.hpp"
 #include "atc/dds/error.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/reader.hpp"
@@ -166,9 +167,10 @@ class ControllerDds {
 };
 
 void check_issued_by(const std::string& issued_by) {
+  dds::BoundCheck check;
   if (issued_by.size() > icd::kIssuedByChars)
-    throw dds::ConfigError("--issued-by: " + std::to_string(issued_by.size()) +
-                           " characters, bound " + std::to_string(icd::kIssuedByChars));
+    check.add("--issued-by", icd::kIssuedByChars, issued_by.size());
+  if (!check.ok()) throw dds::ConfigError(check.message());
 }
 
 }  // namespace

@@ -28,6 +28,22 @@ void expect_both_ways(const Idl& idl) {
 
 TEST(DdsCodec, EveryTopicConvertsBothWaysUnchanged) {
   expect_both_ways(make_track("4CA7A8"));
+  // Every field away from its default, so that a field a converter drops shows.
+  atm::Track fused = make_track("25/100/4713");
+  fused.source(atm::SOURCE_FUSED);
+  expect_both_ways(fused);
+  atm::Advisory full = make_advisory("CCA1234~CES5678");
+  full.basis(atm::BASIS_SEARCH);
+  full.unverified(atm::UNVERIFIED_NO_INTENT);
+  full.state(atm::CONFLICT_RESOLVING);
+  full.trigger_track_id("4CA7A8");
+  full.trigger_time_ns(1'527'840'000'500'000'000);
+  full.ranked().front().kind(atm::CMD_DIRECT_TO);
+  full.ranked().front().waypoint("PIKAS");
+  full.ranked().front().waypoint_index(3);
+  full.ranked().front().min_h_sep_m(11200.0);
+  full.ranked().front().min_v_sep_m(150.0);
+  expect_both_ways(full);
   expect_both_ways(make_flight_plan("CCA1234"));
   expect_both_ways(make_clearance("CCA1234"));
   expect_both_ways(make_conflict("CCA1234~CES5678", atm::CONFLICT_RESOLVING));

@@ -56,9 +56,12 @@ class Reader {
     if (out.empty() && core_.wait(timeout)) {
       take_into(out, max_samples);
     }
-    std::stable_sort(out.begin(), out.end(), [](const Received<T>& a, const Received<T>& b) {
+    const auto arrived_before = [](const Received<T>& a, const Received<T>& b) {
       return a.meta.reception_time_ns < b.meta.reception_time_ns;
-    });
+    };
+    // Usually in order already (one instance, or one sample each): no allocation then.
+    if (!std::is_sorted(out.begin(), out.end(), arrived_before))
+      std::stable_sort(out.begin(), out.end(), arrived_before);
     return out;
   }
 
