@@ -5,21 +5,31 @@
 add_library(atm_service STATIC)
 target_include_directories(atm_service PUBLIC include)
 target_sources(atm_service PRIVATE
+  src/advice_publication.cpp
+  src/advice_scheduler.cpp
+  src/advice_searches.cpp
   src/advisor_config.cpp
   src/advisory_engine.cpp
+  src/advisory_ledger.cpp
   src/advisory_stability.cpp
+  src/advisory_update.cpp
   src/alpha_beta_filter.cpp
   src/clearance_scheduler.cpp
   src/conflict_book.cpp
   src/conflict_monitor.cpp
+  src/engine_settings.cpp
+  src/first_resolution_keeper.cpp
+  src/intent_book.cpp
   src/phraseology.cpp
+  src/prediction_scheduler.cpp
   src/resolution_advisor.cpp
   src/search_job.cpp
   src/search_worker.cpp
   src/service_health.cpp
   src/swept_region.cpp
   src/track_picture.cpp
-  src/track_prediction.cpp)
+  src/track_prediction.cpp
+  src/what_if_world.cpp)
 target_link_libraries(atm_service PUBLIC atm_icd atm_sim atm_policy nlohmann_json::nlohmann_json
                       Threads::Threads PRIVATE atm_common atc_warnings tomlplusplus::tomlplusplus)
 # --- end atm_service

@@ -2,7 +2,6 @@
 #include "advisor_dds.hpp"
 
 #include <chrono>
-#include <cmath>
 #include <optional>
 #include <string>
 #include <utility>
@@ -113,42 +112,10 @@ bool AdvisorDds::publish(const icd::Conflict& conflict) {
                       "conflict");
 }
 
-bool AdvisorDds::publish(const AdvisoryUpdate& u, std::int64_t epoch_ns,
-                         const std::string& model_id, std::uint32_t compute_us) {
-  icd::Advisory a;
-  a.conflict_id = u.conflict_id;
-  a.track_a = u.track_a;
-  a.track_b = u.track_b;
-  a.time_ns = data_time_ns(epoch_ns, u.t_s);
-  a.los_time_ns = data_time_ns(epoch_ns, u.los_t_s);
-  a.category = u.category;
-  a.state = u.ended ? icd::ConflictState::kEnded : u.state;
-  a.basis = u.basis;
-  a.unverified = u.unverified;
-  a.trigger_track_id = u.trigger_track_id;
-  a.trigger_time_ns = u.trigger_time_ns;
-  a.ranked.reserve(u.ranked.size());
-  for (const PublishedResolution& p : u.ranked) {
-    const Resolution& r = p.resolution;
-    icd::Resolution x;
-    x.track_id = p.track_id;
-    x.callsign = p.callsign;
-    x.kind = r.command.kind;
-    x.change = r.command.change;
-    x.target = r.target;
-    x.waypoint = r.waypoint;
-    x.waypoint_index = static_cast<std::uint16_t>(r.waypoint_index);
-    x.q_value = std::isfinite(r.q_value) ? r.q_value : 0.0F;
-    x.verified = r.verified;
-    // Undefined (never vertically, or never horizontally, close): -1.
-    x.min_h_sep_m = r.min_h_m.value_or(-1.0);
-    x.min_v_sep_m = r.min_v_m.value_or(-1.0);
-    x.text = r.text;
-    a.ranked.push_back(std::move(x));
-  }
-  a.model_id = model_id;
-  a.compute_us = compute_us;
-  return Impl::report(u.ended ? impl_->advisories.end_instance(a) : impl_->advisories.write(a),
+bool AdvisorDds::publish(const icd::Advisory& advisory) {
+  return Impl::report(advisory.state == icd::ConflictState::kEnded
+                          ? impl_->advisories.end_instance(advisory)
+                          : impl_->advisories.write(advisory),
                       "advisory");
 }
 

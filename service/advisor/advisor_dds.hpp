@@ -12,8 +12,6 @@
 
 #include "atc/dds/participant.hpp"
 #include "atc/icd/types.hpp"
-#include "atc/service/advisory_engine.hpp"
-#include "atc/service/service_health.hpp"
 #include "atc/service/track_picture.hpp"
 
 namespace atc::service::advisor {
@@ -54,12 +52,11 @@ class AdvisorDds {
   void wake();
   InputLinks links() const;
 
-  /// Writes (or ends: written ENDED, then disposed and unregistered) one conflict or advisory.
-  /// Times on the service clock become data time with `epoch_ns`. False, with the reason on
-  /// stderr, when a sample is refused (a string over its bound).
+  /// Writes (or ends, state ENDED: written, then disposed and unregistered) one conflict or
+  /// advisory. False, with the reason on stderr, when a sample is refused (a string over its
+  /// bound).
   bool publish(const icd::Conflict& conflict);
-  bool publish(const AdvisoryUpdate& update, std::int64_t epoch_ns, const std::string& model_id,
-               std::uint32_t compute_us);
+  bool publish(const icd::Advisory& advisory);
   bool publish(const icd::ServiceHealth& health);
 
  private:

@@ -85,11 +85,12 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     const std::int64_t epoch = engine.epoch_ns().value_or(0);
     for (const icd::Conflict& c : out.conflicts) dds.publish(c);
     for (const AdvisoryUpdate& a : out.advisories) {
+      icd::Advisory message = advisory_message(a, epoch);
+      message.model_id = model_id;
       const std::int64_t now = wall_now_ns();
-      const std::int64_t us = a.trigger_arrival_ns > 0 ? (now - a.trigger_arrival_ns) / 1000 : 0;
-      if (dds.publish(a, epoch, model_id,
-                      static_cast<std::uint32_t>(std::max<std::int64_t>(0, us))))
-        ++advisories;
+      const std::int64_t us = a.trigger.arrival_ns > 0 ? (now - a.trigger.arrival_ns) / 1000 : 0;
+      message.compute_us = static_cast<std::uint32_t>(std::max<std::int64_t>(0, us));
+      if (dds.publish(message)) ++advisories;
     }
     engine.release_searches();  // the searches this output started, now that it is out
   };

@@ -176,8 +176,8 @@ TEST(AdvisoryEngine, AHeadOnConflictGetsAVerifiedAdvisoryAtOnce) {
   EXPECT_EQ(a.basis, Basis::kDqn);
   ASSERT_FALSE(a.ranked.empty());
   EXPECT_TRUE(a.ranked[0].resolution.verified);
-  EXPECT_EQ(a.trigger_track_id, "encounterB");  // its sample revealed the conflict
-  EXPECT_EQ(a.trigger_time_ns, kT0);
+  EXPECT_EQ(a.trigger.track_id, "encounterB");  // its sample revealed the conflict
+  EXPECT_EQ(a.trigger.time_ns, kT0);
   // The next second changes nothing a controller would see: nothing is republished.
   const EngineOutput next = feed(engine, flight, 1.0);
   EXPECT_TRUE(next.advisories.empty());
@@ -1172,8 +1172,8 @@ TEST(AdvisoryEngine, ALaterConflictsFirstAdviceWaitsForAnEarlierSearchNearIt) {
       ASSERT_FALSE(a.ended);
       // Advised again when the cluster's search result came, it keeps its own trigger: the
       // cluster's (an older sample) made it read as that sample's first advice, late.
-      EXPECT_TRUE(a.trigger_track_id == "laterA" || a.trigger_track_id == "laterB")
-          << a.trigger_track_id << " at " << t << " s";
+      EXPECT_TRUE(a.trigger.track_id == "laterA" || a.trigger.track_id == "laterB")
+          << a.trigger.track_id << " at " << t << " s";
       if (!v) {
         EXPECT_FALSE(first_verified) << "withdrawn at " << t << " s";
         continue;
