@@ -24,14 +24,14 @@ LatencyDds::LatencyDds(int domain, const std::string& profile)
     : impl_(std::make_unique<Impl>(domain, profile)) {}
 LatencyDds::~LatencyDds() = default;
 
-std::vector<AdvisoryHeard> LatencyDds::take_advisories(std::chrono::milliseconds timeout) {
-  std::vector<AdvisoryHeard> out;
+std::vector<ReceivedAdvisory> LatencyDds::take_advisories(std::chrono::milliseconds timeout) {
+  std::vector<ReceivedAdvisory> out;
   const auto taken = impl_->advisories.take(timeout);
   const std::int64_t now = monotonic_ns();
   for (const auto& r : taken) {
     if (!r.meta.valid_data) continue;  // a dispose or a writer gone: no advice
     const icd::Advisory& a = r.data;
-    AdvisoryHeard h;
+    ReceivedAdvisory h;
     h.conflict_id = a.conflict_id;
     h.trigger_track_id = a.trigger_track_id;
     h.trigger_time_ns = a.trigger_time_ns;

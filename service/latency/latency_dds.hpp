@@ -24,7 +24,7 @@ class LatencyDds {
   LatencyDds& operator=(const LatencyDds&) = delete;
 
   /// Waits up to `timeout` for advisories; each is stamped with monotonic_ns() when taken.
-  std::vector<AdvisoryHeard> take_advisories(std::chrono::milliseconds timeout);
+  std::vector<ReceivedAdvisory> take_advisories(std::chrono::milliseconds timeout);
   /// The newest health sample waiting, if any (non-blocking).
   std::optional<icd::ServiceHealth> take_health();
   /// Waits up to `timeout` for the service's advisory writer, then as long for its health one.

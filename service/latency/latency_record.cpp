@@ -35,12 +35,12 @@ Percentiles percentiles_of(const std::vector<double>& values_us) {
   return p;
 }
 
-LatencyFigures analyse(const PublishLog& log, const std::vector<AdvisoryHeard>& heard,
+LatencyFigures analyse(const PublishLog& log, const std::vector<ReceivedAdvisory>& heard,
                        std::int64_t measured_from_ns) {
   LatencyFigures f;
   std::vector<double> latency, republication, compute;
   std::set<std::tuple<std::string, std::string, std::int64_t>> seen;  // (advisory, trigger)
-  for (const AdvisoryHeard& a : heard) {
+  for (const ReceivedAdvisory& a : heard) {
     if (a.ended) {
       ++f.ended;
       continue;

@@ -33,7 +33,7 @@ class PublishLog {
 };
 
 /// One atm/advisories sample as received.
-struct AdvisoryHeard {
+struct ReceivedAdvisory {
   std::string conflict_id, trigger_track_id;
   std::int64_t trigger_time_ns = 0;
   std::int64_t received_ns = 0;  ///< monotonic_ns() when taken
@@ -76,7 +76,7 @@ struct LatencyFigures {
 
 /// Matches each advisory to the sample that triggered it. Triggers with a data time before
 /// `measured_from_ns` count as warm-up.
-LatencyFigures analyse(const PublishLog& log, const std::vector<AdvisoryHeard>& heard,
+LatencyFigures analyse(const PublishLog& log, const std::vector<ReceivedAdvisory>& heard,
                        std::int64_t measured_from_ns);
 
 }  // namespace atc::service::latency

@@ -70,12 +70,12 @@ class Listener {
     return health_;
   }
   /// After stop().
-  const std::vector<AdvisoryHeard>& advisories() const { return advisories_; }
+  const std::vector<ReceivedAdvisory>& advisories() const { return advisories_; }
 
  private:
   void run() {
     while (!stop_) {
-      std::vector<AdvisoryHeard> batch = dds_.take_advisories(std::chrono::milliseconds(20));
+      std::vector<ReceivedAdvisory> batch = dds_.take_advisories(std::chrono::milliseconds(20));
       advisories_.insert(advisories_.end(), std::make_move_iterator(batch.begin()),
                          std::make_move_iterator(batch.end()));
       if (std::optional<icd::ServiceHealth> h = dds_.take_health()) {
@@ -89,7 +89,7 @@ class Listener {
   std::atomic<bool> stop_{false};
   mutable std::mutex mutex_;
   std::optional<icd::ServiceHealth> health_;
-  std::vector<AdvisoryHeard> advisories_;
+  std::vector<ReceivedAdvisory> advisories_;
   std::thread thread_;
 };
 

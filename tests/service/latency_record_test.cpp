@@ -11,9 +11,9 @@ namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 
-AdvisoryHeard heard(const std::string& conflict, const std::string& track, std::int64_t time_ns,
-                    std::int64_t received_ns) {
-  AdvisoryHeard a;
+ReceivedAdvisory heard(const std::string& conflict, const std::string& track, std::int64_t time_ns,
+                       std::int64_t received_ns) {
+  ReceivedAdvisory a;
   a.conflict_id = conflict;
   a.trigger_track_id = track;
   a.trigger_time_ns = time_ns;
@@ -50,7 +50,7 @@ TEST(LatencyRecord, EachAdvisoryIsClassified) {
   log.add("A", 9'000 * kMs, 1'000 * kMs);   // a warm-up trigger
   log.add("A", 11'000 * kMs, 2'000 * kMs);  // triggers two advisories
   log.add("B", 11'500 * kMs, 3'000 * kMs);
-  std::vector<AdvisoryHeard> h{
+  std::vector<ReceivedAdvisory> h{
       heard("A~B", "A", 9'000 * kMs, 1'002 * kMs),   // warm-up
       heard("A~B", "A", 11'000 * kMs, 2'003 * kMs),  // counted: 3 ms
       heard("A~C", "A", 11'000 * kMs, 2'005 * kMs),  // counted: another advisory, 5 ms
@@ -61,7 +61,7 @@ TEST(LatencyRecord, EachAdvisoryIsClassified) {
   };
   h[4].first_verified = false;
   h[2].compute_us = 700;
-  AdvisoryHeard ended = heard("A~B", "A", 11'000 * kMs, 2'200 * kMs);
+  ReceivedAdvisory ended = heard("A~B", "A", 11'000 * kMs, 2'200 * kMs);
   ended.ended = true;
   h.push_back(ended);
 
