@@ -9,6 +9,7 @@ target_sources(atm_service PRIVATE
   src/advice_scheduler.cpp
   src/advice_searches.cpp
   src/advisor_config.cpp
+  src/advisor_config_sources.cpp
   src/advisory_engine.cpp
   src/advisory_ledger.cpp
   src/advisory_stability.cpp
@@ -20,9 +21,11 @@ target_sources(atm_service PRIVATE
   src/engine_settings.cpp
   src/first_resolution_keeper.cpp
   src/intent_book.cpp
+  src/joint_verification.cpp
   src/phraseology.cpp
   src/prediction_scheduler.cpp
   src/resolution_advisor.cpp
+  src/resolution_search.cpp
   src/search_job.cpp
   src/search_worker.cpp
   src/service_health.cpp

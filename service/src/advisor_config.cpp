@@ -1,12 +1,9 @@
-// The advisory service's configuration: file search, strict TOML reading, flags and environment.
+// The advisory service's configuration: its keys, strict TOML reading, the rules between keys,
+// JSON and the default file (where the values come from: advisor_config_sources.cpp).
 #include "atc/service/advisor_config.hpp"
-
-#include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <span>
@@ -15,6 +12,7 @@
 #include <utility>
 
 #include "atc/common/domain.hpp"
+#include "atc/icd/limits.hpp"
 
 namespace atc::service {
 namespace {
@@ -23,10 +21,6 @@ namespace fs = std::filesystem;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::int64_t kIntMax = std::numeric_limits<int>::max();
-/// ServiceHealth.instance is a string<64>.
-constexpr std::size_t kInstanceMaxChars = 64;
-/// advice.act_delay_s at most: two minutes to act is no longer tactical advice.
-constexpr double kMaxActDelayS = 120.0;
 /// Advisory.ranked is a sequence<Resolution, 8>.
 constexpr std::int64_t kMaxRanked = 8;
 /// A resolution is verified to 120 s beyond the detection horizon (DESIGN.md, "Horizons").
@@ -174,7 +168,7 @@ void advisor_keys(V& v, C& c) {
 
   v.text({"health", "instance", R"(The ServiceHealth instance name; "" = "<hostname>-<pid>")", "",
           "--instance overrides it"},
-         c.instance, kInstanceMaxChars, true);
+         c.instance, icd::kInstanceChars, true);
   v.integer({"health", "compute_budget_us",
              "Health turns degraded when the p99 compute time (sample arrival to done, over the "
              "last minute) exceeds this for a minute",
@@ -222,94 +216,7 @@ void check_rules(const common::TomlReader& r, const AdvisorConfig& c) {
   }
 }
 
-/// One key that a flag and an environment variable may set: the flag wins over the variable,
-/// the variable over the file. `parse` turns the text into the value or returns an error text.
-template <class T, class Parse>
-void override_key(AdvisorConfig& c, const std::string& key, T& field,
-                  const std::optional<std::string>& flag, const std::string& flag_name,
-                  const std::optional<std::string>& environment, const std::string& variable,
-                  Parse parse) {
-  std::string origin;
-  std::string text;
-  if (flag) {
-    origin = flag_name + " '" + *flag + "'";
-    text = *flag;
-    c.overridden_by[key] = flag_name;
-  } else if (environment) {
-    origin = variable + "='" + *environment + "'";
-    text = *environment;
-    c.overridden_by[key] = variable;
-  } else {
-    return;
-  }
-  std::string error;
-  std::optional<T> value = parse(text, error);
-  if (!value) throw ConfigError(origin + ": " + error);
-  field = std::move(*value);
-}
-
-std::optional<std::string> profile_value(const std::string& text, std::string& error) {
-  if (text.empty()) {
-    error = "must not be empty";
-    return std::nullopt;
-  }
-  return text;
-}
-
-std::optional<std::string> model_value(const std::string& text, std::string& /*error*/) {
-  return text;
-}
-
-std::optional<LogLevel> log_level_value(const std::string& text, std::string& error) {
-  std::optional<LogLevel> level = common::parse_log_level(text);
-  if (!level) error = common::one_of<LogLevel>(common::kLogLevelNames);
-  return level;
-}
-
-std::optional<std::string> variable(const char* name) {
-  const char* value = std::getenv(name);  // NOLINT(concurrency-mt-unsafe)
-  if (value == nullptr) return std::nullopt;
-  return std::string(value);
-}
-
 }  // namespace
-
-ConfigEnvironment read_environment() {
-  return ConfigEnvironment{
-      .config = variable("ATC_CONFIG"),
-      .domain = variable("ATC_DOMAIN"),
-      .profile = variable("ATC_PROFILE"),
-      .model = variable("ATC_MODEL"),
-      .log_level = variable("ATC_LOG_LEVEL"),
-  };
-}
-
-std::vector<fs::path> default_config_places() {
-  return {"./deploy/config/advisor.toml", "/etc/atc/advisor.toml"};
-}
-
-std::optional<fs::path> find_config_file(const std::optional<std::string>& flag,
-                                         const std::optional<std::string>& environment,
-                                         const std::vector<fs::path>& default_places) {
-  std::error_code ec;
-  const auto named = [&](const std::string& path, const std::string& origin) {
-    if (path.empty()) throw ConfigError(origin + ": the configuration file name is empty");
-    if (!fs::exists(path, ec)) {
-      throw ConfigError(origin + ": configuration file " + path + " does not exist");
-    }
-    return fs::path(path);
-  };
-  if (flag) return named(*flag, "--config");
-  if (environment) return named(*environment, "ATC_CONFIG");
-  for (const fs::path& place : default_places) {
-    if (fs::exists(place, ec)) return place;
-  }
-  return std::nullopt;
-}
-
-std::optional<fs::path> find_config_file(const std::optional<std::string>& flag) {
-  return find_config_file(flag, read_environment().config, default_config_places());
-}
 
 AdvisorConfig parse_advisor_config(std::string_view toml_text, const std::string& source) {
   common::TomlReader reader(toml_text, source);
@@ -332,73 +239,6 @@ AdvisorConfig read_advisor_config(const fs::path& path) {
   text << in.rdbuf();
   if (in.bad()) throw ConfigError(path.string() + ": cannot read the configuration file");
   return parse_advisor_config(text.str(), path.string());
-}
-
-AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides,
-                                     const ConfigEnvironment& environment,
-                                     const std::vector<fs::path>& default_places) {
-  if (overrides.no_model && overrides.model_path) {
-    throw ConfigError("--model and --no-model exclude each other");
-  }
-  const std::optional<fs::path> file =
-      find_config_file(overrides.config_path, environment.config, default_places);
-  AdvisorConfig c = file ? read_advisor_config(*file) : AdvisorConfig{};
-
-  c.domain = common::resolve_domain(common::DomainSources{
-      .flag = overrides.domain, .environment = environment.domain, .config = c.domain});
-  if (overrides.domain) {
-    c.overridden_by["dds.domain"] = "--domain";
-  } else if (environment.domain) {
-    c.overridden_by["dds.domain"] = "ATC_DOMAIN";
-  }
-  override_key(c, "dds.profile", c.profile, overrides.profile, "--profile", environment.profile,
-               "ATC_PROFILE", profile_value);
-  override_key(c, "model.path", c.model_path, overrides.model_path, "--model", environment.model,
-               "ATC_MODEL", model_value);
-  if (overrides.no_model) {
-    c.model_path.clear();
-    c.overridden_by["model.path"] = "--no-model";
-  }
-  override_key(c, "log.level", c.log_level, overrides.log_level, "--log-level",
-               environment.log_level, "ATC_LOG_LEVEL", log_level_value);
-  // Seconds a controller or a pilot takes, from a flag: 0 to kMaxActDelayS, as in the file.
-  const auto override_delay = [&c](const char* key, double& field, std::optional<double> flag,
-                                   const char* name) {
-    if (!flag) return;
-    if (!std::isfinite(*flag) || *flag < 0.0 || *flag > kMaxActDelayS)
-      throw ConfigError(std::string(name) + ": " + std::to_string(*flag) +
-                        " is not a number of seconds from 0 to " +
-                        std::to_string(static_cast<int>(kMaxActDelayS)));
-    field = *flag;
-    c.overridden_by[key] = name;
-  };
-  override_delay("advice.act_delay_s", c.act_delay_s, overrides.act_delay_s, "--act-delay");
-  override_delay("advice.pilot_reaction_s", c.pilot_reaction_s, overrides.pilot_reaction_s,
-                 "--pilot-reaction");
-  if (overrides.instance) {
-    if (overrides.instance->empty() || overrides.instance->size() > kInstanceMaxChars)
-      throw ConfigError("--instance: \"" + *overrides.instance + "\" must have 1 to " +
-                        std::to_string(kInstanceMaxChars) + " characters");
-    c.instance = *overrides.instance;
-    c.overridden_by["health.instance"] = "--instance";
-  }
-  if (c.instance.empty()) c.instance = default_instance();
-  return c;
-}
-
-AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides) {
-  return resolve_advisor_config(overrides, read_environment(), default_config_places());
-}
-
-std::string default_instance() {
-  const std::string pid = "-" + std::to_string(::getpid());
-  std::array<char, 256> host{};
-  std::string name = "unknown";
-  if (::gethostname(host.data(), host.size() - 1) == 0 && host[0] != '\0') {
-    name = host.data();
-  }
-  name.resize(std::min(name.size(), kInstanceMaxChars - pid.size()));
-  return name + pid;
 }
 
 std::string_view to_string(LevelSystem level_system) {

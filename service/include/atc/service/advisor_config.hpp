@@ -18,6 +18,10 @@
 
 namespace atc::service {
 
+/// advice.act_delay_s and advice.pilot_reaction_s at most (s): two minutes to act is no longer
+/// tactical advice.
+inline constexpr double kMaxActDelayS = 120.0;
+
 /// A configuration that cannot be used. The message names where the bad value came from: the
 /// file, its line and the full key ("advisor.toml:12: advice.k = 9: must be 1 to 8"), the
 /// environment variable, or the command-line flag. Programs map it to exit code 2.
