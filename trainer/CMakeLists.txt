@@ -34,7 +34,8 @@ target_sources(atm_training PRIVATE
 atc_program(atc-eval SOURCES app/eval_main.cpp app/eval_run.cpp
   LINK atm_training nlohmann_json::nlohmann_json)
 
-# atc-train: trains a policy (thin main; the log, curves and plots in their own file).
+# atc-train: trains a policy (thin main; the run in train_run.cpp, the log, curves and plots in
+# training_outputs.cpp).
 atc_program(atc-train
-  SOURCES app/train_main.cpp app/training_outputs.cpp
+  SOURCES app/train_main.cpp app/train_run.cpp app/training_outputs.cpp
   LINK atm_training nlohmann_json::nlohmann_json)

@@ -1,131 +1,24 @@
 // atc-train: trains the paper's DQN on a scenario pool, writing the model, the log and the plots.
 #include <CLI/CLI.hpp>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
-#include <optional>
 #include <string_view>
 
-#include "atc/common/input_error.hpp"
-#include "atc/common/log.hpp"
 #include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
-#include "atc/policy/model_file.hpp"
-#include "atc/trainer/dqn_learner.hpp"
-#include "atc/trainer/scenario_pool.hpp"
 #include "atc/trainer/training_config.hpp"
-#include "training_outputs.hpp"
+#include "train_run.hpp"
 
 namespace {
 
-using namespace atc::trainer;
-using atc::trainer::app::TrainingLog;
-using atc::trainer::app::write_curves;
-using Clock = std::chrono::steady_clock;
-
-/// The paper's training pool: 17,865 samples less the 1,000 held out.
-constexpr std::size_t kPaperPool = 16865;
-
-struct Options {
-  std::string config;
-  std::string scenarios;
-  std::optional<std::size_t> generate;
-  std::uint64_t seed = 0;
-  std::optional<long> steps;
-  std::string out;
-  std::vector<long> checkpoints;
-  bool no_plots = false;
-};
-
-std::string format_duration(double s) {
-  char text[32];
-  if (s >= 3600.0)
-    std::snprintf(text, sizeof text, "%.0f h %02.0f min", s / 3600.0, std::fmod(s, 3600.0) / 60.0);
-  else if (s >= 60.0)
-    std::snprintf(text, sizeof text, "%.0f min %02.0f s", std::floor(s / 60.0), std::fmod(s, 60.0));
-  else
-    std::snprintf(text, sizeof text, "%.0f s", s);
-  return text;
-}
-
-int train(const Options& o) {
-  TrainingConfig config = o.config.empty() ? reference_config() : read_training_config(o.config);
-  if (o.steps) config.learner.steps = *o.steps;
-  if (!o.checkpoints.empty()) config.learner.checkpoints = o.checkpoints;
-  std::error_code ec;
-  std::filesystem::create_directories(o.out + "/checkpoints", ec);
-  if (ec) {
-    throw atc::common::InputError("--out " + o.out +
-                                  ": cannot create the directory: " + ec.message());
-  }
-
-  const ScenarioPool pool = o.scenarios.empty()
-                                ? generate_pool(o.generate.value_or(kPaperPool), o.seed)
-                                : read_pool(o.scenarios);
-
-  DqnLearner learner(config, o.seed);
-  nlohmann::json training{{"config", to_json(config)},
-                          {"config_hash", config_hash(config)},
-                          {"seeds", learner.seeds().to_json()},
-                          {"steps", config.learner.steps},
-                          {"git_revision", ATC_GIT_REVISION},
-                          {"program", std::string("atc-train ") + ATC_VERSION},
-                          {"pool", describe(pool)}};
-  {
-    // The resolved configuration, seeds and revision, written before training starts.
-    std::ofstream run(o.out + "/run.json");
-    run << training.dump(2) << '\n';
-    if (!run) throw std::runtime_error(o.out + "/run.json: cannot write");
-  }
-  atc::common::log_info("{} scenarios ({}), {} steps, configuration {}", pool.scenarios.size(),
-                        pool.source, config.learner.steps, config_hash(config).substr(0, 12));
-
-  TrainingLog log(o.out + "/train.csv");
-  const auto start = Clock::now();
-  auto last_report = start;
-  std::size_t next_checkpoint = 0;
-  const auto& checkpoints = config.learner.checkpoints;
-  DqnLearner::Callbacks callbacks;
-  callbacks.on_episode = [&](const EpisodeRecord& e) { log.add(e); };
-  callbacks.on_step = [&](long step, const DqnLearner& l) {
-    while (next_checkpoint < checkpoints.size() && checkpoints[next_checkpoint] < step)
-      ++next_checkpoint;
-    if (next_checkpoint < checkpoints.size() && checkpoints[next_checkpoint] == step) {
-      nlohmann::json at = training;
-      at["steps"] = step;
-      l.policy(at).save(o.out + "/checkpoints/model-" + std::to_string(step) + ".bin");
-    }
-    const auto now = Clock::now();
-    if (now - last_report < std::chrono::seconds(5) && step != config.learner.steps) return;
-    last_report = now;
-    const double elapsed = std::chrono::duration<double>(now - start).count();
-    const double rate = static_cast<double>(step) / elapsed;
-    atc::common::log_info(
-        "step {}/{}, {:.0f} steps/s, epsilon {:.3f}, last 100 episodes: mean reward {:.3f}, "
-        "success {:.1f} %, ETA {}",
-        step, config.learner.steps, rate, l.epsilon_at(step), l.recent_mean_reward(),
-        100.0 * l.recent_success_rate(),
-        format_duration(static_cast<double>(config.learner.steps - step) / rate));
-  };
-  learner.train(pool.scenarios, callbacks);
-  const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  learner.policy(training).save(o.out + "/model.bin");
-  atc::common::log_info("{} steps in {} ({:.0f} steps/s); model {}/model.bin ({})",
-                        config.learner.steps, format_duration(elapsed),
-                        static_cast<double>(config.learner.steps) / elapsed, o.out,
-                        atc::policy::model_id_of_file(o.out + "/model.bin"));
-  write_curves(log.episodes(), o.out, !o.no_plots);
-  return 0;
-}
+using atc::trainer::app::run_training;
+using atc::trainer::app::TrainOptions;
 
 constexpr std::string_view kAbout =
     "atc-train: trains the paper's DQN conflict-resolution policy (CPU)";
 
 // Declares the options, parses them, runs.
 int program(CLI::App& app, int argc, char** argv) {
-  Options o;
+  TrainOptions o;
   app.add_option("--config", o.config,
                  "TOML file overlaying the reference profile (trainer/profiles/reference.toml)")
       ->check(CLI::ExistingFile);
@@ -160,7 +53,7 @@ int program(CLI::App& app, int argc, char** argv) {
          "meaning) and exit")
       ->trigger_on_parse();
   app.parse(argc, argv);
-  return train(o);
+  return run_training(o);
 }
 
 }  // namespace
