@@ -2,7 +2,6 @@
 #include "atc/service/advisory_ledger.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace atc::service {
 

@@ -27,10 +27,12 @@
 namespace atc::service {
 
 /// Not thread-safe: the service's loop owns it. `policy` may be null (search only) and must
-/// outlive the engine.
+/// outlive the engine. Neither copied nor moved: its parts hold references to each other.
 class AdvisoryEngine {
  public:
   AdvisoryEngine(EngineSettings settings, const policy::Policy* policy);
+  AdvisoryEngine(const AdvisoryEngine&) = delete;
+  AdvisoryEngine& operator=(const AdvisoryEngine&) = delete;
 
   /// A track sample (arrival_ns set): validated; if accepted, its aircraft predicted again
   /// unless the sample conforms to its current prediction, checked against its neighbours, and
