@@ -67,7 +67,7 @@ bool AdviceScheduler::bears_on(const Instructions& changed, const AdvisoryUpdate
   for (auto& [track, reach] : own)
     if (const auto f = instructed_reach.find(track); f != instructed_reach.end())
       reach.grow(f->second);
-  const double t_now = now_s();
+  const double t_now = clock_.now_s(picture_);
   const double window_end_s =
       std::max(d.los_t_s + ConflictBook::kEndAfterCpaS, t_now + settings_.monitor.detect_horizon_s);
   const simulator::SeparationMinima& minima = settings_.advice.minima;
@@ -91,7 +91,7 @@ void AdviceScheduler::reverify_dependants(const std::string& conflict_id,
                                           const Instructions& changed,
                                           const std::set<std::string>& after_it,
                                           const AdviceTrigger* trigger, EngineOutput& out) {
-  const double t_now = now_s();
+  const double t_now = clock_.now_s(picture_);
   std::map<std::string, Reach> instructed_reach;  // every other advisory's instructions
   for (const auto& [id, a] : ledger_.published)
     if (id != conflict_id)

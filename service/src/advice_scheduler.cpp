@@ -45,7 +45,7 @@ bool AdviceScheduler::settled(const TrackedConflict& c) const {
   if (!settled_track(c.detected.a) || !settled_track(c.detected.b)) return false;
   // And the aircraft near the pair: a conflict of theirs with an earlier loss may be advisable
   // only once they have settled, and advised first it would change this one's advice.
-  const double t_now = now_s();
+  const double t_now = clock_.now_s(picture_);
   for (const std::string& id : {c.detected.a, c.detected.b})
     if (const Trajectory* p = monitor_.prediction_of(id))
       for (const Trajectory* t :
@@ -81,7 +81,7 @@ icd::Conflict AdviceScheduler::conflict_sample(const TrackedConflict& c, bool en
 
 void AdviceScheduler::apply(const std::vector<BookEvent>& events, EngineOutput& out,
                             const AdviceTrigger* trigger) {
-  const double t_now = now_s();
+  const double t_now = clock_.now_s(picture_);
   for (const BookEvent& e : events) {
     const TrackedConflict& c = e.conflict;
     out.conflicts.push_back(conflict_sample(c, e.kind == BookEvent::Kind::kEnd));
@@ -112,7 +112,7 @@ void AdviceScheduler::advise_due(const std::string& track_id, const AdviceTrigge
                                  EngineOutput& out) {
   // The conflicts of this aircraft that have come within the advice horizon, or are due to be
   // asked again.
-  const double t_now = now_s();
+  const double t_now = clock_.now_s(picture_);
   std::vector<TrackedConflict> due;
   for (const auto& [id, c] : book_.conflicts()) {
     if (c.detected.a != track_id && c.detected.b != track_id) continue;
@@ -268,7 +268,7 @@ void AdviceScheduler::advise(const TrackedConflict& c, double t_now_s, const Adv
 
 std::set<std::string> AdviceScheduler::involved_with(
     const std::set<std::string>& instructed) const {
-  const double t_now = now_s();
+  const double t_now = clock_.now_s(picture_);
   std::set<std::string> involved = instructed;
   for (const std::string& id : instructed)
     if (const Trajectory* p = monitor_.prediction_of(id))
@@ -279,7 +279,7 @@ std::set<std::string> AdviceScheduler::involved_with(
 }
 
 bool AdviceScheduler::waits_for_earlier(const TrackedConflict& c) const {
-  const double t_now = now_s();
+  const double t_now = clock_.now_s(picture_);
   std::optional<std::set<std::string>> involved;  // c's pair and the aircraft near it, on need
   for (const auto& [id, k] : book_.conflicts()) {
     if (id == c.detected.id ||
@@ -300,7 +300,7 @@ bool AdviceScheduler::waits_for_earlier(const TrackedConflict& c) const {
 
 EngineOutput AdviceScheduler::advise_held() {
   EngineOutput out;
-  const double t_now = now_s();
+  const double t_now = clock_.now_s(picture_);
   std::vector<TrackedConflict> ready;
   for (const std::string& id : ledger_.held) {
     const auto c = book_.conflicts().find(id);

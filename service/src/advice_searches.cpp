@@ -115,7 +115,7 @@ EngineOutput AdviceScheduler::collect_searches(std::size_t at_most) {
     // Checked once more on the picture as it is now (newer samples, the spatial index's
     // neighbours rather than the search's): the first resolution published verified must be.
     InstructedFlights flown;
-    const std::optional<ConflictPicture> p = world_.picture_of(c, now_s(), flown);
+    const std::optional<ConflictPicture> p = world_.picture_of(c, clock_.now_s(picture_), flown);
     if (!p) continue;
     // Each verified resolution that would come first, until one holds or none is left.
     Advice advice = job->result();

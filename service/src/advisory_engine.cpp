@@ -86,7 +86,8 @@ void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
 
 void AdvisoryEngine::forget_track(const std::string& track_id, EngineOutput& out) {
   predictions_.forget_track(track_id);
-  advice_.apply(book_.on_detection(monitor_.remove(track_id), now_s(), ConflictBook::Ends::kAtOnce),
+  advice_.apply(book_.on_detection(monitor_.remove(track_id), clock_.now_s(picture_),
+                                   ConflictBook::Ends::kAtOnce),
                 out);
   advice_.apply(book_.on_aircraft_gone(track_id), out);
 }
@@ -185,7 +186,7 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
         settings_.input_timeout_s)
       silent.push_back(id);
   for (const std::string& id : silent) out.append(on_track_ended(id));
-  advice_.apply(book_.advance(now_s()), out);
+  advice_.apply(book_.advance(clock_.now_s(picture_)), out);
   out.append(advice_.collect_searches(std::numeric_limits<std::size_t>::max()));
   out.append(advice_.advise_held());
   return out;

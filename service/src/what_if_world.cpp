@@ -53,8 +53,8 @@ const Trajectory* WhatIfWorld::flown_with_instruction(const std::string& id,
     const double t_s = clock_.seconds_of(track->sample.time_ns);
     const simulator::PredictionSettings settings = settings_.prediction();
     if (std::optional<Trajectory> late = predictor_.what_if_at(
-            *a, instruction->second, t_s, now_s() + settings_.advice.act_delay_s, settings, nullptr,
-            settings_.advice.band)) {
+            *a, instruction->second, t_s, clock_.now_s(picture_) + settings_.advice.act_delay_s,
+            settings, nullptr, settings_.advice.band)) {
       flown.trajectories.push_back(std::move(*late));
       flown.late[id] = &flown.trajectories.back();
     }

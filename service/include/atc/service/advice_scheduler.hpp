@@ -65,7 +65,6 @@ class AdviceScheduler {
   const AdvisoryLedger& ledger() const { return ledger_; }
 
  private:
-  double now_s() const { return clock_.seconds_of(picture_.data_time_ns()); }
   /// Predicted, settled and within advise_before_s of its loss at t_now_s: it may be advised.
   bool advisable(const TrackedConflict& c, double t_now_s) const;
   /// Both aircraft of the conflict, and every aircraft whose prediction comes near theirs before

@@ -104,7 +104,6 @@ class AdvisoryEngine {
   void predict(const TrackState& track, EngineOutput& out);
   /// The track is gone: its prediction and conflicts.
   void forget_track(const std::string& track_id, EngineOutput& out);
-  double now_s() const { return clock_.seconds_of(picture_.data_time_ns()); }
 
   EngineSettings settings_;
   ServiceClock clock_;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 
+#include "atc/service/track_picture.hpp"
 #include "atc/service/track_prediction.hpp"
 
 namespace atc::service {
@@ -32,6 +33,9 @@ class ServiceClock {
   double seconds_of(std::optional<std::int64_t> time_ns) const {
     return time_ns && epoch_ns_ ? seconds_since(*epoch_ns_, *time_ns) : 0.0;
   }
+  /// The picture's data time (its median clock) in seconds on this clock; 0 while either is
+  /// unknown.
+  double now_s(const TrackPicture& picture) const { return seconds_of(picture.data_time_ns()); }
   /// `t_s` of this clock in data time (ns since the Unix epoch); from 0 before the zero is set.
   std::int64_t data_time_ns(double t_s) const {
     return atc::service::data_time_ns(epoch_ns_.value_or(0), t_s);

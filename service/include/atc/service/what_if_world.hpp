@@ -77,7 +77,6 @@ class WhatIfWorld {
   /// both (3: c's pair is in a cluster).
   std::map<std::string, int> conflict_partners(const TrackedConflict& c) const;
   policy::Observation observation_of(const TrackState& track) const;
-  double now_s() const { return clock_.seconds_of(picture_.data_time_ns()); }
 
   const EngineSettings& settings_;
   const TrackPicture& picture_;
