@@ -32,6 +32,22 @@ std::map<std::string, int> WhatIfWorld::conflict_partners(const TrackedConflict&
   return partners;
 }
 
+double WhatIfWorld::later_windows_end(const TrackedConflict& c,
+                                      const std::map<std::string, int>& partners) const {
+  const auto instructable = [&c, &partners](const std::string& id) {
+    return id == c.detected.a || id == c.detected.b || partners.count(id) != 0;
+  };
+  double end_s = 0.0;
+  for (const auto& [id, k] : book_.conflicts()) {
+    if (k.state != ConflictState::kPredicted ||
+        !loss_before(c.detected.loss.los_t_s, c.detected.id, k.detected.loss.los_t_s, id))
+      continue;
+    if (instructable(k.detected.a) || instructable(k.detected.b))
+      end_s = std::max(end_s, k.detected.loss.los_t_s + ConflictBook::kEndAfterCpaS);
+  }
+  return end_s;
+}
+
 std::array<const Trajectory*, 3> InstructedFlights::flights_of(const std::string& id,
                                                                const Trajectory* prediction) const {
   const auto now = substitute.find(id);
@@ -98,6 +114,11 @@ std::optional<ConflictPicture> WhatIfWorld::picture_of(const TrackedConflict& c,
   const std::map<std::string, int> partners = conflict_partners(c);
   p.cluster = std::any_of(partners.begin(), partners.end(),
                           [](const auto& partner) { return partner.second == 3; });
+  // The later conflicts of the aircraft this advice may instruct are checked with it as flown:
+  // it is verified through their windows too (within the detection horizon), or one of them
+  // meets a loss it leads into just past this window, and nothing verifies for it.
+  p.window_end_s = std::max(p.window_end_s, std::min(later_windows_end(c, partners),
+                                                     t_now_s + settings_.monitor.detect_horizon_s));
 
   const std::array<std::string, 2> ids{c.detected.a, c.detected.b};
   for (std::size_t m = 0; m < 2; ++m) {

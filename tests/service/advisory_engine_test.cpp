@@ -430,6 +430,43 @@ TEST(AdvisoryEngine, ALaterConflictIsVerifiedAgainWhenTheEarlierAdviceGoes) {
   EXPECT_EQ(engine.counters().dependants_reverified, after.dependants_reverified);
 }
 
+// two_conflicts_sharing_a with D 400 m above them on B's track, meeting A head-on some 320 s
+// after the centre: past the window of A's conflict with B (its loss + 300 s), inside that of
+// A's later conflict with C.
+simulator::Scenario sharing_a_with_d_above() {
+  simulator::Scenario s = two_conflicts_sharing_a();
+  const simulator::AircraftInit& a = s.aircraft.at(0);
+  simulator::AircraftInit d = s.aircraft.at(1);
+  const simulator::LatLon centre = d.route.at(d.active_waypoint).position;
+  const double gs_mps = simulator::distance_m(a.position, centre) / 330.0;
+  d.callsign = "encounterD";
+  d.alt_m = d.cleared_alt_m = a.alt_m + 400.0;
+  d.position = simulator::destination(d.position, std::fmod(d.heading_deg + 180.0, 360.0),
+                                      320.0 * 2 * gs_mps);
+  s.aircraft.push_back(d);
+  return s;
+}
+
+// A's climb of 300 m, which separates A from B and C, meets D just past the first conflict's
+// window: the first resolution is verified through the later conflict's window too (the later
+// one is checked with it as flown), so that the later conflict has a verified resolution (else
+// every check of it met D, and nothing verified for it until the climb was cleared).
+TEST(AdvisoryEngine, AResolutionIsVerifiedThroughTheWindowsOfItsAircraftsLaterConflicts) {
+  AdvisoryEngine engine(immediate(), nullptr);
+  Flight flight(sharing_a_with_d_above());
+  for (int t = 0; t <= 90; ++t) feed(engine, flight, t);
+  const std::map<std::string, AdvisoryUpdate>& advisories = engine.advisories();
+  ASSERT_EQ(advisories.count("encounterA~encounterB"), 1U);
+  ASSERT_EQ(advisories.count("encounterA~encounterC"), 1U);
+  EXPECT_EQ(advisories.count("encounterA~encounterD"), 0U);  // D meets no one as predicted
+  for (const char* id : {"encounterA~encounterB", "encounterA~encounterC"}) {
+    const AdvisoryUpdate& a = advisories.at(id);
+    ASSERT_FALSE(a.ranked.empty()) << id;
+    EXPECT_TRUE(a.ranked.front().resolution.verified)
+        << id << ": " << a.ranked.front().resolution.text;
+  }
+}
+
 // Two head-on encounters at one level, the second `east_m` east of the first and 15 s later.
 simulator::Scenario two_encounters_apart(double east_m) {
   simulator::Scenario s = simulator::make_encounter({});

@@ -87,7 +87,9 @@ struct ConflictPicture {
   std::array<PairAircraft, 2> pair;  ///< A (the conflict's track_a), B
   double t_s = 0.0;                  ///< the picture's time: verified from here
   double t_los_s = 0.0;              ///< the predicted first loss of separation
-  double window_end_s = 0.0;         ///< verified to here: the first loss + 300 s
+  /// Verified to here: the first loss + 300 s, or the later window end of a conflict that will
+  /// be checked with this advice as flown (WhatIfWorld), or the detection horizon for a resume.
+  double window_end_s = 0.0;
   /// Every other aircraft as predicted (flight-plan intent with the clearances in force, earlier
   /// conflicts' first-ranked resolutions taken as flown), on one time grid. Not owned.
   std::vector<const simulator::Trajectory*> neighbours;

@@ -76,6 +76,11 @@ class WhatIfWorld {
   /// The aircraft in another predicted conflict with c's track_a (bit 1), track_b (bit 2) or
   /// both (3: c's pair is in a cluster).
   std::map<std::string, int> conflict_partners(const TrackedConflict& c) const;
+  /// The latest window end (loss + ConflictBook::kEndAfterCpaS) of the predicted conflicts whose
+  /// losses come after c's and that involve an aircraft of c's pair or one of its `partners`
+  /// (0 if none): they are checked with c's instructions as flown.
+  double later_windows_end(const TrackedConflict& c,
+                           const std::map<std::string, int>& partners) const;
   policy::Observation observation_of(const TrackState& track) const;
 
   const EngineSettings& settings_;
