@@ -71,4 +71,5 @@ atc_program(atc-latency
   LINK atc_latency_core atm_dds nlohmann_json::nlohmann_json)
 add_dependencies(atc-latency atc-advisor)
 # --- end atc-latency
+add_subdirectory(surveillance)
 add_subdirectory(loop)

@@ -26,7 +26,7 @@ gtest_discover_tests(atm_common_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 # The layers (docs/ARCHITECTURE.md, label layering): what each library links as CMake has it
 # (written at generation), and the includes of the sources; the rules are in the script.
 set(ATC_LAYERED_LIBRARIES atm_common atm_program atm_icd atm_sim atm_policy atm_training atm_idl
-    atm_dds atm_service)
+    atm_dds atm_service atm_surveillance)
 set(ATC_LAYER_LINKS "")
 foreach(library IN LISTS ATC_LAYERED_LIBRARIES)
   string(APPEND ATC_LAYER_LINKS "${library}: $<TARGET_PROPERTY:${library},LINK_LIBRARIES>;"
@@ -208,6 +208,17 @@ target_link_libraries(atm_service_tests PRIVATE atm_service atc_warnings GTest::
                       tomlplusplus::tomlplusplus)
 target_compile_definitions(atm_service_tests PRIVATE ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The surveillance codecs and trackers (service/surveillance, atm_surveillance), on the real
+# captures in ../shared/realdata where present.
+add_executable(atm_surveillance_tests
+  surveillance/receiver_clock_test.cpp
+  surveillance/sbs_message_test.cpp
+  surveillance/sbs_tracker_test.cpp)
+target_link_libraries(atm_surveillance_tests PRIVATE atm_surveillance atm_common atc_warnings
+                      GTest::gtest_main)
+target_compile_definitions(atm_surveillance_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}")
+gtest_discover_tests(atm_surveillance_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # atc-latency: its traffic and bookkeeping (atc_latency_core); the program on the command line
 # and in a short real run on its own domain.
