@@ -9,7 +9,7 @@ packages="build-essential cmake make pkg-config git ca-certificates \
   cyclonedds-dev cyclonedds-tools \
   libcli11-dev libspdlog-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev \
   libhowardhinnant-date-dev tzdata \
-  gnuplot-nox python3 clang-format clang-tidy procps"
+  gnuplot-nox python3 clang-format clang-tidy clang libclang-rt-14-dev procps"
 
 missing=""
 for p in $packages; do

@@ -220,6 +220,16 @@ target_link_libraries(atm_surveillance_tests PRIVATE atm_surveillance atm_common
 target_compile_definitions(atm_surveillance_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}")
 gtest_discover_tests(atm_surveillance_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+# The codecs under libFuzzer (tests/fuzz, a clang build tree of its own; label fuzz): a short,
+# fixed number of inputs each, seeded with the real captures; skipped where clang is absent.
+add_test(NAME fuzz_sbs_line
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/fuzz sbs_line_fuzz 20000
+                 ${ATC_SHARED_DIR}/realdata/sbs1/adsb202201082242_kansai_japan.csv
+                 ${ATC_SHARED_DIR}/realdata/sbs1/node-sbs1_msgs_lax_2013.txt
+                 ${ATC_SHARED_DIR}/realdata/dump1090/modes1.sbs)
+set_tests_properties(fuzz_sbs_line PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # atc-latency: its traffic and bookkeeping (atc_latency_core); the program on the command line
 # and in a short real run on its own domain.
 add_executable(atc_latency_tests)

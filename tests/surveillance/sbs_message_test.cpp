@@ -129,6 +129,11 @@ INSTANTIATE_TEST_SUITE_P(
         BadLine{"MSG,3,,,ABCDE,,,,,,,5000,,,34.0,135.0,,,,,,0", Drop::kMalformed, 5},
         BadLine{"MSG,3,,,ABCDEF,,2022/02/30,10:00:00.000,,,,5000,,,34.0,135.0,,,,,,0",
                 Drop::kMalformed, 7},
+        // The fuzzer's first find: a year whose nanoseconds overflow 64 bits.
+        BadLine{"MSG,3,,,ABCDEF,,2297/12/13,10:00:00.000,,,,5000,,,34.0,135.0,,,,,,0",
+                Drop::kMalformed, 7},
+        BadLine{"MSG,3,,,ABCDEF,,1969/12/31,23:59:59.000,,,,5000,,,34.0,135.0,,,,,,0",
+                Drop::kMalformed, 7},
         BadLine{"MSG,3,,,ABCDEF,,2022/01/08,25:00:00.000,,,,5000,,,34.0,135.0,,,,,,0",
                 Drop::kMalformed, 7},
         BadLine{"MSG,3,,,ABCDEF,,2022/01/08,,,,,5000,,,34.0,135.0,,,,,,0", Drop::kMalformed, 7},

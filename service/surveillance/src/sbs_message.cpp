@@ -68,13 +68,15 @@ bool flag(std::string_view s, std::optional<bool>& out) {
   return true;
 }
 
-// "YYYY/MM/DD" (also with '-') to days since 1970-01-01.
+// "YYYY/MM/DD" (also with '-') to days since 1970-01-01, for the years 1970 to 2199 (a data
+// time in nanoseconds reaches 2262).
 bool civil_date(std::string_view s, std::int64_t& days) {
   if (s.size() != 10 || (s[4] != '/' && s[4] != '-') || s[7] != s[4]) return false;
   int y = 0;
   unsigned m = 0, d = 0;
   if (!whole(s.substr(0, 4), y) || !whole(s.substr(5, 2), m) || !whole(s.substr(8, 2), d))
     return false;
+  if (y < 1970 || y > 2199) return false;
   const std::chrono::year_month_day ymd{std::chrono::year{y}, std::chrono::month{m},
                                         std::chrono::day{d}};
   if (!ymd.ok()) return false;
