@@ -72,4 +72,5 @@ atc_program(atc-latency
 add_dependencies(atc-latency atc-advisor)
 # --- end atc-latency
 add_subdirectory(surveillance)
+add_subdirectory(gateway)
 add_subdirectory(loop)

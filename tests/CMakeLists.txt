@@ -120,7 +120,8 @@ target_sources(atm_dds_tests PRIVATE
   dds/advisor_test.cpp
   dds/advisor_input_test.cpp
   dds/too_long_test.cpp
-  dds/advisor_restart_test.cpp)
+  dds/advisor_restart_test.cpp
+  dds/gateway_test.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl fastrtps atc_warnings GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 # The converters' own header (tests/dds/codec_test.cpp checks them both ways).
@@ -132,8 +133,10 @@ target_compile_definitions(atm_dds_tests PRIVATE
   ATC_SIM_PATH="$<TARGET_FILE:atc-sim>"
   ATC_CONTROLLER_PATH="$<TARGET_FILE:atc-controller>"
   ATC_ADVISOR_PATH="$<TARGET_FILE:atc-advisor>"
+  ATC_GATEWAY_PATH="$<TARGET_FILE:atc-gateway>"
+  ATC_SHARED_DIR="${ATC_SHARED_DIR}"
   ATC_MODEL_PATH="${PROJECT_SOURCE_DIR}/deploy/models/atc-dqn.bin")
-add_dependencies(atm_dds_tests atc-echo atc-sim atc-controller atc-advisor)
+add_dependencies(atm_dds_tests atc-echo atc-sim atc-controller atc-advisor atc-gateway)
 gtest_discover_tests(atm_dds_tests PROPERTIES LABELS integration FIXTURES_REQUIRED dds_shm
                      TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 add_subdirectory(interop)

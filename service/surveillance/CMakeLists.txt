@@ -1,9 +1,11 @@
-# atm_surveillance: the surveillance codecs (SBS-1 so far) and the trackers that turn reports into
-# ICD track samples, on the plain ICD types only (no DDS), shared by atc-gateway, the tests and
-# the fuzzers.
+# atm_surveillance: the surveillance codecs (SBS-1 so far), the feeds and the trackers that turn
+# reports into ICD track samples, on the plain ICD types only (no DDS), shared by atc-gateway,
+# the tests and the fuzzers.
 add_library(atm_surveillance STATIC
   src/receiver_clock.cpp
   src/report_drop.cpp
+  src/sample_interval.cpp
+  src/sbs_feed.cpp
   src/sbs_message.cpp
   src/sbs_tracker.cpp)
 target_include_directories(atm_surveillance PUBLIC include)

@@ -52,7 +52,8 @@ enum DomainOffset : int {
   kPlainTypes = 34,    ///< the ICD's plain types through Writer and Reader
   kPlainTooLong = 35,  ///< a plain sample over its bound refused by the Writer
   kTakeOrder = 36,     ///< several waiting samples taken in the order they arrived
-  kOffsetsEnd = 37,    ///< a run's base owns 40 ids (tests/CMakeLists.txt)
+  kGateway = 37,       ///< atc-gateway's SBS-1 file played onto atm/tracks
+  kOffsetsEnd = 38,    ///< a run's base owns 40 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

@@ -25,6 +25,8 @@ std::string_view drop_name(Drop d) {
       return "no_time";
     case Drop::kTimeBackwards:
       return "time_backwards";
+    case Drop::kTimeAhead:
+      return "time_ahead";
     case Drop::kNoVelocity:
       return "no_velocity";
     case Drop::kNoAltitude:

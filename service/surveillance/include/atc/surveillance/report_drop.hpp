@@ -20,11 +20,12 @@ enum class Drop : std::uint8_t {
   kBadTime,        ///< a date or time that names no instant (a local time in a DST gap)
   kNoTime,         ///< a position without a time to give it
   kTimeBackwards,  ///< a position older than the aircraft's last one
+  kTimeAhead,      ///< a live report timed too far ahead of the wall clock
   kNoVelocity,     ///< a position without a velocity fresh enough to go with it
   kNoAltitude,     ///< a position without an altitude
   kOnGround,       ///< a position on the ground (surface traffic is not advised on)
 };
-inline constexpr std::size_t kDropKinds = 12;
+inline constexpr std::size_t kDropKinds = 13;
 
 /// The reason's name (at most icd::kReasonChars characters).
 std::string_view drop_name(Drop d);

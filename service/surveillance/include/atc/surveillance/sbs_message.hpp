@@ -53,9 +53,10 @@ struct SbsLine {
 };
 
 /// Decodes one line (without or with its CR, LF or CRLF) into `message` (overwritten; valid only
-/// when the result is kMessage). Dates run from 1970 to 2199; others are malformed. Values are checked against the ICD's limits: a latitude of 123
-/// is kLatLon, a NaN kNan, an altitude beyond the limits kAltitude, a ground speed beyond them or
-/// a track outside 0-360 kSpeed, a call sign over 8 characters kTooLong.
+/// when the result is kMessage). Dates run from 1970 to 2199; others are malformed. Values are
+/// checked against the ICD's limits: a latitude of 123 is kLatLon, a NaN kNan, an altitude beyond
+/// the limits kAltitude, a ground speed beyond them or a track outside 0-360 kSpeed, a call sign
+/// over 8 characters kTooLong.
 SbsLine parse_sbs_line(std::string_view line, SbsMessage& message);
 
 }  // namespace atc::surveillance

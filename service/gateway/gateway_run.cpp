@@ -1,0 +1,235 @@
+// atc-gateway's run: one thread per source, one writer of atm/tracks shared by them.
+#include "gateway_run.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+#include "atc/common/log.hpp"
+#include "atc/common/quantile.hpp"
+#include "atc/dds/participant.hpp"
+#include "atc/dds/writer.hpp"
+#include "atc/surveillance/report_drop.hpp"
+#include "atc/surveillance/sample_interval.hpp"
+#include "atc/surveillance/sbs_feed.hpp"
+
+namespace atc::gateway {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using surveillance::Drop;
+
+constexpr std::chrono::seconds kLogEvery{60};  ///< at most one log line per source and reason
+constexpr std::chrono::seconds kReaderWait{10};
+/// A live sample further than this ahead of the wall clock is refused (time_ahead).
+constexpr double kMaxAheadS = 30.0;
+
+std::int64_t wall_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The one writer of atm/tracks, at most one sample per track per interval.
+class Publisher {
+ public:
+  Publisher(const GatewayOptions& o)
+      : participant_(dds::participant_options(o.domain, o.profile)),
+        tracks_(participant_),
+        interval_(o.min_interval_s) {}
+
+  /// Whether `t` was written (false: thinned, or refused by the writer).
+  bool publish(const icd::Track& t) {
+    const std::lock_guard lock(mutex_);
+    if (!interval_.admit(t)) return false;
+    if (const dds::WriteResult r = tracks_.write(t); !r) {
+      common::log_warn("atm/tracks: {} not written: {}", t.track_id, r.message);
+      return false;
+    }
+    published_ids_.insert(t.track_id);
+    return true;
+  }
+  bool wait_for_readers(std::size_t n) const { return tracks_.wait_for_readers(n, kReaderWait); }
+  std::size_t tracks() const {
+    const std::lock_guard lock(mutex_);
+    return published_ids_.size();
+  }
+
+ private:
+  dds::Participant participant_;
+  dds::Writer<icd::Track> tracks_;
+  mutable std::mutex mutex_;
+  surveillance::SampleInterval interval_;
+  std::set<std::string> published_ids_;
+};
+
+// One source's run and what it brought.
+struct SourceRun {
+  SourceSpec spec;
+  std::unique_ptr<surveillance::SbsFeed> feed;
+  surveillance::DropCounts late;  ///< live samples refused for their time
+  std::uint64_t published = 0;
+  std::vector<double> data_age_s;  ///< live sources: reception minus data time
+  std::map<Drop, Clock::time_point> logged;
+
+  void note_drop(Drop why, const std::string& detail) {
+    const Clock::time_point now = Clock::now();
+    const auto last = logged.find(why);
+    if (last != logged.end() && now - last->second < kLogEvery) return;
+    logged[why] = now;
+    common::log_warn("{}: {}: {} (counted; logged at most once a minute)", spec.text,
+                     surveillance::drop_name(why), detail);
+  }
+
+  /// The sample line makes, if any (a live line received at `received_ns`).
+  std::optional<icd::Track> sample_of(const std::string& line,
+                                      std::optional<std::int64_t> received_ns) {
+    std::optional<icd::Track> t = feed->on_line(line, received_ns);
+    if (feed->last_line().kind == surveillance::SbsLineKind::kDropped)
+      note_drop(feed->last_line().drop, "line " + std::to_string(feed->counts().lines) +
+                                            ", field " + std::to_string(feed->last_line().field));
+    if (!t || !received_ns) return t;
+    const double age_s = static_cast<double>(*received_ns - t->time_ns) * 1e-9;
+    if (-age_s > kMaxAheadS) {
+      late.add(Drop::kTimeAhead);
+      note_drop(Drop::kTimeAhead, fmt::format("{} {:.1f} s ahead of the wall clock (is "
+                                              "--sbs-timezone the receiver's?)",
+                                              t->track_id, -age_s));
+      return std::nullopt;
+    }
+    data_age_s.push_back(age_s);
+    return t;
+  }
+
+  void publish(const icd::Track& t, Publisher& out) {
+    if (out.publish(t)) ++published;
+  }
+};
+
+// Sleeps until `due`, waking to look at `stop`.
+void sleep_until(Clock::time_point due, const std::atomic<bool>& stop) {
+  while (!stop.load()) {
+    const Clock::time_point now = Clock::now();
+    if (now >= due) return;
+    std::this_thread::sleep_for(
+        std::min<Clock::duration>(due - now, std::chrono::milliseconds(200)));
+  }
+}
+
+// A file played on the data time of its samples at the rate (the first at once), or at once.
+void play_file(SourceRun& run, const GatewayOptions& o, Publisher& out,
+               const std::atomic<bool>& stop) {
+  FileLines lines(run.spec.path);
+  std::string line;
+  std::optional<std::int64_t> first_ns;
+  Clock::time_point start;
+  while (!stop.load() && lines.next(line)) {
+    const std::optional<icd::Track> t = run.sample_of(line, std::nullopt);
+    if (!t) continue;
+    if (!o.fast) {
+      if (!first_ns) {
+        first_ns = t->time_ns;
+        start = Clock::now();
+      }
+      const auto since_ns = static_cast<double>(t->time_ns - *first_ns) / o.rate;
+      sleep_until(start + std::chrono::nanoseconds(static_cast<std::int64_t>(since_ns)), stop);
+    }
+    run.publish(*t, out);
+  }
+}
+
+// A live feed until `stop`, each line timed by its own date and time, else by its reception.
+void follow_tcp(SourceRun& run, Publisher& out, const std::atomic<bool>& stop) {
+  TcpLines lines(run.spec.host, run.spec.port, stop);
+  std::string line;
+  while (lines.next(line))
+    if (const std::optional<icd::Track> t = run.sample_of(line, wall_now_ns()))
+      run.publish(*t, out);
+}
+
+nlohmann::json dropped_json(const surveillance::DropCounts& a, const surveillance::DropCounts& b) {
+  nlohmann::json out = nlohmann::json::object();
+  for (std::size_t i = 0; i < surveillance::kDropKinds; ++i)
+    if (const std::uint64_t n = a.by_reason.at(i) + b.by_reason.at(i); n != 0)
+      out[std::string(surveillance::drop_name(static_cast<Drop>(i)))] = n;
+  return out;
+}
+
+}  // namespace
+
+std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) {
+  const Clock::time_point started = Clock::now();
+  std::vector<SourceRun> runs(o.sources.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    runs[i].spec = o.sources[i];
+    runs[i].feed = std::make_unique<surveillance::SbsFeed>(
+        o.sbs_timezone, surveillance::SbsTrackerSettings{o.max_velocity_age_s, o.alt_quantum_m});
+    // A file that cannot be read is an input error before anything is published.
+    if (runs[i].spec.kind == SourceSpec::Kind::kSbsFile) (void)FileLines(runs[i].spec.path);
+  }
+  Publisher out(o);
+  if (o.wait_readers > 0 && !out.wait_for_readers(o.wait_readers))
+    common::log_warn("atm/tracks: fewer than {} readers after {} s; playing anyway", o.wait_readers,
+                     kReaderWait.count());
+  std::vector<std::exception_ptr> failed(runs.size());
+  {
+    std::vector<std::jthread> threads;
+    for (std::size_t i = 0; i < runs.size(); ++i)
+      threads.emplace_back([&run = runs[i], &failure = failed[i], &o, &out, &stop] {
+        try {
+          if (run.spec.kind == SourceSpec::Kind::kSbsFile) {
+            play_file(run, o, out, stop);
+          } else {
+            follow_tcp(run, out, stop);
+          }
+        } catch (...) {
+          failure = std::current_exception();
+        }
+      });
+  }
+  for (const std::exception_ptr& e : failed)
+    if (e) std::rethrow_exception(e);
+  nlohmann::json summary;
+  nlohmann::json sources = nlohmann::json::array();
+  std::uint64_t records = 0, reports = 0, published = 0;
+  surveillance::DropCounts all, none;
+  for (const SourceRun& run : runs) {
+    const surveillance::FeedCounts& c = run.feed->counts();
+    nlohmann::json s{{"source", run.spec.text},
+                     {"records", c.lines},
+                     {"reports", c.messages},
+                     {"samples", c.samples},
+                     {"aircraft", run.feed->aircraft()},
+                     {"published", run.published},
+                     {"rejected", dropped_json(c.drops, run.late)}};
+    const std::optional<double> p50 = common::nearest_rank(run.data_age_s, 0.5);
+    const std::optional<double> p99 = common::nearest_rank(run.data_age_s, 0.99);
+    s["data_age_s_p50"] = p50 ? nlohmann::json(*p50) : nlohmann::json(nullptr);
+    s["data_age_s_p99"] = p99 ? nlohmann::json(*p99) : nlohmann::json(nullptr);
+    if (p50) common::log_info("{}: data age p50 {:.2f} s, p99 {:.2f} s", run.spec.text, *p50, *p99);
+    sources.push_back(std::move(s));
+    records += c.lines;
+    reports += c.messages;
+    published += run.published;
+    for (std::size_t i = 0; i < surveillance::kDropKinds; ++i)
+      all.by_reason.at(i) += c.drops.by_reason.at(i) + run.late.by_reason.at(i);
+  }
+  summary["records"] = records;
+  summary["reports"] = reports;
+  summary["tracks"] = out.tracks();
+  summary["published"] = published;
+  summary["rejected"] = dropped_json(all, none);
+  summary["sources"] = std::move(sources);
+  summary["wall_s"] = std::chrono::duration<double>(Clock::now() - started).count();
+  return summary.dump();
+}
+
+}  // namespace atc::gateway

@@ -1,0 +1,32 @@
+// atc-gateway's run: each source on a thread of its own, its lines into track samples, at most
+// one per track per interval published on atm/tracks; a summary at the end.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "gateway_source.hpp"
+
+namespace atc::gateway {
+
+struct GatewayOptions {
+  std::vector<SourceSpec> sources;
+  int domain = 0;
+  std::string profile;
+  double rate = 1.0;  ///< file sources: data seconds per wall second
+  bool fast = false;  ///< file sources: no pacing
+  std::string sbs_timezone = "UTC";
+  double min_interval_s = 1.0;
+  double max_velocity_age_s = 5.0;
+  double alt_quantum_m = 7.62;
+  std::size_t wait_readers = 0;  ///< file sources wait (up to 10 s) for this many track readers
+};
+
+/// Runs until every file source has ended (and then returns), or, with a live source, until
+/// `stop`. The summary is one JSON object (docs/ICD.md, atc-gateway --json).
+std::string run_gateway(const GatewayOptions& options, const std::atomic<bool>& stop);
+
+}  // namespace atc::gateway

@@ -1,0 +1,65 @@
+// atc-gateway's sources as named on its command line (docs/ICD.md, "Surveillance sources"), and
+// the line readers of the SBS-1 ones: a file, or a TCP feed that reconnects.
+#pragma once
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <fstream>
+#include <optional>
+#include <string>
+
+namespace atc::gateway {
+
+struct SourceSpec {
+  enum class Kind { kSbsFile, kSbsTcp };
+  Kind kind = Kind::kSbsFile;
+  std::string text;  ///< as given
+  std::string path;  ///< kSbsFile
+  std::string host;  ///< kSbsTcp
+  std::uint16_t port = 0;
+};
+
+/// Parses one SOURCE argument. @throws common::UsageError naming it (the sources this gateway
+/// does not read yet, ASTERIX and OpenSky, included).
+SourceSpec parse_source(const std::string& text);
+
+/// Lines of a file; one at a time.
+class FileLines {
+ public:
+  /// @throws common::InputError if the file cannot be opened.
+  explicit FileLines(const std::string& path);
+  /// The next line (without its LF); false at the end of the file.
+  bool next(std::string& line);
+
+ private:
+  std::ifstream in_;
+};
+
+/// Lines of a TCP feed (dump1090's port 30003), reconnecting once a second while it is down.
+class TcpLines {
+ public:
+  TcpLines(std::string host, std::uint16_t port, const std::atomic<bool>& stop);
+  ~TcpLines();
+  TcpLines(const TcpLines&) = delete;
+  TcpLines& operator=(const TcpLines&) = delete;
+
+  /// The next line (without its LF); false once `stop` is set.
+  bool next(std::string& line);
+  /// Times the connection was made.
+  std::uint64_t connections() const { return connections_; }
+
+ private:
+  bool connect_once();
+  void close_socket();
+
+  std::string host_;
+  std::uint16_t port_;
+  const std::atomic<bool>& stop_;
+  int fd_ = -1;
+  std::string buffer_;
+  std::uint64_t connections_ = 0;
+  std::optional<std::chrono::steady_clock::time_point> down_since_;
+};
+
+}  // namespace atc::gateway

@@ -1,0 +1,136 @@
+// atc-gateway as a child process on a loopback domain: the Kansai SBS-1 capture played --fast
+// reaches a reader of atm/tracks as the file has it (each sample's position is the file's line
+// at that time, read here by plain splitting, not by the gateway's decoder), in UTC; bad
+// sources and zones exit 2 with one clear line.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "atc/dds/reader.hpp"
+#include "test_support.hpp"
+
+namespace atc::dds::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::string kKansai =
+    std::string(ATC_SHARED_DIR) + "/realdata/sbs1/adsb202201082242_kansai_japan.csv";
+const std::vector<std::string> kEnv{"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR};
+
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) f.push_back(field);
+  if (!line.empty() && line.back() == ',') f.emplace_back();
+  return f;
+}
+
+// "2022/01/08" "22:42:15.605" in Japan (UTC+9, no daylight saving) to UTC ms.
+std::int64_t utc_ms(const std::string& date, const std::string& time) {
+  const std::chrono::year_month_day ymd{
+      std::chrono::year{std::stoi(date.substr(0, 4))},
+      std::chrono::month{static_cast<unsigned>(std::stoi(date.substr(5, 2)))},
+      std::chrono::day{static_cast<unsigned>(std::stoi(date.substr(8, 2)))}};
+  const std::int64_t day_s = std::chrono::sys_days{ymd}.time_since_epoch().count() * 86'400LL;
+  const std::int64_t tod_ms =
+      (std::stoi(time.substr(0, 2)) * 3600LL + std::stoi(time.substr(3, 2)) * 60LL) * 1000LL +
+      std::llround(std::stod(time.substr(6)) * 1000.0);
+  return (day_s - 9LL * 3600) * 1000 + tod_ms;
+}
+
+TEST(AtcGateway, TheKansaiCapturePlayedFastArrivesAsTheFileHasIt) {
+  if (!std::filesystem::exists(kKansai)) GTEST_SKIP() << "no " << kKansai << ": cannot play it";
+  // The file as plain text: each airborne position by (address, UTC ms), and the aircraft with
+  // both positions and velocities.
+  std::map<std::pair<std::string, std::int64_t>, std::pair<double, double>> positions;
+  std::set<std::string> with_position, with_velocity;
+  {
+    std::ifstream in(kKansai);
+    std::string line;
+    while (std::getline(in, line)) {
+      const std::vector<std::string> f = fields_of(line);
+      ASSERT_EQ(f.size(), 22U) << line;
+      if (f[1] == "4" && !f[12].empty()) with_velocity.insert(f[4]);
+      if (f[1] != "3" || f[14].empty()) continue;
+      with_position.insert(f[4]);
+      positions[{f[4], utc_ms(f[6], f[7])}] = {std::stod(f[14]), std::stod(f[15])};
+    }
+  }
+  std::set<std::string> expected;
+  for (const std::string& a : with_position)
+    if (with_velocity.count(a) != 0) expected.insert(a);
+  ASSERT_EQ(with_position.size(), 15U);
+  ASSERT_EQ(expected.size(), 14U);  // 76CD14: one position, no velocity ever
+
+  const int domain = domain_id(kGateway);
+  Participant p(local_options(domain));
+  Reader<icd::Track> reader(p);
+  Child gateway(
+      {ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local", "--fast",
+       "--sbs-timezone", "Asia/Tokyo", "--wait-readers", "1", "--json", "sbs:" + kKansai},
+      kEnv);
+  std::map<std::string, std::size_t> heard;
+  std::size_t mismatched = 0;
+  std::int64_t first_ns = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (!gateway.poll() && std::chrono::steady_clock::now() < deadline) {
+    for (const Received<icd::Track>& r : reader.take(1ms)) {
+      if (!r.meta.valid_data) continue;
+      const icd::Track& t = r.data;
+      ++heard[t.track_id];
+      if (first_ns == 0) first_ns = t.time_ns;
+      const auto at = positions.find({t.track_id, t.time_ns / 1'000'000});
+      if (at == positions.end() || at->second != std::pair{t.lat_deg, t.lon_deg}) ++mismatched;
+      EXPECT_EQ(t.source, icd::TrackSource::kAdsb);
+      EXPECT_EQ(t.time_ns % 1'000'000, 0) << "the file's times are in ms";
+    }
+  }
+  ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  std::string last, line;
+  while (gateway.read_line(line, 100ms)) last = line;
+  const nlohmann::json summary = nlohmann::json::parse(last);
+  EXPECT_EQ(summary.at("records"), 30'796);
+  EXPECT_EQ(summary.at("tracks"), 14);
+  EXPECT_EQ(summary.at("rejected").at("no_velocity"), 248) << last;
+  std::set<std::string> heard_ids;
+  for (const auto& [id, n] : heard) heard_ids.insert(id);
+  EXPECT_EQ(heard_ids, expected);
+  EXPECT_EQ(mismatched, 0U);
+  // Times are UTC: every sample matched a line at its time less the nine hours of Japan, and
+  // none is before the file's first position, 13:42:15.605 UTC (a best-effort reader may miss
+  // the very first samples right after matching).
+  EXPECT_GE(first_ns, 1'641'649'335'605'000'000LL);
+}
+
+TEST(AtcGateway, BadSourcesAndZonesExit2WithOneLine) {
+  const int domain = domain_id(kGateway);
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"pcap:x.pcap"}, "pcap: is not read yet"},
+      {{"nonsense"}, "not a source"},
+      {{"sbs+tcp://localhost:99999"}, "PORT 1 to 65535"},
+      {{"sbs:/nonexistent/file.csv"}, "cannot open"},
+      {{"--sbs-timezone", "Mars/Olympus", "sbs:" + kKansai}, "unknown time zone \"Mars/Olympus\""}};
+  for (const auto& [args, says] : cases) {
+    std::vector<std::string> argv{ATC_GATEWAY_PATH, "--domain", std::to_string(domain)};
+    argv.insert(argv.end(), args.begin(), args.end());
+    Child gateway(argv, kEnv);
+    EXPECT_EQ(gateway.wait(10s), 2) << args.back();
+    const std::string err = gateway.stderr_text();
+    EXPECT_NE(err.find(says), std::string::npos) << err;
+  }
+}
+
+}  // namespace
+}  // namespace atc::dds::test
