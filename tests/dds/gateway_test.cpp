@@ -1,11 +1,16 @@
 // atc-gateway as a child process on a loopback domain: the Kansai SBS-1 capture played --fast
 // reaches a reader of atm/tracks as the file has it (each sample's position is the file's line
-// at that time, read here by plain splitting, not by the gateway's decoder), in UTC; bad
-// sources and zones exit 2 with one clear line.
+// at that time, read here by plain splitting, not by the gateway's decoder), in UTC; Debian's
+// dump1090-mutability, replaying a real capture, serves the gateway the aircraft it decodes
+// itself; bad sources and zones exit 2 with one clear line.
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -112,6 +117,82 @@ TEST(AtcGateway, TheKansaiCapturePlayedFastArrivesAsTheFileHasIt) {
   // none is before the file's first position, 13:42:15.605 UTC (a best-effort reader may miss
   // the very first samples right after matching).
   EXPECT_GE(first_ns, 1'641'649'335'605'000'000LL);
+}
+
+// A TCP port on the loopback that nothing listens on now.
+int free_port() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t size = sizeof a;
+  EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), size), 0);
+  EXPECT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size), 0);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+TEST(AtcGateway, Dump1090ServesTheAircraftItDecodes) {
+  const std::string capture = std::string(ATC_SHARED_DIR) + "/realdata/dump1090/modes1_2m4.bin";
+  if (!std::filesystem::exists(capture)) GTEST_SKIP() << "no " << capture << ": nothing to replay";
+  if (std::system("command -v dump1090-mutability > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "dump1090-mutability is not installed (deploy/install-deps.sh installs it)";
+  const std::string port = std::to_string(free_port());
+  const int domain = domain_id(kGateway);
+  Participant p(local_options(domain));
+  Reader<icd::Track> reader(p);
+  // The gateway first: it connects once dump1090 listens. dump1090 replays the capture and
+  // exits at its end (the sleeps keep its input open while the gateway connects), stamping
+  // its lines with its own clock (TZ=UTC, the gateway's default zone).
+  Child gateway({ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local",
+                 "--min-interval", "0", "--json", "sbs+tcp://127.0.0.1:" + port},
+                kEnv);
+  Child dump1090({"/bin/sh", "-c",
+                  "(sleep 2; cat '" + capture +
+                      "'; sleep 3) | dump1090-mutability --ifile - "
+                      "--throttle --net --quiet --net-bind-address 127.0.0.1 --net-sbs-port " +
+                      port +
+                      " --net-ri-port 0 --net-ro-port 0 --net-bi-port 0 --net-bo-port 0 "
+                      "--net-http-port 0 --net-heartbeat 0"},
+                 {"TZ=UTC"});
+  std::vector<icd::Track> heard;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (!dump1090.poll() && std::chrono::steady_clock::now() < deadline)
+    for (const Received<icd::Track>& r : reader.take(10ms))
+      if (r.meta.valid_data) heard.push_back(r.data);
+  ASSERT_EQ(dump1090.wait(5s), 0) << dump1090.stderr_text();
+  for (const Received<icd::Track>& r : reader.take(200ms))
+    if (r.meta.valid_data) heard.push_back(r.data);
+  gateway.signal(SIGTERM);
+  ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  std::string last, line;
+  while (gateway.read_line(line, 100ms)) last = line;
+  const nlohmann::json summary = nlohmann::json::parse(last);
+  EXPECT_EQ(summary.at("records"), 319) << last;  // the 319 lines dump1090 makes of it
+  EXPECT_EQ(summary.at("tracks"), 1) << last;
+  // The README's aircraft: 4D2023 AMC421, descending from 24,275 to 20,025 ft, track 158,
+  // south of Sicily; its velocities (MSG 4 of modes1.sbs, the same lines) are 371 to 389 kt and
+  // -1,728 to -1,984 ft/min, in the 64 ft/min steps of ADS-B's vertical rate (the README's
+  // "378-389 kt at -1920/-1984 ft/min" leaves out the first ones).
+  ASSERT_FALSE(heard.empty()) << gateway.stderr_text();
+  bool identified = false;
+  for (const icd::Track& t : heard) {
+    EXPECT_EQ(t.track_id, "4D2023");
+    EXPECT_EQ(t.icao24, 0x4D2023U);
+    identified = identified || t.callsign == "AMC421";
+    EXPECT_TRUE(t.callsign.empty() || t.callsign == "AMC421") << t.callsign;
+    EXPECT_GE(t.alt_m, 20025 * 0.3048 - 1e-6);
+    EXPECT_LE(t.alt_m, 24275 * 0.3048 + 1e-6);
+    const double vr_fpm = t.vs_mps * 60.0 / 0.3048, gs_kt = t.gs_mps * 3600.0 / 1852.0;
+    EXPECT_TRUE(vr_fpm >= -1984 - 1e-6 && vr_fpm <= -1728 + 1e-6) << vr_fpm;
+    EXPECT_NEAR(vr_fpm / 64.0, std::round(vr_fpm / 64.0), 1e-6) << vr_fpm;
+    EXPECT_TRUE(gs_kt >= 371 - 1e-6 && gs_kt <= 389 + 1e-6) << gs_kt;
+    EXPECT_NEAR(t.track_deg, 158.0, 1.0);
+    EXPECT_TRUE(t.lat_deg >= 36.95 && t.lat_deg <= 37.11 && t.lon_deg >= 13.78 &&
+                t.lon_deg <= 13.86)
+        << t.lat_deg << " " << t.lon_deg;
+  }
+  EXPECT_TRUE(identified);
 }
 
 TEST(AtcGateway, BadSourcesAndZonesExit2WithOneLine) {
