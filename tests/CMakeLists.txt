@@ -283,6 +283,10 @@ add_test(NAME atc_eval_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/eval_
                                    $<TARGET_FILE:atc-eval>)
 set_tests_properties(atc_eval_cli PROPERTIES LABELS integration TIMEOUT 120)
 
+add_test(NAME atc_gateway_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/gateway_cli_test.sh
+                                      $<TARGET_FILE:atc-gateway>)
+set_tests_properties(atc_gateway_cli PROPERTIES LABELS integration TIMEOUT 120)
+
 # trainer/reproduce.sh's figures and summary from real (small) atc-eval and atc-train outputs.
 add_test(NAME reproduce_plots COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/reproduce_plots_test.sh
                                       $<TARGET_FILE:atc-eval> $<TARGET_FILE:atc-train> ${PROJECT_SOURCE_DIR})

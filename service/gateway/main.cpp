@@ -13,6 +13,7 @@
 #include "atc/common/stop_signal.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/git_revision.hpp"
+#include "gateway_bench.hpp"
 #include "gateway_run.hpp"
 
 namespace {
@@ -37,7 +38,14 @@ int program(CLI::App& app, int argc, char** argv) {
   std::optional<std::int64_t> domain;
   bool json = false;
   o.profile = atc::dds::kDefaultProfile;
-  app.add_option("SOURCE", sources, "sbs:FILE or sbs+tcp://HOST:PORT (one or more)")->required();
+  app.add_option("SOURCE", sources, "sbs:FILE or sbs+tcp://HOST:PORT (one or more)");
+  int repeats = 5;
+  bool bench_json = false;
+  CLI::App* bench = app.add_subcommand("bench", "measure decoding on one core (medians)");
+  bench->add_option("--repeats", repeats, "repeats per figure")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  bench->add_flag("--json", bench_json, "one JSON object on the last stdout line");
   app.add_option("--domain", domain, "DDS domain id 0..232 (default: $ATC_DOMAIN, else 0)");
   app.add_option("--profile", o.profile,
                  "Fast DDS XML participant profile (deploy/dds/NAME.xml; $ATC_DDS_PROFILES "
@@ -67,6 +75,12 @@ int program(CLI::App& app, int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--json", json, "a summary, one JSON object on the last stdout line");
   app.parse(argc, argv);
+  if (*bench) {
+    const std::string figures = atc::gateway::run_bench(repeats);
+    std::cout << (bench_json ? figures : "atc-gateway bench: " + figures) << '\n';
+    return 0;
+  }
+  if (sources.empty()) throw atc::common::UsageError("SOURCE is required (or the bench command)");
   for (const std::string& s : sources) o.sources.push_back(atc::gateway::parse_source(s));
   o.domain = atc::common::resolve_domain(domain);
   const std::string summary = atc::gateway::run_gateway(o, stop);

@@ -1,0 +1,51 @@
+#!/bin/sh
+# atc-gateway on the command line: --help, --version, usage errors with one line on stderr, and
+# `bench --json`'s figures (every key, nothing refused in its own feed).
+set -u
+gateway_bin="$1"
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+# expect_usage_error NAME WORD ARGS...: exit 2 and one stderr line containing WORD.
+expect_usage_error() {
+  name="$1"
+  word="$2"
+  shift 2
+  "$gateway_bin" "$@" > "$dir/u.out" 2> "$dir/u.err"
+  code=$?
+  [ "$code" -eq 2 ] || fail "$name: exit $code, not 2: $(cat "$dir/u.err")"
+  grep -q -- "$word" "$dir/u.err" || fail "$name: stderr does not name $word: $(cat "$dir/u.err")"
+  [ "$(wc -l < "$dir/u.err")" -eq 1 ] || fail "$name: not one line on stderr: $(cat "$dir/u.err")"
+  [ -s "$dir/u.out" ] && fail "$name: wrote to stdout: $(cat "$dir/u.out")"
+}
+
+"$gateway_bin" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
+for flag in --domain --profile --rate --fast --sbs-timezone --min-interval --max-velocity-age \
+            --alt-quantum --wait-readers --json --log-level bench; do
+  grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
+done
+"$gateway_bin" --version > "$dir/version.out" 2>&1 || fail "--version exited $?"
+grep -q "atc-gateway" "$dir/version.out" || fail "--version does not name the program"
+
+expect_usage_error "no source" "SOURCE is required"
+expect_usage_error "unknown source" "not a source" ftp://x
+expect_usage_error "asterix not yet" "not read yet" asterix+udp://239.0.0.1:8600
+expect_usage_error "bad port" "PORT 1 to 65535" sbs+tcp://host:0
+expect_usage_error "rate and fast" "excludes" --rate 2 --fast sbs:x
+expect_usage_error "negative interval" "min-interval" --min-interval -1 sbs:x
+expect_usage_error "missing file" "cannot open" sbs:"$dir/none.csv"
+expect_usage_error "unknown zone" "Nowhere/Land" --sbs-timezone Nowhere/Land sbs:"$dir/none.csv"
+
+"$gateway_bin" bench --repeats 1 --json > "$dir/bench.out" 2> "$dir/bench.err" || fail "bench exited $?"
+python3 - "$dir/bench.out" << 'PY' || fail "bench --json: $(cat "$dir/bench.out")"
+import json, sys
+j = json.loads(open(sys.argv[1]).read().splitlines()[-1])
+for key in ("sbs_lines", "sbs_samples", "sbs_rejected", "sbs_lines_per_s", "repeats"):
+    assert key in j, key
+assert j["sbs_rejected"] == 0 and j["sbs_samples"] > 0 and j["sbs_lines_per_s"] > 0, j
+PY
+
+[ "$failures" -eq 0 ] || exit 1
+echo "ok: atc-gateway's command line"
