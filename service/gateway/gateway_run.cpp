@@ -17,6 +17,7 @@
 #include "atc/common/quantile.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/writer.hpp"
+#include "atc/icd/limits.hpp"
 #include "atc/surveillance/report_drop.hpp"
 #include "atc/surveillance/sample_interval.hpp"
 #include "atc/surveillance/sbs_feed.hpp"
@@ -55,8 +56,14 @@ class Publisher {
       return false;
     }
     published_ids_.insert(t.track_id);
+    newest_ns_ = std::max(newest_ns_, t.time_ns);
     return true;
   }
+  std::int64_t newest_ns() const {
+    const std::lock_guard lock(mutex_);
+    return newest_ns_;
+  }
+  const dds::Participant& participant() const { return participant_; }
   bool wait_for_readers(std::size_t n) const { return tracks_.wait_for_readers(n, kReaderWait); }
   std::size_t tracks() const {
     const std::lock_guard lock(mutex_);
@@ -69,13 +76,17 @@ class Publisher {
   mutable std::mutex mutex_;
   surveillance::SampleInterval interval_;
   std::set<std::string> published_ids_;
+  std::int64_t newest_ns_ = 0;
 };
 
 // One source's run and what it brought.
 struct SourceRun {
   SourceSpec spec;
+  /// Guards what the health thread reads: the feed's counts, `late`, `published`, `last_line`.
+  mutable std::mutex mutex;
   std::unique_ptr<surveillance::SbsFeed> feed;
-  surveillance::DropCounts late;  ///< live samples refused for their time
+  std::optional<Clock::time_point> last_line;  ///< when its last line came
+  surveillance::DropCounts late;               ///< live samples refused for their time
   std::uint64_t published = 0;
   std::vector<double> data_age_s;  ///< live sources: reception minus data time
   std::map<Drop, Clock::time_point> logged;
@@ -92,6 +103,8 @@ struct SourceRun {
   /// The sample line makes, if any (a live line received at `received_ns`).
   std::optional<icd::Track> sample_of(const std::string& line,
                                       std::optional<std::int64_t> received_ns) {
+    const std::lock_guard lock(mutex);
+    last_line = Clock::now();
     std::optional<icd::Track> t = feed->on_line(line, received_ns);
     if (feed->last_line().kind == surveillance::SbsLineKind::kDropped)
       note_drop(feed->last_line().drop, "line " + std::to_string(feed->counts().lines) +
@@ -110,7 +123,9 @@ struct SourceRun {
   }
 
   void publish(const icd::Track& t, Publisher& out) {
-    if (out.publish(t)) ++published;
+    const bool written = out.publish(t);
+    const std::lock_guard lock(mutex);
+    if (written) ++published;
   }
 };
 
@@ -155,6 +170,64 @@ void follow_tcp(SourceRun& run, Publisher& out, const std::atomic<bool>& stop) {
       run.publish(*t, out);
 }
 
+// The gateway's atm/health once a second until `done`: samples received (reports decoded) and
+// processed (published), refusals by reason (the 16 most frequent), degraded while a live source
+// has been silent for the feed timeout (the reason names it).
+void report_health(const GatewayOptions& o, const std::vector<SourceRun>& runs,
+                   const Publisher& out, const std::atomic<bool>& done) {
+  dds::Writer<icd::ServiceHealth> writer(out.participant());
+  const auto timeout = std::chrono::duration<double>(o.feed_timeout_s);
+  const Clock::time_point started = Clock::now();
+  std::string logged_reason;
+  while (!done.load()) {
+    icd::ServiceHealth h;
+    h.instance = o.instance;
+    h.time_ns = wall_now_ns();
+    h.data_time_ns = h.processed_through_ns = out.newest_ns();
+    h.tracks = static_cast<std::uint32_t>(out.tracks());
+    surveillance::DropCounts drops;
+    std::string silent;
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const SourceRun& run = runs[i];
+      const std::lock_guard lock(run.mutex);
+      const surveillance::FeedCounts& c = run.feed->counts();
+      h.samples_received += c.messages;
+      h.samples_processed += run.published;
+      for (std::size_t k = 0; k < surveillance::kDropKinds; ++k)
+        drops.by_reason.at(k) += c.drops.by_reason.at(k) + run.late.by_reason.at(k);
+      const bool live = run.spec.kind == SourceSpec::Kind::kSbsTcp;
+      if (live && silent.empty() && Clock::now() - run.last_line.value_or(started) > timeout) {
+        silent = fmt::format("no input for {:g} s from {}", o.feed_timeout_s, run.spec.text);
+        if (silent.size() > icd::kStateReasonChars)
+          silent = fmt::format("no input for {:g} s from source {}", o.feed_timeout_s, i + 1);
+      }
+    }
+    h.rejected_samples = drops.total();
+    for (std::size_t k = 0; k < surveillance::kDropKinds; ++k)
+      if (drops.by_reason.at(k) != 0)
+        h.rejected_by_reason.push_back(
+            {std::string(surveillance::drop_name(static_cast<Drop>(k))), drops.by_reason.at(k)});
+    std::sort(
+        h.rejected_by_reason.begin(), h.rejected_by_reason.end(),
+        [](const icd::ReasonCount& a, const icd::ReasonCount& b) { return a.count > b.count; });
+    if (h.rejected_by_reason.size() > icd::kReasonCounts)
+      h.rejected_by_reason.resize(icd::kReasonCounts);
+    h.state = !silent.empty()           ? icd::HealthState::kDegraded
+              : h.samples_processed > 0 ? icd::HealthState::kRunning
+                                        : icd::HealthState::kStarting;
+    h.state_reason = silent;
+    if (silent != logged_reason) {
+      if (!silent.empty()) common::log_warn("degraded: {}", silent);
+      if (silent.empty()) common::log_info("running: every live source is heard");
+      logged_reason = silent;
+    }
+    if (const dds::WriteResult r = writer.write(h); !r)
+      common::log_warn("atm/health: not written: {}", r.message);
+    for (int i = 0; i < 10 && !done.load(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+}
+
 nlohmann::json dropped_json(const surveillance::DropCounts& a, const surveillance::DropCounts& b) {
   nlohmann::json out = nlohmann::json::object();
   for (std::size_t i = 0; i < surveillance::kDropKinds; ++i)
@@ -180,6 +253,8 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
     common::log_warn("atm/tracks: fewer than {} readers after {} s; playing anyway", o.wait_readers,
                      kReaderWait.count());
   std::vector<std::exception_ptr> failed(runs.size());
+  std::atomic<bool> sources_done{false};
+  std::jthread health([&] { report_health(o, runs, out, sources_done); });
   {
     std::vector<std::jthread> threads;
     for (std::size_t i = 0; i < runs.size(); ++i)
@@ -195,6 +270,8 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
         }
       });
   }
+  sources_done = true;
+  health.join();
   for (const std::exception_ptr& e : failed)
     if (e) std::rethrow_exception(e);
   nlohmann::json summary;

@@ -1,5 +1,6 @@
 // atc-gateway's run: each source on a thread of its own, its lines into track samples, at most
-// one per track per interval published on atm/tracks; a summary at the end.
+// one per track per interval published on atm/tracks; its own atm/health once a second; a
+// summary at the end.
 #pragma once
 
 #include <atomic>
@@ -23,6 +24,8 @@ struct GatewayOptions {
   double max_velocity_age_s = 5.0;
   double alt_quantum_m = 7.62;
   std::size_t wait_readers = 0;  ///< file sources wait (up to 10 s) for this many track readers
+  std::string instance = "atc-gateway";  ///< its atm/health instance
+  double feed_timeout_s = 10.0;          ///< a live source silent this long degrades the health
 };
 
 /// Runs until every file source has ended (and then returns), or, with a live source, until

@@ -13,6 +13,7 @@
 #include "atc/common/stop_signal.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/git_revision.hpp"
+#include "atc/icd/limits.hpp"
 #include "gateway_bench.hpp"
 #include "gateway_run.hpp"
 
@@ -27,7 +28,9 @@ constexpr std::string_view kAbout =
     "by its reception. Track ids are Mode S addresses (docs/ICD.md). Bad lines are counted "
     "and logged (at most once a minute per source and reason), never fatal. File sources "
     "play at --rate times their own timing (or --fast) and the gateway ends with them; with a "
-    "live source it runs until SIGINT or SIGTERM. --json prints a summary at the end. "
+    "live source it runs until SIGINT or SIGTERM. Its atm/health (--instance) goes out once a "
+    "second, degraded while a live source is silent for --feed-timeout. --json prints a "
+    "summary at the end. "
     "ASTERIX, pcap and OpenSky sources are not read yet.";
 
 // Declares the options, parses them, runs.
@@ -73,6 +76,12 @@ int program(CLI::App& app, int argc, char** argv) {
   app.add_option("--wait-readers", o.wait_readers,
                  "file sources start once this many atm/tracks readers matched (at most 10 s)")
       ->capture_default_str();
+  app.add_option("--instance", o.instance, "its atm/health instance (at most 64 characters)")
+      ->capture_default_str();
+  app.add_option("--feed-timeout", o.feed_timeout_s,
+                 "seconds a live source may be silent before the health is degraded, naming it")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_flag("--json", json, "a summary, one JSON object on the last stdout line");
   app.parse(argc, argv);
   if (*bench) {
@@ -81,6 +90,8 @@ int program(CLI::App& app, int argc, char** argv) {
     return 0;
   }
   if (sources.empty()) throw atc::common::UsageError("SOURCE is required (or the bench command)");
+  if (o.instance.empty() || o.instance.size() > atc::icd::kInstanceChars)
+    throw atc::common::UsageError("--instance: \"" + o.instance + "\" is not 1 to 64 characters");
   for (const std::string& s : sources) o.sources.push_back(atc::gateway::parse_source(s));
   o.domain = atc::common::resolve_domain(domain);
   const std::string summary = atc::gateway::run_gateway(o, stop);

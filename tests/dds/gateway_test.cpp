@@ -15,6 +15,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <string>
@@ -144,9 +145,11 @@ TEST(AtcGateway, Dump1090ServesTheAircraftItDecodes) {
   // The gateway first: it connects once dump1090 listens. dump1090 replays the capture and
   // exits at its end (the sleeps keep its input open while the gateway connects), stamping
   // its lines with its own clock (TZ=UTC, the gateway's default zone).
-  Child gateway({ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local",
-                 "--min-interval", "0", "--json", "sbs+tcp://127.0.0.1:" + port},
-                kEnv);
+  Reader<icd::ServiceHealth> health(p);
+  Child gateway(
+      {ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local", "--min-interval",
+       "0", "--instance", "gateway-under-test", "--json", "sbs+tcp://127.0.0.1:" + port},
+      kEnv);
   Child dump1090({"/bin/sh", "-c",
                   "(sleep 2; cat '" + capture +
                       "'; sleep 3) | dump1090-mutability --ifile - "
@@ -156,10 +159,14 @@ TEST(AtcGateway, Dump1090ServesTheAircraftItDecodes) {
                       "--net-http-port 0 --net-heartbeat 0"},
                  {"TZ=UTC"});
   std::vector<icd::Track> heard;
+  std::optional<icd::ServiceHealth> last_health;
   const auto deadline = std::chrono::steady_clock::now() + 30s;
-  while (!dump1090.poll() && std::chrono::steady_clock::now() < deadline)
+  while (!dump1090.poll() && std::chrono::steady_clock::now() < deadline) {
     for (const Received<icd::Track>& r : reader.take(10ms))
       if (r.meta.valid_data) heard.push_back(r.data);
+    for (const Received<icd::ServiceHealth>& r : health.take(0ms))
+      if (r.meta.valid_data) last_health = r.data;
+  }
   ASSERT_EQ(dump1090.wait(5s), 0) << dump1090.stderr_text();
   for (const Received<icd::Track>& r : reader.take(200ms))
     if (r.meta.valid_data) heard.push_back(r.data);
@@ -193,6 +200,34 @@ TEST(AtcGateway, Dump1090ServesTheAircraftItDecodes) {
         << t.lat_deg << " " << t.lon_deg;
   }
   EXPECT_TRUE(identified);
+  // Its health while dump1090 served it: running, the lines counted with their refusals.
+  ASSERT_TRUE(last_health);
+  EXPECT_EQ(last_health->instance, "gateway-under-test");
+  EXPECT_EQ(last_health->state, icd::HealthState::kRunning) << last_health->state_reason;
+  EXPECT_GT(last_health->samples_received, 0U);
+  EXPECT_GT(last_health->samples_processed, 0U);
+  EXPECT_EQ(last_health->tracks, 1U);
+}
+
+TEST(AtcGateway, ASilentLiveFeedDegradesItsHealthNamingIt) {
+  const std::string port = std::to_string(free_port());  // nothing listens there
+  const int domain = domain_id(kGateway);
+  Participant p(local_options(domain));
+  Reader<icd::ServiceHealth> health(p);
+  Child gateway({ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local",
+                 "--feed-timeout", "1", "sbs+tcp://127.0.0.1:" + port},
+                kEnv);
+  std::optional<icd::ServiceHealth> degraded;
+  const auto deadline = std::chrono::steady_clock::now() + 15s;
+  while (!degraded && std::chrono::steady_clock::now() < deadline)
+    for (const Received<icd::ServiceHealth>& r : health.take(50ms))
+      if (r.meta.valid_data && r.data.state == icd::HealthState::kDegraded) degraded = r.data;
+  gateway.signal(SIGTERM);
+  EXPECT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  ASSERT_TRUE(degraded) << gateway.stderr_text();
+  EXPECT_EQ(degraded->instance, "atc-gateway");
+  EXPECT_EQ(degraded->state_reason, "no input for 1 s from sbs+tcp://127.0.0.1:" + port);
+  EXPECT_NE(gateway.stderr_text().find("degraded: no input for 1 s"), std::string::npos);
 }
 
 TEST(AtcGateway, BadSourcesAndZonesExit2WithOneLine) {

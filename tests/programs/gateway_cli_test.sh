@@ -23,7 +23,7 @@ expect_usage_error() {
 
 "$gateway_bin" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
 for flag in --domain --profile --rate --fast --sbs-timezone --min-interval --max-velocity-age \
-            --alt-quantum --wait-readers --json --log-level bench; do
+            --alt-quantum --wait-readers --instance --feed-timeout --json --log-level bench; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
 done
 "$gateway_bin" --version > "$dir/version.out" 2>&1 || fail "--version exited $?"
