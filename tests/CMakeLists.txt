@@ -315,5 +315,6 @@ math(EXPR ATC_LOOP_SAFETY_TEST_DOMAIN "${ATC_TEST_DOMAIN_BASE} + 32")  # kLoopSa
 add_test(NAME atc_loop_safety COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/loop_safety_test.sh
                                       $<TARGET_FILE:atc-loop> $<TARGET_FILE:atc-sim>
                                       ${PROJECT_SOURCE_DIR} ${ATC_LOOP_SAFETY_TEST_DOMAIN})
-set_tests_properties(atc_loop_safety PROPERTIES LABELS integration TIMEOUT 300
+# About 150 s alone; twice that beside other loops (a background atc-loop run, ctest -j2).
+set_tests_properties(atc_loop_safety PROPERTIES LABELS integration TIMEOUT 600
                      FIXTURES_REQUIRED dds_shm)

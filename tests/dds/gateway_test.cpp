@@ -139,7 +139,7 @@ TEST(AtcGateway, Dump1090ServesTheAircraftItDecodes) {
   if (std::system("command -v dump1090-mutability > /dev/null 2>&1") != 0)
     GTEST_SKIP() << "dump1090-mutability is not installed (deploy/install-deps.sh installs it)";
   const std::string port = std::to_string(free_port());
-  const int domain = domain_id(kGateway);
+  const int domain = domain_id(kGatewayLive);
   Participant p(local_options(domain));
   Reader<icd::Track> reader(p);
   // The gateway first: it connects once dump1090 listens. dump1090 replays the capture and
@@ -211,7 +211,7 @@ TEST(AtcGateway, Dump1090ServesTheAircraftItDecodes) {
 
 TEST(AtcGateway, ASilentLiveFeedDegradesItsHealthNamingIt) {
   const std::string port = std::to_string(free_port());  // nothing listens there
-  const int domain = domain_id(kGateway);
+  const int domain = domain_id(kGatewayHealth);
   Participant p(local_options(domain));
   Reader<icd::ServiceHealth> health(p);
   Child gateway({ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local",

@@ -45,15 +45,17 @@ enum DomainOffset : int {
   kInstalled = 27,  ///< tests/programs/install_test.sh: the installed atc-advisor
   kTooLongDisplay = 28,
   kTooLongController = 29,
-  kLoop = 30,          ///< tests/programs/loop_cli_test.sh: atc-loop's run
-  kSimPaced = 31,      ///< atc-sim run --paced-by
-  kLoopSafety = 32,    ///< tests/programs/loop_safety_test.sh: atc-loop's two runs
-  kSimPacedEnd = 33,   ///< atc-sim run --paced-by, a scenario's end
-  kPlainTypes = 34,    ///< the ICD's plain types through Writer and Reader
-  kPlainTooLong = 35,  ///< a plain sample over its bound refused by the Writer
-  kTakeOrder = 36,     ///< several waiting samples taken in the order they arrived
-  kGateway = 37,       ///< atc-gateway's SBS-1 file played onto atm/tracks
-  kOffsetsEnd = 38,    ///< a run's base owns 40 ids (tests/CMakeLists.txt)
+  kLoop = 30,           ///< tests/programs/loop_cli_test.sh: atc-loop's run
+  kSimPaced = 31,       ///< atc-sim run --paced-by
+  kLoopSafety = 32,     ///< tests/programs/loop_safety_test.sh: atc-loop's two runs
+  kSimPacedEnd = 33,    ///< atc-sim run --paced-by, a scenario's end
+  kPlainTypes = 34,     ///< the ICD's plain types through Writer and Reader
+  kPlainTooLong = 35,   ///< a plain sample over its bound refused by the Writer
+  kTakeOrder = 36,      ///< several waiting samples taken in the order they arrived
+  kGateway = 37,        ///< atc-gateway's SBS-1 file played onto atm/tracks
+  kGatewayLive = 38,    ///< atc-gateway reading dump1090's SBS-1 port
+  kGatewayHealth = 39,  ///< atc-gateway's health with a silent live feed
+  kOffsetsEnd = 40,     ///< a run's base owns 40 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.
