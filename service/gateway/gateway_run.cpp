@@ -32,6 +32,8 @@ constexpr std::chrono::seconds kLogEvery{60};  ///< at most one log line per sou
 constexpr std::chrono::seconds kReaderWait{10};
 /// A live sample further than this ahead of the wall clock is refused (time_ahead).
 constexpr double kMaxAheadS = 30.0;
+/// A live source's data age percentiles are over its last this many samples.
+constexpr std::size_t kAgesKept = 100'000;
 
 std::int64_t wall_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -42,7 +44,7 @@ std::int64_t wall_now_ns() {
 // The one writer of atm/tracks, at most one sample per track per interval.
 class Publisher {
  public:
-  Publisher(const GatewayOptions& o)
+  explicit Publisher(const GatewayOptions& o)
       : participant_(dds::participant_options(o.domain, o.profile)),
         tracks_(participant_),
         interval_(o.min_interval_s) {}
@@ -88,7 +90,8 @@ struct SourceRun {
   std::optional<Clock::time_point> last_line;  ///< when its last line came
   surveillance::DropCounts late;               ///< live samples refused for their time
   std::uint64_t published = 0;
-  std::vector<double> data_age_s;  ///< live sources: reception minus data time
+  std::vector<double> data_age_s;  ///< live sources: reception minus data time, the last kAgesKept
+  std::size_t ages_seen = 0;
   std::map<Drop, Clock::time_point> logged;
 
   void note_drop(Drop why, const std::string& detail) {
@@ -118,7 +121,12 @@ struct SourceRun {
                                               t->track_id, -age_s));
       return std::nullopt;
     }
-    data_age_s.push_back(age_s);
+    if (data_age_s.size() < kAgesKept) {
+      data_age_s.push_back(age_s);
+    } else {
+      data_age_s[ages_seen % kAgesKept] = age_s;
+    }
+    ++ages_seen;
     return t;
   }
 
