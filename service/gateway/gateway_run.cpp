@@ -30,6 +30,7 @@ using surveillance::Drop;
 
 constexpr std::chrono::seconds kLogEvery{60};  ///< at most one log line per source and reason
 constexpr std::chrono::seconds kReaderWait{10};
+constexpr std::chrono::milliseconds kDiscoverySettle{500};
 /// A live sample further than this ahead of the wall clock is refused (time_ahead).
 constexpr double kMaxAheadS = 30.0;
 /// A live source's data age percentiles are over its last this many samples.
@@ -257,9 +258,14 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
     if (runs[i].spec.kind == SourceSpec::Kind::kSbsFile) (void)FileLines(runs[i].spec.path);
   }
   Publisher out(o);
-  if (o.wait_readers > 0 && !out.wait_for_readers(o.wait_readers))
-    common::log_warn("atm/tracks: fewer than {} readers after {} s; playing anyway", o.wait_readers,
-                     kReaderWait.count());
+  if (o.wait_readers > 0) {
+    if (!out.wait_for_readers(o.wait_readers))
+      common::log_warn("atm/tracks: fewer than {} readers after {} s; playing anyway",
+                       o.wait_readers, kReaderWait.count());
+    // The writer has matched them; they match it a moment later (discovery runs both ways), and
+    // a best-effort sample written before that is lost to them.
+    std::this_thread::sleep_for(kDiscoverySettle);
+  }
   std::vector<std::exception_ptr> failed(runs.size());
   std::atomic<bool> sources_done{false};
   std::jthread health([&] { report_health(o, runs, out, sources_done); });

@@ -74,7 +74,8 @@ int program(CLI::App& app, int argc, char** argv) {
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   app.add_option("--wait-readers", o.wait_readers,
-                 "file sources start once this many atm/tracks readers matched (at most 10 s)")
+                 "file sources start once this many atm/tracks readers matched (at most 10 s) and "
+                 "half a second more")
       ->capture_default_str();
   app.add_option("--instance", o.instance, "its atm/health instance (at most 64 characters)")
       ->capture_default_str();

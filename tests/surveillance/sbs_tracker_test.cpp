@@ -105,6 +105,18 @@ TEST(SbsTracker, ANonIcaoAddressIsATrackOfItsOwn) {
   EXPECT_EQ(sbs_track_id(0x00000A, false), "00000A");
 }
 
+TEST(SbsTracker, AnAircraftSilentForTenMinutesIsForgotten) {
+  SbsTracker tracker;
+  DropCounts drops;
+  tracker.on_message(message("MSG,8,,,ABCDEF,,,,,,,,,,,,,,,,,0"), 0, drops);
+  // Another aircraft heard eight times a second for 1,100 s (the silent are looked for every
+  // 4,096 messages): ABCDEF is forgotten, it is not.
+  for (int i = 0; i < 1100 * 8; ++i)
+    tracker.on_message(message("MSG,8,,,789252,,,,,,,,,,,,,,,,,0"), i * kS / 8, drops);
+  EXPECT_EQ(tracker.aircraft(), 1U);
+  EXPECT_EQ(drops.total(), 0U);
+}
+
 // A file read line by line as a feed would be: its lines by kind, the samples made.
 struct FileRead {
   std::size_t lines = 0, messages = 0, other = 0, dropped_lines = 0;

@@ -1,6 +1,7 @@
 // SBS-1 messages into track samples, one aircraft at a time.
 #include "atc/surveillance/sbs_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -14,11 +15,23 @@ std::string sbs_track_id(std::uint32_t address, bool non_icao) {
   return non_icao ? std::string("nonicao/") + hex : std::string(hex);
 }
 
+void SbsTracker::forget_silent() {
+  since_forget_ = 0;
+  const auto before_ns = newest_ns_ - static_cast<std::int64_t>(settings_.forget_after_s * 1e9);
+  std::erase_if(aircraft_,
+                [before_ns](const auto& entry) { return entry.second.heard_ns < before_ns; });
+}
+
 std::optional<icd::Track> SbsTracker::on_message(const SbsMessage& m,
                                                  std::optional<std::int64_t> time_ns,
                                                  DropCounts& drops) {
+  if (++since_forget_ == 4096) forget_silent();
   const std::uint64_t key = m.address | (m.non_icao ? std::uint64_t{1} << 24 : 0);
   Aircraft& a = aircraft_[key];
+  if (time_ns) {
+    a.heard_ns = std::max(a.heard_ns, *time_ns);
+    newest_ns_ = std::max(newest_ns_, *time_ns);
+  }
   if (m.type == 1 && !m.callsign.empty()) a.callsign = m.callsign;
   if (m.type == 4 && m.gs_kt && m.track_deg && m.vr_fpm && time_ns)
     a.velocity = Velocity{*m.gs_kt, *m.track_deg, *m.vr_fpm, *time_ns};

@@ -24,6 +24,9 @@ struct SbsTrackerSettings {
   double max_velocity_age_s = 5.0;
   /// The altitudes' reporting resolution (m): 7.62 (25 ft) as ADS-B reports them.
   double alt_quantum_m = 7.62;
+  /// An aircraft not heard for this long (data time) is forgotten, so that a feed running for
+  /// weeks keeps only the aircraft it hears now.
+  double forget_after_s = 600.0;
 };
 
 /// Not thread-safe: one per feed.
@@ -37,7 +40,7 @@ class SbsTracker {
   std::optional<icd::Track> on_message(const SbsMessage& m, std::optional<std::int64_t> time_ns,
                                        DropCounts& drops);
 
-  /// The aircraft heard so far (any message).
+  /// The aircraft heard and not forgotten (any message).
   std::size_t aircraft() const { return aircraft_.size(); }
 
  private:
@@ -46,14 +49,20 @@ class SbsTracker {
     std::int64_t time_ns = 0;
   };
   struct Aircraft {
+    std::int64_t heard_ns = 0;  ///< the newest time of its messages (0: none timed)
     std::string callsign;
     std::optional<Velocity> velocity;
     std::optional<std::int64_t> last_position_ns;
     double last_lat_deg = 0.0, last_lon_deg = 0.0;
   };
 
+  /// Forgets the aircraft not heard for settings_.forget_after_s (every 4,096 messages).
+  void forget_silent();
+
   SbsTrackerSettings settings_;
   std::unordered_map<std::uint64_t, Aircraft> aircraft_;  ///< by address, bit 24: non-ICAO
+  std::int64_t newest_ns_ = 0;
+  std::uint32_t since_forget_ = 0;
 };
 
 /// The track id of an address as the ICD gives it ("4CA7A8"), or "nonicao/4CA7A8".
