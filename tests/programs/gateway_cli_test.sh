@@ -5,21 +5,8 @@ set -u
 gateway_bin="$1"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
-failures=0
-fail() { echo "FAIL $*"; failures=$((failures + 1)); }
-
-# expect_usage_error NAME WORD ARGS...: exit 2 and one stderr line containing WORD.
-expect_usage_error() {
-  name="$1"
-  word="$2"
-  shift 2
-  "$gateway_bin" "$@" > "$dir/u.out" 2> "$dir/u.err"
-  code=$?
-  [ "$code" -eq 2 ] || fail "$name: exit $code, not 2: $(cat "$dir/u.err")"
-  grep -q -- "$word" "$dir/u.err" || fail "$name: stderr does not name $word: $(cat "$dir/u.err")"
-  [ "$(wc -l < "$dir/u.err")" -eq 1 ] || fail "$name: not one line on stderr: $(cat "$dir/u.err")"
-  [ -s "$dir/u.out" ] && fail "$name: wrote to stdout: $(cat "$dir/u.out")"
-}
+program="$gateway_bin"
+. "$(dirname "$0")/usage_checks.sh"
 
 "$gateway_bin" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
 for flag in --domain --profile --rate --fast --sbs-timezone --min-interval --max-velocity-age \
