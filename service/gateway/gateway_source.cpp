@@ -19,8 +19,8 @@ namespace {
 
 constexpr std::chrono::milliseconds kPoll{200};
 constexpr std::chrono::seconds kReconnect{1};
-constexpr std::size_t kMaxLine =
-    std::size_t{64} * 1024;  ///< longer without a LF: given as it is (malformed)
+/// A feed's text longer than this without a LF is given as a line as it is (malformed).
+constexpr std::size_t kMaxLine = std::size_t{64} * 1024;
 
 bool starts_with(const std::string& s, std::string_view prefix) { return s.rfind(prefix, 0) == 0; }
 
@@ -46,6 +46,8 @@ SourceSpec parse_source(const std::string& text) {
       throw common::UsageError("source \"" + text +
                                "\": not sbs+tcp://HOST:PORT (PORT 1 to 65535)");
     s.host = rest.substr(0, colon);
+    if (s.host.size() > 2 && s.host.front() == '[' && s.host.back() == ']')
+      s.host = s.host.substr(1, s.host.size() - 2);  // an IPv6 address: [::1]
     s.port = static_cast<std::uint16_t>(port);
     return s;
   }
