@@ -216,6 +216,7 @@ gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 # captures in ../shared/realdata where present.
 add_executable(atm_surveillance_tests
   surveillance/receiver_clock_test.cpp
+  surveillance/sample_interval_test.cpp
   surveillance/sbs_message_test.cpp
   surveillance/sbs_tracker_test.cpp)
 target_link_libraries(atm_surveillance_tests PRIVATE atm_surveillance atm_common atc_warnings
