@@ -294,13 +294,10 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
   surveillance::DropCounts all, none;
   for (const SourceRun& run : runs) {
     const surveillance::FeedCounts& c = run.feed->counts();
-    nlohmann::json s{{"source", run.spec.text},
-                     {"records", c.lines},
-                     {"reports", c.messages},
-                     {"samples", c.samples},
-                     {"aircraft", run.feed->aircraft()},
-                     {"published", run.published},
-                     {"rejected", dropped_json(c.drops, run.late)}};
+    nlohmann::json s{{"source", run.spec.text},    {"records", c.lines},
+                     {"reports", c.messages},      {"other_lines", c.other},
+                     {"samples", c.samples},       {"aircraft", run.feed->aircraft()},
+                     {"published", run.published}, {"rejected", dropped_json(c.drops, run.late)}};
     const std::optional<double> p50 = common::nearest_rank(run.data_age_s, 0.5);
     const std::optional<double> p99 = common::nearest_rank(run.data_age_s, 0.99);
     s["data_age_s_p50"] = p50 ? nlohmann::json(*p50) : nlohmann::json(nullptr);
