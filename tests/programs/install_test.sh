@@ -22,7 +22,8 @@ root="$dir/root"
 DESTDIR="$root" cmake --install "$build" > "$dir/install.log" 2>&1 ||
   { echo "FAIL cmake --install: $(tail -5 "$dir/install.log")"; exit 1; }
 
-for program in atc-advisor atc-controller atc-echo atc-latency atc-loop atc-sim atc-train atc-eval; do
+for program in atc-advisor atc-controller atc-echo atc-gateway atc-latency atc-loop atc-sim atc-train \
+               atc-eval; do
   "$root$bin/$program" --version > /dev/null 2>&1 || fail "$program --version from $root$bin"
 done
 
