@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <csignal>
 #include <map>
 #include <set>
@@ -242,29 +243,56 @@ atm::ServiceHealth progress(const std::string& instance, std::int64_t through_ns
   return h;
 }
 
-// The newest track time received within `wall` (0 if none).
-std::int64_t newest_track_ns(Reader<atm::Track>& tracks, std::chrono::milliseconds wall) {
-  std::int64_t newest = 0;
-  const auto until = std::chrono::steady_clock::now() + wall;
-  while (std::chrono::steady_clock::now() < until)
-    for (const auto& t : tracks.take(std::chrono::milliseconds(20)))
-      if (t.meta.valid_data) newest = std::max(newest, t.data.time_ns());
-  return newest;
-}
+// What a paced run has put out on atm/tracks so far: its newest sample time and how many
+// tracks it has ended. Positive checks wait for their condition (a loaded machine may take
+// seconds to pass a health sample on); "no further" checks watch a fixed while after.
+class TrackWatch {
+ public:
+  explicit TrackWatch(Reader<atm::Track>& tracks) : tracks_(tracks) {}
+  std::int64_t newest_ns() const { return newest_ns_; }
+  std::size_t ended() const { return ended_; }
+  /// Takes tracks until `done` holds (true) or 20 s pass (false).
+  bool until(const std::function<bool()>& done) {
+    return test::eventually(
+        [&] {
+          take();
+          return done();
+        },
+        std::chrono::seconds(20));
+  }
+  /// Takes tracks for `wall`.
+  void watch(std::chrono::milliseconds wall) {
+    const auto end = std::chrono::steady_clock::now() + wall;
+    while (std::chrono::steady_clock::now() < end) take();
+  }
+
+ private:
+  void take() {
+    for (const auto& t : tracks_.take(std::chrono::milliseconds(20))) {
+      if (t.meta.valid_data) newest_ns_ = std::max(newest_ns_, t.data.time_ns());
+      if (!t.meta.valid_data) ++ended_;
+    }
+  }
+  Reader<atm::Track>& tracks_;
+  std::int64_t newest_ns_ = 0;
+  std::size_t ended_ = 0;
+};
 
 // Says "nothing processed" until the first plans come (the sim's reader may match this writer
-// later than this writer matched it, and a best-effort sample before that is lost); their time,
-// or 0 after 10 s without.
+// later than this writer matched it, and a best-effort sample before that is lost); the
+// earliest plan's time (a plan changed in flight is written again, later), or 0 after 20 s
+// without.
 std::int64_t first_plans_ns(Writer<atm::ServiceHealth>& health, Reader<atm::FlightPlan>& plans) {
   std::int64_t start_ns = 0;
   test::eventually(
       [&] {
         EXPECT_TRUE(health.write(progress("pacer", 0)).ok());
         for (const auto& p : plans.take(std::chrono::milliseconds(20)))
-          if (p.meta.valid_data) start_ns = p.data.time_ns();
+          if (p.meta.valid_data && (start_ns == 0 || p.data.time_ns() < start_ns))
+            start_ns = p.data.time_ns();
         return start_ns != 0;
       },
-      std::chrono::seconds(10));
+      std::chrono::seconds(20));
   return start_ns;
 }
 
@@ -276,27 +304,31 @@ TEST(SimRun, PacedItNeverRunsMoreThanTheMarginAheadOfWhatWasProcessed) {
   Writer<atm::ServiceHealth> health(participant);
   test::Child sim = start_sim(domain, {"--generate", "1", "--seed", "3", "--duration", "60",
                                        "--paced-by", "pacer", "--pace-margin", "1"});
-  ASSERT_TRUE(health.wait_for_readers(1, std::chrono::seconds(10)));
+  ASSERT_TRUE(health.wait_for_readers(1, std::chrono::seconds(20)));
   // Nothing processed yet: the run's first margin goes out, and no more.
   const auto say = [&](std::int64_t through_ns) {
     for (int i = 0; i < 5; ++i) ASSERT_TRUE(health.write(progress("pacer", through_ns)).ok());
   };
   const std::int64_t start_ns = first_plans_ns(health, plans);
   ASSERT_NE(start_ns, 0) << "no flight plan came";
-  const std::int64_t first = newest_track_ns(tracks, std::chrono::milliseconds(1000));
-  EXPECT_GE(first, start_ns);
-  EXPECT_LE(first, start_ns + kNsPerS);
+  TrackWatch seen(tracks);
+  EXPECT_TRUE(seen.until([&] { return seen.newest_ns() >= start_ns + kNsPerS; }))
+      << "the first margin did not go out: newest " << seen.newest_ns() - start_ns << " ns";
+  seen.watch(std::chrono::milliseconds(1000));
+  EXPECT_EQ(seen.newest_ns(), start_ns + kNsPerS) << "ran ahead of the margin";
   // Processed through 10 s: out to 11 s, no further, however long it is given.
   say(start_ns + 10 * kNsPerS);
-  const std::int64_t next = newest_track_ns(tracks, std::chrono::milliseconds(1000));
-  EXPECT_GT(next, start_ns + 10 * kNsPerS);
-  EXPECT_LE(next, start_ns + 11 * kNsPerS);
+  EXPECT_TRUE(seen.until([&] { return seen.newest_ns() >= start_ns + 11 * kNsPerS; }))
+      << "did not go on to 11 s: newest " << seen.newest_ns() - start_ns << " ns";
+  seen.watch(std::chrono::milliseconds(1000));
+  EXPECT_EQ(seen.newest_ns(), start_ns + 11 * kNsPerS) << "ran ahead of the margin";
   // An instance it is not paced by moves nothing.
   for (int i = 0; i < 5; ++i)
     ASSERT_TRUE(health.write(progress("someone-else", start_ns + 50 * kNsPerS)).ok());
-  EXPECT_LE(newest_track_ns(tracks, std::chrono::milliseconds(500)), start_ns + 11 * kNsPerS);
+  seen.watch(std::chrono::milliseconds(1000));
+  EXPECT_EQ(seen.newest_ns(), start_ns + 11 * kNsPerS) << "moved by an instance not pacing it";
   sim.signal(SIGTERM);
-  EXPECT_EQ(sim.wait(std::chrono::seconds(5)), 0) << sim.stderr_text();
+  EXPECT_EQ(sim.wait(std::chrono::seconds(20)), 0) << sim.stderr_text();
 }
 
 // A scenario's tracks end only once its last samples are processed: ended at once, a sample not
@@ -311,34 +343,28 @@ TEST(SimRun, PacedAScenarioEndsOnlyOnceItsLastSamplesAreProcessed) {
   Writer<atm::ServiceHealth> health(participant);
   test::Child sim = start_sim(domain, {"--generate", "2", "--seed", "3", "--duration", "3",
                                        "--paced-by", "pacer", "--pace-margin", "1"});
-  ASSERT_TRUE(health.wait_for_readers(1, std::chrono::seconds(10)));
+  ASSERT_TRUE(health.wait_for_readers(1, std::chrono::seconds(20)));
   const std::int64_t start_ns = first_plans_ns(health, plans);
   ASSERT_NE(start_ns, 0) << "no flight plan came";
   // Processed through 2.5 s: the first scenario's last second (2 s to 3 s) goes out, but its
   // tracks do not end while its last samples are not processed.
   for (int i = 0; i < 5; ++i)
     ASSERT_TRUE(health.write(progress("pacer", start_ns + 5 * kNsPerS / 2)).ok());
-  std::int64_t newest = 0;
-  std::size_t ended = 0;
-  const auto watch = [&](std::chrono::milliseconds wall) {
-    const auto until = std::chrono::steady_clock::now() + wall;
-    while (std::chrono::steady_clock::now() < until)
-      for (const auto& t : tracks.take(std::chrono::milliseconds(20))) {
-        if (t.meta.valid_data) newest = std::max(newest, t.data.time_ns());
-        if (!t.meta.valid_data) ++ended;
-      }
-  };
-  watch(std::chrono::milliseconds(1500));
-  EXPECT_GT(newest, start_ns + 2 * kNsPerS) << "the last second went out";
-  EXPECT_LT(newest, start_ns + 3 * kNsPerS);
-  EXPECT_EQ(ended, 0U) << "tracks ended before their last samples were processed";
+  TrackWatch seen(tracks);
+  EXPECT_TRUE(seen.until([&] { return seen.newest_ns() > start_ns + 2 * kNsPerS; }))
+      << "the last second did not go out: newest " << seen.newest_ns() - start_ns << " ns";
+  seen.watch(std::chrono::milliseconds(1000));
+  EXPECT_LT(seen.newest_ns(), start_ns + 3 * kNsPerS);
+  EXPECT_EQ(seen.ended(), 0U) << "tracks ended before their last samples were processed";
   // Processed through the last sample: the tracks end, and the next scenario begins.
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(health.write(progress("pacer", newest)).ok());
-  watch(std::chrono::milliseconds(1500));
-  EXPECT_GT(ended, 0U);
-  EXPECT_GE(newest, start_ns + 3 * kNsPerS) << "the next scenario's first samples";
+  const std::int64_t last_ns = seen.newest_ns();
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(health.write(progress("pacer", last_ns)).ok());
+  EXPECT_TRUE(seen.until(
+      [&] { return seen.ended() > 0 && seen.newest_ns() >= start_ns + 3 * kNsPerS; }))
+      << "ended " << seen.ended() << ", newest " << seen.newest_ns() - start_ns
+      << " ns: the tracks did not end, or the next scenario's first samples did not come";
   sim.signal(SIGTERM);
-  EXPECT_EQ(sim.wait(std::chrono::seconds(5)), 0) << sim.stderr_text();
+  EXPECT_EQ(sim.wait(std::chrono::seconds(20)), 0) << sim.stderr_text();
 }
 
 }  // namespace
