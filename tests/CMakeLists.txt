@@ -215,6 +215,8 @@ gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 # The surveillance codecs and trackers (service/surveillance, atm_surveillance), on the real
 # captures in ../shared/realdata where present.
 add_executable(atm_surveillance_tests
+  surveillance/asterix_capture_test.cpp
+  surveillance/asterix_record_test.cpp
   surveillance/receiver_clock_test.cpp
   surveillance/sample_interval_test.cpp
   surveillance/sbs_message_test.cpp
@@ -232,7 +234,23 @@ add_test(NAME fuzz_sbs_line
                  ${ATC_SHARED_DIR}/realdata/sbs1/adsb202201082242_kansai_japan.csv
                  ${ATC_SHARED_DIR}/realdata/sbs1/node-sbs1_msgs_lax_2013.txt
                  ${ATC_SHARED_DIR}/realdata/dump1090/modes1.sbs)
-set_tests_properties(fuzz_sbs_line PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME fuzz_asterix_block
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/fuzz asterix_block_fuzz 20000
+                 ${ATC_SHARED_DIR}/realdata/asterix/cat021ed2.1.bin
+                 ${ATC_SHARED_DIR}/realdata/asterix/cat062ed1.12.bin
+                 ${ATC_SHARED_DIR}/realdata/asterix_croatiacontrol/cat062cat065.raw
+                 ${ATC_SHARED_DIR}/realdata/asterix_croatiacontrol/cat048.raw
+                 ${ATC_SHARED_DIR}/realdata/asterix_croatiacontrol/cat21_re.ast)
+add_test(NAME fuzz_pcap
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_BINARY_DIR}/fuzz pcap_fuzz 20000
+                 ${ATC_SHARED_DIR}/realdata/asterix/cat021ed2.1.pcap
+                 ${ATC_SHARED_DIR}/realdata/asterix/handmade_cat021_cat062.pcap
+                 ${ATC_SHARED_DIR}/realdata/asterix_croatiacontrol/cat_062_065.pcap)
+# The fuzz targets share one build tree: run them one after another.
+set_tests_properties(fuzz_sbs_line fuzz_asterix_block fuzz_pcap PROPERTIES LABELS fuzz
+                     SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK fuzz_tree)
 
 # atc-latency: its traffic and bookkeeping (atc_latency_core); the program on the command line
 # and in a short real run on its own domain.

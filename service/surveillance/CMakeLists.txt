@@ -1,7 +1,11 @@
-# atm_surveillance: the surveillance codecs (SBS-1 so far), the feeds and the trackers that turn
+# atm_surveillance: the surveillance codecs (SBS-1, ASTERIX, pcap captures), the feeds and the trackers that turn
 # reports into ICD track samples, on the plain ICD types only (no DDS), shared by atc-gateway,
 # the tests and the fuzzers.
 add_library(atm_surveillance STATIC
+  src/asterix_editions.cpp
+  src/asterix_record.cpp
+  src/asterix_report.cpp
+  src/pcap_reader.cpp
   src/receiver_clock.cpp
   src/report_drop.cpp
   src/sample_interval.cpp

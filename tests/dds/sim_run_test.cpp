@@ -5,8 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <csignal>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
@@ -359,9 +359,10 @@ TEST(SimRun, PacedAScenarioEndsOnlyOnceItsLastSamplesAreProcessed) {
   // Processed through the last sample: the tracks end, and the next scenario begins.
   const std::int64_t last_ns = seen.newest_ns();
   for (int i = 0; i < 5; ++i) ASSERT_TRUE(health.write(progress("pacer", last_ns)).ok());
-  EXPECT_TRUE(seen.until(
-      [&] { return seen.ended() > 0 && seen.newest_ns() >= start_ns + 3 * kNsPerS; }))
-      << "ended " << seen.ended() << ", newest " << seen.newest_ns() - start_ns
+  EXPECT_TRUE(seen.until([&] {
+    return seen.ended() > 0 && seen.newest_ns() >= start_ns + 3 * kNsPerS;
+  })) << "ended "
+      << seen.ended() << ", newest " << seen.newest_ns() - start_ns
       << " ns: the tracks did not end, or the next scenario's first samples did not come";
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(std::chrono::seconds(20)), 0) << sim.stderr_text();

@@ -22,7 +22,7 @@ target_compile_options(codecs PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link)
 target_link_options(codecs PUBLIC ${sanitizers})
 target_link_libraries(codecs PUBLIC date::date-tz)
 
-foreach(target sbs_line_fuzz)
+foreach(target sbs_line_fuzz asterix_block_fuzz pcap_fuzz)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE codecs)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
