@@ -216,6 +216,7 @@ gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 # captures in ../shared/realdata where present.
 add_executable(atm_surveillance_tests
   surveillance/asterix_capture_test.cpp
+  surveillance/asterix_feed_test.cpp
   surveillance/asterix_record_test.cpp
   surveillance/receiver_clock_test.cpp
   surveillance/sample_interval_test.cpp

@@ -3,8 +3,10 @@
 # the tests and the fuzzers.
 add_library(atm_surveillance STATIC
   src/asterix_editions.cpp
+  src/asterix_feed.cpp
   src/asterix_record.cpp
   src/asterix_report.cpp
+  src/duplicate_filter.cpp
   src/pcap_reader.cpp
   src/receiver_clock.cpp
   src/report_drop.cpp

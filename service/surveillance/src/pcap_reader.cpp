@@ -2,6 +2,7 @@
 #include "atc/surveillance/pcap_reader.hpp"
 
 #include <algorithm>
+#include <utility>
 
 #include "atc/common/input_error.hpp"
 
@@ -35,7 +36,7 @@ std::uint16_t be16(const std::uint8_t* p) {
 
 }  // namespace
 
-PcapReader::PcapReader(std::istream& in, const std::string& name) : in_(in), name_(name) {
+PcapReader::PcapReader(std::istream& in, std::string name) : in_(in), name_(std::move(name)) {
   std::array<std::uint8_t, 24> header{};
   if (!in_.read(reinterpret_cast<char*>(header.data()), header.size()))
     throw common::InputError({name_, 0, ""}, "not a pcap capture: shorter than its header");

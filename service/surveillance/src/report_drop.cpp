@@ -33,6 +33,16 @@ std::string_view drop_name(Drop d) {
       return "no_altitude";
     case Drop::kOnGround:
       return "on_ground";
+    case Drop::kUnknownCategory:
+      return "unknown_cat";
+    case Drop::kStale:
+      return "stale";
+    case Drop::kDuplicate:
+      return "duplicate";
+    case Drop::kNoPosition:
+      return "no_position";
+    case Drop::kNoIdentity:
+      return "no_identity";
   }
   return "unknown";
 }

@@ -35,7 +35,7 @@ class PcapReader {
  public:
   /// Reads the global header from `in`. Throws common::InputError naming `name` for a file that
   /// is not a classic pcap capture (a pcapng one included) or has an unknown link type.
-  PcapReader(std::istream& in, const std::string& name);
+  PcapReader(std::istream& in, std::string name);
 
   /// The next UDP datagram, or nullopt at the end. A record cut short by the end of the file
   /// ends it (counted as truncated).
