@@ -6,9 +6,9 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
   set(ATC_TEST_DOMAIN_BASE $ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
-  # 10, 50, ..., 170: each run owns 40 ids (offsets 0..39), all <= 209, below the ids atc-loop
+  # 10, 58, 106, 154: each run owns 48 ids (offsets 0..47), all <= 201, below the ids atc-loop
   # takes by default (220..231).
-  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 5) * 40 + 10")
+  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 4) * 48 + 10")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
@@ -121,8 +121,10 @@ target_sources(atm_dds_tests PRIVATE
   dds/advisor_input_test.cpp
   dds/too_long_test.cpp
   dds/advisor_restart_test.cpp
+  dds/gateway_asterix_test.cpp
   dds/gateway_test.cpp)
-target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl fastrtps atc_warnings GTest::gtest_main
+target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl atm_surveillance fastrtps atc_warnings
+                      GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 # The converters' own header (tests/dds/codec_test.cpp checks them both ways).
 target_include_directories(atm_dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/idl/src)

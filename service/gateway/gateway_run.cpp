@@ -1,4 +1,5 @@
-// atc-gateway's run: one thread per source, one writer of atm/tracks shared by them.
+// atc-gateway's run: one thread per source (SBS-1 lines or ASTERIX datagrams), one writer of
+// atm/tracks shared by them.
 #include "gateway_run.hpp"
 
 #include <fmt/format.h>
@@ -6,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <fstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -13,11 +15,14 @@
 #include <set>
 #include <thread>
 
+#include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/common/quantile.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/writer.hpp"
 #include "atc/icd/limits.hpp"
+#include "atc/surveillance/asterix_feed.hpp"
+#include "atc/surveillance/pcap_reader.hpp"
 #include "atc/surveillance/report_drop.hpp"
 #include "atc/surveillance/sample_interval.hpp"
 #include "atc/surveillance/sbs_feed.hpp"
@@ -62,6 +67,16 @@ class Publisher {
     newest_ns_ = std::max(newest_ns_, t.time_ns);
     return true;
   }
+  /// Ends a track's instance (disposed and unregistered), if it was published.
+  void end(const std::string& track_id) {
+    const std::lock_guard lock(mutex_);
+    if (published_ids_.count(track_id) == 0) return;
+    icd::Track key;
+    key.track_id = track_id;
+    if (const dds::WriteResult r = tracks_.dispose_instance(key); !r)
+      common::log_warn("atm/tracks: {} not ended: {}", track_id, r.message);
+    interval_.forget(track_id);
+  }
   std::int64_t newest_ns() const {
     const std::lock_guard lock(mutex_);
     return newest_ns_;
@@ -82,18 +97,46 @@ class Publisher {
   std::int64_t newest_ns_ = 0;
 };
 
+// What a source brought, whatever its format.
+struct SourceCounts {
+  std::uint64_t records = 0;  ///< SBS-1 lines; ASTERIX records (duplicates included)
+  std::uint64_t reports = 0;  ///< MSG lines decoded; ASTERIX target reports
+  std::uint64_t samples = 0;  ///< made, before the interval
+  surveillance::DropCounts drops;
+};
+
 // One source's run and what it brought.
 struct SourceRun {
   SourceSpec spec;
-  /// Guards what the health thread reads: the feed's counts, `late`, `published`, `last_line`.
+  /// Guards what the health thread reads: the feed's counts, `late`, `published`, `last_input`.
   mutable std::mutex mutex;
-  std::unique_ptr<surveillance::SbsFeed> feed;
-  std::optional<Clock::time_point> last_line;  ///< when its last line came
-  surveillance::DropCounts late;               ///< live samples refused for their time
+  std::unique_ptr<surveillance::SbsFeed> sbs;          ///< an SBS-1 source's
+  std::unique_ptr<surveillance::AsterixFeed> asterix;  ///< an ASTERIX source's
+  std::optional<Clock::time_point> last_input;         ///< when its last line or datagram came
+  surveillance::DropCounts late;  ///< SBS-1 live samples refused for their time
   std::uint64_t published = 0;
-  std::vector<double> data_age_s;  ///< live sources: reception minus data time, the last kAgesKept
+  std::vector<double> data_age_s;  ///< reception minus data time, the last kAgesKept
   std::size_t ages_seen = 0;
   std::map<Drop, Clock::time_point> logged;
+  surveillance::AsterixOutput output;  ///< an ASTERIX datagram's, reused
+
+  SourceCounts counts() const {
+    SourceCounts c;
+    if (sbs) {
+      c.records = sbs->counts().lines;
+      c.reports = sbs->counts().messages;
+      c.samples = sbs->counts().samples;
+      c.drops = sbs->counts().drops;
+    } else {
+      c.records = asterix->counts().records;
+      c.reports = asterix->counts().reports;
+      c.samples = asterix->counts().samples;
+      c.drops = asterix->counts().drops;
+    }
+    for (std::size_t k = 0; k < surveillance::kDropKinds; ++k)
+      c.drops.by_reason.at(k) += late.by_reason.at(k);
+    return c;
+  }
 
   void note_drop(Drop why, const std::string& detail) {
     const Clock::time_point now = Clock::now();
@@ -104,15 +147,24 @@ struct SourceRun {
                      surveillance::drop_name(why), detail);
   }
 
+  void keep_age(double age_s) {
+    if (data_age_s.size() < kAgesKept) {
+      data_age_s.push_back(age_s);
+    } else {
+      data_age_s[ages_seen % kAgesKept] = age_s;
+    }
+    ++ages_seen;
+  }
+
   /// The sample line makes, if any (a live line received at `received_ns`).
   std::optional<icd::Track> sample_of(const std::string& line,
                                       std::optional<std::int64_t> received_ns) {
     const std::lock_guard lock(mutex);
-    last_line = Clock::now();
-    std::optional<icd::Track> t = feed->on_line(line, received_ns);
-    if (feed->last_line().kind == surveillance::SbsLineKind::kDropped)
-      note_drop(feed->last_line().drop, "line " + std::to_string(feed->counts().lines) +
-                                            ", field " + std::to_string(feed->last_line().field));
+    last_input = Clock::now();
+    std::optional<icd::Track> t = sbs->on_line(line, received_ns);
+    if (sbs->last_line().kind == surveillance::SbsLineKind::kDropped)
+      note_drop(sbs->last_line().drop, "line " + std::to_string(sbs->counts().lines) + ", field " +
+                                           std::to_string(sbs->last_line().field));
     if (!t || !received_ns) return t;
     const double age_s = static_cast<double>(*received_ns - t->time_ns) * 1e-9;
     if (-age_s > kMaxAheadS) {
@@ -122,19 +174,38 @@ struct SourceRun {
                                               t->track_id, -age_s));
       return std::nullopt;
     }
-    if (data_age_s.size() < kAgesKept) {
-      data_age_s.push_back(age_s);
-    } else {
-      data_age_s[ages_seen % kAgesKept] = age_s;
-    }
-    ++ages_seen;
+    keep_age(age_s);
     return t;
+  }
+
+  /// An ASTERIX datagram received at `received_ns`: its samples and ended tracks in `output`.
+  void datagram(std::span<const std::uint8_t> bytes, std::int64_t received_ns) {
+    const std::lock_guard lock(mutex);
+    last_input = Clock::now();
+    output.clear();
+    const surveillance::DropCounts before = asterix->counts().drops;
+    asterix->on_datagram(bytes, received_ns, output);
+    for (const double a : asterix->take_data_ages()) keep_age(a);
+    const surveillance::DropCounts& after = asterix->counts().drops;
+    for (std::size_t k = 0; k < surveillance::kDropKinds; ++k)
+      if (after.by_reason.at(k) != before.by_reason.at(k)) {
+        const auto why = static_cast<Drop>(k);
+        note_drop(why, why == Drop::kMalformed || why == Drop::kUnknownCategory
+                           ? asterix->last_error()
+                           : "datagram " + std::to_string(asterix->counts().datagrams));
+      }
   }
 
   void publish(const icd::Track& t, Publisher& out) {
     const bool written = out.publish(t);
     const std::lock_guard lock(mutex);
     if (written) ++published;
+  }
+
+  /// The last datagram's samples published and its ended tracks ended, in that order.
+  void publish_output(Publisher& out) {
+    for (const icd::Track& t : output.samples) publish(t, out);
+    for (const std::string& id : output.ended) out.end(id);
   }
 };
 
@@ -179,6 +250,46 @@ void follow_tcp(SourceRun& run, Publisher& out, const std::atomic<bool>& stop) {
       run.publish(*t, out);
 }
 
+// A capture played on its timestamps at the rate (the first at once), or at once; each datagram
+// received at its timestamp (the date its times of day are joined to).
+void play_pcap(SourceRun& run, const GatewayOptions& o, Publisher& out,
+               const std::atomic<bool>& stop) {
+  std::ifstream file(run.spec.path, std::ios::binary);
+  surveillance::PcapReader capture(file, run.spec.path);
+  std::optional<std::int64_t> first_ns;
+  Clock::time_point start;
+  while (!stop.load()) {
+    const std::optional<surveillance::UdpDatagram> d = capture.next();
+    if (!d) break;
+    if (o.pcap_port != 0 && d->destination_port != o.pcap_port) continue;
+    if (!o.fast) {
+      if (!first_ns) {
+        first_ns = d->time_ns;
+        start = Clock::now();
+      }
+      const auto since_ns = static_cast<double>(d->time_ns - *first_ns) / o.rate;
+      sleep_until(start + std::chrono::nanoseconds(static_cast<std::int64_t>(since_ns)), stop);
+    }
+    run.datagram(d->payload, d->time_ns);
+    run.publish_output(out);
+  }
+  const surveillance::PcapCounts& c = capture.counts();
+  common::log_info("{}: {} packets, {} UDP datagrams, {} other, {} fragments, {} truncated",
+                   run.spec.text, c.packets, c.datagrams, c.other, c.fragments, c.truncated);
+}
+
+// A live ASTERIX feed until `stop`, each datagram received at the wall clock.
+void follow_udp(SourceRun& run, const GatewayOptions& o, Publisher& out,
+                const std::atomic<bool>& stop) {
+  UdpDatagrams datagrams(run.spec.host, run.spec.port, o.multicast_interface, stop);
+  common::log_info("{}: listening", run.spec.text);
+  std::vector<std::uint8_t> bytes;
+  while (datagrams.next(bytes)) {
+    run.datagram(bytes, wall_now_ns());
+    run.publish_output(out);
+  }
+}
+
 // The gateway's atm/health once a second until `done`: samples received (reports decoded) and
 // processed (published), refusals by reason (the 16 most frequent), degraded while a live source
 // has been silent for the feed timeout (the reason names it).
@@ -199,13 +310,13 @@ void report_health(const GatewayOptions& o, const std::vector<SourceRun>& runs,
     for (std::size_t i = 0; i < runs.size(); ++i) {
       const SourceRun& run = runs[i];
       const std::lock_guard lock(run.mutex);
-      const surveillance::FeedCounts& c = run.feed->counts();
-      h.samples_received += c.messages;
+      const SourceCounts c = run.counts();
+      h.samples_received += c.reports;
       h.samples_processed += run.published;
       for (std::size_t k = 0; k < surveillance::kDropKinds; ++k)
-        drops.by_reason.at(k) += c.drops.by_reason.at(k) + run.late.by_reason.at(k);
-      const bool live = run.spec.kind == SourceSpec::Kind::kSbsTcp;
-      if (live && silent.empty() && Clock::now() - run.last_line.value_or(started) > timeout) {
+        drops.by_reason.at(k) += c.drops.by_reason.at(k);
+      if (run.spec.live() && silent.empty() &&
+          Clock::now() - run.last_input.value_or(started) > timeout) {
         silent = fmt::format("no input for {:g} s from {}", o.feed_timeout_s, run.spec.text);
         if (silent.size() > icd::kStateReasonChars)
           silent = fmt::format("no input for {:g} s from source {}", o.feed_timeout_s, i + 1);
@@ -237,10 +348,10 @@ void report_health(const GatewayOptions& o, const std::vector<SourceRun>& runs,
   }
 }
 
-nlohmann::json dropped_json(const surveillance::DropCounts& a, const surveillance::DropCounts& b) {
+nlohmann::json dropped_json(const surveillance::DropCounts& drops) {
   nlohmann::json out = nlohmann::json::object();
   for (std::size_t i = 0; i < surveillance::kDropKinds; ++i)
-    if (const std::uint64_t n = a.by_reason.at(i) + b.by_reason.at(i); n != 0)
+    if (const std::uint64_t n = drops.by_reason.at(i); n != 0)
       out[std::string(surveillance::drop_name(static_cast<Drop>(i)))] = n;
   return out;
 }
@@ -250,12 +361,32 @@ nlohmann::json dropped_json(const surveillance::DropCounts& a, const surveillanc
 std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) {
   const Clock::time_point started = Clock::now();
   std::vector<SourceRun> runs(o.sources.size());
+  // One redundancy group: records are told apart by their bytes, SAC/SIC included, so only the
+  // copies a dual feed sends twice match.
+  const auto duplicates = std::make_shared<surveillance::DuplicateFilter>(o.duplicate_window_s);
+  surveillance::AsterixFeedSettings asterix;
+  asterix.editions = o.editions;
+  asterix.sensors = o.sensors;
+  asterix.alt_quantum_m = o.alt_quantum_m;
+  asterix.max_data_age_s = o.max_data_age_s;
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    runs[i].spec = o.sources[i];
-    runs[i].feed = std::make_unique<surveillance::SbsFeed>(
-        o.sbs_timezone, surveillance::SbsTrackerSettings{o.max_velocity_age_s, o.alt_quantum_m});
+    SourceRun& run = runs[i];
+    run.spec = o.sources[i];
+    if (run.spec.asterix()) {
+      surveillance::AsterixFeedSettings settings = asterix;
+      if (run.spec.kind == SourceSpec::Kind::kAsterixUdp) settings.date_ns = o.date_ns;
+      run.asterix = std::make_unique<surveillance::AsterixFeed>(settings, duplicates);
+    } else {
+      run.sbs = std::make_unique<surveillance::SbsFeed>(
+          o.sbs_timezone, surveillance::SbsTrackerSettings{o.max_velocity_age_s, o.alt_quantum_m});
+    }
     // A file that cannot be read is an input error before anything is published.
-    if (runs[i].spec.kind == SourceSpec::Kind::kSbsFile) (void)FileLines(runs[i].spec.path);
+    if (run.spec.kind == SourceSpec::Kind::kSbsFile) (void)FileLines(run.spec.path);
+    if (run.spec.kind == SourceSpec::Kind::kPcapFile) {
+      std::ifstream file(run.spec.path, std::ios::binary);
+      if (!file) throw common::InputError({run.spec.path, 0, ""}, "cannot open the file");
+      surveillance::PcapReader check(file, run.spec.path);
+    }
   }
   Publisher out(o);
   if (o.wait_readers > 0) {
@@ -274,10 +405,19 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
     for (std::size_t i = 0; i < runs.size(); ++i)
       threads.emplace_back([&run = runs[i], &failure = failed[i], &o, &out, &stop] {
         try {
-          if (run.spec.kind == SourceSpec::Kind::kSbsFile) {
-            play_file(run, o, out, stop);
-          } else {
-            follow_tcp(run, out, stop);
+          switch (run.spec.kind) {
+            case SourceSpec::Kind::kSbsFile:
+              play_file(run, o, out, stop);
+              break;
+            case SourceSpec::Kind::kSbsTcp:
+              follow_tcp(run, out, stop);
+              break;
+            case SourceSpec::Kind::kPcapFile:
+              play_pcap(run, o, out, stop);
+              break;
+            case SourceSpec::Kind::kAsterixUdp:
+              follow_udp(run, o, out, stop);
+              break;
           }
         } catch (...) {
           failure = std::current_exception();
@@ -291,30 +431,39 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
   nlohmann::json summary;
   nlohmann::json sources = nlohmann::json::array();
   std::uint64_t records = 0, reports = 0, published = 0;
-  surveillance::DropCounts all, none;
+  surveillance::DropCounts all;
   for (const SourceRun& run : runs) {
-    const surveillance::FeedCounts& c = run.feed->counts();
-    nlohmann::json s{{"source", run.spec.text},    {"records", c.lines},
-                     {"reports", c.messages},      {"other_lines", c.other},
-                     {"samples", c.samples},       {"aircraft", run.feed->aircraft()},
-                     {"published", run.published}, {"rejected", dropped_json(c.drops, run.late)}};
+    const SourceCounts c = run.counts();
+    nlohmann::json s{{"source", run.spec.text},    {"records", c.records},
+                     {"reports", c.reports},       {"samples", c.samples},
+                     {"published", run.published}, {"rejected", dropped_json(c.drops)}};
+    if (run.sbs) {
+      s["other_lines"] = run.sbs->counts().other;
+      s["aircraft"] = run.sbs->aircraft();
+    } else {
+      const surveillance::AsterixCounts& a = run.asterix->counts();
+      s["datagrams"] = a.datagrams;
+      s["blocks"] = a.blocks;
+      s["service_blocks"] = a.service_blocks;
+      s["ended"] = a.ended;
+    }
     const std::optional<double> p50 = common::nearest_rank(run.data_age_s, 0.5);
     const std::optional<double> p99 = common::nearest_rank(run.data_age_s, 0.99);
     s["data_age_s_p50"] = p50 ? nlohmann::json(*p50) : nlohmann::json(nullptr);
     s["data_age_s_p99"] = p99 ? nlohmann::json(*p99) : nlohmann::json(nullptr);
     if (p50) common::log_info("{}: data age p50 {:.2f} s, p99 {:.2f} s", run.spec.text, *p50, *p99);
     sources.push_back(std::move(s));
-    records += c.lines;
-    reports += c.messages;
+    records += c.records;
+    reports += c.reports;
     published += run.published;
     for (std::size_t i = 0; i < surveillance::kDropKinds; ++i)
-      all.by_reason.at(i) += c.drops.by_reason.at(i) + run.late.by_reason.at(i);
+      all.by_reason.at(i) += c.drops.by_reason.at(i);
   }
   summary["records"] = records;
   summary["reports"] = reports;
   summary["tracks"] = out.tracks();
   summary["published"] = published;
-  summary["rejected"] = dropped_json(all, none);
+  summary["rejected"] = dropped_json(all);
   summary["sources"] = std::move(sources);
   summary["wall_s"] = std::chrono::duration<double>(Clock::now() - started).count();
   return summary.dump();

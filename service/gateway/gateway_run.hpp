@@ -1,14 +1,16 @@
-// atc-gateway's run: each source on a thread of its own, its lines into track samples, at most
-// one per track per interval published on atm/tracks; its own atm/health once a second; a
-// summary at the end.
+// atc-gateway's run: each source on a thread of its own, its lines or datagrams into track
+// samples, at most one per track per interval published on atm/tracks (and the instances a
+// track leaves ended); its own atm/health once a second; a summary at the end.
 #pragma once
 
 #include <atomic>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "atc/surveillance/asterix_feed.hpp"
 #include "gateway_source.hpp"
 
 namespace atc::gateway {
@@ -26,6 +28,14 @@ struct GatewayOptions {
   std::size_t wait_readers = 0;  ///< file sources wait (up to 10 s) for this many track readers
   std::string instance = "atc-gateway";  ///< its atm/health instance
   double feed_timeout_s = 10.0;          ///< a live source silent this long degrades the health
+  // ASTERIX sources:
+  std::map<std::uint8_t, std::string> editions;  ///< by category; absent: the newest known
+  std::map<std::uint16_t, surveillance::SensorPosition> sensors;  ///< by SAC * 256 + SIC
+  double max_data_age_s = 10.0;                                   ///< an older report is stale
+  double duplicate_window_s = 2.0;  ///< a record again within this is a duplicate
+  std::uint16_t pcap_port = 0;      ///< pcap sources: only datagrams to this port (0: all)
+  std::string multicast_interface = "0.0.0.0";  ///< where asterix+udp groups are joined
+  std::optional<std::int64_t> date_ns;  ///< asterix+udp: the day (midnight, UTC ns) times join
 };
 
 /// Runs until every file source has ended (and then returns), or, with a live source, until

@@ -1,7 +1,10 @@
-// The SOURCE arguments, and the SBS-1 sources' lines from a file or a TCP connection.
+// The SOURCE arguments, the SBS-1 sources' lines from a file or a TCP connection, and a live
+// ASTERIX source's UDP datagrams.
 #include "gateway_source.hpp"
 
+#include <arpa/inet.h>
 #include <netdb.h>
+#include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -10,6 +13,7 @@
 #include <charconv>
 #include <cstring>
 #include <thread>
+#include <utility>
 
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
@@ -35,28 +39,43 @@ SourceSpec parse_source(const std::string& text) {
     if (s.path.empty()) throw common::UsageError("source \"" + text + "\": sbs:FILE names no file");
     return s;
   }
-  if (starts_with(text, "sbs+tcp://")) {
-    s.kind = SourceSpec::Kind::kSbsTcp;
-    const std::string rest = text.substr(10);
+  if (starts_with(text, "pcap:")) {
+    s.kind = SourceSpec::Kind::kPcapFile;
+    s.path = text.substr(5);
+    if (s.path.empty())
+      throw common::UsageError("source \"" + text + "\": pcap:FILE names no file");
+    return s;
+  }
+  for (const auto& [scheme, kind] :
+       {std::pair{std::string_view("sbs+tcp://"), SourceSpec::Kind::kSbsTcp},
+        std::pair{std::string_view("asterix+udp://"), SourceSpec::Kind::kAsterixUdp}}) {
+    if (!starts_with(text, scheme)) continue;
+    s.kind = kind;
+    const std::string rest = text.substr(scheme.size());
     const std::size_t colon = rest.rfind(':');
     unsigned port = 0;
     const char* end = rest.data() + rest.size();
     if (colon == std::string::npos || colon == 0 ||
         std::from_chars(rest.data() + colon + 1, end, port).ptr != end || port == 0 || port > 65535)
-      throw common::UsageError("source \"" + text +
-                               "\": not sbs+tcp://HOST:PORT (PORT 1 to 65535)");
+      throw common::UsageError("source \"" + text + "\": not " + std::string(scheme) +
+                               (kind == SourceSpec::Kind::kSbsTcp ? "HOST" : "ADDR") +
+                               ":PORT (PORT 1 to 65535)");
     s.host = rest.substr(0, colon);
     if (s.host.size() > 2 && s.host.front() == '[' && s.host.back() == ']')
       s.host = s.host.substr(1, s.host.size() - 2);  // an IPv6 address: [::1]
+    in_addr ip{};
+    if (kind == SourceSpec::Kind::kAsterixUdp && ::inet_pton(AF_INET, s.host.c_str(), &ip) != 1)
+      throw common::UsageError("source \"" + text +
+                               "\": ADDR must be an IPv4 address (a local "
+                               "one, 0.0.0.0, or a multicast group)");
     s.port = static_cast<std::uint16_t>(port);
     return s;
   }
-  for (const char* later : {"asterix+udp://", "pcap:", "opensky:"})
-    if (starts_with(text, later))
-      throw common::UsageError("source \"" + text + "\": this atc-gateway reads sbs:FILE and " +
-                               "sbs+tcp://HOST:PORT sources; " + later + " is not read yet");
+  if (starts_with(text, "opensky:"))
+    throw common::UsageError("source \"" + text + "\": opensky: is not read yet");
   throw common::UsageError("source \"" + text +
-                           "\": not a source (sbs:FILE, sbs+tcp://HOST:PORT; docs/ICD.md)");
+                           "\": not a source (sbs:FILE, sbs+tcp://HOST:PORT, pcap:FILE, "
+                           "asterix+udp://ADDR:PORT; docs/ICD.md)");
 }
 
 FileLines::FileLines(const std::string& path) : in_(path, std::ios::binary) {
@@ -135,6 +154,63 @@ bool TcpLines::next(std::string& line) {
         "sbs+tcp://{}:{}: connection {}", host_, port_,
         n == 0 ? std::string("closed by the feed") : std::string(std::strerror(errno)));
     close_socket();
+  }
+  return false;
+}
+
+UdpDatagrams::UdpDatagrams(const std::string& address, std::uint16_t port,
+                           const std::string& interface, const std::atomic<bool>& stop)
+    : stop_(stop) {
+  const std::string where = "asterix+udp://" + address + ":" + std::to_string(port);
+  in_addr group{};
+  in_addr local{};
+  if (::inet_pton(AF_INET, address.c_str(), &group) != 1 ||
+      ::inet_pton(AF_INET, interface.c_str(), &local) != 1)
+    throw common::InputError({where, 0, ""},
+                             "not an IPv4 address: " + address + " or " + interface);
+  fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd_ < 0)
+    throw common::InputError({where, 0, ""}, std::string("socket: ") + std::strerror(errno));
+  const int yes = 1;
+  ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);  // several gateways may listen
+  const int buffer = 8 * 1024 * 1024;  // a burst of a few thousand tracks must not overflow
+  ::setsockopt(fd_, SOL_SOCKET, SO_RCVBUF, &buffer, sizeof buffer);
+  const bool multicast = (ntohl(group.s_addr) >> 28) == 0xE;
+  sockaddr_in bind_to{};
+  bind_to.sin_family = AF_INET;
+  bind_to.sin_port = htons(port);
+  bind_to.sin_addr = group;  // a group's address: only its datagrams
+  if (::bind(fd_, reinterpret_cast<const sockaddr*>(&bind_to), sizeof bind_to) != 0) {
+    const std::string why = std::strerror(errno);
+    ::close(fd_);
+    throw common::InputError({where, 0, ""}, "cannot bind: " + why);
+  }
+  if (multicast) {
+    ip_mreq join{};
+    join.imr_multiaddr = group;
+    join.imr_interface = local;
+    if (::setsockopt(fd_, IPPROTO_IP, IP_ADD_MEMBERSHIP, &join, sizeof join) != 0) {
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      throw common::InputError({where, 0, ""},
+                               "cannot join the group on " + interface + ": " + why);
+    }
+  }
+}
+
+UdpDatagrams::~UdpDatagrams() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+bool UdpDatagrams::next(std::vector<std::uint8_t>& out) {
+  out.resize(65536);
+  while (!stop_.load()) {
+    pollfd p{fd_, POLLIN, 0};
+    if (::poll(&p, 1, static_cast<int>(kPoll.count())) <= 0) continue;
+    const ssize_t n = ::recv(fd_, out.data(), out.size(), 0);
+    if (n < 0) continue;  // EINTR, or an ICMP error of no consequence: look at stop again
+    out.resize(static_cast<std::size_t>(n));
+    return true;
   }
   return false;
 }

@@ -1,5 +1,6 @@
-// atc-gateway's sources as named on its command line (docs/ICD.md, "Surveillance sources"), and
-// the line readers of the SBS-1 ones: a file, or a TCP feed that reconnects.
+// atc-gateway's sources as named on its command line (docs/ICD.md, "Surveillance sources"), the
+// line readers of the SBS-1 ones (a file, or a TCP feed that reconnects) and the datagram reader
+// of a live ASTERIX one (UDP, unicast or multicast).
 #pragma once
 
 #include <atomic>
@@ -8,20 +9,23 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace atc::gateway {
 
 struct SourceSpec {
-  enum class Kind { kSbsFile, kSbsTcp };
+  enum class Kind { kSbsFile, kSbsTcp, kPcapFile, kAsterixUdp };
   Kind kind = Kind::kSbsFile;
   std::string text;  ///< as given
-  std::string path;  ///< kSbsFile
-  std::string host;  ///< kSbsTcp
+  std::string path;  ///< kSbsFile, kPcapFile
+  std::string host;  ///< kSbsTcp; kAsterixUdp: the address to bind (a multicast group is joined)
   std::uint16_t port = 0;
+  bool live() const { return kind == Kind::kSbsTcp || kind == Kind::kAsterixUdp; }
+  bool asterix() const { return kind == Kind::kPcapFile || kind == Kind::kAsterixUdp; }
 };
 
-/// Parses one SOURCE argument. @throws common::UsageError naming it (the sources this gateway
-/// does not read yet, ASTERIX and OpenSky, included).
+/// Parses one SOURCE argument. @throws common::UsageError naming it (OpenSky, not read yet,
+/// included).
 SourceSpec parse_source(const std::string& text);
 
 /// Lines of a file; one at a time.
@@ -60,6 +64,25 @@ class TcpLines {
   std::string buffer_;
   std::uint64_t connections_ = 0;
   std::optional<std::chrono::steady_clock::time_point> down_since_;
+};
+
+/// Datagrams received on a UDP port: `address` a local IPv4 address, 0.0.0.0, or a multicast
+/// group (joined on `interface`, an IPv4 address of this host, 0.0.0.0 for the default).
+class UdpDatagrams {
+ public:
+  /// @throws common::InputError if the socket cannot be bound or the group joined.
+  UdpDatagrams(const std::string& address, std::uint16_t port, const std::string& interface,
+               const std::atomic<bool>& stop);
+  ~UdpDatagrams();
+  UdpDatagrams(const UdpDatagrams&) = delete;
+  UdpDatagrams& operator=(const UdpDatagrams&) = delete;
+
+  /// The next datagram into `out`; false once `stop` is set.
+  bool next(std::vector<std::uint8_t>& out);
+
+ private:
+  int fd_ = -1;
+  const std::atomic<bool>& stop_;
 };
 
 }  // namespace atc::gateway

@@ -1,6 +1,9 @@
 // atc-gateway: surveillance feeds in, ICD tracks out on atm/tracks (thin main).
 #include <CLI/CLI.hpp>
+#include <charconv>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 #include <string>
@@ -14,6 +17,7 @@
 #include "atc/dds/participant.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/icd/limits.hpp"
+#include "atc/surveillance/asterix_uap.hpp"
 #include "gateway_bench.hpp"
 #include "gateway_run.hpp"
 
@@ -21,17 +25,74 @@ namespace {
 
 constexpr std::string_view kAbout =
     "Surveillance in: reads SBS-1 (BaseStation) feeds, a recorded file (sbs:FILE) or a live "
-    "receiver such as dump1090's port 30003 (sbs+tcp://HOST:PORT, reconnecting), and publishes "
-    "a track sample on atm/tracks for each new airborne position that has a velocity no older "
-    "than --max-velocity-age, at most one per aircraft per --min-interval. SBS-1 dates and "
-    "times are the receiver's local time (--sbs-timezone); a live line without them is timed "
-    "by its reception. Track ids are Mode S addresses (docs/ICD.md). Bad lines are counted "
-    "and logged (at most once a minute per source and reason), never fatal. File sources "
-    "play at --rate times their own timing (or --fast) and the gateway ends with them; with a "
-    "live source it runs until SIGINT or SIGTERM. Its atm/health (--instance) goes out once a "
-    "second, degraded while a live source is silent for --feed-timeout. --json prints a "
-    "summary at the end. "
-    "ASTERIX, pcap and OpenSky sources are not read yet.";
+    "receiver such as dump1090's port 30003 (sbs+tcp://HOST:PORT, reconnecting), and ASTERIX "
+    "(CAT021 ADS-B, CAT062 system tracks, CAT048 radar plots), a capture (pcap:FILE) or a live "
+    "UDP feed, unicast or multicast (asterix+udp://ADDR:PORT), and publishes ICD track samples "
+    "on atm/tracks, at most one per aircraft per --min-interval. SBS-1: a sample for each new "
+    "airborne position that has a velocity no older than --max-velocity-age; dates and times "
+    "are the receiver's local time (--sbs-timezone). ASTERIX: each category's edition is "
+    "--edition's (default the newest known), radar plots are placed from --sensor's positions, "
+    "a record received twice (dual LAN) is dropped, so is a report older than --max-data-age; "
+    "times of day join the capture's date, else the wall clock's (or --date). Track ids are "
+    "Mode S addresses, else SAC/SIC/track number (docs/ICD.md). Bad input is counted and logged "
+    "(at most once a minute per source and reason), never fatal. File sources play at --rate "
+    "times their own timing (or --fast) and the gateway ends with them; with a live source it "
+    "runs until SIGINT or SIGTERM. Its atm/health (--instance) goes out once a second, "
+    "degraded while a live source is silent for --feed-timeout. --json prints a summary at the "
+    "end. OpenSky sources are not read yet.";
+
+// "021=2.1": a category and its edition. @throws common::UsageError.
+std::pair<std::uint8_t, std::string> edition_of(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  unsigned category = 0;
+  const char* end = text.data() + (eq == std::string::npos ? text.size() : eq);
+  if (eq == std::string::npos || std::from_chars(text.data(), end, category).ptr != end ||
+      category > 255)
+    throw atc::common::UsageError("--edition \"" + text + "\": not CAT=EDITION (062=1.18)");
+  const std::string edition = text.substr(eq + 1);
+  const auto c = static_cast<std::uint8_t>(category);
+  if (!atc::surveillance::asterix::find_edition(c, edition)) {
+    std::string known;
+    for (const std::string& e : atc::surveillance::asterix::known_editions(c))
+      known += (known.empty() ? "" : ", ") + e;
+    throw atc::common::UsageError("--edition \"" + text + "\": " +
+                                  (known.empty() ? "a category not read (021, 048, 062 are)"
+                                                 : "an edition not known (known: " + known + ")"));
+  }
+  return {c, edition};
+}
+
+// "25/12=45.5,16.0,300": a radar's SAC/SIC and its position (degrees, degrees, metres).
+// @throws common::UsageError.
+std::pair<std::uint16_t, atc::surveillance::SensorPosition> sensor_of(const std::string& text) {
+  unsigned sac = 0, sic = 0;
+  atc::surveillance::SensorPosition p;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%u/%u=%lf,%lf,%lf%c", &sac, &sic, &p.lat_deg, &p.lon_deg,
+                  &p.height_m, &tail) != 5 ||
+      sac > 255 || sic > 255 || !(std::abs(p.lat_deg) <= 90.0) || !(std::abs(p.lon_deg) <= 180.0) ||
+      !(std::abs(p.height_m) <= 10000.0))
+    throw atc::common::UsageError("--sensor \"" + text +
+                                  "\": not SAC/SIC=LAT,LON,HEIGHT (25/12=45.5,16.0,300: degrees, "
+                                  "degrees, metres above sea level)");
+  return {static_cast<std::uint16_t>(sac * 256 + sic), p};
+}
+
+// "2016-05-05": its midnight, UTC ns. @throws common::UsageError.
+std::int64_t date_of(const std::string& text) {
+  int y = 0;
+  unsigned m = 0, d = 0;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%4d-%2u-%2u%c", &y, &m, &d, &tail) != 3 || text.size() != 10)
+    throw atc::common::UsageError("--date \"" + text + "\": not YYYY-MM-DD");
+  const std::chrono::year_month_day day{std::chrono::year{y}, std::chrono::month{m},
+                                        std::chrono::day{d}};
+  if (!day.ok() || y < 1970 || y > 2199)
+    throw atc::common::UsageError("--date \"" + text + "\": not a date from 1970 to 2199");
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::sys_days{day}.time_since_epoch())
+      .count();
+}
 
 // Declares the options, parses them, runs.
 int program(CLI::App& app, int argc, char** argv) {
@@ -41,7 +102,11 @@ int program(CLI::App& app, int argc, char** argv) {
   std::optional<std::int64_t> domain;
   bool json = false;
   o.profile = atc::dds::kDefaultProfile;
-  app.add_option("SOURCE", sources, "sbs:FILE or sbs+tcp://HOST:PORT (one or more)");
+  app.add_option("SOURCE", sources,
+                 "sbs:FILE, sbs+tcp://HOST:PORT, pcap:FILE or asterix+udp://ADDR:PORT (one or "
+                 "more)");
+  std::vector<std::string> editions, sensors;
+  std::string date;
   int repeats = 5;
   bool bench_json = false;
   CLI::App* bench = app.add_subcommand("bench", "measure decoding on one core (medians)");
@@ -83,6 +148,31 @@ int program(CLI::App& app, int argc, char** argv) {
                  "seconds a live source may be silent before the health is degraded, naming it")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app.add_option("--edition", editions,
+                 "ASTERIX: a category's edition, CAT=EDITION (021=2.1, 048=1.31, 062=1.18); "
+                 "default the newest known; repeat for each category")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--sensor", sensors,
+                 "ASTERIX: a radar's position, SAC/SIC=LAT,LON,HEIGHT (degrees, metres above sea "
+                 "level), to place its CAT048 plots; repeat for each radar")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--max-data-age", o.max_data_age_s,
+                 "ASTERIX: seconds a report may be old when received before it is stale")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app.add_option("--pcap-port", o.pcap_port,
+                 "pcap sources: only the datagrams to this UDP port (0: every one)")
+      ->capture_default_str();
+  app.add_option("--multicast-if", o.multicast_interface,
+                 "asterix+udp sources: the IPv4 address of the interface a group is joined on")
+      ->capture_default_str();
+  app.add_option("--date", date,
+                 "asterix+udp sources: the UTC day YYYY-MM-DD times of day belong to (a recording "
+                 "replayed live; their age is then not judged); default the wall clock's");
   app.add_flag("--json", json, "a summary, one JSON object on the last stdout line");
   app.parse(argc, argv);
   if (*bench) {
@@ -94,6 +184,9 @@ int program(CLI::App& app, int argc, char** argv) {
   if (o.instance.empty() || o.instance.size() > atc::icd::kInstanceChars)
     throw atc::common::UsageError("--instance: \"" + o.instance + "\" is not 1 to 64 characters");
   for (const std::string& s : sources) o.sources.push_back(atc::gateway::parse_source(s));
+  for (const std::string& e : editions) o.editions.insert(edition_of(e));
+  for (const std::string& e : sensors) o.sensors.insert(sensor_of(e));
+  if (!date.empty()) o.date_ns = date_of(date);
   o.domain = atc::common::resolve_domain(domain);
   const std::string summary = atc::gateway::run_gateway(o, stop);
   if (json) std::cout << summary << '\n';

@@ -233,7 +233,14 @@ TEST(AtcGateway, ASilentLiveFeedDegradesItsHealthNamingIt) {
 TEST(AtcGateway, BadSourcesAndZonesExit2WithOneLine) {
   const int domain = domain_id(kGateway);
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
-      {{"pcap:x.pcap"}, "pcap: is not read yet"},
+      {{"opensky:x.csv"}, "opensky: is not read yet"},
+      {{"pcap:/nonexistent/file.pcap"}, "cannot open"},
+      {{"pcap:" + kKansai}, "not a pcap capture"},
+      {{"asterix+udp://somewhere:8600"}, "ADDR must be an IPv4 address"},
+      {{"--edition", "062=1.16", "pcap:x"}, "an edition not known (known: 1.12, 1.17, 1.18, 1.19)"},
+      {{"--edition", "001=1.2", "pcap:x"}, "a category not read"},
+      {{"--sensor", "25/12=95,0,0", "pcap:x"}, "not SAC/SIC=LAT,LON,HEIGHT"},
+      {{"--date", "2014-02-30", "pcap:x"}, "not a date"},
       {{"nonsense"}, "not a source"},
       {{"sbs+tcp://localhost:99999"}, "PORT 1 to 65535"},
       {{"sbs:/nonexistent/file.csv"}, "cannot open"},

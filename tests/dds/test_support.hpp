@@ -55,7 +55,9 @@ enum DomainOffset : int {
   kGateway = 37,        ///< atc-gateway's SBS-1 file played onto atm/tracks
   kGatewayLive = 38,    ///< atc-gateway reading dump1090's SBS-1 port
   kGatewayHealth = 39,  ///< atc-gateway's health with a silent live feed
-  kOffsetsEnd = 40,     ///< a run's base owns 40 ids (tests/CMakeLists.txt)
+  kGatewayPcap = 40,    ///< atc-gateway playing an ASTERIX capture
+  kGatewayUdp = 41,     ///< atc-gateway reading ASTERIX datagrams over UDP
+  kOffsetsEnd = 42,     ///< a run's base owns 48 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

@@ -10,7 +10,8 @@ program="$gateway_bin"
 
 "$gateway_bin" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
 for flag in --domain --profile --rate --fast --sbs-timezone --min-interval --max-velocity-age \
-            --alt-quantum --wait-readers --instance --feed-timeout --json --log-level bench; do
+            --alt-quantum --wait-readers --instance --feed-timeout --edition --sensor \
+            --max-data-age --pcap-port --multicast-if --date --json --log-level bench; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
 done
 "$gateway_bin" --version > "$dir/version.out" 2>&1 || fail "--version exited $?"
@@ -18,7 +19,11 @@ grep -q "atc-gateway" "$dir/version.out" || fail "--version does not name the pr
 
 expect_usage_error "no source" "SOURCE is required"
 expect_usage_error "unknown source" "not a source" ftp://x
-expect_usage_error "asterix not yet" "not read yet" asterix+udp://239.0.0.1:8600
+expect_usage_error "opensky not yet" "not read yet" opensky:x.csv
+expect_usage_error "bad edition" "--edition" --edition 21 pcap:x
+expect_usage_error "bad sensor" "--sensor" --sensor 25/12 pcap:x
+expect_usage_error "bad date" "--date" --date 24/12/2026 pcap:x
+expect_usage_error "missing capture" "cannot open" pcap:"$dir/none.pcap"
 expect_usage_error "bad port" "PORT 1 to 65535" sbs+tcp://host:0
 expect_usage_error "rate and fast" "excludes" --rate 2 --fast sbs:x
 expect_usage_error "negative interval" "min-interval" --min-interval -1 sbs:x

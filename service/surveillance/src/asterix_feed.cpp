@@ -174,16 +174,20 @@ void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t receive
     counts_.drops.add(Drop::kNoTime);
     return;
   }
-  t.time_ns = join_time_of_day(*r.time_of_day_s, received_ns);
-  const double age_s = static_cast<double>(received_ns - t.time_ns) * 1e-9;
-  ages_s_.push_back(age_s);
-  if (age_s > settings_.max_data_age_s) {
-    counts_.drops.add(Drop::kStale);
-    return;
-  }
-  if (-age_s > settings_.max_ahead_s) {
-    counts_.drops.add(Drop::kTimeAhead);
-    return;
+  if (settings_.date_ns) {
+    t.time_ns = *settings_.date_ns + std::llround(*r.time_of_day_s * 1e9);
+  } else {
+    t.time_ns = join_time_of_day(*r.time_of_day_s, received_ns);
+    const double age_s = static_cast<double>(received_ns - t.time_ns) * 1e-9;
+    ages_s_.push_back(age_s);
+    if (age_s > settings_.max_data_age_s) {
+      counts_.drops.add(Drop::kStale);
+      return;
+    }
+    if (-age_s > settings_.max_ahead_s) {
+      counts_.drops.add(Drop::kTimeAhead);
+      return;
+    }
   }
   if (r.on_ground) {
     counts_.drops.add(Drop::kOnGround);

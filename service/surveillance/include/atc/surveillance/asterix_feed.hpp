@@ -37,6 +37,9 @@ struct AsterixFeedSettings {
   double max_data_age_s = 10.0;
   /// A report further than this ahead of its reception is dropped (time_ahead, s).
   double max_ahead_s = 30.0;
+  /// Times of day are joined to this day (its midnight, UTC ns) instead of the reception's, and
+  /// their age is not judged (a recording replayed live); nullopt: the reception's day.
+  std::optional<std::int64_t> date_ns;
   /// A track not reported for this long (data time) is forgotten (s).
   double forget_after_s = 600.0;
 };

@@ -23,6 +23,8 @@ class SampleInterval {
   /// Whether `t` goes out: its track's first sample, or one at least the interval after the
   /// last that went out (data time). A sample older than that one never goes out.
   bool admit(const icd::Track& t);
+  /// Forgets a track whose instance ended: its next sample goes out whatever its time.
+  void forget(const std::string& track_id) { last_ns_.erase(track_id); }
   /// The tracks remembered.
   std::size_t tracks() const { return last_ns_.size(); }
 

@@ -1,0 +1,189 @@
+// atc-gateway's ASTERIX sources as a child process on a loopback domain: Croatia Control's
+// CAT062 capture played --fast reaches a reader of atm/tracks at its golden positions and its
+// capture's date, the dual-LAN CAT048 capture is read once with its ages, and the same CAT062
+// datagram sent over UDP (the test as the SDPS) is read live.
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "atc/dds/reader.hpp"
+#include "atc/surveillance/pcap_reader.hpp"
+#include "test_support.hpp"
+
+namespace atc::dds::test {
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::string kCroatia = std::string(ATC_SHARED_DIR) + "/realdata/asterix_croatiacontrol";
+const std::vector<std::string> kEnv{"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR};
+// 2014-02-25 (the capture's date) 45827.3984375 s, UTC.
+constexpr std::int64_t kTrackTimeNs = 1'393'286'400'000'000'000LL + 45'827'398'437'500LL;
+
+// The tracks heard until `done` holds or `wall` passes.
+std::map<std::string, icd::Track> heard_until(Reader<icd::Track>& reader,
+                                              const std::function<bool()>& done,
+                                              std::chrono::seconds wall) {
+  std::map<std::string, icd::Track> heard;
+  const auto deadline = std::chrono::steady_clock::now() + wall;
+  while (!done() && std::chrono::steady_clock::now() < deadline)
+    for (const Received<icd::Track>& r : reader.take(10ms))
+      if (r.meta.valid_data) heard[r.data.track_id] = r.data;
+  return heard;
+}
+
+// The two tracks of the CAT062 capture, at its time (`resent`: a whole number of seconds after).
+void expect_golden_tracks(const std::map<std::string, icd::Track>& heard, bool resent = false) {
+  ASSERT_EQ(heard.size(), 2U);
+  const icd::Track& ryr = heard.at("4CA7A8");
+  EXPECT_EQ(ryr.callsign, "RYR174C");
+  EXPECT_EQ(ryr.icao24, 0x4CA7A8U);
+  EXPECT_NEAR(ryr.lat_deg, 41.1671233, 1e-7);
+  EXPECT_NEAR(ryr.lon_deg, 15.7088667, 1e-7);
+  EXPECT_DOUBLE_EQ(ryr.alt_m, 39'000 * 0.3048);
+  EXPECT_EQ((ryr.time_ns - kTrackTimeNs) % 1'000'000'000LL, 0);
+  EXPECT_GE(ryr.time_ns, kTrackTimeNs);
+  if (!resent) {
+    EXPECT_EQ(ryr.time_ns, kTrackTimeNs);
+  }
+  EXPECT_EQ(ryr.source, icd::TrackSource::kRadar);
+  const icd::Track& iss = heard.at("4CAC7F");
+  EXPECT_EQ(iss.callsign, "ISS2007");
+  EXPECT_DOUBLE_EQ(iss.alt_m, 38'000 * 0.3048);
+}
+
+nlohmann::json summary_of(Child& gateway) {
+  std::string last, line;
+  while (gateway.read_line(line, 100ms)) last = line;
+  return nlohmann::json::parse(last);
+}
+
+TEST(AtcGatewayAsterix, CroatiaCapturesPlayedFastArriveAtTheirGoldenValues) {
+  const std::string cat062 = kCroatia + "/cat_062_065.pcap";
+  const std::string cat048 = kCroatia + "/cat_034_048.pcap";
+  if (!std::filesystem::exists(cat062) || !std::filesystem::exists(cat048))
+    GTEST_SKIP() << "no Croatia Control captures in " << kCroatia;
+  const int domain = domain_id(kGatewayPcap);
+  Participant p(local_options(domain));
+  Reader<icd::Track> reader(p);
+  // No radar positions come with the CAT048 capture: one stands in for the seven radars.
+  std::vector<std::string> argv{ATC_GATEWAY_PATH, "--domain", std::to_string(domain),
+                                "--profile",      "local",    "--fast",
+                                "--wait-readers", "1",        "--json"};
+  for (const char* sic : {"11", "12", "13", "14", "201", "204", "205"}) {
+    argv.emplace_back("--sensor");
+    argv.emplace_back(std::string("25/") + sic + "=45.5,16.0,300");
+  }
+  argv.push_back("pcap:" + cat062);
+  argv.push_back("pcap:" + cat048);
+  Child gateway(argv, kEnv);
+  const auto heard = heard_until(
+      reader, [&] { return gateway.poll().has_value(); }, std::chrono::seconds(30));
+  ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  expect_golden_tracks(heard);
+  const nlohmann::json summary = summary_of(gateway);
+  const nlohmann::json& s062 = summary.at("sources").at(0);
+  EXPECT_EQ(s062.at("records"), 2);
+  EXPECT_EQ(s062.at("service_blocks"), 1) << "CAT065 recognised and skipped";
+  EXPECT_EQ(s062.at("published"), 2);
+  const nlohmann::json& s048 = summary.at("sources").at(1);
+  EXPECT_EQ(s048.at("records"), 128);
+  EXPECT_EQ(s048.at("reports"), 64);
+  EXPECT_EQ(s048.at("rejected").at("duplicate"), 64) << "each record on both LANs";
+  EXPECT_EQ(s048.at("rejected").at("stale"), 1);
+  EXPECT_EQ(s048.at("rejected").at("no_velocity"), 63) << "0.4 s: no plot has one before it";
+  EXPECT_EQ(s048.at("service_blocks"), 34);
+  EXPECT_GT(s048.at("data_age_s_p50").get<double>(), 0.5);
+  EXPECT_LT(s048.at("data_age_s_p50").get<double>(), 2.0);
+  EXPECT_GT(s048.at("data_age_s_p99").get<double>(), 19.0) << "the one report 20 s old";
+}
+
+// A UDP port on the loopback that nothing listens on now.
+std::uint16_t free_udp_port() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t size = sizeof a;
+  EXPECT_EQ(::bind(fd, reinterpret_cast<sockaddr*>(&a), size), 0);
+  EXPECT_EQ(::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &size), 0);
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+TEST(AtcGatewayAsterix, ADatagramSentOverUdpIsReadLive) {
+  const std::string cat062 = kCroatia + "/cat_062_065.pcap";
+  if (!std::filesystem::exists(cat062)) GTEST_SKIP() << "no " << cat062;
+  std::ifstream file(cat062, std::ios::binary);
+  surveillance::PcapReader capture(file, cat062);
+  const auto d = capture.next();
+  ASSERT_TRUE(d);
+  const std::vector<std::uint8_t> payload(d->payload.begin(), d->payload.end());
+  const std::uint16_t port = free_udp_port();
+  const int domain = domain_id(kGatewayUdp);
+  Participant p(local_options(domain));
+  Reader<icd::Track> reader(p);
+  // The datagram is a 2014 recording sent now: --date joins its times to its own day.
+  Child gateway(
+      {ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local", "--date",
+       "2014-02-25", "--json", "asterix+udp://127.0.0.1:" + std::to_string(port)},
+      kEnv);
+  const int sender = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(port);
+  to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  // Sent every 200 ms until both tracks are heard (the gateway may not listen yet, and a
+  // best-effort reader may match after the first samples), each time one second later: the
+  // time of day (I062/070) of each record, 3 bytes at 10 and 89 (block header 3, FSPEC 4,
+  // I062/010 2, I062/015 1; the first record is 79 bytes).
+  std::vector<std::uint8_t> datagram = payload;
+  const auto later = [&datagram](std::size_t at) {
+    std::uint32_t tod = (std::uint32_t{datagram[at]} << 16) |
+                        (std::uint32_t{datagram[at + 1]} << 8) | datagram[at + 2];
+    tod += 128;
+    datagram[at] = static_cast<std::uint8_t>(tod >> 16);
+    datagram[at + 1] = static_cast<std::uint8_t>(tod >> 8);
+    datagram[at + 2] = static_cast<std::uint8_t>(tod);
+  };
+  int sent = 0;
+  auto last_send = std::chrono::steady_clock::now() - 1s;
+  std::map<std::string, icd::Track> heard;
+  const auto both = [&] {
+    if (std::chrono::steady_clock::now() - last_send > 200ms) {
+      ::sendto(sender, datagram.data(), datagram.size(), 0, reinterpret_cast<sockaddr*>(&to),
+               sizeof to);
+      ++sent;
+      later(10);
+      later(89);
+      last_send = std::chrono::steady_clock::now();
+    }
+    for (const Received<icd::Track>& r : reader.take(10ms))
+      if (r.meta.valid_data && !heard.count(r.data.track_id)) heard[r.data.track_id] = r.data;
+    return heard.size() == 2;
+  };
+  (void)heard_until(reader, both, std::chrono::seconds(20));
+  ::close(sender);
+  expect_golden_tracks(heard, true);
+  gateway.signal(SIGTERM);
+  ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  const nlohmann::json summary = summary_of(gateway);
+  EXPECT_GE(summary.at("sources").at(0).at("datagrams").get<int>(), 1);
+  EXPECT_LE(summary.at("sources").at(0).at("datagrams").get<int>(), sent);
+  EXPECT_GE(summary.at("published").get<int>(), 2);
+  EXPECT_EQ(summary.at("rejected").size(), 0U) << summary.dump();
+}
+
+}  // namespace
+}  // namespace atc::dds::test
