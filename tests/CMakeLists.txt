@@ -218,6 +218,7 @@ gtest_discover_tests(atm_service_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 # captures in ../shared/realdata where present.
 add_executable(atm_surveillance_tests
   surveillance/asterix_capture_test.cpp
+  surveillance/asterix_encoder_test.cpp
   surveillance/asterix_feed_test.cpp
   surveillance/asterix_record_test.cpp
   surveillance/receiver_clock_test.cpp
@@ -225,6 +226,7 @@ add_executable(atm_surveillance_tests
   surveillance/sbs_message_test.cpp
   surveillance/sbs_tracker_test.cpp)
 target_link_libraries(atm_surveillance_tests PRIVATE atm_surveillance atm_common atc_warnings
+                      nlohmann_json::nlohmann_json
                       GTest::gtest_main)
 target_compile_definitions(atm_surveillance_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}")
 gtest_discover_tests(atm_surveillance_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -3,6 +3,7 @@
 # the tests and the fuzzers.
 add_library(atm_surveillance STATIC
   src/asterix_editions.cpp
+  src/asterix_encoder.cpp
   src/asterix_feed.cpp
   src/asterix_record.cpp
   src/asterix_report.cpp
