@@ -122,6 +122,7 @@ target_sources(atm_dds_tests PRIVATE
   dds/too_long_test.cpp
   dds/advisor_restart_test.cpp
   dds/gateway_asterix_test.cpp
+  dds/gateway_emit_test.cpp
   dds/gateway_test.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl atm_surveillance fastrtps atc_warnings
                       GTest::gtest_main

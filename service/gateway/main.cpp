@@ -19,6 +19,7 @@
 #include "atc/icd/limits.hpp"
 #include "atc/surveillance/asterix_uap.hpp"
 #include "gateway_bench.hpp"
+#include "gateway_emit.hpp"
 #include "gateway_run.hpp"
 
 namespace {
@@ -39,7 +40,9 @@ constexpr std::string_view kAbout =
     "times their own timing (or --fast) and the gateway ends with them; with a live source it "
     "runs until SIGINT or SIGTERM. Its atm/health (--instance) goes out once a second, "
     "degraded while a live source is silent for --feed-timeout. --json prints a summary at the "
-    "end. OpenSky sources are not read yet.";
+    "end. With --emit asterix+udp://ADDR:PORT (and no SOURCE) it runs the other way: the tracks "
+    "of atm/tracks go out as ASTERIX CAT062 system tracks (and CAT021 reports for ADS-B ones), "
+    "until SIGINT or SIGTERM. OpenSky sources are not read yet.";
 
 // "021=2.1": a category and its edition. @throws common::UsageError.
 std::pair<std::uint8_t, std::string> edition_of(const std::string& text) {
@@ -106,7 +109,7 @@ int program(CLI::App& app, int argc, char** argv) {
                  "sbs:FILE, sbs+tcp://HOST:PORT, pcap:FILE or asterix+udp://ADDR:PORT (one or "
                  "more)");
   std::vector<std::string> editions, sensors;
-  std::string date;
+  std::string date, emit, emit_sac_sic = "0/1";
   int repeats = 5;
   bool bench_json = false;
   CLI::App* bench = app.add_subcommand("bench", "measure decoding on one core (medians)");
@@ -173,6 +176,13 @@ int program(CLI::App& app, int argc, char** argv) {
   app.add_option("--date", date,
                  "asterix+udp sources: the UTC day YYYY-MM-DD times of day belong to (a recording "
                  "replayed live; their age is then not judged); default the wall clock's");
+  CLI::Option* emit_option =
+      app.add_option("--emit", emit,
+                     "send the tracks of atm/tracks as ASTERIX to asterix+udp://ADDR:PORT "
+                     "(CAT062, and CAT021 for ADS-B tracks; editions by --edition) instead of "
+                     "reading sources");
+  app.add_option("--emit-sac-sic", emit_sac_sic, "--emit: the SAC/SIC its records carry")
+      ->capture_default_str();
   app.add_flag("--json", json, "a summary, one JSON object on the last stdout line");
   app.parse(argc, argv);
   if (*bench) {
@@ -180,7 +190,10 @@ int program(CLI::App& app, int argc, char** argv) {
     std::cout << (bench_json ? figures : "atc-gateway bench: " + figures) << '\n';
     return 0;
   }
-  if (sources.empty()) throw atc::common::UsageError("SOURCE is required (or the bench command)");
+  if (*emit_option && !sources.empty())
+    throw atc::common::UsageError("--emit reads atm/tracks: it takes no SOURCE");
+  if (!*emit_option && sources.empty())
+    throw atc::common::UsageError("SOURCE is required (or --emit, or the bench command)");
   if (o.instance.empty() || o.instance.size() > atc::icd::kInstanceChars)
     throw atc::common::UsageError("--instance: \"" + o.instance + "\" is not 1 to 64 characters");
   for (const std::string& s : sources) o.sources.push_back(atc::gateway::parse_source(s));
@@ -188,6 +201,21 @@ int program(CLI::App& app, int argc, char** argv) {
   for (const std::string& e : sensors) o.sensors.insert(sensor_of(e));
   if (!date.empty()) o.date_ns = date_of(date);
   o.domain = atc::common::resolve_domain(domain);
+  if (*emit_option) {
+    atc::gateway::EmitOptions e = atc::gateway::parse_emit_target(emit);
+    unsigned sac = 0, sic = 0;
+    char tail = 0;
+    if (std::sscanf(emit_sac_sic.c_str(), "%u/%u%c", &sac, &sic, &tail) != 2 || sac > 255 ||
+        sic > 255)
+      throw atc::common::UsageError("--emit-sac-sic \"" + emit_sac_sic + "\": not SAC/SIC (0/1)");
+    e.sac = static_cast<std::uint8_t>(sac);
+    e.sic = static_cast<std::uint8_t>(sic);
+    if (const auto at = o.editions.find(62); at != o.editions.end()) e.cat062_edition = at->second;
+    if (const auto at = o.editions.find(21); at != o.editions.end()) e.cat021_edition = at->second;
+    const std::string summary = atc::gateway::run_emit(o, e, stop);
+    if (json) std::cout << summary << '\n';
+    return 0;
+  }
   const std::string summary = atc::gateway::run_gateway(o, stop);
   if (json) std::cout << summary << '\n';
   return 0;

@@ -57,7 +57,11 @@ enum DomainOffset : int {
   kGatewayHealth = 39,  ///< atc-gateway's health with a silent live feed
   kGatewayPcap = 40,    ///< atc-gateway playing an ASTERIX capture
   kGatewayUdp = 41,     ///< atc-gateway reading ASTERIX datagrams over UDP
-  kOffsetsEnd = 42,     ///< a run's base owns 48 ids (tests/CMakeLists.txt)
+  kEmitIn = 42,         ///< atc-gateway --emit: the tracks it sends
+  kEmitOut = 43,        ///< the tracks a second gateway makes of them
+  kEmitSim = 44,        ///< atc-sim's traffic sent as CAT062
+  kEmitAdvised = 45,    ///< that traffic read back, and advised on
+  kOffsetsEnd = 46,     ///< a run's base owns 48 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

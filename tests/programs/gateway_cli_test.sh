@@ -11,13 +11,18 @@ program="$gateway_bin"
 "$gateway_bin" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
 for flag in --domain --profile --rate --fast --sbs-timezone --min-interval --max-velocity-age \
             --alt-quantum --wait-readers --instance --feed-timeout --edition --sensor \
-            --max-data-age --pcap-port --multicast-if --date --json --log-level bench; do
+            --max-data-age --pcap-port --multicast-if --date --emit --emit-sac-sic --json \
+            --log-level bench; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
 done
 "$gateway_bin" --version > "$dir/version.out" 2>&1 || fail "--version exited $?"
 grep -q "atc-gateway" "$dir/version.out" || fail "--version does not name the program"
 
 expect_usage_error "no source" "SOURCE is required"
+expect_usage_error "emit and a source" "takes no SOURCE" --emit asterix+udp://127.0.0.1:8600 pcap:x
+expect_usage_error "emit elsewhere" "--emit" --emit sbs+tcp://127.0.0.1:8600
+expect_usage_error "bad emit sac/sic" "--emit-sac-sic" --emit asterix+udp://127.0.0.1:8600 \
+  --emit-sac-sic 300/1
 expect_usage_error "unknown source" "not a source" ftp://x
 expect_usage_error "opensky not yet" "not read yet" opensky:x.csv
 expect_usage_error "bad edition" "--edition" --edition 21 pcap:x

@@ -91,7 +91,7 @@ bool RecordWriter::set(Field f, std::string_view text) {
       code = *known;
     } else {
       if (c < 0x20 || c > 0x7E) return false;
-      code = static_cast<std::uint64_t>(c);
+      code = static_cast<unsigned char>(c);
     }
     raw = (raw << width) | code;
   }
