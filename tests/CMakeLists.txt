@@ -123,12 +123,14 @@ target_sources(atm_dds_tests PRIVATE
   dds/advisor_restart_test.cpp
   dds/gateway_asterix_test.cpp
   dds/gateway_emit_test.cpp
-  dds/gateway_test.cpp)
+  dds/gateway_fusion_test.cpp
+  dds/gateway_test.cpp
+  support/pcap_file.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl atm_surveillance fastrtps atc_warnings
                       GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 # The converters' own header (tests/dds/codec_test.cpp checks them both ways).
-target_include_directories(atm_dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/idl/src)
+target_include_directories(atm_dds_tests PRIVATE ${PROJECT_SOURCE_DIR}/idl/src support)
 target_compile_definitions(atm_dds_tests PRIVATE
   ATC_TEST_DOMAIN_BASE=${ATC_TEST_DOMAIN_BASE}
   ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds"
@@ -222,13 +224,16 @@ add_executable(atm_surveillance_tests
   surveillance/asterix_encoder_test.cpp
   surveillance/asterix_feed_test.cpp
   surveillance/asterix_record_test.cpp
+  support/pcap_file.cpp
   surveillance/receiver_clock_test.cpp
   surveillance/sample_interval_test.cpp
   surveillance/sbs_message_test.cpp
-  surveillance/sbs_tracker_test.cpp)
+  surveillance/sbs_tracker_test.cpp
+  surveillance/track_fusion_test.cpp)
 target_link_libraries(atm_surveillance_tests PRIVATE atm_surveillance atm_common atc_warnings
                       nlohmann_json::nlohmann_json
                       GTest::gtest_main)
+target_include_directories(atm_surveillance_tests PRIVATE support)
 target_compile_definitions(atm_surveillance_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}")
 gtest_discover_tests(atm_surveillance_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

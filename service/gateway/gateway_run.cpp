@@ -26,6 +26,7 @@
 #include "atc/surveillance/report_drop.hpp"
 #include "atc/surveillance/sample_interval.hpp"
 #include "atc/surveillance/sbs_feed.hpp"
+#include "atc/surveillance/track_fusion.hpp"
 
 namespace atc::gateway {
 namespace {
@@ -53,13 +54,18 @@ class Publisher {
   explicit Publisher(const GatewayOptions& o)
       : participant_(dds::participant_options(o.domain, o.profile)),
         tracks_(participant_),
-        interval_(o.min_interval_s) {}
+        interval_(o.min_interval_s),
+        fusion_(o.fusion_window_s) {}
 
   /// Whether `t` was written (false: thinned, or refused by the writer).
-  bool publish(const icd::Track& t) {
+  /// Whether `t`, from sensor `sensor` (sensor_of), was written: fused with the other sources'
+  /// samples of its address (false: a more accurate source leads, or not newer), then thinned to
+  /// the interval, or refused by the writer.
+  bool publish(const icd::Track& t, std::uint64_t sensor, surveillance::SourceAccuracy accuracy) {
     const std::lock_guard lock(mutex_);
-    if (!interval_.admit(t)) return false;
-    if (const dds::WriteResult r = tracks_.write(t); !r) {
+    const std::optional<icd::Track> fused = fusion_.admit(t, sensor, accuracy);
+    if (!fused || !interval_.admit(*fused)) return false;
+    if (const dds::WriteResult r = tracks_.write(*fused); !r) {
       common::log_warn("atm/tracks: {} not written: {}", t.track_id, r.message);
       return false;
     }
@@ -67,10 +73,11 @@ class Publisher {
     newest_ns_ = std::max(newest_ns_, t.time_ns);
     return true;
   }
-  /// Ends a track's instance (disposed and unregistered), if it was published.
-  void end(const std::string& track_id) {
+  /// Sensor `sensor` ended a track: its instance is ended (disposed and unregistered) if it was
+  /// published and no other sensor reports it.
+  void end(const std::string& track_id, std::uint64_t sensor) {
     const std::lock_guard lock(mutex_);
-    if (published_ids_.count(track_id) == 0) return;
+    if (!fusion_.end(track_id, sensor) || published_ids_.count(track_id) == 0) return;
     icd::Track key;
     key.track_id = track_id;
     if (const dds::WriteResult r = tracks_.dispose_instance(key); !r)
@@ -93,9 +100,31 @@ class Publisher {
   dds::Writer<icd::Track> tracks_;
   mutable std::mutex mutex_;
   surveillance::SampleInterval interval_;
+  surveillance::TrackFusion fusion_;
   std::set<std::string> published_ids_;
   std::int64_t newest_ns_ = 0;
 };
+
+// How accurate the positions of an ASTERIX category are (docs/ICD.md, "fusion").
+surveillance::SourceAccuracy accuracy_of(std::uint8_t category) {
+  switch (category) {
+    case 21:
+      return surveillance::SourceAccuracy::kAdsb;
+    case 62:
+      return surveillance::SourceAccuracy::kSystemTrack;
+    default:
+      return surveillance::SourceAccuracy::kRadarPlot;
+  }
+}
+
+// The fusion's number of a sensor: the source, and within an ASTERIX source the category and
+// SAC/SIC of the radar, station or system that reported.
+std::uint64_t sensor_of(std::size_t source, std::optional<surveillance::ReportOrigin> origin) {
+  const std::uint64_t within = origin ? (std::uint64_t{origin->category} << 16) |
+                                            (std::uint64_t{origin->sac} << 8) | origin->sic
+                                      : 0;
+  return (static_cast<std::uint64_t>(source) << 24) | within;
+}
 
 // What a source brought, whatever its format.
 struct SourceCounts {
@@ -108,6 +137,7 @@ struct SourceCounts {
 // One source's run and what it brought.
 struct SourceRun {
   SourceSpec spec;
+  std::size_t index = 0;  ///< its place among the sources
   /// Guards what the health thread reads: the feed's counts, `late`, `published`, `last_input`.
   mutable std::mutex mutex;
   std::unique_ptr<surveillance::SbsFeed> sbs;          ///< an SBS-1 source's
@@ -196,16 +226,22 @@ struct SourceRun {
       }
   }
 
-  void publish(const icd::Track& t, Publisher& out) {
-    const bool written = out.publish(t);
+  /// An SBS-1 sample (its source is one ADS-B receiver), or an ASTERIX one of `origin`.
+  void publish(const icd::Track& t, Publisher& out,
+               std::optional<surveillance::ReportOrigin> origin = std::nullopt) {
+    const bool written =
+        out.publish(t, sensor_of(index, origin),
+                    origin ? accuracy_of(origin->category) : surveillance::SourceAccuracy::kAdsb);
     const std::lock_guard lock(mutex);
     if (written) ++published;
   }
 
   /// The last datagram's samples published and its ended tracks ended, in that order.
   void publish_output(Publisher& out) {
-    for (const icd::Track& t : output.samples) publish(t, out);
-    for (const std::string& id : output.ended) out.end(id);
+    for (std::size_t i = 0; i < output.samples.size(); ++i)
+      publish(output.samples[i], out, output.origins[i]);
+    for (std::size_t i = 0; i < output.ended.size(); ++i)
+      out.end(output.ended[i], sensor_of(index, output.ended_origins[i]));
   }
 };
 
@@ -372,6 +408,7 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
   for (std::size_t i = 0; i < runs.size(); ++i) {
     SourceRun& run = runs[i];
     run.spec = o.sources[i];
+    run.index = i;
     if (run.spec.asterix()) {
       surveillance::AsterixFeedSettings settings = asterix;
       if (run.spec.kind == SourceSpec::Kind::kAsterixUdp) settings.date_ns = o.date_ns;

@@ -23,6 +23,7 @@ struct GatewayOptions {
   bool fast = false;  ///< file sources: no pacing
   std::string sbs_timezone = "UTC";
   double min_interval_s = 1.0;
+  double fusion_window_s = 5.0;  ///< a source counts as reporting a track this long (data s)
   double max_velocity_age_s = 5.0;
   double alt_quantum_m = 7.62;
   std::size_t wait_readers = 0;  ///< file sources wait (up to 10 s) for this many track readers

@@ -133,6 +133,12 @@ int program(CLI::App& app, int argc, char** argv) {
                  "data seconds between two published samples of one aircraft (0: every one)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  app.add_option("--fusion-window", o.fusion_window_s,
+                 "data seconds a source counts as reporting a track: samples of one Mode S "
+                 "address from several sources are one track, FUSED while more than one reports "
+                 "it, led by the most accurate (ADS-B, then CAT062, then CAT048)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   app.add_option("--max-velocity-age", o.max_velocity_age_s,
                  "seconds a velocity may be older (or newer) than the position it goes out with")
       ->check(CLI::PositiveNumber)

@@ -14,7 +14,8 @@ add_library(atm_surveillance STATIC
   src/sample_interval.cpp
   src/sbs_feed.cpp
   src/sbs_message.cpp
-  src/sbs_tracker.cpp)
+  src/sbs_tracker.cpp
+  src/track_fusion.cpp)
 target_include_directories(atm_surveillance PUBLIC include)
 target_link_libraries(atm_surveillance PUBLIC atm_icd atm_sim PRIVATE atm_common date::date-tz
                       atc_warnings)

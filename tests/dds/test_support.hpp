@@ -61,7 +61,8 @@ enum DomainOffset : int {
   kEmitOut = 43,        ///< the tracks a second gateway makes of them
   kEmitSim = 44,        ///< atc-sim's traffic sent as CAT062
   kEmitAdvised = 45,    ///< that traffic read back, and advised on
-  kOffsetsEnd = 46,     ///< a run's base owns 48 ids (tests/CMakeLists.txt)
+  kGatewayFusion = 46,  ///< one aircraft from SBS-1, CAT021 and CAT048 at once
+  kOffsetsEnd = 47,     ///< a run's base owns 48 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

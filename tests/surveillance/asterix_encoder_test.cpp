@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "atc/surveillance/asterix_record.hpp"
+#include "pcap_file.hpp"
 
 namespace atc::surveillance::asterix {
 namespace {
@@ -96,65 +97,6 @@ TEST(AsterixEncoder, AValueThatDoesNotFitItsBitsIsRefused) {
   EXPECT_FALSE(w.set(Field::kLatDeg, std::nan("")));
 }
 
-// A classic pcap capture of one UDP datagram per payload, 10.0.0.1 -> 10.0.0.2:`port`.
-void write_pcap(const std::string& path, const std::vector<std::vector<std::uint8_t>>& payloads,
-                std::uint16_t port) {
-  std::ofstream out(path, std::ios::binary);
-  const auto u32 = [&out](std::uint32_t v) { out.write(reinterpret_cast<const char*>(&v), 4); };
-  const auto u16 = [&out](std::uint16_t v) { out.write(reinterpret_cast<const char*>(&v), 2); };
-  u32(0xA1B2C3D4U);
-  u16(2);
-  u16(4);
-  u32(0);
-  u32(0);
-  u32(65535);
-  u32(1);  // Ethernet
-  std::uint32_t seconds = 1'700'000'000;
-  for (const auto& p : payloads) {
-    const std::size_t ip_length = 20 + 8 + p.size();
-    std::vector<std::uint8_t> frame(14, 0);
-    frame[12] = 0x08;  // IPv4
-    const std::vector<std::uint8_t> ip{0x45,
-                                       0,
-                                       static_cast<std::uint8_t>(ip_length >> 8),
-                                       static_cast<std::uint8_t>(ip_length),
-                                       0,
-                                       0,
-                                       0x40,
-                                       0,
-                                       64,
-                                       17,
-                                       0,
-                                       0,
-                                       10,
-                                       0,
-                                       0,
-                                       1,
-                                       10,
-                                       0,
-                                       0,
-                                       2};
-    frame.insert(frame.end(), ip.begin(), ip.end());
-    const std::size_t udp_length = 8 + p.size();
-    const std::vector<std::uint8_t> udp{0x30,
-                                        0x39,
-                                        static_cast<std::uint8_t>(port >> 8),
-                                        static_cast<std::uint8_t>(port),
-                                        static_cast<std::uint8_t>(udp_length >> 8),
-                                        static_cast<std::uint8_t>(udp_length),
-                                        0,
-                                        0};
-    frame.insert(frame.end(), udp.begin(), udp.end());
-    frame.insert(frame.end(), p.begin(), p.end());
-    u32(seconds++);
-    u32(0);
-    u32(static_cast<std::uint32_t>(frame.size()));
-    u32(static_cast<std::uint32_t>(frame.size()));
-    out.write(reinterpret_cast<const char*>(frame.data()),
-              static_cast<std::streamsize>(frame.size()));
-  }
-}
-
 // tshark's decode of `path` as JSON fields "asterix.<name>": every value it printed, by name,
 // in the order of the records.
 std::multimap<std::string, std::string> tshark_fields(const std::string& path,
@@ -211,7 +153,8 @@ TEST(AsterixEncoder, TsharkReadsOurCat021AndCat062ToTheValuesWeWrote) {
     w.set(Field::kTargetId, "AMC421");
     w.set(Field::kMode3A, 07106);
     const std::string pcap = dir + "/cat021_" + edition + ".pcap";
-    write_pcap(pcap, {data_block(21, {w.bytes()})}, 8601);
+    test::write_udp_pcap(pcap, {{1'700'000'000LL * 1'000'000'000, data_block(21, {w.bytes()})}},
+                         8601);
     const std::string version =
         std::string("-o asterix.i021_version:") + (std::string(edition) == "2.4"   ? "2_4"
                                                    : std::string(edition) == "2.5" ? "2_5"
@@ -253,7 +196,8 @@ TEST(AsterixEncoder, TsharkReadsOurCat021AndCat062ToTheValuesWeWrote) {
     w.set(Field::kBaroRateFpm, -1500);
     w.set(Field::kCallsign, "RYR174C");
     const std::string pcap = dir + "/cat062_" + edition + ".pcap";
-    write_pcap(pcap, {data_block(62, {w.bytes()})}, 8601);
+    test::write_udp_pcap(pcap, {{1'700'000'000LL * 1'000'000'000, data_block(62, {w.bytes()})}},
+                         8601);
     const std::string version =
         std::string("-o asterix.i062_version:") + (std::string(edition) == "1.17"   ? "1_17"
                                                    : std::string(edition) == "1.18" ? "1_18"

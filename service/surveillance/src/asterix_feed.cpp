@@ -160,12 +160,13 @@ void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t receive
     std::string& before = numbered_[numbered_key(r)];
     if (!before.empty() && before != t.track_id) {
       out.ended.push_back(before);
+      out.ended_origins.push_back({r.category, r.sac, r.sic});
       ++counts_.ended;
       // An address acquired: the same aircraft, whose last altitude still gives its rate. A
       // number reused: another aircraft.
-      const auto old = tracks_.find(before);
+      const auto old = tracks_.find(state_key(r, before));
       if (old != tracks_.end() && r.address && before.find('/') != std::string::npos)
-        tracks_.try_emplace(t.track_id, old->second);
+        tracks_.try_emplace(state_key(r, t.track_id), old->second);
       if (old != tracks_.end()) tracks_.erase(old);
     }
     before = t.track_id;
@@ -236,7 +237,8 @@ void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t receive
     return;
   }
   // The vertical rate as reported, else from the track's previous altitude (a radar plot).
-  const auto previous = tracks_.find(t.track_id);
+  const std::string key = state_key(r, t.track_id);
+  const auto previous = tracks_.find(key);
   if (previous != tracks_.end() && t.time_ns < previous->second.time_ns) {
     counts_.drops.add(Drop::kTimeBackwards);
     return;
@@ -248,7 +250,7 @@ void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t receive
     t.vs_mps = (t.alt_m - previous->second.alt_m) /
                (static_cast<double>(t.time_ns - previous->second.time_ns) * 1e-9);
   } else {
-    tracks_[t.track_id] = {t.time_ns, t.alt_m};  // the next plot's rate starts from this one
+    tracks_[key] = {t.time_ns, t.alt_m};  // the next plot's rate starts from this one
     counts_.drops.add(Drop::kNoVelocity);
     return;
   }
@@ -259,15 +261,22 @@ void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t receive
   t.callsign = r.identification;
   t.alt_quantum_m = r.alt_quantum_m.value_or(settings_.alt_quantum_m);
   t.source = r.category == 21 ? icd::TrackSource::kAdsb : icd::TrackSource::kRadar;
-  tracks_[t.track_id] = {t.time_ns, t.alt_m};
+  tracks_[key] = {t.time_ns, t.alt_m};
   ++counts_.samples;
   out.samples.push_back(std::move(t));
+  out.origins.push_back({r.category, r.sac, r.sic});
   if (r.track_end) {
     out.ended.push_back(out.samples.back().track_id);
+    out.ended_origins.push_back({r.category, r.sac, r.sic});
     ++counts_.ended;
-    tracks_.erase(out.samples.back().track_id);
+    tracks_.erase(key);
     if (r.track_number) numbered_.erase(numbered_key(r));
   }
+}
+
+std::string AsterixFeed::state_key(const asterix::TargetReport& r, const std::string& track_id) {
+  return std::to_string(r.category) + "/" + std::to_string(r.sac) + "/" + std::to_string(r.sic) +
+         "|" + track_id;
 }
 
 void AsterixFeed::forget_silent(std::int64_t now_ns) {

@@ -56,14 +56,24 @@ struct AsterixCounts {
   DropCounts drops;         ///< records and reports refused, by reason
 };
 
+/// Who reported a track: the category and the SAC/SIC of the sensor or system.
+struct ReportOrigin {
+  std::uint8_t category = 0, sac = 0, sic = 0;
+  bool operator==(const ReportOrigin&) const = default;
+};
+
 /// What one datagram gave: samples, and track ids whose instances are to be ended (after the
-/// samples: a track's last report goes out, then its end).
+/// samples: a track's last report goes out, then its end), each with its origin.
 struct AsterixOutput {
   std::vector<icd::Track> samples;
+  std::vector<ReportOrigin> origins;  ///< each sample's
   std::vector<std::string> ended;
+  std::vector<ReportOrigin> ended_origins;  ///< each ended track's
   void clear() {
     samples.clear();
+    origins.clear();
     ended.clear();
+    ended_origins.clear();
   }
 };
 
@@ -91,6 +101,8 @@ class AsterixFeed {
     double alt_m = 0.0;
   };
   void on_report(const asterix::TargetReport& r, std::int64_t received_ns, AsterixOutput& out);
+  /// The key of `track_id` as reported by r's sensor, in tracks_.
+  static std::string state_key(const asterix::TargetReport& r, const std::string& track_id);
   void forget_silent(std::int64_t now_ns);
 
   AsterixFeedSettings settings_;
@@ -99,7 +111,8 @@ class AsterixFeed {
   AsterixCounts counts_;
   std::vector<double> ages_s_;
   std::string last_error_;
-  std::unordered_map<std::string, TrackState> tracks_;  ///< by track id
+  /// By origin and track id: two sensors of one source reporting an address are two reports.
+  std::unordered_map<std::string, TrackState> tracks_;
   /// The id a SAC/SIC/track number last went out under (category * 2^40 + SAC/SIC * 2^24 + n).
   std::unordered_map<std::uint64_t, std::string> numbered_;
   std::int64_t forgot_ns_ = 0;
