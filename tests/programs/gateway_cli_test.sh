@@ -39,9 +39,13 @@ expect_usage_error "unknown zone" "Nowhere/Land" --sbs-timezone Nowhere/Land sbs
 python3 - "$dir/bench.out" << 'PY' || fail "bench --json: $(cat "$dir/bench.out")"
 import json, sys
 j = json.loads(open(sys.argv[1]).read().splitlines()[-1])
-for key in ("sbs_lines", "sbs_samples", "sbs_rejected", "sbs_lines_per_s", "repeats"):
+for key in ("sbs_lines", "sbs_samples", "sbs_rejected", "sbs_lines_per_s", "asterix021_records",
+            "asterix021_samples", "asterix021_rejected", "asterix021_records_per_s",
+            "fuse_reports", "fuse_published", "fuse_reports_per_s", "repeats"):
     assert key in j, key
 assert j["sbs_rejected"] == 0 and j["sbs_samples"] > 0 and j["sbs_lines_per_s"] > 0, j
+assert j["asterix021_rejected"] == 0 and j["asterix021_samples"] == j["asterix021_records"], j
+assert j["fuse_published"] == j["fuse_reports"] // 3, j  # the ADS-B station's, each newer
 PY
 
 [ "$failures" -eq 0 ] || exit 1

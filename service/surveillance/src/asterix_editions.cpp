@@ -3,7 +3,6 @@
 // EUROCONTROL specifications: CAT021 2.1 to 2.6 (one UAP, and the same fields, throughout),
 // CAT062 1.12 (I062/380's MET subfield compound) and 1.17 to 1.19 (MET eight fixed bytes),
 // CAT048 1.27 to 1.31.
-#include <algorithm>
 #include <array>
 
 #include "atc/surveillance/asterix_uap.hpp"
@@ -288,27 +287,30 @@ constexpr std::array kKnown{Known{21, "2.1", kCat021Uap, kCat021Fields},
                             Known{62, "1.18", kCat062Uap117, kCat062Fields},
                             Known{62, "1.19", kCat062Uap117, kCat062Fields}};
 
+// Each known edition's lookups, made on first use.
+const std::array<EditionIndex, kKnown.size()>& indexes() {
+  static const std::array<EditionIndex, kKnown.size()> all = [] {
+    std::array<EditionIndex, kKnown.size()> out{};
+    for (std::size_t k = 0; k < kKnown.size(); ++k) {
+      out[k].frn_of_item.fill(EditionIndex::kNotInUap);
+      for (std::size_t frn = 0; frn < kKnown[k].uap.size(); ++frn)
+        if (kKnown[k].uap[frn].item != 0)
+          out[k].frn_of_item[kKnown[k].uap[frn].item] = static_cast<std::uint8_t>(frn);
+      for (const FieldFormat& f : kKnown[k].fields)
+        out[k].field[static_cast<std::size_t>(f.field)] = &f;
+    }
+    return out;
+  }();
+  return all;
+}
+
 }  // namespace
 
-const FieldFormat* Edition::find(Field f) const {
-  const auto at = std::find_if(fields.begin(), fields.end(),
-                               [f](const FieldFormat& ff) { return ff.field == f; });
-  return at == fields.end() ? nullptr : &*at;
-}
-
-const ItemFormat* Edition::item(std::uint16_t id, std::size_t* frn) const {
-  for (std::size_t i = 0; i < uap.size(); ++i)
-    if (uap[i].item == id && id != 0) {
-      if (frn != nullptr) *frn = i;
-      return &uap[i].format;
-    }
-  return nullptr;
-}
-
 std::optional<Edition> find_edition(std::uint8_t category, std::string_view name) {
-  for (const Known& k : kKnown)
-    if (k.category == category && k.name == name)
-      return Edition{k.category, k.name, k.uap, k.fields};
+  for (std::size_t k = 0; k < kKnown.size(); ++k)
+    if (kKnown[k].category == category && kKnown[k].name == name)
+      return Edition{kKnown[k].category, kKnown[k].name, kKnown[k].uap, kKnown[k].fields,
+                     &indexes()[k]};
   return std::nullopt;
 }
 

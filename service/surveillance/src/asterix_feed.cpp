@@ -26,9 +26,27 @@ std::string cat_name(std::uint8_t category) {
   return name;
 }
 
-std::uint64_t numbered_key(const asterix::TargetReport& r) {
-  return (std::uint64_t{r.category} << 40) | (std::uint64_t{r.sac} << 32) |
-         (std::uint64_t{r.sic} << 24) | r.track_number.value_or(0);
+// Identities as numbers: a sensor (category, SAC, SIC) in the top bits, then an address (with
+// kAddressBit) or a track number.
+constexpr std::uint64_t kAddressBit = std::uint64_t{1} << 32;
+
+std::uint64_t origin_bits(const asterix::TargetReport& r) {
+  return (std::uint64_t{r.category} << 56) | (std::uint64_t{r.sac} << 48) |
+         (std::uint64_t{r.sic} << 40);
+}
+
+// What the report is known by: its address, else its track number (one of them is present).
+std::uint64_t ident_of(const asterix::TargetReport& r) {
+  return r.address ? kAddressBit | *r.address : *r.track_number;
+}
+
+// The ICD track id of an identity of r's sensor: the address in hex, else SAC/SIC/number.
+std::string track_id_of(const asterix::TargetReport& r, std::uint64_t ident) {
+  if ((ident & kAddressBit) != 0) return sbs_track_id(static_cast<std::uint32_t>(ident), false);
+  char id[24];
+  std::snprintf(id, sizeof id, "%u/%u/%u", static_cast<unsigned>(r.sac),
+                static_cast<unsigned>(r.sic), static_cast<unsigned>(ident));
+  return id;
 }
 
 }  // namespace
@@ -111,8 +129,8 @@ void AsterixFeed::on_datagram(std::span<const std::uint8_t> datagram, std::int64
       continue;
     }
     std::size_t at = 0;
+    asterix::Record record;
     while (at < block->records.size()) {
-      asterix::Record record;
       if (const asterix::Malformed m =
               asterix::read_record(edition->second, block->records, at, record);
           m != asterix::Malformed::kNone) {
@@ -143,33 +161,33 @@ void AsterixFeed::on_datagram(std::span<const std::uint8_t> datagram, std::int64
 void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t received_ns,
                             AsterixOutput& out) {
   // Identity: the address, else the source's track number.
-  icd::Track t;
-  if (r.address) {
-    t.track_id = sbs_track_id(*r.address, false);
-    t.icao24 = *r.address;
-  } else if (r.track_number) {
-    t.track_id =
-        std::to_string(r.sac) + "/" + std::to_string(r.sic) + "/" + std::to_string(*r.track_number);
-  } else {
+  if (!r.address && !r.track_number) {
     counts_.drops.add(Drop::kNoIdentity);
     return;
   }
-  // A track number now under another id (it acquired an address, or the number was reused for
-  // another aircraft): its old instance ends.
+  const std::uint64_t origin = origin_bits(r);
+  const std::uint64_t ident = ident_of(r);
+  const std::uint64_t key = origin | ident;
+  icd::Track t;
+  t.track_id = track_id_of(r, ident);
+  if (r.address) t.icao24 = *r.address;
+  // A track number now under another identity (it acquired an address, or the number was reused
+  // for another aircraft): its old instance ends.
   if (r.track_number) {
-    std::string& before = numbered_[numbered_key(r)];
-    if (!before.empty() && before != t.track_id) {
-      out.ended.push_back(before);
+    const auto [at, first] = numbered_.try_emplace(origin | *r.track_number, ident);
+    const std::uint64_t before = at->second;
+    if (!first && before != ident) {
+      out.ended.push_back(track_id_of(r, before));
       out.ended_origins.push_back({r.category, r.sac, r.sic});
       ++counts_.ended;
       // An address acquired: the same aircraft, whose last altitude still gives its rate. A
       // number reused: another aircraft.
-      const auto old = tracks_.find(state_key(r, before));
-      if (old != tracks_.end() && r.address && before.find('/') != std::string::npos)
-        tracks_.try_emplace(state_key(r, t.track_id), old->second);
+      const auto old = tracks_.find(origin | before);
+      if (old != tracks_.end() && r.address && (before & kAddressBit) == 0)
+        tracks_.try_emplace(key, old->second);
       if (old != tracks_.end()) tracks_.erase(old);
     }
-    before = t.track_id;
+    at->second = ident;
   }
   if (!r.time_of_day_s) {
     counts_.drops.add(Drop::kNoTime);
@@ -237,7 +255,6 @@ void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t receive
     return;
   }
   // The vertical rate as reported, else from the track's previous altitude (a radar plot).
-  const std::string key = state_key(r, t.track_id);
   const auto previous = tracks_.find(key);
   if (previous != tracks_.end() && t.time_ns < previous->second.time_ns) {
     counts_.drops.add(Drop::kTimeBackwards);
@@ -270,13 +287,8 @@ void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t receive
     out.ended_origins.push_back({r.category, r.sac, r.sic});
     ++counts_.ended;
     tracks_.erase(key);
-    if (r.track_number) numbered_.erase(numbered_key(r));
+    if (r.track_number) numbered_.erase(origin | *r.track_number);
   }
-}
-
-std::string AsterixFeed::state_key(const asterix::TargetReport& r, const std::string& track_id) {
-  return std::to_string(r.category) + "/" + std::to_string(r.sac) + "/" + std::to_string(r.sic) +
-         "|" + track_id;
 }
 
 void AsterixFeed::forget_silent(std::int64_t now_ns) {

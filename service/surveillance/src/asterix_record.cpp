@@ -25,8 +25,20 @@ Malformed primary_subfield(std::span<const std::uint8_t> bytes, std::size_t at, 
   }
 }
 
-// The bits [bit, bit + bits) of `bytes`, most significant first (bits <= 64, within bytes).
-std::uint64_t read_bits(std::span<const std::uint8_t> bytes, std::size_t bit, std::size_t bits) {
+// The bits [bit, bit + bits) of `bytes`, most significant first (bits <= 64, within bytes): the
+// bytes they touch, a word at a time when they fit in one.
+[[gnu::always_inline]] inline std::uint64_t read_bits(std::span<const std::uint8_t> bytes,
+                                                     std::size_t bit, std::size_t bits) {
+  if (bits == 0) return 0;
+  const std::size_t first = bit / 8;
+  const std::size_t last = (bit + bits - 1) / 8;
+  if (last - first < 8) {
+    std::uint64_t word = 0;
+    for (std::size_t i = first; i <= last; ++i) word = (word << 8) | bytes[i];
+    const std::size_t right = (last + 1) * 8 - (bit + bits);  // bits after the field
+    word >>= right;
+    return bits == 64 ? word : word & ((std::uint64_t{1} << bits) - 1);
+  }
   std::uint64_t v = 0;
   for (std::size_t i = bit; i < bit + bits; ++i)
     v = (v << 1) | ((bytes[i / 8] >> (7 - i % 8)) & 1U);
@@ -170,27 +182,28 @@ std::optional<std::span<const std::uint8_t>> Record::item(std::uint16_t id) cons
 }
 
 std::optional<std::span<const std::uint8_t>> Record::field_bytes(const FieldFormat& f) const {
-  const auto whole = item(f.item);
-  if (!whole) return std::nullopt;
+  std::size_t frn = 0;
+  const ItemFormat* format = edition_.item(f.item, &frn);
+  if (format == nullptr || items_[frn].length == 0) return std::nullopt;
+  const auto whole = bytes_.subspan(items_[frn].offset, items_[frn].length);
   if (f.subfield == 0) return whole;
   // A compound item's subfield: past the primary subfield and the subfields present before it.
-  const ItemFormat* format = edition_.item(f.item);
   std::size_t at = 0;
   std::uint64_t present = 0;
-  if (primary_subfield(*whole, 0, at, present) != Malformed::kNone) return std::nullopt;
+  if (primary_subfield(whole, 0, at, present) != Malformed::kNone) return std::nullopt;
   const std::size_t wanted = f.subfield - 1U;
   if (((present >> wanted) & 1U) == 0) return std::nullopt;
   for (std::size_t i = 0; i < wanted; ++i) {
     if (((present >> i) & 1U) == 0) continue;
     std::size_t length = 0;
-    if (item_length(format->subfields[i], *whole, at, length) != Malformed::kNone)
+    if (item_length(format->subfields[i], whole, at, length) != Malformed::kNone)
       return std::nullopt;
     at += length;
   }
   std::size_t length = 0;
-  if (item_length(format->subfields[wanted], *whole, at, length) != Malformed::kNone)
+  if (item_length(format->subfields[wanted], whole, at, length) != Malformed::kNone)
     return std::nullopt;
-  return whole->subspan(at, length);
+  return whole.subspan(at, length);
 }
 
 std::optional<double> Record::number(Field f) const {

@@ -3,16 +3,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "atc/simulator/units.hpp"
 
 namespace atc::surveillance {
 
 std::string sbs_track_id(std::uint32_t address, bool non_icao) {
-  char hex[8];
-  std::snprintf(hex, sizeof hex, "%06X", address & 0xFFFFFFU);
-  return non_icao ? std::string("nonicao/") + hex : std::string(hex);
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  std::string id(non_icao ? "nonicao/000000" : "000000");
+  for (std::size_t i = 0; i < 6; ++i) id[id.size() - 1 - i] = kDigits[(address >> (4 * i)) & 0xFU];
+  return id;
 }
 
 void SbsTracker::forget_silent() {

@@ -101,8 +101,6 @@ class AsterixFeed {
     double alt_m = 0.0;
   };
   void on_report(const asterix::TargetReport& r, std::int64_t received_ns, AsterixOutput& out);
-  /// The key of `track_id` as reported by r's sensor, in tracks_.
-  static std::string state_key(const asterix::TargetReport& r, const std::string& track_id);
   void forget_silent(std::int64_t now_ns);
 
   AsterixFeedSettings settings_;
@@ -111,10 +109,11 @@ class AsterixFeed {
   AsterixCounts counts_;
   std::vector<double> ages_s_;
   std::string last_error_;
-  /// By origin and track id: two sensors of one source reporting an address are two reports.
-  std::unordered_map<std::string, TrackState> tracks_;
-  /// The id a SAC/SIC/track number last went out under (category * 2^40 + SAC/SIC * 2^24 + n).
-  std::unordered_map<std::uint64_t, std::string> numbered_;
+  /// By sensor and identity (category, SAC, SIC in the top 24 bits; an address with bit 32, or a
+  /// track number): two sensors of one source reporting an address are two reports.
+  std::unordered_map<std::uint64_t, TrackState> tracks_;
+  /// The identity a sensor's track number last went out under, by sensor and number.
+  std::unordered_map<std::uint64_t, std::uint64_t> numbered_;
   std::int64_t forgot_ns_ = 0;
 };
 

@@ -7,6 +7,7 @@
 // Expansion and Special Purpose fields are kReservedExpansion and kSpecialPurpose.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -108,17 +109,33 @@ struct FieldFormat {
   double lsb;
 };
 
+/// An edition's lookups, made once: the FRN of each item and the format of each field.
+struct EditionIndex {
+  static constexpr std::uint8_t kNotInUap = 0xFF;
+  std::array<std::uint8_t, kSpecialPurpose + 1> frn_of_item{};  ///< kNotInUap: not in the UAP
+  std::array<const FieldFormat*, kFieldKinds> field{};          ///< nullptr: not carried
+};
+
 /// A category edition: its UAP (FRN 1 first) and its fields.
 struct Edition {
   std::uint8_t category = 0;
   std::string_view name;  ///< "2.1"
   std::span<const UapEntry> uap;
   std::span<const FieldFormat> fields;
+  const EditionIndex* index = nullptr;
 
   /// The field's format, or nullptr if this edition does not carry it.
-  const FieldFormat* find(Field f) const;
+  const FieldFormat* find(Field f) const {
+    return index == nullptr ? nullptr : index->field[static_cast<std::size_t>(f)];
+  }
   /// The item's format, or nullptr if it is not in the UAP; `frn` (0-based) where it is.
-  const ItemFormat* item(std::uint16_t item, std::size_t* frn = nullptr) const;
+  const ItemFormat* item(std::uint16_t id, std::size_t* frn = nullptr) const {
+    if (index == nullptr || id == 0 || id >= index->frn_of_item.size()) return nullptr;
+    const std::uint8_t at = index->frn_of_item[id];
+    if (at == EditionIndex::kNotInUap) return nullptr;
+    if (frn != nullptr) *frn = at;
+    return &uap[at].format;
+  }
 };
 
 /// The edition `name` of `category` ("2.1"; the ones docs/ICD.md lists), or nullopt.

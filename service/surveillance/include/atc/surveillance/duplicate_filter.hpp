@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <mutex>
 #include <span>
-#include <unordered_map>
+#include <vector>
 
 namespace atc::surveillance {
 
@@ -14,18 +14,25 @@ namespace atc::surveillance {
 class DuplicateFilter {
  public:
   /// `window_s`: how long (reception time) a record is remembered.
-  explicit DuplicateFilter(double window_s)
-      : window_ns_(static_cast<std::int64_t>(window_s * 1e9)) {}
+  explicit DuplicateFilter(double window_s);
 
-  /// True if the record (`category`, `bytes`) was already received within the window before
-  /// `received_ns`; else remembers it and returns false.
+  /// True if the record (`category`, `bytes`) was already received within the window before (or
+  /// after) `received_ns`; else remembers it and returns false.
   bool seen(std::uint8_t category, std::span<const std::uint8_t> bytes, std::int64_t received_ns);
 
  private:
+  struct Slot {
+    std::uint64_t hash = 0;  ///< 0: never used
+    std::int64_t received_ns = 0;
+  };
+  bool fresh(const Slot& s, std::int64_t now_ns) const;
+  /// Rebuilds the table with its fresh entries, twice as large if they fill a quarter of it.
+  void rebuild(std::int64_t now_ns);
+
   std::mutex mutex_;
   std::int64_t window_ns_;
-  std::unordered_map<std::uint64_t, std::int64_t> last_ns_;  ///< by the record's hash
-  std::int64_t pruned_ns_ = 0;
+  std::vector<Slot> slots_;  ///< open addressing, linear probing; a power of two long
+  std::size_t used_ = 0;     ///< slots ever filled since the last rebuild
 };
 
 }  // namespace atc::surveillance
