@@ -2,8 +2,9 @@
 
 # atm_common: for libraries and programs alike (the nearest-rank quantile, the input error every
 # library's derives from, logging through spdlog, the contract failure, the configurations' key
-# tables and their strict TOML reader).
-add_library(atm_common STATIC src/log.cpp src/contract.cpp src/config_keys.cpp src/domain.cpp)
+# tables and their strict TOML reader, the pacing of recorded data on its own timing).
+add_library(atm_common STATIC src/log.cpp src/contract.cpp src/config_keys.cpp src/domain.cpp
+            src/playback_pacer.cpp)
 target_include_directories(atm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(atm_common PUBLIC fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE spdlog::spdlog tomlplusplus::tomlplusplus atc_warnings)

@@ -7,7 +7,8 @@ target_compile_features(atm_icd PUBLIC cxx_std_20)
 target_link_libraries(atm_icd PUBLIC nlohmann_json::nlohmann_json PRIVATE atc_warnings)
 target_sources(atm_icd PRIVATE
   icd/src/names.cpp
-  icd/src/json.cpp)
+  icd/src/json.cpp
+  icd/src/utc_time.cpp)
 set_target_properties(atm_icd PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 find_program(FASTDDSGEN fastddsgen REQUIRED)

@@ -6,9 +6,9 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
   set(ATC_TEST_DOMAIN_BASE $ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
-  # 10, 58, 106, 154: each run owns 48 ids (offsets 0..47), all <= 201, below the ids atc-loop
+  # 10, 62, 114, 166: each run owns 52 ids (offsets 0..51), all <= 217, below the ids atc-loop
   # takes by default (220..231).
-  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 4) * 48 + 10")
+  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 4) * 52 + 10")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
@@ -26,7 +26,7 @@ gtest_discover_tests(atm_common_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 # The layers (docs/ARCHITECTURE.md, label layering): what each library links as CMake has it
 # (written at generation), and the includes of the sources; the rules are in the script.
 set(ATC_LAYERED_LIBRARIES atm_common atm_program atm_icd atm_sim atm_policy atm_training atm_idl
-    atm_dds atm_service atm_surveillance)
+    atm_dds atm_service atm_surveillance atm_recording)
 set(ATC_LAYER_LINKS "")
 foreach(library IN LISTS ATC_LAYERED_LIBRARIES)
   string(APPEND ATC_LAYER_LINKS "${library}: $<TARGET_PROPERTY:${library},LINK_LIBRARIES>;"
@@ -96,6 +96,21 @@ target_link_libraries(atm_verification_bench PRIVATE atm_service atc_warnings
 target_compile_definitions(atm_verification_bench PRIVATE
                            ATC_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 
+# Over loopback with the real programs (programs with a --json report; not ctest tests): an
+# ASTERIX datagram to the gateway's track, and atc-record under load. They take --domain.
+add_executable(atm_gateway_latency_bench bench/gateway_latency_bench.cpp dds/test_support.cpp)
+add_executable(atm_record_bench bench/record_bench.cpp dds/test_support.cpp)
+target_link_libraries(atm_gateway_latency_bench PRIVATE atm_surveillance atm_dds CLI11::CLI11
+                      nlohmann_json::nlohmann_json atc_warnings)
+target_link_libraries(atm_record_bench PRIVATE atm_recording atm_dds CLI11::CLI11
+                      nlohmann_json::nlohmann_json atc_warnings)
+atc_cli11_sources(bench/gateway_latency_bench.cpp bench/record_bench.cpp)
+foreach(bench atm_gateway_latency_bench atm_record_bench)
+  target_include_directories(${bench} PRIVATE dds)
+  target_compile_definitions(${bench} PRIVATE ATC_TEST_DOMAIN_BASE=${ATC_TEST_DOMAIN_BASE}
+                             ATC_DDS_PROFILE_DIR="${PROJECT_SOURCE_DIR}/deploy/dds")
+endforeach()
+
 # --- DDS layer (atm_dds), atc-echo and Cyclone DDS interoperability: integration tests on
 # loopback, each on its own domain id ATC_TEST_DOMAIN_BASE + offset (tests/dds/test_support.hpp).
 # Fixture `dds_shm`: stale Fast DDS shared-memory files are removed before and after; every
@@ -125,8 +140,10 @@ target_sources(atm_dds_tests PRIVATE
   dds/gateway_emit_test.cpp
   dds/gateway_fusion_test.cpp
   dds/gateway_test.cpp
+  dds/record_replay_test.cpp
   support/pcap_file.cpp)
-target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl atm_surveillance fastrtps atc_warnings
+target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl atm_surveillance atm_recording fastrtps
+                      atc_warnings
                       GTest::gtest_main
                       nlohmann_json::nlohmann_json)
 # The converters' own header (tests/dds/codec_test.cpp checks them both ways).
@@ -139,9 +156,12 @@ target_compile_definitions(atm_dds_tests PRIVATE
   ATC_CONTROLLER_PATH="$<TARGET_FILE:atc-controller>"
   ATC_ADVISOR_PATH="$<TARGET_FILE:atc-advisor>"
   ATC_GATEWAY_PATH="$<TARGET_FILE:atc-gateway>"
+  ATC_RECORD_PATH="$<TARGET_FILE:atc-record>"
+  ATC_REPLAY_PATH="$<TARGET_FILE:atc-replay>"
   ATC_SHARED_DIR="${ATC_SHARED_DIR}"
   ATC_MODEL_PATH="${PROJECT_SOURCE_DIR}/deploy/models/atc-dqn.bin")
-add_dependencies(atm_dds_tests atc-echo atc-sim atc-controller atc-advisor atc-gateway)
+add_dependencies(atm_dds_tests atc-echo atc-sim atc-controller atc-advisor atc-gateway atc-record
+                 atc-replay)
 gtest_discover_tests(atm_dds_tests PROPERTIES LABELS integration FIXTURES_REQUIRED dds_shm
                      TIMEOUT 60 DISCOVERY_TIMEOUT 60)
 add_subdirectory(interop)
@@ -236,6 +256,17 @@ target_link_libraries(atm_surveillance_tests PRIVATE atm_surveillance atm_common
 target_include_directories(atm_surveillance_tests PRIVATE support)
 target_compile_definitions(atm_surveillance_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}")
 gtest_discover_tests(atm_surveillance_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The ICD's plain types (idl/icd, atm_icd): their JSON form read back, UTC times.
+add_executable(atm_icd_tests icd/json_test.cpp icd/utc_time_test.cpp)
+target_link_libraries(atm_icd_tests PRIVATE atm_icd atc_warnings GTest::gtest_main)
+gtest_discover_tests(atm_icd_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# The SQLite recording (service/record, atm_recording).
+add_executable(atm_recording_tests recording/recording_test.cpp)
+target_link_libraries(atm_recording_tests PRIVATE atm_recording SQLite::SQLite3 atc_warnings
+                      GTest::gtest_main)
+gtest_discover_tests(atm_recording_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # The codecs under libFuzzer (tests/fuzz, a clang build tree of its own; label fuzz): a short,
 # fixed number of inputs each, seeded with the real captures; skipped where clang is absent.

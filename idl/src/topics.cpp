@@ -53,6 +53,12 @@ TopicQos topic_qos(Topic topic) noexcept {
   return {};
 }
 
+std::string known_topic_names() {
+  std::string out;
+  for (const Topic t : kAllTopics) out += (out.empty() ? "" : ", ") + std::string(topic_name(t));
+  return out;
+}
+
 std::optional<Topic> topic_from_name(std::string_view name) noexcept {
   for (Topic t : kAllTopics) {
     if (topic_name(t) == name) {

@@ -22,14 +22,6 @@ constexpr std::string_view kAbout =
     "atm.idl, enums by their IDL names, 64-bit integers as integers), reading the topic with its "
     "ICD QoS. Ends after --count samples, after --duration wall seconds, or on SIGINT/SIGTERM.";
 
-std::string known_topics() {
-  std::string out;
-  for (atc::dds::Topic t : atc::dds::kAllTopics) {
-    out += (out.empty() ? "" : ", ") + std::string(atc::dds::topic_name(t));
-  }
-  return out;
-}
-
 // Declares the options, parses them, runs.
 int program(CLI::App& app, int argc, char** argv) {
   const std::atomic<bool>& stop = atc::common::stop_on_signals();
@@ -38,7 +30,7 @@ int program(CLI::App& app, int argc, char** argv) {
   std::string profile = atc::dds::kDefaultProfile;
   std::uint64_t count = 0;
   double duration_s = 0.0;
-  app.add_option("TOPIC", topic_arg, "topic: " + known_topics())->required();
+  app.add_option("TOPIC", topic_arg, "topic: " + atc::dds::known_topic_names())->required();
   app.add_option("--domain", domain, "DDS domain id 0..232 (default: $ATC_DOMAIN, else 0)");
   app.add_option("--profile", profile,
                  "Fast DDS XML participant profile (deploy/dds/NAME.xml; $ATC_DDS_PROFILES "
@@ -51,8 +43,8 @@ int program(CLI::App& app, int argc, char** argv) {
   app.parse(argc, argv);
   const std::optional<atc::dds::Topic> topic = atc::dds::topic_from_name(topic_arg);
   if (!topic) {
-    throw atc::common::UsageError("unknown topic '" + topic_arg + "' (known: " + known_topics() +
-                                  ")");
+    throw atc::common::UsageError("unknown topic '" + topic_arg +
+                                  "' (known: " + atc::dds::known_topic_names() + ")");
   }
   const atc::dds::Participant participant(atc::dds::ParticipantOptions{
       .domain_id = atc::common::resolve_domain(domain), .profile = profile, .profile_file = {}});

@@ -17,6 +17,7 @@
 
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
+#include "atc/common/playback_pacer.hpp"
 #include "atc/common/quantile.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/writer.hpp"
@@ -36,7 +37,6 @@ using surveillance::Drop;
 
 constexpr std::chrono::seconds kLogEvery{60};  ///< at most one log line per source and reason
 constexpr std::chrono::seconds kReaderWait{10};
-constexpr std::chrono::milliseconds kDiscoverySettle{500};
 /// A live sample further than this ahead of the wall clock is refused (time_ahead).
 constexpr double kMaxAheadS = 30.0;
 /// A live source's data age percentiles are over its last this many samples.
@@ -245,34 +245,16 @@ struct SourceRun {
   }
 };
 
-// Sleeps until `due`, waking to look at `stop`.
-void sleep_until(Clock::time_point due, const std::atomic<bool>& stop) {
-  while (!stop.load()) {
-    const Clock::time_point now = Clock::now();
-    if (now >= due) return;
-    std::this_thread::sleep_for(
-        std::min<Clock::duration>(due - now, std::chrono::milliseconds(200)));
-  }
-}
-
 // A file played on the data time of its samples at the rate (the first at once), or at once.
 void play_file(SourceRun& run, const GatewayOptions& o, Publisher& out,
                const std::atomic<bool>& stop) {
   FileLines lines(run.spec.path);
+  common::PlaybackPacer pacer(o.rate, o.fast);
   std::string line;
-  std::optional<std::int64_t> first_ns;
-  Clock::time_point start;
   while (!stop.load() && lines.next(line)) {
     const std::optional<icd::Track> t = run.sample_of(line, std::nullopt);
     if (!t) continue;
-    if (!o.fast) {
-      if (!first_ns) {
-        first_ns = t->time_ns;
-        start = Clock::now();
-      }
-      const auto since_ns = static_cast<double>(t->time_ns - *first_ns) / o.rate;
-      sleep_until(start + std::chrono::nanoseconds(static_cast<std::int64_t>(since_ns)), stop);
-    }
+    if (!pacer.wait_until_due(t->time_ns, stop)) break;
     run.publish(*t, out);
   }
 }
@@ -292,20 +274,12 @@ void play_pcap(SourceRun& run, const GatewayOptions& o, Publisher& out,
                const std::atomic<bool>& stop) {
   std::ifstream file(run.spec.path, std::ios::binary);
   surveillance::PcapReader capture(file, run.spec.path);
-  std::optional<std::int64_t> first_ns;
-  Clock::time_point start;
+  common::PlaybackPacer pacer(o.rate, o.fast);
   while (!stop.load()) {
     const std::optional<surveillance::UdpDatagram> d = capture.next();
     if (!d) break;
     if (o.pcap_port != 0 && d->destination_port != o.pcap_port) continue;
-    if (!o.fast) {
-      if (!first_ns) {
-        first_ns = d->time_ns;
-        start = Clock::now();
-      }
-      const auto since_ns = static_cast<double>(d->time_ns - *first_ns) / o.rate;
-      sleep_until(start + std::chrono::nanoseconds(static_cast<std::int64_t>(since_ns)), stop);
-    }
+    if (!pacer.wait_until_due(d->time_ns, stop)) break;
     run.datagram(d->payload, d->time_ns);
     run.publish_output(out);
   }
@@ -430,9 +404,7 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
     if (!out.wait_for_readers(o.wait_readers))
       common::log_warn("atm/tracks: fewer than {} readers after {} s; playing anyway",
                        o.wait_readers, kReaderWait.count());
-    // The writer has matched them; they match it a moment later (discovery runs both ways), and
-    // a best-effort sample written before that is lost to them.
-    std::this_thread::sleep_for(kDiscoverySettle);
+    std::this_thread::sleep_for(dds::kDiscoverySettle);
   }
   std::vector<std::exception_ptr> failed(runs.size());
   std::atomic<bool> sources_done{false};

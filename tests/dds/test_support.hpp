@@ -62,7 +62,10 @@ enum DomainOffset : int {
   kEmitSim = 44,        ///< atc-sim's traffic sent as CAT062
   kEmitAdvised = 45,    ///< that traffic read back, and advised on
   kGatewayFusion = 46,  ///< one aircraft from SBS-1, CAT021 and CAT048 at once
-  kOffsetsEnd = 47,     ///< a run's base owns 48 ids (tests/CMakeLists.txt)
+  kRecord = 47,         ///< atc-record: samples written to atm topics, recorded
+  kReplay = 48,         ///< atc-replay: a recording played back
+  kRecordKilled = 49,   ///< atc-record killed while recording
+  kOffsetsEnd = 51,     ///< a run's base owns 52 ids (tests/CMakeLists.txt)
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

@@ -31,6 +31,14 @@ constexpr std::array<std::string_view, 6> kUnverified{
 constexpr std::array<std::string_view, 3> kHealthStates{"HEALTH_STARTING", "HEALTH_RUNNING",
                                                         "HEALTH_DEGRADED"};
 
+template <std::size_t N, class E>
+std::optional<E> find(const std::array<std::string_view, N>& names,
+                      std::string_view name) noexcept {
+  for (std::size_t i = 0; i < N; ++i)
+    if (names[i] == name) return static_cast<E>(i);
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::string_view idl_name(TrackSource v) noexcept { return pick(kSources, v); }
@@ -41,5 +49,38 @@ std::string_view idl_name(CommandKind v) noexcept { return pick(kCommandKinds, v
 std::string_view idl_name(Basis v) noexcept { return pick(kBases, v); }
 std::string_view idl_name(Unverified v) noexcept { return pick(kUnverified, v); }
 std::string_view idl_name(HealthState v) noexcept { return pick(kHealthStates, v); }
+
+template <>
+std::optional<TrackSource> from_idl_name(std::string_view name) noexcept {
+  return find<4, TrackSource>(kSources, name);
+}
+template <>
+std::optional<Category> from_idl_name(std::string_view name) noexcept {
+  return find<3, Category>(kCategories, name);
+}
+template <>
+std::optional<Method> from_idl_name(std::string_view name) noexcept {
+  return find<2, Method>(kMethods, name);
+}
+template <>
+std::optional<ConflictState> from_idl_name(std::string_view name) noexcept {
+  return find<3, ConflictState>(kConflictStates, name);
+}
+template <>
+std::optional<CommandKind> from_idl_name(std::string_view name) noexcept {
+  return find<9, CommandKind>(kCommandKinds, name);
+}
+template <>
+std::optional<Basis> from_idl_name(std::string_view name) noexcept {
+  return find<6, Basis>(kBases, name);
+}
+template <>
+std::optional<Unverified> from_idl_name(std::string_view name) noexcept {
+  return find<6, Unverified>(kUnverified, name);
+}
+template <>
+std::optional<HealthState> from_idl_name(std::string_view name) noexcept {
+  return find<3, HealthState>(kHealthStates, name);
+}
 
 }  // namespace atc::icd

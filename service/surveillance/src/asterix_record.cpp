@@ -28,7 +28,7 @@ Malformed primary_subfield(std::span<const std::uint8_t> bytes, std::size_t at, 
 // The bits [bit, bit + bits) of `bytes`, most significant first (bits <= 64, within bytes): the
 // bytes they touch, a word at a time when they fit in one.
 [[gnu::always_inline]] inline std::uint64_t read_bits(std::span<const std::uint8_t> bytes,
-                                                     std::size_t bit, std::size_t bits) {
+                                                      std::size_t bit, std::size_t bits) {
   if (bits == 0) return 0;
   const std::size_t first = bit / 8;
   const std::size_t last = (bit + bits - 1) / 8;

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "atc/icd/types.hpp"
@@ -43,6 +44,9 @@ std::string_view topic_name(Topic topic) noexcept;
 std::string_view type_name(Topic topic) noexcept;
 /// The ICD's QoS of a topic. Thread safe.
 TopicQos topic_qos(Topic topic) noexcept;
+/// "atm/tracks, atm/flight_plans, ...": every topic's name, for messages. Thread safe.
+std::string known_topic_names();
+
 /// The topic called `name` ("atm/tracks"), or nothing when the ICD has no such topic.
 std::optional<Topic> topic_from_name(std::string_view name) noexcept;
 

@@ -12,6 +12,11 @@
 
 namespace atc::dds {
 
+/// How long after wait_for_readers() returns a program waits before its first best-effort
+/// sample: the writer has matched the readers, they match it a moment later (discovery runs
+/// both ways), and a best-effort sample written before that is lost to them.
+inline constexpr std::chrono::milliseconds kDiscoverySettle{500};
+
 /// Writes samples of T on TopicOf<T>::value: an ICD message (icd::Track, ...), converted and
 /// checked against the IDL's bounds here, or the generated type (atm::Track, ..., where "atm.h"
 /// is included), checked by the BoundCheck its conversion filled. Thread safe.

@@ -1,0 +1,174 @@
+// atc-record's readers and commits.
+#include "record_run.hpp"
+
+#include <chrono>
+#include <exception>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "atc/common/log.hpp"
+#include "atc/dds/reader.hpp"
+
+namespace atc::service::record {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Each reader keeps this many samples of an instance until taken, so that a writer's quick
+// succession of changes (an advisory republished, then ended) is recorded whole.
+constexpr std::size_t kHistoryDepth = 16;
+
+std::int64_t wall_now_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// What one topic's thread counts.
+struct TopicCounts {
+  std::atomic<std::uint64_t> received{0};  ///< samples, and state changes of known instances
+  std::atomic<std::uint64_t> unknown_state_changes{0};
+};
+
+// Shared by the threads: the first failure stops them all and is rethrown by run_record.
+struct Failure {
+  std::mutex mutex;
+  std::exception_ptr error;
+  std::atomic<bool> failed{false};
+  void set(std::exception_ptr e) {
+    const std::lock_guard lock(mutex);
+    if (!error) error = std::move(e);
+    failed = true;
+  }
+};
+
+// One topic's thread: takes every sample and appends it.
+class TopicRecorder {
+ public:
+  virtual ~TopicRecorder() = default;
+  virtual void wake() = 0;
+  TopicCounts counts;
+  std::thread thread;
+};
+
+template <class T>
+class TypedRecorder final : public TopicRecorder {
+ public:
+  explicit TypedRecorder(const dds::Participant& participant)
+      : reader_(participant, kHistoryDepth) {}
+
+  void start(recording::RecordingWriter& writer, const std::atomic<bool>& done, Failure& failure) {
+    thread = std::thread([this, &writer, &done, &failure] {
+      try {
+        std::size_t writers = 0;
+        while (!done.load() && !failure.failed.load()) {
+          if (const std::size_t now = reader_.matched_writers(); now != writers) {
+            common::log_info("{}: {} writer{} matched", dds::topic_name(dds::TopicOf<T>::value),
+                             now, now == 1 ? "" : "s");
+            writers = now;
+          }
+          for (const dds::Received<T>& r : reader_.take(std::chrono::milliseconds(100))) {
+            if (!r.meta.valid_data && !r.known) {
+              counts.unknown_state_changes.fetch_add(1);
+              continue;
+            }
+            counts.received.fetch_add(1);
+            writer.append(r.data, r.meta.reception_time_ns, !r.meta.valid_data);
+          }
+        }
+      } catch (...) {
+        failure.set(std::current_exception());
+      }
+    });
+  }
+  void wake() override { reader_.wake(); }
+
+ private:
+  dds::Reader<T> reader_;
+};
+
+template <class T>
+std::unique_ptr<TopicRecorder> start_recorder(const dds::Participant& participant,
+                                              recording::RecordingWriter& writer,
+                                              const std::atomic<bool>& done, Failure& failure) {
+  auto r = std::make_unique<TypedRecorder<T>>(participant);
+  r->start(writer, done, failure);
+  return r;
+}
+
+std::unique_ptr<TopicRecorder> start_recorder(dds::Topic topic, const dds::Participant& p,
+                                              recording::RecordingWriter& w,
+                                              const std::atomic<bool>& done, Failure& f) {
+  switch (topic) {
+    case dds::Topic::kTracks:
+      return start_recorder<icd::Track>(p, w, done, f);
+    case dds::Topic::kFlightPlans:
+      return start_recorder<icd::FlightPlan>(p, w, done, f);
+    case dds::Topic::kClearances:
+      return start_recorder<icd::Clearance>(p, w, done, f);
+    case dds::Topic::kConflicts:
+      return start_recorder<icd::Conflict>(p, w, done, f);
+    case dds::Topic::kAdvisories:
+      return start_recorder<icd::Advisory>(p, w, done, f);
+    case dds::Topic::kHealth:
+      return start_recorder<icd::ServiceHealth>(p, w, done, f);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+nlohmann::ordered_json run_record(const dds::Participant& participant,
+                                  recording::RecordingWriter& writer, const RecordOptions& options,
+                                  const std::atomic<bool>& stop) {
+  const Clock::time_point started = Clock::now();
+  std::atomic<bool> done{false};
+  Failure failure;
+  std::vector<std::unique_ptr<TopicRecorder>> recorders;
+  const auto finish = [&] {
+    done = true;
+    for (const auto& r : recorders) r->wake();
+    for (const auto& r : recorders)
+      if (r->thread.joinable()) r->thread.join();
+  };
+  try {
+    for (const dds::Topic t : options.topics)
+      recorders.push_back(start_recorder(t, participant, writer, done, failure));
+    const auto interval = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(options.commit_interval_s));
+    const auto end = started + std::chrono::duration_cast<Clock::duration>(
+                                   std::chrono::duration<double>(options.duration_s));
+    Clock::time_point next_commit = started + interval;
+    while (!stop.load() && !failure.failed.load() &&
+           (options.duration_s <= 0.0 || Clock::now() < end)) {
+      Clock::time_point wake = std::min(next_commit, Clock::now() + std::chrono::milliseconds(100));
+      if (options.duration_s > 0.0) wake = std::min(wake, end);
+      std::this_thread::sleep_until(wake);
+      if (Clock::now() >= next_commit) {
+        writer.commit(wall_now_ns());
+        next_commit += interval;
+      }
+    }
+  } catch (...) {
+    finish();
+    throw;
+  }
+  finish();
+  if (failure.error) std::rethrow_exception(failure.error);
+  writer.commit(wall_now_ns());
+
+  nlohmann::ordered_json topics = nlohmann::ordered_json::object();
+  std::uint64_t unknown = 0;
+  for (std::size_t i = 0; i < options.topics.size(); ++i) {
+    const std::string name(dds::topic_name(options.topics[i]));
+    topics[name] = {{"received", recorders[i]->counts.received.load()},
+                    {"rows", writer.rows_committed(*recording::find_table(name))}};
+    unknown += recorders[i]->counts.unknown_state_changes.load();
+  }
+  return {{"topics", std::move(topics)},
+          {"unknown_state_changes", unknown},
+          {"wall_s", std::chrono::duration<double>(Clock::now() - started).count()}};
+}
+
+}  // namespace atc::service::record
