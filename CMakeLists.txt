@@ -22,6 +22,7 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(date CONFIG REQUIRED)  # libhowardhinnant-date-dev: time zones from tzdata
 find_package(SQLite3 3.40 REQUIRED)  # libsqlite3-dev: recordings
+find_package(ZLIB REQUIRED)  # zlib1g-dev: gzip-compressed OpenSky files
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)

@@ -1,5 +1,6 @@
-# `cmake --install`: the programs, the shipped model, the DDS profiles, the configuration (its
-# model path made the installed model's), the systemd unit and its environment file, the ICD.
+# `cmake --install`: the programs, the shipped model, the DDS profiles, the configurations (the
+# advisor's model path made the installed model's), the systemd units and their environment
+# files, the ICD.
 # With CMAKE_INSTALL_PREFIX=/usr the configuration goes to /etc/atc (GNUInstallDirs).
 include(GNUInstallDirs)
 
@@ -40,3 +41,12 @@ configure_file(deploy/systemd/atc-advisor.env.in ${PROJECT_BINARY_DIR}/install/a
 install(FILES ${PROJECT_BINARY_DIR}/install/advisor.toml ${PROJECT_BINARY_DIR}/install/atc-advisor.env
         DESTINATION ${ATC_SYSCONF_DIR})
 install(FILES ${PROJECT_BINARY_DIR}/install/atc-advisor.service DESTINATION ${ATC_UNIT_DIR})
+
+# atc-gateway: its configuration as shipped (no source: the operator names the centre's feeds).
+configure_file(deploy/systemd/atc-gateway.service.in
+               ${PROJECT_BINARY_DIR}/install/atc-gateway.service @ONLY)
+configure_file(deploy/systemd/atc-gateway.env.in ${PROJECT_BINARY_DIR}/install/atc-gateway.env
+               @ONLY)
+install(FILES deploy/config/gateway.toml ${PROJECT_BINARY_DIR}/install/atc-gateway.env
+        DESTINATION ${ATC_SYSCONF_DIR})
+install(FILES ${PROJECT_BINARY_DIR}/install/atc-gateway.service DESTINATION ${ATC_UNIT_DIR})

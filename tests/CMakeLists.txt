@@ -244,6 +244,7 @@ add_executable(atm_surveillance_tests
   surveillance/asterix_encoder_test.cpp
   surveillance/asterix_feed_test.cpp
   surveillance/asterix_record_test.cpp
+  surveillance/opensky_file_test.cpp
   support/pcap_file.cpp
   surveillance/receiver_clock_test.cpp
   surveillance/sample_interval_test.cpp
@@ -251,7 +252,7 @@ add_executable(atm_surveillance_tests
   surveillance/sbs_tracker_test.cpp
   surveillance/track_fusion_test.cpp)
 target_link_libraries(atm_surveillance_tests PRIVATE atm_surveillance atm_common atc_warnings
-                      nlohmann_json::nlohmann_json
+                      nlohmann_json::nlohmann_json ZLIB::ZLIB
                       GTest::gtest_main)
 target_include_directories(atm_surveillance_tests PRIVATE support)
 target_compile_definitions(atm_surveillance_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}")
@@ -345,7 +346,7 @@ add_test(NAME atc_eval_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/eval_
 set_tests_properties(atc_eval_cli PROPERTIES LABELS integration TIMEOUT 120)
 
 add_test(NAME atc_gateway_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/gateway_cli_test.sh
-                                      $<TARGET_FILE:atc-gateway>)
+                                      $<TARGET_FILE:atc-gateway> ${PROJECT_SOURCE_DIR})
 set_tests_properties(atc_gateway_cli PROPERTIES LABELS integration TIMEOUT 120)
 
 # trainer/reproduce.sh's figures and summary from real (small) atc-eval and atc-train outputs.

@@ -7,9 +7,13 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
+#include <system_error>
 
 namespace atc::common {
 
@@ -112,6 +116,18 @@ std::string number_text(double v) {
   return {buffer.data(), result.ptr};
 }
 
+std::string read_config_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw ConfigError(path + ": not a readable configuration file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ": cannot open the configuration file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw ConfigError(path + ": cannot read the configuration file");
+  return text.str();
+}
+
 struct TomlReader::Impl {
   toml::table root;
   std::string source;
@@ -119,12 +135,19 @@ struct TomlReader::Impl {
   /// parents are known tables too.
   std::map<std::string, std::set<std::string>, std::less<>> known;
   std::map<std::string, std::size_t, std::less<>> lines;
+  /// The arrays of tables asked for ("source", "source[0].sensor").
+  std::set<std::string, std::less<>> arrays;
+
+  /// A table, or an array of tables: named, never shown as a value.
+  static bool is_tables(const toml::node& n) {
+    return n.is_table() || (n.is_array() && n.as_array()->is_array_of_tables());
+  }
 
   [[noreturn]] void fail(const toml::node& n, std::string_view table, std::string_view key,
                          const std::string& what) const {
     std::string where(table);
     if (!key.empty()) where += "." + std::string(key);
-    if (!n.is_table()) where += " = " + value_text(n);
+    if (!is_tables(n)) where += " = " + value_text(n);
     throw ConfigError({source, static_cast<std::size_t>(n.source().begin.line), where}, what);
   }
 
@@ -148,13 +171,17 @@ struct TomlReader::Impl {
     for (const auto& [key_name, node] : table) {
       const std::string key(key_name.str());
       const std::string full = path.empty() ? key : path + "." + key;
-      if (known.contains(full)) {
+      if (arrays.contains(full)) {
+        const toml::array& tables = *node.as_array();
+        for (std::size_t i = 0; i < tables.size(); ++i)
+          check_known(*tables[i].as_table(), full + "[" + std::to_string(i) + "]");
+      } else if (known.contains(full)) {
         if (!node.is_table()) fail(node, full, "", "expected a table");
         check_known(*node.as_table(), full);
       } else if (path.empty()) {
-        fail(node, key, "", node.is_table() ? "unknown table" : "unknown key");
+        fail(node, key, "", is_tables(node) ? "unknown table" : "unknown key");
       } else if (keys == known.end() || !keys->second.contains(key)) {
-        fail(node, path, key, node.is_table() ? "unknown table" : "unknown key");
+        fail(node, path, key, is_tables(node) ? "unknown table" : "unknown key");
       }
     }
   }
@@ -252,6 +279,27 @@ void TomlReader::boolean(const KeyDoc& doc, bool& out) {
   out = n->value_exact<bool>().value_or(false);
 }
 
+std::size_t TomlReader::table_count(std::string_view path) {
+  const std::string full(path);
+  const std::size_t dot = full.rfind('.');
+  const std::string parent = dot == std::string::npos ? "" : full.substr(0, dot);
+  const std::string name = dot == std::string::npos ? full : full.substr(dot + 1);
+  Impl& r = *impl_;
+  r.arrays.insert(full);
+  if (!parent.empty()) {
+    r.known[parent].insert(name);
+    for (std::size_t d = parent.find('.'); d != std::string::npos; d = parent.find('.', d + 1))
+      r.known[parent.substr(0, d)];
+  }
+  const toml::node* n = r.root.at_path(full).node();
+  if (n == nullptr) return 0;
+  const toml::array* a = n->as_array();
+  if (a == nullptr || !a->is_array_of_tables())
+    r.fail(*n, full, "", "expected an array of tables ([[" + full + "]])");
+  for (std::size_t i = 0; i < a->size(); ++i) r.known[full + "[" + std::to_string(i) + "]"];
+  return a->size();
+}
+
 void TomlReader::finish() const { impl_->check_known(impl_->root, ""); }
 
 std::optional<std::size_t> TomlReader::line_of(std::string_view full_key) const {
@@ -324,13 +372,25 @@ void DefaultFileWriter::write_choice(const KeyDoc& doc, std::string_view v,
   write(doc, text + '.', toml_string(v));
 }
 
+void DefaultFileWriter::begin_example(std::string_view array, std::string_view what) {
+  example_ = array;
+  table_.clear();
+  out_ += "\n" + comment_lines(what);
+}
+
 void DefaultFileWriter::write(const KeyDoc& doc, const std::string& comment,
                               const std::string& value) {
+  const bool example =
+      !example_.empty() && (doc.table == example_ || doc.table.starts_with(example_ + "."));
   if (doc.table != table_) {
     table_ = doc.table;
-    out_ += "\n[" + table_ + "]\n";
+    // The example's array is "[[source]]"; a table under it, "[source.editions]".
+    const bool array = example && doc.table == example_;
+    out_ += example ? (array ? "\n# [[" + table_ + "]]\n" : "\n# [" + table_ + "]\n")
+                    : "\n[" + table_ + "]\n";
   }
-  out_ += comment_lines(comment) + std::string(doc.key) + " = " + value + '\n';
+  out_ +=
+      comment_lines(comment) + (example ? "# " : "") + std::string(doc.key) + " = " + value + '\n';
 }
 
 }  // namespace atc::common

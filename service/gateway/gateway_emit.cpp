@@ -200,7 +200,7 @@ std::string run_emit(const GatewayOptions& o, const EmitOptions& emit,
   const auto cat062 = surveillance::asterix::find_edition(62, emit.cat062_edition);
   const auto cat021 = surveillance::asterix::find_edition(21, emit.cat021_edition);
   if (!cat062 || !cat021) throw common::UsageError("--emit: an edition not known");
-  UdpSender sender(emit, o.multicast_interface);
+  UdpSender sender(emit, emit.multicast_interface);
   dds::Participant participant(dds::participant_options(o.domain, o.profile));
   dds::Reader<icd::Track> tracks(participant);
   Batch out062(62, sender), out021(21, sender);

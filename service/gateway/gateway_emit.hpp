@@ -18,6 +18,7 @@ struct EmitOptions {
   std::string cat062_edition = "1.19";
   std::string cat021_edition = "2.6";
   int multicast_ttl = 1;  ///< hops a multicast datagram may take (1: this network only)
+  std::string multicast_interface = "0.0.0.0";  ///< where multicast datagrams go out
 };
 
 /// Parses "asterix+udp://ADDR:PORT". @throws common::UsageError.

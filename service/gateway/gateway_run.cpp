@@ -23,6 +23,7 @@
 #include "atc/dds/writer.hpp"
 #include "atc/icd/limits.hpp"
 #include "atc/surveillance/asterix_feed.hpp"
+#include "atc/surveillance/opensky_file.hpp"
 #include "atc/surveillance/pcap_reader.hpp"
 #include "atc/surveillance/report_drop.hpp"
 #include "atc/surveillance/sample_interval.hpp"
@@ -57,7 +58,6 @@ class Publisher {
         interval_(o.min_interval_s),
         fusion_(o.fusion_window_s) {}
 
-  /// Whether `t` was written (false: thinned, or refused by the writer).
   /// Whether `t`, from sensor `sensor` (sensor_of), was written: fused with the other sources'
   /// samples of its address (false: a more accurate source leads, or not newer), then thinned to
   /// the interval, or refused by the writer.
@@ -142,6 +142,7 @@ struct SourceRun {
   mutable std::mutex mutex;
   std::unique_ptr<surveillance::SbsFeed> sbs;          ///< an SBS-1 source's
   std::unique_ptr<surveillance::AsterixFeed> asterix;  ///< an ASTERIX source's
+  std::unique_ptr<surveillance::OpenSkyFile> opensky;  ///< an OpenSky file, read whole
   std::optional<Clock::time_point> last_input;         ///< when its last line or datagram came
   surveillance::DropCounts late;  ///< SBS-1 live samples refused for their time
   std::uint64_t published = 0;
@@ -157,11 +158,16 @@ struct SourceRun {
       c.reports = sbs->counts().messages;
       c.samples = sbs->counts().samples;
       c.drops = sbs->counts().drops;
-    } else {
+    } else if (asterix) {
       c.records = asterix->counts().records;
       c.reports = asterix->counts().reports;
       c.samples = asterix->counts().samples;
       c.drops = asterix->counts().drops;
+    } else {
+      c.records = opensky->rows;
+      c.reports = opensky->rows;
+      c.samples = opensky->samples.size();
+      c.drops = opensky->drops;
     }
     for (std::size_t k = 0; k < surveillance::kDropKinds; ++k)
       c.drops.by_reason.at(k) += late.by_reason.at(k);
@@ -259,6 +265,17 @@ void play_file(SourceRun& run, const GatewayOptions& o, Publisher& out,
   }
 }
 
+// An OpenSky file's samples (read whole, in data time order) played on their times at the rate,
+// or at once.
+void play_opensky(SourceRun& run, const GatewayOptions& o, Publisher& out,
+                  const std::atomic<bool>& stop) {
+  common::PlaybackPacer pacer(o.rate, o.fast);
+  for (const icd::Track& t : run.opensky->samples) {
+    if (!pacer.wait_until_due(t.time_ns, stop)) break;
+    run.publish(t, out);
+  }
+}
+
 // A live feed until `stop`, each line timed by its own date and time, else by its reception.
 void follow_tcp(SourceRun& run, Publisher& out, const std::atomic<bool>& stop) {
   TcpLines lines(run.spec.host, run.spec.port, stop);
@@ -278,7 +295,8 @@ void play_pcap(SourceRun& run, const GatewayOptions& o, Publisher& out,
   while (!stop.load()) {
     const std::optional<surveillance::UdpDatagram> d = capture.next();
     if (!d) break;
-    if (o.pcap_port != 0 && d->destination_port != o.pcap_port) continue;
+    const std::uint16_t port = run.spec.settings.pcap_port;
+    if (port != 0 && d->destination_port != port) continue;
     if (!pacer.wait_until_due(d->time_ns, stop)) break;
     run.datagram(d->payload, d->time_ns);
     run.publish_output(out);
@@ -289,9 +307,8 @@ void play_pcap(SourceRun& run, const GatewayOptions& o, Publisher& out,
 }
 
 // A live ASTERIX feed until `stop`, each datagram received at the wall clock.
-void follow_udp(SourceRun& run, const GatewayOptions& o, Publisher& out,
-                const std::atomic<bool>& stop) {
-  UdpDatagrams datagrams(run.spec.host, run.spec.port, o.multicast_interface, stop);
+void follow_udp(SourceRun& run, Publisher& out, const std::atomic<bool>& stop) {
+  UdpDatagrams datagrams(run.spec.host, run.spec.port, run.spec.settings.multicast_interface, stop);
   common::log_info("{}: listening", run.spec.text);
   std::vector<std::uint8_t> bytes;
   while (datagrams.next(bytes)) {
@@ -371,25 +388,35 @@ nlohmann::json dropped_json(const surveillance::DropCounts& drops) {
 std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) {
   const Clock::time_point started = Clock::now();
   std::vector<SourceRun> runs(o.sources.size());
-  // One redundancy group: records are told apart by their bytes, SAC/SIC included, so only the
-  // copies a dual feed sends twice match.
-  const auto duplicates = std::make_shared<surveillance::DuplicateFilter>(o.duplicate_window_s);
-  surveillance::AsterixFeedSettings asterix;
-  asterix.editions = o.editions;
-  asterix.sensors = o.sensors;
-  asterix.alt_quantum_m = o.alt_quantum_m;
-  asterix.max_data_age_s = o.max_data_age_s;
+  // A duplicate filter per redundancy group: records are told apart by their bytes, SAC/SIC
+  // included, so only the copies a dual feed sends twice match.
+  std::map<std::string, std::shared_ptr<surveillance::DuplicateFilter>> groups;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     SourceRun& run = runs[i];
     run.spec = o.sources[i];
     run.index = i;
+    const SourceSettings& s = run.spec.settings;
     if (run.spec.asterix()) {
-      surveillance::AsterixFeedSettings settings = asterix;
+      surveillance::AsterixFeedSettings settings;
+      settings.editions = s.editions;
+      settings.sensors = s.sensors;
+      settings.alt_quantum_m = s.alt_quantum_m;
+      settings.max_data_age_s = s.max_data_age_s;
       if (run.spec.kind == SourceSpec::Kind::kAsterixUdp) settings.date_ns = o.date_ns;
-      run.asterix = std::make_unique<surveillance::AsterixFeed>(settings, duplicates);
+      std::shared_ptr<surveillance::DuplicateFilter>& group = groups[s.group];
+      if (!group || s.group.empty())
+        group = std::make_shared<surveillance::DuplicateFilter>(o.duplicate_window_s);
+      run.asterix = std::make_unique<surveillance::AsterixFeed>(settings, group);
+    } else if (run.spec.kind == SourceSpec::Kind::kOpenSkyFile) {
+      run.opensky = std::make_unique<surveillance::OpenSkyFile>(
+          surveillance::read_opensky(run.spec.path, s.alt_quantum_m));
+      const surveillance::OpenSkyFile& f = *run.opensky;
+      common::log_info("{}: {} rows ({}), {} samples, {} refused{}", run.spec.text, f.rows,
+                       f.format, f.samples.size(), f.drops.total(),
+                       f.first_refusal.empty() ? "" : " (the first: " + f.first_refusal + ")");
     } else {
       run.sbs = std::make_unique<surveillance::SbsFeed>(
-          o.sbs_timezone, surveillance::SbsTrackerSettings{o.max_velocity_age_s, o.alt_quantum_m});
+          s.sbs_timezone, surveillance::SbsTrackerSettings{s.max_velocity_age_s, s.alt_quantum_m});
     }
     // A file that cannot be read is an input error before anything is published.
     if (run.spec.kind == SourceSpec::Kind::kSbsFile) (void)FileLines(run.spec.path);
@@ -425,7 +452,10 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
               play_pcap(run, o, out, stop);
               break;
             case SourceSpec::Kind::kAsterixUdp:
-              follow_udp(run, o, out, stop);
+              follow_udp(run, out, stop);
+              break;
+            case SourceSpec::Kind::kOpenSkyFile:
+              play_opensky(run, o, out, stop);
               break;
           }
         } catch (...) {
@@ -449,6 +479,8 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
     if (run.sbs) {
       s["other_lines"] = run.sbs->counts().other;
       s["aircraft"] = run.sbs->aircraft();
+    } else if (run.opensky) {
+      s["format"] = run.opensky->format;
     } else {
       const surveillance::AsterixCounts& a = run.asterix->counts();
       s["datagrams"] = a.datagrams;

@@ -5,38 +5,27 @@
 
 #include <atomic>
 #include <cstdint>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "atc/surveillance/asterix_feed.hpp"
 #include "gateway_source.hpp"
 
 namespace atc::gateway {
 
 struct GatewayOptions {
-  std::vector<SourceSpec> sources;
+  std::vector<SourceSpec> sources;  ///< each with its settings
   int domain = 0;
   std::string profile;
   double rate = 1.0;  ///< file sources: data seconds per wall second
   bool fast = false;  ///< file sources: no pacing
-  std::string sbs_timezone = "UTC";
   double min_interval_s = 1.0;
   double fusion_window_s = 5.0;  ///< a source counts as reporting a track this long (data s)
-  double max_velocity_age_s = 5.0;
-  double alt_quantum_m = 7.62;
   std::size_t wait_readers = 0;  ///< file sources wait (up to 10 s) for this many track readers
   std::string instance = "atc-gateway";  ///< its atm/health instance
   double feed_timeout_s = 10.0;          ///< a live source silent this long degrades the health
-  // ASTERIX sources:
-  std::map<std::uint8_t, std::string> editions;  ///< by category; absent: the newest known
-  std::map<std::uint16_t, surveillance::SensorPosition> sensors;  ///< by SAC * 256 + SIC
-  double max_data_age_s = 10.0;                                   ///< an older report is stale
-  double duplicate_window_s = 2.0;  ///< a record again within this is a duplicate
-  std::uint16_t pcap_port = 0;      ///< pcap sources: only datagrams to this port (0: all)
-  std::string multicast_interface = "0.0.0.0";  ///< where asterix+udp groups are joined
-  std::optional<std::int64_t> date_ns;  ///< asterix+udp: the day (midnight, UTC ns) times join
+  double duplicate_window_s = 2.0;       ///< a record again within this is a duplicate
+  std::optional<std::int64_t> date_ns;   ///< asterix+udp: the day (midnight, UTC ns) times join
 };
 
 /// Runs until every file source has ended (and then returns), or, with a live source, until

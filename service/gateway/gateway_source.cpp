@@ -39,11 +39,15 @@ SourceSpec parse_source(const std::string& text) {
     if (s.path.empty()) throw common::UsageError("source \"" + text + "\": sbs:FILE names no file");
     return s;
   }
-  if (starts_with(text, "pcap:")) {
-    s.kind = SourceSpec::Kind::kPcapFile;
-    s.path = text.substr(5);
+  for (const auto& [scheme, kind] :
+       {std::pair{std::string_view("pcap:"), SourceSpec::Kind::kPcapFile},
+        std::pair{std::string_view("opensky:"), SourceSpec::Kind::kOpenSkyFile}}) {
+    if (!starts_with(text, scheme)) continue;
+    s.kind = kind;
+    s.path = text.substr(scheme.size());
     if (s.path.empty())
-      throw common::UsageError("source \"" + text + "\": pcap:FILE names no file");
+      throw common::UsageError("source \"" + text + "\": " + std::string(scheme) +
+                               "FILE names no file");
     return s;
   }
   for (const auto& [scheme, kind] :
@@ -71,11 +75,9 @@ SourceSpec parse_source(const std::string& text) {
     s.port = static_cast<std::uint16_t>(port);
     return s;
   }
-  if (starts_with(text, "opensky:"))
-    throw common::UsageError("source \"" + text + "\": opensky: is not read yet");
   throw common::UsageError("source \"" + text +
                            "\": not a source (sbs:FILE, sbs+tcp://HOST:PORT, pcap:FILE, "
-                           "asterix+udp://ADDR:PORT; docs/ICD.md)");
+                           "asterix+udp://ADDR:PORT, opensky:FILE; docs/ICD.md)");
 }
 
 FileLines::FileLines(const std::string& path) : in_(path, std::ios::binary) {

@@ -7,25 +7,46 @@
 #include <chrono>
 #include <cstdint>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "atc/surveillance/asterix_feed.hpp"
+
 namespace atc::gateway {
 
+/// How a source is read: the command line's options for every SOURCE argument, a [[source]]
+/// table's keys for one the configuration names (docs/ICD.md, "Surveillance sources").
+struct SourceSettings {
+  // SBS-1 sources (alt_quantum_m: OpenSky files too):
+  std::string sbs_timezone = "UTC";  ///< the receiver's time zone, an IANA name
+  double max_velocity_age_s = 5.0;
+  double alt_quantum_m = 7.62;  ///< SBS-1, OpenSky; ASTERIX where a record does not say
+  // ASTERIX sources:
+  /// Sources of one redundancy group drop a record another member received within the
+  /// duplicate window (the same bytes, SAC/SIC included); "" for a group of its own.
+  std::string group = "asterix";
+  std::map<std::uint8_t, std::string> editions;  ///< by category; absent: the newest known
+  std::map<std::uint16_t, surveillance::SensorPosition> sensors;  ///< by SAC * 256 + SIC
+  double max_data_age_s = 10.0;                                   ///< an older report is stale
+  std::uint16_t pcap_port = 0;  ///< pcap sources: only datagrams to this port (0: all)
+  std::string multicast_interface = "0.0.0.0";  ///< where asterix+udp groups are joined
+};
+
 struct SourceSpec {
-  enum class Kind { kSbsFile, kSbsTcp, kPcapFile, kAsterixUdp };
+  enum class Kind { kSbsFile, kSbsTcp, kPcapFile, kAsterixUdp, kOpenSkyFile };
   Kind kind = Kind::kSbsFile;
   std::string text;  ///< as given
-  std::string path;  ///< kSbsFile, kPcapFile
+  std::string path;  ///< kSbsFile, kPcapFile, kOpenSkyFile
   std::string host;  ///< kSbsTcp; kAsterixUdp: the address to bind (a multicast group is joined)
   std::uint16_t port = 0;
   bool live() const { return kind == Kind::kSbsTcp || kind == Kind::kAsterixUdp; }
   bool asterix() const { return kind == Kind::kPcapFile || kind == Kind::kAsterixUdp; }
+  SourceSettings settings;
 };
 
-/// Parses one SOURCE argument. @throws common::UsageError naming it (OpenSky, not read yet,
-/// included).
+/// Parses one SOURCE argument. @throws common::UsageError naming it.
 SourceSpec parse_source(const std::string& text);
 
 /// Lines of a file; one at a time.

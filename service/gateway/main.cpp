@@ -19,6 +19,7 @@
 #include "atc/icd/limits.hpp"
 #include "atc/surveillance/asterix_uap.hpp"
 #include "gateway_bench.hpp"
+#include "gateway_config.hpp"
 #include "gateway_emit.hpp"
 #include "gateway_run.hpp"
 
@@ -42,7 +43,10 @@ constexpr std::string_view kAbout =
     "degraded while a live source is silent for --feed-timeout. --json prints a summary at the "
     "end. With --emit asterix+udp://ADDR:PORT (and no SOURCE) it runs the other way: the tracks "
     "of atm/tracks go out as ASTERIX CAT062 system tracks (and CAT021 reports for ADS-B ones), "
-    "until SIGINT or SIGTERM. OpenSky sources are not read yet.";
+    "until SIGINT or SIGTERM. A configuration file (--config) names sources too, as [[source]] "
+    "tables with settings of their own (--default-config prints it commented). An OpenSky file "
+    "(opensky:FILE: JSON or CSV state vectors, gzip or not) is read whole and played in data "
+    "time order.";
 
 // "021=2.1": a category and its edition. @throws common::UsageError.
 std::pair<std::uint8_t, std::string> edition_of(const std::string& text) {
@@ -100,14 +104,17 @@ std::int64_t date_of(const std::string& text) {
 // Declares the options, parses them, runs.
 int program(CLI::App& app, int argc, char** argv) {
   const std::atomic<bool>& stop = atc::common::stop_on_signals();
-  atc::gateway::GatewayOptions o;
+  atc::gateway::GatewayOptions cli;       // the command line's values of the gateway's own keys
+  atc::gateway::SourceSettings settings;  // the settings of the sources it names
   std::vector<std::string> sources;
   std::optional<std::int64_t> domain;
+  std::string config_path;
+  bool default_config = false;
   bool json = false;
-  o.profile = atc::dds::kDefaultProfile;
+  cli.profile = atc::dds::kDefaultProfile;
   app.add_option("SOURCE", sources,
-                 "sbs:FILE, sbs+tcp://HOST:PORT, pcap:FILE or asterix+udp://ADDR:PORT (one or "
-                 "more)");
+                 "sbs:FILE, sbs+tcp://HOST:PORT, pcap:FILE, asterix+udp://ADDR:PORT or "
+                 "opensky:FILE (one or more; or [[source]] tables in --config)");
   std::vector<std::string> editions, sensors;
   std::string date, emit, emit_sac_sic = "0/1";
   int repeats = 5;
@@ -117,43 +124,50 @@ int program(CLI::App& app, int argc, char** argv) {
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   bench->add_flag("--json", bench_json, "one JSON object on the last stdout line");
-  app.add_option("--domain", domain, "DDS domain id 0..232 (default: $ATC_DOMAIN, else 0)");
-  app.add_option("--profile", o.profile,
+  app.add_option("--config", config_path,
+                 "configuration file (TOML, deploy/config/gateway.toml): the gateway's keys and "
+                 "its [[source]] tables, each with its own settings; the options below override "
+                 "the keys they name, and the sources named here take the options' settings");
+  app.add_flag("--default-config", default_config,
+               "print the commented default configuration and exit");
+  app.add_option("--domain", domain,
+                 "DDS domain id 0..232 (default: $ATC_DOMAIN, else the configuration's, else 0)");
+  app.add_option("--profile", cli.profile,
                  "Fast DDS XML participant profile (deploy/dds/NAME.xml; $ATC_DDS_PROFILES "
                  "names their directory)")
       ->capture_default_str();
-  CLI::Option* rate = app.add_option("--rate", o.rate, "file sources: R times their own timing")
+  CLI::Option* rate = app.add_option("--rate", cli.rate, "file sources: R times their own timing")
                           ->check(CLI::PositiveNumber)
                           ->capture_default_str();
-  app.add_flag("--fast", o.fast, "file sources: as fast as they are read")->excludes(rate);
-  app.add_option("--sbs-timezone", o.sbs_timezone,
+  app.add_flag("--fast", cli.fast, "file sources: as fast as they are read")->excludes(rate);
+  app.add_option("--sbs-timezone", settings.sbs_timezone,
                  "the SBS-1 receiver's time zone, an IANA name (Asia/Tokyo)")
       ->capture_default_str();
-  app.add_option("--min-interval", o.min_interval_s,
+  app.add_option("--min-interval", cli.min_interval_s,
                  "data seconds between two published samples of one aircraft (0: every one)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--fusion-window", o.fusion_window_s,
+  app.add_option("--fusion-window", cli.fusion_window_s,
                  "data seconds a source counts as reporting a track: samples of one Mode S "
                  "address from several sources are one track, FUSED while more than one reports "
                  "it, led by the most accurate (ADS-B, then CAT062, then CAT048)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--max-velocity-age", o.max_velocity_age_s,
+  app.add_option("--max-velocity-age", settings.max_velocity_age_s,
                  "seconds a velocity may be older (or newer) than the position it goes out with")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--alt-quantum", o.alt_quantum_m,
+  app.add_option("--alt-quantum", settings.alt_quantum_m,
                  "the altitudes' reporting resolution, m (7.62: 25 ft, as ADS-B reports)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
-  app.add_option("--wait-readers", o.wait_readers,
+  app.add_option("--wait-readers", cli.wait_readers,
                  "file sources start once this many atm/tracks readers matched (at most 10 s) and "
                  "half a second more")
       ->capture_default_str();
-  app.add_option("--instance", o.instance, "its atm/health instance (at most 64 characters)")
+  app.add_option("--instance", cli.instance, "its atm/health instance (at most 64 characters)")
       ->capture_default_str();
-  app.add_option("--feed-timeout", o.feed_timeout_s,
+  app.add_option("--feed-timeout", cli.feed_timeout_s,
                  "seconds a live source may be silent before the health is degraded, naming it")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -169,15 +183,16 @@ int program(CLI::App& app, int argc, char** argv) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  app.add_option("--max-data-age", o.max_data_age_s,
+  app.add_option("--max-data-age", settings.max_data_age_s,
                  "ASTERIX: seconds a report may be old when received before it is stale")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--pcap-port", o.pcap_port,
+  app.add_option("--pcap-port", settings.pcap_port,
                  "pcap sources: only the datagrams to this UDP port (0: every one)")
       ->capture_default_str();
-  app.add_option("--multicast-if", o.multicast_interface,
-                 "asterix+udp sources: the IPv4 address of the interface a group is joined on")
+  app.add_option("--multicast-if", settings.multicast_interface,
+                 "asterix+udp sources (and --emit): the IPv4 address of the interface a group is "
+                 "joined on (sent from)")
       ->capture_default_str();
   app.add_option("--date", date,
                  "asterix+udp sources: the UTC day YYYY-MM-DD times of day belong to (a recording "
@@ -191,22 +206,46 @@ int program(CLI::App& app, int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--json", json, "a summary, one JSON object on the last stdout line");
   app.parse(argc, argv);
+  if (default_config) {
+    std::cout << atc::gateway::default_gateway_config();
+    return 0;
+  }
   if (*bench) {
     const std::string figures = atc::gateway::run_bench(repeats);
     std::cout << (bench_json ? figures : "atc-gateway bench: " + figures) << '\n';
     return 0;
   }
-  if (*emit_option && !sources.empty())
-    throw atc::common::UsageError("--emit reads atm/tracks: it takes no SOURCE");
-  if (!*emit_option && sources.empty())
-    throw atc::common::UsageError("SOURCE is required (or --emit, or the bench command)");
+  for (const std::string& e : editions) settings.editions.insert(edition_of(e));
+  for (const std::string& e : sensors) settings.sensors.insert(sensor_of(e));
+
+  // The configuration's, then what the command line names over it.
+  atc::gateway::GatewayConfig config;
+  config.options.profile = atc::dds::kDefaultProfile;
+  if (!config_path.empty()) config = atc::gateway::read_gateway_config(config_path);
+  atc::gateway::GatewayOptions o = config.options;
+  const auto given = [&app](const char* flag) { return app.count(flag) > 0; };
+  if (given("--profile")) o.profile = cli.profile;
+  if (given("--min-interval")) o.min_interval_s = cli.min_interval_s;
+  if (given("--fusion-window")) o.fusion_window_s = cli.fusion_window_s;
+  if (given("--wait-readers")) o.wait_readers = cli.wait_readers;
+  if (given("--instance")) o.instance = cli.instance;
+  if (given("--feed-timeout")) o.feed_timeout_s = cli.feed_timeout_s;
+  o.rate = cli.rate;
+  o.fast = cli.fast;
+  if (!date.empty()) o.date_ns = date_of(date);
+  o.domain = atc::common::resolve_domain(domain, config.domain);
   if (o.instance.empty() || o.instance.size() > atc::icd::kInstanceChars)
     throw atc::common::UsageError("--instance: \"" + o.instance + "\" is not 1 to 64 characters");
-  for (const std::string& s : sources) o.sources.push_back(atc::gateway::parse_source(s));
-  for (const std::string& e : editions) o.editions.insert(edition_of(e));
-  for (const std::string& e : sensors) o.sensors.insert(sensor_of(e));
-  if (!date.empty()) o.date_ns = date_of(date);
-  o.domain = atc::common::resolve_domain(domain);
+  if (*emit_option && !(sources.empty() && o.sources.empty()))
+    throw atc::common::UsageError("--emit reads atm/tracks: it takes no SOURCE (nor [[source]])");
+  for (const std::string& s : sources) {
+    atc::gateway::SourceSpec spec = atc::gateway::parse_source(s);
+    spec.settings = settings;
+    o.sources.push_back(std::move(spec));
+  }
+  if (!*emit_option && o.sources.empty())
+    throw atc::common::UsageError(
+        "SOURCE is required (or [[source]] in --config, or --emit, or the bench command)");
   if (*emit_option) {
     atc::gateway::EmitOptions e = atc::gateway::parse_emit_target(emit);
     unsigned sac = 0, sic = 0;
@@ -216,8 +255,11 @@ int program(CLI::App& app, int argc, char** argv) {
       throw atc::common::UsageError("--emit-sac-sic \"" + emit_sac_sic + "\": not SAC/SIC (0/1)");
     e.sac = static_cast<std::uint8_t>(sac);
     e.sic = static_cast<std::uint8_t>(sic);
-    if (const auto at = o.editions.find(62); at != o.editions.end()) e.cat062_edition = at->second;
-    if (const auto at = o.editions.find(21); at != o.editions.end()) e.cat021_edition = at->second;
+    e.multicast_interface = settings.multicast_interface;
+    if (const auto at = settings.editions.find(62); at != settings.editions.end())
+      e.cat062_edition = at->second;
+    if (const auto at = settings.editions.find(21); at != settings.editions.end())
+      e.cat021_edition = at->second;
     const std::string summary = atc::gateway::run_emit(o, e, stop);
     if (json) std::cout << summary << '\n';
     return 0;

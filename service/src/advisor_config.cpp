@@ -4,11 +4,8 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
 #include <limits>
 #include <span>
-#include <sstream>
-#include <system_error>
 #include <utility>
 
 #include "atc/common/domain.hpp"
@@ -229,16 +226,7 @@ AdvisorConfig parse_advisor_config(std::string_view toml_text, const std::string
 }
 
 AdvisorConfig read_advisor_config(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::is_regular_file(path, ec)) {
-    throw ConfigError(path.string() + ": not a readable configuration file");
-  }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path.string() + ": cannot open the configuration file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw ConfigError(path.string() + ": cannot read the configuration file");
-  return parse_advisor_config(text.str(), path.string());
+  return parse_advisor_config(common::read_config_file(path.string()), path.string());
 }
 
 std::string_view to_string(LevelSystem level_system) {

@@ -1,7 +1,8 @@
 // Datagram received to track written: N aircraft at 1 Hz in one CAT062 stream sent over loopback
-// UDP to a real atc-gateway, whose atm/tracks this program reads; per sample, the DDS reception
-// time against the report's time of day, which is the moment its datagram was sent. A program
-// with a --json report (not a ctest test).
+// UDP to a real atc-gateway, whose atm/tracks this program reads; per sample, against the
+// report's time of day (the moment its datagram was sent), the writer's source timestamp (the
+// gateway's write: "written") and this reader's reception time ("delivered"). A program with a
+// --json report (not a ctest test).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -47,8 +48,8 @@ std::vector<std::uint8_t> record(const atc::surveillance::asterix::Edition& edit
   w.set(Field::kSic, 100);
   w.set(Field::kTimeOfDayS, static_cast<double>(day_ns) / 1e9);
   w.set(Field::kLatDeg, 40.0 + 0.002 * (a % 1000));
-  w.set(Field::kLonDeg,
-        5.0 + 0.01 * (a / 1000) + 1e-6 * static_cast<double>(t_ns / kNsPerS % 1000));
+  const int column = a / 1000;  // aircraft in columns of 1,000, 0.01 degrees apart
+  w.set(Field::kLonDeg, 5.0 + 0.01 * column + 1e-6 * static_cast<double>(t_ns / kNsPerS % 1000));
   w.set(Field::kVxMps, 200.0);
   w.set(Field::kVyMps, 50.0);
   w.set(Field::kTrackNumber, a % 4096);
@@ -58,9 +59,8 @@ std::vector<std::uint8_t> record(const atc::surveillance::asterix::Edition& edit
   return w.bytes();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The measurement; main() reports what escapes.
+int run(int argc, char** argv) {
   CLI::App app{
       "Datagram to track latency of atc-gateway over loopback (CAT062, 1 Hz per aircraft)"};
   int aircraft = 5000;
@@ -99,14 +99,16 @@ int main(int argc, char** argv) {
   // The reading side: every sample's latency once the warm-up is over.
   std::atomic<bool> done{false};
   std::atomic<std::int64_t> measure_from_ns{0};
-  std::vector<std::int64_t> latencies_ns;
+  std::vector<std::int64_t> written_ns;
+  std::vector<std::int64_t> delivered_ns;
   std::uint64_t heard = 0;
   std::thread reader([&] {
     while (!done.load()) {
       for (const auto& r : tracks.take(std::chrono::milliseconds(50))) {
         if (!r.meta.valid_data || r.data.time_ns < measure_from_ns.load()) continue;
         ++heard;
-        latencies_ns.push_back(r.meta.reception_time_ns - r.data.time_ns);
+        written_ns.push_back(r.meta.source_time_ns - r.data.time_ns);
+        delivered_ns.push_back(r.meta.reception_time_ns - r.data.time_ns);
       }
     }
   });
@@ -159,11 +161,16 @@ int main(int argc, char** argv) {
   child.signal(SIGINT);
   child.wait(std::chrono::seconds(10));
 
-  std::sort(latencies_ns.begin(), latencies_ns.end());
-  const auto quantile_ms = [&](double q) {
-    if (latencies_ns.empty()) return 0.0;
-    const auto i = static_cast<std::size_t>(q * static_cast<double>(latencies_ns.size() - 1));
-    return static_cast<double>(latencies_ns[i]) / 1e6;
+  const auto quantiles_ms = [](std::vector<std::int64_t>& v) {
+    std::sort(v.begin(), v.end());
+    const auto at = [&](double q) {
+      if (v.empty()) return 0.0;
+      return static_cast<double>(
+                 v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))]) /
+             1e6;
+    };
+    return nlohmann::ordered_json{
+        {"p50_ms", at(0.50)}, {"p99_ms", at(0.99)}, {"p999_ms", at(0.999)}, {"max_ms", at(1.0)}};
   };
   nlohmann::ordered_json report{{"aircraft", aircraft},
                                 {"duration_s", duration_s},
@@ -172,14 +179,23 @@ int main(int argc, char** argv) {
                                 {"dropped", sent > heard ? sent - heard : 0},
                                 {"datagrams", datagrams},
                                 {"late_sends", late_sends},
-                                {"p50_ms", quantile_ms(0.50)},
-                                {"p99_ms", quantile_ms(0.99)},
-                                {"p999_ms", quantile_ms(0.999)},
-                                {"max_ms", quantile_ms(1.0)}};
+                                {"written", quantiles_ms(written_ns)},
+                                {"delivered", quantiles_ms(delivered_ns)}};
   if (json) {
     std::cout << report.dump() << '\n';
   } else {
     std::cout << "gateway latency: " << report.dump(2) << '\n';
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "gateway latency bench: " << e.what() << '\n';
+    return 1;
+  }
 }

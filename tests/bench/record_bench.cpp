@@ -31,7 +31,8 @@ atc::icd::Track track(int a, std::int64_t t_ns) {
   t.aircraft_type = "A320";
   t.time_ns = t_ns;
   t.lat_deg = 40.0 + 0.002 * (a % 1000);
-  t.lon_deg = 5.0 + 0.01 * (a / 1000) + 1e-6 * static_cast<double>(t_ns / kNsPerS % 1000);
+  const int column = a / 1000;  // aircraft in columns of 1,000, 0.01 degrees apart
+  t.lon_deg = 5.0 + 0.01 * column + 1e-6 * static_cast<double>(t_ns / kNsPerS % 1000);
   t.alt_m = 6000.0 + 10.0 * (a % 800);
   t.alt_quantum_m = 7.62;
   t.gs_mps = 230.0;
@@ -40,9 +41,8 @@ atc::icd::Track track(int a, std::int64_t t_ns) {
   return t;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The measurement; main() reports what escapes.
+int run(int argc, char** argv) {
   CLI::App app{"atc-record at N aircraft, 1 Hz each, for a set time"};
   int aircraft = 5000;
   double duration_s = 600.0;
@@ -136,4 +136,15 @@ int main(int argc, char** argv) {
     std::cout << "record bench: " << report.dump(2) << '\n';
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "record bench: " << e.what() << '\n';
+    return 1;
+  }
 }

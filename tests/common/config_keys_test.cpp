@@ -209,6 +209,87 @@ TEST(ConfigKeys, ARuleErrorNamesTheLineOfTheFirstKeyTheFileSets) {
   EXPECT_STREQ(r.rule_error({"id.name"}, "no name").what(), "demo.toml: no name");
 }
 
+// A demo array of tables: [[feed]] with a name and a rate, each with [[feed.part]] counts.
+struct Feed {
+  std::string name = "x";
+  double rate = 1.0;
+  std::vector<int> parts;
+};
+
+std::vector<Feed> read_feeds(const std::string& text) {
+  TomlReader r(text, "feeds.toml");
+  std::vector<Feed> feeds(r.table_count("feed"));
+  for (std::size_t i = 0; i < feeds.size(); ++i) {
+    const std::string t = "feed[" + std::to_string(i) + "]";
+    r.text({t, "name", "its name"}, feeds[i].name, 8, false);
+    r.number({t, "rate", "its rate"}, feeds[i].rate, 0.0, 10.0);
+    const std::size_t parts = r.table_count(t + ".part");
+    for (std::size_t j = 0; j < parts; ++j) {
+      int n = 0;
+      r.integer({t + ".part[" + std::to_string(j) + "]", "n", "a count"}, n, 0, 9);
+      feeds[i].parts.push_back(n);
+    }
+  }
+  r.finish();
+  return feeds;
+}
+
+std::string feeds_error_of(const std::string& text) {
+  try {
+    read_feeds(text);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ConfigKeys, ArraysOfTablesAreReadElementByElementStrictly) {
+  const std::vector<Feed> feeds = read_feeds(
+      "[[feed]]\nname = \"a\"\n[[feed.part]]\nn = 1\n[[feed.part]]\nn = 2\n"
+      "[[feed]]\nrate = 2.5\n");
+  ASSERT_EQ(feeds.size(), 2U);
+  EXPECT_EQ(feeds[0].name, "a");
+  EXPECT_EQ(feeds[0].parts, (std::vector<int>{1, 2}));
+  EXPECT_EQ(feeds[1].name, "x");
+  EXPECT_DOUBLE_EQ(feeds[1].rate, 2.5);
+  EXPECT_TRUE(feeds[1].parts.empty());
+  EXPECT_TRUE(read_feeds("").empty());
+  EXPECT_EQ(feeds_error_of("[[feed]]\nname = \"a\"\n[[feed]]\nnam = \"b\"\n"),
+            "feeds.toml:4: feed[1].nam = \"b\": unknown key");
+  EXPECT_EQ(feeds_error_of("[[feed]]\nrate = 11\n"),
+            "feeds.toml:2: feed[0].rate = 11: must be 0 to 10");
+  EXPECT_EQ(feeds_error_of("[[feed]]\n[[feed.part]]\nn = 10\n"),
+            "feeds.toml:3: feed[0].part[0].n = 10: must be 0 to 9");
+  EXPECT_EQ(feeds_error_of("feed = 3\n"),
+            "feeds.toml:1: feed = 3: expected an array of tables ([[feed]])");
+  EXPECT_EQ(feeds_error_of("[feed]\nname = \"a\"\n"),
+            "feeds.toml:1: feed: expected an array of tables ([[feed]])");
+  EXPECT_EQ(feeds_error_of("[[food]]\n"), "feeds.toml:1: food: unknown table");
+}
+
+TEST(ConfigKeys, AnArrayOfTablesIsWrittenAsACommentedExample) {
+  DefaultFileWriter w("Feeds.");
+  const Demo d;
+  demo_keys(w, d);
+  w.begin_example("feed", "A feed, for example:");
+  const std::string name = "a";
+  const double rate = 2.0;
+  w.text({"feed", "name", "its name"}, name, 8, false);
+  w.number({"feed", "rate", "its rate"}, rate, 0.0, 10.0);
+  w.integer({"feed.limits", "n", "a count"}, 3, 0, 9);
+  const std::string& text = w.text();
+  EXPECT_NE(text.find("# A feed, for example:\n\n# [[feed]]\n# its name; not empty, at most 8 "
+                      "characters.\n# name = \"a\"\n"),
+            std::string::npos)
+      << text;
+  EXPECT_NE(text.find("\n# [feed.limits]\n# a count; integer 0 to 9.\n# n = 3\n"),
+            std::string::npos)
+      << text;
+  // The example is all comments: the file reads back as the defaults, with no feed.
+  EXPECT_TRUE(read(text) == Demo{});
+  EXPECT_TRUE(read_feeds("").empty());
+}
+
 TEST(ConfigKeys, NumbersAreWrittenAsPeopleWriteThem) {
   EXPECT_EQ(number_text(600.0), "600");
   EXPECT_EQ(number_text(0.05), "0.05");

@@ -109,6 +109,58 @@ TEST(AtcGatewayAsterix, CroatiaCapturesPlayedFastArriveAtTheirGoldenValues) {
   EXPECT_GT(s048.at("data_age_s_p99").get<double>(), 19.0) << "the one report 20 s old";
 }
 
+// The configuration's [[source]] tables, each with its own settings: the CAT048 capture's radars
+// on its table alone, and its two copies in one redundancy group, or in groups of their own.
+TEST(AtcGatewayAsterix, SourcesOfAConfigurationFileTakeTheirOwnSettings) {
+  const std::string cat062 = kCroatia + "/cat_062_065.pcap";
+  const std::string cat048 = kCroatia + "/cat_034_048.pcap";
+  if (!std::filesystem::exists(cat062) || !std::filesystem::exists(cat048))
+    GTEST_SKIP() << "no Croatia Control captures in " << kCroatia;
+  const std::string dir =
+      std::filesystem::temp_directory_path() / ("atc-gateway-config-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto config = [&](const std::string& name, const std::string& group048) {
+    std::ofstream out(dir + "/" + name);
+    out << "[gateway]\nwait_readers = 1\n\n[[source]]\nuri = \"pcap:" << cat062
+        << "\"\n[source.editions]\ncat062 = \"1.19\"\n";
+    for (int copy = 0; copy < 2; ++copy) {
+      out << "\n[[source]]\nuri = \"pcap:" << cat048 << "\"\ngroup = \"" << group048 << "\"\n";
+      for (const char* sic : {"11", "12", "13", "14", "201", "204", "205"})
+        out << "[[source.sensor]]\nsac = 25\nsic = " << sic
+            << "\nlat_deg = 45.5\nlon_deg = 16.0\nheight_m = 300\n";
+    }
+    return dir + "/" + name;
+  };
+  const int domain = domain_id(kGatewayConfig);
+  Participant p(local_options(domain));
+  for (const auto& [group, duplicates] :
+       {std::pair<std::string, int>{"lan", 192}, std::pair<std::string, int>{"", 128}}) {
+    Reader<icd::Track> reader(p);
+    Child gateway({ATC_GATEWAY_PATH, "--config", config("gateway.toml", group), "--domain",
+                   std::to_string(domain), "--profile", "local", "--fast", "--json"},
+                  kEnv);
+    const auto heard = heard_until(
+        reader, [&] { return gateway.poll().has_value(); }, std::chrono::seconds(30));
+    ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+    expect_golden_tracks(heard);
+    const nlohmann::json summary = summary_of(gateway);
+    const nlohmann::json& sources = summary.at("sources");
+    ASSERT_EQ(sources.size(), 3U) << summary.dump();
+    EXPECT_EQ(sources.at(0).at("published"), 2);
+    int seen_twice = 0, reports = 0;
+    for (std::size_t i = 1; i <= 2; ++i) {
+      EXPECT_EQ(sources.at(i).at("records"), 128);
+      seen_twice += sources.at(i).at("rejected").value("duplicate", 0);
+      reports += sources.at(i).at("reports").get<int>();
+    }
+    // Each record is in each copy twice (both LANs): kept once in the group, once per copy in
+    // groups of their own.
+    EXPECT_EQ(seen_twice, duplicates) << "group \"" << group << "\": " << summary.dump();
+    EXPECT_EQ(reports, 256 - duplicates) << summary.dump();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // A UDP port on the loopback that nothing listens on now.
 std::uint16_t free_udp_port() {
   const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);

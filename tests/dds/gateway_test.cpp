@@ -56,6 +56,38 @@ std::int64_t utc_ms(const std::string& date, const std::string& time) {
   return (day_s - 9LL * 3600) * 1000 + tod_ms;
 }
 
+TEST(AtcGateway, TheOpenSkySwitzerlandDayPlayedFastIsEveryAircraft) {
+  const std::string file =
+      std::string(ATC_SHARED_DIR) + "/realdata/opensky_switzerland_2018/switzerland.json.gz";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file << ": cannot play it";
+  const int domain = domain_id(kGatewayOpenSky);
+  Participant p(local_options(domain));
+  Reader<icd::Track> reader(p);
+  Child gateway({ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local",
+                 "--fast", "--wait-readers", "1", "--json", "opensky:" + file},
+                kEnv);
+  std::set<std::string> heard;
+  const auto deadline = std::chrono::steady_clock::now() + 60s;
+  while (!gateway.poll() && std::chrono::steady_clock::now() < deadline) {
+    for (const Received<icd::Track>& r : reader.take(1ms)) {
+      if (!r.meta.valid_data) continue;
+      heard.insert(r.data.track_id);
+      EXPECT_EQ(r.data.source, icd::TrackSource::kAdsb);
+    }
+  }
+  ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  std::string last, line;
+  while (gateway.read_line(line, 100ms)) last = line;
+  const nlohmann::json summary = nlohmann::json::parse(last);
+  EXPECT_EQ(summary.at("records"), 139'098);
+  EXPECT_EQ(summary.at("published"), 139'098);  // a sample every 10 s: none thinned
+  EXPECT_EQ(summary.at("tracks"), 842);
+  EXPECT_EQ(summary.at("sources").at(0).at("format"), "json");
+  EXPECT_LT(summary.at("wall_s").get<double>(), 60.0) << "a day at --fast in well under a minute";
+  // Best effort on a loaded machine may lose a sample, never every sample of an aircraft.
+  EXPECT_EQ(heard.size(), 842U);
+}
+
 TEST(AtcGateway, TheKansaiCapturePlayedFastArrivesAsTheFileHasIt) {
   if (!std::filesystem::exists(kKansai)) GTEST_SKIP() << "no " << kKansai << ": cannot play it";
   // The file as plain text: each airborne position by (address, UTC ms), and the aircraft with
@@ -233,7 +265,7 @@ TEST(AtcGateway, ASilentLiveFeedDegradesItsHealthNamingIt) {
 TEST(AtcGateway, BadSourcesAndZonesExit2WithOneLine) {
   const int domain = domain_id(kGateway);
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
-      {{"opensky:x.csv"}, "opensky: is not read yet"},
+      {{"opensky:/nonexistent/x.csv"}, "/nonexistent/x.csv: cannot open the file"},
       {{"pcap:/nonexistent/file.pcap"}, "cannot open"},
       {{"pcap:" + kKansai}, "not a pcap capture"},
       {{"asterix+udp://somewhere:8600"}, "ADDR must be an IPv4 address"},

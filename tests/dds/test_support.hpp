@@ -45,27 +45,30 @@ enum DomainOffset : int {
   kInstalled = 27,  ///< tests/programs/install_test.sh: the installed atc-advisor
   kTooLongDisplay = 28,
   kTooLongController = 29,
-  kLoop = 30,           ///< tests/programs/loop_cli_test.sh: atc-loop's run
-  kSimPaced = 31,       ///< atc-sim run --paced-by
-  kLoopSafety = 32,     ///< tests/programs/loop_safety_test.sh: atc-loop's two runs
-  kSimPacedEnd = 33,    ///< atc-sim run --paced-by, a scenario's end
-  kPlainTypes = 34,     ///< the ICD's plain types through Writer and Reader
-  kPlainTooLong = 35,   ///< a plain sample over its bound refused by the Writer
-  kTakeOrder = 36,      ///< several waiting samples taken in the order they arrived
-  kGateway = 37,        ///< atc-gateway's SBS-1 file played onto atm/tracks
-  kGatewayLive = 38,    ///< atc-gateway reading dump1090's SBS-1 port
-  kGatewayHealth = 39,  ///< atc-gateway's health with a silent live feed
-  kGatewayPcap = 40,    ///< atc-gateway playing an ASTERIX capture
-  kGatewayUdp = 41,     ///< atc-gateway reading ASTERIX datagrams over UDP
-  kEmitIn = 42,         ///< atc-gateway --emit: the tracks it sends
-  kEmitOut = 43,        ///< the tracks a second gateway makes of them
-  kEmitSim = 44,        ///< atc-sim's traffic sent as CAT062
-  kEmitAdvised = 45,    ///< that traffic read back, and advised on
-  kGatewayFusion = 46,  ///< one aircraft from SBS-1, CAT021 and CAT048 at once
-  kRecord = 47,         ///< atc-record: samples written to atm topics, recorded
-  kReplay = 48,         ///< atc-replay: a recording played back
-  kRecordKilled = 49,   ///< atc-record killed while recording
-  kOffsetsEnd = 51,     ///< a run's base owns 52 ids (tests/CMakeLists.txt)
+  kLoop = 30,            ///< tests/programs/loop_cli_test.sh: atc-loop's run
+  kSimPaced = 31,        ///< atc-sim run --paced-by
+  kLoopSafety = 32,      ///< tests/programs/loop_safety_test.sh: atc-loop's two runs
+  kSimPacedEnd = 33,     ///< atc-sim run --paced-by, a scenario's end
+  kPlainTypes = 34,      ///< the ICD's plain types through Writer and Reader
+  kPlainTooLong = 35,    ///< a plain sample over its bound refused by the Writer
+  kTakeOrder = 36,       ///< several waiting samples taken in the order they arrived
+  kGateway = 37,         ///< atc-gateway's SBS-1 file played onto atm/tracks
+  kGatewayLive = 38,     ///< atc-gateway reading dump1090's SBS-1 port
+  kGatewayHealth = 39,   ///< atc-gateway's health with a silent live feed
+  kGatewayPcap = 40,     ///< atc-gateway playing an ASTERIX capture
+  kGatewayUdp = 41,      ///< atc-gateway reading ASTERIX datagrams over UDP
+  kEmitIn = 42,          ///< atc-gateway --emit: the tracks it sends
+  kEmitOut = 43,         ///< the tracks a second gateway makes of them
+  kEmitSim = 44,         ///< atc-sim's traffic sent as CAT062
+  kEmitAdvised = 45,     ///< that traffic read back, and advised on
+  kGatewayFusion = 46,   ///< one aircraft from SBS-1, CAT021 and CAT048 at once
+  kRecord = 47,          ///< atc-record: samples written to atm topics, recorded
+  kReplay = 48,          ///< atc-replay: a recording played back
+  kRecordKilled = 49,    ///< atc-record killed while recording
+  kGatewayConfig = 50,   ///< atc-gateway's sources from its configuration file
+  kGatewayOpenSky = 51,  ///< atc-gateway playing an OpenSky file
+  kOffsetsEnd = 52,      ///< a run's base owns 52 ids (tests/CMakeLists.txt): all taken
+
 };
 
 /// ATC_TEST_DOMAIN_BASE (a compile definition set by tests/CMakeLists.txt) + offset.

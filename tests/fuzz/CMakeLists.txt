@@ -9,18 +9,19 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "the fuzz targets need clang (CMAKE_CXX_COMPILER=clang++)")
 endif()
 find_package(date CONFIG REQUIRED)
+find_package(ZLIB REQUIRED)
 
 set(ATC_ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../..)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -g -O1)
 
 file(GLOB codec_sources CONFIGURE_DEPENDS ${ATC_ROOT}/service/surveillance/src/*.cpp)
-add_library(codecs STATIC ${codec_sources})
+add_library(codecs STATIC ${codec_sources} ${ATC_ROOT}/idl/icd/src/utc_time.cpp)
 target_include_directories(codecs PUBLIC ${ATC_ROOT}/service/surveillance/include
                            ${ATC_ROOT}/idl/icd/include ${ATC_ROOT}/simulator/include
                            ${ATC_ROOT}/common/include)
 target_compile_options(codecs PUBLIC ${sanitizers} -fsanitize=fuzzer-no-link)
 target_link_options(codecs PUBLIC ${sanitizers})
-target_link_libraries(codecs PUBLIC date::date-tz)
+target_link_libraries(codecs PUBLIC date::date-tz ZLIB::ZLIB)
 
 foreach(target sbs_line_fuzz asterix_block_fuzz pcap_fuzz)
   add_executable(${target} ${target}.cpp)

@@ -1,8 +1,11 @@
 #!/bin/sh
-# atc-gateway on the command line: --help, --version, usage errors with one line on stderr, and
-# `bench --json`'s figures (every key, nothing refused in its own feed).
+# atc-gateway on the command line: --help, --version, usage errors with one line on stderr, its
+# configuration file (the shipped one is --default-config's; errors name the file, line and key),
+# and `bench --json`'s figures (every key, nothing refused in its own feed). Arguments: the
+# program, the source tree.
 set -u
 gateway_bin="$1"
+source_dir="$2"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 program="$gateway_bin"
@@ -12,7 +15,7 @@ program="$gateway_bin"
 for flag in --domain --profile --rate --fast --sbs-timezone --min-interval --max-velocity-age \
             --alt-quantum --wait-readers --instance --feed-timeout --edition --sensor \
             --max-data-age --pcap-port --multicast-if --date --emit --emit-sac-sic --json \
-            --log-level bench; do
+            --log-level --config --default-config bench; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
 done
 "$gateway_bin" --version > "$dir/version.out" 2>&1 || fail "--version exited $?"
@@ -24,7 +27,8 @@ expect_usage_error "emit elsewhere" "--emit" --emit sbs+tcp://127.0.0.1:8600
 expect_usage_error "bad emit sac/sic" "--emit-sac-sic" --emit asterix+udp://127.0.0.1:8600 \
   --emit-sac-sic 300/1
 expect_usage_error "unknown source" "not a source" ftp://x
-expect_usage_error "opensky not yet" "not read yet" opensky:x.csv
+expect_usage_error "missing opensky file" "cannot open" opensky:"$dir/none.json"
+expect_usage_error "opensky with no file" "names no file" opensky:
 expect_usage_error "bad edition" "--edition" --edition 21 pcap:x
 expect_usage_error "bad sensor" "--sensor" --sensor 25/12 pcap:x
 expect_usage_error "bad date" "--date" --date 24/12/2026 pcap:x
@@ -34,6 +38,40 @@ expect_usage_error "rate and fast" "excludes" --rate 2 --fast sbs:x
 expect_usage_error "negative interval" "min-interval" --min-interval -1 sbs:x
 expect_usage_error "missing file" "cannot open" sbs:"$dir/none.csv"
 expect_usage_error "unknown zone" "Nowhere/Land" --sbs-timezone Nowhere/Land sbs:"$dir/none.csv"
+
+"$gateway_bin" --default-config > "$dir/default.toml" || fail "--default-config exited $?"
+cmp -s "$dir/default.toml" "$source_dir/deploy/config/gateway.toml" ||
+  fail "deploy/config/gateway.toml is not --default-config's (regenerate it: atc-gateway --default-config > deploy/config/gateway.toml)"
+"$gateway_bin" --config "$source_dir/deploy/config/gateway.toml" > "$dir/u.out" 2> "$dir/u.err"
+[ $? -eq 2 ] && grep -q "SOURCE is required" "$dir/u.err" ||
+  fail "the shipped configuration (no source) is not read cleanly: $(cat "$dir/u.err")"
+
+# config NAME WORD TEXT: a configuration file TEXT is refused, exit 2, naming WORD.
+config() {
+  printf '%b' "$3" > "$dir/$1.toml"
+  expect_usage_error "config $1" "$2" --config "$dir/$1.toml"
+}
+config unknown_key "$dir/unknown_key.toml:2: gateway.min_interval" \
+  '[gateway]\nmin_interval = 1\n'
+config out_of_range "$dir/out_of_range.toml:2: gateway.fusion_window_s = 0" \
+  '[gateway]\nfusion_window_s = 0\n'
+config not_array "$dir/not_array.toml:1: source" 'source = 5\n'
+config no_uri "source\[0\]: uri is required" '[[source]]\ngroup = "a"\n'
+config bad_uri "$dir/bad_uri.toml:2: source\[0\].uri: .*not a source" '[[source]]\nuri = "ftp://x"\n'
+config bad_zone "$dir/bad_zone.toml:3: source\[0\].timezone" \
+  '[[source]]\nuri = "sbs:x"\ntimezone = "Nowhere/Land"\n'
+config bad_edition "source\[0\].editions.cat062: \"1.15\" is not a known edition" \
+  '[[source]]\nuri = "pcap:x"\n[source.editions]\ncat062 = "1.15"\n'
+config unknown_source_key "$dir/unknown_source_key.toml:3: source\[0\].zone" \
+  '[[source]]\nuri = "sbs:x"\nzone = "UTC"\n'
+config no_sic "source\[0\].sensor\[0\]: sac and sic are required" \
+  '[[source]]\nuri = "pcap:x"\n[[source.sensor]]\nsac = 25\nlat_deg = 45\n'
+config bad_sensor "$dir/bad_sensor.toml:5: source\[0\].sensor\[0\].lat_deg = 123" \
+  '[[source]]\nuri = "pcap:x"\n[[source.sensor]]\nsac = 25\nlat_deg = 123\n'
+printf '[[source]]\nuri = "pcap:x"\n' > "$dir/with_source.toml"
+expect_usage_error "emit and a configured source" "takes no SOURCE" --config "$dir/with_source.toml" \
+  --emit asterix+udp://127.0.0.1:8600
+expect_usage_error "missing configuration" "not a readable configuration file" --config "$dir/none.toml"
 
 "$gateway_bin" bench --repeats 1 --json > "$dir/bench.out" 2> "$dir/bench.err" || fail "bench exited $?"
 python3 - "$dir/bench.out" << 'PY' || fail "bench --json: $(cat "$dir/bench.out")"

@@ -2,8 +2,9 @@
 # `cmake --install` into a staging root (DESTDIR): every program runs from there; the installed
 # configuration names the installed model and checks out; the installed atc-advisor finds the
 # installed DDS profiles by itself and starts and stops cleanly on the test's own domain over
-# loopback; the systemd unit passes `systemd-analyze verify` in the staging root (its
-# ExecStart there) and restarts on failure but not on exit 2, the programs' configuration error.
+# loopback; atc-gateway reads its installed configuration; both systemd units pass
+# `systemd-analyze verify` in the staging root (their ExecStart there) and restart on failure but
+# not on exit 2, the programs' configuration error.
 # Arguments: build dir, then the install's bin, data (atc), configuration (atc) and unit
 # directories as CMake set them, then the DDS domain.
 set -u
@@ -62,20 +63,31 @@ wait "$pid"
 code=$?
 [ "$code" -eq 0 ] || fail "the installed atc-advisor exited $code on SIGTERM: $(cat "$dir/run.err")"
 
-unit="$root$units/atc-advisor.service"
-grep -q "^ExecStart=$bin/atc-advisor --config $sysconf/advisor.toml$" "$unit" ||
-  fail "ExecStart: $(grep '^ExecStart' "$unit")"
-grep -q "^EnvironmentFile=-$sysconf/atc-advisor.env$" "$unit" ||
-  fail "EnvironmentFile: $(grep '^EnvironmentFile' "$unit")"
-grep -q "^Restart=on-failure$" "$unit" || fail "the unit does not restart on failure"
-grep -q "^RestartPreventExitStatus=2$" "$unit" || fail "the unit restarts after exit 2"
+# The installed gateway reads its installed configuration (which names no source yet).
+"$root$bin/atc-gateway" --config "$root$sysconf/gateway.toml" > "$dir/gateway.out" 2> "$dir/gateway.err"
+[ $? -eq 2 ] && grep -q "SOURCE is required" "$dir/gateway.err" ||
+  fail "the installed gateway.toml: $(cat "$dir/gateway.err")"
+[ -f "$root$sysconf/atc-gateway.env" ] || fail "no $sysconf/atc-gateway.env"
+
+for program in advisor gateway; do
+  unit="$root$units/atc-$program.service"
+  grep -q "^ExecStart=$bin/atc-$program --config $sysconf/$program.toml$" "$unit" ||
+    fail "atc-$program ExecStart: $(grep '^ExecStart' "$unit")"
+  grep -q "^EnvironmentFile=-$sysconf/atc-$program.env$" "$unit" ||
+    fail "atc-$program EnvironmentFile: $(grep '^EnvironmentFile' "$unit")"
+  grep -q "^Restart=on-failure$" "$unit" || fail "atc-$program's unit does not restart on failure"
+  grep -q "^RestartPreventExitStatus=2$" "$unit" || fail "atc-$program's unit restarts after exit 2"
+done
 if command -v systemd-analyze > /dev/null 2>&1 && [ -f /lib/systemd/system/sysinit.target ]; then
-  # verify resolves the unit's dependencies (multi-user.target, ...) in the root.
+  # verify resolves the units' dependencies (multi-user.target, ...) in the root.
   mkdir -p "$root/lib/systemd"
   cp -r /lib/systemd/system "$root/lib/systemd/"
-  systemd-analyze verify --root="$root" "$unit" > "$dir/verify.out" 2>&1 ||
-    fail "systemd-analyze verify: $(cat "$dir/verify.out")"
-  [ -s "$dir/verify.out" ] && fail "systemd-analyze verify warns: $(cat "$dir/verify.out")"
+  for program in advisor gateway; do
+    unit="$root$units/atc-$program.service"
+    systemd-analyze verify --root="$root" "$unit" > "$dir/verify.out" 2>&1 ||
+      fail "systemd-analyze verify atc-$program: $(cat "$dir/verify.out")"
+    [ -s "$dir/verify.out" ] && fail "systemd-analyze verify atc-$program warns: $(cat "$dir/verify.out")"
+  done
 else
   echo "SKIP systemd-analyze verify: no systemd-analyze or /lib/systemd/system on this machine"
 fi

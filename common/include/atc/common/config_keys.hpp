@@ -48,6 +48,11 @@ std::string one_of(std::span<const Named<E>> names) {
 /// "inf" for infinity.
 std::string number_text(double v);
 
+/// The text of the configuration file `path`. Throws ConfigError "PATH: not a readable
+/// configuration file" (absent, or not a regular file) or "PATH: cannot open (read) the
+/// configuration file".
+std::string read_config_file(const std::string& path);
+
 /// Reads a TOML document strictly: every key a visit asks for, with its type and range; finish()
 /// refuses any table or key no visit asked for. Errors are ConfigError naming the file, the line
 /// and the key.
@@ -80,6 +85,11 @@ class TomlReader {
     for (const Named<E>& n : names) all.push_back(n.name);
     if (const std::optional<std::size_t> i = choice_index(doc, all)) out = names[*i].value;
   }
+
+  /// The number of tables in the array of tables `path` ("source", "source[0].sensor"), 0 if
+  /// the document has none; their keys are read with table "source[0]", "source[1]", ...
+  /// Throws ConfigError if `path` is there but not an array of tables.
+  std::size_t table_count(std::string_view path);
 
   /// Refuses the first table or key of the document that no visit asked for.
   void finish() const;
@@ -151,6 +161,10 @@ class DefaultFileWriter {
     for (const Named<E>& n : names) all.push_back(n.name);
     write_choice(doc, name_of(names, v), all);
   }
+  /// From here on, the keys of tables `array` and under it ("source", "source.sensor") are an
+  /// example of one table of an array of tables: written commented out under "# [[source]]",
+  /// after `what` as a comment.
+  void begin_example(std::string_view array, std::string_view what);
   const std::string& text() const { return out_; }
 
  private:
@@ -162,6 +176,7 @@ class DefaultFileWriter {
   void write(const KeyDoc& doc, const std::string& comment, const std::string& value);
   std::string out_;
   std::string table_;
+  std::string example_;  ///< the array of tables being written as an example, if any
 };
 
 }  // namespace atc::common
