@@ -50,21 +50,8 @@ std::uint64_t echo(const dds::Participant& participant, const EchoLimits& limits
 
 std::uint64_t run_echo(const dds::Participant& participant, dds::Topic topic,
                        const EchoLimits& limits, const std::atomic<bool>& stop, std::ostream& out) {
-  switch (topic) {
-    case dds::Topic::kTracks:
-      return echo<icd::Track>(participant, limits, stop, out);
-    case dds::Topic::kFlightPlans:
-      return echo<icd::FlightPlan>(participant, limits, stop, out);
-    case dds::Topic::kClearances:
-      return echo<icd::Clearance>(participant, limits, stop, out);
-    case dds::Topic::kConflicts:
-      return echo<icd::Conflict>(participant, limits, stop, out);
-    case dds::Topic::kAdvisories:
-      return echo<icd::Advisory>(participant, limits, stop, out);
-    case dds::Topic::kHealth:
-      return echo<icd::ServiceHealth>(participant, limits, stop, out);
-  }
-  return 0;
+  return dds::visit_topic(topic,
+                          [&]<class T>() { return echo<T>(participant, limits, stop, out); });
 }
 
 }  // namespace atc::service::echo

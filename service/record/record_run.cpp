@@ -88,33 +88,14 @@ class TypedRecorder final : public TopicRecorder {
   dds::Reader<T> reader_;
 };
 
-template <class T>
-std::unique_ptr<TopicRecorder> start_recorder(const dds::Participant& participant,
-                                              recording::RecordingWriter& writer,
-                                              const std::atomic<bool>& done, Failure& failure) {
-  auto r = std::make_unique<TypedRecorder<T>>(participant);
-  r->start(writer, done, failure);
-  return r;
-}
-
 std::unique_ptr<TopicRecorder> start_recorder(dds::Topic topic, const dds::Participant& p,
                                               recording::RecordingWriter& w,
                                               const std::atomic<bool>& done, Failure& f) {
-  switch (topic) {
-    case dds::Topic::kTracks:
-      return start_recorder<icd::Track>(p, w, done, f);
-    case dds::Topic::kFlightPlans:
-      return start_recorder<icd::FlightPlan>(p, w, done, f);
-    case dds::Topic::kClearances:
-      return start_recorder<icd::Clearance>(p, w, done, f);
-    case dds::Topic::kConflicts:
-      return start_recorder<icd::Conflict>(p, w, done, f);
-    case dds::Topic::kAdvisories:
-      return start_recorder<icd::Advisory>(p, w, done, f);
-    case dds::Topic::kHealth:
-      return start_recorder<icd::ServiceHealth>(p, w, done, f);
-  }
-  return nullptr;
+  return dds::visit_topic(topic, [&]<class T>() -> std::unique_ptr<TopicRecorder> {
+    auto r = std::make_unique<TypedRecorder<T>>(p);
+    r->start(w, done, f);
+    return r;
+  });
 }
 
 }  // namespace

@@ -39,37 +39,26 @@ struct Writers {
   std::uint64_t refused = 0;
 
   template <class T>
-  void open(const dds::Participant& p) {
-    std::get<std::unique_ptr<dds::Writer<T>>>(writers) = std::make_unique<dds::Writer<T>>(p);
+  dds::Writer<T>& writer() const {
+    return *std::get<std::unique_ptr<dds::Writer<T>>>(writers);
   }
   void open(dds::Topic topic, const dds::Participant& p) {
-    switch (topic) {
-      case dds::Topic::kTracks:
-        return open<icd::Track>(p);
-      case dds::Topic::kFlightPlans:
-        return open<icd::FlightPlan>(p);
-      case dds::Topic::kClearances:
-        return open<icd::Clearance>(p);
-      case dds::Topic::kConflicts:
-        return open<icd::Conflict>(p);
-      case dds::Topic::kAdvisories:
-        return open<icd::Advisory>(p);
-      case dds::Topic::kHealth:
-        return open<icd::ServiceHealth>(p);
-    }
+    dds::visit_topic(topic, [&]<class T>() {
+      std::get<std::unique_ptr<dds::Writer<T>>>(writers) = std::make_unique<dds::Writer<T>>(p);
+    });
   }
   bool wait_for_readers(dds::Topic topic, std::size_t count,
                         std::chrono::milliseconds timeout) const {
-    return std::visit([&](const auto& w) { return w->wait_for_readers(count, timeout); },
-                      writer_of(topic));
+    return dds::visit_topic(
+        topic, [&]<class T>() { return writer<T>().wait_for_readers(count, timeout); });
   }
   void publish(const recording::RecordedSample& row) {
     std::visit(
         [&](const auto& sample) {
           using T = std::decay_t<decltype(sample)>;
-          auto& w = std::get<std::unique_ptr<dds::Writer<T>>>(writers);
+          dds::Writer<T>& w = writer<T>();
           const auto topic = static_cast<std::size_t>(dds::TopicOf<T>::value);
-          const dds::WriteResult r = row.disposed ? w->dispose_instance(sample) : w->write(sample);
+          const dds::WriteResult r = row.disposed ? w.dispose_instance(sample) : w.write(sample);
           if (!r) {
             // The first few are logged; the summary counts them all.
             if (++refused <= kLoggedRefusals)
@@ -80,28 +69,6 @@ struct Writers {
           }
         },
         row.message);
-  }
-
- private:
-  using AnyWriter = std::variant<dds::Writer<icd::Track>*, dds::Writer<icd::FlightPlan>*,
-                                 dds::Writer<icd::Clearance>*, dds::Writer<icd::Conflict>*,
-                                 dds::Writer<icd::Advisory>*, dds::Writer<icd::ServiceHealth>*>;
-  AnyWriter writer_of(dds::Topic topic) const {
-    switch (topic) {
-      case dds::Topic::kTracks:
-        return std::get<0>(writers).get();
-      case dds::Topic::kFlightPlans:
-        return std::get<1>(writers).get();
-      case dds::Topic::kClearances:
-        return std::get<2>(writers).get();
-      case dds::Topic::kConflicts:
-        return std::get<3>(writers).get();
-      case dds::Topic::kAdvisories:
-        return std::get<4>(writers).get();
-      case dds::Topic::kHealth:
-        return std::get<5>(writers).get();
-    }
-    return std::get<0>(writers).get();
   }
 };
 

@@ -67,7 +67,8 @@ enum DomainOffset : int {
   kRecordKilled = 49,    ///< atc-record killed while recording
   kGatewayConfig = 50,   ///< atc-gateway's sources from its configuration file
   kGatewayOpenSky = 51,  ///< atc-gateway playing an OpenSky file
-  kOffsetsEnd = 52,      ///< a run's base owns 52 ids (tests/CMakeLists.txt): all taken
+  kInteropGateway = 52,  ///< a Cyclone DDS reader of atc-gateway's tracks
+  kOffsetsEnd = 53,      ///< a run's base owns 54 ids (tests/CMakeLists.txt)
 
 };
 

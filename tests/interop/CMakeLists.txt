@@ -20,7 +20,9 @@ target_compile_definitions(atm_interop_tests PRIVATE
   ATC_SIM_PATH="$<TARGET_FILE:atc-sim>"
   ATC_CONTROLLER_PATH="$<TARGET_FILE:atc-controller>"
   ATC_ADVISOR_PATH="$<TARGET_FILE:atc-advisor>"
+  ATC_GATEWAY_PATH="$<TARGET_FILE:atc-gateway>"
+  ATC_SHARED_DIR="${ATC_SHARED_DIR}"
   ATC_MODEL_PATH="${PROJECT_SOURCE_DIR}/deploy/models/atc-dqn.bin")
-add_dependencies(atm_interop_tests atm_cyclone_peer atc-sim atc-controller atc-advisor)
+add_dependencies(atm_interop_tests atm_cyclone_peer atc-sim atc-controller atc-advisor atc-gateway)
 gtest_discover_tests(atm_interop_tests PROPERTIES LABELS integration FIXTURES_REQUIRED dds_shm
                      TIMEOUT 60 DISCOVERY_TIMEOUT 60)

@@ -1,14 +1,17 @@
-/* Cyclone DDS 0.10 peer for the interoperability tests. Usage: atm_cyclone_peer [--advice] DOMAIN
- * [TIMEOUT_S]. Default mode: reads a Fast DDS track and flight plan, publishes a track of its own;
- * prints one line per received sample ("track ..." / "plan ..."), keeps publishing its own track
- * "CYCLONE1" every 20 ms, and exits 0 one second after it has both. --advice: reads atm/conflicts
- * and atm/advisories as a display would; prints "ready" once both have a writer, then one line
- * per sample ("conflict ID STATE" / "advisory ID STATE REASON", STATE an IDL ConflictState name,
- * or DISPOSED / NO_WRITERS for an instance state change without data, REASON an IDL Unverified
- * name or "-") and one per atm/health sample ("health INSTANCE PROCESSED_THROUGH_NS CONFLICTS
- * CONFLICTS_UNVERIFIED"), and exits 0 once conflicts and advisories have lost
- * their writers. Either mode exits 1 on timeout or error. QoS as in the ICD, set explicitly
- * (Cyclone's defaults differ from Fast DDS's). */
+/* Cyclone DDS 0.10 peer for the interoperability tests. Usage: atm_cyclone_peer [--advice |
+ * --gateway] DOMAIN [TIMEOUT_S]. Default mode: reads a Fast DDS track and flight plan, publishes a
+ * track of its own; prints one line per received sample ("track ..." / "plan ..."), keeps
+ * publishing its own track "CYCLONE1" every 20 ms, and exits 0 one second after it has both.
+ * --advice: reads atm/conflicts and atm/advisories as a display would; prints "ready" once both
+ * have a writer, then one line per sample ("conflict ID STATE" / "advisory ID STATE REASON", STATE
+ * an IDL ConflictState name, or DISPOSED / NO_WRITERS for an instance state change without data,
+ * REASON an IDL Unverified name or "-") and one per atm/health sample ("health INSTANCE
+ * PROCESSED_THROUGH_NS CONFLICTS CONFLICTS_UNVERIFIED"), and exits 0 once conflicts and advisories
+ * have lost their writers. --gateway: reads atm/tracks as the advisor does; prints "ready" once it
+ * has a writer, then one line per sample ("track ID TIME_NS LAT LON ALT_M SOURCE CALLSIGN",
+ * CALLSIGN
+ * "-" when empty), and exits 0 once the writer is gone. Every mode exits 1 on timeout or error. QoS
+ * as in the ICD, set explicitly (Cyclone's defaults differ from Fast DDS's). */
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -287,21 +290,73 @@ static int run_advice(dds_entity_t participant, int timeout_s) {
   }
 }
 
+/* --gateway: atm/tracks from its writer's start to its end. */
+static int run_gateway(dds_entity_t participant, int timeout_s) {
+  const dds_entity_t topic =
+      dds_create_topic(participant, &atm_Track_desc, "atm/tracks", NULL, NULL);
+  dds_qos_t* qos = icd_qos(0, 0);
+  const dds_entity_t reader = dds_create_reader(participant, topic, qos, NULL);
+  dds_delete_qos(qos);
+  if (topic < 0 || reader < 0) {
+    fprintf(stderr, "atm_cyclone_peer: cannot create the track reader\n");
+    return 1;
+  }
+  const dds_time_t start = dds_time();
+  int ready = 0;
+  for (;;) {
+    if (dds_time() - start > DDS_SECS(timeout_s)) {
+      fprintf(stderr, "atm_cyclone_peer: timeout (%s)\n",
+              ready ? "the writer did not go away" : "no writer");
+      return 1;
+    }
+    const uint32_t writers = matched_writers(reader);
+    void* samples[MAX_SAMPLES] = {NULL};
+    dds_sample_info_t infos[MAX_SAMPLES];
+    int n;
+    do {
+      n = dds_take(reader, samples, infos, MAX_SAMPLES, MAX_SAMPLES);
+      for (int i = 0; i < n; ++i) {
+        const atm_Track* t = (const atm_Track*)samples[i];
+        if (!infos[i].valid_data) continue;
+        printf("track %s %lld %.7f %.7f %.4f %s %s\n", t->track_id, (long long)t->time_ns,
+               t->lat_deg, t->lon_deg, t->alt_m, source_name(t->source),
+               t->callsign[0] != '\0' ? t->callsign : "-");
+      }
+      if (n > 0) {
+        dds_return_loan(reader, samples, n);
+      }
+    } while (n == MAX_SAMPLES);
+    fflush(stdout);
+    if (!ready && writers > 0) {
+      printf("ready\n");
+      fflush(stdout);
+      ready = 1;
+    } else if (ready && writers == 0) {
+      return 0;
+    }
+    dds_sleepfor(DDS_MSECS(10));
+  }
+}
+
 int main(int argc, char** argv) {
   const int advice = argc > 1 && strcmp(argv[1], "--advice") == 0;
-  if (argc < 2 + advice) {
-    fprintf(stderr, "usage: atm_cyclone_peer [--advice] DOMAIN [TIMEOUT_S]\n");
+  const int gateway = argc > 1 && strcmp(argv[1], "--gateway") == 0;
+  const int mode = advice || gateway;
+  if (argc < 2 + mode) {
+    fprintf(stderr, "usage: atm_cyclone_peer [--advice | --gateway] DOMAIN [TIMEOUT_S]\n");
     return 2;
   }
-  const dds_domainid_t domain = (dds_domainid_t)strtoul(argv[1 + advice], NULL, 10);
-  const int timeout_s = argc > 2 + advice ? atoi(argv[2 + advice]) : 15;
+  const dds_domainid_t domain = (dds_domainid_t)strtoul(argv[1 + mode], NULL, 10);
+  const int timeout_s = argc > 2 + mode ? atoi(argv[2 + mode]) : 15;
 
   const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
   if (participant < 0) {
     fprintf(stderr, "atm_cyclone_peer: dds_create_participant: %s\n", dds_strretcode(-participant));
     return 1;
   }
-  const int rc = advice ? run_advice(participant, timeout_s) : run_tracks(participant, timeout_s);
+  const int rc = advice    ? run_advice(participant, timeout_s)
+                 : gateway ? run_gateway(participant, timeout_s)
+                           : run_tracks(participant, timeout_s);
   dds_delete(participant);
   return rc;
 }

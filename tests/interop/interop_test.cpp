@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <filesystem>
 #include <map>
 #include <set>
 #include <sstream>
@@ -270,6 +271,53 @@ TEST(CycloneInterop, ACycloneReaderSeesTheConflictEnd) {
   for (const auto& [key, story] : cyclone) {
     EXPECT_EQ(ours.count(key), 1U) << "Cyclone read " << key << ", we did not";
   }
+}
+
+// atc-gateway's tracks (Croatia Control's CAT062 capture, local-udp) read by a Cyclone DDS reader
+// with the ICD's QoS: the capture's two aircraft at their golden values.
+TEST(CycloneInterop, ACycloneReaderReadsTheGatewaysTracks) {
+  const std::string capture =
+      std::string(ATC_SHARED_DIR) + "/realdata/asterix_croatiacontrol/cat_062_065.pcap";
+  if (!std::filesystem::exists(capture)) GTEST_SKIP() << "no " << capture;
+  const int domain = domain_id(kInteropGateway);
+  const std::string d = std::to_string(domain);
+  Child peer({ATC_CYCLONE_PEER_PATH, "--gateway", d, "40"},
+             {std::string("CYCLONEDDS_URI=") + kCycloneConfig});
+  Child gateway({ATC_GATEWAY_PATH, "--domain", d, "--profile", "local-udp", "--fast",
+                 "--wait-readers", "1", "pcap:" + capture},
+                {"ATC_DDS_PROFILES=" ATC_DDS_PROFILE_DIR});
+  std::map<std::string, std::vector<std::string>> tracks;
+  std::string line;
+  bool ready = false;
+  const auto deadline = std::chrono::steady_clock::now() + 40s;
+  while (!peer.poll() && std::chrono::steady_clock::now() < deadline) {
+    while (peer.read_line(line, 10ms)) {
+      const std::vector<std::string> w = words(line);
+      if (w.size() == 1 && w[0] == "ready") {
+        ready = true;
+      } else if (w.size() == 8 && w[0] == "track") {
+        tracks[w[1]] = w;
+      } else {
+        ADD_FAILURE() << "unexpected line from the peer: '" << line << "'";
+      }
+    }
+  }
+  EXPECT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  EXPECT_EQ(peer.wait(5s), 0) << peer.stderr_text();
+  EXPECT_TRUE(ready);
+  ASSERT_EQ(tracks.size(), 2U);
+  // 2014-02-25 45827.3984375 s UTC; RYR174C FL390, ISS2007 FL380 (docs/ICD.md, the golden
+  // values of the capture).
+  const std::vector<std::string>& ryr = tracks.at("4CA7A8");
+  EXPECT_EQ(ryr[2], "1393332227398437500");
+  EXPECT_EQ(ryr[3], "41.1671233");
+  EXPECT_EQ(ryr[4], "15.7088667");
+  EXPECT_EQ(ryr[5], "11887.2000");
+  EXPECT_EQ(ryr[6], "SOURCE_RADAR");
+  EXPECT_EQ(ryr[7], "RYR174C");
+  const std::vector<std::string>& iss = tracks.at("4CAC7F");
+  EXPECT_EQ(iss[5], "11582.4000");
+  EXPECT_EQ(iss[7], "ISS2007");
 }
 
 }  // namespace

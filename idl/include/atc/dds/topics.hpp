@@ -116,4 +116,26 @@ struct TopicOf<atm::ServiceHealth> {
   static constexpr Topic value = Topic::kHealth;
 };
 
+/// Calls `f.template operator()<T>()` with T the plain ICD message `topic` carries (icd::Track
+/// for kTracks, ...) and returns what it returns: one switch from a topic to its type for every
+/// program that handles topics named at run time.
+template <class F>
+decltype(auto) visit_topic(Topic topic, F&& f) {
+  switch (topic) {
+    case Topic::kTracks:
+      return f.template operator()<icd::Track>();
+    case Topic::kFlightPlans:
+      return f.template operator()<icd::FlightPlan>();
+    case Topic::kClearances:
+      return f.template operator()<icd::Clearance>();
+    case Topic::kConflicts:
+      return f.template operator()<icd::Conflict>();
+    case Topic::kAdvisories:
+      return f.template operator()<icd::Advisory>();
+    case Topic::kHealth:
+      break;
+  }
+  return f.template operator()<icd::ServiceHealth>();
+}
+
 }  // namespace atc::dds
