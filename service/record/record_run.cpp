@@ -9,6 +9,7 @@
 
 #include "atc/common/log.hpp"
 #include "atc/dds/reader.hpp"
+#include "atc/recording/recording_schema.hpp"
 
 namespace atc::service::record {
 namespace {
@@ -18,6 +19,8 @@ using Clock = std::chrono::steady_clock;
 // Each reader keeps this many samples of an instance until taken, so that a writer's quick
 // succession of changes (an advisory republished, then ended) is recorded whole.
 constexpr std::size_t kHistoryDepth = 16;
+// How often the rows committed so far are logged.
+constexpr std::chrono::seconds kProgressInterval{10};
 
 std::int64_t wall_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -121,6 +124,7 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
     const auto end = started + std::chrono::duration_cast<Clock::duration>(
                                    std::chrono::duration<double>(options.duration_s));
     Clock::time_point next_commit = started + interval;
+    Clock::time_point next_progress = started + kProgressInterval;
     while (!stop.load() && !failure.failed.load() &&
            (options.duration_s <= 0.0 || Clock::now() < end)) {
       Clock::time_point wake = std::min(next_commit, Clock::now() + std::chrono::milliseconds(100));
@@ -129,6 +133,13 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
       if (Clock::now() >= next_commit) {
         writer.commit(wall_now_ns());
         next_commit += interval;
+      }
+      if (Clock::now() >= next_progress) {
+        std::uint64_t rows = 0;
+        for (const dds::Topic t : options.topics)
+          rows += writer.rows_committed(*recording::find_table(dds::topic_name(t)));
+        common::log_info("{} rows committed", rows);
+        next_progress += kProgressInterval;
       }
     }
   } catch (...) {
