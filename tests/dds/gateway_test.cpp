@@ -76,6 +76,11 @@ TEST(AtcGateway, TheOpenSkySwitzerlandDayPlayedFastIsEveryAircraft) {
     }
   }
   ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  // What was on its way when the gateway ended.
+  for (const auto until = std::chrono::steady_clock::now() + 300ms;
+       std::chrono::steady_clock::now() < until;)
+    for (const Received<icd::Track>& r : reader.take(10ms))
+      if (r.meta.valid_data) heard.insert(r.data.track_id);
   std::string last, line;
   while (gateway.read_line(line, 100ms)) last = line;
   const nlohmann::json summary = nlohmann::json::parse(last);
