@@ -1,9 +1,12 @@
 // Real ASTERIX captures read through the pcap reader and the UAPs: Croatia Control's dual-LAN
-// CAT034/CAT048 capture against its golden item-by-item decode (compared programmatically), and
-// its pre-edition CAT062 capture, which must come out as counted errors, never a crash.
+// CAT034/CAT048 capture against its golden item-by-item decode and against Wireshark's decoder
+// (tshark), both compared programmatically, and its pre-edition CAT062 capture, which must come
+// out as counted errors, never a crash.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -185,6 +188,94 @@ TEST(AsterixCapture, CroatiaCat048ReadsToItsGoldenDecodeRecordByRecord) {
   EXPECT_EQ(copies.size(), 64U);
   for (const auto& [bytes, n] : copies) EXPECT_EQ(n, 2);
   EXPECT_GE(d.groups.size(), 2U);
+}
+
+// tshark's values of `fields` (asterix.048_...) in the capture's record order, each field's
+// present values one after another (a record without the item has none), with every UDP port of
+// the capture decoded as ASTERIX.
+std::map<std::string, std::vector<std::string>> tshark_values(
+    const std::string& pcap, const std::set<std::pair<std::string, int>>& groups,
+    const std::vector<std::string>& fields) {
+  std::string command = "tshark -r " + pcap;
+  std::set<int> ports;
+  for (const auto& g : groups) ports.insert(g.second);
+  for (const int port : ports) command += " -d udp.port==" + std::to_string(port) + ",asterix";
+  command += " -T fields -E occurrence=a -E aggregator=';' -E separator='|'";
+  for (const std::string& f : fields) command += " -e asterix." + f;
+  command += " 2> /dev/null";
+  std::map<std::string, std::vector<std::string>> out;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  std::string text;
+  char buffer[4096];
+  while (std::fgets(buffer, sizeof buffer, pipe) != nullptr) text += buffer;
+  ::pclose(pipe);
+  std::size_t at = 0;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    const std::string line = text.substr(at, end - at);
+    at = end + 1;
+    std::size_t from = 0;
+    for (const std::string& f : fields) {
+      const std::size_t bar = std::min(line.find('|', from), line.size());
+      const std::string column = line.substr(from, bar - from);
+      from = bar + 1;
+      std::size_t v = 0;
+      while (v < column.size()) {
+        const std::size_t semi = std::min(column.find(';', v), column.size());
+        if (semi > v) out[f].push_back(column.substr(v, semi - v));
+        v = semi + 1;
+      }
+    }
+  }
+  return out;
+}
+
+TEST(AsterixCapture, CroatiaCat048ReadsAsWiresharksDecoderReadsIt) {
+  const std::string pcap = kCroatia + "/cat_034_048.pcap";
+  if (!std::filesystem::exists(pcap)) GTEST_SKIP() << pcap << " is absent";
+  if (std::system("command -v tshark > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "tshark is not installed (deploy/install-deps.sh installs it)";
+  std::vector<std::vector<std::uint8_t>> keep;
+  const Decoded d = decode_capture(pcap, keep);
+  const auto theirs = tshark_values(pcap, d.groups,
+                                    {"048_140_VALUE", "048_090_FL", "048_040_RHO", "048_040_THETA",
+                                     "048_220_VALUE", "048_161_TRN"});
+  ASSERT_EQ(theirs.count("048_140_VALUE"), 1U) << "tshark decoded no CAT048 record";
+  std::map<std::string, std::vector<double>> ours;
+  for (const Record& plot : d.plots) {
+    const auto r = target_report(plot);
+    ASSERT_TRUE(r);
+    if (r->time_of_day_s) ours["048_140_VALUE"].push_back(*r->time_of_day_s);
+    // tshark gives I048/090's FL whether or not V and G flag it; ours only a usable one.
+    if (const auto fl = plot.number(Field::kFlightLevel)) ours["048_090_FL"].push_back(*fl);
+    if (r->rho_m) ours["048_040_RHO"].push_back(*r->rho_m / 1852.0);
+    if (r->theta_deg) ours["048_040_THETA"].push_back(*r->theta_deg);
+    if (r->address) ours["048_220_VALUE"].push_back(*r->address);
+    if (r->track_number) ours["048_161_TRN"].push_back(*r->track_number);
+  }
+  // Where they disagree: I048/090's flight level is two's complement (the CAT048 specification,
+  // and the capture's golden decode: "FlightLevel: -4 (-1.0000000 FL)"); tshark 4.0 reads it
+  // unsigned, so a level below 0 comes out 2^14 / 4 = 4096 FL higher. Ours is right.
+  std::size_t below_zero = 0;
+  for (const auto& [field, values] : ours) {
+    const auto t = theirs.find(field);
+    ASSERT_NE(t, theirs.end()) << field;
+    ASSERT_EQ(t->second.size(), values.size()) << field;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      const std::string& text = t->second[i];
+      double v = text.rfind("0x", 0) == 0 ? static_cast<double>(std::stoul(text, nullptr, 16))
+                                          : std::stod(text);
+      if (field == "048_090_FL" && values[i] < 0.0) {
+        ++below_zero;
+        v -= 4096.0;
+      }
+      EXPECT_NEAR(v, values[i], 1e-6) << field << " record " << i;
+    }
+  }
+  EXPECT_EQ(below_zero, 2U) << "the two plots at FL -1";
+  EXPECT_EQ(ours.at("048_140_VALUE").size(), 128U);
+  EXPECT_EQ(ours.at("048_220_VALUE").size(), 126U);
 }
 
 // A CAT062 capture of an edition before 1.x (tshark marks 64 of its 100 datagrams malformed):
