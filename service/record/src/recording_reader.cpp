@@ -18,10 +18,6 @@ namespace {
   throw RecordingError(common::InputLocation{path, 0, where}, problem);
 }
 
-std::string_view sql_type_name(ColumnKind kind) {
-  return kind == ColumnKind::kInteger ? "INTEGER" : kind == ColumnKind::kReal ? "REAL" : "TEXT";
-}
-
 // Every column the table must have, with its type.
 void check_table(const SqliteDb& db, const TableSchema& t) {
   Statement info(db, "SELECT name, type FROM pragma_table_info('" + std::string(t.table) + "')");
@@ -36,9 +32,9 @@ void check_table(const SqliteDb& db, const TableSchema& t) {
     for (const auto& [name, type] : have) {
       if (name != c.name) continue;
       found = true;
-      if (type != sql_type_name(c.kind)) {
+      if (type != sql_type(c.kind)) {
         refuse(db.path(), std::string(t.table) + "." + c.name,
-               "is " + type + ", not " + std::string(sql_type_name(c.kind)));
+               "is " + type + ", not " + std::string(sql_type(c.kind)));
       }
     }
     if (!found) refuse(db.path(), std::string(t.table), "no column " + c.name);

@@ -38,6 +38,10 @@ bool is(const TableSchema& table) {
 
 }  // namespace
 
+std::string_view sql_type(ColumnKind kind) {
+  return kind == ColumnKind::kInteger ? "INTEGER" : kind == ColumnKind::kReal ? "REAL" : "TEXT";
+}
+
 template <>
 const TableSchema& table_schema<icd::Track>() {
   static const TableSchema s = schema<icd::Track>("tracks", "atm/tracks", "time_ns");

@@ -12,22 +12,10 @@
 namespace atc::recording {
 namespace {
 
-std::string sql_type(ColumnKind kind) {
-  switch (kind) {
-    case ColumnKind::kInteger:
-      return "INTEGER";
-    case ColumnKind::kReal:
-      return "REAL";
-    case ColumnKind::kText:
-    case ColumnKind::kJson:
-      return "TEXT";
-  }
-  return "TEXT";
-}
-
 std::string create_sql(const TableSchema& t) {
   std::string sql = "CREATE TABLE " + std::string(t.table) + " (";
-  for (const Column& c : t.fields) sql += "\"" + c.name + "\" " + sql_type(c.kind) + " NOT NULL, ";
+  for (const Column& c : t.fields)
+    sql += "\"" + c.name + "\" " + std::string(sql_type(c.kind)) + " NOT NULL, ";
   sql += "received_ns INTEGER NOT NULL, disposed INTEGER NOT NULL) STRICT;\n";
   for (const std::string_view column : {std::string_view("received_ns"), t.data_time}) {
     sql += "CREATE INDEX " + std::string(t.table) + "_" + std::string(column) + " ON " +

@@ -19,6 +19,9 @@ inline constexpr int kRecordingFormat = 1;
 /// How a column is stored (SQLite STRICT types; kJson is TEXT holding JSON).
 enum class ColumnKind { kInteger, kReal, kText, kJson };
 
+/// The column's SQLite STRICT type: "INTEGER", "REAL" or "TEXT".
+std::string_view sql_type(ColumnKind kind);
+
 struct Column {
   std::string name;  ///< the IDL field's name
   ColumnKind kind = ColumnKind::kText;
