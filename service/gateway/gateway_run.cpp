@@ -19,6 +19,7 @@
 #include "atc/common/log.hpp"
 #include "atc/common/playback_pacer.hpp"
 #include "atc/common/quantile.hpp"
+#include "atc/common/wall_clock.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/dds/writer.hpp"
 #include "atc/icd/limits.hpp"
@@ -42,12 +43,6 @@ constexpr std::chrono::seconds kReaderWait{10};
 constexpr double kMaxAheadS = 30.0;
 /// A live source's data age percentiles are over its last this many samples.
 constexpr std::size_t kAgesKept = 100'000;
-
-std::int64_t wall_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 // The one writer of atm/tracks, at most one sample per track per interval.
 class Publisher {
@@ -281,7 +276,7 @@ void follow_tcp(SourceRun& run, Publisher& out, const std::atomic<bool>& stop) {
   TcpLines lines(run.spec.host, run.spec.port, stop);
   std::string line;
   while (lines.next(line))
-    if (const std::optional<icd::Track> t = run.sample_of(line, wall_now_ns()))
+    if (const std::optional<icd::Track> t = run.sample_of(line, common::wall_clock_ns()))
       run.publish(*t, out);
 }
 
@@ -312,7 +307,7 @@ void follow_udp(SourceRun& run, Publisher& out, const std::atomic<bool>& stop) {
   common::log_info("{}: listening", run.spec.text);
   std::vector<std::uint8_t> bytes;
   while (datagrams.next(bytes)) {
-    run.datagram(bytes, wall_now_ns());
+    run.datagram(bytes, common::wall_clock_ns());
     run.publish_output(out);
   }
 }
@@ -329,7 +324,7 @@ void report_health(const GatewayOptions& o, const std::vector<SourceRun>& runs,
   while (!done.load()) {
     icd::ServiceHealth h;
     h.instance = o.instance;
-    h.time_ns = wall_now_ns();
+    h.time_ns = common::wall_clock_ns();
     h.data_time_ns = h.processed_through_ns = out.newest_ns();
     h.tracks = static_cast<std::uint32_t>(out.tracks());
     surveillance::DropCounts drops;

@@ -1,7 +1,6 @@
 // atc-record: every ICD topic (or those named) into an SQLite recording (thin main).
 #include <CLI/CLI.hpp>
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -13,6 +12,7 @@
 #include "atc/common/log.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
+#include "atc/common/wall_clock.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/recording/recording_writer.hpp"
@@ -58,9 +58,7 @@ int program(CLI::App& app, int argc, char** argv) {
                               .revision = ATC_GIT_REVISION,
                               .configuration = {},
                               .topics = {},
-                              .start_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                                              std::chrono::system_clock::now().time_since_epoch())
-                                              .count()};
+                              .start_ns = atc::common::wall_clock_ns()};
   for (const atc::dds::Topic t : o.topics) run.topics.emplace_back(atc::dds::topic_name(t));
   run.configuration = nlohmann::ordered_json{
       {"topics", run.topics},

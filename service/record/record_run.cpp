@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "atc/common/log.hpp"
+#include "atc/common/wall_clock.hpp"
 #include "atc/dds/reader.hpp"
 #include "atc/recording/recording_schema.hpp"
 
@@ -21,12 +22,6 @@ using Clock = std::chrono::steady_clock;
 constexpr std::size_t kHistoryDepth = 16;
 // How often the rows committed so far are logged.
 constexpr std::chrono::seconds kProgressInterval{10};
-
-std::int64_t wall_now_ns() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
 
 // What one topic's thread counts.
 struct TopicCounts {
@@ -131,7 +126,7 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
       if (options.duration_s > 0.0) wake = std::min(wake, end);
       std::this_thread::sleep_until(wake);
       if (Clock::now() >= next_commit) {
-        writer.commit(wall_now_ns());
+        writer.commit(common::wall_clock_ns());
         next_commit += interval;
       }
       if (Clock::now() >= next_progress) {
@@ -148,7 +143,7 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
   }
   finish();
   if (failure.error) std::rethrow_exception(failure.error);
-  writer.commit(wall_now_ns());
+  writer.commit(common::wall_clock_ns());
 
   nlohmann::ordered_json topics = nlohmann::ordered_json::object();
   std::uint64_t unknown = 0;
