@@ -15,7 +15,8 @@ set(ATC_UNIT_DIR ${CMAKE_INSTALL_PREFIX}/lib/systemd/system)
 install(FILES deploy/models/atc-dqn.bin deploy/models/atc-dqn.eval.json
               deploy/models/atc-dqn.verified.eval.json deploy/models/README.md
         DESTINATION ${ATC_DATA_DIR}/models)
-install(FILES deploy/dds/local.xml deploy/dds/local-udp.xml deploy/dds/multihost.xml
+install(FILES deploy/dds/local.xml deploy/dds/local-udp.xml deploy/dds/local-shm.xml
+              deploy/dds/multihost.xml
               deploy/dds/discovery-client.xml
         DESTINATION ${ATC_DATA_DIR}/dds)
 install(FILES docs/ICD.md DESTINATION ${ATC_DOC_DIR})

@@ -6,9 +6,9 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
   set(ATC_TEST_DOMAIN_BASE $ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
-  # 1, 55, 109, 163: each run owns 54 ids (offsets 0..53), all <= 216, above the default domain
-  # 0 (make demo's) and below the ids atc-loop takes by default (220..231).
-  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 4) * 54 + 1")
+  # 1, 56, 111, 166: each run owns 55 ids (offsets 0..54), all <= 220, above the default domain
+  # 0 (make demo's) and below the ids atc-loop takes by default (221..231).
+  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 4) * 55 + 1")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 

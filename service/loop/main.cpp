@@ -81,17 +81,18 @@ int program(CLI::App& app, int argc, char** argv) {
                  "data seconds a scenario flies at most (default 1500)")
       ->check(CLI::Range(60.0, 86400.0));
   app.add_option("--domain", domain,
-                 "the private DDS domain, 0..231 (default 220 + process id mod 12; atc-advisor's "
+                 "the private DDS domain, 0..231 (default 221 + process id mod 11; atc-advisor's "
                  "participant ids do not fit the ports of domain 232)")
       ->check(CLI::Range(0, 231));
-  app.add_option("--profile", o.profile, "Fast DDS profile: local or local-udp (default local)")
-      ->check(CLI::IsMember({"local", "local-udp"}));
+  app.add_option("--profile", o.profile,
+                 "Fast DDS profile: local, local-udp or local-shm (default local)")
+      ->check(CLI::IsMember({"local", "local-udp", "local-shm"}));
   app.add_option("--out", o.out_dir, "directory for conflicts.csv, the topics and the logs");
   app.add_flag("--json", json, "the figures as one JSON object, the last line on stdout");
   app.parse(argc, argv);
   if (o.scenarios_file.empty() && !o.generate)
     throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
-  o.domain = domain ? static_cast<int>(*domain) : 220 + static_cast<int>(::getpid() % 12);
+  o.domain = domain ? static_cast<int>(*domain) : 221 + static_cast<int>(::getpid() % 11);
   o.bin_dir = bin_dir();
   const nlohmann::ordered_json report = atc::service::loop::run_loop(o, stop);
   if (json) std::cout << report.dump() << std::endl;

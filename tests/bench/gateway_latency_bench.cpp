@@ -1,8 +1,8 @@
 // Datagram received to track written: N aircraft at 1 Hz in one CAT062 stream sent over loopback
-// UDP to a real atc-gateway, whose atm/tracks this program reads; per sample, against the
-// report's time of day (the moment its datagram was sent), the writer's source timestamp (the
-// gateway's write: "written") and this reader's reception time ("delivered"). A program with a
-// --json report (not a ctest test).
+// UDP to a real atc-gateway, whose atm/tracks this program reads; per sample, against the moment
+// its datagram was sent (a loopback datagram is received within microseconds), the writer's
+// source timestamp (the gateway's write: "written") and this reader's reception time
+// ("delivered"). A program with a --json report (not a ctest test).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
@@ -16,8 +16,10 @@
 #include <cstdint>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include "atc/dds/reader.hpp"
@@ -33,6 +35,13 @@ using atc::surveillance::asterix::Field;
 constexpr int kSlotsPerSecond = 128;  // I062/070's resolution: a datagram's time is exact
 constexpr std::size_t kMaxDatagram = 1400;
 constexpr std::int64_t kNsPerS = 1'000'000'000;
+constexpr int kFirstAddress = 0x400000;  ///< aircraft a's Mode S address is kFirstAddress + a
+constexpr int kMaxAircraft = 4096 * 8;
+
+// A report's key: its time (a multiple of 1/128 s) and aircraft.
+std::int64_t sent_key(std::int64_t t_ns, int a) {
+  return t_ns / (kNsPerS / kSlotsPerSecond) * kMaxAircraft + a;
+}
 
 std::int64_t now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now().time_since_epoch())
@@ -55,7 +64,7 @@ std::vector<std::uint8_t> record(const atc::surveillance::asterix::Edition& edit
   w.set(Field::kTrackNumber, a % 4096);
   w.set(Field::kFlightLevel, 200 + a % 200);
   w.set(Field::kBaroRateFpm, 0.0);
-  w.set(Field::kAddress, 0x400000 + a);
+  w.set(Field::kAddress, kFirstAddress + a);
   return w.bytes();
 }
 
@@ -70,8 +79,9 @@ int run(int argc, char** argv) {
   int port = 47062;
   std::string gateway = "atc-gateway";
   std::string profiles;
+  std::string profile = "local";
   bool json = false;
-  app.add_option("--aircraft", aircraft)->check(CLI::Range(1, 4096 * 8))->capture_default_str();
+  app.add_option("--aircraft", aircraft)->check(CLI::Range(1, kMaxAircraft))->capture_default_str();
   app.add_option("--duration", duration_s, "wall seconds measured")->capture_default_str();
   app.add_option("--warmup", warmup_s, "wall seconds sent first, not measured")
       ->capture_default_str();
@@ -79,15 +89,17 @@ int run(int argc, char** argv) {
   app.add_option("--port", port, "loopback UDP port")->capture_default_str();
   app.add_option("--gateway", gateway, "the atc-gateway to measure")->capture_default_str();
   app.add_option("--profiles", profiles, "deploy/dds, for $ATC_DDS_PROFILES")->required();
+  app.add_option("--profile", profile, "the profile of both sides, a file PROFILES/NAME.xml")
+      ->capture_default_str();
   app.add_flag("--json", json, "one JSON object on the last stdout line");
   CLI11_PARSE(app, argc, argv);
 
   const auto edition = *atc::surveillance::asterix::find_edition(62, "1.19");
   atc::dds::Participant participant(atc::dds::ParticipantOptions{
-      .domain_id = domain, .profile = "local", .profile_file = profiles + "/local.xml"});
+      .domain_id = domain, .profile = profile, .profile_file = profiles + "/" + profile + ".xml"});
   atc::dds::Reader<atc::icd::Track> tracks(participant, atc::dds::detail::kMaxHistoryDepth);
   atc::dds::test::Child child(
-      {gateway, "--domain", std::to_string(domain), "--profile", "local", "--edition", "062=1.19",
+      {gateway, "--domain", std::to_string(domain), "--profile", profile, "--edition", "062=1.19",
        "--min-interval", "0.5", "asterix+udp://127.0.0.1:" + std::to_string(port)},
       {"ATC_DDS_PROFILES=" + profiles});
   if (!tracks.wait_for_writers(1, std::chrono::seconds(15))) {
@@ -96,19 +108,21 @@ int run(int argc, char** argv) {
   }
   std::this_thread::sleep_for(atc::dds::kDiscoverySettle);
 
-  // The reading side: every sample's latency once the warm-up is over.
+  // The reading side: every sample heard once the warm-up is over, timed after the run.
+  struct Heard {
+    std::int64_t report_key;  ///< sent_key's of the sample's report
+    std::int64_t written_ns;
+    std::int64_t delivered_ns;
+  };
   std::atomic<bool> done{false};
   std::atomic<std::int64_t> measure_from_ns{0};
-  std::vector<std::int64_t> written_ns;
-  std::vector<std::int64_t> delivered_ns;
-  std::uint64_t heard = 0;
+  std::vector<Heard> heard;
   std::thread reader([&] {
     while (!done.load()) {
       for (const auto& r : tracks.take(std::chrono::milliseconds(50))) {
         if (!r.meta.valid_data || r.data.time_ns < measure_from_ns.load()) continue;
-        ++heard;
-        written_ns.push_back(r.meta.source_time_ns - r.data.time_ns);
-        delivered_ns.push_back(r.meta.reception_time_ns - r.data.time_ns);
+        heard.push_back({sent_key(r.data.time_ns, static_cast<int>(r.data.icao24) - kFirstAddress),
+                         r.meta.source_time_ns, r.meta.reception_time_ns});
       }
     }
   });
@@ -123,15 +137,20 @@ int run(int argc, char** argv) {
   measure_from_ns = t_ns + static_cast<std::int64_t>(warmup_s * 1e9);
   const std::int64_t end_ns = measure_from_ns + static_cast<std::int64_t>(duration_s * 1e9);
   std::uint64_t sent = 0, datagrams = 0, late_sends = 0;
+  std::unordered_map<std::int64_t, std::int64_t> sent_ns;  ///< by sent_key: its datagram's send
   for (std::int64_t slot = 0; t_ns < end_ns; ++slot, t_ns += slot_ns) {
     // The aircraft of this slot: a spread evenly over the second.
     std::vector<std::vector<std::uint8_t>> batch;
     std::size_t bytes = 3;
     std::vector<std::vector<std::uint8_t>> out;
+    std::vector<std::vector<int>> out_aircraft;
+    std::vector<int> batch_aircraft;
     const auto flush = [&] {
       if (batch.empty()) return;
       out.push_back(atc::surveillance::asterix::data_block(62, batch));
+      out_aircraft.push_back(std::move(batch_aircraft));
       batch.clear();
+      batch_aircraft.clear();
       bytes = 3;
     };
     const int in_slot = static_cast<int>(slot % kSlotsPerSecond);
@@ -140,6 +159,7 @@ int run(int argc, char** argv) {
       if (bytes + r.size() > kMaxDatagram) flush();
       bytes += r.size();
       batch.push_back(std::move(r));
+      batch_aircraft.push_back(a);
       if (t_ns >= measure_from_ns) ++sent;
     }
     flush();
@@ -149,9 +169,13 @@ int run(int argc, char** argv) {
     } else if (t_ns >= measure_from_ns) {
       ++late_sends;
     }
-    for (const auto& d : out) {
-      ::sendto(sock, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof to);
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const std::int64_t send_ns = now_ns();
+      ::sendto(sock, out[i].data(), out[i].size(), 0, reinterpret_cast<const sockaddr*>(&to),
+               sizeof to);
       ++datagrams;
+      if (t_ns >= measure_from_ns)
+        for (const int a : out_aircraft[i]) sent_ns[sent_key(t_ns, a)] = send_ns;
     }
   }
   ::close(sock);
@@ -161,6 +185,14 @@ int run(int argc, char** argv) {
   child.signal(SIGINT);
   child.wait(std::chrono::seconds(10));
 
+  std::vector<std::int64_t> written_ns;
+  std::vector<std::int64_t> delivered_ns;
+  for (const Heard& h : heard) {
+    const auto sent_at = sent_ns.find(h.report_key);
+    if (sent_at == sent_ns.end()) throw std::runtime_error("a sample of a report never sent");
+    written_ns.push_back(h.written_ns - sent_at->second);
+    delivered_ns.push_back(h.delivered_ns - sent_at->second);
+  }
   const auto quantiles_ms = [](std::vector<std::int64_t>& v) {
     std::sort(v.begin(), v.end());
     const auto at = [&](double q) {
@@ -172,11 +204,12 @@ int run(int argc, char** argv) {
     return nlohmann::ordered_json{
         {"p50_ms", at(0.50)}, {"p99_ms", at(0.99)}, {"p999_ms", at(0.999)}, {"max_ms", at(1.0)}};
   };
-  nlohmann::ordered_json report{{"aircraft", aircraft},
+  nlohmann::ordered_json report{{"profile", profile},
+                                {"aircraft", aircraft},
                                 {"duration_s", duration_s},
                                 {"sent", sent},
-                                {"received", heard},
-                                {"dropped", sent > heard ? sent - heard : 0},
+                                {"received", heard.size()},
+                                {"dropped", sent > heard.size() ? sent - heard.size() : 0},
                                 {"datagrams", datagrams},
                                 {"late_sends", late_sends},
                                 {"written", quantiles_ms(written_ns)},

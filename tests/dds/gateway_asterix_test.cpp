@@ -1,7 +1,8 @@
 // atc-gateway's ASTERIX sources as a child process on a loopback domain: Croatia Control's
 // CAT062 capture played --fast reaches a reader of atm/tracks at its golden positions and its
-// capture's date, the dual-LAN CAT048 capture is read once with its ages, and the same CAT062
-// datagram sent over UDP (the test as the SDPS) is read live.
+// capture's date (also on the shared-memory-only profile), the dual-LAN CAT048 capture is read
+// once with its ages, and the same CAT062 datagram sent over UDP (the test as the SDPS) is read
+// live.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -107,6 +108,28 @@ TEST(AtcGatewayAsterix, CroatiaCapturesPlayedFastArriveAtTheirGoldenValues) {
   EXPECT_GT(s048.at("data_age_s_p50").get<double>(), 0.5);
   EXPECT_LT(s048.at("data_age_s_p50").get<double>(), 2.0);
   EXPECT_GT(s048.at("data_age_s_p99").get<double>(), 19.0) << "the one report 20 s old";
+}
+
+// The shared-memory-only profile: the tracks reach a reader of that profile, and a participant
+// of the `local` profile on the same domain hears nothing (the profiles share no transport for
+// discovery: docs/ICD.md).
+TEST(AtcGatewayAsterix, OnTheSharedMemoryProfileTracksReachOnlyItsOwnParticipants) {
+  const std::string cat062 = kCroatia + "/cat_062_065.pcap";
+  if (!std::filesystem::exists(cat062)) GTEST_SKIP() << "no Croatia Control capture in " << kCroatia;
+  const int domain = domain_id(kGatewayShm);
+  Participant shm(local_options(domain, "local-shm"));
+  Reader<icd::Track> reader(shm);
+  Participant other(local_options(domain, "local"));
+  Reader<icd::Track> outsider(other);
+  Child gateway({ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local-shm",
+                 "--fast", "--wait-readers", "1", "pcap:" + cat062},
+                kEnv);
+  const auto heard = heard_until(
+      reader, [&] { return gateway.poll().has_value(); }, std::chrono::seconds(30));
+  ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  expect_golden_tracks(heard);
+  EXPECT_EQ(outsider.matched_writers(), 0U);
+  EXPECT_TRUE(outsider.take(100ms).empty());
 }
 
 // The configuration's [[source]] tables, each with its own settings: the CAT048 capture's radars

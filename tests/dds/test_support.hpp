@@ -68,7 +68,8 @@ enum DomainOffset : int {
   kGatewayConfig = 50,   ///< atc-gateway's sources from its configuration file
   kGatewayOpenSky = 51,  ///< atc-gateway playing an OpenSky file
   kInteropGateway = 52,  ///< a Cyclone DDS reader of atc-gateway's tracks
-  kOffsetsEnd = 53,      ///< a run's base owns 54 ids (tests/CMakeLists.txt)
+  kGatewayShm = 53,      ///< atc-gateway on the shared-memory-only profile
+  kOffsetsEnd = 54,      ///< one past the last: a run's base owns 55 ids (tests/CMakeLists.txt)
 
 };
 

@@ -33,6 +33,7 @@ model="$root$data/models/atc-dqn.bin"
 grep -q "^path = \"$data/models/atc-dqn.bin\"$" "$config" ||
   fail "the installed configuration does not name the installed model: $(grep '^path' "$config")"
 for f in "$model" "$root$data/dds/local.xml" "$root$data/dds/local-udp.xml" \
+         "$root$data/dds/local-shm.xml" \
          "$root$sysconf/atc-advisor.env"; do
   [ -f "$f" ] || fail "not installed: $f"
 done
