@@ -250,6 +250,7 @@ add_executable(atm_surveillance_tests
   surveillance/sample_interval_test.cpp
   surveillance/sbs_message_test.cpp
   surveillance/sbs_tracker_test.cpp
+  surveillance/stereographic_test.cpp
   surveillance/track_fusion_test.cpp)
 target_link_libraries(atm_surveillance_tests PRIVATE atm_surveillance atm_common atc_warnings
                       nlohmann_json::nlohmann_json ZLIB::ZLIB

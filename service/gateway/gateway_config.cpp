@@ -2,6 +2,7 @@
 // default file.
 #include "gateway_config.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "atc/common/config_keys.hpp"
@@ -117,6 +118,21 @@ void sensor_keys(V& v, const std::string& t, std::int64_t& sac, std::int64_t& si
            10000.0);
 }
 
+// The keys of one SDPS of a source, table "source[i].system[j]" or "source.system".
+template <class V>
+void system_keys(V& v, const std::string& t, std::int64_t& sac, std::int64_t& sic,
+                 surveillance::SystemReference& p) {
+  v.integer({t, "sac", "the SDPS's SAC (its CAT062 tracks' I062/010)"}, sac, 0, 255);
+  v.integer({t, "sic", "the SDPS's SIC"}, sic, 0, 255);
+  v.number({t, "lat_deg",
+            "its system reference point's latitude, WGS-84: the origin of the oblique "
+            "stereographic plane (EPSG 9809) of its I062/100 positions",
+            "degrees"},
+           p.lat_deg, -90.0, 90.0);
+  v.number({t, "lon_deg", "the reference point's longitude, WGS-84", "degrees"}, p.lon_deg, -180.0,
+           180.0);
+}
+
 // One [[source]] table read: its URI parsed, editions and time zone checked.
 SourceSpec read_source(common::TomlReader& r, std::size_t i) {
   const std::string t = "source[" + std::to_string(i) + "]";
@@ -157,6 +173,18 @@ SourceSpec read_source(common::TomlReader& r, std::size_t i) {
     sensor_keys(r, st, sac, sic, p);
     if (sac < 0 || sic < 0) throw r.rule_error({st}, st + ": sac and sic are required");
     s.sensors[static_cast<std::uint16_t>(sac * 256 + sic)] = p;
+  }
+  const std::size_t systems = r.table_count(t + ".system");
+  for (std::size_t j = 0; j < systems; ++j) {
+    const std::string st = t + ".system[" + std::to_string(j) + "]";
+    std::int64_t sac = -1, sic = -1;
+    surveillance::SystemReference p;
+    system_keys(r, st, sac, sic, p);
+    if (sac < 0 || sic < 0) throw r.rule_error({st}, st + ": sac and sic are required");
+    if (std::abs(p.lat_deg) == 90.0)
+      throw r.rule_error({st + ".lat_deg"},
+                         st + ".lat_deg: a pole has no stereographic plane of its own");
+    s.systems[static_cast<std::uint16_t>(sac * 256 + sic)] = p;
   }
   spec.settings = std::move(s);
   return spec;
@@ -201,6 +229,13 @@ std::string default_gateway_config() {
   std::int64_t sac = 25, sic = 12;
   surveillance::SensorPosition radar{45.743, 16.069, 120.0};
   sensor_keys(w, "source.sensor", sac, sic, radar);
+  w.begin_example("source.system",
+                  "An SDPS of the source's CAT062 tracks (repeat for each; sac and sic required), "
+                  "to place a track that gives only its Cartesian position (I062/100):");
+  sac = 25;
+  sic = 4;
+  surveillance::SystemReference reference{47.5, 14.0};
+  system_keys(w, "source.system", sac, sic, reference);
   return w.text();
 }
 

@@ -395,6 +395,7 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
       surveillance::AsterixFeedSettings settings;
       settings.editions = s.editions;
       settings.sensors = s.sensors;
+      settings.systems = s.systems;
       settings.alt_quantum_m = s.alt_quantum_m;
       settings.max_data_age_s = s.max_data_age_s;
       if (run.spec.kind == SourceSpec::Kind::kAsterixUdp) settings.date_ns = o.date_ns;

@@ -28,8 +28,9 @@ struct SourceSettings {
   /// duplicate window (the same bytes, SAC/SIC included); "" for a group of its own.
   std::string group = "asterix";
   std::map<std::uint8_t, std::string> editions;  ///< by category; absent: the newest known
-  std::map<std::uint16_t, surveillance::SensorPosition> sensors;  ///< by SAC * 256 + SIC
-  double max_data_age_s = 10.0;                                   ///< an older report is stale
+  std::map<std::uint16_t, surveillance::SensorPosition> sensors;   ///< by SAC * 256 + SIC
+  std::map<std::uint16_t, surveillance::SystemReference> systems;  ///< by SAC * 256 + SIC
+  double max_data_age_s = 10.0;                                    ///< an older report is stale
   std::uint16_t pcap_port = 0;  ///< pcap sources: only datagrams to this port (0: all)
   std::string multicast_interface = "0.0.0.0";  ///< where asterix+udp groups are joined
 };

@@ -33,7 +33,8 @@ constexpr std::string_view kAbout =
     "on atm/tracks, at most one per aircraft per --min-interval. SBS-1: a sample for each new "
     "airborne position that has a velocity no older than --max-velocity-age; dates and times "
     "are the receiver's local time (--sbs-timezone). ASTERIX: each category's edition is "
-    "--edition's (default the newest known), radar plots are placed from --sensor's positions, "
+    "--edition's (default the newest known), radar plots are placed from --sensor's positions "
+    "and system tracks without WGS-84 positions from --system's reference points, "
     "a record received twice (dual LAN) is dropped, so is a report older than --max-data-age; "
     "times of day join the capture's date, else the wall clock's (or --date). Track ids are "
     "Mode S addresses, else SAC/SIC/track number (docs/ICD.md). Bad input is counted and logged "
@@ -85,6 +86,21 @@ std::pair<std::uint16_t, atc::surveillance::SensorPosition> sensor_of(const std:
   return {static_cast<std::uint16_t>(sac * 256 + sic), p};
 }
 
+// "25/4=47.5,14.0": an SDPS's SAC/SIC and its system reference point (degrees).
+// @throws common::UsageError.
+std::pair<std::uint16_t, atc::surveillance::SystemReference> system_of(const std::string& text) {
+  unsigned sac = 0, sic = 0;
+  atc::surveillance::SystemReference p;
+  char tail = 0;
+  if (std::sscanf(text.c_str(), "%u/%u=%lf,%lf%c", &sac, &sic, &p.lat_deg, &p.lon_deg, &tail) !=
+          4 ||
+      sac > 255 || sic > 255 || !(std::abs(p.lat_deg) < 90.0) || !(std::abs(p.lon_deg) <= 180.0))
+    throw atc::common::UsageError("--system \"" + text +
+                                  "\": not SAC/SIC=LAT,LON (25/4=47.5,14.0: degrees, latitude "
+                                  "within (-90, 90))");
+  return {static_cast<std::uint16_t>(sac * 256 + sic), p};
+}
+
 // "2016-05-05": its midnight, UTC ns. @throws common::UsageError.
 std::int64_t date_of(const std::string& text) {
   int y = 0;
@@ -115,7 +131,7 @@ int program(CLI::App& app, int argc, char** argv) {
   app.add_option("SOURCE", sources,
                  "sbs:FILE, sbs+tcp://HOST:PORT, pcap:FILE, asterix+udp://ADDR:PORT or "
                  "opensky:FILE (one or more; or [[source]] tables in --config)");
-  std::vector<std::string> editions, sensors;
+  std::vector<std::string> editions, sensors, systems;
   std::string date, emit, emit_sac_sic = "0/1";
   int repeats = 5;
   bool bench_json = false;
@@ -183,6 +199,13 @@ int program(CLI::App& app, int argc, char** argv) {
       ->expected(1)
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--system", systems,
+                 "ASTERIX: an SDPS's system reference point, SAC/SIC=LAT,LON (degrees), to place "
+                 "its CAT062 tracks that give only I062/100 (oblique stereographic, EPSG 9809); "
+                 "repeat for each SDPS")
+      ->expected(1)
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   app.add_option("--max-data-age", settings.max_data_age_s,
                  "ASTERIX: seconds a report may be old when received before it is stale")
       ->check(CLI::PositiveNumber)
@@ -217,6 +240,7 @@ int program(CLI::App& app, int argc, char** argv) {
   }
   for (const std::string& e : editions) settings.editions.insert(edition_of(e));
   for (const std::string& e : sensors) settings.sensors.insert(sensor_of(e));
+  for (const std::string& e : systems) settings.systems.insert(system_of(e));
 
   // The configuration's, then what the command line names over it.
   atc::gateway::GatewayConfig config;

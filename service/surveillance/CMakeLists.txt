@@ -16,6 +16,7 @@ add_library(atm_surveillance STATIC
   src/sbs_feed.cpp
   src/sbs_message.cpp
   src/sbs_tracker.cpp
+  src/stereographic.cpp
   src/track_fusion.cpp)
 target_include_directories(atm_surveillance PUBLIC include)
 target_link_libraries(atm_surveillance PUBLIC atm_icd atm_sim PRIVATE atm_common date::date-tz

@@ -1,8 +1,8 @@
 // atc-gateway's ASTERIX sources as a child process on a loopback domain: Croatia Control's
 // CAT062 capture played --fast reaches a reader of atm/tracks at its golden positions and its
 // capture's date (also on the shared-memory-only profile), the dual-LAN CAT048 capture is read
-// once with its ages, and the same CAT062 datagram sent over UDP (the test as the SDPS) is read
-// live.
+// once with its ages, a configured SDPS reference point places Cartesian system tracks, and the
+// same CAT062 datagram sent over UDP (the test as the SDPS) is read live.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <netinet/in.h>
@@ -19,7 +19,9 @@
 #include <vector>
 
 #include "atc/dds/reader.hpp"
+#include "atc/surveillance/asterix_encoder.hpp"
 #include "atc/surveillance/pcap_reader.hpp"
+#include "pcap_file.hpp"
 #include "test_support.hpp"
 
 namespace atc::dds::test {
@@ -115,7 +117,8 @@ TEST(AtcGatewayAsterix, CroatiaCapturesPlayedFastArriveAtTheirGoldenValues) {
 // discovery: docs/ICD.md).
 TEST(AtcGatewayAsterix, OnTheSharedMemoryProfileTracksReachOnlyItsOwnParticipants) {
   const std::string cat062 = kCroatia + "/cat_062_065.pcap";
-  if (!std::filesystem::exists(cat062)) GTEST_SKIP() << "no Croatia Control capture in " << kCroatia;
+  if (!std::filesystem::exists(cat062))
+    GTEST_SKIP() << "no Croatia Control capture in " << kCroatia;
   const int domain = domain_id(kGatewayShm);
   Participant shm(local_options(domain, "local-shm"));
   Reader<icd::Track> reader(shm);
@@ -130,6 +133,61 @@ TEST(AtcGatewayAsterix, OnTheSharedMemoryProfileTracksReachOnlyItsOwnParticipant
   expect_golden_tracks(heard);
   EXPECT_EQ(outsider.matched_writers(), 0U);
   EXPECT_TRUE(outsider.take(100ms).empty());
+}
+
+// A configured SDPS's reference point places its tracks that give only I062/100 (jASTERIX's
+// record's track, tests/surveillance/stereographic_test); another SDPS's have no position.
+TEST(AtcGatewayAsterix, AConfiguredReferencePointPlacesCartesianSystemTracks) {
+  namespace asterix = surveillance::asterix;
+  const auto edition = *asterix::find_edition(62, "1.19");
+  const auto record = [&](int sic, std::uint32_t address) {
+    asterix::RecordWriter w(edition);
+    w.set(asterix::Field::kSac, 25);
+    w.set(asterix::Field::kSic, sic);
+    w.set(asterix::Field::kTimeOfDayS, 33502.5);
+    w.set(asterix::Field::kXM, 260'661.0);
+    w.set(asterix::Field::kYM, -220'711.5);
+    w.set(asterix::Field::kVxMps, 207.5);
+    w.set(asterix::Field::kVyMps, -120.5);
+    w.set(asterix::Field::kTrackNumber, 5086);
+    w.set(asterix::Field::kAddress, address);
+    w.set(asterix::Field::kFlightLevel, 349.75);
+    w.set(asterix::Field::kBaroRateFpm, 0.0);
+    return w.bytes();
+  };
+  const std::string dir =
+      std::filesystem::temp_directory_path() / ("atc-gateway-system-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  constexpr std::int64_t kMidnight = 1'577'836'800'000'000'000LL;  // 2020-01-01
+  atc::test::write_udp_pcap(dir + "/tracks.pcap",
+                            {{kMidnight + 33'503'000'000'000LL,
+                              asterix::data_block(62, {record(4, 0x663CA6), record(5, 0x663CA7)})}},
+                            8600);
+  {
+    std::ofstream out(dir + "/gateway.toml");
+    out << "[gateway]\nwait_readers = 1\n\n[[source]]\nuri = \"pcap:" << dir
+        << "/tracks.pcap\"\n[[source.system]]\nsac = 25\nsic = 4\nlat_deg = 47.5\n"
+           "lon_deg = 14.0\n";
+  }
+  const int domain = domain_id(kGatewaySystem);
+  Participant p(local_options(domain));
+  Reader<icd::Track> reader(p);
+  Child gateway({ATC_GATEWAY_PATH, "--domain", std::to_string(domain), "--profile", "local",
+                 "--fast", "--json", "--config", dir + "/gateway.toml"},
+                kEnv);
+  const auto heard = heard_until(
+      reader, [&] { return gateway.poll().has_value(); }, std::chrono::seconds(30));
+  ASSERT_EQ(gateway.wait(10s), 0) << gateway.stderr_text();
+  ASSERT_EQ(heard.size(), 1U);
+  const icd::Track& t = heard.begin()->second;
+  EXPECT_EQ(t.track_id, "663CA6");
+  EXPECT_NEAR(t.lat_deg, 45.46522378921508789063, 1e-5);
+  EXPECT_NEAR(t.lon_deg, 17.33249902725219726563, 1e-5);
+  EXPECT_EQ(t.time_ns, kMidnight + 33'502'500'000'000LL);
+  const nlohmann::json summary = summary_of(gateway);
+  EXPECT_EQ(summary.at("published"), 1);
+  EXPECT_EQ(summary.at("rejected").at("no_position"), 1) << "SAC/SIC 25/5: no reference point";
+  std::filesystem::remove_all(dir);
 }
 
 // The configuration's [[source]] tables, each with its own settings: the CAT048 capture's radars

@@ -69,7 +69,8 @@ enum DomainOffset : int {
   kGatewayOpenSky = 51,  ///< atc-gateway playing an OpenSky file
   kInteropGateway = 52,  ///< a Cyclone DDS reader of atc-gateway's tracks
   kGatewayShm = 53,      ///< atc-gateway on the shared-memory-only profile
-  kOffsetsEnd = 54,      ///< one past the last: a run's base owns 55 ids (tests/CMakeLists.txt)
+  kGatewaySystem = 54,   ///< atc-gateway placing I062/100 from a configured reference point
+  kOffsetsEnd = 55,      ///< one past the last: a run's base owns 55 ids (tests/CMakeLists.txt)
 
 };
 

@@ -13,7 +13,7 @@ program="$gateway_bin"
 
 "$gateway_bin" --help > "$dir/help.out" 2>&1 || fail "--help exited $?"
 for flag in --domain --profile --rate --fast --sbs-timezone --min-interval --max-velocity-age \
-            --alt-quantum --wait-readers --instance --feed-timeout --edition --sensor \
+            --alt-quantum --wait-readers --instance --feed-timeout --edition --sensor --system \
             --max-data-age --pcap-port --multicast-if --date --emit --emit-sac-sic --json \
             --log-level --config --default-config bench; do
   grep -q -- "$flag" "$dir/help.out" || fail "--help does not mention $flag"
@@ -31,6 +31,8 @@ expect_usage_error "missing opensky file" "cannot open" opensky:"$dir/none.json"
 expect_usage_error "opensky with no file" "names no file" opensky:
 expect_usage_error "bad edition" "--edition" --edition 21 pcap:x
 expect_usage_error "bad sensor" "--sensor" --sensor 25/12 pcap:x
+expect_usage_error "bad system" "--system" --system 25/4=47.5 pcap:x
+expect_usage_error "system at a pole" "--system" --system 25/4=90,14 pcap:x
 expect_usage_error "bad date" "--date" --date 24/12/2026 pcap:x
 expect_usage_error "missing capture" "cannot open" pcap:"$dir/none.pcap"
 expect_usage_error "bad port" "PORT 1 to 65535" sbs+tcp://host:0
@@ -68,6 +70,10 @@ config no_sic "source\[0\].sensor\[0\]: sac and sic are required" \
   '[[source]]\nuri = "pcap:x"\n[[source.sensor]]\nsac = 25\nlat_deg = 45\n'
 config bad_sensor "$dir/bad_sensor.toml:5: source\[0\].sensor\[0\].lat_deg = 123" \
   '[[source]]\nuri = "pcap:x"\n[[source.sensor]]\nsac = 25\nlat_deg = 123\n'
+config system_pole "$dir/system_pole.toml:5: source\[0\].system\[0\].lat_deg: a pole" \
+  '[[source]]\nuri = "pcap:x"\n[[source.system]]\nsac = 25\nlat_deg = 90\nsic = 4\n'
+config no_system_sic "source\[0\].system\[0\]: sac and sic are required" \
+  '[[source]]\nuri = "pcap:x"\n[[source.system]]\nsac = 25\nlat_deg = 47.5\n'
 printf '[[source]]\nuri = "pcap:x"\n' > "$dir/with_source.toml"
 expect_usage_error "emit and a configured source" "takes no SOURCE" --config "$dir/with_source.toml" \
   --emit asterix+udp://127.0.0.1:8600

@@ -1,7 +1,8 @@
 // An ASTERIX source into ICD track samples: times of day joined across midnight, radar plots
-// placed by their radar, ids by address else SAC/SIC/number with the old instance ended when a
-// track acquires an address or ends, and the real captures (Croatia CAT062 and the dual-LAN
-// CAT048) through it: each record once, ages measured, the stale one dropped.
+// placed by their radar and system tracks by their SDPS's reference point, ids by address else
+// SAC/SIC/number with the old instance ended when a track acquires an address or ends, and the
+// real captures (Croatia CAT062 and the dual-LAN CAT048) through it: each record once, ages
+// measured, the stale one dropped.
 #include "atc/surveillance/asterix_feed.hpp"
 
 #include <gtest/gtest.h>
@@ -13,6 +14,7 @@
 #include <numbers>
 
 #include "atc/common/input_error.hpp"
+#include "atc/surveillance/asterix_encoder.hpp"
 #include "atc/surveillance/pcap_reader.hpp"
 
 namespace atc::surveillance {
@@ -159,6 +161,57 @@ TEST(AsterixFeed, ATrackThatAcquiresAnAddressOrEndsLeavesNoInstanceBehind) {
   const std::vector<std::uint8_t> cat001{1, 0, 4, 0x00};
   feed.on_datagram(cat001, midnight + 131 * kS, out);
   EXPECT_EQ(feed.counts().drops[Drop::kUnknownCategory], 1U);
+}
+
+// A system track that gives only I062/100: placed from its SDPS's reference point when one is
+// configured for its SAC/SIC (jASTERIX's record's track, stereographic_test), else no_position;
+// with I062/105 as well, I062/105 places it.
+TEST(AsterixFeed, ASystemTrackWithOnlyItsCartesianPositionIsPlacedFromItsReferencePoint) {
+  const auto edition = *asterix::find_edition(62, "1.19");
+  const auto block = [&](bool with_wgs84, double tod_s = 33502.5) {
+    asterix::RecordWriter w(edition);
+    w.set(asterix::Field::kSac, 25);
+    w.set(asterix::Field::kSic, 4);
+    w.set(asterix::Field::kTimeOfDayS, tod_s);
+    w.set(asterix::Field::kXM, 260'661.0);
+    w.set(asterix::Field::kYM, -220'711.5);
+    if (with_wgs84) {
+      w.set(asterix::Field::kLatDeg, 45.0);
+      w.set(asterix::Field::kLonDeg, 17.0);
+    }
+    w.set(asterix::Field::kVxMps, 207.5);
+    w.set(asterix::Field::kVyMps, -120.5);
+    w.set(asterix::Field::kTrackNumber, 5086);
+    w.set(asterix::Field::kAddress, 0x663CA6);
+    w.set(asterix::Field::kFlightLevel, 349.75);
+    w.set(asterix::Field::kBaroRateFpm, 0.0);
+    return asterix::data_block(62, {w.bytes()});
+  };
+  const std::int64_t received = 19'000 * kDay + 33'503 * kS;
+  AsterixFeedSettings s;
+  s.systems[25 * 256 + 4] = {47.5, 14.0};
+  AsterixFeed placed(s, nullptr);
+  AsterixOutput out;
+  placed.on_datagram(block(false), received, out);
+  ASSERT_EQ(out.samples.size(), 1U) << placed.last_error();
+  EXPECT_NEAR(out.samples[0].lat_deg, 45.46522378921508789063, 1e-5);
+  EXPECT_NEAR(out.samples[0].lon_deg, 17.33249902725219726563, 1e-5);
+  out.clear();
+  placed.on_datagram(block(true, 33503.5), received + kS, out);
+  ASSERT_EQ(out.samples.size(), 1U);
+  EXPECT_NEAR(out.samples[0].lat_deg, 45.0, 3e-6) << "I062/105 first";
+  EXPECT_NEAR(out.samples[0].lon_deg, 17.0, 3e-6);
+
+  s.systems.clear();
+  s.systems[25 * 256 + 5] = {47.5, 14.0};  // another SDPS's
+  AsterixFeed unplaced(s, nullptr);
+  out.clear();
+  unplaced.on_datagram(block(false), received, out);
+  EXPECT_TRUE(out.samples.empty());
+  EXPECT_EQ(unplaced.counts().drops[Drop::kNoPosition], 1U);
+
+  s.systems[25 * 256 + 4] = {90.0, 14.0};
+  EXPECT_THROW(AsterixFeed(s, nullptr), common::InputError) << "a reference point at a pole";
 }
 
 TEST(AsterixFeedRealData, CroatiaCat062TracksComeOutAtTheirTimeAndPlace) {

@@ -90,6 +90,13 @@ std::optional<std::pair<double, double>> polar_to_wgs84(const SensorPosition& ra
 
 AsterixFeed::AsterixFeed(AsterixFeedSettings settings, std::shared_ptr<DuplicateFilter> duplicates)
     : settings_(std::move(settings)), duplicates_(std::move(duplicates)) {
+  for (const auto& [sensor, reference] : settings_.systems) {
+    if (!(std::abs(reference.lat_deg) < 90.0 && std::abs(reference.lon_deg) <= 180.0))
+      throw common::InputError({"", 0, "system"},
+                               "a system reference point must be within (-90, 90) degrees of "
+                               "latitude and [-180, 180] of longitude");
+    system_planes_.emplace(sensor, ObliqueStereographic({reference.lat_deg, reference.lon_deg}));
+  }
   for (const std::uint8_t category : {std::uint8_t{21}, std::uint8_t{48}, std::uint8_t{62}}) {
     const auto chosen = settings_.editions.find(category);
     const std::string name = chosen != settings_.editions.end()
@@ -216,12 +223,21 @@ void AsterixFeed::on_report(const asterix::TargetReport& r, std::int64_t receive
     counts_.drops.add(Drop::kNoAltitude);
     return;
   }
-  // Position: WGS-84 as reported, else a radar plot from its configured radar.
+  // Position: WGS-84 as reported, else a system track's Cartesian position from its SDPS's
+  // configured reference point, else a radar plot from its configured radar.
+  const auto sensor = static_cast<std::uint16_t>(r.sac * 256 + r.sic);
   if (r.lat_deg && r.lon_deg) {
     t.lat_deg = *r.lat_deg;
     t.lon_deg = *r.lon_deg;
+  } else if (r.x_m && r.y_m) {
+    const auto plane = system_planes_.find(sensor);
+    if (plane == system_planes_.end()) {
+      counts_.drops.add(Drop::kNoPosition);
+      return;
+    }
+    std::tie(t.lat_deg, t.lon_deg) = plane->second.to_geodetic({*r.x_m, *r.y_m});
   } else if (r.rho_m && r.theta_deg) {
-    const auto radar = settings_.sensors.find(static_cast<std::uint16_t>(r.sac * 256 + r.sic));
+    const auto radar = settings_.sensors.find(sensor);
     const auto p = radar == settings_.sensors.end()
                        ? std::nullopt
                        : polar_to_wgs84(radar->second, *r.rho_m, *r.theta_deg, *r.alt_m);

@@ -18,6 +18,7 @@
 #include "atc/surveillance/asterix_report.hpp"
 #include "atc/surveillance/duplicate_filter.hpp"
 #include "atc/surveillance/report_drop.hpp"
+#include "atc/surveillance/stereographic.hpp"
 
 namespace atc::surveillance {
 
@@ -26,11 +27,20 @@ struct SensorPosition {
   double lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;
 };
 
+/// An SDPS's system reference point (WGS-84, degrees): the origin of the oblique stereographic
+/// plane (EPSG 9809, scale 1, no false origin) its I062/100 positions are on.
+struct SystemReference {
+  double lat_deg = 0.0, lon_deg = 0.0;
+};
+
 struct AsterixFeedSettings {
   /// The edition of each category the source sends ("2.1"); absent: the newest known.
   std::map<std::uint8_t, std::string> editions;
   /// CAT048 radars by SAC * 256 + SIC: a plot of one not listed has no position (no_position).
   std::map<std::uint16_t, SensorPosition> sensors;
+  /// SDPSs by SAC * 256 + SIC: a CAT062 track of one listed, without I062/105, is placed from its
+  /// I062/100; of one not listed, it has no position (no_position).
+  std::map<std::uint16_t, SystemReference> systems;
   /// The altitude quantum (m) where a report does not give one (CAT062): 7.62, 25 ft.
   double alt_quantum_m = 7.62;
   /// A report older than this when received is stale, dropped (s).
@@ -105,6 +115,7 @@ class AsterixFeed {
 
   AsterixFeedSettings settings_;
   std::map<std::uint8_t, asterix::Edition> editions_;
+  std::map<std::uint16_t, ObliqueStereographic> system_planes_;  ///< settings_.systems'
   std::shared_ptr<DuplicateFilter> duplicates_;
   AsterixCounts counts_;
   std::vector<double> ages_s_;

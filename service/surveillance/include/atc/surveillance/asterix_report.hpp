@@ -3,8 +3,9 @@
 //
 // - time: I021/073 (time of reception for position), else I021/071; I062/070; I048/140. A time
 //   of day (s since midnight UTC); joining it to a date is the caller's job.
-// - position: I021/131, else I021/130; I062/105 (I062/100 is kept for a configured reference
-//   point); I048/040 polar (a configured sensor position converts it).
+// - position: I021/131, else I021/130; I062/105, else I062/100 (Cartesian: its SDPS's
+//   configured reference point converts it); I048/040 polar (a configured sensor position
+//   converts it).
 // - altitude, barometric only: I021/145; I062/136, else I062/135 only with its QNH bit clear;
 //   I048/090 only validated and not garbled. Never a geometric height (I021/140, I062/130).
 // - its quantum: I021/040 ARC (25 or 100 ft); I048/230 ARC (25 ft, else 100 ft); unknown for
