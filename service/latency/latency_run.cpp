@@ -130,9 +130,9 @@ std::string usage_error(const LatencyOptions& o) {
     return "--duration: must be a number of seconds > 0";
   if (!std::isfinite(o.warmup_s) || o.warmup_s < 0.0)
     return "--warmup: must be a number of seconds >= 0";
-  if (o.profile != "local" && o.profile != "local-udp")
+  if (o.profile != "local" && o.profile != "local-udp" && o.profile != "local-shm")
     return "--profile: " + o.profile +
-           " is not local or local-udp (this test stays on the machine)";
+           " is not local, local-udp or local-shm (this test stays on the machine)";
   if (o.attach && (!o.model.empty() || !o.config.empty()))
     return "--model and --config are for the service atc-latency starts, not with --attach";
   return {};

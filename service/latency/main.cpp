@@ -38,7 +38,7 @@ int program(CLI::App& app, int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--warmup", o.warmup_s, "wall seconds of traffic before measuring")
       ->capture_default_str();
-  app.add_option("--profile", o.profile, "Fast DDS XML profile: local or local-udp")
+  app.add_option("--profile", o.profile, "Fast DDS XML profile: local, local-udp or local-shm")
       ->capture_default_str();
   app.add_flag("--attach", o.attach,
                "use the atc-advisor already running on --domain (else $ATC_DOMAIN, else 0)");
