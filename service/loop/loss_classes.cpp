@@ -121,8 +121,7 @@ bool same_pair_overlap(const Loss& l, const Loss& b, double slack_s) {
 }  // namespace
 
 std::vector<Loss> losses_of(const std::vector<FlownTrack>& tracks,
-                            const simulator::SeparationMinima& minima, double altimetry_tolerance_m,
-                            double step_s) {
+                            const simulator::SeparationMinima& minima, double step_s) {
   std::vector<Loss> out;
   if (!(step_s > 0.0) || !std::isfinite(step_s)) return out;
   std::vector<GridTrack> grid;
@@ -131,8 +130,7 @@ std::vector<Loss> losses_of(const std::vector<FlownTrack>& tracks,
   for (std::size_t i = 0; i < tracks.size(); ++i) {
     for (std::size_t j = i + 1; j < tracks.size(); ++j) {
       const double v_m = simulator::vertical_threshold_m(minima, tracks[i].alt_quantum_m,
-                                                         tracks[j].alt_quantum_m) -
-                         altimetry_tolerance_m;
+                                                         tracks[j].alt_quantum_m);
       add_pair_losses(grid[i], grid[j], pair_id(tracks[i].id, tracks[j].id), minima.horizontal_m,
                       v_m, step_s, out);
     }
@@ -144,13 +142,11 @@ std::vector<Loss> losses_of(const std::vector<FlownTrack>& tracks,
 }
 
 PairApproach closest_approach(const FlownTrack& a, const FlownTrack& b,
-                              const simulator::SeparationMinima& minima,
-                              double altimetry_tolerance_m, double step_s) {
+                              const simulator::SeparationMinima& minima, double step_s) {
   PairApproach out;
   if (!(step_s > 0.0) || !std::isfinite(step_s)) return out;
   const GridTrack ga = on_grid(a, step_s), gb = on_grid(b, step_s);
-  const double v_m = simulator::vertical_threshold_m(minima, a.alt_quantum_m, b.alt_quantum_m) -
-                     altimetry_tolerance_m;
+  const double v_m = simulator::vertical_threshold_m(minima, a.alt_quantum_m, b.alt_quantum_m);
   const std::int64_t k_end = std::min(ga.k_end(), gb.k_end());
   for (std::int64_t k = std::max(ga.k_lo, gb.k_lo); k < k_end; ++k) {
     const auto ia = static_cast<std::size_t>(k - ga.k_lo);

@@ -44,9 +44,9 @@ inline constexpr double kOnThresholdM = 1e-6;
 /// The losses of separation of every pair of `tracks` (ICD "Separation"): a pair is in loss at an
 /// instant when its horizontal distance h (the chord between the two ground points at height 0,
 /// as simulator::to_ecef gives them) is under minima.horizontal_m and
-/// |dh| < simulator::vertical_threshold_m(minima, q_a, q_b) - altimetry_tolerance_m, q being each
-/// track's alt_quantum_m; both tests strict (see kOnThresholdM), so exactly 10 km or exactly
-/// 300 m apart (q = 0, T = 0) is separated.
+/// |dh| < simulator::vertical_threshold_m(minima, q_a, q_b) (the minima's altimetry tolerance
+/// included), q being each track's alt_quantum_m; both tests strict (see kOnThresholdM), so
+/// exactly 10 km or exactly 300 m apart (q = 0, T = 0) is separated.
 ///
 /// Grid: the instants k * step_s (integer k) that lie within [first, last sample time] of both
 /// aircraft; no extrapolation. Between its two bracketing samples an aircraft's ground point
@@ -59,8 +59,7 @@ inline constexpr double kOnThresholdM = 1e-6;
 /// Returns the losses sorted by (begin_s, pair); empty if step_s is not positive and finite.
 /// Pure (no I/O, no state); O(aircraft^2 x instants) time, O(aircraft x instants) memory.
 std::vector<Loss> losses_of(const std::vector<FlownTrack>& tracks,
-                            const simulator::SeparationMinima& minima,
-                            double altimetry_tolerance_m = 0.0, double step_s = 1.0);
+                            const simulator::SeparationMinima& minima, double step_s = 1.0);
 
 /// The class of a loss of the loop flight (advice given) against the baseline (no advice).
 /// A pair's closest approach over a flight, as a controller reads it: the smallest horizontal
@@ -72,8 +71,7 @@ struct PairApproach {
   std::optional<double> min_v_m;
 };
 PairApproach closest_approach(const FlownTrack& a, const FlownTrack& b,
-                              const simulator::SeparationMinima& minima,
-                              double altimetry_tolerance_m = 0.0, double step_s = 1.0);
+                              const simulator::SeparationMinima& minima, double step_s = 1.0);
 
 enum class LossClass {
   kPresent,     ///< the baseline lost this pair too, too early to warn (see compare_losses())

@@ -126,6 +126,13 @@ void advisor_keys(V& v, C& c) {
            c.separation_h_m, 1000.0, 100000.0);
   v.number({"separation", "vertical_m", "Vertical separation minimum", "metres"}, c.separation_v_m,
            100.0, 1000.0);
+  v.number({"separation", "altimetry_tolerance_m",
+            "Reported altitudes are a loss only this far inside the quantised vertical "
+            "threshold: |dh| < vertical_m - (q_a + q_b) / 2 - this (docs/ICD.md, Separation). "
+            "Aircraft level on adjacent levels read nearer than the levels are (900-950 ft on "
+            "1000 ft levels in real feeds); 0 as in training",
+            "metres", "below half of vertical_m"},
+           c.separation_tolerance_m, 0.0, 1000.0);
   v.number({"separation", "buffer_h_m",
             "A resolution is verified only if the what-if keeps the commanded aircraft at least "
             "horizontal_m + this from the other pair aircraft and from everyone horizontally (or "
@@ -162,6 +169,12 @@ void advisor_keys(V& v, C& c) {
   v.number(
       {"input", "conformance_v_m", "The same vertically", "metres", "below separation.vertical_m"},
       c.conformance_v_m, 0.0, kInf);
+  v.number({"input", "vertical_rate_dead_band_mps",
+            "A track's vertical rate under this in magnitude is taken as level (0) for its "
+            "prediction: real feeds report level aircraft at +-64 ft/min (0.33 m/s), ADS-B's step, "
+            "and a level aircraft predicted at that rate moves 100 m in 5 minutes",
+            "m/s"},
+           c.vertical_rate_dead_band_mps, 0.0, 10.0);
 
   v.text({"health", "instance", R"(The ServiceHealth instance name; "" = "<hostname>-<pid>")", "",
           "--instance overrides it"},
@@ -206,6 +219,10 @@ void check_rules(const common::TomlReader& r, const AdvisorConfig& c) {
   if (c.separation_buffer_h_m >= c.separation_h_m) {
     fail("separation.buffer_h_m", c.separation_buffer_h_m, "below", "separation.horizontal_m",
          c.separation_h_m);
+  }
+  if (c.separation_tolerance_m >= 0.5 * c.separation_v_m) {
+    fail("separation.altimetry_tolerance_m", c.separation_tolerance_m, "below half of",
+         "separation.vertical_m", c.separation_v_m);
   }
   if (c.conformance_v_m >= c.separation_v_m) {
     fail("input.conformance_v_m", c.conformance_v_m, "below", "separation.vertical_m",

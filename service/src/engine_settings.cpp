@@ -8,15 +8,17 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.picture.max_ahead_s = c.max_ahead_s;
   s.picture.max_wall_ahead_s = c.max_wall_ahead_s;
   s.picture.track_timeout_s = c.track_timeout_s;
+  s.picture.vertical_rate_dead_band_mps = c.vertical_rate_dead_band_mps;
   s.monitor.detect_horizon_s = c.detect_horizon_s;
-  s.monitor.minima = {c.separation_h_m, c.separation_v_m};
+  s.monitor.minima = {c.separation_h_m, c.separation_v_m, c.separation_tolerance_m};
   s.advice.k = static_cast<std::size_t>(c.k);
   s.advice.top_verified = static_cast<std::size_t>(c.top_verified);
   s.advice.urgent_below_s = c.urgent_below_s;
   s.advice.search_checks_per_s = c.search_checks_per_s;
   s.advice.act_delay_s = c.act_delay_s;
   s.advice.level_system = c.level_system;
-  s.advice.minima = {c.separation_h_m + c.separation_buffer_h_m, c.separation_v_m};
+  s.advice.minima = {c.separation_h_m + c.separation_buffer_h_m, c.separation_v_m,
+                     c.separation_tolerance_m};
   s.advice.detection_minima = s.monitor.minima;
   s.predict_horizon_s = c.predict_horizon_s;
   s.advise_before_s = c.advise_before_s;

@@ -176,6 +176,8 @@ TrackPicture::TrackPicture(PictureSettings settings, const simulator::Performanc
       max_wall_ahead_ns_(setting_ns(settings.max_wall_ahead_s, "max_wall_ahead_s")),
       track_timeout_ns_(setting_ns(settings.track_timeout_s, "track_timeout_s")) {
   check_gains(settings.gains);
+  if (!(settings.vertical_rate_dead_band_mps >= 0.0 && settings.vertical_rate_dead_band_mps <= 10.0))
+    throw std::invalid_argument("track picture: vertical_rate_dead_band_mps must be in [0, 10]");
 }
 
 std::optional<RejectReason> TrackPicture::check(const TrackSample& s, const TrackState* track,
@@ -193,14 +195,16 @@ std::optional<RejectReason> TrackPicture::check(const TrackSample& s, const Trac
   return std::nullopt;
 }
 
-OfferResult TrackPicture::offer(const TrackSample& sample, std::int64_t wall_now_ns) noexcept {
-  const auto it = tracks_.find(sample.track_id);
+OfferResult TrackPicture::offer(const TrackSample& offered, std::int64_t wall_now_ns) noexcept {
+  const auto it = tracks_.find(offered.track_id);
   TrackState* track = it == tracks_.end() ? nullptr : &it->second;
-  if (const auto reason = check(sample, track, wall_now_ns)) {
+  if (const auto reason = check(offered, track, wall_now_ns)) {
     ++rejected_by_reason_[static_cast<std::size_t>(*reason)];
     return OfferResult::rejected(*reason);
   }
   ++accepted_;
+  TrackSample sample = offered;
+  if (std::abs(sample.vs_mps) < settings_.vertical_rate_dead_band_mps) sample.vs_mps = 0.0;
   if (track == nullptr) {
     const auto new_it =
         tracks_

@@ -103,6 +103,8 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_DOUBLE_EQ(c.track_timeout_s, 30.0);
   EXPECT_DOUBLE_EQ(c.conformance_h_m, 500.0);
   EXPECT_DOUBLE_EQ(c.conformance_v_m, 60.0);
+  EXPECT_DOUBLE_EQ(c.separation_tolerance_m, 0.0) << "as in training";
+  EXPECT_DOUBLE_EQ(c.vertical_rate_dead_band_mps, 0.0);
   EXPECT_EQ(c.compute_budget_us, 20000);
   EXPECT_EQ(c.log_level, LogLevel::kInfo);
   EXPECT_EQ(c.source, "built-in defaults");
@@ -125,7 +127,7 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
           << table << "." << key << " is missing from the shipped file";
     }
   }
-  EXPECT_EQ(keys, 29u);
+  EXPECT_EQ(keys, 31u);
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";
@@ -228,6 +230,10 @@ TEST(AdvisorConfig, KeysThatDisagreeAreBothNamed) {
             "t.toml:2: separation.buffer_h_m = 10000 must be below separation.horizontal_m = "
             "10000");
   EXPECT_EQ(error_of("[separation]\nbuffer_h_m = 0\n"), "");
+  EXPECT_EQ(error_of("[separation]\naltimetry_tolerance_m = 150\n"),
+            "t.toml:2: separation.altimetry_tolerance_m = 150 must be below half of "
+            "separation.vertical_m = 300");
+  EXPECT_EQ(error_of("[separation]\naltimetry_tolerance_m = 45.72\nvertical_m = 304.8\n"), "");
 }
 
 TEST_F(AdvisorConfigFiles, AFileThatCannotBeReadIsNamed) {

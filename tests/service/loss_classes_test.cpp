@@ -65,7 +65,7 @@ std::vector<Loss> losses_at(LatLon b, double dh_m, double quantum_m = 0.0,
                             double tolerance_m = 0.0) {
   return losses_of(
       {holding("A", kOrigin, kLevelM, quantum_m), holding("B", b, kLevelM + dh_m, quantum_m)},
-      SeparationMinima{}, tolerance_m);
+      SeparationMinima{.altimetry_tolerance_m = tolerance_m});
 }
 
 TEST(LossesOf, ExactlyTenKilometresIsSeparatedJustInsideIsALoss) {
@@ -230,7 +230,7 @@ TEST(LossesOf, EmptyTracksAndSingleSamplesAndBadSamples) {
   EXPECT_DOUBLE_EQ(kept[0].begin_s, 2.0);
   EXPECT_DOUBLE_EQ(kept[0].end_s, 4.0);
   EXPECT_NEAR(kept[0].min_v_m, 0.0, kExactM);
-  EXPECT_TRUE(losses_of({a, b}, SeparationMinima{}, 0.0, 0.0).empty());  // no grid
+  EXPECT_TRUE(losses_of({a, b}, SeparationMinima{}, 0.0).empty());  // no grid
 }
 
 TEST(LossesOf, SortedByBeginThenPairWithSortedIds) {

@@ -429,6 +429,27 @@ TEST(TrackPicture, TheTimeoutIsASetting) {
   EXPECT_EQ(picture.size(), 2u);
 }
 
+// Real feeds report level aircraft at +-64 ft/min (0.325 m/s): inside the dead band a rate is
+// level; outside it, and with no dead band, it is kept as reported.
+TEST(TrackPicture, AVerticalRateInsideTheDeadBandIsLevel) {
+  PictureSettings settings;
+  settings.vertical_rate_dead_band_mps = 0.5;
+  TrackPicture picture(settings);
+  TrackSample s = sample("A", 100.0);
+  s.vs_mps = -0.325;
+  EXPECT_EQ(picture.offer(s, kWallNs).track().sample.vs_mps, 0.0);
+  s = sample("A", 101.0);
+  s.vs_mps = 0.65;
+  EXPECT_EQ(picture.offer(s, kWallNs).track().sample.vs_mps, 0.65);
+  TrackPicture without;
+  s = sample("B", 100.0);
+  s.vs_mps = 0.325;
+  EXPECT_EQ(without.offer(s, kWallNs).track().sample.vs_mps, 0.325);
+  PictureSettings negative;
+  negative.vertical_rate_dead_band_mps = -0.1;
+  EXPECT_THROW(TrackPicture{negative}, std::invalid_argument);
+}
+
 TEST(TrackPicture, RejectsUnusableSettings) {
   PictureSettings negative;
   negative.max_ahead_s = -1.0;

@@ -122,6 +122,23 @@ TEST(StateDetection, ModeCQuantumSeparatesAdjacentFeetLevelsReported975FtApart) 
   EXPECT_TRUE(analyze_state_pair(a_exact, b_exact, 0.0).loss.has_value());
 }
 
+// Europe's minima (5 NM, 1000 ft), 25 ft reports: adjacent levels read 900 ft apart are a loss
+// by the quantised threshold alone (975 ft) and separated with a 100 ft altimetry tolerance
+// (875 ft); a pair 600 ft apart is a loss either way (docs/ICD.md "Separation").
+TEST(StateDetection, TheAltimetryToleranceSeparatesAdjacentLevelsReportedNearerThanTheyAre) {
+  const double lon = equator_lon_for_chord_deg(2000.0);
+  const double fl380 = fl_to_m(380), mode_s = ft_to_m(25);
+  const StateVector b = state({0.0, lon}, 90.0, 230.0, fl380, 0.0, mode_s);
+  const StateVector a900 = state({0.0, -lon}, 90.0, 230.0, fl380 + ft_to_m(900), 0.0, mode_s);
+  const StateVector a600 = state({0.0, -lon}, 90.0, 230.0, fl380 + ft_to_m(600), 0.0, mode_s);
+  const SeparationMinima europe{9260.0, ft_to_m(1000), 0.0};
+  const SeparationMinima tolerant{9260.0, ft_to_m(1000), ft_to_m(100)};
+  EXPECT_TRUE(analyze_state_pair(a900, b, 0.0, 600.0, europe).loss.has_value());
+  EXPECT_FALSE(analyze_state_pair(a900, b, 0.0, 600.0, tolerant).loss.has_value());
+  EXPECT_TRUE(analyze_state_pair(a600, b, 0.0, 600.0, tolerant).loss.has_value());
+  EXPECT_NEAR(vertical_threshold_m(tolerant, mode_s, mode_s), ft_to_m(875), 1e-9);
+}
+
 TEST(StateDetection, AlreadyInLossAtStartHeadOnAlongTheEquator) {
   const double lon = equator_lon_for_chord_deg(5000.0);
   const double gs = 250.0;

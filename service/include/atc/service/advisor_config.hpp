@@ -63,6 +63,7 @@ struct AdvisorConfig {
   // [separation]
   double separation_h_m = 10000.0;                  ///< separation.horizontal_m
   double separation_v_m = 300.0;                    ///< separation.vertical_m
+  double separation_tolerance_m = 0.0;              ///< separation.altimetry_tolerance_m
   LevelSystem level_system = LevelSystem::kMetric;  ///< separation.level_system
   /// separation.buffer_h_m: a resolution verifies only if horizontal_m + this is kept
   double separation_buffer_h_m = 500.0;
@@ -73,6 +74,8 @@ struct AdvisorConfig {
   double track_timeout_s = 30.0;      ///< input.track_timeout_s: data s before a track is dropped
   double conformance_h_m = 500.0;     ///< input.conformance_h_m: within it, no new prediction
   double conformance_v_m = 60.0;      ///< input.conformance_v_m: within it, no new prediction
+  /// input.vertical_rate_dead_band_mps: a smaller vertical rate is taken as level
+  double vertical_rate_dead_band_mps = 0.0;
   // [health]
   std::string instance;  ///< health.instance: at most 64 characters; empty: "<hostname>-<pid>"
   std::int64_t compute_budget_us = 20000;  ///< health.compute_budget_us: p99 arrival to done

@@ -122,7 +122,10 @@ struct PictureSettings {
   double max_ahead_s = 30;          ///< a sample further ahead of the data clock is rejected, s
   double max_wall_ahead_s = 86400;  ///< a sample further ahead of the wall clock is rejected, s
   double track_timeout_s = 30;      ///< a track further behind the data clock is stale, data s
-  AlphaBetaGains gains;             ///< of every track's filter
+  /// A sample's vertical rate under this in magnitude is taken as 0 (level), m/s: real feeds
+  /// report level aircraft at +-64 ft/min, ADS-B's step.
+  double vertical_rate_dead_band_mps = 0;
+  AlphaBetaGains gains;  ///< of every track's filter
 };
 
 /// Which performance figures a track is flown with.
@@ -159,13 +162,15 @@ class TrackPicture {
   using TrackMap = std::map<std::string, TrackState, std::less<>>;
 
   /// Throws std::invalid_argument naming the setting when one is negative, not finite or above
-  /// 1e9 s, or the gains fail check_gains(). `table` must outlive the picture.
+  /// 1e9 s, the dead band is outside [0, 10] m/s, or the gains fail check_gains(). `table` must
+  /// outlive the picture.
   explicit TrackPicture(PictureSettings settings = {}, const simulator::PerformanceTable& table =
                                                            simulator::PerformanceTable::builtin());
 
   /// Checks `sample` (see the class comment) against the data clock and `wall_now_ns` (wall
   /// clock, ns since the Unix epoch), then accepts it (creating or updating its track, its
-  /// filter and the clock) or rejects it. noexcept: an allocation failure terminates.
+  /// filter and the clock; a vertical rate within the dead band kept as 0) or rejects it.
+  /// noexcept: an allocation failure terminates.
   OfferResult offer(const TrackSample& sample, std::int64_t wall_now_ns) noexcept;
 
   /// Counts a sample rejected before it reached the picture (too_long, by the DDS conversion)
