@@ -73,5 +73,6 @@ add_dependencies(atc-latency atc-advisor)
 # --- end atc-latency
 add_subdirectory(surveillance)
 add_subdirectory(gateway)
+add_subdirectory(shadow)
 add_subdirectory(loop)
 add_subdirectory(record)

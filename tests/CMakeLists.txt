@@ -26,7 +26,7 @@ gtest_discover_tests(atm_common_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 # The layers (docs/ARCHITECTURE.md, label layering): what each library links as CMake has it
 # (written at generation), and the includes of the sources; the rules are in the script.
 set(ATC_LAYERED_LIBRARIES atm_common atm_program atm_icd atm_sim atm_policy atm_training atm_idl
-    atm_dds atm_service atm_surveillance atm_recording)
+    atm_dds atm_service atm_surveillance atm_recording atm_shadow)
 set(ATC_LAYER_LINKS "")
 foreach(library IN LISTS ATC_LAYERED_LIBRARIES)
   string(APPEND ATC_LAYER_LINKS "${library}: $<TARGET_PROPERTY:${library},LINK_LIBRARIES>;"
@@ -354,6 +354,12 @@ set_tests_properties(atc_gateway_cli PROPERTIES LABELS integration TIMEOUT 120)
 add_test(NAME reproduce_plots COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/reproduce_plots_test.sh
                                       $<TARGET_FILE:atc-eval> $<TARGET_FILE:atc-train> ${PROJECT_SOURCE_DIR})
 set_tests_properties(reproduce_plots PROPERTIES LABELS integration TIMEOUT 120)
+
+# The shadow evaluation (service/shadow, atm_shadow): the ground truth's losses of separation.
+add_executable(atm_shadow_tests shadow/ground_truth_test.cpp)
+target_link_libraries(atm_shadow_tests PRIVATE atm_shadow atm_sim atc_warnings
+                      GTest::gtest_main)
+gtest_discover_tests(atm_shadow_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # atc-loop: losses of separation on the grid, classed against the baseline (atc_loop_core).
 add_executable(atc_loop_tests)

@@ -6,7 +6,7 @@
 add_library(atc_loop_core STATIC loss_classes.cpp advice_summary.cpp cleared_prediction.cpp)
 target_include_directories(atc_loop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_features(atc_loop_core PUBLIC cxx_std_20)
-target_link_libraries(atc_loop_core PUBLIC atm_sim atm_service atm_common
+target_link_libraries(atc_loop_core PUBLIC atm_shadow atm_sim atm_service atm_common
                       nlohmann_json::nlohmann_json PRIVATE atc_warnings)
 # --- end atc_loop_core
 

@@ -176,7 +176,8 @@ TrackPicture::TrackPicture(PictureSettings settings, const simulator::Performanc
       max_wall_ahead_ns_(setting_ns(settings.max_wall_ahead_s, "max_wall_ahead_s")),
       track_timeout_ns_(setting_ns(settings.track_timeout_s, "track_timeout_s")) {
   check_gains(settings.gains);
-  if (!(settings.vertical_rate_dead_band_mps >= 0.0 && settings.vertical_rate_dead_band_mps <= 10.0))
+  if (!(settings.vertical_rate_dead_band_mps >= 0.0 &&
+        settings.vertical_rate_dead_band_mps <= 10.0))
     throw std::invalid_argument("track picture: vertical_rate_dead_band_mps must be in [0, 10]");
 }
 
