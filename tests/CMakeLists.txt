@@ -356,9 +356,12 @@ add_test(NAME reproduce_plots COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/re
 set_tests_properties(reproduce_plots PROPERTIES LABELS integration TIMEOUT 120)
 
 # The shadow evaluation (service/shadow, atm_shadow): the ground truth's losses of separation.
-add_executable(atm_shadow_tests shadow/ground_truth_test.cpp)
-target_link_libraries(atm_shadow_tests PRIVATE atm_shadow atm_sim atc_warnings
-                      GTest::gtest_main)
+add_executable(atm_shadow_tests shadow/ground_truth_test.cpp shadow/recorded_traffic_test.cpp
+                                shadow/swiss_day_test.cpp)
+target_link_libraries(atm_shadow_tests PRIVATE atm_shadow atm_recording atm_surveillance atm_sim
+                      atc_warnings tomlplusplus::tomlplusplus GTest::gtest_main)
+target_compile_definitions(atm_shadow_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}"
+                           ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atm_shadow_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # atc-loop: losses of separation on the grid, classed against the baseline (atc_loop_core).

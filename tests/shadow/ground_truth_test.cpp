@@ -274,5 +274,34 @@ TEST(LossesOf, AGapLongerThanTheMaximumIsNotBridged) {
   EXPECT_FALSE(closest_approach(a, b, SeparationMinima{}, 1.0, 30.0).min_h_m.has_value());
 }
 
+// Two aircraft level 900 ft apart, 3 km apart: one level pair, its smallest |dh|; an aircraft
+// climbing past them is never level, one 20 km away is not near.
+TEST(AdjacentLevelPairs, LevelAircraftNearEachOtherOnAdjacentLevelsAreOnePairEach) {
+  constexpr double kFt = 0.3048;
+  const SeparationMinima europe{9260.0, 1000 * kFt};
+  const auto level = [](double alt_m) { return [alt_m](double) { return alt_m; }; };
+  const auto at = [](LatLon p) { return [p](double) { return p; }; };
+  const LatLon near = at_chord(kOrigin, 0.0, 3000.0);
+  const LatLon far = at_chord(kOrigin, 0.0, 20000.0);
+  const std::vector<FlownTrack> tracks{
+      flown("LOW", 0.0, 120.0, 4.0, at(kOrigin), level(38'000 * kFt), 7.62),
+      flown("HIGH", 0.0, 120.0, 4.0, at(near), level(38'900 * kFt), 7.62),
+      flown(
+          "CLIMB", 0.0, 120.0, 4.0, at(near), [](double t) { return 37'000 * kFt + 5.0 * t; },
+          7.62),
+      flown("FAR", 0.0, 120.0, 4.0, at(far), level(39'000 * kFt), 7.62)};
+  const std::vector<LevelPair> pairs = adjacent_level_pairs(tracks, europe, 2 * 9260.0);
+  ASSERT_EQ(pairs.size(), 1U);
+  EXPECT_EQ(pairs[0].pair, "HIGH~LOW");
+  EXPECT_NEAR(pairs[0].dh_m, 900 * kFt, 1e-6);
+  EXPECT_NEAR(pairs[0].h_m, 3000.0, 1.0);
+  EXPECT_DOUBLE_EQ(pairs[0].at_s, 60.0) << "level for the 60 s before";
+  // Within 40 km FAR pairs with LOW (1000 ft apart); with HIGH it is 100 ft apart: not adjacent.
+  const std::vector<LevelPair> wider = adjacent_level_pairs(tracks, europe, 40'000.0);
+  ASSERT_EQ(wider.size(), 2U);
+  EXPECT_EQ(wider[0].pair, "FAR~LOW");
+  EXPECT_NEAR(wider[0].dh_m, 1000 * kFt, 1e-6);
+}
+
 }  // namespace
 }  // namespace atc::shadow

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 namespace atc::shadow {
@@ -163,6 +164,57 @@ PairApproach closest_approach(const FlownTrack& a, const FlownTrack& b,
     if (v < v_m - kOnThresholdM) out.min_h_m = std::min(out.min_h_m.value_or(h), h);
     if (h < minima.horizontal_m - kOnThresholdM) out.min_v_m = std::min(out.min_v_m.value_or(v), v);
   }
+  return out;
+}
+
+std::vector<LevelPair> adjacent_level_pairs(const std::vector<FlownTrack>& tracks,
+                                            const simulator::SeparationMinima& minima,
+                                            double near_m, double level_for_s, double step_s,
+                                            double max_gap_s) {
+  std::vector<LevelPair> out;
+  if (!(step_s > 0.0) || !std::isfinite(step_s)) return out;
+  std::vector<GridTrack> grid;
+  std::vector<std::vector<bool>> level(tracks.size());
+  grid.reserve(tracks.size());
+  const auto window = static_cast<std::size_t>(std::max(0.0, std::ceil(level_for_s / step_s)));
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    grid.push_back(on_grid(tracks[i], step_s, max_gap_s));
+    const std::vector<double>& alt = grid.back().alt_m;
+    const double band_m = std::max(tracks[i].alt_quantum_m, 0.01);
+    level[i].assign(alt.size(), false);
+    for (std::size_t k = window; k < alt.size(); ++k) {
+      bool seen = std::isfinite(alt[k]);  // an instant in a gap is not level, nor one after it
+      double lo = alt[k], hi = alt[k];
+      for (std::size_t j = k - window; j < k && seen; ++j) {
+        seen = std::isfinite(alt[j]);
+        lo = std::min(lo, alt[j]);
+        hi = std::max(hi, alt[j]);
+      }
+      level[i][k] = seen && hi - lo <= band_m;
+    }
+  }
+  const double v_lo = 0.5 * minima.vertical_m, v_hi = 1.5 * minima.vertical_m;
+  for (std::size_t i = 0; i < tracks.size(); ++i) {
+    for (std::size_t j = i + 1; j < tracks.size(); ++j) {
+      const GridTrack& a = grid[i];
+      const GridTrack& b = grid[j];
+      std::optional<LevelPair> pair;
+      for (std::int64_t k = std::max(a.k_lo, b.k_lo); k < std::min(a.k_end(), b.k_end()); ++k) {
+        const auto ia = static_cast<std::size_t>(k - a.k_lo);
+        const auto ib = static_cast<std::size_t>(k - b.k_lo);
+        if (!level[i][ia] || !level[j][ib]) continue;
+        const double v = std::abs(a.alt_m[ia] - b.alt_m[ib]);
+        if (!(v >= v_lo && v <= v_hi) || (pair && v >= pair->dh_m)) continue;
+        const double h = simulator::norm(a.surface[ia] - b.surface[ib]);
+        if (!(h < near_m)) continue;
+        pair =
+            LevelPair{pair_id(tracks[i].id, tracks[j].id), static_cast<double>(k) * step_s, v, h};
+      }
+      if (pair) out.push_back(std::move(*pair));
+    }
+  }
+  std::sort(out.begin(), out.end(),
+            [](const LevelPair& x, const LevelPair& y) { return x.pair < y.pair; });
   return out;
 }
 

@@ -80,4 +80,24 @@ PairApproach closest_approach(const FlownTrack& a, const FlownTrack& b,
                               const simulator::SeparationMinima& minima, double step_s = 1.0,
                               double max_gap_s = kEveryGap);
 
+/// Two aircraft level on adjacent levels near each other: the smallest |dh| seen while both held
+/// their levels within `near_m` horizontally. How far apart real altimetry reads adjacent levels,
+/// from which the altimetry tolerance is set (docs/ICD.md "Separation").
+struct LevelPair {
+  std::string pair;   ///< the two ids in sorted order joined by '~'
+  double at_s = 0.0;  ///< the grid instant of the smallest |dh|, s
+  double dh_m = 0.0;  ///< that |dh|, m
+  double h_m = 0.0;   ///< the horizontal distance then, m
+};
+
+/// The pairs of `tracks` that were at some instant both level (each altitude within its track's
+/// quantum, at least 1 cm, of every altitude it had over the `level_for_s` before), under
+/// `near_m` apart horizontally and between minima.vertical_m / 2 and 1.5 x minima.vertical_m
+/// apart vertically: one pair a line, its smallest |dh| over those instants. Grid, interpolation
+/// and gaps as losses_of(). Sorted by pair; empty if step_s is not positive and finite.
+std::vector<LevelPair> adjacent_level_pairs(const std::vector<FlownTrack>& tracks,
+                                            const simulator::SeparationMinima& minima,
+                                            double near_m, double level_for_s = 60.0,
+                                            double step_s = 1.0, double max_gap_s = kEveryGap);
+
 }  // namespace atc::shadow

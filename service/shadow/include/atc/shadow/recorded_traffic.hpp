@@ -1,0 +1,33 @@
+// A recording's tracks as the ground truth reads them: one FlownTrack per track id, in data time,
+// and what the traffic amounts to (flights, samples, flight hours).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "atc/recording/recording_reader.hpp"
+#include "atc/shadow/ground_truth.hpp"
+
+namespace atc::shadow {
+
+/// A gap between two samples of a track longer than this is not bridged (docs/ICD.md, "Shadow
+/// report": positions are interpolated to 1 s between samples, gaps over 30 s are not).
+inline constexpr double kMaxGapS = 30.0;
+
+struct RecordedTraffic {
+  std::int64_t epoch_ns = 0;        ///< t_s = 0: the first sample's data time (0 if none)
+  std::vector<FlownTrack> tracks;   ///< sorted by id; samples in data time order
+  std::uint64_t track_samples = 0;  ///< rows read (disposes are not samples)
+};
+
+/// The `tracks` rows of `recording` in `window`. A track's alt_quantum_m is the coarsest its
+/// samples report (a fused track mixes sources). Throws recording::RecordingError as the reader
+/// does.
+RecordedTraffic read_traffic(const recording::RecordingReader& recording,
+                             const recording::DataWindow& window = {});
+
+/// The hours the tracks were seen: each track's time from its first sample to its last, less
+/// the gaps over max_gap_s.
+double flight_hours(const std::vector<FlownTrack>& tracks, double max_gap_s = kMaxGapS);
+
+}  // namespace atc::shadow
