@@ -20,6 +20,7 @@ install(FILES deploy/dds/local.xml deploy/dds/local-udp.xml deploy/dds/local-shm
               deploy/dds/discovery-client.xml
         DESTINATION ${ATC_DATA_DIR}/dds)
 install(FILES docs/ICD.md DESTINATION ${ATC_DOC_DIR})
+install(FILES deploy/config/advisor-europe.toml DESTINATION ${ATC_DOC_DIR}/examples)
 
 # The configuration as shipped, but for the model path (relative to a checkout in the file).
 set(ATC_CONFIG_SOURCE ${PROJECT_SOURCE_DIR}/deploy/config/advisor.toml)

@@ -37,6 +37,8 @@ for f in "$model" "$root$data/dds/local.xml" "$root$data/dds/local-udp.xml" \
          "$root$sysconf/atc-advisor.env"; do
   [ -f "$f" ] || fail "not installed: $f"
 done
+[ -n "$(find "$root" -path '*/doc/atc/examples/advisor-europe.toml')" ] ||
+  fail "not installed: doc/atc/examples/advisor-europe.toml"
 # The installed configuration and model check out, and the profile is found from the program's
 # place (no ATC_DDS_PROFILES). The model id: the first 12 hex digits of the file's SHA-256.
 model_id=$(sha256sum "$model" | cut -c1-12)

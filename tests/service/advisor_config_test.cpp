@@ -110,6 +110,26 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_EQ(c.source, "built-in defaults");
 }
 
+// The Europe example reads cleanly: 5 NM, 1000 ft, flight levels, its altimetry (figures from
+// tests/shadow/swiss_day_test.cpp); every other key its default.
+TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
+  const AdvisorConfig europe =
+      read_advisor_config(fs::path(ATC_PROJECT_DIR) / "deploy/config/advisor-europe.toml");
+  EXPECT_DOUBLE_EQ(europe.separation_h_m, 9260.0);
+  EXPECT_DOUBLE_EQ(europe.separation_v_m, 304.8);
+  EXPECT_EQ(europe.level_system, LevelSystem::kFeet);
+  EXPECT_DOUBLE_EQ(europe.separation_tolerance_m, 30.48);
+  EXPECT_DOUBLE_EQ(europe.vertical_rate_dead_band_mps, 0.762);
+  AdvisorConfig rest = europe;
+  rest.separation_h_m = AdvisorConfig{}.separation_h_m;
+  rest.separation_v_m = AdvisorConfig{}.separation_v_m;
+  rest.level_system = AdvisorConfig{}.level_system;
+  rest.separation_tolerance_m = AdvisorConfig{}.separation_tolerance_m;
+  rest.vertical_rate_dead_band_mps = AdvisorConfig{}.vertical_rate_dead_band_mps;
+  rest.source = AdvisorConfig{}.source;
+  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those five is set";
+}
+
 TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
   const fs::path path = fs::path(ATC_PROJECT_DIR) / "deploy/config/advisor.toml";
   const AdvisorConfig shipped = read_advisor_config(path);
