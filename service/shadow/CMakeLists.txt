@@ -2,7 +2,8 @@
 # of a recording's tracks, judged by the ICD's separation test alone, never by the service's own
 # predictions, so it links neither atm_service nor atm_policy (tests/layering). atc-loop counts
 # its flights' losses with the same ground truth.
-add_library(atm_shadow STATIC src/ground_truth.cpp src/recorded_traffic.cpp)
+add_library(atm_shadow STATIC src/alerts.cpp src/data_clock.cpp src/ground_truth.cpp
+                              src/recorded_traffic.cpp)
 target_include_directories(atm_shadow PUBLIC include)
 target_compile_features(atm_shadow PUBLIC cxx_std_20)
 target_link_libraries(atm_shadow PUBLIC atm_recording atm_sim PRIVATE atc_warnings)

@@ -15,10 +15,12 @@ RecordedTraffic read_traffic(const recording::RecordingReader& recording,
   recording::RecordingCursor rows = recording.read(tables, window);
   RecordedTraffic out;
   std::map<std::string, FlownTrack> by_id;
+  std::vector<std::pair<std::int64_t, std::int64_t>> received_and_data_ns;
   bool first = true;
   while (const std::optional<recording::RecordedSample> row = rows.next()) {
     if (row->disposed) continue;
     const auto& t = std::get<icd::Track>(row->message);
+    received_and_data_ns.emplace_back(row->received_ns, t.time_ns);
     if (first) {
       out.epoch_ns = t.time_ns;
       first = false;
@@ -32,6 +34,7 @@ RecordedTraffic read_traffic(const recording::RecordingReader& recording,
   }
   out.tracks.reserve(by_id.size());
   for (auto& [id, track] : by_id) out.tracks.push_back(std::move(track));
+  out.clock = DataClock(std::move(received_and_data_ns));
   return out;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "atc/recording/recording_reader.hpp"
+#include "atc/shadow/data_clock.hpp"
 #include "atc/shadow/ground_truth.hpp"
 
 namespace atc::shadow {
@@ -18,6 +19,7 @@ struct RecordedTraffic {
   std::int64_t epoch_ns = 0;        ///< t_s = 0: the first sample's data time (0 if none)
   std::vector<FlownTrack> tracks;   ///< sorted by id; samples in data time order
   std::uint64_t track_samples = 0;  ///< rows read (disposes are not samples)
+  DataClock clock{{}};              ///< the recording's data clock, from these rows
 };
 
 /// The `tracks` rows of `recording` in `window`. A track's alt_quantum_m is the coarsest its

@@ -1,0 +1,57 @@
+// The service's alerts as a recording holds them, judged against the ground truth's losses
+// (docs/ICD.md "Shadow report"): an alert is a conflict id from its first PREDICTED publication
+// to its ENDED one (raised again within 60 s of its end: the same alert), timed on the data
+// clock of the recording.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "atc/recording/recording_reader.hpp"
+#include "atc/shadow/data_clock.hpp"
+#include "atc/shadow/ground_truth.hpp"
+
+namespace atc::shadow {
+
+/// The same pair raised again within this long (data s) of its alert's end is the same alert.
+inline constexpr double kRaisedAgainS = 60.0;
+/// An actual loss of the pair starting up to this long (s) after the alert's last predicted end
+/// of loss makes the alert a hit.
+inline constexpr double kHitAfterS = 120.0;
+
+/// One alert. Times in s from the traffic's epoch (RecordedTraffic::epoch_ns).
+struct Alert {
+  std::string conflict_id;  ///< the pair's ids sorted, joined by '~'
+  std::string track_a, track_b;
+  double detected_s = 0.0;        ///< its first publication's detected_time_ns
+  double predicted_loss_s = 0.0;  ///< its first publication's los_time_ns
+  double last_los_end_s = 0.0;    ///< the last los_end_time_ns it published
+  double ended_s = 0.0;           ///< the data time its ENDED publication was received at
+  bool ended = false;             ///< false: the recording stops before it ended
+  int raised = 1;                 ///< times raised (again within kRaisedAgainS: the same alert)
+};
+
+/// The alerts of the conflicts rows in `recording` (every row, in the order recorded), timed by
+/// `clock` relative to `epoch_ns`. Sorted by detection, then id.
+std::vector<Alert> read_alerts(const recording::RecordingReader& recording, const DataClock& clock,
+                               std::int64_t epoch_ns);
+
+/// How an alert turned out, as far as the ground truth alone tells: a hit (an actual loss of the
+/// pair starting between detection and last_los_end_s + kHitAfterS, or in progress at
+/// detection), else relevant (the pair came within 1.5 x the horizontal minimum while vertically
+/// within the separation test's threshold, in that window), else neither (valid or nuisance:
+/// telling them apart needs the manoeuvres seen, not done yet).
+enum class AlertOutcome { kHit, kRelevant, kNeither };
+
+/// The outcome of `alert` given the actual `losses` (losses_of()) and the pair's tracks.
+AlertOutcome outcome_of(const Alert& alert, const std::vector<Loss>& losses, const FlownTrack& a,
+                        const FlownTrack& b, const simulator::SeparationMinima& minima,
+                        double max_gap_s);
+
+/// Whether `loss` was missed: no alert of its pair detected at least `min_warning_s` before it
+/// began and still up then (not ended before that moment).
+bool missed(const Loss& loss, const std::vector<Alert>& alerts, double min_warning_s = 120.0);
+
+}  // namespace atc::shadow

@@ -1,0 +1,154 @@
+// Alerts from a hand-made recording whose answers are known: each conflict id one alert from its
+// first publication to its ENDED one, raised again within 60 s the same alert, its ENDED timed
+// by the recording's data clock; a hit, a relevant alert, one that is neither; a late alert's
+// loss missed.
+#include "atc/shadow/alerts.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <map>
+#include <string>
+
+#include "atc/recording/recording_writer.hpp"
+#include "atc/shadow/recorded_traffic.hpp"
+#include "atc/simulator/geodesy.hpp"
+
+namespace atc::shadow {
+namespace {
+
+constexpr std::int64_t kS = 1'000'000'000;
+constexpr std::int64_t kT0 = 1'533'099'600 * kS;  // 2018-08-01T05:00:00Z
+constexpr std::int64_t kLag = kS / 10;            // the recorder hears a sample 0.1 s late
+constexpr double kLevelM = 11'000.0;
+constexpr simulator::LatLon kOrigin{47.0, 8.0};
+
+// A track flying from `start` on `course_deg` at 200 m/s, sampled every 4 s from 0 to 600 s.
+void fly(recording::RecordingWriter& w, const std::string& id, simulator::LatLon start,
+         double course_deg) {
+  for (int t = 0; t <= 600; t += 4) {
+    icd::Track s;
+    s.track_id = id;
+    s.time_ns = kT0 + t * kS;
+    const simulator::LatLon p = simulator::destination(start, course_deg, 200.0 * t);
+    s.lat_deg = p.lat_deg;
+    s.lon_deg = p.lon_deg;
+    s.alt_m = kLevelM;
+    s.alt_quantum_m = 7.62;
+    s.gs_mps = 200.0;
+    s.track_deg = course_deg;
+    w.append(s, s.time_ns + kLag, false);
+  }
+}
+
+void publish(recording::RecordingWriter& w, const std::string& a, const std::string& b,
+             double detected_s, double los_s, double los_end_s, icd::ConflictState state,
+             double at_s) {
+  icd::Conflict c;
+  c.conflict_id = a + "~" + b;
+  c.track_a = a;
+  c.track_b = b;
+  c.detected_time_ns = kT0 + static_cast<std::int64_t>(detected_s * 1e9);
+  c.los_time_ns = kT0 + static_cast<std::int64_t>(los_s * 1e9);
+  c.los_end_time_ns = kT0 + static_cast<std::int64_t>(los_end_s * 1e9);
+  c.state = state;
+  w.append(c, kT0 + static_cast<std::int64_t>(at_s * 1e9) + kLag,
+           state == icd::ConflictState::kEnded);
+}
+
+class AlertsOfARecording : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ = std::filesystem::temp_directory_path() /
+            ("atc-shadow-alerts-" + std::to_string(::getpid()) + ".db");
+    std::filesystem::remove(path_);
+    recording::RecordingWriter w(path_, {"test", "0", "", "{}", {}, kT0});
+    // AAA and BBB head-on, 120 km apart: in loss (under 10 km) from 276 s to 324 s.
+    fly(w, "AAA", kOrigin, 90.0);
+    fly(w, "BBB", simulator::destination(kOrigin, 90.0, 120'000.0), 270.0);
+    // CCC and DDD on parallel tracks 12 km apart: within 15 km all along, never in loss.
+    fly(w, "CCC", simulator::destination(kOrigin, 0.0, 50'000.0), 90.0);
+    fly(w, "DDD", simulator::destination(kOrigin, 0.0, 62'000.0), 90.0);
+    // EEE and FFF far apart.
+    fly(w, "EEE", simulator::destination(kOrigin, 180.0, 100'000.0), 90.0);
+    fly(w, "FFF", simulator::destination(kOrigin, 180.0, 200'000.0), 90.0);
+    using enum icd::ConflictState;
+    // AAA~BBB: detected 60 s before its loss only (late), ended after it.
+    publish(w, "AAA", "BBB", 216.0, 276.0, 324.0, kPredicted, 216.0);
+    publish(w, "AAA", "BBB", 216.0, 277.0, 323.0, kPredicted, 220.0);
+    publish(w, "AAA", "BBB", 216.0, 277.0, 323.0, kEnded, 330.0);
+    // CCC~DDD: raised, ended, raised again 40 s later (the same alert), ended.
+    publish(w, "CCC", "DDD", 100.0, 400.0, 420.0, kPredicted, 100.0);
+    publish(w, "CCC", "DDD", 100.0, 400.0, 420.0, kEnded, 150.0);
+    publish(w, "CCC", "DDD", 190.0, 410.0, 430.0, kPredicted, 190.0);
+    publish(w, "CCC", "DDD", 190.0, 410.0, 430.0, kEnded, 200.0);
+    // EEE~FFF: raised twice, 100 s apart: two alerts; the second never ends.
+    publish(w, "EEE", "FFF", 10.0, 300.0, 310.0, kPredicted, 10.0);
+    publish(w, "EEE", "FFF", 10.0, 300.0, 310.0, kEnded, 20.0);
+    publish(w, "EEE", "FFF", 120.0, 400.0, 410.0, kPredicted, 120.0);
+    w.commit(kT0 + 700 * kS);
+  }
+  void TearDown() override {
+    for (const char* tail : {"", "-wal", "-shm"}) std::filesystem::remove(path_ + tail);
+  }
+  std::string path_;
+};
+
+TEST_F(AlertsOfARecording, EachConflictIsOneAlertTimedOnTheDataClock) {
+  const recording::RecordingReader reader(path_);
+  const RecordedTraffic traffic = read_traffic(reader);
+  ASSERT_EQ(traffic.epoch_ns, kT0);
+  EXPECT_EQ(traffic.clock.at(kT0 + 330 * kS + kLag), kT0 + 328 * kS) << "the newest track then";
+  EXPECT_FALSE(traffic.clock.at(kT0).has_value()) << "before the first track";
+  const std::vector<Alert> alerts = read_alerts(reader, traffic.clock, traffic.epoch_ns);
+  ASSERT_EQ(alerts.size(), 4U);
+  const Alert& efff = alerts[0];
+  EXPECT_EQ(efff.conflict_id, "EEE~FFF");
+  EXPECT_DOUBLE_EQ(efff.detected_s, 10.0);
+  EXPECT_DOUBLE_EQ(efff.ended_s, 20.0);
+  const Alert& cd = alerts[1];
+  EXPECT_EQ(cd.conflict_id, "CCC~DDD");
+  EXPECT_EQ(cd.raised, 2) << "raised again 40 s after its end";
+  EXPECT_DOUBLE_EQ(cd.detected_s, 100.0);
+  EXPECT_DOUBLE_EQ(cd.ended_s, 200.0);
+  EXPECT_DOUBLE_EQ(cd.last_los_end_s, 430.0);
+  EXPECT_EQ(alerts[2].conflict_id, "EEE~FFF");
+  EXPECT_FALSE(alerts[2].ended);
+  const Alert& ab = alerts[3];
+  EXPECT_EQ(ab.conflict_id, "AAA~BBB");
+  EXPECT_DOUBLE_EQ(ab.detected_s, 216.0);
+  EXPECT_DOUBLE_EQ(ab.predicted_loss_s, 276.0);
+  EXPECT_DOUBLE_EQ(ab.last_los_end_s, 323.0);
+  EXPECT_DOUBLE_EQ(ab.ended_s, 328.0);
+}
+
+TEST_F(AlertsOfARecording, AHitARelevantAlertOneThatIsNeitherAndALateAlertsLossMissed) {
+  const recording::RecordingReader reader(path_);
+  const RecordedTraffic traffic = read_traffic(reader);
+  const std::vector<Alert> alerts = read_alerts(reader, traffic.clock, traffic.epoch_ns);
+  std::map<std::string, const FlownTrack*> by_id;
+  for (const FlownTrack& t : traffic.tracks) by_id[t.id] = &t;
+  const simulator::SeparationMinima minima;
+  const std::vector<Loss> losses = losses_of(traffic.tracks, minima, 1.0, kMaxGapS);
+  ASSERT_EQ(losses.size(), 1U);
+  EXPECT_EQ(losses[0].pair, "AAA~BBB");
+  EXPECT_DOUBLE_EQ(losses[0].begin_s, 276.0);
+  const auto outcome = [&](const Alert& a) {
+    return outcome_of(a, losses, *by_id.at(a.track_a), *by_id.at(a.track_b), minima, kMaxGapS);
+  };
+  EXPECT_EQ(outcome(alerts[3]), AlertOutcome::kHit);
+  EXPECT_EQ(outcome(alerts[1]), AlertOutcome::kRelevant) << "12 km apart: within 15 km";
+  EXPECT_EQ(outcome(alerts[0]), AlertOutcome::kNeither);
+  EXPECT_TRUE(missed(losses[0], alerts)) << "detected 60 s before the loss, not 120";
+  EXPECT_FALSE(missed(losses[0], alerts, 60.0));
+  Alert early = alerts[3];
+  early.detected_s = 150.0;
+  EXPECT_FALSE(missed(losses[0], {early}));
+  early.ended = true;
+  early.ended_s = 151.0;
+  EXPECT_TRUE(missed(losses[0], {early})) << "ended before the warning was due";
+}
+
+}  // namespace
+}  // namespace atc::shadow
