@@ -3,6 +3,7 @@
 # predictions, so it links neither atm_service nor atm_policy (tests/layering). atc-loop counts
 # its flights' losses with the same ground truth.
 add_library(atm_shadow STATIC src/alerts.cpp src/data_clock.cpp src/ground_truth.cpp
+                              src/manoeuvres.cpp
                               src/recorded_traffic.cpp)
 target_include_directories(atm_shadow PUBLIC include)
 target_compile_features(atm_shadow PUBLIC cxx_std_20)

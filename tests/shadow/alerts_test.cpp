@@ -1,14 +1,13 @@
 // Alerts from a hand-made recording whose answers are known: each conflict id one alert from its
 // first publication to its ENDED one, raised again within 60 s the same alert, its ENDED timed
-// by the recording's data clock; a hit, a relevant alert, one that is neither; a late alert's
-// loss missed.
+// by the recording's data clock; a hit, a valid alert (a climb removed the loss), a relevant
+// one, a nuisance; a late alert's loss missed.
 #include "atc/shadow/alerts.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
-#include <map>
 #include <string>
 
 #include "atc/recording/recording_writer.hpp"
@@ -24,9 +23,10 @@ constexpr std::int64_t kLag = kS / 10;            // the recorder hears a sample
 constexpr double kLevelM = 11'000.0;
 constexpr simulator::LatLon kOrigin{47.0, 8.0};
 
-// A track flying from `start` on `course_deg` at 200 m/s, sampled every 4 s from 0 to 600 s.
+// A track flying from `start` on `course_deg` at 200 m/s, sampled every 4 s from 0 to 600 s,
+// level, or climbing at 5 m/s from `climb_from_s`.
 void fly(recording::RecordingWriter& w, const std::string& id, simulator::LatLon start,
-         double course_deg) {
+         double course_deg, double climb_from_s = 1e9) {
   for (int t = 0; t <= 600; t += 4) {
     icd::Track s;
     s.track_id = id;
@@ -34,7 +34,9 @@ void fly(recording::RecordingWriter& w, const std::string& id, simulator::LatLon
     const simulator::LatLon p = simulator::destination(start, course_deg, 200.0 * t);
     s.lat_deg = p.lat_deg;
     s.lon_deg = p.lon_deg;
-    s.alt_m = kLevelM;
+    const bool climbing = t > climb_from_s;
+    s.alt_m = kLevelM + (climbing ? 5.0 * (t - climb_from_s) : 0.0);
+    s.vs_mps = climbing ? 5.0 : 0.0;
     s.alt_quantum_m = 7.62;
     s.gs_mps = 200.0;
     s.track_deg = course_deg;
@@ -70,6 +72,11 @@ class AlertsOfARecording : public ::testing::Test {
     // CCC and DDD on parallel tracks 12 km apart: within 15 km all along, never in loss.
     fly(w, "CCC", simulator::destination(kOrigin, 0.0, 50'000.0), 90.0);
     fly(w, "DDD", simulator::destination(kOrigin, 0.0, 62'000.0), 90.0);
+    // GGG and HHH head-on 100 km south, but GGG climbs from 200 s: 380 m above HHH by 276 s.
+    fly(w, "GGG", simulator::destination(kOrigin, 180.0, 50'000.0), 90.0, 200.0);
+    fly(w, "HHH",
+        simulator::destination(simulator::destination(kOrigin, 180.0, 50'000.0), 90.0, 120'000.0),
+        270.0);
     // EEE and FFF far apart.
     fly(w, "EEE", simulator::destination(kOrigin, 180.0, 100'000.0), 90.0);
     fly(w, "FFF", simulator::destination(kOrigin, 180.0, 200'000.0), 90.0);
@@ -83,6 +90,9 @@ class AlertsOfARecording : public ::testing::Test {
     publish(w, "CCC", "DDD", 100.0, 400.0, 420.0, kEnded, 150.0);
     publish(w, "CCC", "DDD", 190.0, 410.0, 430.0, kPredicted, 190.0);
     publish(w, "CCC", "DDD", 190.0, 410.0, 430.0, kEnded, 200.0);
+    // GGG~HHH: detected before GGG's climb, which removed the loss.
+    publish(w, "GGG", "HHH", 150.0, 276.0, 324.0, kPredicted, 150.0);
+    publish(w, "GGG", "HHH", 150.0, 276.0, 324.0, kEnded, 240.0);
     // EEE~FFF: raised twice, 100 s apart: two alerts; the second never ends.
     publish(w, "EEE", "FFF", 10.0, 300.0, 310.0, kPredicted, 10.0);
     publish(w, "EEE", "FFF", 10.0, 300.0, 310.0, kEnded, 20.0);
@@ -102,7 +112,7 @@ TEST_F(AlertsOfARecording, EachConflictIsOneAlertTimedOnTheDataClock) {
   EXPECT_EQ(traffic.clock.at(kT0 + 330 * kS + kLag), kT0 + 328 * kS) << "the newest track then";
   EXPECT_FALSE(traffic.clock.at(kT0).has_value()) << "before the first track";
   const std::vector<Alert> alerts = read_alerts(reader, traffic.clock, traffic.epoch_ns);
-  ASSERT_EQ(alerts.size(), 4U);
+  ASSERT_EQ(alerts.size(), 5U);
   const Alert& efff = alerts[0];
   EXPECT_EQ(efff.conflict_id, "EEE~FFF");
   EXPECT_DOUBLE_EQ(efff.detected_s, 10.0);
@@ -115,7 +125,8 @@ TEST_F(AlertsOfARecording, EachConflictIsOneAlertTimedOnTheDataClock) {
   EXPECT_DOUBLE_EQ(cd.last_los_end_s, 430.0);
   EXPECT_EQ(alerts[2].conflict_id, "EEE~FFF");
   EXPECT_FALSE(alerts[2].ended);
-  const Alert& ab = alerts[3];
+  EXPECT_EQ(alerts[3].conflict_id, "GGG~HHH");
+  const Alert& ab = alerts[4];
   EXPECT_EQ(ab.conflict_id, "AAA~BBB");
   EXPECT_DOUBLE_EQ(ab.detected_s, 216.0);
   EXPECT_DOUBLE_EQ(ab.predicted_loss_s, 276.0);
@@ -123,26 +134,27 @@ TEST_F(AlertsOfARecording, EachConflictIsOneAlertTimedOnTheDataClock) {
   EXPECT_DOUBLE_EQ(ab.ended_s, 328.0);
 }
 
-TEST_F(AlertsOfARecording, AHitARelevantAlertOneThatIsNeitherAndALateAlertsLossMissed) {
+TEST_F(AlertsOfARecording, AHitAValidARelevantAndANuisanceAlertAndALateAlertsLossMissed) {
   const recording::RecordingReader reader(path_);
   const RecordedTraffic traffic = read_traffic(reader);
   const std::vector<Alert> alerts = read_alerts(reader, traffic.clock, traffic.epoch_ns);
-  std::map<std::string, const FlownTrack*> by_id;
-  for (const FlownTrack& t : traffic.tracks) by_id[t.id] = &t;
   const simulator::SeparationMinima minima;
   const std::vector<Loss> losses = losses_of(traffic.tracks, minima, 1.0, kMaxGapS);
-  ASSERT_EQ(losses.size(), 1U);
+  ASSERT_EQ(losses.size(), 1U) << "GGG's climb removed its loss";
   EXPECT_EQ(losses[0].pair, "AAA~BBB");
   EXPECT_DOUBLE_EQ(losses[0].begin_s, 276.0);
-  const auto outcome = [&](const Alert& a) {
-    return outcome_of(a, losses, *by_id.at(a.track_a), *by_id.at(a.track_b), minima, kMaxGapS);
-  };
-  EXPECT_EQ(outcome(alerts[3]), AlertOutcome::kHit);
+  const auto outcome = [&](const Alert& a) { return outcome_of(a, losses, traffic, minima); };
+  EXPECT_EQ(outcome(alerts[4]), AlertOutcome::kHit);
+  EXPECT_EQ(outcome(alerts[3]), AlertOutcome::kValid) << "straight on from 200 s: a loss at 276 s";
   EXPECT_EQ(outcome(alerts[1]), AlertOutcome::kRelevant) << "12 km apart: within 15 km";
-  EXPECT_EQ(outcome(alerts[0]), AlertOutcome::kNeither);
+  EXPECT_EQ(outcome(alerts[0]), AlertOutcome::kNuisance);
+  EXPECT_EQ(to_string(AlertOutcome::kValid), "valid");
+  Alert stranger = alerts[0];
+  stranger.track_a = "ZZZ";
+  EXPECT_EQ(outcome(stranger), AlertOutcome::kNuisance) << "an aircraft not in the tracks";
   EXPECT_TRUE(missed(losses[0], alerts)) << "detected 60 s before the loss, not 120";
   EXPECT_FALSE(missed(losses[0], alerts, 60.0));
-  Alert early = alerts[3];
+  Alert early = alerts[4];
   early.detected_s = 150.0;
   EXPECT_FALSE(missed(losses[0], {early}));
   early.ended = true;

@@ -3,15 +3,28 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <map>
 #include <tuple>
+#include <utility>
 #include <variant>
+
+#include "atc/shadow/manoeuvres.hpp"
 
 namespace atc::shadow {
 namespace {
 
 double seconds(std::int64_t t_ns, std::int64_t epoch_ns) {
   return static_cast<double>(t_ns - epoch_ns) * 1e-9;
+}
+
+/// The last state at or before t_s, or nullptr.
+const simulator::StateVector* last_at_or_before(const std::vector<simulator::StateVector>& states,
+                                                double t_s) {
+  const auto after =
+      std::upper_bound(states.begin(), states.end(), t_s,
+                       [](double t, const simulator::StateVector& s) { return t < s.t_s; });
+  return after == states.begin() ? nullptr : &*std::prev(after);
 }
 
 struct ConflictRow {
@@ -32,7 +45,8 @@ std::vector<Alert> read_alerts(const recording::RecordingReader& recording, cons
   std::size_t order = 0;
   while (std::optional<recording::RecordedSample> row = rows.next()) {
     auto& c = std::get<icd::Conflict>(row->message);
-    by_id[c.conflict_id].push_back({row->received_ns, order++, std::move(c), row->disposed});
+    const std::string id = c.conflict_id;
+    by_id[id].push_back({row->received_ns, order++, std::move(c), row->disposed});
   }
   std::vector<Alert> out;
   for (auto& [id, history] : by_id) {
@@ -47,20 +61,17 @@ std::vector<Alert> read_alerts(const recording::RecordingReader& recording, cons
         if (!open) continue;
         open->ended = true;
         open->ended_s = seconds(clock.at(r.received_ns).value_or(epoch_ns), epoch_ns);
-        closed = std::move(open);
-        open.reset();
+        closed = std::exchange(open, std::nullopt);
         continue;
       }
       const double detected_s = seconds(c.detected_time_ns, epoch_ns);
       if (!open) {
         if (closed && detected_s - closed->ended_s <= kRaisedAgainS) {
-          open = std::move(closed);
-          closed.reset();
+          open = std::exchange(closed, std::nullopt);
           open->ended = false;
           ++open->raised;
         } else {
-          if (closed) out.push_back(std::move(*closed));
-          closed.reset();
+          if (closed) out.push_back(*std::exchange(closed, std::nullopt));
           open = Alert{c.conflict_id, c.track_a, c.track_b, detected_s,
                        seconds(c.los_time_ns, epoch_ns)};
         }
@@ -76,22 +87,50 @@ std::vector<Alert> read_alerts(const recording::RecordingReader& recording, cons
   return out;
 }
 
-AlertOutcome outcome_of(const Alert& alert, const std::vector<Loss>& losses, const FlownTrack& a,
-                        const FlownTrack& b, const simulator::SeparationMinima& minima,
+std::string_view to_string(AlertOutcome outcome) noexcept {
+  switch (outcome) {
+    case AlertOutcome::kHit:
+      return "hit";
+    case AlertOutcome::kValid:
+      return "valid";
+    case AlertOutcome::kRelevant:
+      return "relevant";
+    case AlertOutcome::kNuisance:
+      return "nuisance";
+  }
+  return "nuisance";
+}
+
+AlertOutcome outcome_of(const Alert& alert, const std::vector<Loss>& losses,
+                        const RecordedTraffic& traffic, const simulator::SeparationMinima& minima,
                         double max_gap_s) {
   const double window_end_s = alert.last_los_end_s + kHitAfterS;
-  const auto in_window = [&](const Loss& l) {
+  for (const Loss& l : losses) {
     const bool starts_in = l.begin_s >= alert.detected_s && l.begin_s <= window_end_s;
     const bool in_progress = l.begin_s <= alert.detected_s && l.end_s >= alert.detected_s;
-    return starts_in || in_progress;
-  };
-  for (const Loss& l : losses)
-    if (l.pair == alert.conflict_id && in_window(l)) return AlertOutcome::kHit;
+    if (l.pair == alert.conflict_id && (starts_in || in_progress)) return AlertOutcome::kHit;
+  }
+  const std::optional<std::size_t> a = track_index(traffic, alert.track_a);
+  const std::optional<std::size_t> b = track_index(traffic, alert.track_b);
+  if (!a || !b) return AlertOutcome::kNuisance;
+  const std::vector<simulator::StateVector>& sa = traffic.states[*a];
+  const std::vector<simulator::StateVector>& sb = traffic.states[*b];
+  for (const std::vector<simulator::StateVector>* own : {&sa, &sb})
+    for (const Manoeuvre& m : manoeuvres_of(*own)) {
+      if (m.begin_s <= alert.detected_s || m.begin_s > window_end_s) continue;
+      const simulator::StateVector* before_a = last_at_or_before(sa, m.begin_s);
+      const simulator::StateVector* before_b = last_at_or_before(sb, m.begin_s);
+      if (before_a == nullptr || before_b == nullptr) continue;
+      const double from_s = std::max(before_a->t_s, before_b->t_s);
+      if (simulator::analyze_state_pair(*before_a, *before_b, from_s, window_end_s - from_s, minima)
+              .loss)
+        return AlertOutcome::kValid;
+    }
   simulator::SeparationMinima near = minima;
   near.horizontal_m *= 1.5;
-  for (const Loss& l : losses_of({a, b}, near, 1.0, max_gap_s))
+  for (const Loss& l : losses_of({traffic.tracks[*a], traffic.tracks[*b]}, near, 1.0, max_gap_s))
     if (l.begin_s <= window_end_s && l.end_s >= alert.detected_s) return AlertOutcome::kRelevant;
-  return AlertOutcome::kNeither;
+  return AlertOutcome::kNuisance;
 }
 
 bool missed(const Loss& loss, const std::vector<Alert>& alerts, double min_warning_s) {

@@ -14,7 +14,7 @@ RecordedTraffic read_traffic(const recording::RecordingReader& recording,
   const std::array<const recording::TableSchema*, 1> tables{&recording::table_schema<icd::Track>()};
   recording::RecordingCursor rows = recording.read(tables, window);
   RecordedTraffic out;
-  std::map<std::string, FlownTrack> by_id;
+  std::map<std::string, std::pair<FlownTrack, std::vector<simulator::StateVector>>> by_id;
   std::vector<std::pair<std::int64_t, std::int64_t>> received_and_data_ns;
   bool first = true;
   while (const std::optional<recording::RecordedSample> row = rows.next()) {
@@ -25,17 +25,31 @@ RecordedTraffic read_traffic(const recording::RecordingReader& recording,
       out.epoch_ns = t.time_ns;
       first = false;
     }
-    FlownTrack& track = by_id[t.track_id];
+    auto& [track, states] = by_id[t.track_id];
     track.id = t.track_id;
     track.alt_quantum_m = std::max(track.alt_quantum_m, t.alt_quantum_m);
-    track.samples.push_back(
-        {static_cast<double>(t.time_ns - out.epoch_ns) * 1e-9, {t.lat_deg, t.lon_deg}, t.alt_m});
+    const double t_s = static_cast<double>(t.time_ns - out.epoch_ns) * 1e-9;
+    track.samples.push_back({t_s, {t.lat_deg, t.lon_deg}, t.alt_m});
+    states.push_back(
+        {t_s, {t.lat_deg, t.lon_deg}, t.alt_m, t.alt_quantum_m, t.gs_mps, t.track_deg, t.vs_mps});
     ++out.track_samples;
   }
   out.tracks.reserve(by_id.size());
-  for (auto& [id, track] : by_id) out.tracks.push_back(std::move(track));
+  out.states.reserve(by_id.size());
+  for (auto& [id, track_and_states] : by_id) {
+    out.tracks.push_back(std::move(track_and_states.first));
+    out.states.push_back(std::move(track_and_states.second));
+  }
   out.clock = DataClock(std::move(received_and_data_ns));
   return out;
+}
+
+std::optional<std::size_t> track_index(const RecordedTraffic& traffic, const std::string& id) {
+  const auto at = std::lower_bound(
+      traffic.tracks.begin(), traffic.tracks.end(), id,
+      [](const FlownTrack& t, const std::string& wanted) { return t.id < wanted; });
+  if (at == traffic.tracks.end() || at->id != id) return std::nullopt;
+  return static_cast<std::size_t>(at - traffic.tracks.begin());
 }
 
 double flight_hours(const std::vector<FlownTrack>& tracks, double max_gap_s) {

@@ -7,11 +7,13 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "atc/recording/recording_reader.hpp"
 #include "atc/shadow/data_clock.hpp"
 #include "atc/shadow/ground_truth.hpp"
+#include "atc/shadow/recorded_traffic.hpp"
 
 namespace atc::shadow {
 
@@ -38,17 +40,23 @@ struct Alert {
 std::vector<Alert> read_alerts(const recording::RecordingReader& recording, const DataClock& clock,
                                std::int64_t epoch_ns);
 
-/// How an alert turned out, as far as the ground truth alone tells: a hit (an actual loss of the
-/// pair starting between detection and last_los_end_s + kHitAfterS, or in progress at
-/// detection), else relevant (the pair came within 1.5 x the horizontal minimum while vertically
-/// within the separation test's threshold, in that window), else neither (valid or nuisance:
-/// telling them apart needs the manoeuvres seen, not done yet).
-enum class AlertOutcome { kHit, kRelevant, kNeither };
+/// How an alert turned out (docs/ICD.md "Shadow report"), the first that holds: a hit (an
+/// actual loss of the pair starting between detection and last_los_end_s + kHitAfterS, or in
+/// progress at detection); valid (a manoeuvre of either aircraft began after detection and
+/// before that window's end, and the pair extrapolated in straight lines from their last samples
+/// at or before its beginning would have lost separation in the window); relevant (the pair came
+/// within 1.5 x the horizontal minimum while vertically within the separation test's threshold,
+/// in the window); else nuisance.
+enum class AlertOutcome { kHit, kValid, kRelevant, kNuisance };
 
-/// The outcome of `alert` given the actual `losses` (losses_of()) and the pair's tracks.
-AlertOutcome outcome_of(const Alert& alert, const std::vector<Loss>& losses, const FlownTrack& a,
-                        const FlownTrack& b, const simulator::SeparationMinima& minima,
-                        double max_gap_s);
+/// "hit", "valid", "relevant", "nuisance".
+std::string_view to_string(AlertOutcome outcome) noexcept;
+
+/// The outcome of `alert` given the actual `losses` (losses_of() of `traffic`). An alert whose
+/// aircraft are not both in `traffic` is a nuisance.
+AlertOutcome outcome_of(const Alert& alert, const std::vector<Loss>& losses,
+                        const RecordedTraffic& traffic, const simulator::SeparationMinima& minima,
+                        double max_gap_s = kMaxGapS);
 
 /// Whether `loss` was missed: no alert of its pair detected at least `min_warning_s` before it
 /// began and still up then (not ended before that moment).

@@ -2,12 +2,16 @@
 // and what the traffic amounts to (flights, samples, flight hours).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "atc/recording/recording_reader.hpp"
 #include "atc/shadow/data_clock.hpp"
 #include "atc/shadow/ground_truth.hpp"
+#include "atc/simulator/state_detection.hpp"
 
 namespace atc::shadow {
 
@@ -16,8 +20,11 @@ namespace atc::shadow {
 inline constexpr double kMaxGapS = 30.0;
 
 struct RecordedTraffic {
-  std::int64_t epoch_ns = 0;        ///< t_s = 0: the first sample's data time (0 if none)
-  std::vector<FlownTrack> tracks;   ///< sorted by id; samples in data time order
+  std::int64_t epoch_ns = 0;       ///< t_s = 0: the first sample's data time (0 if none)
+  std::vector<FlownTrack> tracks;  ///< sorted by id; samples in data time order
+  /// tracks[i]'s samples with their velocities (t_s on the same epoch), for extrapolation and
+  /// the manoeuvres seen
+  std::vector<std::vector<simulator::StateVector>> states;
   std::uint64_t track_samples = 0;  ///< rows read (disposes are not samples)
   DataClock clock{{}};              ///< the recording's data clock, from these rows
 };
@@ -27,6 +34,9 @@ struct RecordedTraffic {
 /// does.
 RecordedTraffic read_traffic(const recording::RecordingReader& recording,
                              const recording::DataWindow& window = {});
+
+/// The index of the track `id` in traffic.tracks, or nullopt.
+std::optional<std::size_t> track_index(const RecordedTraffic& traffic, const std::string& id);
 
 /// The hours the tracks were seen: each track's time from its first sample to its last, less
 /// the gaps over max_gap_s.
