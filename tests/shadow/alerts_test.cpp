@@ -162,5 +162,23 @@ TEST_F(AlertsOfARecording, AHitAValidARelevantAndANuisanceAlertAndALateAlertsLos
   EXPECT_TRUE(missed(losses[0], {early})) << "ended before the warning was due";
 }
 
+TEST_F(AlertsOfARecording, SingleUpdateAlertsAndTheManoeuvresAfterDetection) {
+  const recording::RecordingReader reader(path_);
+  const RecordedTraffic traffic = read_traffic(reader);
+  const std::vector<Alert> alerts = read_alerts(reader, traffic.clock, traffic.epoch_ns);
+  EXPECT_FALSE(single_update(alerts[0], traffic)) << "EEE reported at 12 s, before its end";
+  Alert brief = alerts[0];
+  brief.detected_s = 12.5;
+  brief.ended_s = 15.9;
+  EXPECT_TRUE(single_update(brief, traffic)) << "ended before the samples of 16 s";
+  EXPECT_FALSE(single_update(alerts[2], traffic)) << "never ended";
+  const std::vector<AlertManoeuvre> seen = manoeuvres_after(alerts[3], traffic);
+  ASSERT_EQ(seen.size(), 1U);
+  EXPECT_EQ(seen[0].track_id, "GGG");
+  EXPECT_EQ(seen[0].manoeuvre.kind, ManoeuvreKind::kLevelChange);
+  EXPECT_DOUBLE_EQ(seen[0].manoeuvre.seen_s, 232.0) << "160 m above its level";
+  EXPECT_TRUE(manoeuvres_after(alerts[3], traffic, 60.0).empty()) << "seen 82 s after";
+}
+
 }  // namespace
 }  // namespace atc::shadow

@@ -9,8 +9,6 @@
 #include <utility>
 #include <variant>
 
-#include "atc/shadow/manoeuvres.hpp"
-
 namespace atc::shadow {
 namespace {
 
@@ -131,6 +129,36 @@ AlertOutcome outcome_of(const Alert& alert, const std::vector<Loss>& losses,
   for (const Loss& l : losses_of({traffic.tracks[*a], traffic.tracks[*b]}, near, 1.0, max_gap_s))
     if (l.begin_s <= window_end_s && l.end_s >= alert.detected_s) return AlertOutcome::kRelevant;
   return AlertOutcome::kNuisance;
+}
+
+bool single_update(const Alert& alert, const RecordedTraffic& traffic) {
+  if (!alert.ended) return false;
+  for (const std::string& id : {alert.track_a, alert.track_b}) {
+    const std::optional<std::size_t> i = track_index(traffic, id);
+    if (!i) continue;
+    const std::vector<simulator::StateVector>& states = traffic.states[*i];
+    const auto next =
+        std::upper_bound(states.begin(), states.end(), alert.detected_s,
+                         [](double t, const simulator::StateVector& s) { return t < s.t_s; });
+    if (next != states.end() && next->t_s <= alert.ended_s) return false;
+  }
+  return true;
+}
+
+std::vector<AlertManoeuvre> manoeuvres_after(const Alert& alert, const RecordedTraffic& traffic,
+                                             double within_s) {
+  std::vector<AlertManoeuvre> out;
+  for (const std::string& id : {alert.track_a, alert.track_b}) {
+    const std::optional<std::size_t> i = track_index(traffic, id);
+    if (!i) continue;
+    for (const Manoeuvre& m : manoeuvres_of(traffic.states[*i]))
+      if (m.seen_s >= alert.detected_s && m.seen_s <= alert.detected_s + within_s)
+        out.push_back({id, m});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const AlertManoeuvre& a, const AlertManoeuvre& b) {
+    return a.manoeuvre.seen_s < b.manoeuvre.seen_s;
+  });
+  return out;
 }
 
 bool missed(const Loss& loss, const std::vector<Alert>& alerts, double min_warning_s) {

@@ -13,6 +13,7 @@
 #include "atc/recording/recording_reader.hpp"
 #include "atc/shadow/data_clock.hpp"
 #include "atc/shadow/ground_truth.hpp"
+#include "atc/shadow/manoeuvres.hpp"
 #include "atc/shadow/recorded_traffic.hpp"
 
 namespace atc::shadow {
@@ -57,6 +58,22 @@ std::string_view to_string(AlertOutcome outcome) noexcept;
 AlertOutcome outcome_of(const Alert& alert, const std::vector<Loss>& losses,
                         const RecordedTraffic& traffic, const simulator::SeparationMinima& minima,
                         double max_gap_s = kMaxGapS);
+
+/// Whether `alert` is a single-update alert: it ended before either aircraft's next sample
+/// after its detection (an aircraft not in `traffic` has none).
+bool single_update(const Alert& alert, const RecordedTraffic& traffic);
+
+/// A manoeuvre of one aircraft of an alert.
+struct AlertManoeuvre {
+  std::string track_id;
+  Manoeuvre manoeuvre;
+};
+
+/// The manoeuvres of the alert's two aircraft seen (seen_s) from its detection to `within_s`
+/// after it, in the order seen: what the controllers may have instructed. Without flight plans
+/// the tracks cannot tell an instruction from a planned change ("intent unknown").
+std::vector<AlertManoeuvre> manoeuvres_after(const Alert& alert, const RecordedTraffic& traffic,
+                                             double within_s = 300.0);
 
 /// Whether `loss` was missed: no alert of its pair detected at least `min_warning_s` before it
 /// began and still up then (not ended before that moment).
