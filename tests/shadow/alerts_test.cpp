@@ -12,6 +12,7 @@
 
 #include "atc/recording/recording_writer.hpp"
 #include "atc/shadow/recorded_traffic.hpp"
+#include "atc/shadow/shadow_report.hpp"
 #include "atc/simulator/geodesy.hpp"
 
 namespace atc::shadow {
@@ -97,6 +98,36 @@ class AlertsOfARecording : public ::testing::Test {
     publish(w, "EEE", "FFF", 10.0, 300.0, 310.0, kPredicted, 10.0);
     publish(w, "EEE", "FFF", 10.0, 300.0, 310.0, kEnded, 20.0);
     publish(w, "EEE", "FFF", 120.0, 400.0, 410.0, kPredicted, 120.0);
+    // The advice for GGG~HHH: GGG to climb, verified (GGG did climb, at 200 s).
+    icd::Advisory advice;
+    advice.conflict_id = "GGG~HHH";
+    advice.track_a = "GGG";
+    advice.track_b = "HHH";
+    advice.time_ns = kT0 + 150 * kS;
+    advice.compute_us = 2400;
+    advice.model_id = "0123456789ab";
+    icd::Resolution climb;
+    climb.track_id = "GGG";
+    climb.kind = icd::CommandKind::kClimb;
+    climb.change = 300.0;
+    climb.verified = true;
+    advice.ranked.push_back(climb);
+    w.append(advice, advice.time_ns + kLag, false);
+    // The advice for AAA~BBB: BBB to descend, not verified (neither aircraft manoeuvred).
+    advice.conflict_id = "AAA~BBB";
+    advice.track_a = "AAA";
+    advice.track_b = "BBB";
+    advice.time_ns = kT0 + 216 * kS;
+    advice.compute_us = 1800;
+    advice.ranked.front().track_id = "BBB";
+    advice.ranked.front().kind = icd::CommandKind::kDescend;
+    advice.ranked.front().verified = false;
+    w.append(advice, advice.time_ns + kLag, false);
+    icd::ServiceHealth health;
+    health.instance = "advisor";
+    health.rejected_samples = 3;
+    health.rejected_by_reason = {{"time_backwards", 3}};
+    w.append(health, kT0 + 600 * kS, false);
     w.commit(kT0 + 700 * kS);
   }
   void TearDown() override {
@@ -178,6 +209,33 @@ TEST_F(AlertsOfARecording, SingleUpdateAlertsAndTheManoeuvresAfterDetection) {
   EXPECT_EQ(seen[0].manoeuvre.kind, ManoeuvreKind::kLevelChange);
   EXPECT_DOUBLE_EQ(seen[0].manoeuvre.seen_s, 232.0) << "160 m above its level";
   EXPECT_TRUE(manoeuvres_after(alerts[3], traffic, 60.0).empty()) << "seen 82 s after";
+}
+
+TEST_F(AlertsOfARecording, TheReportAddsUp) {
+  const recording::RecordingReader reader(path_);
+  const ShadowReport r = evaluate(reader, ReportSettings{});
+  EXPECT_EQ(r.flights, 8U);
+  EXPECT_EQ(r.track_samples, 8U * 151U);
+  EXPECT_NEAR(r.flight_hours, 8 * 600.0 / 3600.0, 1e-9);
+  ASSERT_EQ(r.actual_losses.size(), 1U);
+  ASSERT_EQ(r.alerts.size(), 5U);
+  EXPECT_EQ(r.count(AlertOutcome::kHit) + r.count(AlertOutcome::kValid) +
+                r.count(AlertOutcome::kRelevant) + r.count(AlertOutcome::kNuisance),
+            r.alerts.size());
+  EXPECT_EQ(r.count(AlertOutcome::kNuisance), 2U) << "EEE~FFF twice";
+  EXPECT_EQ(r.missed_losses, 1U) << "AAA~BBB's, detected 60 s before";
+  EXPECT_EQ(r.alerts_with_manoeuvre(), 1U);
+  EXPECT_EQ(r.advisories, 2U);
+  EXPECT_EQ(r.advised_agrees, 1U) << "GGG advised to climb, and climbed";
+  EXPECT_DOUBLE_EQ(r.verified_first_share, 0.5);
+  EXPECT_EQ(r.compute_us_p50, 1800.0);
+  EXPECT_EQ(r.compute_us_p99, 2400.0);
+  EXPECT_EQ(r.model_id, "0123456789ab");
+  EXPECT_EQ(r.rejected_samples, 3U);
+  EXPECT_EQ(r.rejected_by_reason.at("time_backwards"), 3U);
+  // Lead times: 290, 300, 280, 126, 60 s; durations of the four that ended: 10, 100, 90, 112.
+  EXPECT_NEAR(r.lead_time_s_p50.value_or(0.0), 280.0, 1e-6);
+  EXPECT_NEAR(r.alert_duration_s_p50.value_or(0.0), 90.0, 1e-6);
 }
 
 }  // namespace

@@ -1,0 +1,138 @@
+// The shadow report: the ground truth, the alerts judged by it, the advice against the
+// manoeuvres seen, the service's own figures.
+#include "atc/shadow/shadow_report.hpp"
+
+#include <algorithm>
+#include <array>
+#include <variant>
+
+#include "atc/common/quantile.hpp"
+
+namespace atc::shadow {
+namespace {
+
+// Whether resolution `r` is the kind of manoeuvre `m` and goes its way.
+bool agrees(const icd::Resolution& r, const AlertManoeuvre& m) {
+  if (r.track_id != m.track_id) return false;
+  using icd::CommandKind;
+  switch (m.manoeuvre.kind) {
+    case ManoeuvreKind::kLevelChange:
+      return (r.kind == CommandKind::kClimb && m.manoeuvre.change > 0.0) ||
+             (r.kind == CommandKind::kDescend && m.manoeuvre.change < 0.0);
+    case ManoeuvreKind::kSpeedChange:
+      return (r.kind == CommandKind::kSpeedUp && m.manoeuvre.change > 0.0) ||
+             (r.kind == CommandKind::kSlowDown && m.manoeuvre.change < 0.0);
+    case ManoeuvreKind::kTurn:
+      return r.kind == CommandKind::kDirectTo ||
+             (r.kind == CommandKind::kOffsetRight && m.manoeuvre.change > 0.0) ||
+             (r.kind == CommandKind::kOffsetLeft && m.manoeuvre.change < 0.0);
+  }
+  return false;
+}
+
+// The first advisory publication of each conflict id, in the order recorded.
+std::map<std::string, std::vector<icd::Advisory>> advisories_of(
+    const recording::RecordingReader& recording) {
+  const std::array<const recording::TableSchema*, 1> tables{
+      &recording::table_schema<icd::Advisory>()};
+  recording::RecordingCursor rows = recording.read(tables, {});
+  std::map<std::string, std::vector<icd::Advisory>> out;
+  while (std::optional<recording::RecordedSample> row = rows.next()) {
+    if (row->disposed) continue;
+    auto& a = std::get<icd::Advisory>(row->message);
+    if (a.state == icd::ConflictState::kEnded) continue;
+    const std::string id = a.conflict_id;
+    out[id].push_back(std::move(a));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::uint64_t ShadowReport::count(AlertOutcome outcome) const {
+  return static_cast<std::uint64_t>(std::count_if(
+      alerts.begin(), alerts.end(), [&](const JudgedAlert& a) { return a.outcome == outcome; }));
+}
+std::uint64_t ShadowReport::single_update_alerts() const {
+  return static_cast<std::uint64_t>(std::count_if(
+      alerts.begin(), alerts.end(), [](const JudgedAlert& a) { return a.single_update; }));
+}
+std::uint64_t ShadowReport::alerts_with_manoeuvre() const {
+  return static_cast<std::uint64_t>(std::count_if(
+      alerts.begin(), alerts.end(), [](const JudgedAlert& a) { return !a.manoeuvres.empty(); }));
+}
+
+ShadowReport evaluate(const recording::RecordingReader& recording, const ReportSettings& settings) {
+  ShadowReport out;
+  const RecordedTraffic traffic = read_traffic(recording);
+  out.flights = traffic.tracks.size();
+  out.track_samples = traffic.track_samples;
+  out.flight_hours = flight_hours(traffic.tracks, settings.max_gap_s);
+  out.actual_losses = losses_of(traffic.tracks, settings.minima, 1.0, settings.max_gap_s);
+  const std::vector<Alert> alerts = read_alerts(recording, traffic.clock, traffic.epoch_ns);
+  for (const Loss& l : out.actual_losses)
+    if (missed(l, alerts, settings.min_warning_s)) ++out.missed_losses;
+
+  // The advisories: each conflict id's publications in the order recorded; an alert's first is
+  // the first published at or after its detection.
+  const std::map<std::string, std::vector<icd::Advisory>> advisories = advisories_of(recording);
+  std::vector<double> compute_us, lead_s, duration_s;
+  std::uint64_t verified_first = 0;
+  for (const Alert& alert : alerts) {
+    JudgedAlert j;
+    j.alert = alert;
+    j.outcome = outcome_of(alert, out.actual_losses, traffic, settings.minima, settings.max_gap_s);
+    j.single_update = single_update(alert, traffic);
+    j.manoeuvres = manoeuvres_after(alert, traffic, settings.manoeuvre_within_s);
+    lead_s.push_back(alert.predicted_loss_s - alert.detected_s);
+    if (alert.ended) duration_s.push_back(alert.ended_s - alert.detected_s);
+    if (const auto published = advisories.find(alert.conflict_id); published != advisories.end()) {
+      const auto first = std::find_if(
+          published->second.begin(), published->second.end(), [&](const icd::Advisory& a) {
+            return static_cast<double>(a.time_ns - traffic.epoch_ns) * 1e-9 >=
+                   alert.detected_s - 1e-9;
+          });
+      if (first != published->second.end()) {
+        ++out.advisories;
+        compute_us.push_back(first->compute_us);
+        if (out.model_id.empty()) out.model_id = first->model_id;
+        if (!first->ranked.empty()) {
+          j.advice = first->ranked.front();
+          if (j.advice->verified) ++verified_first;
+          if (!j.manoeuvres.empty()) {
+            j.advice_agrees = agrees(*j.advice, j.manoeuvres.front());
+            if (*j.advice_agrees) ++out.advised_agrees;
+          }
+        }
+      }
+    }
+    out.alerts.push_back(std::move(j));
+  }
+  if (out.advisories > 0)
+    out.verified_first_share =
+        static_cast<double>(verified_first) / static_cast<double>(out.advisories);
+  out.compute_us_p50 = common::nearest_rank(compute_us, 0.5);
+  out.compute_us_p99 = common::nearest_rank(compute_us, 0.99);
+  out.lead_time_s_p50 = common::nearest_rank(lead_s, 0.5);
+  out.alert_duration_s_p50 = common::nearest_rank(duration_s, 0.5);
+
+  // The samples refused on the way: each program's (the gateway's, the advisor's) last health.
+  const std::array<const recording::TableSchema*, 1> health{
+      &recording::table_schema<icd::ServiceHealth>()};
+  recording::RecordingCursor rows = recording.read(health, {});
+  std::map<std::string, icd::ServiceHealth> last;
+  while (std::optional<recording::RecordedSample> row = rows.next())
+    if (!row->disposed) {
+      auto& h = std::get<icd::ServiceHealth>(row->message);
+      const std::string instance = h.instance;
+      last[instance] = std::move(h);
+    }
+  for (const auto& [instance, h] : last) {
+    out.rejected_samples += h.rejected_samples;
+    for (const icd::ReasonCount& r : h.rejected_by_reason)
+      out.rejected_by_reason[r.reason] += r.count;
+  }
+  return out;
+}
+
+}  // namespace atc::shadow
