@@ -366,6 +366,10 @@ target_compile_definitions(atm_shadow_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED
                            ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atm_shadow_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+add_test(NAME atc_shadow_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/shadow_cli_test.sh
+                                     $<TARGET_FILE:atc-shadow> ${PROJECT_SOURCE_DIR})
+set_tests_properties(atc_shadow_cli PROPERTIES LABELS integration TIMEOUT 60)
+
 # atc-loop: losses of separation on the grid, classed against the baseline (atc_loop_core).
 add_executable(atc_loop_tests)
 target_sources(atc_loop_tests PRIVATE

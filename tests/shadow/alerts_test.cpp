@@ -8,10 +8,14 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "atc/recording/recording_writer.hpp"
 #include "atc/shadow/recorded_traffic.hpp"
+#include "atc/shadow/report_files.hpp"
 #include "atc/shadow/shadow_report.hpp"
 #include "atc/simulator/geodesy.hpp"
 
@@ -236,6 +240,59 @@ TEST_F(AlertsOfARecording, TheReportAddsUp) {
   // Lead times: 290, 300, 280, 126, 60 s; durations of the four that ended: 10, 100, 90, 112.
   EXPECT_NEAR(r.lead_time_s_p50.value_or(0.0), 280.0, 1e-6);
   EXPECT_NEAR(r.alert_duration_s_p50.value_or(0.0), 90.0, 1e-6);
+}
+
+TEST_F(AlertsOfARecording, TheReportFilesHoldTheIcdsKeysAndARowPerAlert) {
+  const recording::RecordingReader reader(path_);
+  const ReportSettings settings{};
+  const ShadowReport r = evaluate(reader, settings);
+  const std::filesystem::path dir = path_ + ".report";
+  write_report_files(dir, r, settings, {path_, "abc123", 1.5});
+  std::ifstream json_file(dir / "report.json");
+  const nlohmann::json j = nlohmann::json::parse(json_file);
+  for (const char* key : {"flights",
+                          "track_samples",
+                          "flight_hours",
+                          "actual_losses",
+                          "alerts",
+                          "alerts_hit",
+                          "alerts_valid",
+                          "alerts_relevant",
+                          "alerts_nuisance",
+                          "alerts_single_update",
+                          "missed_losses",
+                          "lead_time_s_p50",
+                          "alert_duration_s_p50",
+                          "alerts_per_flight_hour",
+                          "alerts_with_manoeuvre",
+                          "advisories",
+                          "advised_agrees",
+                          "verified_first_share",
+                          "compute_us_p50",
+                          "compute_us_p99",
+                          "rejected_samples",
+                          "wall_s",
+                          "model_id",
+                          "revision",
+                          "minima"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j.at("alerts"), 5);
+  EXPECT_EQ(j.at("alerts_hit").get<int>() + j.at("alerts_valid").get<int>() +
+                j.at("alerts_relevant").get<int>() + j.at("alerts_nuisance").get<int>(),
+            5);
+  EXPECT_EQ(j.at("from"), "2018-08-01T05:00:00Z");
+  EXPECT_EQ(j.at("minima").at("altimetry_tolerance_m"), 0.0);
+  EXPECT_EQ(j.at("revision"), "abc123");
+  std::ifstream csv(dir / "alerts.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(csv, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 6U) << "a header and five alerts";
+  EXPECT_EQ(
+      lines[4],
+      "GGG~HHH,GGG,HHH,2018-08-01T05:02:30Z,2018-08-01T05:04:36Z,2018-08-01T05:04:00Z,valid,0,"
+      "16841.2,380.0,GGG:level_change@2018-08-01T05:03:52Z,GGG,CMD_CLIMB,1,1")
+      << "closest: 16.8 km when last within 292 m vertically (258 s), 380 m above at 276 s";
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -65,6 +65,7 @@ std::uint64_t ShadowReport::alerts_with_manoeuvre() const {
 ShadowReport evaluate(const recording::RecordingReader& recording, const ReportSettings& settings) {
   ShadowReport out;
   const RecordedTraffic traffic = read_traffic(recording);
+  out.epoch_ns = traffic.epoch_ns;
   out.flights = traffic.tracks.size();
   out.track_samples = traffic.track_samples;
   out.flight_hours = flight_hours(traffic.tracks, settings.max_gap_s);
@@ -84,12 +85,17 @@ ShadowReport evaluate(const recording::RecordingReader& recording, const ReportS
     j.outcome = outcome_of(alert, out.actual_losses, traffic, settings.minima, settings.max_gap_s);
     j.single_update = single_update(alert, traffic);
     j.manoeuvres = manoeuvres_after(alert, traffic, settings.manoeuvre_within_s);
+    const std::optional<std::size_t> a = track_index(traffic, alert.track_a);
+    const std::optional<std::size_t> b = track_index(traffic, alert.track_b);
+    if (a && b)
+      j.closest = closest_approach(traffic.tracks[*a], traffic.tracks[*b], settings.minima, 1.0,
+                                   settings.max_gap_s);
     lead_s.push_back(alert.predicted_loss_s - alert.detected_s);
     if (alert.ended) duration_s.push_back(alert.ended_s - alert.detected_s);
     if (const auto published = advisories.find(alert.conflict_id); published != advisories.end()) {
       const auto first = std::find_if(
-          published->second.begin(), published->second.end(), [&](const icd::Advisory& a) {
-            return static_cast<double>(a.time_ns - traffic.epoch_ns) * 1e-9 >=
+          published->second.begin(), published->second.end(), [&](const icd::Advisory& p) {
+            return static_cast<double>(p.time_ns - traffic.epoch_ns) * 1e-9 >=
                    alert.detected_s - 1e-9;
           });
       if (first != published->second.end()) {

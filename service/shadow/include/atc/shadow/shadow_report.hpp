@@ -34,9 +34,11 @@ struct JudgedAlert {
   /// Whether that resolution's aircraft and kind agree with the first manoeuvre seen (nullopt:
   /// no advice, or no manoeuvre seen).
   std::optional<bool> advice_agrees;
+  PairApproach closest;  ///< the pair's closest approach over their flights (closest_approach())
 };
 
 struct ShadowReport {
+  std::int64_t epoch_ns = 0;  ///< the traffic's t = 0 (UTC ns): every *_s below counts from it
   std::uint64_t flights = 0;  ///< distinct track ids
   std::uint64_t track_samples = 0;
   double flight_hours = 0.0;
