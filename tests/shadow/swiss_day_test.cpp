@@ -75,6 +75,14 @@ TEST(SwissDay, NoPairOnAdjacentLevelsIsALossWithTheEuropeanTolerance) {
     EXPECT_LT(l.min_v_m, 975 * kFt) << l.pair;
   }
   EXPECT_TRUE(losses_of(tracks, europe, 1.0, kMaxGapS).empty());
+  // The default 10 km / 300 m (metric levels, no tolerance) counts such pairs too: its threshold
+  // with 25 ft reports is 292.4 m, 959 ft.
+  const std::vector<Loss> metric = losses_of(tracks, simulator::SeparationMinima{}, 1.0, kMaxGapS);
+  EXPECT_EQ(metric.size(), 53U);
+  for (const Loss& l : metric) {
+    EXPECT_GE(l.min_v_m, 900 * kFt - 1e-6) << l.pair;
+    EXPECT_LT(l.min_v_m, 959 * kFt) << l.pair;
+  }
   // A pair planted 600 ft apart 3 km from each other, level, is still a loss.
   const FlownTrack& real = tracks.front();
   FlownTrack planted{"PLANTED", real.alt_quantum_m, real.samples};
