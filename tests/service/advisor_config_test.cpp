@@ -111,7 +111,7 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
 }
 
 // The Europe example reads cleanly: 5 NM, 1000 ft, flight levels, its altimetry (figures from
-// tests/shadow/swiss_day_test.cpp); every other key its default.
+// tests/shadow/swiss_day_test.cpp), timeouts for 4-12 s feeds; every other key its default.
 TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   const AdvisorConfig europe =
       read_advisor_config(fs::path(ATC_PROJECT_DIR) / "deploy/config/advisor-europe.toml");
@@ -120,14 +120,20 @@ TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   EXPECT_EQ(europe.level_system, LevelSystem::kFeet);
   EXPECT_DOUBLE_EQ(europe.separation_tolerance_m, 30.48);
   EXPECT_DOUBLE_EQ(europe.vertical_rate_dead_band_mps, 0.762);
+  EXPECT_DOUBLE_EQ(europe.settle_s, 12.0);
+  EXPECT_DOUBLE_EQ(europe.input_timeout_s, 30.0);
+  EXPECT_DOUBLE_EQ(europe.track_timeout_s, 40.0);
   AdvisorConfig rest = europe;
+  rest.settle_s = AdvisorConfig{}.settle_s;
+  rest.input_timeout_s = AdvisorConfig{}.input_timeout_s;
+  rest.track_timeout_s = AdvisorConfig{}.track_timeout_s;
   rest.separation_h_m = AdvisorConfig{}.separation_h_m;
   rest.separation_v_m = AdvisorConfig{}.separation_v_m;
   rest.level_system = AdvisorConfig{}.level_system;
   rest.separation_tolerance_m = AdvisorConfig{}.separation_tolerance_m;
   rest.vertical_rate_dead_band_mps = AdvisorConfig{}.vertical_rate_dead_band_mps;
   rest.source = AdvisorConfig{}.source;
-  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those five is set";
+  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those eight is set";
 }
 
 TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {

@@ -18,6 +18,8 @@
 #include <tuple>
 #include <vector>
 
+#include "atc/service/advisor_config.hpp"
+#include "atc/service/engine_settings.hpp"
 #include "atc/simulator/encounter.hpp"
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/plan_route.hpp"
@@ -364,6 +366,39 @@ TEST(AdvisoryEngine, ATrackSilentForTheInputTimeoutIsDropped) {
   ASSERT_EQ(out.conflicts.size(), 1U);
   EXPECT_EQ(out.conflicts[0].state, ConflictState::kEnded);
   EXPECT_FALSE(engine.input_timed_out());  // A still reports
+}
+
+// A feed that updates every 12 s (a radar's scan) and carries no flight plans: with the Europe
+// example's timeouts the conflict is detected from the states and stays up between updates;
+// with the 1 Hz defaults each track is given up 10 s after its last sample, before its next.
+TEST(AdvisoryEngine, ATwelveSecondFeedKeepsItsConflictWithTheTimeoutsOfTheEuropeExample) {
+  const auto run = [](const EngineSettings& settings) {
+    AdvisoryEngine engine(settings, &shipped_policy());
+    Flight flight;
+    std::vector<icd::Conflict> conflicts;
+    for (int t = 0; t <= 120; ++t) {
+      flight.fly_to(t);
+      EngineOutput out;
+      if (t % 12 == 0)
+        for (std::size_t i = 0; i < flight.size(); ++i)
+          out.append(engine.on_track(flight.sample(i), flight.now_ns()));
+      out.append(engine.tick(flight.now_ns()));
+      conflicts.insert(conflicts.end(), out.conflicts.begin(), out.conflicts.end());
+    }
+    return conflicts;
+  };
+  EngineSettings europe = EngineSettings::from(service::read_advisor_config(
+      std::string(ATC_PROJECT_DIR) + "/deploy/config/advisor-europe.toml"));
+  europe.search_on_thread = false;
+  const std::vector<icd::Conflict> kept = run(europe);
+  ASSERT_FALSE(kept.empty());
+  EXPECT_EQ(kept.front().method, icd::Method::kState) << "no plans: predicted from the states";
+  for (const icd::Conflict& c : kept) EXPECT_NE(c.state, ConflictState::kEnded) << c.conflict_id;
+  EngineSettings hertz = immediate();
+  const std::vector<icd::Conflict> given_up = run(hertz);
+  EXPECT_TRUE(std::any_of(given_up.begin(), given_up.end(), [](const icd::Conflict& c) {
+    return c.state == ConflictState::kEnded;
+  })) << "the 1 Hz input timeout ends the tracks between updates";
 }
 
 // The head-on encounter with C 40 km behind B on B's route: two conflicts sharing A.
