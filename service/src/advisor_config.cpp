@@ -175,6 +175,12 @@ void advisor_keys(V& v, C& c) {
             "and a level aircraft predicted at that rate moves 100 m in 5 minutes",
             "m/s"},
            c.vertical_rate_dead_band_mps, 0.0, 10.0);
+  v.number({"input", "filter_max_gap_s",
+            "A track's fixes further apart than this are not smoothed by its filter, which "
+            "starts again from the reported velocity: above the feed's update interval (a 12 s "
+            "radar scan needs more than the default)",
+            "data seconds"},
+           c.filter_max_gap_s, 1.0, 3600.0);
 
   v.text({"health", "instance", R"(The ServiceHealth instance name; "" = "<hostname>-<pid>")", "",
           "--instance overrides it"},

@@ -54,9 +54,13 @@ AlphaBetaGains gains_at(const AlphaBetaGains& nominal, double dt_s) noexcept {
   return kalata_gains(alpha);
 }
 
-AlphaBetaFilter::AlphaBetaFilter(const AlphaBetaGains& gains, const FilterFix& first) noexcept
+AlphaBetaFilter::AlphaBetaFilter(const AlphaBetaGains& gains, const FilterFix& first,
+                                 double max_gap_s) noexcept
     : gains_(gains), frame_(first.position, first.alt_m) {
   if (!gains_valid(gains)) filter_contract_failure("gains fail check_gains()");
+  if (!(max_gap_s > 0.0 && max_gap_s <= 3600.0))
+    filter_contract_failure("max gap not in (0, 3600] s");
+  max_gap_ns_ = static_cast<std::uint64_t>(std::llround(max_gap_s * 1e9));
   start(first);
 }
 
@@ -76,7 +80,7 @@ AlphaBetaFilter::Update AlphaBetaFilter::update(const FilterFix& fix) noexcept {
   // Exact even for times far apart: the difference of two's-complement values modulo 2^64.
   const std::uint64_t dt_ns =
       static_cast<std::uint64_t>(fix.time_ns) - static_cast<std::uint64_t>(time_ns_);
-  if (dt_ns > static_cast<std::uint64_t>(kMaxGapNs)) {
+  if (dt_ns > max_gap_ns_) {
     start(fix);
     return Update::kReinitialised;
   }

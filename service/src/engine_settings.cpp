@@ -9,6 +9,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.picture.max_wall_ahead_s = c.max_wall_ahead_s;
   s.picture.track_timeout_s = c.track_timeout_s;
   s.picture.vertical_rate_dead_band_mps = c.vertical_rate_dead_band_mps;
+  s.picture.filter_max_gap_s = c.filter_max_gap_s;
   s.monitor.detect_horizon_s = c.detect_horizon_s;
   s.monitor.minima = {c.separation_h_m, c.separation_v_m, c.separation_tolerance_m};
   s.advice.k = static_cast<std::size_t>(c.k);

@@ -179,6 +179,8 @@ TrackPicture::TrackPicture(PictureSettings settings, const simulator::Performanc
   if (!(settings.vertical_rate_dead_band_mps >= 0.0 &&
         settings.vertical_rate_dead_band_mps <= 10.0))
     throw std::invalid_argument("track picture: vertical_rate_dead_band_mps must be in [0, 10]");
+  if (!(settings.filter_max_gap_s > 0.0 && settings.filter_max_gap_s <= 3600.0))
+    throw std::invalid_argument("track picture: filter_max_gap_s must be in (0, 3600]");
 }
 
 std::optional<RejectReason> TrackPicture::check(const TrackSample& s, const TrackState* track,
@@ -207,12 +209,13 @@ OfferResult TrackPicture::offer(const TrackSample& offered, std::int64_t wall_no
   TrackSample sample = offered;
   if (std::abs(sample.vs_mps) < settings_.vertical_rate_dead_band_mps) sample.vs_mps = 0.0;
   if (track == nullptr) {
-    const auto new_it =
-        tracks_
-            .try_emplace(sample.track_id,
-                         TrackState{sample, AlphaBetaFilter(settings_.gains, fix_of(sample)), 1,
-                                    sample.time_ns})
-            .first;
+    const auto new_it = tracks_
+                            .try_emplace(sample.track_id,
+                                         TrackState{sample,
+                                                    AlphaBetaFilter(settings_.gains, fix_of(sample),
+                                                                    settings_.filter_max_gap_s),
+                                                    1, sample.time_ns})
+                            .first;
     clock_.insert(sample.time_ns);
     by_time_.emplace(sample.time_ns, std::string_view(new_it->first));
     return OfferResult::accepted(new_it->second, true);

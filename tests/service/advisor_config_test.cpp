@@ -105,6 +105,7 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_DOUBLE_EQ(c.conformance_v_m, 60.0);
   EXPECT_DOUBLE_EQ(c.separation_tolerance_m, 0.0) << "as in training";
   EXPECT_DOUBLE_EQ(c.vertical_rate_dead_band_mps, 0.0);
+  EXPECT_DOUBLE_EQ(c.filter_max_gap_s, 10.0);
   EXPECT_EQ(c.compute_budget_us, 20000);
   EXPECT_EQ(c.log_level, LogLevel::kInfo);
   EXPECT_EQ(c.source, "built-in defaults");
@@ -123,7 +124,9 @@ TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   EXPECT_DOUBLE_EQ(europe.settle_s, 12.0);
   EXPECT_DOUBLE_EQ(europe.input_timeout_s, 30.0);
   EXPECT_DOUBLE_EQ(europe.track_timeout_s, 40.0);
+  EXPECT_DOUBLE_EQ(europe.filter_max_gap_s, 15.0);
   AdvisorConfig rest = europe;
+  rest.filter_max_gap_s = AdvisorConfig{}.filter_max_gap_s;
   rest.settle_s = AdvisorConfig{}.settle_s;
   rest.input_timeout_s = AdvisorConfig{}.input_timeout_s;
   rest.track_timeout_s = AdvisorConfig{}.track_timeout_s;
@@ -133,7 +136,7 @@ TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   rest.separation_tolerance_m = AdvisorConfig{}.separation_tolerance_m;
   rest.vertical_rate_dead_band_mps = AdvisorConfig{}.vertical_rate_dead_band_mps;
   rest.source = AdvisorConfig{}.source;
-  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those eight is set";
+  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those nine is set";
 }
 
 TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
@@ -153,7 +156,7 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
           << table << "." << key << " is missing from the shipped file";
     }
   }
-  EXPECT_EQ(keys, 31u);
+  EXPECT_EQ(keys, 32u);
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";

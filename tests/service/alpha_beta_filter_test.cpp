@@ -296,6 +296,19 @@ TEST(AlphaBetaFilter, GapLongerThanTenSecondsReinitialises) {
   EXPECT_NEAR(g.velocity_enu_mps()[1], 180.0, 0.5);
 }
 
+// A feed of 12 s radar scans: with the longest gap set to 15 s each scan is smoothed; with the
+// default 10 s each restarts the filter.
+TEST(AlphaBetaFilter, TheLongestSmoothedGapIsASetting) {
+  const auto scans = fly({30.0, 114.0}, 90.0, 0.0, regular_times(120.0, 12.0));
+  AlphaBetaFilter radar(AlphaBetaGains{}, exact_fix(scans.front()), 15.0);
+  AlphaBetaFilter hertz(AlphaBetaGains{}, exact_fix(scans.front()));
+  for (std::size_t i = 1; i < scans.size(); ++i) {
+    EXPECT_EQ(radar.update(exact_fix(scans[i])), AlphaBetaFilter::Update::kSmoothed) << i;
+    EXPECT_EQ(hertz.update(exact_fix(scans[i])), AlphaBetaFilter::Update::kReinitialised) << i;
+  }
+  EXPECT_EQ(radar.updates_since_start(), scans.size() - 1);
+}
+
 TEST(AlphaBetaFilterDeathTest, FixNotAfterTheEstimateAborts) {
   AlphaBetaFilter f(AlphaBetaGains{}, {kT0Ns, {30.0, 114.0}, 9000.0, 230.0, 0.0, 0.0});
   EXPECT_DEATH(f.update({kT0Ns, {30.0, 114.0}, 9000.0, 230.0, 0.0, 0.0}), "not after");

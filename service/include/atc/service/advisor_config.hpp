@@ -76,6 +76,8 @@ struct AdvisorConfig {
   double conformance_v_m = 60.0;      ///< input.conformance_v_m: within it, no new prediction
   /// input.vertical_rate_dead_band_mps: a smaller vertical rate is taken as level
   double vertical_rate_dead_band_mps = 0.0;
+  /// input.filter_max_gap_s: a longer gap between a track's fixes restarts its filter
+  double filter_max_gap_s = 10.0;
   // [health]
   std::string instance;  ///< health.instance: at most 64 characters; empty: "<hostname>-<pid>"
   std::int64_t compute_budget_us = 20000;  ///< health.compute_budget_us: p99 arrival to done

@@ -39,10 +39,11 @@ void check_gains(const AlphaBetaGains& gains);
 /// The gains used for an interval of dt_s seconds (dt_s > 0; check_gains(nominal) passes).
 AlphaBetaGains gains_at(const AlphaBetaGains& nominal, double dt_s) noexcept;
 
-/// A gap between fixes longer than this re-initialises the filter from the new fix, data
-/// seconds: nine lost 1 Hz ADS-B reports, while one scan of a terminal (4-5 s) or en-route
-/// (up to 10 s) radar is still smoothed. After a longer gap the smoothed velocity may be far off
-/// (a turn flown in the gap), while the reported ground speed and track are good to 1-2 m/s.
+/// The default longest gap between fixes that is smoothed, data seconds; a longer one
+/// re-initialises the filter from the new fix: nine lost 1 Hz ADS-B reports, while one scan of a
+/// terminal (4-5 s) or en-route (up to 10 s) radar is still smoothed. After a longer gap the
+/// smoothed velocity may be far off (a turn flown in the gap), while the reported ground speed
+/// and track are good to 1-2 m/s. A feed of 12 s scans sets more (input.filter_max_gap_s).
 inline constexpr double kMaxGapS = 10.0;
 inline constexpr auto kMaxGapNs = static_cast<std::int64_t>(kMaxGapS * 1e9);
 
@@ -66,7 +67,8 @@ struct FilterFix {
 /// stays below a millimetre and the velocity is always east/north at the estimated position.
 ///
 /// First fix and gaps: the position comes from the fix, the velocity from its reported
-/// gs/track/vs; the same happens when a fix is more than kMaxGapS after the previous one.
+/// gs/track/vs; the same happens when a fix is more than the longest gap (kMaxGapS unless
+/// given) after the previous one.
 ///
 /// Tolerances with the default gains, 230 m/s at 9,000 m and ADS-B-like noise (sigma 40 m per
 /// axis, altitudes in 25 ft steps, gs sigma 1 m/s, track sigma 0.5 deg; std::mt19937_64 seeds),
@@ -86,11 +88,13 @@ class AlphaBetaFilter {
   /// What an update did with the fix.
   enum class Update {
     kSmoothed,       ///< the fix was blended with the prediction
-    kReinitialised,  ///< gap longer than kMaxGapS: the state restarted from the fix
+    kReinitialised,  ///< gap longer than the longest smoothed: the state restarted from the fix
   };
 
-  /// Starts from `first`. Precondition: check_gains(gains) passes (aborts otherwise).
-  AlphaBetaFilter(const AlphaBetaGains& gains, const FilterFix& first) noexcept;
+  /// Starts from `first`; a gap over `max_gap_s` (data s, > 0) re-initialises it. Precondition:
+  /// check_gains(gains) passes (aborts otherwise).
+  AlphaBetaFilter(const AlphaBetaGains& gains, const FilterFix& first,
+                  double max_gap_s = kMaxGapS) noexcept;
 
   /// Predicts to fix.time_ns and blends the fix in, or re-initialises after a long gap.
   /// Precondition: fix.time_ns > time_ns() (aborts otherwise; the track picture rejects
@@ -116,6 +120,7 @@ class AlphaBetaFilter {
   void start(const FilterFix& fix) noexcept;
 
   AlphaBetaGains gains_;
+  std::uint64_t max_gap_ns_ = static_cast<std::uint64_t>(kMaxGapNs);
   simulator::LocalFrame frame_;  ///< tangent at the estimate, at its altitude
   std::int64_t time_ns_ = 0;
   double alt_m_ = 0.0;

@@ -125,7 +125,8 @@ struct PictureSettings {
   /// A sample's vertical rate under this in magnitude is taken as 0 (level), m/s: real feeds
   /// report level aircraft at +-64 ft/min, ADS-B's step.
   double vertical_rate_dead_band_mps = 0;
-  AlphaBetaGains gains;  ///< of every track's filter
+  AlphaBetaGains gains;                ///< of every track's filter
+  double filter_max_gap_s = kMaxGapS;  ///< a longer gap between a track's fixes restarts its filter
 };
 
 /// Which performance figures a track is flown with.
@@ -162,8 +163,8 @@ class TrackPicture {
   using TrackMap = std::map<std::string, TrackState, std::less<>>;
 
   /// Throws std::invalid_argument naming the setting when one is negative, not finite or above
-  /// 1e9 s, the dead band is outside [0, 10] m/s, or the gains fail check_gains(). `table` must
-  /// outlive the picture.
+  /// 1e9 s, the dead band is outside [0, 10] m/s, the filter's longest gap outside (0, 3600] s,
+  /// or the gains fail check_gains(). `table` must outlive the picture.
   explicit TrackPicture(PictureSettings settings = {}, const simulator::PerformanceTable& table =
                                                            simulator::PerformanceTable::builtin());
 
