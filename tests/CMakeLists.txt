@@ -362,6 +362,7 @@ add_executable(atm_shadow_tests shadow/alerts_test.cpp shadow/ground_truth_test.
                                 shadow/swiss_day_test.cpp)
 target_link_libraries(atm_shadow_tests PRIVATE atm_shadow atm_recording atm_surveillance atm_sim
                       atc_warnings tomlplusplus::tomlplusplus GTest::gtest_main)
+target_include_directories(atm_shadow_tests PRIVATE support)
 target_compile_definitions(atm_shadow_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}"
                            ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atm_shadow_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
@@ -377,6 +378,7 @@ target_sources(atc_loop_tests PRIVATE
   service/advice_summary_test.cpp
   service/cleared_prediction_test.cpp)
 target_link_libraries(atc_loop_tests PRIVATE atc_loop_core atm_sim atc_warnings GTest::gtest_main)
+target_include_directories(atc_loop_tests PRIVATE support)
 gtest_discover_tests(atc_loop_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # atc-loop: usage errors, and two scenarios flown in the loop on the test's own domain.

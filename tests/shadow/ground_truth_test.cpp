@@ -12,6 +12,7 @@
 
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/separation_minima.hpp"
+#include "flown_tracks.hpp"
 
 namespace atc::shadow {
 namespace {
@@ -27,34 +28,9 @@ constexpr double kMetre = 1.0;
 constexpr double kCentimetre = 0.01;
 constexpr double kExactM = 1e-6;
 
-/// The horizontal distance as the ICD defines it: the chord between the ground points.
-double chord_m(LatLon a, LatLon b) {
-  return simulator::norm(simulator::to_ecef(a, 0.0) - simulator::to_ecef(b, 0.0));
-}
-
-/// The point on the geodesic from `from` with initial bearing `bearing_deg` whose chord from
-/// `from` is `chord_target_m` (the geodesic is ~1 mm longer at 10 km; a few corrections suffice).
-LatLon at_chord(LatLon from, double bearing_deg, double chord_target_m) {
-  double d_m = chord_target_m;
-  LatLon p = destination(from, bearing_deg, d_m);
-  for (int i = 0; i < 4; ++i) {
-    d_m += chord_target_m - chord_m(from, p);
-    p = destination(from, bearing_deg, d_m);
-  }
-  return p;
-}
-
-/// An aircraft flying `where(t)` at `alt(t)`, sampled every dt_s over [t0_s, t1_s].
-FlownTrack flown(const std::string& id, double t0_s, double t1_s, double dt_s,
-                 const std::function<LatLon(double)>& where,
-                 const std::function<double(double)>& alt, double quantum_m = 0.0) {
-  FlownTrack track{id, quantum_m, {}};
-  for (int k = 0; t0_s + k * dt_s <= t1_s + 1e-9; ++k) {
-    const double t = t0_s + k * dt_s;
-    track.samples.push_back({t, where(t), alt(t)});
-  }
-  return track;
-}
+using test::at_chord;
+using test::chord_m;
+using test::flown;
 
 /// An aircraft holding position p at alt_m (the geometry of an instant), sampled 0..10 s.
 FlownTrack holding(const std::string& id, LatLon p, double alt_m, double quantum_m = 0.0) {
