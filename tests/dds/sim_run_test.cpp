@@ -72,8 +72,10 @@ TEST(SimRun, PublishesTracksAndPlansAndObeysAClearanceButNotAStaleOne) {
   Reader<atm::Track> tracks(participant);
   Reader<atm::FlightPlan> plans(participant);
   Writer<atm::Clearance> clearances(participant);
+  // The flight outlasts every wait below on a loaded machine (60 s of wall time at rate 10); the
+  // test ends it when it has seen what it waits for.
   test::Child sim = start_sim(domain, {"--generate", "1", "--seed", "3", "--rate", "10",
-                                       "--duration", "120", "--reaction-delay", "2"});
+                                       "--duration", "600", "--reaction-delay", "2"});
 
   // The first flight plans name the aircraft and their cleared levels.
   std::map<std::string, double> cleared;
@@ -87,14 +89,14 @@ TEST(SimRun, PublishesTracksAndPlansAndObeysAClearanceButNotAStaleOne) {
         }
         return cleared.size() >= 2;
       },
-      std::chrono::seconds(10)));
+      std::chrono::seconds(30)));
   std::size_t track_samples = 0;
   ASSERT_TRUE(test::eventually(
       [&] {
         track_samples += tracks.take(std::chrono::milliseconds(20)).size();
         return track_samples >= 20;
       },
-      std::chrono::seconds(10)));
+      std::chrono::seconds(30)));
 
   // The first aircraft is cleared 600 m down now; the second was "cleared" an hour before its
   // scenario began, which the pseudo-pilot must ignore (ICD, Time and identity).
@@ -128,7 +130,7 @@ TEST(SimRun, PublishesTracksAndPlansAndObeysAClearanceButNotAStaleOne) {
         }
         return obeyed;
       },
-      std::chrono::seconds(10)));
+      std::chrono::seconds(30)));
   EXPECT_FALSE(stale_obeyed);
   sim.signal(SIGTERM);
   EXPECT_EQ(sim.wait(std::chrono::seconds(5)), 0) << sim.stderr_text();
