@@ -113,8 +113,8 @@ AlertOutcome outcome_of(const Alert& alert, const std::vector<Loss>& losses,
   if (!a || !b) return AlertOutcome::kNuisance;
   const std::vector<simulator::StateVector>& sa = traffic.states[*a];
   const std::vector<simulator::StateVector>& sb = traffic.states[*b];
-  for (const std::vector<simulator::StateVector>* own : {&sa, &sb})
-    for (const Manoeuvre& m : manoeuvres_of(*own)) {
+  for (const std::size_t own : {*a, *b})
+    for (const Manoeuvre& m : traffic.manoeuvres[own]) {
       if (m.begin_s <= alert.detected_s || m.begin_s > window_end_s) continue;
       const simulator::StateVector* before_a = last_at_or_before(sa, m.begin_s);
       const simulator::StateVector* before_b = last_at_or_before(sb, m.begin_s);
@@ -151,7 +151,7 @@ std::vector<AlertManoeuvre> manoeuvres_after(const Alert& alert, const RecordedT
   for (const std::string& id : {alert.track_a, alert.track_b}) {
     const std::optional<std::size_t> i = track_index(traffic, id);
     if (!i) continue;
-    for (const Manoeuvre& m : manoeuvres_of(traffic.states[*i]))
+    for (const Manoeuvre& m : traffic.manoeuvres[*i])
       if (m.seen_s >= alert.detected_s && m.seen_s <= alert.detected_s + within_s)
         out.push_back({id, m});
   }

@@ -36,9 +36,11 @@ RecordedTraffic read_traffic(const recording::RecordingReader& recording,
   }
   out.tracks.reserve(by_id.size());
   out.states.reserve(by_id.size());
+  out.manoeuvres.reserve(by_id.size());
   for (auto& [id, track_and_states] : by_id) {
     out.tracks.push_back(std::move(track_and_states.first));
     out.states.push_back(std::move(track_and_states.second));
+    out.manoeuvres.push_back(manoeuvres_of(out.states.back()));
   }
   out.clock = DataClock(std::move(received_and_data_ns));
   return out;

@@ -1,5 +1,5 @@
 // A recording's tracks as the ground truth reads them: one FlownTrack per track id, in data time,
-// and what the traffic amounts to (flights, samples, flight hours).
+// its manoeuvres, and what the traffic amounts to (flights, samples, flight hours).
 #pragma once
 
 #include <cstddef>
@@ -11,6 +11,7 @@
 #include "atc/recording/recording_reader.hpp"
 #include "atc/shadow/data_clock.hpp"
 #include "atc/shadow/ground_truth.hpp"
+#include "atc/shadow/manoeuvres.hpp"
 #include "atc/simulator/state_detection.hpp"
 
 namespace atc::shadow {
@@ -25,6 +26,8 @@ struct RecordedTraffic {
   /// tracks[i]'s samples with their velocities (t_s on the same epoch), for extrapolation and
   /// the manoeuvres seen
   std::vector<std::vector<simulator::StateVector>> states;
+  /// tracks[i]'s manoeuvres seen (manoeuvres_of(states[i])), found once for every alert
+  std::vector<std::vector<Manoeuvre>> manoeuvres;
   std::uint64_t track_samples = 0;  ///< rows read (disposes are not samples)
   DataClock clock{{}};              ///< the recording's data clock, from these rows
 };
