@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
+#include <utility>
 
 #include "atc/common/config_keys.hpp"
 #include "atc/common/input_error.hpp"
@@ -133,6 +135,24 @@ void system_keys(V& v, const std::string& t, std::int64_t& sac, std::int64_t& si
            180.0);
 }
 
+// The tables "T.NAME[j]" of a source, each read by `keys` (which reads its sac and sic, both
+// required), by SAC * 256 + SIC.
+template <class P, class Keys>
+std::map<std::uint16_t, P> read_by_sac_sic(common::TomlReader& r, const std::string& t,
+                                           const std::string& name, Keys keys) {
+  std::map<std::uint16_t, P> out;
+  const std::size_t tables = r.table_count(t + "." + name);
+  for (std::size_t j = 0; j < tables; ++j) {
+    const std::string st = t + "." + name + "[" + std::to_string(j) + "]";
+    std::int64_t sac = -1, sic = -1;
+    P p;
+    keys(r, st, sac, sic, p);
+    if (sac < 0 || sic < 0) throw r.rule_error({st}, st + ": sac and sic are required");
+    out[static_cast<std::uint16_t>(sac * 256 + sic)] = p;
+  }
+  return out;
+}
+
 // One [[source]] table read: its URI parsed, editions and time zone checked.
 SourceSpec read_source(common::TomlReader& r, std::size_t i) {
   const std::string t = "source[" + std::to_string(i) + "]";
@@ -165,27 +185,17 @@ SourceSpec read_source(common::TomlReader& r, std::size_t i) {
     }
     s.editions[category] = editions[k];
   }
-  const std::size_t sensors = r.table_count(t + ".sensor");
-  for (std::size_t j = 0; j < sensors; ++j) {
-    const std::string st = t + ".sensor[" + std::to_string(j) + "]";
-    std::int64_t sac = -1, sic = -1;
-    surveillance::SensorPosition p;
-    sensor_keys(r, st, sac, sic, p);
-    if (sac < 0 || sic < 0) throw r.rule_error({st}, st + ": sac and sic are required");
-    s.sensors[static_cast<std::uint16_t>(sac * 256 + sic)] = p;
-  }
-  const std::size_t systems = r.table_count(t + ".system");
-  for (std::size_t j = 0; j < systems; ++j) {
-    const std::string st = t + ".system[" + std::to_string(j) + "]";
-    std::int64_t sac = -1, sic = -1;
-    surveillance::SystemReference p;
-    system_keys(r, st, sac, sic, p);
-    if (sac < 0 || sic < 0) throw r.rule_error({st}, st + ": sac and sic are required");
-    if (std::abs(p.lat_deg) == 90.0)
-      throw r.rule_error({st + ".lat_deg"},
-                         st + ".lat_deg: a pole has no stereographic plane of its own");
-    s.systems[static_cast<std::uint16_t>(sac * 256 + sic)] = p;
-  }
+  s.sensors = read_by_sac_sic<surveillance::SensorPosition>(r, t, "sensor",
+                                                            &sensor_keys<common::TomlReader>);
+  s.systems = read_by_sac_sic<surveillance::SystemReference>(
+      r, t, "system",
+      [](common::TomlReader& v, const std::string& st, std::int64_t& sac, std::int64_t& sic,
+         surveillance::SystemReference& p) {
+        system_keys(v, st, sac, sic, p);
+        if (std::abs(p.lat_deg) == 90.0)
+          throw v.rule_error({st + ".lat_deg"},
+                             st + ".lat_deg: a pole has no stereographic plane of its own");
+      });
   spec.settings = std::move(s);
   return spec;
 }
