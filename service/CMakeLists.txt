@@ -14,6 +14,7 @@ target_sources(atm_service PRIVATE
   src/advisory_ledger.cpp
   src/advisory_stability.cpp
   src/advisory_update.cpp
+  src/aircraft_type_table.cpp
   src/alpha_beta_filter.cpp
   src/clearance_scheduler.cpp
   src/conflict_book.cpp

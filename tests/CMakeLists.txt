@@ -221,6 +221,7 @@ gtest_discover_tests(atm_policy_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 6
 add_executable(atm_service_tests)
 target_sources(atm_service_tests PRIVATE
   service/advisor_config_test.cpp
+  service/aircraft_type_table_test.cpp
   service/advisory_engine_test.cpp
   service/advisory_stability_test.cpp
   service/alpha_beta_filter_test.cpp

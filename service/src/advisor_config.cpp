@@ -10,6 +10,7 @@
 
 #include "atc/common/domain.hpp"
 #include "atc/icd/limits.hpp"
+#include "atc/simulator/performance.hpp"
 
 namespace atc::service {
 namespace {
@@ -122,6 +123,32 @@ void advisor_keys(V& v, C& c) {
        "seconds", "at least the feed's update interval (advice after a restart waits as long)"},
       c.settle_s, 0.0, 60.0);
 
+  v.number({"advice", "level_band_min_m",
+            "Commands are offered only into the band of levels from here to level_band_max_m "
+            "(the paper's 6,000-12,000 m); an aircraft without a flight plan climbing or "
+            "descending is predicted to level off at the band's edge",
+            "metres", "below advice.level_band_max_m"},
+           c.level_band_min_m, 0.0, 20000.0);
+  v.number({"advice", "level_band_max_m", "The band's top", "metres"}, c.level_band_max_m, 0.0,
+           20000.0);
+
+  v.text({"aircraft", "fallback_type",
+          "The type an aircraft of unknown type is flown as (neither its track, its flight plan "
+          "nor aircraft.types_path names a type of the performance table)",
+          "", "a type of the performance table, simulator/data/aircraft_performance.csv"},
+         c.fallback_type, icd::kAircraftTypeChars, false);
+  v.number({"aircraft", "fallback_ceiling_m",
+            "The fallback type's ceiling, when the traffic flies above its own (business jets "
+            "cruise at FL470, 14,300 m; the A320's is 12,131 m): commands for an aircraft of "
+            "unknown type are refused above it. 0 = the type's own",
+            "metres"},
+           c.fallback_ceiling_m, 0.0, 20000.0);
+  v.text({"aircraft", "types_path",
+          "A CSV table of aircraft types by address (docs/ICD.md, \"Aircraft type table\"), "
+          "relative to the working directory; \"\" = none",
+          "", ""},
+         c.types_path, kAny, true);
+
   v.number({"separation", "horizontal_m", "Horizontal separation minimum", "metres"},
            c.separation_h_m, 1000.0, 100000.0);
   v.number({"separation", "vertical_m", "Vertical separation minimum", "metres"}, c.separation_v_m,
@@ -230,6 +257,13 @@ void check_rules(const common::TomlReader& r, const AdvisorConfig& c) {
     fail("separation.altimetry_tolerance_m", c.separation_tolerance_m, "below half of",
          "separation.vertical_m", c.separation_v_m);
   }
+  if (c.level_band_min_m >= c.level_band_max_m) {
+    fail("advice.level_band_min_m", c.level_band_min_m, "below", "advice.level_band_max_m",
+         c.level_band_max_m);
+  }
+  if (simulator::PerformanceTable::builtin().find(c.fallback_type) == nullptr)
+    throw r.rule_error({"aircraft.fallback_type"}, "aircraft.fallback_type = \"" + c.fallback_type +
+                                                       "\" is not a type of the performance table");
   if (c.conformance_v_m >= c.separation_v_m) {
     fail("input.conformance_v_m", c.conformance_v_m, "below", "separation.vertical_m",
          c.separation_v_m);

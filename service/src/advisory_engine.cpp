@@ -40,7 +40,7 @@ AdvisoryEngine::AdvisoryEngine(EngineSettings settings, const policy::Policy* po
       picture_(settings.picture),
       monitor_(settings.monitor),
       book_(settings.end_hold_s),
-      intents_(picture_, clock_),
+      intents_(picture_, clock_, settings.advice.band, settings.predict_horizon_s),
       predictions_(settings_, picture_, intents_, clock_, predictor_),
       advice_(settings_, policy, picture_, monitor_, book_, intents_, clock_, predictor_,
               counters_) {}

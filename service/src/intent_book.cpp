@@ -56,4 +56,12 @@ std::optional<simulator::TrafficAircraft> IntentBook::aircraft_of(const TrackSta
                          filed_alt_of(track.sample.callsign));
 }
 
+std::optional<simulator::TrafficAircraft> IntentBook::flown_aircraft_of(const TrackState& track,
+                                                                        bool& assumed) const {
+  assumed = picture_.flight_plan_of(track) == nullptr;
+  if (!assumed) return aircraft_of(track);
+  return assumed_intent_aircraft(track.sample, picture_.performance_of(track).performance, band_,
+                                 horizon_s_);
+}
+
 }  // namespace atc::service

@@ -13,6 +13,7 @@ namespace atc::service {
 
 using detail::describe_target;
 using detail::nearer;
+using detail::spoken_name;
 using simulator::CommandKind;
 using simulator::Trajectory;
 
@@ -61,8 +62,9 @@ Resolution ResolutionAdvisor::jointly_described(const ConflictPicture& picture,
   partner_part.command = partner_command;
   describe_target(partner.traffic, partner_part);
   r.with = PartnerCommand{partner.track_id, partner.callsign, partner_command, partner_part.target};
-  r.text += ", with " + instruction_text(partner.callsign, partner_command, partner_part.target,
+  r.text += ", with " + instruction_text(spoken_name(partner), partner_command, partner_part.target,
                                          partner_part.waypoint, settings_.level_system);
+  r.intent_assumed = r.intent_assumed || partner.intent_assumed;
   return r;
 }
 

@@ -25,7 +25,8 @@ Renewal PredictionScheduler::renew(const TrackState& track, const Trajectory* cu
       prediction = predictor_.predict(*a, t, settings_.prediction());
     } else {
       r.method = DetectionMethod::kState;
-      prediction = straight_line(track, t, settings_.predict_horizon_s, settings_.dt_s);
+      prediction = straight_line(track, t, settings_.predict_horizon_s, settings_.dt_s,
+                                 settings_.advice.band);
     }
   }
   if (!prediction || prediction->samples.empty()) {

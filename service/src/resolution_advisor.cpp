@@ -13,6 +13,7 @@ namespace atc::service {
 
 using detail::describe_target;
 using detail::nearer;
+using detail::spoken_name;
 using simulator::CommandKind;
 using simulator::Trajectory;
 
@@ -78,7 +79,9 @@ Resolution ResolutionAdvisor::described(const ConflictPicture& picture, policy::
   r.command = command;
   r.q_value = q_value;
   describe_target(own.traffic, r);
-  r.text = instruction_text(own.callsign, r.command, r.target, r.waypoint, settings_.level_system);
+  r.text =
+      instruction_text(spoken_name(own), r.command, r.target, r.waypoint, settings_.level_system);
+  r.intent_assumed = picture.pair[0].intent_assumed || picture.pair[1].intent_assumed;
   return r;
 }
 
@@ -204,7 +207,7 @@ Advice ResolutionAdvisor::advise(const ConflictPicture& picture) {
     ++advice.checks;
     if (none.verified) {
       none.action_index = 0;  // the table's "no command"
-      none.text = picture.pair[0].callsign + " and " + picture.pair[1].callsign +
+      none.text = spoken_name(picture.pair[0]) + " and " + spoken_name(picture.pair[1]) +
                   ": no further instruction, separated by the instructions advised";
       advice.basis = Basis::kSearch;
       advice.ranked.push_back(std::move(none));

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <string>
 
 #include "atc/service/resolution_advisor.hpp"
 #include "atc/simulator/plan_route.hpp"
@@ -10,6 +11,12 @@
 namespace atc::service::detail {
 
 using simulator::CommandKind;
+
+/// What an instruction calls the aircraft: its call sign, or its track id while it has none
+/// (a real track not yet identified).
+inline const std::string& spoken_name(const PairAircraft& a) {
+  return a.callsign.empty() ? a.track_id : a.callsign;
+}
 
 /// The level or CAS a command leads to, and the fix of a direct-to.
 inline void describe_target(const simulator::TrafficAircraft& a, Resolution& r) {

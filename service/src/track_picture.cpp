@@ -181,6 +181,15 @@ TrackPicture::TrackPicture(PictureSettings settings, const simulator::Performanc
     throw std::invalid_argument("track picture: vertical_rate_dead_band_mps must be in [0, 10]");
   if (!(settings.filter_max_gap_s > 0.0 && settings.filter_max_gap_s <= 3600.0))
     throw std::invalid_argument("track picture: filter_max_gap_s must be in (0, 3600]");
+  const simulator::AircraftPerformance* fallback = table.find(settings.fallback_type);
+  if (fallback == nullptr)
+    throw std::invalid_argument("track picture: the fallback type " + settings.fallback_type +
+                                " is not in the performance table");
+  if (!(settings.fallback_ceiling_m >= 0.0))
+    throw std::invalid_argument("track picture: fallback_ceiling_m must not be negative");
+  simulator::AircraftPerformance flown = *fallback;
+  flown.ceiling_m = std::max(flown.ceiling_m, settings.fallback_ceiling_m);
+  fallback_ = std::make_shared<const simulator::AircraftPerformance>(std::move(flown));
 }
 
 std::optional<RejectReason> TrackPicture::check(const TrackSample& s, const TrackState* track,
@@ -304,7 +313,10 @@ TrackPerformance TrackPicture::performance_of(const TrackState& track) const noe
   if (const icd::FlightPlan* plan = flight_plan_of(track))
     if (const auto* planned = table_->find(plan->aircraft_type))
       return {*planned, TypeSource::kFlightPlan};
-  return {table_->fallback(), TypeSource::kFallback};
+  if (const auto listed = settings_.types_by_address.find(track.sample.icao24);
+      track.sample.icao24 != 0 && listed != settings_.types_by_address.end())
+    if (const auto* typed = table_->find(listed->second)) return {*typed, TypeSource::kTypeTable};
+  return {*fallback_, TypeSource::kFallback};
 }
 
 }  // namespace atc::service

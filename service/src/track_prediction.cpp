@@ -6,6 +6,7 @@
 
 #include "atc/simulator/atc_command.hpp"
 #include "atc/simulator/geodesy.hpp"
+#include "atc/simulator/isa.hpp"
 #include "atc/simulator/plan_route.hpp"
 
 namespace atc::service {
@@ -101,8 +102,14 @@ std::optional<simulator::Trajectory> cleared_flight(
                               band);
 }
 
+std::optional<double> state_level_limit(double alt_m, double vs_mps, simulator::LevelBand band) {
+  if (vs_mps > 0.0 && alt_m < band.max_m) return band.max_m;
+  if (vs_mps < 0.0 && alt_m > band.min_m) return band.min_m;
+  return std::nullopt;
+}
+
 simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
-                                    double dt_s) {
+                                    double dt_s, simulator::LevelBand band) {
   simulator::Trajectory t;
   t.id = track.sample.track_id;
   t.alt_quantum_m = track.sample.alt_quantum_m;
@@ -110,16 +117,51 @@ simulator::Trajectory straight_line(const TrackState& track, double t_s, double 
   t.t0_s = std::ceil(t_s / dt_s - 1e-6 / dt_s) * dt_s;
   const AlphaBetaFilter& f = track.filter;
   const double gs = f.gs_mps(), course = f.track_deg(), vs = f.velocity_enu_mps()[2];
+  const std::optional<double> limit_m = state_level_limit(f.alt_m(), vs, band);
   const auto n = static_cast<std::size_t>(
       std::floor(std::max(0.0, t_s + horizon_s - t.t0_s) / dt_s + 1e-9) + 1.0);
   for (std::size_t k = 0; k < n; ++k) {
     const double ts = t.t0_s + dt_s * static_cast<double>(k);
     const double ahead_s = ts - t_s;
-    t.samples.push_back(
-        simulator::make_sample(ts, simulator::destination(f.position(), course, gs * ahead_s),
-                               f.alt_m() + vs * ahead_s, gs, course, vs));
+    double alt_m = f.alt_m() + vs * ahead_s, vs_now = vs;
+    const double floor_m = limit_m.value_or(0.0);
+    if (vs > 0.0 ? limit_m && alt_m >= *limit_m : vs < 0.0 && alt_m <= floor_m) {
+      alt_m = vs > 0.0 ? *limit_m : floor_m;
+      vs_now = 0.0;
+    }
+    t.samples.push_back(simulator::make_sample(
+        ts, simulator::destination(f.position(), course, gs * ahead_s), alt_m, gs, course, vs_now));
   }
   return t;
+}
+
+simulator::TrafficAircraft assumed_intent_aircraft(
+    const TrackSample& s, const simulator::AircraftPerformance& performance,
+    simulator::LevelBand band, double horizon_s) {
+  // The route's end lies beyond where the aircraft can fly within the horizon (and an offset's
+  // resume after it), at the highest speed it could be flying.
+  constexpr double kRouteBeyondS = 1800.0;
+  constexpr double kRouteSpeedMps = 400.0;  // the picture's highest ground speed
+  simulator::TrafficAircraft a;
+  a.id = s.track_id;
+  a.perf = &performance;
+  a.alt_quantum_m = s.alt_quantum_m;
+  const double tas_mps = std::hypot(s.gs_mps, s.vs_mps);
+  a.state = {{s.lat_deg, s.lon_deg}, s.alt_m, tas_mps, s.track_deg, performance.typical_mass_kg};
+  const simulator::LatLon here{s.lat_deg, s.lon_deg};
+  a.intent.route = {
+      {"HERE", here},
+      {"AHEAD",
+       simulator::destination(here, s.track_deg, kRouteSpeedMps * (horizon_s + kRouteBeyondS))}};
+  a.intent.active_waypoint = 1;
+  double level_m = s.alt_m;
+  if (std::abs(s.vs_mps) >= kLevelRateMps)
+    level_m = state_level_limit(s.alt_m, s.vs_mps, band)
+                  .value_or(std::max(0.0, s.alt_m + s.vs_mps * horizon_s));
+  a.intent.filed_alt_m = level_m;
+  a.intent.cleared_alt_m = level_m;
+  a.intent.cleared_cas_mps = simulator::tas_to_cas(tas_mps, s.alt_m);
+  return a;
 }
 
 bool conforms(const simulator::Trajectory& prediction, const TrackState& track, double t_s,

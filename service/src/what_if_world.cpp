@@ -64,8 +64,9 @@ const Trajectory* WhatIfWorld::flown_with_instruction(const std::string& id,
   const Trajectory* out = nullptr;
   const auto instruction = flown.instructed.find(id);
   const TrackState* track = instruction == flown.instructed.end() ? nullptr : picture_.find(id);
+  bool assumed = false;
   if (std::optional<simulator::TrafficAircraft> a =
-          track == nullptr ? std::nullopt : intents_.aircraft_of(*track)) {
+          track == nullptr ? std::nullopt : intents_.flown_aircraft_of(*track, assumed)) {
     const double t_s = clock_.seconds_of(track->sample.time_ns);
     const simulator::PredictionSettings settings = settings_.prediction();
     if (std::optional<Trajectory> late = predictor_.what_if_at(
@@ -125,15 +126,17 @@ std::optional<ConflictPicture> WhatIfWorld::picture_of(const TrackedConflict& c,
     const TrackState* track = picture_.find(ids.at(m));
     const Trajectory* prediction = monitor_.prediction_of(ids.at(m));
     if (track == nullptr || prediction == nullptr) return std::nullopt;
-    std::optional<simulator::TrafficAircraft> a = intents_.aircraft_of(*track);
-    if (!a) return std::nullopt;  // no flight plan: no command can be flown in fast time
+    bool assumed = false;
+    std::optional<simulator::TrafficAircraft> a = intents_.flown_aircraft_of(*track, assumed);
+    if (!a) return std::nullopt;  // its clearance cannot be flown on its plan
     const Trajectory* own = flown_with_instruction(ids.at(m), flown);
     p.pair.at(m) = PairAircraft{ids.at(m),
                                 track->sample.callsign,
                                 own != nullptr ? flown.aircraft[ids.at(m)] : *a,
                                 clock_.seconds_of(track->sample.time_ns),
                                 own != nullptr ? own : prediction,
-                                own != nullptr};
+                                own != nullptr,
+                                assumed};
     p.observations.push_back(observation_of(*track));
     if (const auto planned = earlier.planned.find(ids.at(m)); planned != earlier.planned.end())
       p.planned =
@@ -193,17 +196,18 @@ std::optional<ConflictPicture> WhatIfWorld::picture_of(const TrackedConflict& c,
     p.neighbours.push_back(t);
     if (const TrackState* n = picture_.find(t->id)) p.observations.push_back(observation_of(*n));
   }
-  // The partners free to take a command with a pair aircraft's: not instructed, with a plan, as
-  // predicted (the neighbours hold the same predictions).
+  // The partners free to take a command with a pair aircraft's: not instructed, as predicted
+  // (the neighbours hold the same predictions).
   for (const auto& partner : partners) {
     const std::string& id = partner.first;
     const TrackState* track = picture_.find(id);
     const Trajectory* prediction = monitor_.prediction_of(id);
     if (track == nullptr || prediction == nullptr || flown.instructed.count(id) != 0) continue;
-    if (std::optional<simulator::TrafficAircraft> a = intents_.aircraft_of(*track))
+    bool assumed = false;
+    if (std::optional<simulator::TrafficAircraft> a = intents_.flown_aircraft_of(*track, assumed))
       p.partners.push_back(PairAircraft{id, track->sample.callsign, std::move(*a),
-                                        clock_.seconds_of(track->sample.time_ns), prediction,
-                                        false});
+                                        clock_.seconds_of(track->sample.time_ns), prediction, false,
+                                        assumed});
   }
   p.neighbours_of = meets;
   return p;

@@ -106,6 +106,11 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_DOUBLE_EQ(c.separation_tolerance_m, 0.0) << "as in training";
   EXPECT_DOUBLE_EQ(c.vertical_rate_dead_band_mps, 0.0);
   EXPECT_DOUBLE_EQ(c.filter_max_gap_s, 10.0);
+  EXPECT_DOUBLE_EQ(c.level_band_min_m, 6000.0);
+  EXPECT_DOUBLE_EQ(c.level_band_max_m, 12000.0);
+  EXPECT_EQ(c.fallback_type, "A320");
+  EXPECT_DOUBLE_EQ(c.fallback_ceiling_m, 0.0);
+  EXPECT_EQ(c.types_path, "");
   EXPECT_EQ(c.compute_budget_us, 20000);
   EXPECT_EQ(c.log_level, LogLevel::kInfo);
   EXPECT_EQ(c.source, "built-in defaults");
@@ -125,7 +130,14 @@ TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   EXPECT_DOUBLE_EQ(europe.input_timeout_s, 30.0);
   EXPECT_DOUBLE_EQ(europe.track_timeout_s, 40.0);
   EXPECT_DOUBLE_EQ(europe.filter_max_gap_s, 15.0);
+  EXPECT_DOUBLE_EQ(europe.level_band_min_m, 5943.6);
+  EXPECT_DOUBLE_EQ(europe.level_band_max_m, 14325.6);
+  EXPECT_EQ(europe.fallback_type, "A320");
+  EXPECT_DOUBLE_EQ(europe.fallback_ceiling_m, 14935.2);
   AdvisorConfig rest = europe;
+  rest.level_band_min_m = AdvisorConfig{}.level_band_min_m;
+  rest.level_band_max_m = AdvisorConfig{}.level_band_max_m;
+  rest.fallback_ceiling_m = AdvisorConfig{}.fallback_ceiling_m;
   rest.filter_max_gap_s = AdvisorConfig{}.filter_max_gap_s;
   rest.settle_s = AdvisorConfig{}.settle_s;
   rest.input_timeout_s = AdvisorConfig{}.input_timeout_s;
@@ -136,7 +148,7 @@ TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   rest.separation_tolerance_m = AdvisorConfig{}.separation_tolerance_m;
   rest.vertical_rate_dead_band_mps = AdvisorConfig{}.vertical_rate_dead_band_mps;
   rest.source = AdvisorConfig{}.source;
-  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those nine is set";
+  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those twelve is set";
 }
 
 TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
@@ -156,7 +168,7 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
           << table << "." << key << " is missing from the shipped file";
     }
   }
-  EXPECT_EQ(keys, 32u);
+  EXPECT_EQ(keys, 37u);
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";
@@ -263,6 +275,12 @@ TEST(AdvisorConfig, KeysThatDisagreeAreBothNamed) {
             "t.toml:2: separation.altimetry_tolerance_m = 150 must be below half of "
             "separation.vertical_m = 300");
   EXPECT_EQ(error_of("[separation]\naltimetry_tolerance_m = 45.72\nvertical_m = 304.8\n"), "");
+  EXPECT_EQ(error_of("[advice]\nlevel_band_min_m = 12000\n"),
+            "t.toml:2: advice.level_band_min_m = 12000 must be below advice.level_band_max_m = "
+            "12000");
+  EXPECT_EQ(error_of("[aircraft]\nfallback_type = \"GLF6\"\n"),
+            "t.toml:2: aircraft.fallback_type = \"GLF6\" is not a type of the performance table");
+  EXPECT_EQ(error_of("[aircraft]\nfallback_type = \"B788\"\n"), "");
 }
 
 TEST_F(AdvisorConfigFiles, AFileThatCannotBeReadIsNamed) {

@@ -401,6 +401,43 @@ TEST(AdvisoryEngine, ATwelveSecondFeedKeepsItsConflictWithTheTimeoutsOfTheEurope
   })) << "the 1 Hz input timeout ends the tracks between updates";
 }
 
+// Real feeds bring no flight plans: the conflict is predicted from the states, and its
+// resolutions are still flown and verified in fast time, on the intent assumed from each
+// aircraft's state (a route straight ahead, its level held), and the advice says so. Flown by
+// the pilot as advised, the first keeps the pair separated.
+TEST(AdvisoryEngine, WithoutFlightPlansResolutionsAreVerifiedOnTheAssumedIntent) {
+  AdvisoryEngine engine(immediate(), &shipped_policy());
+  Flight flight;
+  flight.fly_to(0.0);
+  EngineOutput out;
+  for (std::size_t i = 0; i < flight.size(); ++i)
+    out.append(engine.on_track(flight.sample(i), flight.now_ns()));
+  out.append(engine.tick(flight.now_ns()));
+  ASSERT_EQ(out.conflicts.size(), 1U);
+  EXPECT_EQ(out.conflicts[0].method, icd::Method::kState);
+  ASSERT_EQ(out.advisories.size(), 1U);
+  const AdvisoryUpdate& a = out.advisories[0];
+  EXPECT_EQ(a.unverified, Unverified::kNone);
+  ASSERT_FALSE(a.ranked.empty());
+  const PublishedResolution first = a.ranked[0];
+  EXPECT_TRUE(first.resolution.verified) << first.resolution.text;
+  EXPECT_TRUE(first.resolution.intent_assumed);
+  for (const PublishedResolution& r : a.ranked)
+    EXPECT_NE(r.resolution.command.kind, simulator::CommandKind::kDirectTo)
+        << "no route to go direct on";
+  const icd::Advisory published = advisory_message(a, *engine.epoch_ns());
+  const std::string& text = published.ranked.at(0).text;
+  ASSERT_GE(text.size(), kIntentAssumedNote.size());
+  EXPECT_EQ(text.substr(text.size() - kIntentAssumedNote.size()), kIntentAssumedNote) << text;
+  EXPECT_EQ(text.rfind(first.resolution.text, 0), 0U) << text;
+
+  flight.obey(first.callsign, first.resolution.command);
+  for (int t = 1; t <= static_cast<int>(a.los_t_s) + 300; ++t) {
+    flight.fly_to(t);
+    ASSERT_FALSE(flight.in_loss()) << "at " << t << " s, flying " << first.resolution.text;
+  }
+}
+
 // The head-on encounter with C 40 km behind B on B's route: two conflicts sharing A.
 simulator::Scenario two_conflicts_sharing_a() {
   simulator::Scenario s = simulator::make_encounter({});

@@ -606,6 +606,44 @@ TEST(TrackPicture, PerformanceFromTrackThenPlanThenFallback) {
   EXPECT_TRUE(picture.performance_of(*picture.find("T4")).is_fallback());
 }
 
+// Real feeds seldom carry a type: the deployment's table names it by address, after the track's
+// and the plan's own; the fallback flies what the table does not know, with its ceiling raised
+// to the traffic's (business jets at FL470).
+TEST(TrackPicture, TheTypeTableNamesATypeByAddressAndTheFallbackFliesTheRest) {
+  PictureSettings settings;
+  settings.types_by_address = {{0x4B1803, "B77W"}, {0x3C6444, "GLF6"}};
+  settings.fallback_type = "B788";
+  settings.fallback_ceiling_m = 14935.0;
+  TrackPicture picture(settings);
+  const auto track_with = [&](const std::string& id, std::uint32_t icao24,
+                              const std::string& type) -> const TrackState& {
+    TrackSample s = sample(id, 0.0);
+    s.icao24 = icao24;
+    s.aircraft_type = type;
+    accept(picture, s);
+    return *picture.find(id);
+  };
+  const TrackPerformance listed = picture.performance_of(track_with("T1", 0x4B1803, ""));
+  EXPECT_EQ(listed.source, TypeSource::kTypeTable);
+  EXPECT_EQ(listed.performance.icao_type, "B77W");
+  EXPECT_EQ(listed.performance.ceiling_m, 13100.0) << "a known type keeps its own ceiling";
+  EXPECT_EQ(picture.performance_of(track_with("T2", 0x4B1803, "A321")).source, TypeSource::kTrack);
+  const TrackPerformance unlisted = picture.performance_of(track_with("T3", 0x3C6444, ""));
+  EXPECT_TRUE(unlisted.is_fallback()) << "GLF6 is not in the performance table";
+  EXPECT_EQ(unlisted.performance.icao_type, "B788");
+  EXPECT_EQ(unlisted.performance.ceiling_m, 14935.0);
+  EXPECT_EQ(simulator::PerformanceTable::builtin().find("B788")->ceiling_m, 13100.0)
+      << "the table's own B788 is untouched";
+  EXPECT_TRUE(picture.performance_of(track_with("T4", 0, "")).is_fallback());
+
+  // A copy of the picture (a search's) flies the same figures, at the same address.
+  const TrackPicture copy = picture;
+  EXPECT_EQ(&copy.performance_of(*copy.find("T3")).performance, &unlisted.performance);
+
+  settings.fallback_type = "ZZZZ";
+  EXPECT_THROW(TrackPicture{settings}, std::invalid_argument);
+}
+
 TEST(TrackPictureDeathTest, AskingARejectionForItsTrackAborts) {
   TrackPicture picture;
   TrackSample s = sample("4CA7A8", 0.0);

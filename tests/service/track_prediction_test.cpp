@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "atc/simulator/atc_command.hpp"
 #include "atc/simulator/geodesy.hpp"
+#include "atc/simulator/isa.hpp"
 #include "atc/simulator/plan_route.hpp"
 #include "atc/simulator/scenario.hpp"
 #include "atc/simulator/scenario_flight.hpp"
@@ -116,6 +118,74 @@ TEST(TrackPrediction, TheStraightLineHoldsTrackAndClimbOnTheGrid) {
   EXPECT_NEAR(simulator::distance_m({30.0, 114.0}, last.position), 230.0 * 117.5, 1.0);
   EXPECT_NEAR(simulator::bearing_deg({30.0, 114.0}, last.position), 90.0, 0.5);
   EXPECT_NEAR(last.alt_m, 9200.0 + 5.0 * 117.5, 1e-6);
+}
+
+TEST(TrackPrediction, AStateClimbLevelsOffAtTheBandsEdgeAndAClimbAboveItGoesOn) {
+  const simulator::LevelBand band{6000.0, 12000.0};
+  EXPECT_EQ(state_level_limit(9000.0, 5.0, band), 12000.0);
+  EXPECT_EQ(state_level_limit(9000.0, -5.0, band), 6000.0);
+  EXPECT_EQ(state_level_limit(9000.0, 0.0, band), std::nullopt);
+  EXPECT_EQ(state_level_limit(12500.0, 5.0, band), std::nullopt) << "above the band: goes on";
+  EXPECT_EQ(state_level_limit(4000.0, -5.0, band), std::nullopt) << "below the band: goes on";
+
+  TrackPicture picture;
+  TrackSample s = sample(kT0, {30.0, 114.0}, 11800.0);
+  s.vs_mps = 5.0;
+  const TrackState& track = picture.offer(s, kWall).track();
+  const simulator::Trajectory t = straight_line(track, 0.0, 120.0, 5.0, band);
+  EXPECT_NEAR(t.samples.at(8).alt_m, 11800.0 + 5.0 * 40.0, 1e-6);  // climbing at 40 s
+  EXPECT_DOUBLE_EQ(t.samples.back().alt_m, 12000.0);
+  EXPECT_DOUBLE_EQ(t.samples.back().vs_mps, 0.0);
+}
+
+// A level aircraft without a plan, flown on the intent assumed from its state by the
+// total-energy model, stays on its straight line: what the what-if world verifies a command
+// against is the detection's own prediction, until the command.
+TEST(TrackPrediction, TheAssumedIntentFliesTheStraightLineAndHoldsTheLevel) {
+  const simulator::AircraftPerformance& a320 = *simulator::PerformanceTable::builtin().find("A320");
+  TrackPicture picture;
+  const TrackState& track = picture.offer(sample(kT0, {30.0, 114.0}, 10668.0), kWall).track();
+  const simulator::TrafficAircraft a = assumed_intent_aircraft(track.sample, a320, {}, 720.0);
+  EXPECT_DOUBLE_EQ(a.intent.cleared_alt_m, 10668.0);
+  EXPECT_DOUBLE_EQ(a.intent.filed_alt_m, 10668.0);
+  EXPECT_NEAR(a.intent.cleared_cas_mps, simulator::tas_to_cas(230.0, 10668.0), 1e-9);
+  ASSERT_EQ(a.intent.route.size(), 2U);
+  EXPECT_GT(simulator::distance_m(a.intent.route[0].position, a.intent.route[1].position),
+            400.0 * 720.0);
+  simulator::TrajectoryPredictor predictor;
+  const std::optional<simulator::Trajectory> flown = predictor.predict(a, 0.0, {720.0, 5.0, true});
+  ASSERT_TRUE(flown);
+  const simulator::Trajectory line = straight_line(track, 0.0, 720.0, 5.0);
+  ASSERT_EQ(flown->samples.size(), line.samples.size());
+  double worst_h_m = 0.0, worst_v_m = 0.0;
+  for (std::size_t k = 0; k < line.samples.size(); ++k) {
+    worst_h_m = std::max(
+        worst_h_m, simulator::distance_m(flown->samples[k].position, line.samples[k].position));
+    worst_v_m = std::max(worst_v_m, std::abs(flown->samples[k].alt_m - line.samples[k].alt_m));
+  }
+  // The model flies its ground speed at its altitude, the straight line along the ellipsoid: at
+  // 10,668 m it falls behind by h / (R + h), 0.17 % of the distance (278 m of 165.6 km).
+  EXPECT_LT(worst_h_m, 0.002 * 230.0 * 720.0) << "over 720 s";
+  EXPECT_LT(worst_v_m, 1.0);
+  // No direct-to: the route has no fix after the one it flies to.
+  const simulator::CommandOutcome direct =
+      simulator::apply_command({simulator::CommandKind::kDirectTo, 0.0}, a.intent, a.state, a320);
+  EXPECT_FALSE(direct.accepted());
+}
+
+TEST(TrackPrediction, AClimbingAircraftWithoutAPlanIsAssumedClearedToTheBandsTop) {
+  const simulator::AircraftPerformance& a320 = *simulator::PerformanceTable::builtin().find("A320");
+  TrackSample s = sample(kT0, {30.0, 114.0}, 9000.0);
+  s.vs_mps = 8.0;
+  EXPECT_DOUBLE_EQ(assumed_intent_aircraft(s, a320, {6000.0, 11000.0}, 720.0).intent.cleared_alt_m,
+                   11000.0);
+  s.vs_mps = kLevelRateMps - 0.1;  // levelling off: held where it is
+  EXPECT_DOUBLE_EQ(assumed_intent_aircraft(s, a320, {6000.0, 11000.0}, 720.0).intent.cleared_alt_m,
+                   9000.0);
+  s.vs_mps = -8.0;
+  s.alt_m = 5000.0;  // descending below the band: where its rate takes it at the horizon
+  EXPECT_DOUBLE_EQ(assumed_intent_aircraft(s, a320, {6000.0, 11000.0}, 300.0).intent.cleared_alt_m,
+                   2600.0);
 }
 
 TEST(TrackPrediction, ASampleOnItsPredictionConformsAndOneOffItDoesNot) {

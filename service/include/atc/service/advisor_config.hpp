@@ -59,7 +59,13 @@ struct AdvisorConfig {
   /// advice.pilot_reaction_s: a clearance is predicted flown this long after it was issued, until
   /// the aircraft's plan shows it
   double pilot_reaction_s = 5.0;
-  double settle_s = 1.0;  ///< advice.settle_s: both aircraft this long in the picture
+  double settle_s = 1.0;              ///< advice.settle_s: both aircraft this long in the picture
+  double level_band_min_m = 6000.0;   ///< advice.level_band_min_m: commands lead into the band
+  double level_band_max_m = 12000.0;  ///< advice.level_band_max_m
+  // [aircraft]
+  std::string fallback_type = "A320";  ///< aircraft.fallback_type: unknown types fly as this
+  double fallback_ceiling_m = 0.0;     ///< aircraft.fallback_ceiling_m: 0 = the type's own
+  std::string types_path;              ///< aircraft.types_path: CSV address -> type; "" = none
   // [separation]
   double separation_h_m = 10000.0;                  ///< separation.horizontal_m
   double separation_v_m = 300.0;                    ///< separation.vertical_m

@@ -43,7 +43,8 @@ struct EngineSettings {
 
   /// The predictions' horizon and grid, for the predictor.
   simulator::PredictionSettings prediction() const { return {predict_horizon_s, dt_s, true}; }
-  /// The settings of a resolved configuration.
+  /// The settings of a resolved configuration, with its aircraft type table read (@throws
+  /// common::InputError naming the file and line when it cannot be).
   static EngineSettings from(const AdvisorConfig& config);
 };
 

@@ -19,7 +19,10 @@ namespace atc::service {
 /// Not thread-safe. `picture` and `clock` must outlive it.
 class IntentBook {
  public:
-  IntentBook(const TrackPicture& picture, ServiceClock& clock) : picture_(picture), clock_(clock) {}
+  /// `band` and `horizon_s` shape the intent assumed for an aircraft without a plan.
+  IntentBook(const TrackPicture& picture, ServiceClock& clock, simulator::LevelBand band = {},
+             double horizon_s = simulator::kPredictionHorizonS)
+      : picture_(picture), clock_(clock), band_(band), horizon_s_(horizon_s) {}
 
   /// A plan the picture took: with no clearance in force its level is the filed one.
   void on_flight_plan(const icd::FlightPlan& plan);
@@ -43,6 +46,11 @@ class IntentBook {
   /// on top unless the plan holds it, the filed level); nullopt without a plan, or when the
   /// clearance cannot be applied.
   std::optional<simulator::TrafficAircraft> aircraft_of(const TrackState& track) const;
+  /// The aircraft as the what-if world flies commands on it: aircraft_of() with a plan; without
+  /// one, the intent assumed from its state (assumed_intent_aircraft: a route straight ahead, the
+  /// level held when level), with `assumed` set. nullopt as aircraft_of().
+  std::optional<simulator::TrafficAircraft> flown_aircraft_of(const TrackState& track,
+                                                              bool& assumed) const;
 
  private:
   /// The level of each plan as last seen with no clearance in force: what a resume returns to.
@@ -53,6 +61,8 @@ class IntentBook {
   };
   const TrackPicture& picture_;
   ServiceClock& clock_;
+  simulator::LevelBand band_;
+  double horizon_s_;
   std::map<std::string, ClearanceInForce> clearances_;  ///< in force, by call sign
   std::map<std::string, FiledLevel> filed_;             ///< by call sign
 };

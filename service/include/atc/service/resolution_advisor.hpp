@@ -64,6 +64,9 @@ struct PairAircraft {
   /// An earlier conflict's first-ranked resolution instructs it (already in `traffic` and
   /// `prediction`): it gets no other command here (one instruction per aircraft).
   bool instructed = false;
+  /// It has no flight plan: `traffic` flies the intent assumed from its state (IntentBook::
+  /// flown_aircraft_of), and what is verified with it says so.
+  bool intent_assumed = false;
 };
 
 /// A command for an aircraft of the pair that an earlier conflict's resolution was verified
@@ -129,7 +132,14 @@ struct Resolution {
   /// Verified together with this partner's command (a cluster), not alone.
   std::optional<PartnerCommand> with;
   std::string text;  ///< the instruction as a controller says it (and the partner's)
+  /// Flown or verified on an intent the service assumed (an aircraft of the pair, or the partner,
+  /// has no flight plan): published with kIntentAssumedNote after the text.
+  bool intent_assumed = false;
 };
+
+/// What a published resolution's text ends with when its intent was assumed (docs/ICD.md,
+/// "Intent assumed").
+inline constexpr std::string_view kIntentAssumedNote = " (intent assumed)";
 
 struct Advice {
   Basis basis = Basis::kDqn;

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "atc/icd/types.hpp"
+#include "atc/service/aircraft_type_table.hpp"
 #include "atc/service/alpha_beta_filter.hpp"
 #include "atc/simulator/performance.hpp"
 
@@ -127,13 +129,19 @@ struct PictureSettings {
   double vertical_rate_dead_band_mps = 0;
   AlphaBetaGains gains;                ///< of every track's filter
   double filter_max_gap_s = kMaxGapS;  ///< a longer gap between a track's fixes restarts its filter
+  /// The type of the performance table an aircraft of unknown type is flown as, and its ceiling
+  /// when the traffic flies above the type's own (0: the type's own).
+  std::string fallback_type{simulator::PerformanceTable::kFallbackType};
+  double fallback_ceiling_m = 0.0;
+  AircraftTypeTable types_by_address;  ///< the deployment's table (aircraft.types_path)
 };
 
 /// Which performance figures a track is flown with.
 enum class TypeSource {
   kTrack,       ///< the track's own aircraft_type
   kFlightPlan,  ///< the joined flight plan's aircraft_type (the track's is empty or unknown)
-  kFallback,    ///< neither is known: the table's fallback type
+  kTypeTable,   ///< the deployment's type table by address (neither of those is known)
+  kFallback,    ///< none is known: the fallback type (PictureSettings)
 };
 struct TrackPerformance {
   const simulator::AircraftPerformance& performance;
@@ -164,7 +172,8 @@ class TrackPicture {
 
   /// Throws std::invalid_argument naming the setting when one is negative, not finite or above
   /// 1e9 s, the dead band is outside [0, 10] m/s, the filter's longest gap outside (0, 3600] s,
-  /// or the gains fail check_gains(). `table` must outlive the picture.
+  /// the fallback type is not in `table` or its ceiling is negative, or the gains fail
+  /// check_gains(). `table` must outlive the picture.
   explicit TrackPicture(PictureSettings settings = {}, const simulator::PerformanceTable& table =
                                                            simulator::PerformanceTable::builtin());
 
@@ -217,7 +226,8 @@ class TrackPicture {
   std::uint64_t rejected_plans() const noexcept { return rejected_plans_; }
 
   /// The figures the track is flown with: its own type if the table knows it, else its flight
-  /// plan's, else the fallback type (unknown types are never rejected).
+  /// plan's, else the type table's for its address, else the fallback type (unknown types are
+  /// never rejected).
   TrackPerformance performance_of(const TrackState& track) const noexcept;
 
   const PictureSettings& settings() const noexcept { return settings_; }
@@ -228,6 +238,9 @@ class TrackPicture {
 
   PictureSettings settings_;
   const simulator::PerformanceTable* table_;
+  /// The fallback type's figures with its ceiling as set; shared by copies of the picture (a
+  /// search's), so that the aircraft flown with it keep a valid pointer.
+  std::shared_ptr<const simulator::AircraftPerformance> fallback_;
   std::int64_t max_ahead_ns_;
   std::int64_t max_wall_ahead_ns_;
   std::int64_t track_timeout_ns_;

@@ -9,6 +9,7 @@
 
 #include "atc/service/conflict_book.hpp"
 #include "atc/service/track_picture.hpp"
+#include "atc/simulator/atc_command.hpp"
 #include "atc/simulator/trajectory.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
 
@@ -53,11 +54,34 @@ std::optional<simulator::Trajectory> cleared_flight(
     double t_s, double act_s, const simulator::PredictionSettings& settings,
     simulator::LevelBand band = {}, std::string* refusal = nullptr);
 
-/// The straight-line fallback: from the track's smoothed position and velocity (its alpha-beta
-/// filter) at data time t_s, ground track and climb held, sampled on the grid of dt_s from the
-/// first multiple at or after t_s to t_s + horizon_s.
+/// Below this vertical rate (500 ft/min) an aircraft without a plan is taken as level, or as
+/// levelling off, at its altitude: a climb or descent is flown faster, and a level aircraft's
+/// reported rate stays well inside it (+-64 ft/min steps on the Swiss day).
+inline constexpr double kLevelRateMps = 2.54;
+
+/// The level at which an aircraft climbing or descending at vs_mps from alt_m is predicted to
+/// level off without a plan: a climb stops at the band's top (if it starts below it), a descent
+/// at its bottom (if it starts above it); nullopt when the band sets no limit (level, a climb
+/// above the band, a descent below it).
+std::optional<double> state_level_limit(double alt_m, double vs_mps, simulator::LevelBand band);
+
+/// The straight-line prediction of a track without a plan: from the track's smoothed position and
+/// velocity (its alpha-beta filter) at data time t_s, along its ground track at its ground speed,
+/// a climb or descent at its rate until state_level_limit (then level; a descent below the band
+/// at 0 m at the lowest), sampled on the grid of
+/// dt_s from the first multiple at or after t_s to t_s + horizon_s.
 simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
-                                    double dt_s);
+                                    double dt_s, simulator::LevelBand band = {});
+
+/// The aircraft without a plan as the what-if world flies it (docs/ICD.md, "Intent assumed"):
+/// the state of its newest sample and a provisional intent from it: a route straight ahead along
+/// its track (from its position to a point far beyond the horizon, so that an offset can be
+/// flown and resumed and no direct-to can), its CAS (from its ground speed: no wind) held, and
+/// as the cleared level its altitude when level (|vs| < kLevelRateMps), else the level its
+/// straight line levels at (state_level_limit), or where its rate takes it at horizon_s.
+simulator::TrafficAircraft assumed_intent_aircraft(
+    const TrackSample& sample, const simulator::AircraftPerformance& performance,
+    simulator::LevelBand band, double horizon_s);
 
 /// Whether the track's smoothed position at data time t_s lies within h_m horizontally and v_m
 /// vertically of `prediction` at t_s (linear between its samples); false outside its span.
