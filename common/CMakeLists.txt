@@ -9,8 +9,9 @@ target_include_directories(atm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(atm_common PUBLIC fmt::fmt nlohmann_json::nlohmann_json
                       PRIVATE spdlog::spdlog tomlplusplus::tomlplusplus atc_warnings)
 
-# atm_program: the programs' frame (the command line, --version, exit codes, stop signals);
+# atm_program: the programs' frame (the command line, --version, exit codes, stop signals, the
+# child processes a program runs);
 # programs link it through atc_program (cmake/program.cmake), libraries never.
-add_library(atm_program STATIC src/program.cpp src/stop_signal.cpp)
+add_library(atm_program STATIC src/program.cpp src/stop_signal.cpp src/child_process.cpp)
 target_link_libraries(atm_program PUBLIC atm_common PRIVATE CLI11::CLI11 atc_warnings)
 atc_cli11_sources(src/program.cpp)

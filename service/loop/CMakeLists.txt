@@ -12,7 +12,7 @@ target_link_libraries(atc_loop_core PUBLIC atm_shadow atm_sim atm_service atm_co
 
 # --- atc-loop: the program (main.cpp thin; loop_run.cpp the run; loop_dds.cpp what it hears).
 atc_program(atc-loop
-  SOURCES main.cpp loop_run.cpp loop_dds.cpp sim_stream.cpp child_process.cpp
+  SOURCES main.cpp loop_run.cpp loop_dds.cpp sim_stream.cpp
   LINK atc_loop_core atm_dds nlohmann_json::nlohmann_json Threads::Threads)
 add_dependencies(atc-loop atc-sim atc-advisor atc-controller)
 # --- end atc-loop

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "advice_summary.hpp"
+#include "atc/common/child_process.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/common/quantile.hpp"
@@ -24,7 +25,6 @@
 #include "atc/simulator/scenario_file.hpp"
 #include "atc/simulator/scenario_flight.hpp"
 #include "atc/simulator/scenario_generator.hpp"
-#include "child_process.hpp"
 #include "cleared_prediction.hpp"
 #include "loop_dds.hpp"
 #include "loss_classes.hpp"
@@ -33,6 +33,7 @@
 namespace atc::service::loop {
 
 namespace fs = std::filesystem;
+using common::ChildProcess;
 
 namespace {
 

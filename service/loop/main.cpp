@@ -4,10 +4,10 @@
 
 #include <CLI/CLI.hpp>
 #include <csignal>
-#include <filesystem>
 #include <iostream>
 #include <string_view>
 
+#include "atc/common/child_process.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
@@ -16,13 +16,6 @@
 #include "loop_run.hpp"
 
 namespace {
-
-// The directory of this executable: atc-sim, atc-advisor and atc-controller are beside it.
-std::string bin_dir() {
-  std::error_code ec;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  return ec ? std::string(".") : exe.parent_path().string();
-}
 
 constexpr std::string_view kAbout =
     "atc-loop: flies each scenario with the real programs on a private loopback DDS domain "
@@ -93,7 +86,7 @@ int program(CLI::App& app, int argc, char** argv) {
   if (o.scenarios_file.empty() && !o.generate)
     throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
   o.domain = domain ? static_cast<int>(*domain) : 221 + static_cast<int>(::getpid() % 11);
-  o.bin_dir = bin_dir();
+  o.bin_dir = atc::common::executable_dir();  // atc-sim, atc-advisor, atc-controller beside it
   const nlohmann::ordered_json report = atc::service::loop::run_loop(o, stop);
   if (json) std::cout << report.dump() << std::endl;
   return 0;

@@ -1,5 +1,5 @@
-// Child programs of atc-loop: posix_spawn with the streams redirected, SIGTERM to stop.
-#include "child_process.hpp"
+// Child programs: posix_spawn with the streams redirected, SIGTERM to stop.
+#include "atc/common/child_process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -9,12 +9,13 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
 extern char** environ;
 
-namespace atc::service::loop {
+namespace atc::common {
 
 namespace {
 
@@ -70,6 +71,12 @@ ChildProcess::ChildProcess(const std::vector<std::string>& argv, const ChildStre
   stdout_fd_ = streams.pipe_stdout ? out[0] : -1;
 }
 
+std::string executable_dir() {
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string(".") : exe.parent_path().string();
+}
+
 ChildProcess::~ChildProcess() {
   close_stdin();
   if (!poll()) {
@@ -123,4 +130,4 @@ int ChildProcess::stop(std::chrono::milliseconds grace) {
   return *exit_code_;
 }
 
-}  // namespace atc::service::loop
+}  // namespace atc::common

@@ -1,4 +1,5 @@
-// A program atc-loop runs (atc-sim, atc-advisor, atc-controller): started with its arguments,
+// A program another runs (atc-loop: atc-sim, atc-advisor, atc-controller; atc-shadow: the
+// gateway, the recorder, the replay, the advisor): started with its arguments,
 // its standard streams piped or sent to a log file, stopped with SIGTERM.
 #pragma once
 
@@ -9,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace atc::service::loop {
+namespace atc::common {
 
 /// Where a child's standard streams go.
 struct ChildStreams {
@@ -17,6 +18,10 @@ struct ChildStreams {
   bool pipe_stdout = false;  ///< stdout_fd() reads its standard output (else as stderr)
   std::string log_file;      ///< its stderr (and stdout unless piped) appended here; "": ours
 };
+
+/// The directory of this program's executable (/proc/self/exe), where the programs it runs are
+/// installed beside it; "." if it cannot be read.
+std::string executable_dir();
 
 class ChildProcess {
  public:
@@ -52,4 +57,4 @@ class ChildProcess {
   std::optional<int> exit_code_;
 };
 
-}  // namespace atc::service::loop
+}  // namespace atc::common
