@@ -60,6 +60,8 @@ target_sources(atm_dds PRIVATE
   src/health_codec.cpp)
 # The traffic side of the contract, for the programs that fly or replay traffic.
 target_sources(atm_dds PRIVATE src/traffic.cpp)
+# Pacing by the programs downstream (their atm/health progress).
+target_sources(atm_dds PRIVATE src/progress_pacer.cpp)
 
 # The IDL itself, for programs built by other DDS implementations (tests/interop).
 set(ATM_IDL_FILE ${ATM_IDL_FILE} CACHE INTERNAL "The normative IDL of the ATM topics")

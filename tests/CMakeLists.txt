@@ -6,9 +6,9 @@ if(DEFINED ENV{ATC_TEST_DOMAIN_BASE})
   set(ATC_TEST_DOMAIN_BASE $ENV{ATC_TEST_DOMAIN_BASE})
 else()
   string(RANDOM LENGTH 2 ALPHABET 0123456789 _rand)
-  # 1, 56, 111, 166: each run owns 55 ids (offsets 0..54), all <= 220, above the default domain
-  # 0 (make demo's) and below the ids atc-loop takes by default (221..231).
-  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 4) * 55 + 1")
+  # 1, 74, 147: each run owns 73 ids (offsets 0..72), all <= 219, above the default domain 0
+  # (make demo's) and below the ids atc-loop and atc-shadow take by default (221..231).
+  math(EXPR ATC_TEST_DOMAIN_BASE "(${_rand} % 3) * 73 + 1")
 endif()
 set(ATC_SHARED_DIR ${PROJECT_SOURCE_DIR}/../shared)
 
@@ -140,6 +140,7 @@ target_sources(atm_dds_tests PRIVATE
   dds/gateway_emit_test.cpp
   dds/gateway_fusion_test.cpp
   dds/gateway_test.cpp
+  dds/progress_pacer_test.cpp
   dds/record_replay_test.cpp
   support/pcap_file.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl atm_surveillance atm_recording fastrtps

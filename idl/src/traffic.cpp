@@ -2,7 +2,6 @@
 #include "atc/dds/traffic.hpp"
 
 #include <atomic>
-#include <optional>
 
 #include "atc/common/log.hpp"
 #include "atc/dds/participant.hpp"
@@ -16,7 +15,6 @@ struct TrafficDds::Impl {
   Writer<icd::Track> tracks;
   Writer<icd::FlightPlan> plans;
   Reader<icd::Clearance> clearances;
-  std::optional<Reader<icd::ServiceHealth>> health;  ///< created when pacing asks for it
   std::atomic<std::uint64_t> refused{0};
 
   Impl(int domain, const std::string& profile)
@@ -65,14 +63,7 @@ std::vector<icd::Clearance> TrafficDds::take_clearances() {
   return out;
 }
 
-std::vector<std::pair<std::string, std::int64_t>> TrafficDds::take_progress(
-    std::chrono::nanoseconds timeout) {
-  if (!impl_->health) impl_->health.emplace(impl_->participant);
-  std::vector<std::pair<std::string, std::int64_t>> out;
-  for (const auto& r : impl_->health->take(timeout))
-    if (r.meta.valid_data) out.emplace_back(r.data.instance, r.data.processed_through_ns);
-  return out;
-}
+const Participant& TrafficDds::participant() const { return impl_->participant; }
 
 std::uint64_t TrafficDds::refused() const { return impl_->refused; }
 

@@ -21,6 +21,7 @@
 #include "atc/common/quantile.hpp"
 #include "atc/common/wall_clock.hpp"
 #include "atc/dds/participant.hpp"
+#include "atc/dds/progress_pacer.hpp"
 #include "atc/dds/writer.hpp"
 #include "atc/icd/limits.hpp"
 #include "atc/surveillance/asterix_feed.hpp"
@@ -47,11 +48,36 @@ constexpr std::size_t kAgesKept = 100'000;
 // The one writer of atm/tracks, at most one sample per track per interval.
 class Publisher {
  public:
-  explicit Publisher(const GatewayOptions& o)
+  Publisher(const GatewayOptions& o, const std::atomic<bool>& stop)
       : participant_(dds::participant_options(o.domain, o.profile)),
         tracks_(participant_),
         interval_(o.min_interval_s),
-        fusion_(o.fusion_window_s) {}
+        fusion_(o.fusion_window_s),
+        pacer_(participant_, {o.paced_by, o.pace_margin_s, dds::kRejectionStallS},
+               [&stop] { return stop.load(); }) {}
+
+  /// --paced-by: waits until a file source's sample of `time_ns` may go (false: stopped).
+  bool pace(std::int64_t time_ns) {
+    if (!pacer_.active()) return true;
+    const std::lock_guard lock(pace_mutex_);
+    return pacer_.wait_until(time_ns);
+  }
+  /// --paced-by: waits, at the end, until the paced programs have processed every sample.
+  void wait_processed() {
+    if (!pacer_.active()) return;
+    const std::int64_t newest = newest_ns();
+    const std::lock_guard lock(pace_mutex_);
+    if (newest > 0) pacer_.wait_processed(newest);
+  }
+  /// --paced-by: waits until each paced program has been heard (false: stopped first).
+  bool wait_for_pacers() {
+    const std::lock_guard lock(pace_mutex_);
+    return !pacer_.active() || pacer_.wait_for_all();
+  }
+  std::uint64_t pace_stalls() const {
+    const std::lock_guard lock(pace_mutex_);
+    return pacer_.stalls();
+  }
 
   /// Whether `t`, from sensor `sensor` (sensor_of), was written: fused with the other sources'
   /// samples of its address (false: a more accurate source leads, or not newer), then thinned to
@@ -66,6 +92,10 @@ class Publisher {
     }
     published_ids_.insert(t.track_id);
     newest_ns_ = std::max(newest_ns_, t.time_ns);
+    if (pacer_.active()) {
+      const std::lock_guard pace_lock(pace_mutex_);
+      pacer_.sent(fused->time_ns);
+    }
     return true;
   }
   /// Sensor `sensor` ended a track: its instance is ended (disposed and unregistered) if it was
@@ -98,6 +128,8 @@ class Publisher {
   surveillance::TrackFusion fusion_;
   std::set<std::string> published_ids_;
   std::int64_t newest_ns_ = 0;
+  mutable std::mutex pace_mutex_;  ///< the pacer's; never held while mutex_ is wanted
+  dds::ProgressPacer pacer_;
 };
 
 // How accurate the positions of an ASTERIX category are (docs/ICD.md, "fusion").
@@ -255,7 +287,7 @@ void play_file(SourceRun& run, const GatewayOptions& o, Publisher& out,
   while (!stop.load() && lines.next(line)) {
     const std::optional<icd::Track> t = run.sample_of(line, std::nullopt);
     if (!t) continue;
-    if (!pacer.wait_until_due(t->time_ns, stop)) break;
+    if (!pacer.wait_until_due(t->time_ns, stop) || !out.pace(t->time_ns)) break;
     run.publish(*t, out);
   }
 }
@@ -266,7 +298,7 @@ void play_opensky(SourceRun& run, const GatewayOptions& o, Publisher& out,
                   const std::atomic<bool>& stop) {
   common::PlaybackPacer pacer(o.rate, o.fast);
   for (const icd::Track& t : run.opensky->samples) {
-    if (!pacer.wait_until_due(t.time_ns, stop)) break;
+    if (!pacer.wait_until_due(t.time_ns, stop) || !out.pace(t.time_ns)) break;
     run.publish(t, out);
   }
 }
@@ -292,7 +324,7 @@ void play_pcap(SourceRun& run, const GatewayOptions& o, Publisher& out,
     if (!d) break;
     const std::uint16_t port = run.spec.settings.pcap_port;
     if (port != 0 && d->destination_port != port) continue;
-    if (!pacer.wait_until_due(d->time_ns, stop)) break;
+    if (!pacer.wait_until_due(d->time_ns, stop) || !out.pace(d->time_ns)) break;
     run.datagram(d->payload, d->time_ns);
     run.publish_output(out);
   }
@@ -422,7 +454,8 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
       surveillance::PcapReader check(file, run.spec.path);
     }
   }
-  Publisher out(o);
+  Publisher out(o, stop);
+  out.wait_for_pacers();
   if (o.wait_readers > 0) {
     if (!out.wait_for_readers(o.wait_readers))
       common::log_warn("atm/tracks: fewer than {} readers after {} s; playing anyway",
@@ -459,6 +492,7 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
         }
       });
   }
+  out.wait_processed();
   sources_done = true;
   health.join();
   for (const std::exception_ptr& e : failed)
@@ -501,6 +535,7 @@ std::string run_gateway(const GatewayOptions& o, const std::atomic<bool>& stop) 
   summary["tracks"] = out.tracks();
   summary["published"] = published;
   summary["rejected"] = dropped_json(all);
+  summary["pace_stalls"] = out.pace_stalls();
   summary["sources"] = std::move(sources);
   summary["wall_s"] = std::chrono::duration<double>(Clock::now() - started).count();
   return summary.dump();

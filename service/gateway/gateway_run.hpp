@@ -26,6 +26,10 @@ struct GatewayOptions {
   double feed_timeout_s = 10.0;          ///< a live source silent this long degrades the health
   double duplicate_window_s = 2.0;       ///< a record again within this is a duplicate
   std::optional<std::int64_t> date_ns;   ///< asterix+udp: the day (midnight, UTC ns) times join
+  /// File sources: a sample goes only when these atm/health instances have done their work on
+  /// what came before (docs/ICD.md, "Pacing"); with fast, as fast as they allow.
+  std::vector<std::string> paced_by;
+  double pace_margin_s = 0.5;  ///< data seconds a sample may be ahead (below min_interval_s)
 };
 
 /// Runs until every file source has ended (and then returns), or, with a live source, until

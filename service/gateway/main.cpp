@@ -155,7 +155,16 @@ int program(CLI::App& app, int argc, char** argv) {
   CLI::Option* rate = app.add_option("--rate", cli.rate, "file sources: R times their own timing")
                           ->check(CLI::PositiveNumber)
                           ->capture_default_str();
-  app.add_flag("--fast", cli.fast, "file sources: as fast as they are read")->excludes(rate);
+  app.add_flag("--fast", cli.fast,
+               "file sources: as fast as they are read, or as the --paced-by programs allow")
+      ->excludes(rate);
+  app.add_option("--paced-by", cli.paced_by,
+                 "file sources: an atm/health instance whose processed_through_ns paces them "
+                 "(repeatable): a sample goes only when it is at most --pace-margin ahead of it, "
+                 "or when it has processed every sample published");
+  app.add_option("--pace-margin", cli.pace_margin_s, "data seconds a sample may be ahead")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--sbs-timezone", settings.sbs_timezone,
                  "the SBS-1 receiver's time zone, an IANA name (Asia/Tokyo)")
       ->capture_default_str();
@@ -256,6 +265,8 @@ int program(CLI::App& app, int argc, char** argv) {
   if (given("--feed-timeout")) o.feed_timeout_s = cli.feed_timeout_s;
   o.rate = cli.rate;
   o.fast = cli.fast;
+  o.paced_by = cli.paced_by;
+  o.pace_margin_s = cli.pace_margin_s;
   if (!date.empty()) o.date_ns = date_of(date);
   o.domain = atc::common::resolve_domain(domain, config.domain);
   if (o.instance.empty() || o.instance.size() > atc::icd::kInstanceChars)

@@ -9,12 +9,14 @@
 #include <string_view>
 
 #include "atc/common/domain.hpp"
+#include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
 #include "atc/common/wall_clock.hpp"
 #include "atc/dds/participant.hpp"
 #include "atc/git_revision.hpp"
+#include "atc/icd/limits.hpp"
 #include "atc/recording/recording_writer.hpp"
 #include "record_run.hpp"
 #include "topic_list.hpp"
@@ -47,8 +49,14 @@ int program(CLI::App& app, int argc, char** argv) {
                  "Fast DDS XML participant profile (deploy/dds/NAME.xml; $ATC_DDS_PROFILES "
                  "names their directory)")
       ->capture_default_str();
+  app.add_option("--instance", o.instance,
+                 "its atm/health instance (at most 64 characters): processed_through_ns is the "
+                 "newest data time recorded, for --paced-by")
+      ->capture_default_str();
   app.add_flag("--json", json, "a summary, one JSON object on the last stdout line");
   app.parse(argc, argv);
+  if (o.instance.empty() || o.instance.size() > atc::icd::kInstanceChars)
+    throw atc::common::UsageError("--instance: 1 to 64 characters");
   topics.erase(std::remove(topics.begin(), topics.end(), ' '), topics.end());
   o.topics = atc::service::record::parse_topic_list(topics);
   const int domain_id = atc::common::resolve_domain(domain);
@@ -64,8 +72,9 @@ int program(CLI::App& app, int argc, char** argv) {
       {"topics", run.topics},
       {"duration_s", o.duration_s},
       {"domain", domain_id},
-      {"profile",
-       profile}}.dump();
+      {"profile", profile},
+      {"instance",
+       o.instance}}.dump();
   const atc::dds::Participant participant(
       atc::dds::ParticipantOptions{.domain_id = domain_id, .profile = profile, .profile_file = {}});
   nlohmann::ordered_json summary;

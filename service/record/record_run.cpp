@@ -5,11 +5,15 @@
 #include <exception>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <thread>
+#include <type_traits>
+#include <utility>
 
 #include "atc/common/log.hpp"
 #include "atc/common/wall_clock.hpp"
 #include "atc/dds/reader.hpp"
+#include "atc/dds/writer.hpp"
 #include "atc/recording/recording_schema.hpp"
 
 namespace atc::service::record {
@@ -41,6 +45,54 @@ struct Failure {
   }
 };
 
+// atc-record's own atm/health: the newest data time of the samples taken, published once a
+// second and whenever it passes a data second, or moves and 20 ms have passed (docs/ICD.md,
+// "Pacing"), as atc-advisor publishes its own.
+class RecorderHealth {
+ public:
+  RecorderHealth(const dds::Participant& participant, std::string instance)
+      : writer_(participant), instance_(std::move(instance)) {}
+
+  /// A sample of `data_time_ns` was taken (from any topic's thread).
+  void taken(std::int64_t data_time_ns, bool is_health) {
+    const std::lock_guard lock(mutex_);
+    ++taken_;
+    if (is_health || data_time_ns <= through_ns_) return;
+    const bool new_second = data_time_ns / kSecondNs != through_ns_ / kSecondNs;
+    through_ns_ = data_time_ns;
+    if (new_second || Clock::now() - published_ >= kMovedInterval) publish_locked();
+  }
+  /// Once a second whatever happened (the main loop's).
+  void heartbeat() {
+    const std::lock_guard lock(mutex_);
+    if (Clock::now() - published_ >= std::chrono::seconds(1)) publish_locked();
+  }
+
+ private:
+  static constexpr std::int64_t kSecondNs = 1'000'000'000;
+  static constexpr auto kMovedInterval = std::chrono::milliseconds(20);
+
+  void publish_locked() {
+    icd::ServiceHealth h;
+    h.instance = instance_;
+    h.time_ns = common::wall_clock_ns();
+    h.data_time_ns = through_ns_;
+    h.processed_through_ns = through_ns_;
+    h.samples_received = h.samples_processed = taken_;
+    h.state = icd::HealthState::kRunning;
+    if (const dds::WriteResult r = writer_.write(h); !r)
+      common::log_warn("atm/health not written: {}", r.message);
+    published_ = Clock::now();
+  }
+
+  dds::Writer<icd::ServiceHealth> writer_;
+  std::string instance_;
+  std::mutex mutex_;
+  std::int64_t through_ns_ = 0;
+  std::uint64_t taken_ = 0;
+  Clock::time_point published_{};
+};
+
 // One topic's thread: takes every sample and appends it.
 class TopicRecorder {
  public:
@@ -56,8 +108,9 @@ class TypedRecorder final : public TopicRecorder {
   explicit TypedRecorder(const dds::Participant& participant)
       : reader_(participant, kHistoryDepth) {}
 
-  void start(recording::RecordingWriter& writer, const std::atomic<bool>& done, Failure& failure) {
-    thread = std::thread([this, &writer, &done, &failure] {
+  void start(recording::RecordingWriter& writer, RecorderHealth& health,
+             const std::atomic<bool>& done, Failure& failure) {
+    thread = std::thread([this, &writer, &health, &done, &failure] {
       try {
         std::size_t writers = 0;
         while (!done.load() && !failure.failed.load()) {
@@ -73,6 +126,7 @@ class TypedRecorder final : public TopicRecorder {
             }
             counts.received.fetch_add(1);
             writer.append(r.data, r.meta.reception_time_ns, !r.meta.valid_data);
+            health.taken(recording::data_time_of(r.data), std::is_same_v<T, icd::ServiceHealth>);
           }
         }
       } catch (...) {
@@ -87,11 +141,11 @@ class TypedRecorder final : public TopicRecorder {
 };
 
 std::unique_ptr<TopicRecorder> start_recorder(dds::Topic topic, const dds::Participant& p,
-                                              recording::RecordingWriter& w,
+                                              recording::RecordingWriter& w, RecorderHealth& h,
                                               const std::atomic<bool>& done, Failure& f) {
   return dds::visit_topic(topic, [&]<class T>() -> std::unique_ptr<TopicRecorder> {
     auto r = std::make_unique<TypedRecorder<T>>(p);
-    r->start(w, done, f);
+    r->start(w, h, done, f);
     return r;
   });
 }
@@ -104,6 +158,7 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
   const Clock::time_point started = Clock::now();
   std::atomic<bool> done{false};
   Failure failure;
+  RecorderHealth health(participant, options.instance);
   std::vector<std::unique_ptr<TopicRecorder>> recorders;
   const auto finish = [&] {
     done = true;
@@ -113,7 +168,7 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
   };
   try {
     for (const dds::Topic t : options.topics)
-      recorders.push_back(start_recorder(t, participant, writer, done, failure));
+      recorders.push_back(start_recorder(t, participant, writer, health, done, failure));
     const auto interval = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(options.commit_interval_s));
     const auto end = started + std::chrono::duration_cast<Clock::duration>(
@@ -125,6 +180,7 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
       Clock::time_point wake = std::min(next_commit, Clock::now() + std::chrono::milliseconds(100));
       if (options.duration_s > 0.0) wake = std::min(wake, end);
       std::this_thread::sleep_until(wake);
+      health.heartbeat();
       if (Clock::now() >= next_commit) {
         writer.commit(common::wall_clock_ns());
         next_commit += interval;

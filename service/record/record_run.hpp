@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "atc/dds/participant.hpp"
@@ -17,6 +18,9 @@ struct RecordOptions {
   std::vector<dds::Topic> topics;  ///< in the ICD's order, none twice
   double duration_s = 0.0;         ///< wall seconds; 0: until `stop`
   double commit_interval_s = 0.5;  ///< at most this long between commits
+  /// Its atm/health instance: processed_through_ns is the newest data time of the samples taken
+  /// (atm/health's own aside), so that a publisher can be paced by the recorder (--paced-by).
+  std::string instance = "atc-record";
 };
 
 /// Records until the duration has passed or `stop` is set, then commits the rest. Returns the

@@ -53,7 +53,16 @@ int program(CLI::App& app, int argc, char** argv) {
   CLI::Option* rate = app.add_option("--rate", o.rate, "R times real time")
                           ->check(CLI::PositiveNumber)
                           ->capture_default_str();
-  app.add_flag("--fast", o.fast, "no pacing: as fast as the rows are read")->excludes(rate);
+  app.add_flag("--fast", o.fast,
+               "as fast as the rows are read, or as the --paced-by programs allow")
+      ->excludes(rate);
+  app.add_option("--paced-by", o.paced_by,
+                 "an atm/health instance whose processed_through_ns paces the replay "
+                 "(repeatable): a row goes only when it is at most --pace-margin ahead of it, or "
+                 "when it has processed every row written");
+  app.add_option("--pace-margin", o.pace_margin_s, "data seconds a row may be ahead")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   app.add_option("--from", from, "first data time, ISO 8601 UTC (2018-08-01T08:00:00Z)");
   app.add_option("--to", to, "last data time, ISO 8601 UTC");
   app.add_option("--topics", topics,

@@ -13,6 +13,7 @@
 
 #include "atc/common/log.hpp"
 #include "atc/common/playback_pacer.hpp"
+#include "atc/dds/progress_pacer.hpp"
 #include "atc/dds/writer.hpp"
 #include "atc/icd/utc_time.hpp"
 
@@ -95,6 +96,10 @@ nlohmann::ordered_json run_replay(const dds::Participant& participant,
                        options.wait_readers, kReaderWait.count());
     }
   }
+  dds::ProgressPacer progress(participant,
+                              {options.paced_by, options.pace_margin_s, dds::kRejectionStallS},
+                              [&stop] { return stop.load(); });
+  if (progress.active()) progress.wait_for_all();
   if (options.wait_readers > 0) std::this_thread::sleep_for(dds::kDiscoverySettle);
   recording::RecordingCursor rows = recording.read(tables, options.window);
   common::PlaybackPacer pacer(options.rate, options.fast);
@@ -104,9 +109,11 @@ nlohmann::ordered_json run_replay(const dds::Participant& participant,
   Clock::time_point next_progress = started + kProgressInterval;
   while (const std::optional<recording::RecordedSample> row = rows.next()) {
     if (!pacer.wait_until_due(row->data_time_ns, stop)) break;
+    if (progress.active() && !progress.wait_until(row->data_time_ns)) break;
     if (!first_ns) first_ns = row->data_time_ns;
     last_ns = row->data_time_ns;
     writers.publish(*row);
+    progress.sent(row->data_time_ns);
     ++rows_played;
     if (Clock::now() >= next_progress) {
       common::log_info("replayed {} rows, data time {}", rows_played, icd::format_utc(last_ns));
@@ -116,6 +123,7 @@ nlohmann::ordered_json run_replay(const dds::Participant& participant,
   // The last samples reach the readers a moment after they are written (delivered on DDS's own
   // threads); a writer deleted before that takes them with it.
   if (rows_played > 0 && !stop.load()) std::this_thread::sleep_for(kLastDelivery);
+  if (progress.active() && rows_played > 0) progress.wait_processed(last_ns);
   nlohmann::ordered_json topics = nlohmann::ordered_json::object();
   for (const dds::Topic t : options.topics) {
     const auto i = static_cast<std::size_t>(t);
@@ -126,6 +134,7 @@ nlohmann::ordered_json run_replay(const dds::Participant& participant,
           {"refused", writers.refused},
           {"first_data_time_ns", first_ns.value_or(0)},
           {"last_data_time_ns", last_ns},
+          {"pace_stalls", progress.stalls()},
           {"wall_s", std::chrono::duration<double>(Clock::now() - started).count()}};
 }
 

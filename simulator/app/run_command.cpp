@@ -1,12 +1,10 @@
 // atc-sim run: flies scenarios one after another on one data clock, publishes what surveillance
 // would see, and obeys clearances like a pilot (the pseudo-pilot).
-#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <map>
 #include <mutex>
 #include <set>
 #include <string>
@@ -17,6 +15,7 @@
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/common/stop_signal.hpp"
+#include "atc/dds/progress_pacer.hpp"
 #include "atc/dds/traffic.hpp"
 #include "atc/simulator/icd_reports.hpp"
 #include "atc/simulator/random.hpp"
@@ -35,9 +34,6 @@ using dds::TrafficDds;
 std::atomic<bool> g_input_ended{false};
 bool stopping() { return common::stop_on_signals() || g_input_ended; }
 
-// How long a paced run waits for its pacers before it says so on stderr.
-constexpr auto kPaceWarnAfter = std::chrono::seconds(10);
-
 std::int64_t wall_now_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -48,66 +44,6 @@ icd::FlightPlan plan_of(const ScenarioFlight& flight, std::size_t i, std::int64_
   return flight_plan_report(flight.callsign(i), flight.type(i), flight.integrator(i).intent(),
                             time_ns);
 }
-
-// --paced-by: the data time through which each named program has done its work (its
-// atm/health processed_through_ns), and waiting until all have come far enough.
-class Pacer {
- public:
-  Pacer(TrafficDds& dds, const std::vector<std::string>& instances, double margin_s)
-      : dds_(dds), margin_ns_(std::llround(margin_s * 1e9)) {
-    for (const std::string& i : instances) through_ns_[i] = -1;  // -1: not heard yet
-  }
-  bool active() const { return !through_ns_.empty(); }
-
-  /// Waits until every paced instance has been heard from (false if stopped first).
-  bool wait_for_all() {
-    return wait([this] { return slowest_ns() >= 0; }, "to be heard on atm/health");
-  }
-  /// Waits until a sample at `time_ns` is at most the margin ahead of the slowest instance
-  /// (a run's first margin of data goes out at once: nothing has been processed before it).
-  bool wait_until(std::int64_t time_ns) {
-    if (first_ns_ < 0) first_ns_ = time_ns;
-    return wait([&] { return time_ns - std::max(slowest_ns(), first_ns_) <= margin_ns_; },
-                "to process the data");
-  }
-  /// Waits until every paced instance has processed through `time_ns` (a scenario's last
-  /// sample, before its tracks end: a sample not yet taken is lost to the end in a reader's
-  /// keep-last-1 history, and the next scenario's first samples, more than the margin ahead of
-  /// what was processed, would then wait for ever).
-  bool wait_processed(std::int64_t time_ns) {
-    return wait([&] { return slowest_ns() >= time_ns; }, "to process the scenario's last data");
-  }
-
- private:
-  std::int64_t slowest_ns() const {
-    std::int64_t out = INT64_MAX;
-    for (const auto& [instance, t] : through_ns_) out = std::min(out, t);
-    return out;
-  }
-  template <typename Done>
-  bool wait(const Done& done, const char* what) {
-    const auto started = std::chrono::steady_clock::now();
-    bool warned = false;
-    while (!done()) {
-      if (stopping()) return false;
-      for (const auto& [instance, t] : dds_.take_progress(std::chrono::milliseconds(100))) {
-        const auto known = through_ns_.find(instance);
-        if (known != through_ns_.end()) known->second = std::max(known->second, t);
-      }
-      if (!warned && std::chrono::steady_clock::now() - started >= kPaceWarnAfter) {
-        warned = true;
-        for (const auto& [instance, t] : through_ns_)
-          common::log_warn("waiting for {} {} (processed through {} ns)", instance, what, t);
-      }
-    }
-    return true;
-  }
-
-  TrafficDds& dds_;
-  std::int64_t margin_ns_;
-  std::map<std::string, std::int64_t> through_ns_;
-  std::int64_t first_ns_ = -1;
-};
 
 // --controlled: "end ID" on standard input ends scenario ID at the next data second (if it is
 // still to fly or flying); the end of the input stops the run.
@@ -139,7 +75,8 @@ int run_run(const RunOptions& options) {
   common::stop_on_signals();
   TrafficDds dds(domain, options.profile);
   const PerformanceTable& table = PerformanceTable::builtin();
-  Pacer pacer(dds, options.paced_by, options.pace_margin_s);
+  dds::ProgressPacer pacer(dds.participant(), {options.paced_by, options.pace_margin_s},
+                           [] { return stopping(); });
   if (options.controlled) std::thread(read_control_lines).detach();
   if (pacer.active()) {
     if (!pacer.wait_for_all()) return 0;

@@ -70,7 +70,11 @@ enum DomainOffset : int {
   kInteropGateway = 52,  ///< a Cyclone DDS reader of atc-gateway's tracks
   kGatewayShm = 53,      ///< atc-gateway on the shared-memory-only profile
   kGatewaySystem = 54,   ///< atc-gateway placing I062/100 from a configured reference point
-  kOffsetsEnd = 55,      ///< one past the last: a run's base owns 55 ids (tests/CMakeLists.txt)
+  kProgressPacer = 55,   ///< dds::ProgressPacer against a consumer's atm/health
+  kGatewayPaced = 56,    ///< atc-gateway --fast --paced-by atc-record
+  kShadowRun = 57,       ///< tests/programs/shadow_run_test.sh: atc-shadow run's domain
+  kShadowCli = 58,       ///< tests/programs/shadow_cli_test.sh: a run refused by the gateway
+  kOffsetsEnd = 59,      ///< one past the last: a run's base owns 73 ids (tests/CMakeLists.txt)
 
 };
 

@@ -141,6 +141,26 @@ TEST_F(Recording, TablesAreTheIcdsWithTheIdlFieldNamesInOrder) {
   EXPECT_EQ(kind_of(table_schema<icd::Advisory>(), "ranked"), ColumnKind::kJson);
 }
 
+// data_time_of (atc-record's progress) reads the column each table is ordered and indexed by.
+TEST_F(Recording, AMessagesDataTimeIsItsTablesDataTimeColumn) {
+  icd::Clearance clearance;
+  clearance.issued_time_ns = kT0 + 4 * kS;
+  icd::Conflict conflict;
+  conflict.detected_time_ns = kT0 + 2 * kS;
+  const std::vector<Message> messages{track("4CA123", kT0 + 3 * kS, 53.3),
+                                      plan(kT0 + kS),
+                                      clearance,
+                                      conflict,
+                                      advisory(kT0 + 5 * kS),
+                                      health(kT0 + 6 * kS)};
+  for (const Message& m : messages) {
+    const TableSchema& table =
+        *std::visit([](const auto& x) { return &table_schema<std::decay_t<decltype(x)>>(); }, m);
+    EXPECT_EQ(data_time_of(m), row_of(m).at(std::string(table.data_time)).get<std::int64_t>())
+        << table.table;
+  }
+}
+
 TEST_F(Recording, EveryMessageReadsBackAsWrittenInDataTimeOrder) {
   const std::string file = path("r.db");
   icd::Clearance clearance{

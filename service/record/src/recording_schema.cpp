@@ -76,6 +76,18 @@ const TableSchema& table_schema<icd::ServiceHealth>() {
   return s;
 }
 
+std::int64_t data_time_of(const Message& m) {
+  struct DataTime {
+    std::int64_t operator()(const icd::Track& t) const { return t.time_ns; }
+    std::int64_t operator()(const icd::FlightPlan& p) const { return p.time_ns; }
+    std::int64_t operator()(const icd::Clearance& c) const { return c.issued_time_ns; }
+    std::int64_t operator()(const icd::Conflict& c) const { return c.detected_time_ns; }
+    std::int64_t operator()(const icd::Advisory& a) const { return a.time_ns; }
+    std::int64_t operator()(const icd::ServiceHealth& h) const { return h.data_time_ns; }
+  };
+  return std::visit(DataTime{}, m);
+}
+
 std::vector<const TableSchema*> all_tables() {
   return {&table_schema<icd::Track>(),     &table_schema<icd::FlightPlan>(),
           &table_schema<icd::Clearance>(), &table_schema<icd::Conflict>(),

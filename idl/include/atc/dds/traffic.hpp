@@ -1,5 +1,5 @@
-// The traffic side of the DDS contract: tracks and flight plans out, clearances in, and the
-// pacing programs' progress (atc-sim run and atc-latency publish through it).
+// The traffic side of the DDS contract: tracks and flight plans out, clearances in (atc-sim run
+// and atc-latency publish through it).
 #pragma once
 
 #include <chrono>
@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "atc/dds/participant.hpp"
 #include "atc/icd/types.hpp"
 
 namespace atc::dds {
@@ -34,9 +35,8 @@ class TrafficDds {
   /// The clearances given since the last call (non-blocking); one withdrawn (disposed, or its
   /// writer gone) is not among them.
   std::vector<icd::Clearance> take_clearances();
-  /// From the first call on, atm/health is read: the (instance, processed_through_ns) of each
-  /// sample since the last call, waiting up to `timeout` when none is there.
-  std::vector<std::pair<std::string, std::int64_t>> take_progress(std::chrono::nanoseconds timeout);
+  /// Its participant (for a ProgressPacer).
+  const Participant& participant() const;
   std::uint64_t refused() const;
 
  private:

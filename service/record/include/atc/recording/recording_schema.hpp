@@ -49,6 +49,9 @@ std::vector<const TableSchema*> all_tables();
 /// The table called `name` ("tracks") or whose topic is `name` ("atm/tracks"); nullptr if none.
 const TableSchema* find_table(std::string_view name);
 
+/// The message's data time (its table's data_time column), ns.
+std::int64_t data_time_of(const Message& m);
+
 /// The message as its row's field values (to_json's object: one value per field, in order).
 nlohmann::ordered_json row_of(const Message& m);
 
