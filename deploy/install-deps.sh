@@ -9,7 +9,7 @@ packages="build-essential cmake make pkg-config git ca-certificates \
   cyclonedds-dev cyclonedds-tools \
   libcli11-dev libspdlog-dev libfmt-dev libtomlplusplus-dev nlohmann-json3-dev \
   libhowardhinnant-date-dev tzdata dump1090-mutability tshark libsqlite3-dev sqlite3 zlib1g-dev \
-  gnuplot-nox python3 clang-format clang-tidy clang libclang-rt-14-dev procps"
+  gnuplot-nox python3 clang-format clang-tidy clang libclang-rt-14-dev procps chromium"
 
 missing=""
 for p in $packages; do

@@ -361,7 +361,8 @@ set_tests_properties(reproduce_plots PROPERTIES LABELS integration TIMEOUT 120)
 add_executable(atm_shadow_tests shadow/alerts_test.cpp shadow/ground_truth_test.cpp
                                 shadow/manoeuvres_test.cpp
                                 shadow/recorded_traffic_test.cpp
-                                shadow/swiss_day_test.cpp)
+                                shadow/report_html_test.cpp
+                                shadow/swiss_day_test.cpp shadow/time_shift_test.cpp)
 target_link_libraries(atm_shadow_tests PRIVATE atm_shadow atm_recording atm_surveillance atm_sim
                       atc_warnings tomlplusplus::tomlplusplus GTest::gtest_main)
 target_include_directories(atm_shadow_tests PRIVATE support)
@@ -369,9 +370,32 @@ target_compile_definitions(atm_shadow_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED
                            ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(atm_shadow_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+math(EXPR ATC_SHADOW_CLI_DOMAIN "${ATC_TEST_DOMAIN_BASE} + 58")  # kShadowCli in test_support.hpp
 add_test(NAME atc_shadow_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/shadow_cli_test.sh
-                                     $<TARGET_FILE:atc-shadow> ${PROJECT_SOURCE_DIR})
+                                     $<TARGET_FILE:atc-shadow> ${PROJECT_SOURCE_DIR}
+                                     ${ATC_SHADOW_CLI_DOMAIN})
 set_tests_properties(atc_shadow_cli PROPERTIES LABELS integration TIMEOUT 60)
+
+# atc-shadow run on an hour of the real Swiss day: the programs on loopback, nothing lost, the
+# report's invariants (skipped without ../shared/realdata).
+math(EXPR ATC_SHADOW_RUN_DOMAIN "${ATC_TEST_DOMAIN_BASE} + 57")  # kShadowRun in test_support.hpp
+add_executable(atc_shadow_run_tests shadow/shadow_run_test.cpp)
+target_link_libraries(atc_shadow_run_tests PRIVATE atm_shadow atm_recording atm_program atm_sim
+                      atc_warnings GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(atc_shadow_run_tests PRIVATE ATC_SHARED_DIR="${ATC_SHARED_DIR}"
+                           ATC_PROJECT_DIR="${PROJECT_SOURCE_DIR}"
+                           ATC_SHADOW_PROGRAM="$<TARGET_FILE:atc-shadow>"
+                           ATC_SHADOW_DOMAIN=${ATC_SHADOW_RUN_DOMAIN})
+add_dependencies(atc_shadow_run_tests atc-shadow)
+gtest_discover_tests(atc_shadow_run_tests PROPERTIES LABELS integration TIMEOUT 400
+                     DISCOVERY_TIMEOUT 60)
+
+# report.html in a real browser (Debian's headless Chromium): drawn without a console message,
+# the rendered marker set, a screenshot taken; the pages are written by atm_shadow_tests.
+add_test(NAME report_html_browser
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/shadow/report_html_browser_test.sh
+                 $<TARGET_FILE:atm_shadow_tests>)
+set_tests_properties(report_html_browser PROPERTIES LABELS integration TIMEOUT 180)
 
 # atc-loop: losses of separation on the grid, classed against the baseline (atc_loop_core).
 add_executable(atc_loop_tests)

@@ -2,6 +2,7 @@
 # writer and reader, on the plain ICD types only (no DDS), shared by atc-record, atc-replay, the
 # shadow evaluation and the tests.
 add_library(atm_recording STATIC
+  src/recording_edit.cpp
   src/recording_reader.cpp
   src/recording_schema.cpp
   src/recording_writer.cpp

@@ -63,7 +63,7 @@ icd::Advisory advisory_message(const AdvisoryUpdate& update, std::int64_t epoch_
     // Undefined (never vertically, or never horizontally, close): -1.
     x.min_h_sep_m = r.min_h_m.value_or(-1.0);
     x.min_v_sep_m = r.min_v_m.value_or(-1.0);
-    x.text = r.intent_assumed ? r.text + std::string(kIntentAssumedNote) : r.text;
+    x.text = published_text(r);
     a.ranked.push_back(std::move(x));
   }
   return a;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <utility>
 
+#include "atc/icd/limits.hpp"
 #include "atc/simulator/separation_check.hpp"
 #include "resolution_description.hpp"
 
@@ -69,6 +70,13 @@ Resolution ResolutionAdvisor::check(const ConflictPicture& picture, const Candid
       verify(picture, act.member, flown_command(act.command, settings_.level_system), c.q);
   r.action_index = c.index;
   return r;
+}
+
+std::string published_text(const Resolution& r) {
+  if (!r.intent_assumed) return r.text;
+  for (const std::string_view note : {kIntentAssumedNote, kIntentAssumedShortNote})
+    if (r.text.size() + note.size() <= icd::kResolutionTextChars) return r.text + std::string(note);
+  return r.text;
 }
 
 Resolution ResolutionAdvisor::described(const ConflictPicture& picture, policy::PairMember member,

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "atc/icd/limits.hpp"
 #include "atc/simulator/encounter.hpp"
 #include "atc/simulator/geodesy.hpp"
 #include "atc/simulator/scenario_traffic.hpp"
@@ -468,6 +469,27 @@ TEST(ResolutionAdvisor, AClusterIsSolvedByTwoCommandsWhenNoSingleOneSeparates) {
           .verified);
   EXPECT_FALSE(advisor.verify_jointly(p, first.member, first.command, p.partners[0], first.command)
                    .verified);
+}
+
+}  // namespace
+}  // namespace atc::service
+
+namespace atc::service {
+namespace {
+
+// A resolution verified on an assumed intent says so in its text, within the text's bound: the
+// short note where the full one would pass it, none where neither fits.
+TEST(PublishedText, TheIntentAssumedNoteFitsTheTextsBound) {
+  Resolution r;
+  r.text = "SWR123 descend to FL370";
+  EXPECT_EQ(published_text(r), "SWR123 descend to FL370");
+  r.intent_assumed = true;
+  EXPECT_EQ(published_text(r), "SWR123 descend to FL370 (intent assumed)");
+  r.text = "AEE61PGX offset 6 miles left of route, with EZY74DGX offset 6 miles left of route";
+  EXPECT_EQ(published_text(r), r.text + " (assumed)") << r.text.size() << " characters";
+  EXPECT_LE(published_text(r).size(), icd::kResolutionTextChars);
+  r.text = std::string(icd::kResolutionTextChars - 5, 'x');
+  EXPECT_EQ(published_text(r), r.text);
 }
 
 }  // namespace

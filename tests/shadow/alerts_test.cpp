@@ -245,9 +245,11 @@ TEST_F(AlertsOfARecording, TheReportAddsUp) {
 TEST_F(AlertsOfARecording, TheReportFilesHoldTheIcdsKeysAndARowPerAlert) {
   const recording::RecordingReader reader(path_);
   const ReportSettings settings{};
-  const ShadowReport r = evaluate(reader, settings);
+  const RecordedTraffic traffic = read_traffic(reader);
+  const ShadowReport r = evaluate(reader, traffic, settings, std::nullopt);
   const std::filesystem::path dir = path_ + ".report";
-  write_report_files(dir, r, settings, {path_, "abc123", 1.5});
+  write_report_files(dir, r, traffic, settings, {path_, "abc123", 1.5});
+  EXPECT_TRUE(std::filesystem::exists(dir / "report.html"));
   std::ifstream json_file(dir / "report.json");
   const nlohmann::json j = nlohmann::json::parse(json_file);
   for (const char* key : {"flights",

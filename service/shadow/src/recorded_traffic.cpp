@@ -10,17 +10,25 @@
 namespace atc::shadow {
 
 RecordedTraffic read_traffic(const recording::RecordingReader& recording,
-                             const recording::DataWindow& window) {
+                             const recording::DataWindow& window,
+                             const std::set<std::string>& copy_ids) {
   const std::array<const recording::TableSchema*, 1> tables{&recording::table_schema<icd::Track>()};
   recording::RecordingCursor rows = recording.read(tables, window);
   RecordedTraffic out;
   std::map<std::string, std::pair<FlownTrack, std::vector<simulator::StateVector>>> by_id;
+  // A copy's samples may come before the first real one, which sets the epoch: timed after.
+  std::map<std::string, std::vector<icd::Track>> copy_rows;
   std::vector<std::pair<std::int64_t, std::int64_t>> received_and_data_ns;
   bool first = true;
-  while (const std::optional<recording::RecordedSample> row = rows.next()) {
+  while (std::optional<recording::RecordedSample> row = rows.next()) {
     if (row->disposed) continue;
-    const auto& t = std::get<icd::Track>(row->message);
+    auto& t = std::get<icd::Track>(row->message);
     received_and_data_ns.emplace_back(row->received_ns, t.time_ns);
+    if (copy_ids.contains(t.track_id)) {
+      const std::string id = t.track_id;
+      copy_rows[id].push_back(std::move(t));
+      continue;
+    }
     if (first) {
       out.epoch_ns = t.time_ns;
       first = false;
@@ -41,6 +49,14 @@ RecordedTraffic read_traffic(const recording::RecordingReader& recording,
     out.tracks.push_back(std::move(track_and_states.first));
     out.states.push_back(std::move(track_and_states.second));
     out.manoeuvres.push_back(manoeuvres_of(out.states.back()));
+  }
+  for (const auto& [id, copy] : copy_rows) {
+    FlownTrack& track = out.copies.emplace_back(FlownTrack{id, 0.0, {}});
+    for (const icd::Track& t : copy) {
+      track.alt_quantum_m = std::max(track.alt_quantum_m, t.alt_quantum_m);
+      track.samples.push_back(
+          {static_cast<double>(t.time_ns - out.epoch_ns) * 1e-9, {t.lat_deg, t.lon_deg}, t.alt_m});
+    }
   }
   out.clock = DataClock(std::move(received_and_data_ns));
   return out;

@@ -1,4 +1,4 @@
-// report.json and alerts.csv.
+// report.json, alerts.csv and, with time-shifted copies, shifted.csv.
 #include "atc/shadow/report_files.hpp"
 
 #include <fstream>
@@ -6,6 +6,7 @@
 
 #include "atc/icd/names.hpp"
 #include "atc/icd/utc_time.hpp"
+#include "atc/shadow/report_html.hpp"
 
 namespace atc::shadow {
 namespace {
@@ -59,6 +60,15 @@ nlohmann::ordered_json report_json(const ShadowReport& r, const ReportSettings& 
   j["compute_us_p99"] = or_null(r.compute_us_p99);
   j["rejected_samples"] = r.rejected_samples;
   j["rejected_by_reason"] = r.rejected_by_reason;
+  if (r.shifted) {
+    j["shifted_copies"] = r.shifted->copies.size();
+    j["shifted_conflicts"] = r.shifted->conflicts;
+    j["shifted_detected"] = r.shifted->detected;
+    j["shifted_lead_time_s_p50"] = or_null(r.shifted->lead_time_s_p50);
+    j["shifted_missed"] = r.shifted->missed;
+    j["shifted_no_loss"] = r.shifted->no_loss;
+    j["shifted_other_alerts"] = r.shifted->other_alerts;
+  }
   j["wall_s"] = provenance.wall_s;
   j["model_id"] = r.model_id;
   j["revision"] = provenance.revision;
@@ -94,8 +104,30 @@ void write_alerts_csv(std::ostream& out, const ShadowReport& r) {
   }
 }
 
+namespace {
+
+/// shifted.csv: a header, then one row per copy in the order planned.
+void write_shifted_csv(std::ostream& out, const ShadowReport& r) {
+  out << "copy_track_id,original_track_id,met_track_id,shift_s,crossing_deg,level_m,"
+         "target_cpa_m,planned_cpa_m,closest_h_m,planned_loss,loss_begin,detected,lead_s,"
+         "outcome\n";
+  for (const ShiftedConflict& j : r.shifted->copies) {
+    const ShiftedCopy& c = j.copy;
+    out << c.copy_id << ',' << c.original_id << ',' << c.met_id << ','
+        << number(static_cast<double>(c.shift_ns) * 1e-9) << ',' << number(c.crossing_deg) << ','
+        << number(c.level_m) << ',' << number(c.target_cpa_m) << ',' << number(c.cpa_m) << ','
+        << number(j.closest_h_m) << ',' << icd::format_utc(c.loss_time_ns) << ','
+        << (j.loss ? utc(r, j.loss->begin_s) : "") << ','
+        << (j.detected_s ? utc(r, *j.detected_s) : "") << ',' << number(j.lead_s()) << ','
+        << to_string(j.outcome) << '\n';
+  }
+}
+
+}  // namespace
+
 void write_report_files(const std::filesystem::path& dir, const ShadowReport& report,
-                        const ReportSettings& settings, const ReportProvenance& provenance) {
+                        const RecordedTraffic& traffic, const ReportSettings& settings,
+                        const ReportProvenance& provenance) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path json_path = dir / "report.json";
   std::ofstream json(json_path);
@@ -105,6 +137,19 @@ void write_report_files(const std::filesystem::path& dir, const ShadowReport& re
   std::ofstream csv(csv_path);
   write_alerts_csv(csv, report);
   if (!csv) throw std::runtime_error("cannot write " + csv_path.string());
+  const std::filesystem::path html_path = dir / "report.html";
+  std::ofstream html(html_path);
+  write_report_html(html, report, traffic, settings, provenance);
+  if (!html) throw std::runtime_error("cannot write " + html_path.string());
+  // shifted.csv is there when the recording has copies, and only then: not an older run's.
+  const std::filesystem::path shifted_path = dir / "shifted.csv";
+  if (!report.shifted) {
+    std::filesystem::remove(shifted_path);
+    return;
+  }
+  std::ofstream shifted(shifted_path);
+  write_shifted_csv(shifted, report);
+  if (!shifted) throw std::runtime_error("cannot write " + shifted_path.string());
 }
 
 }  // namespace atc::shadow

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <set>
+#include <string>
 #include <variant>
 
 #include "atc/common/quantile.hpp"
@@ -62,15 +64,36 @@ std::uint64_t ShadowReport::alerts_with_manoeuvre() const {
       alerts.begin(), alerts.end(), [](const JudgedAlert& a) { return !a.manoeuvres.empty(); }));
 }
 
-ShadowReport evaluate(const recording::RecordingReader& recording, const ReportSettings& settings) {
+std::set<std::string> copy_ids_of(const std::optional<std::vector<ShiftedCopy>>& shifted) {
+  std::set<std::string> ids;
+  if (shifted)
+    for (const ShiftedCopy& c : *shifted) ids.insert(c.copy_id);
+  return ids;
+}
+
+ShadowReport evaluate(const recording::RecordingReader& recording, const ReportSettings& settings,
+                      const std::optional<std::vector<ShiftedCopy>>& shifted) {
+  return evaluate(recording, read_traffic(recording, {}, copy_ids_of(shifted)), settings, shifted);
+}
+
+ShadowReport evaluate(const recording::RecordingReader& recording, const RecordedTraffic& traffic,
+                      const ReportSettings& settings,
+                      const std::optional<std::vector<ShiftedCopy>>& shifted) {
   ShadowReport out;
-  const RecordedTraffic traffic = read_traffic(recording);
+  const std::set<std::string> copy_ids = copy_ids_of(shifted);
   out.epoch_ns = traffic.epoch_ns;
   out.flights = traffic.tracks.size();
   out.track_samples = traffic.track_samples;
   out.flight_hours = flight_hours(traffic.tracks, settings.max_gap_s);
   out.actual_losses = losses_of(traffic.tracks, settings.minima, 1.0, settings.max_gap_s);
-  const std::vector<Alert> alerts = read_alerts(recording, traffic.clock, traffic.epoch_ns);
+  // An alert with a copy in it is the copies' alone.
+  std::vector<Alert> alerts, copy_alerts;
+  for (Alert& a : read_alerts(recording, traffic.clock, traffic.epoch_ns))
+    (copy_ids.contains(a.track_a) || copy_ids.contains(a.track_b) ? copy_alerts : alerts)
+        .push_back(std::move(a));
+  if (shifted)
+    out.shifted = judge_shifted(*shifted, traffic, copy_alerts, settings.minima,
+                                settings.min_warning_s, settings.max_gap_s);
   for (const Loss& l : out.actual_losses)
     if (missed(l, alerts, settings.min_warning_s)) ++out.missed_losses;
 

@@ -138,8 +138,15 @@ struct Resolution {
 };
 
 /// What a published resolution's text ends with when its intent was assumed (docs/ICD.md,
-/// "Intent assumed").
+/// "Intent assumed"), or the short note where that would pass the text's bound (two commands
+/// with long names); a text too long for either goes without (the conflict's METHOD_STATE
+/// says it still).
 inline constexpr std::string_view kIntentAssumedNote = " (intent assumed)";
+inline constexpr std::string_view kIntentAssumedShortNote = " (assumed)";
+
+/// The text a resolution is published with: its own, with the note that fits when its intent
+/// was assumed.
+std::string published_text(const Resolution& r);
 
 struct Advice {
   Basis basis = Basis::kDqn;

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -21,22 +22,29 @@ namespace atc::shadow {
 inline constexpr double kMaxGapS = 30.0;
 
 struct RecordedTraffic {
-  std::int64_t epoch_ns = 0;       ///< t_s = 0: the first sample's data time (0 if none)
-  std::vector<FlownTrack> tracks;  ///< sorted by id; samples in data time order
+  std::int64_t epoch_ns = 0;       ///< t_s = 0: the first real sample's data time (0 if none)
+  std::vector<FlownTrack> tracks;  ///< the real tracks, sorted by id; samples in data time order
+  /// The time-shifted copies' tracks (time_shift.hpp), sorted by id: in none of the figures of
+  /// the traffic, nor in states and manoeuvres.
+  std::vector<FlownTrack> copies;
   /// tracks[i]'s samples with their velocities (t_s on the same epoch), for extrapolation and
   /// the manoeuvres seen
   std::vector<std::vector<simulator::StateVector>> states;
   /// tracks[i]'s manoeuvres seen (manoeuvres_of(states[i])), found once for every alert
   std::vector<std::vector<Manoeuvre>> manoeuvres;
-  std::uint64_t track_samples = 0;  ///< rows read (disposes are not samples)
-  DataClock clock{{}};              ///< the recording's data clock, from these rows
+  std::uint64_t track_samples = 0;  ///< real rows read (disposes are not samples)
+  /// The recording's data clock, from these rows, the copies' too: the recorder heard them as
+  /// it heard the others.
+  DataClock clock{{}};
 };
 
-/// The `tracks` rows of `recording` in `window`. A track's alt_quantum_m is the coarsest its
-/// samples report (a fused track mixes sources). Throws recording::RecordingError as the reader
-/// does.
+/// The `tracks` rows of `recording` in `window`, those of the ids in `copy_ids` (the recording's
+/// time-shifted copies) apart in RecordedTraffic::copies. A track's alt_quantum_m is the
+/// coarsest its samples report (a fused track mixes sources). Throws recording::RecordingError
+/// as the reader does.
 RecordedTraffic read_traffic(const recording::RecordingReader& recording,
-                             const recording::DataWindow& window = {});
+                             const recording::DataWindow& window = {},
+                             const std::set<std::string>& copy_ids = {});
 
 /// The index of the track `id` in traffic.tracks, or nullopt.
 std::optional<std::size_t> track_index(const RecordedTraffic& traffic, const std::string& id);

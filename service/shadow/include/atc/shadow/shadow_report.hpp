@@ -6,11 +6,14 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 #include "atc/recording/recording_reader.hpp"
 #include "atc/shadow/alerts.hpp"
+#include "atc/shadow/shifted_conflicts.hpp"
+#include "atc/shadow/time_shift.hpp"
 
 namespace atc::shadow {
 
@@ -37,6 +40,8 @@ struct JudgedAlert {
   PairApproach closest;  ///< the pair's closest approach over their flights (closest_approach())
 };
 
+/// The real traffic's figures leave the time-shifted copies out (their tracks, their alerts and
+/// the advice for them); `shifted` holds the copies' own.
 struct ShadowReport {
   std::int64_t epoch_ns = 0;  ///< the traffic's t = 0 (UTC ns): every *_s below counts from it
   std::uint64_t flights = 0;  ///< distinct track ids
@@ -54,12 +59,26 @@ struct ShadowReport {
   std::uint64_t rejected_samples = 0;  ///< every program's, by its last health sample
   std::map<std::string, std::uint64_t> rejected_by_reason;
   std::string model_id;
+  /// The time-shifted conflicts, when the recording has a `shifted` table.
+  std::optional<ShiftedConflicts> shifted;
   std::uint64_t count(AlertOutcome outcome) const;
   std::uint64_t single_update_alerts() const;
   std::uint64_t alerts_with_manoeuvre() const;
 };
 
-/// The report of `recording`. Throws recording::RecordingError as the reader does.
-ShadowReport evaluate(const recording::RecordingReader& recording, const ReportSettings& settings);
+/// The report of `recording`, whose `shifted` table is `shifted` (read_shifted_copies() of its
+/// path; nullopt: it has none, and the report no shifted figures). Throws
+/// recording::RecordingError as the reader does.
+ShadowReport evaluate(const recording::RecordingReader& recording, const ReportSettings& settings,
+                      const std::optional<std::vector<ShiftedCopy>>& shifted = std::nullopt);
+
+/// The same on its traffic already read (read_traffic() with the copies' ids of `shifted`), for
+/// a caller that draws it too (report.html).
+ShadowReport evaluate(const recording::RecordingReader& recording, const RecordedTraffic& traffic,
+                      const ReportSettings& settings,
+                      const std::optional<std::vector<ShiftedCopy>>& shifted);
+
+/// The track ids of the copies of `shifted` (none without a table).
+std::set<std::string> copy_ids_of(const std::optional<std::vector<ShiftedCopy>>& shifted);
 
 }  // namespace atc::shadow
