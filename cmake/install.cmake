@@ -52,3 +52,12 @@ configure_file(deploy/systemd/atc-gateway.env.in ${PROJECT_BINARY_DIR}/install/a
 install(FILES deploy/config/gateway.toml ${PROJECT_BINARY_DIR}/install/atc-gateway.env
         DESTINATION ${ATC_SYSCONF_DIR})
 install(FILES ${PROJECT_BINARY_DIR}/install/atc-gateway.service DESTINATION ${ATC_UNIT_DIR})
+
+# atc-record: the topics recorded beside a live feed, for atc-shadow evaluate (deploy/SHADOW.md).
+configure_file(deploy/systemd/atc-record.service.in
+               ${PROJECT_BINARY_DIR}/install/atc-record.service @ONLY)
+configure_file(deploy/systemd/atc-record.env.in ${PROJECT_BINARY_DIR}/install/atc-record.env
+               @ONLY)
+install(FILES ${PROJECT_BINARY_DIR}/install/atc-record.env DESTINATION ${ATC_SYSCONF_DIR})
+install(FILES ${PROJECT_BINARY_DIR}/install/atc-record.service DESTINATION ${ATC_UNIT_DIR})
+install(FILES deploy/SHADOW.md DESTINATION ${ATC_DOC_DIR})

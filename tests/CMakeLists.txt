@@ -359,7 +359,7 @@ set_tests_properties(reproduce_plots PROPERTIES LABELS integration TIMEOUT 120)
 
 # The shadow evaluation (service/shadow, atm_shadow): the ground truth's losses of separation.
 add_executable(atm_shadow_tests shadow/alerts_test.cpp shadow/ground_truth_test.cpp
-                                shadow/manoeuvres_test.cpp
+                                shadow/manoeuvres_test.cpp shadow/nuisance_cause_test.cpp
                                 shadow/recorded_traffic_test.cpp
                                 shadow/report_html_test.cpp
                                 shadow/swiss_day_test.cpp shadow/time_shift_test.cpp)

@@ -3,7 +3,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -21,8 +23,6 @@ constexpr auto kTakeTimeout = std::chrono::milliseconds(50);
 constexpr std::int64_t kTickNs = 200'000'000;
 constexpr std::int64_t kHealthNs = 1'000'000'000;
 constexpr std::int64_t kNsPerS = 1'000'000'000;
-// Progress between the health reports of each second is published at most this often.
-constexpr std::int64_t kProgressNs = 20'000'000;
 // The input readers' matches are read at most this often: three status reads, each taking a
 // reader's lock that Fast DDS's receive threads also take, kept off the per-sample path.
 constexpr std::int64_t kLinksNs = 50'000'000;
@@ -67,6 +67,10 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
   std::map<RejectReason, std::int64_t> logged_ns;  // last log line per rejection reason
   RejectionCounts reported{};
   std::int64_t last_tick_ns = 0, last_health_ns = 0, last_links_ns = 0, last_progress_ns = 0;
+  // Progress between the health reports of each second is published at most this often.
+  const auto progress_ns =
+      static_cast<std::int64_t>(std::llround(config.progress_interval_s * 1e9));
+  bool progress_pending = false;     // moved since its last report, not published yet
   icd::ServiceHealth health_report;  // the last one published; its figures renewed each second
   const auto publish_health = [&](std::int64_t now, std::int64_t through) {
     icd::ServiceHealth& h = health_report;
@@ -79,6 +83,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     h.advisories_published = advisories;
     dds.publish(h);
     last_progress_ns = now;
+    progress_pending = false;
   };
 
   const auto publish = [&](const EngineOutput& out) {
@@ -130,7 +135,14 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
   common::log_info("running on domain {}, profile {}, {}", config.domain, config.profile,
                    policy ? "model " + model_id : std::string("no model (search only)"));
   while (!stop.load()) {
-    InputBatch in = dds.take(kTakeTimeout);
+    // Progress not yet published is published as soon as its interval allows, not at the next
+    // input (which waits on it when the feed is paced by it).
+    auto timeout = kTakeTimeout;
+    if (progress_pending)
+      timeout = std::min(
+          timeout, std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::nanoseconds(
+                       std::max<std::int64_t>(0, last_progress_ns + progress_ns - wall_now_ns()))));
+    InputBatch in = dds.take(timeout);
     if (const std::int64_t t = wall_now_ns(); t - last_links_ns >= kLinksNs) {
       log_links();  // before the batch is processed: its time is when the feed came
       last_links_ns = t;
@@ -168,8 +180,8 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
       last_tick_ns = now;
     }
     // Health each second; in between, each time the data time processed through passes a
-    // data second, or moves and kProgressNs have passed: whoever paces the traffic by it (atc-sim
-    // run --paced-by) waits for it.
+    // data second, or moves and the progress interval has passed: whoever paces the traffic by
+    // it (atc-sim run --paced-by, atc-replay --paced-by) waits for it.
     const std::int64_t through = engine.processed_through_ns(now);
     const bool progressed = through != health_report.processed_through_ns;
     const bool second_passed = through / kNsPerS != health_report.processed_through_ns / kNsPerS;
@@ -189,8 +201,10 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
       h.state_reason = v.reason;
       publish_health(now, through);
       last_health_ns = now;
-    } else if (second_passed || (progressed && now - last_progress_ns >= kProgressNs)) {
+    } else if (second_passed || (progressed && now - last_progress_ns >= progress_ns)) {
       publish_health(now, through);
+    } else if (progressed) {
+      progress_pending = true;
     }
   }
   common::log_info("stopped after {} samples, {} advisories", processed, advisories);

@@ -44,6 +44,8 @@ int program(CLI::App& app, int argc, char** argv) {
                  "seconds a controller and a pilot take to act on advice (advice.act_delay_s)");
   app.add_option("--pilot-reaction", o.pilot_reaction_s,
                  "seconds a pilot takes to act on a clearance (advice.pilot_reaction_s)");
+  app.add_option("--progress-interval", o.progress_interval_s,
+                 "seconds between progress reports within a second (health.progress_interval_s)");
   app.add_option("--instance", o.instance,
                  "its atm/health key (health.instance; default host name and process id)");
   app.add_flag("--check-config", check_config,

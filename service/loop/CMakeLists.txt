@@ -14,5 +14,5 @@ target_link_libraries(atc_loop_core PUBLIC atm_shadow atm_sim atm_service atm_co
 atc_program(atc-loop
   SOURCES main.cpp loop_run.cpp loop_dds.cpp sim_stream.cpp
   LINK atc_loop_core atm_dds nlohmann_json::nlohmann_json Threads::Threads)
-add_dependencies(atc-loop atc-sim atc-advisor atc-controller)
+add_dependencies(atc-loop atc-sim atc-advisor atc-controller atc-record)
 # --- end atc-loop

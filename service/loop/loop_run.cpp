@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <vector>
@@ -39,6 +40,7 @@ namespace {
 
 constexpr const char* kAdvisorInstance = "atc-loop-advisor";
 constexpr const char* kControllerName = "atc-loop";  // Clearance.issued_by, its health instance
+constexpr const char* kRecorderInstance = "atc-loop-recorder";
 constexpr int kStartTimeoutMs = 60'000;
 /// DESIGN: a clearance's window is its conflict's loss + 300 s; a scenario flies 300 s past it.
 constexpr double kWindowAfterLossS = 300.0;
@@ -227,7 +229,8 @@ std::size_t scenario_of(const std::vector<ScenarioOutcome>& flown, std::int64_t 
   return k;
 }
 
-std::vector<std::string> program_args(const LoopOptions& o, const std::string& scenarios_path) {
+std::vector<std::string> program_args(const LoopOptions& o, const std::string& scenarios_path,
+                                      bool recorded) {
   std::vector<std::string> sim{o.bin_dir + "/atc-sim",
                                "run",
                                "--scenarios",
@@ -249,6 +252,8 @@ std::vector<std::string> program_args(const LoopOptions& o, const std::string& s
                                std::to_string(o.max_duration_s)};
   if (o.noise) sim.emplace_back("--noise");
   if (o.perturb) sim.emplace_back("--perturb");
+  // The recorder keeps up too: every sample is a row.
+  if (recorded) sim.insert(sim.end(), {"--paced-by", kRecorderInstance});
   return sim;
 }
 
@@ -322,11 +327,22 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
   if (!dds.wait_for_writers(std::chrono::seconds(30)))
     throw std::runtime_error("atc-advisor and atc-controller did not come up in 30 s (see " + dir +
                              "/atc-advisor.log)");
-  ChildProcess sim(program_args(o, scenarios_path), {true, true, dir + "/atc-sim.log"});
+  // What was flown, in the recording schema (docs/ICD.md "Recording"), for atc-shadow evaluate.
+  std::optional<ChildProcess> recorder;
+  if (!temporary)
+    recorder.emplace(
+        std::vector<std::string>{o.bin_dir + "/atc-record", "--out", dir + "/recording.db",
+                                 "--instance", kRecorderInstance, "--domain",
+                                 std::to_string(o.domain), "--profile", o.profile},
+        common::ChildStreams{false, false, dir + "/atc-record.log"});
+  ChildProcess sim(program_args(o, scenarios_path, recorder.has_value()),
+                   {true, true, dir + "/atc-sim.log"});
   SimStream stream(sim.stdout_fd());
 
   const auto check_programs = [&] {
-    for (ChildProcess* p : {&advisor_process, &controller_process})
+    std::vector<ChildProcess*> programs{&advisor_process, &controller_process};
+    if (recorder) programs.push_back(&*recorder);
+    for (ChildProcess* p : programs)
       if (const std::optional<int> code = p->poll())
         throw std::runtime_error(p->name() + " exited with code " + std::to_string(*code) +
                                  " (logs in " + dir + ")");
@@ -404,9 +420,12 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
   for (int i = 0; i < 10; ++i) heard.add(dds.take(std::chrono::milliseconds(50)));
   const int advisor_exit = advisor_process.stop(std::chrono::seconds(10));
   const int controller_exit = controller_process.stop(std::chrono::seconds(10));
-  if (advisor_exit != 0 || controller_exit != 0)
+  const int recorder_exit = recorder ? recorder->stop(std::chrono::seconds(20)) : 0;
+  if (advisor_exit != 0 || controller_exit != 0 || recorder_exit != 0)
     throw std::runtime_error("atc-advisor exited with " + std::to_string(advisor_exit) +
-                             ", atc-controller with " + std::to_string(controller_exit));
+                             ", atc-controller with " + std::to_string(controller_exit) +
+                             ", atc-record with " + std::to_string(recorder_exit) + " (logs in " +
+                             dir + ")");
 
   // The advice each scenario's conflicts got. A conflict, advisory or clearance belongs to the
   // scenario of its aircraft (a scenario's stragglers, tracks still reported after its end, are

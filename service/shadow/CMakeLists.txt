@@ -3,7 +3,7 @@
 # predictions, so it links neither atm_service nor atm_policy (tests/layering). atc-loop counts
 # its flights' losses with the same ground truth.
 add_library(atm_shadow STATIC src/alerts.cpp src/data_clock.cpp src/ground_truth.cpp
-                              src/manoeuvres.cpp
+                              src/manoeuvres.cpp src/nuisance_cause.cpp
                               src/recorded_traffic.cpp src/report_files.cpp src/report_html.cpp
                               src/shadow_report.cpp src/shifted_conflicts.cpp src/time_shift.cpp)
 target_include_directories(atm_shadow PUBLIC include)

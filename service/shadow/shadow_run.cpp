@@ -29,8 +29,11 @@ constexpr const char* kSurveillanceRecorder = "atc-shadow-surveillance";
 constexpr const char* kRecorder = "atc-shadow-recorder";
 constexpr const char* kAdvisor = "atc-shadow-advisor";
 /// Samples of one track come at most once a data second (the gateway's minimum interval): a
-/// margin under it leaves at most one unread in a reader's keep-last-1 history.
-constexpr const char* kPaceMargin = "0.5";
+/// margin under it leaves at most one unread in a reader's keep-last-1 history. Near it, most
+/// steps pass a data second, at which the advisor reports its progress at once (between
+/// seconds, 20 ms apart at most: a feed of sub-second times, SBS-1's or the copies', would
+/// otherwise go at 25 data seconds per second).
+constexpr const char* kPaceMargin = "0.9";
 constexpr auto kStopGrace = std::chrono::seconds(20);
 
 double seconds_since(Clock::time_point t) {
@@ -198,7 +201,9 @@ nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<b
   {
     const Clock::time_point t0 = Clock::now();
     const fs::path advisor_log = dir / "atc-advisor.log";
-    std::vector<std::string> advisor{o.bin_dir + "/atc-advisor", "--instance", kAdvisor};
+    // Its progress at once, to the millisecond: the feed waits on each step of it.
+    std::vector<std::string> advisor{o.bin_dir + "/atc-advisor", "--instance", kAdvisor,
+                                     "--progress-interval", "0.001"};
     append(advisor, dds_args(o));
     if (!o.advisor_config.empty()) append(advisor, {"--config", o.advisor_config});
     if (o.model) {

@@ -217,6 +217,13 @@ void advisor_keys(V& v, C& c) {
              "last minute) exceeds this for a minute",
              "microseconds"},
             c.compute_budget_us, 100, 10'000'000);
+  v.number({"health", "progress_interval_s",
+            "Between its health reports of each second, the data time processed through "
+            "(docs/ICD.md, Pacing) is published each time it passes a data second, or has moved "
+            "and this long has passed: a feed paced by the service (atc-sim --paced-by, "
+            "atc-shadow run) with times between whole seconds waits up to this long per step",
+            "seconds", "--progress-interval overrides it; atc-shadow run gives 0.001"},
+           c.progress_interval_s, 0.0001, 1.0);
 
   v.choice({"log", "level", "The least severe messages logged", "",
             "--log-level and $ATC_LOG_LEVEL override it"},

@@ -149,6 +149,14 @@ AdvisorConfig resolve_advisor_config(const ConfigOverrides& overrides,
   override_delay("advice.act_delay_s", c.act_delay_s, overrides.act_delay_s, "--act-delay");
   override_delay("advice.pilot_reaction_s", c.pilot_reaction_s, overrides.pilot_reaction_s,
                  "--pilot-reaction");
+  if (overrides.progress_interval_s) {
+    const double s = *overrides.progress_interval_s;
+    if (!(s >= 0.0001 && s <= 1.0))
+      throw ConfigError("--progress-interval: " + std::to_string(s) +
+                        " is not a number of seconds from 0.0001 to 1");
+    c.progress_interval_s = s;
+    c.overridden_by["health.progress_interval_s"] = "--progress-interval";
+  }
   if (overrides.instance) {
     if (overrides.instance->empty() || overrides.instance->size() > icd::kInstanceChars)
       throw ConfigError("--instance: \"" + *overrides.instance + "\" must have 1 to " +

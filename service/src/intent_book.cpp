@@ -57,9 +57,10 @@ std::optional<simulator::TrafficAircraft> IntentBook::aircraft_of(const TrackSta
 }
 
 std::optional<simulator::TrafficAircraft> IntentBook::flown_aircraft_of(const TrackState& track,
-                                                                        bool& assumed) const {
-  assumed = picture_.flight_plan_of(track) == nullptr;
-  if (!assumed) return aircraft_of(track);
+                                                                        bool* assumed) const {
+  const bool without_plan = picture_.flight_plan_of(track) == nullptr;
+  if (assumed != nullptr) *assumed = without_plan;
+  if (!without_plan) return aircraft_of(track);
   return assumed_intent_aircraft(track.sample, picture_.performance_of(track).performance, band_,
                                  horizon_s_);
 }

@@ -64,9 +64,8 @@ const Trajectory* WhatIfWorld::flown_with_instruction(const std::string& id,
   const Trajectory* out = nullptr;
   const auto instruction = flown.instructed.find(id);
   const TrackState* track = instruction == flown.instructed.end() ? nullptr : picture_.find(id);
-  bool assumed = false;
   if (std::optional<simulator::TrafficAircraft> a =
-          track == nullptr ? std::nullopt : intents_.flown_aircraft_of(*track, assumed)) {
+          track == nullptr ? std::nullopt : intents_.flown_aircraft_of(*track)) {
     const double t_s = clock_.seconds_of(track->sample.time_ns);
     const simulator::PredictionSettings settings = settings_.prediction();
     if (std::optional<Trajectory> late = predictor_.what_if_at(
@@ -127,7 +126,7 @@ std::optional<ConflictPicture> WhatIfWorld::picture_of(const TrackedConflict& c,
     const Trajectory* prediction = monitor_.prediction_of(ids.at(m));
     if (track == nullptr || prediction == nullptr) return std::nullopt;
     bool assumed = false;
-    std::optional<simulator::TrafficAircraft> a = intents_.flown_aircraft_of(*track, assumed);
+    std::optional<simulator::TrafficAircraft> a = intents_.flown_aircraft_of(*track, &assumed);
     if (!a) return std::nullopt;  // its clearance cannot be flown on its plan
     const Trajectory* own = flown_with_instruction(ids.at(m), flown);
     p.pair.at(m) = PairAircraft{ids.at(m),
@@ -204,7 +203,7 @@ std::optional<ConflictPicture> WhatIfWorld::picture_of(const TrackedConflict& c,
     const Trajectory* prediction = monitor_.prediction_of(id);
     if (track == nullptr || prediction == nullptr || flown.instructed.count(id) != 0) continue;
     bool assumed = false;
-    if (std::optional<simulator::TrafficAircraft> a = intents_.flown_aircraft_of(*track, assumed))
+    if (std::optional<simulator::TrafficAircraft> a = intents_.flown_aircraft_of(*track, &assumed))
       p.partners.push_back(PairAircraft{id, track->sample.callsign, std::move(*a),
                                         clock_.seconds_of(track->sample.time_ns), prediction, false,
                                         assumed});

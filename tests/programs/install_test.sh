@@ -81,11 +81,18 @@ for program in advisor gateway; do
   grep -q "^Restart=on-failure$" "$unit" || fail "atc-$program's unit does not restart on failure"
   grep -q "^RestartPreventExitStatus=2$" "$unit" || fail "atc-$program's unit restarts after exit 2"
 done
+# The recorder's unit: a new recording in its state directory at each start.
+unit="$root$units/atc-record.service"
+grep -q "^ExecStart=/bin/sh -c 'exec $bin/atc-record --out \"\$STATE_DIRECTORY/atc-" "$unit" ||
+  fail "atc-record ExecStart: $(grep '^ExecStart' "$unit")"
+grep -q "^StateDirectory=atc/recordings$" "$unit" || fail "atc-record's unit has no state directory"
+grep -q "^EnvironmentFile=-$sysconf/atc-record.env$" "$unit" || fail "atc-record EnvironmentFile"
+[ -f "$root$sysconf/atc-record.env" ] || fail "no $sysconf/atc-record.env"
 if command -v systemd-analyze > /dev/null 2>&1 && [ -f /lib/systemd/system/sysinit.target ]; then
   # verify resolves the units' dependencies (multi-user.target, ...) in the root.
   mkdir -p "$root/lib/systemd"
   cp -r /lib/systemd/system "$root/lib/systemd/"
-  for program in advisor gateway; do
+  for program in advisor gateway record; do
     unit="$root$units/atc-$program.service"
     systemd-analyze verify --root="$root" "$unit" > "$dir/verify.out" 2>&1 ||
       fail "systemd-analyze verify atc-$program: $(cat "$dir/verify.out")"

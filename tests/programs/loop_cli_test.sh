@@ -1,7 +1,8 @@
 #!/bin/sh
 # atc-loop on the command line: usage errors (exit 2, naming the option), and a real run of two
 # generated scenarios on the test's own domain: the JSON report's keys and their consistency,
-# the losses of conflicts.csv agreeing with the report, the topics recorded, the programs' logs.
+# the losses of conflicts.csv agreeing with the report, the topics recorded, the programs' logs,
+# and atc-shadow evaluate's losses on its recording agreeing with atc-loop's on the tracks.
 set -u
 loop="$1"
 root="$2"
@@ -79,8 +80,33 @@ for name in ("conflicts.jsonl", "advisories.jsonl", "clearances.jsonl"):
     assert lines, name
     json.loads(lines[0])
 assert len(open(os.path.join(out, "scenarios.jsonl")).read().splitlines()) == 2
-for log in ("atc-advisor.log", "atc-controller.log", "atc-sim.log"):
+for log in ("atc-advisor.log", "atc-controller.log", "atc-sim.log", "atc-record.log"):
     assert os.path.exists(os.path.join(out, log)), log
+PY
+# What it flew is a recording that atc-shadow evaluate judges: the same losses on the tracks.
+# The first scenario again, its clearances too late to act on (the controller's delay past the
+# loss): its designated loss is flown, so that there is a loss to agree on.
+(cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --generate 1 --seed 7 --plausible \
+  --delay 900 --domain "$domain" --json --out "$dir/late" > "$dir/late.json" 2> "$dir/late.err") \
+  || fail "late run: $(tail -5 "$dir/late.err")"
+for run in out late; do
+  "$(dirname "$loop")/atc-shadow" evaluate "$dir/$run/recording.db" --out "$dir/$run/shadow" \
+    --json > "$dir/$run.shadow.json" 2> "$dir/$run.shadow.err" ||
+    fail "atc-shadow evaluate $run: $(cat "$dir/$run.shadow.err")"
+done
+python3 - "$dir/run.json" "$dir/out.shadow.json" "$dir/late.json" "$dir/late.shadow.json" <<'PY' \
+  || fail "atc-loop and atc-shadow disagree"
+import json, sys
+def last(path):
+    return json.loads(open(path).read().strip().splitlines()[-1])
+for loop_path, shadow_path in ((sys.argv[1], sys.argv[2]), (sys.argv[3], sys.argv[4])):
+    loop, shadow = last(loop_path), last(shadow_path)
+    on_tracks = sum(loop["tracks_losses_" + c] for c in ("present", "unresolved", "induced"))
+    assert shadow["actual_losses"] == on_tracks, (loop_path, shadow["actual_losses"], on_tracks)
+    assert shadow["flights"] > 0 and shadow["alerts"] > 0, shadow
+    print(loop_path, "losses on the tracks: atc-loop", on_tracks, "atc-shadow",
+          shadow["actual_losses"])
+assert last(sys.argv[4])["actual_losses"] > 0, "the late run flew no loss"
 PY
 # --plausible gives the scenarios atc-sim gives for the same N and S.
 "$(dirname "$loop")/atc-sim" scenarios --generate 2 --seed 7 --plausible > "$dir/sim.jsonl" \

@@ -112,6 +112,7 @@ TEST(AdvisorConfig, TheBuiltInDefaultsAreTheDesignsNumbers) {
   EXPECT_DOUBLE_EQ(c.fallback_ceiling_m, 0.0);
   EXPECT_EQ(c.types_path, "");
   EXPECT_EQ(c.compute_budget_us, 20000);
+  EXPECT_DOUBLE_EQ(c.progress_interval_s, 0.02);
   EXPECT_EQ(c.log_level, LogLevel::kInfo);
   EXPECT_EQ(c.source, "built-in defaults");
 }
@@ -168,7 +169,7 @@ TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
           << table << "." << key << " is missing from the shipped file";
     }
   }
-  EXPECT_EQ(keys, 37u);
+  EXPECT_EQ(keys, 38u);
   AdvisorConfig same = shipped;
   same.source = AdvisorConfig{}.source;
   EXPECT_TRUE(same == AdvisorConfig{}) << "a field that to_json() leaves out differs";
@@ -457,6 +458,13 @@ TEST_F(AdvisorConfigFiles, TheInstanceTheTimeToActAndThePilotsReactionComeFromTh
             "--pilot-reaction");
   reaction.pilot_reaction_s = 121.0;
   EXPECT_NE(resolve_error(reaction, {}).find("--pilot-reaction"), std::string::npos);
+  ConfigOverrides progress;
+  progress.progress_interval_s = 0.001;
+  EXPECT_DOUBLE_EQ(resolve(file, progress, {}).progress_interval_s, 0.001);
+  EXPECT_EQ(resolve(file, progress, {}).overridden_by.at("health.progress_interval_s"),
+            "--progress-interval");
+  progress.progress_interval_s = 0.0;
+  EXPECT_NE(resolve_error(progress, {}).find("--progress-interval"), std::string::npos);
 }
 
 TEST_F(AdvisorConfigFiles, AnEmptyInstanceBecomesHostnameAndPid) {

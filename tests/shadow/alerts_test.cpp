@@ -292,7 +292,7 @@ TEST_F(AlertsOfARecording, TheReportFilesHoldTheIcdsKeysAndARowPerAlert) {
   EXPECT_EQ(
       lines[4],
       "GGG~HHH,GGG,HHH,2018-08-01T05:02:30Z,2018-08-01T05:04:36Z,2018-08-01T05:04:00Z,valid,0,"
-      "16841.2,380.0,GGG:level_change@2018-08-01T05:03:52Z,GGG,CMD_CLIMB,1,1")
+      "16841.2,380.0,GGG:level_change@2018-08-01T05:03:52Z,GGG,CMD_CLIMB,1,1,")
       << "closest: 16.8 km when last within 292 m vertically (258 s), 380 m above at 276 s";
   std::filesystem::remove_all(dir);
 }

@@ -288,7 +288,9 @@ TEST(ReportHtml, SaysNoDataWhereAFigureHasNone) {
   EXPECT_NE(html.find("<tr><th>Model id</th><td>no data</td></tr>"), std::string::npos);
   EXPECT_NE(html.find("<tr><th>Traffic (UTC)</th><td>no data</td></tr>"), std::string::npos);
   const std::vector<std::string> values = figure_values(html);
-  EXPECT_EQ(values.size(), 21U) << "17 figures and the 4 outcomes";
+  EXPECT_EQ(values.size(), 22U) << "18 figures and the 4 outcomes";
+  EXPECT_EQ(figure_value(html, "nuisance_by_cause"),
+            "vertical_rate 0, turn 0, adjacent_levels 0, straight_line 0");
   for (const std::string& value : values) {
     EXPECT_EQ(value.find("nan"), std::string::npos) << value;
     EXPECT_EQ(value.find("inf"), std::string::npos) << value;

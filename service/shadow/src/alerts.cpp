@@ -16,15 +16,6 @@ double seconds(std::int64_t t_ns, std::int64_t epoch_ns) {
   return static_cast<double>(t_ns - epoch_ns) * 1e-9;
 }
 
-/// The last state at or before t_s, or nullptr.
-const simulator::StateVector* last_at_or_before(const std::vector<simulator::StateVector>& states,
-                                                double t_s) {
-  const auto after =
-      std::upper_bound(states.begin(), states.end(), t_s,
-                       [](double t, const simulator::StateVector& s) { return t < s.t_s; });
-  return after == states.begin() ? nullptr : &*std::prev(after);
-}
-
 struct ConflictRow {
   std::int64_t received_ns = 0;
   std::size_t order = 0;  ///< as read: ties of received_ns keep it

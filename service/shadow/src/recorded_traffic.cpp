@@ -62,6 +62,14 @@ RecordedTraffic read_traffic(const recording::RecordingReader& recording,
   return out;
 }
 
+const simulator::StateVector* last_at_or_before(const std::vector<simulator::StateVector>& states,
+                                                double t_s) {
+  const auto after =
+      std::upper_bound(states.begin(), states.end(), t_s,
+                       [](double t, const simulator::StateVector& s) { return t < s.t_s; });
+  return after == states.begin() ? nullptr : &*std::prev(after);
+}
+
 std::optional<std::size_t> track_index(const RecordedTraffic& traffic, const std::string& id) {
   const auto at = std::lower_bound(
       traffic.tracks.begin(), traffic.tracks.end(), id,

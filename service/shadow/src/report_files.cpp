@@ -45,6 +45,11 @@ nlohmann::ordered_json report_json(const ShadowReport& r, const ReportSettings& 
   j["alerts_relevant"] = r.count(AlertOutcome::kRelevant);
   j["alerts_nuisance"] = r.count(AlertOutcome::kNuisance);
   j["alerts_single_update"] = r.single_update_alerts();
+  nlohmann::ordered_json causes = nlohmann::ordered_json::object();
+  for (const NuisanceCause c : {NuisanceCause::kVerticalRate, NuisanceCause::kTurn,
+                                NuisanceCause::kAdjacentLevels, NuisanceCause::kStraightLine})
+    causes[std::string(to_string(c))] = r.nuisances(c);
+  j["nuisance_by_cause"] = std::move(causes);
   j["missed_losses"] = r.missed_losses;
   j["lead_time_s_p50"] = or_null(r.lead_time_s_p50);
   j["alert_duration_s_p50"] = or_null(r.alert_duration_s_p50);
@@ -84,7 +89,7 @@ nlohmann::ordered_json report_json(const ShadowReport& r, const ReportSettings& 
 void write_alerts_csv(std::ostream& out, const ShadowReport& r) {
   out << "conflict_id,track_a,track_b,detected,predicted_loss,ended,outcome,single_update,"
          "closest_h_m,closest_v_m,manoeuvres,advice_track,advice_kind,advice_verified,"
-         "advice_agrees\n";
+         "advice_agrees,nuisance_cause\n";
   for (const JudgedAlert& j : r.alerts) {
     const Alert& a = j.alert;
     std::string seen;
@@ -100,7 +105,8 @@ void write_alerts_csv(std::ostream& out, const ShadowReport& r) {
           << (j.advice->verified ? 1 : 0) << ',';
     else
       out << ",,,";
-    out << (j.advice_agrees ? (*j.advice_agrees ? "1" : "0") : "") << '\n';
+    out << (j.advice_agrees ? (*j.advice_agrees ? "1" : "0") : "") << ','
+        << (j.nuisance_cause ? to_string(*j.nuisance_cause) : "") << '\n';
   }
 }
 

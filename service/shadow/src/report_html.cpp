@@ -292,6 +292,11 @@ std::vector<Figure> figures(const ShadowReport& r, const ReportSettings& setting
   for (const auto& [reason, n] : r.rejected_by_reason)
     by_reason += (by_reason.empty() ? "" : ", ") + reason + " " + count(n);
   const std::string alerts = count(r.alerts.size()) + " (" + by_outcome + ")";
+  std::string by_cause;
+  for (const NuisanceCause c : {NuisanceCause::kVerticalRate, NuisanceCause::kTurn,
+                                NuisanceCause::kAdjacentLevels, NuisanceCause::kStraightLine})
+    by_cause +=
+        (by_cause.empty() ? "" : ", ") + std::string(to_string(c)) + " " + count(r.nuisances(c));
   const std::string rejected =
       count(r.rejected_samples) + (by_reason.empty() ? "" : " (" + by_reason + ")");
   const ManoeuvreRules rules;
@@ -312,6 +317,10 @@ std::vector<Figure> figures(const ShadowReport& r, const ReportSettings& setting
            fixed(kRaisedAgainS, 0) + " s of its end is the same alert; outcomes below"},
       {"alerts_single_update", "Single-update alerts", count(r.single_update_alerts()),
        "alerts that ended before either aircraft's next sample after their detection"},
+      {"nuisance_by_cause", "Nuisance alerts by cause", by_cause,
+       "the first that holds: vertical_rate (either aircraft climbing or descending at "
+       "detection), turn (either turned in the alert's window), adjacent_levels (both level on "
+       "different levels), straight_line (both level at one level, flying straight)"},
       {"missed_losses", "Missed losses", count(r.missed_losses),
        "actual losses with no alert of their pair detected at least " +
            fixed(settings.min_warning_s, 0) +

@@ -59,6 +59,11 @@ std::uint64_t ShadowReport::single_update_alerts() const {
   return static_cast<std::uint64_t>(std::count_if(
       alerts.begin(), alerts.end(), [](const JudgedAlert& a) { return a.single_update; }));
 }
+std::uint64_t ShadowReport::nuisances(NuisanceCause cause) const {
+  return static_cast<std::uint64_t>(
+      std::count_if(alerts.begin(), alerts.end(),
+                    [cause](const JudgedAlert& a) { return a.nuisance_cause == cause; }));
+}
 std::uint64_t ShadowReport::alerts_with_manoeuvre() const {
   return static_cast<std::uint64_t>(std::count_if(
       alerts.begin(), alerts.end(), [](const JudgedAlert& a) { return !a.manoeuvres.empty(); }));
@@ -108,6 +113,9 @@ ShadowReport evaluate(const recording::RecordingReader& recording, const Recorde
     j.outcome = outcome_of(alert, out.actual_losses, traffic, settings.minima, settings.max_gap_s);
     j.single_update = single_update(alert, traffic);
     j.manoeuvres = manoeuvres_after(alert, traffic, settings.manoeuvre_within_s);
+    if (j.outcome == AlertOutcome::kNuisance)
+      j.nuisance_cause =
+          nuisance_cause(alert, traffic, settings.minima, settings.vertical_rate_dead_band_mps);
     const std::optional<std::size_t> a = track_index(traffic, alert.track_a);
     const std::optional<std::size_t> b = track_index(traffic, alert.track_b);
     if (a && b)

@@ -87,6 +87,8 @@ struct AdvisorConfig {
   // [health]
   std::string instance;  ///< health.instance: at most 64 characters; empty: "<hostname>-<pid>"
   std::int64_t compute_budget_us = 20000;  ///< health.compute_budget_us: p99 arrival to done
+  /// health.progress_interval_s: progress between a second's health reports at most this often
+  double progress_interval_s = 0.02;
   // [log]
   LogLevel log_level = LogLevel::kInfo;  ///< log.level
 
@@ -109,6 +111,8 @@ struct ConfigOverrides {
   std::optional<std::string> instance;     ///< --instance NAME (health.instance)
   std::optional<double> act_delay_s;       ///< --act-delay S (advice.act_delay_s)
   std::optional<double> pilot_reaction_s;  ///< --pilot-reaction S (advice.pilot_reaction_s)
+  /// --progress-interval S (health.progress_interval_s)
+  std::optional<double> progress_interval_s;
 };
 
 /// The environment variables the configuration reads; unset fields were not set.

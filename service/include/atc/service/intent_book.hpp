@@ -48,9 +48,9 @@ class IntentBook {
   std::optional<simulator::TrafficAircraft> aircraft_of(const TrackState& track) const;
   /// The aircraft as the what-if world flies commands on it: aircraft_of() with a plan; without
   /// one, the intent assumed from its state (assumed_intent_aircraft: a route straight ahead, the
-  /// level held when level), with `assumed` set. nullopt as aircraft_of().
+  /// level held when level), and *assumed (if given) says which. nullopt as aircraft_of().
   std::optional<simulator::TrafficAircraft> flown_aircraft_of(const TrackState& track,
-                                                              bool& assumed) const;
+                                                              bool* assumed = nullptr) const;
 
  private:
   /// The level of each plan as last seen with no clearance in force: what a resume returns to.

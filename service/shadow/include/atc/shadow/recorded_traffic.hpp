@@ -46,6 +46,10 @@ RecordedTraffic read_traffic(const recording::RecordingReader& recording,
                              const recording::DataWindow& window = {},
                              const std::set<std::string>& copy_ids = {});
 
+/// The last of `states` (in time order) at or before t_s, or nullptr.
+const simulator::StateVector* last_at_or_before(const std::vector<simulator::StateVector>& states,
+                                                double t_s);
+
 /// The index of the track `id` in traffic.tracks, or nullopt.
 std::optional<std::size_t> track_index(const RecordedTraffic& traffic, const std::string& id);
 

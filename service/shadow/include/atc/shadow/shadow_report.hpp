@@ -12,6 +12,7 @@
 
 #include "atc/recording/recording_reader.hpp"
 #include "atc/shadow/alerts.hpp"
+#include "atc/shadow/nuisance_cause.hpp"
 #include "atc/shadow/shifted_conflicts.hpp"
 #include "atc/shadow/time_shift.hpp"
 
@@ -38,6 +39,7 @@ struct JudgedAlert {
   /// no advice, or no manoeuvre seen).
   std::optional<bool> advice_agrees;
   PairApproach closest;  ///< the pair's closest approach over their flights (closest_approach())
+  std::optional<NuisanceCause> nuisance_cause;  ///< a nuisance's (nuisance_cause())
 };
 
 /// The real traffic's figures leave the time-shifted copies out (their tracks, their alerts and
@@ -64,6 +66,7 @@ struct ShadowReport {
   std::uint64_t count(AlertOutcome outcome) const;
   std::uint64_t single_update_alerts() const;
   std::uint64_t alerts_with_manoeuvre() const;
+  std::uint64_t nuisances(NuisanceCause cause) const;
 };
 
 /// The report of `recording`, whose `shifted` table is `shifted` (read_shifted_copies() of its
