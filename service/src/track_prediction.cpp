@@ -116,7 +116,11 @@ simulator::Trajectory straight_line(const TrackState& track, double t_s, double 
   t.dt_s = dt_s;
   t.t0_s = std::ceil(t_s / dt_s - 1e-6 / dt_s) * dt_s;
   const AlphaBetaFilter& f = track.filter;
-  const double gs = f.gs_mps(), course = f.track_deg(), vs = f.velocity_enu_mps()[2];
+  // The reported vertical rate (a level one within the picture's dead band is 0), not the
+  // filter's: differentiated from altitudes in 25 ft steps every 10 s, the filter's rate of a
+  // level aircraft is tenths of a metre per second, 100 m in 5 minutes, and put aircraft level
+  // 1000 ft apart into predicted losses (on the Swiss day, with the Europe example).
+  const double gs = f.gs_mps(), course = f.track_deg(), vs = track.sample.vs_mps;
   const std::optional<double> limit_m = state_level_limit(f.alt_m(), vs, band);
   const auto n = static_cast<std::size_t>(
       std::floor(std::max(0.0, t_s + horizon_s - t.t0_s) / dt_s + 1e-9) + 1.0);

@@ -120,6 +120,30 @@ TEST(TrackPrediction, TheStraightLineHoldsTrackAndClimbOnTheGrid) {
   EXPECT_NEAR(last.alt_m, 9200.0 + 5.0 * 117.5, 1e-6);
 }
 
+// A level aircraft reported in 25 ft steps every 10 s: its filter's vertical rate is that of the
+// steps, the reported rate (in the dead band) 0, and the straight line keeps it level.
+TEST(TrackPrediction, AStraightLineKeepsALevelAircraftReportedInQuantaLevel) {
+  PictureSettings settings;
+  settings.vertical_rate_dead_band_mps = 0.762;
+  settings.filter_max_gap_s = 15.0;
+  TrackPicture picture(settings);
+  const double level_m = 11582.4;  // FL380
+  const double steps_m[] = {0.0, 7.62, 0.0, 7.62, 7.62, 0.0, 7.62, 7.62};
+  const TrackState* track = nullptr;
+  for (int k = 0; k < 8; ++k) {
+    TrackSample s =
+        sample(kT0 + k * 10'000'000'000LL, simulator::destination({30.0, 114.0}, 90.0, 2300.0 * k),
+               level_m + steps_m[k]);
+    s.vs_mps = k % 2 == 0 ? 0.33 : -0.33;  // +-64 ft/min, the feed's step
+    track = &picture.offer(s, kWall + k * 10'000'000'000LL).track();
+  }
+  ASSERT_GT(std::abs(track->filter.velocity_enu_mps()[2]), 0.02)
+      << "the filter's rate is the quanta's (0.045 m/s here: 27 m in 10 minutes)";
+  const simulator::Trajectory line = straight_line(*track, 70.0, 600.0, 5.0);
+  EXPECT_NEAR(line.samples.back().alt_m, line.samples.front().alt_m, 1e-9);
+  EXPECT_DOUBLE_EQ(line.samples.back().vs_mps, 0.0);
+}
+
 TEST(TrackPrediction, AStateClimbLevelsOffAtTheBandsEdgeAndAClimbAboveItGoesOn) {
   const simulator::LevelBand band{6000.0, 12000.0};
   EXPECT_EQ(state_level_limit(9000.0, 5.0, band), 12000.0);

@@ -65,9 +65,10 @@ inline constexpr double kLevelRateMps = 2.54;
 /// above the band, a descent below it).
 std::optional<double> state_level_limit(double alt_m, double vs_mps, simulator::LevelBand band);
 
-/// The straight-line prediction of a track without a plan: from the track's smoothed position and
-/// velocity (its alpha-beta filter) at data time t_s, along its ground track at its ground speed,
-/// a climb or descent at its rate until state_level_limit (then level; a descent below the band
+/// The straight-line prediction of a track without a plan: from the track's smoothed position,
+/// altitude and ground velocity (its alpha-beta filter) at data time t_s, along its ground track
+/// at its ground speed, a climb or descent at its newest sample's vertical rate (the picture took
+/// one within its dead band as level) until state_level_limit (then level; a descent below the band
 /// at 0 m at the lowest), sampled on the grid of
 /// dt_s from the first multiple at or after t_s to t_s + horizon_s.
 simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
