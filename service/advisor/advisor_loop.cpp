@@ -136,8 +136,12 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
                    policy ? "model " + model_id : std::string("no model (search only)"));
   while (!stop.load()) {
     // Progress not yet published is published as soon as its interval allows, not at the next
-    // input (which waits on it when the feed is paced by it).
+    // input (which waits on it when the feed is paced by it); while a search is under way its
+    // result is looked for as often (the feed waits for it too).
     auto timeout = kTakeTimeout;
+    if (engine.searches_under_way())
+      timeout = std::min(timeout, std::chrono::duration_cast<std::chrono::milliseconds>(
+                                      std::chrono::nanoseconds(progress_ns)));
     if (progress_pending)
       timeout = std::min(
           timeout, std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::nanoseconds(

@@ -332,8 +332,8 @@ nlohmann::ordered_json run_loop(const LoopOptions& o, const std::atomic<bool>& s
   if (!temporary)
     recorder.emplace(
         std::vector<std::string>{o.bin_dir + "/atc-record", "--out", dir + "/recording.db",
-                                 "--instance", kRecorderInstance, "--domain",
-                                 std::to_string(o.domain), "--profile", o.profile},
+                                 "--instance", kRecorderInstance, "--progress-interval", "0.001",
+                                 "--domain", std::to_string(o.domain), "--profile", o.profile},
         common::ChildStreams{false, false, dir + "/atc-record.log"});
   ChildProcess sim(program_args(o, scenarios_path, recorder.has_value()),
                    {true, true, dir + "/atc-sim.log"});

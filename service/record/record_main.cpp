@@ -53,6 +53,11 @@ int program(CLI::App& app, int argc, char** argv) {
                  "its atm/health instance (at most 64 characters): processed_through_ns is the "
                  "newest data time recorded, for --paced-by")
       ->capture_default_str();
+  app.add_option("--progress-interval", o.progress_interval_s,
+                 "seconds between its progress reports within a data second (a feed paced by "
+                 "it with times between whole seconds waits up to this long per step)")
+      ->check(CLI::Range(0.0001, 1.0))
+      ->capture_default_str();
   app.add_flag("--json", json, "a summary, one JSON object on the last stdout line");
   app.parse(argc, argv);
   if (o.instance.empty() || o.instance.size() > atc::icd::kInstanceChars)

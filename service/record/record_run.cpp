@@ -2,6 +2,7 @@
 #include "record_run.hpp"
 
 #include <chrono>
+#include <condition_variable>
 #include <exception>
 #include <memory>
 #include <mutex>
@@ -46,31 +47,56 @@ struct Failure {
 };
 
 // atc-record's own atm/health: the newest data time of the samples taken, published once a
-// second and whenever it passes a data second, or moves and 20 ms have passed (docs/ICD.md,
-// "Pacing"), as atc-advisor publishes its own.
+// second and, as it moves, at once when it passes a data second, else as soon as the progress
+// interval has passed since the last (docs/ICD.md, "Pacing"), on a thread of its own, so that a
+// publisher paced by it never waits for the next sample or the next second.
 class RecorderHealth {
  public:
-  RecorderHealth(const dds::Participant& participant, std::string instance)
-      : writer_(participant), instance_(std::move(instance)) {}
+  RecorderHealth(const dds::Participant& participant, std::string instance, double interval_s)
+      : writer_(participant),
+        instance_(std::move(instance)),
+        interval_(
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(interval_s))),
+        thread_([this] { run(); }) {}
+  ~RecorderHealth() {
+    {
+      const std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  RecorderHealth(const RecorderHealth&) = delete;
+  RecorderHealth& operator=(const RecorderHealth&) = delete;
 
   /// A sample of `data_time_ns` was taken (from any topic's thread).
   void taken(std::int64_t data_time_ns, bool is_health) {
     const std::lock_guard lock(mutex_);
     ++taken_;
     if (is_health || data_time_ns <= through_ns_) return;
-    const bool new_second = data_time_ns / kSecondNs != through_ns_ / kSecondNs;
+    second_passed_ = second_passed_ || data_time_ns / kSecondNs != through_ns_ / kSecondNs;
     through_ns_ = data_time_ns;
-    if (new_second || Clock::now() - published_ >= kMovedInterval) publish_locked();
-  }
-  /// Once a second whatever happened (the main loop's).
-  void heartbeat() {
-    const std::lock_guard lock(mutex_);
-    if (Clock::now() - published_ >= std::chrono::seconds(1)) publish_locked();
+    pending_ = true;
+    wake_.notify_all();
   }
 
  private:
   static constexpr std::int64_t kSecondNs = 1'000'000'000;
-  static constexpr auto kMovedInterval = std::chrono::milliseconds(20);
+
+  void run() {
+    std::unique_lock lock(mutex_);
+    while (!done_) {
+      const Clock::time_point now = Clock::now();
+      if (now - published_ >= std::chrono::seconds(1) ||
+          (pending_ && (second_passed_ || now - published_ >= interval_))) {
+        publish_locked();
+        continue;
+      }
+      const Clock::time_point next =
+          pending_ ? published_ + interval_ : published_ + std::chrono::seconds(1);
+      wake_.wait_until(lock, next);
+    }
+  }
 
   void publish_locked() {
     icd::ServiceHealth h;
@@ -83,14 +109,19 @@ class RecorderHealth {
     if (const dds::WriteResult r = writer_.write(h); !r)
       common::log_warn("atm/health not written: {}", r.message);
     published_ = Clock::now();
+    pending_ = second_passed_ = false;
   }
 
   dds::Writer<icd::ServiceHealth> writer_;
   std::string instance_;
+  Clock::duration interval_;
   std::mutex mutex_;
+  std::condition_variable wake_;
   std::int64_t through_ns_ = 0;
   std::uint64_t taken_ = 0;
+  bool pending_ = false, second_passed_ = false, done_ = false;
   Clock::time_point published_{};
+  std::thread thread_;  // last: started once the rest is made
 };
 
 // One topic's thread: takes every sample and appends it.
@@ -158,7 +189,7 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
   const Clock::time_point started = Clock::now();
   std::atomic<bool> done{false};
   Failure failure;
-  RecorderHealth health(participant, options.instance);
+  RecorderHealth health(participant, options.instance, options.progress_interval_s);
   std::vector<std::unique_ptr<TopicRecorder>> recorders;
   const auto finish = [&] {
     done = true;
@@ -180,7 +211,6 @@ nlohmann::ordered_json run_record(const dds::Participant& participant,
       Clock::time_point wake = std::min(next_commit, Clock::now() + std::chrono::milliseconds(100));
       if (options.duration_s > 0.0) wake = std::min(wake, end);
       std::this_thread::sleep_until(wake);
-      health.heartbeat();
       if (Clock::now() >= next_commit) {
         writer.commit(common::wall_clock_ns());
         next_commit += interval;

@@ -21,6 +21,9 @@ struct RecordOptions {
   /// Its atm/health instance: processed_through_ns is the newest data time of the samples taken
   /// (atm/health's own aside), so that a publisher can be paced by the recorder (--paced-by).
   std::string instance = "atc-record";
+  /// Between its health reports of each second, its progress is published at most this often
+  /// (at once when it passes a data second).
+  double progress_interval_s = 0.02;
 };
 
 /// Records until the duration has passed or `stop` is set, then commits the rest. Returns the

@@ -34,6 +34,9 @@ constexpr const char* kAdvisor = "atc-shadow-advisor";
 /// seconds, 20 ms apart at most: a feed of sub-second times, SBS-1's or the copies', would
 /// otherwise go at 25 data seconds per second).
 constexpr const char* kPaceMargin = "0.9";
+/// The programs a feed is paced by report their progress to the millisecond: it waits on each
+/// step of it, and the default (20 ms) makes a feed of sub-second times go at 50 steps a second.
+constexpr const char* kProgressInterval = "0.001";
 constexpr auto kStopGrace = std::chrono::seconds(20);
 
 double seconds_since(Clock::time_point t) {
@@ -144,6 +147,7 @@ nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<b
     std::vector<std::string> record{
         o.bin_dir + "/atc-record", "--out", surveillance_db, "--topics", "atm/tracks", "--instance",
         kSurveillanceRecorder,     "--json"};
+    append(record, {"--progress-interval", kProgressInterval});
     append(record, dds_args(o));
     ChildProcess recorder(record, {false, true, record_log.string()});
     const fs::path gateway_log = dir / "atc-gateway.log";
@@ -201,9 +205,8 @@ nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<b
   {
     const Clock::time_point t0 = Clock::now();
     const fs::path advisor_log = dir / "atc-advisor.log";
-    // Its progress at once, to the millisecond: the feed waits on each step of it.
     std::vector<std::string> advisor{o.bin_dir + "/atc-advisor", "--instance", kAdvisor,
-                                     "--progress-interval", "0.001"};
+                                     "--progress-interval", kProgressInterval};
     append(advisor, dds_args(o));
     if (!o.advisor_config.empty()) append(advisor, {"--config", o.advisor_config});
     if (o.model) {
@@ -216,20 +219,15 @@ nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<b
     const fs::path record_log = dir / "atc-record.log";
     std::vector<std::string> record{
         o.bin_dir + "/atc-record", "--out", recording_db, "--instance", kRecorder, "--json"};
+    append(record, {"--progress-interval", kProgressInterval});
     append(record, dds_args(o));
     ChildProcess recorder(record, {false, true, record_log.string()});
     const fs::path replay_log = dir / "atc-replay.log";
-    std::vector<std::string> replay{o.bin_dir + "/atc-replay",
-                                    surveillance_db,
-                                    "--topics",
-                                    "atm/tracks",
-                                    "--paced-by",
-                                    kAdvisor,
-                                    "--pace-margin",
-                                    kPaceMargin,
-                                    "--wait-readers",
-                                    "2",
-                                    "--json"};
+    std::vector<std::string> replay{o.bin_dir + "/atc-replay", surveillance_db, "--topics",
+                                    "atm/tracks", "--paced-by", kAdvisor,
+                                    // The recorder keeps up too: every sample replayed is a row.
+                                    "--paced-by", kRecorder, "--pace-margin", kPaceMargin,
+                                    "--wait-readers", "2", "--json"};
     append(replay, dds_args(o));
     if (o.rate)
       append(replay, {"--rate", std::to_string(*o.rate)});

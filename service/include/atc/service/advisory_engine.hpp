@@ -70,6 +70,9 @@ class AdvisoryEngine {
   /// advice: three of a cluster at once held a batch of 5,000 aircraft's samples 22 ms, two
   /// loops running beside it).
   EngineOutput collect_searches(std::size_t at_most = std::numeric_limits<std::size_t>::max());
+  /// Whether a search is under way (its result not collected yet): it holds the data time
+  /// processed through back to its start plus its wall time.
+  bool searches_under_way() const { return !advice_.ledger().searching.empty(); }
   /// Blocks until the search thread is idle (tests).
   void wait_for_searches() { advice_.wait_for_searches(); }
   /// Lets the searches started since the last call run on the search thread: called once the
