@@ -67,6 +67,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
   std::map<RejectReason, std::int64_t> logged_ns;  // last log line per rejection reason
   RejectionCounts reported{};
   std::int64_t last_tick_ns = 0, last_health_ns = 0, last_links_ns = 0, last_progress_ns = 0;
+  std::int64_t last_tick_data_ns = 0;
   // Progress between the health reports of each second is published at most this often.
   const auto progress_ns =
       static_cast<std::int64_t>(std::llround(config.progress_interval_s * 1e9));
@@ -178,10 +179,15 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     publish(engine.collect_searches(1));  // a search thread's result, as soon as it comes
 
     const std::int64_t now = wall_now_ns();
-    if (now - last_tick_ns >= kTickNs) {
+    // The tick each 200 ms of wall time, and each data second: in fast time (a replay paced by
+    // the service) a wall tick spans many data seconds, in which tracks gone stale would hold the
+    // median data clock back and the next samples be refused as too far ahead of it.
+    const std::int64_t data_now = engine.picture().data_time_ns().value_or(0);
+    if (now - last_tick_ns >= kTickNs || data_now - last_tick_data_ns >= kNsPerS) {
       publish(engine.tick(now));
       log_rejections(now);
       last_tick_ns = now;
+      last_tick_data_ns = data_now;
     }
     // Health each second; in between, each time the data time processed through passes a
     // data second, or moves and the progress interval has passed: whoever paces the traffic by

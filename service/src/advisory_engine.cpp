@@ -179,11 +179,17 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
   }
   for (const std::string& id : picture_.drop_stale()) forget_track(id, out);
   // A track silent for input_timeout_s of wall time is gone too, whatever the data clock says:
-  // the median clock would otherwise stand still once most tracks fell silent.
+  // the median clock would otherwise stand still once most tracks fell silent. So is one
+  // track_timeout_s of data time behind the newest sample accepted: replayed faster than real
+  // time (atc-shadow run), a night's few tracks, half of them gone, held the median back until
+  // every new sample was refused as too far ahead of it (57 of the Kansai night's 3,030).
   std::vector<std::string> silent;
+  const std::int64_t newest_ns = clock_.newest_accepted_ns();
   for (const auto& [id, track] : picture_.tracks())
     if (static_cast<double>(wall_now_ns - track.sample.arrival_ns) * 1e-9 >=
-        settings_.input_timeout_s)
+            settings_.input_timeout_s ||
+        static_cast<double>(newest_ns - track.sample.time_ns) * 1e-9 >
+            settings_.picture.track_timeout_s)
       silent.push_back(id);
   for (const std::string& id : silent) out.append(on_track_ended(id));
   advice_.apply(book_.advance(clock_.now_s(picture_)), out);

@@ -368,6 +368,31 @@ TEST(AdvisoryEngine, ATrackSilentForTheInputTimeoutIsDropped) {
   EXPECT_FALSE(engine.input_timed_out());  // A still reports
 }
 
+// Replayed in fast time (wall time nearly still), a track that stopped reporting is dropped by
+// the data time of the newest sample, so that the median data clock does not stay with it and
+// refuse the others' samples as too far ahead.
+TEST(AdvisoryEngine, InFastTimeASilentTrackIsDroppedByTheNewestSamplesDataTime) {
+  AdvisoryEngine engine(immediate(), &shipped_policy());
+  Flight flight;
+  flight.fly_to(0.0);
+  // A and a second aircraft beside it (C) stop reporting at once: two of three, the median.
+  TrackSample c = flight.sample(0);
+  c.track_id = c.callsign = "encounterC";
+  c.lat_deg += 0.5;
+  engine.on_track(flight.sample(0), kT0);
+  engine.on_track(c, kT0);
+  for (int t = 0; t <= 120; t += 10) {
+    flight.fly_to(t);
+    const std::int64_t wall_ns = kT0 + t * 1'000'000;  // a millisecond of wall time a step
+    engine.on_track(flight.sample(1), wall_ns);
+    engine.tick(wall_ns);
+  }
+  EXPECT_EQ(engine.picture().rejected(), 0U) << "a sample of B refused as too far ahead";
+  EXPECT_EQ(engine.picture().find("encounterA"), nullptr) << "A is 120 s behind the newest";
+  EXPECT_EQ(engine.picture().find("encounterC"), nullptr);
+  EXPECT_NE(engine.picture().find("encounterB"), nullptr);
+}
+
 // A feed that updates every 12 s (a radar's scan) and carries no flight plans: with the Europe
 // example's timeouts the conflict is detected from the states and stays up between updates;
 // with the 1 Hz defaults each track is given up 10 s after its last sample, before its next.
