@@ -1,6 +1,7 @@
 // atc-record: every ICD topic (or those named) into an SQLite recording (thin main).
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <ctime>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,16 @@
 
 namespace {
 
+// A recording's name from the wall clock: atc-YYYYMMDDTHHMMSSZ.db.
+std::string recording_name() {
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  char name[32];
+  std::strftime(name, sizeof name, "atc-%Y%m%dT%H%M%SZ.db", &utc);
+  return name;
+}
+
 constexpr std::string_view kAbout =
     "Records ICD topics into a new SQLite file (docs/ICD.md \"Recording\"): one table per topic, "
     "one row per sample received (columns named as the IDL fields, a nested struct or sequence "
@@ -39,7 +50,12 @@ int program(CLI::App& app, int argc, char** argv) {
   std::string profile = atc::dds::kDefaultProfile;
   atc::service::record::RecordOptions o;
   bool json = false;
-  app.add_option("--out", out, "the recording to write (a new file)")->required();
+  std::string out_dir;
+  CLI::Option* out_option = app.add_option("--out", out, "the recording to write (a new file)");
+  app.add_option("--out-dir", out_dir,
+                 "write a new recording in this directory, named by its UTC start time "
+                 "(atc-20180801T050000Z.db: a service's each start)")
+      ->excludes(out_option);
   app.add_option("--topics", topics, "comma-separated topics to record (default: every one)");
   app.add_option("--duration", o.duration_s, "stop after S wall seconds (0: at SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber)
@@ -60,6 +76,9 @@ int program(CLI::App& app, int argc, char** argv) {
       ->capture_default_str();
   app.add_flag("--json", json, "a summary, one JSON object on the last stdout line");
   app.parse(argc, argv);
+  if (out.empty() && out_dir.empty())
+    throw atc::common::UsageError("--out or --out-dir is required");
+  if (!out_dir.empty()) out = (std::filesystem::path(out_dir) / recording_name()).string();
   if (o.instance.empty() || o.instance.size() > atc::icd::kInstanceChars)
     throw atc::common::UsageError("--instance: 1 to 64 characters");
   topics.erase(std::remove(topics.begin(), topics.end(), ' '), topics.end());

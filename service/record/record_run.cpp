@@ -69,6 +69,8 @@ class RecorderHealth {
   RecorderHealth(const RecorderHealth&) = delete;
   RecorderHealth& operator=(const RecorderHealth&) = delete;
 
+  /// Whether `h` is this recorder's own (not recorded).
+  bool is_own(const icd::ServiceHealth& h) const { return h.instance == instance_; }
   /// A sample of `data_time_ns` was taken (from any topic's thread).
   void taken(std::int64_t data_time_ns, bool is_health) {
     const std::lock_guard lock(mutex_);
@@ -155,6 +157,9 @@ class TypedRecorder final : public TopicRecorder {
               counts.unknown_state_changes.fetch_add(1);
               continue;
             }
+            // Its own progress is no sample of what it records.
+            if constexpr (std::is_same_v<T, icd::ServiceHealth>)
+              if (health.is_own(r.data)) continue;
             counts.received.fetch_add(1);
             writer.append(r.data, r.meta.reception_time_ns, !r.meta.valid_data);
             health.taken(recording::data_time_of(r.data), std::is_same_v<T, icd::ServiceHealth>);

@@ -19,7 +19,8 @@ struct RecordOptions {
   double duration_s = 0.0;         ///< wall seconds; 0: until `stop`
   double commit_interval_s = 0.5;  ///< at most this long between commits
   /// Its atm/health instance: processed_through_ns is the newest data time of the samples taken
-  /// (atm/health's own aside), so that a publisher can be paced by the recorder (--paced-by).
+  /// (atm/health's aside), so that a publisher can be paced by the recorder (--paced-by); its own
+  /// health samples are not recorded.
   std::string instance = "atc-record";
   /// Between its health reports of each second, its progress is published at most this often
   /// (at once when it passes a data second).

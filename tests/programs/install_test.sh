@@ -83,11 +83,17 @@ for program in advisor gateway; do
 done
 # The recorder's unit: a new recording in its state directory at each start.
 unit="$root$units/atc-record.service"
-grep -q "^ExecStart=/bin/sh -c 'exec $bin/atc-record --out \"\$STATE_DIRECTORY/atc-" "$unit" ||
+grep -q "^ExecStart=$bin/atc-record --out-dir \${STATE_DIRECTORY}$" "$unit" ||
   fail "atc-record ExecStart: $(grep '^ExecStart' "$unit")"
 grep -q "^StateDirectory=atc/recordings$" "$unit" || fail "atc-record's unit has no state directory"
 grep -q "^EnvironmentFile=-$sysconf/atc-record.env$" "$unit" || fail "atc-record EnvironmentFile"
 [ -f "$root$sysconf/atc-record.env" ] || fail "no $sysconf/atc-record.env"
+# What the unit runs: a new recording in the directory, named by its UTC start time.
+mkdir -p "$dir/recordings"
+"$root$bin/atc-record" --out-dir "$dir/recordings" --duration 1 --domain "$domain" \
+  > "$dir/record.out" 2> "$dir/record.err" || fail "atc-record --out-dir: $(cat "$dir/record.err")"
+ls "$dir/recordings" | grep -Eq '^atc-[0-9]{8}T[0-9]{6}Z\.db$' ||
+  fail "atc-record --out-dir made $(ls "$dir/recordings")"
 if command -v systemd-analyze > /dev/null 2>&1 && [ -f /lib/systemd/system/sysinit.target ]; then
   # verify resolves the units' dependencies (multi-user.target, ...) in the root.
   mkdir -p "$root/lib/systemd"

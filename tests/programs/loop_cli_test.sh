@@ -85,9 +85,11 @@ for log in ("atc-advisor.log", "atc-controller.log", "atc-sim.log", "atc-record.
 PY
 # What it flew is a recording that atc-shadow evaluate judges: the same losses on the tracks.
 # The first scenario again, its clearances too late to act on (the controller's delay past the
-# loss): its designated loss is flown, so that there is a loss to agree on.
+# loss; the advisor still verifies for 10 s to act): its designated loss is flown, so that there
+# is a loss to agree on.
 (cd "$root" && ATC_DDS_PROFILES="$root/deploy/dds" "$loop" --generate 1 --seed 7 --plausible \
-  --delay 900 --domain "$domain" --json --out "$dir/late" > "$dir/late.json" 2> "$dir/late.err") \
+  --delay 900 --act-delay 10 --domain "$domain" --json --out "$dir/late" > "$dir/late.json" \
+  2> "$dir/late.err") \
   || fail "late run: $(tail -5 "$dir/late.err")"
 for run in out late; do
   "$(dirname "$loop")/atc-shadow" evaluate "$dir/$run/recording.db" --out "$dir/$run/shadow" \

@@ -23,6 +23,7 @@
 #include "atc/shadow/shadow_report.hpp"
 #include "atc/simulator/geodesy.hpp"
 #include "flown_tracks.hpp"
+#include "recorded_conflicts.hpp"
 
 namespace atc::shadow {
 namespace {
@@ -58,15 +59,7 @@ void fly(recording::RecordingWriter& w, const std::string& id, simulator::LatLon
 void publish(recording::RecordingWriter& w, const std::string& a, const std::string& b,
              double detected_s, double los_s, double los_end_s, icd::ConflictState state,
              double at_s) {
-  icd::Conflict c;
-  c.conflict_id = a + "~" + b;
-  c.track_a = a;
-  c.track_b = b;
-  c.detected_time_ns = kT0 + static_cast<std::int64_t>(detected_s * 1e9);
-  c.los_time_ns = kT0 + static_cast<std::int64_t>(los_s * 1e9);
-  c.los_end_time_ns = kT0 + static_cast<std::int64_t>(los_end_s * 1e9);
-  c.state = state;
-  w.append(c, kT0 + static_cast<std::int64_t>(at_s * 1e9), state == icd::ConflictState::kEnded);
+  ::atc::test::append_conflict(w, kT0, 0, a, b, detected_s, los_s, los_end_s, state, at_s);
 }
 
 // AAA north along a meridian and BBB south along another 3 km east of it, 200 m apart
