@@ -76,10 +76,14 @@ class RecorderHealth {
     const std::lock_guard lock(mutex_);
     ++taken_;
     if (is_health || data_time_ns <= through_ns_) return;
-    second_passed_ = second_passed_ || data_time_ns / kSecondNs != through_ns_ / kSecondNs;
+    const bool second_passed = data_time_ns / kSecondNs != through_ns_ / kSecondNs;
     through_ns_ = data_time_ns;
+    // The thread is woken when it has something new to do at once: progress when there was none
+    // pending, or a data second passed; further progress waits for the interval it sleeps to.
+    const bool wake = !pending_ || (second_passed && !second_passed_);
     pending_ = true;
-    wake_.notify_all();
+    second_passed_ = second_passed_ || second_passed;
+    if (wake) wake_.notify_all();
   }
 
  private:

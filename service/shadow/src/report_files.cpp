@@ -46,9 +46,7 @@ nlohmann::ordered_json report_json(const ShadowReport& r, const ReportSettings& 
   j["alerts_nuisance"] = r.count(AlertOutcome::kNuisance);
   j["alerts_single_update"] = r.single_update_alerts();
   nlohmann::ordered_json causes = nlohmann::ordered_json::object();
-  for (const NuisanceCause c : {NuisanceCause::kVerticalRate, NuisanceCause::kTurn,
-                                NuisanceCause::kAdjacentLevels, NuisanceCause::kStraightLine})
-    causes[std::string(to_string(c))] = r.nuisances(c);
+  for (const NuisanceCause c : kNuisanceCauses) causes[std::string(to_string(c))] = r.nuisances(c);
   j["nuisance_by_cause"] = std::move(causes);
   j["missed_losses"] = r.missed_losses;
   j["lead_time_s_p50"] = or_null(r.lead_time_s_p50);

@@ -293,8 +293,7 @@ std::vector<Figure> figures(const ShadowReport& r, const ReportSettings& setting
     by_reason += (by_reason.empty() ? "" : ", ") + reason + " " + count(n);
   const std::string alerts = count(r.alerts.size()) + " (" + by_outcome + ")";
   std::string by_cause;
-  for (const NuisanceCause c : {NuisanceCause::kVerticalRate, NuisanceCause::kTurn,
-                                NuisanceCause::kAdjacentLevels, NuisanceCause::kStraightLine})
+  for (const NuisanceCause c : kNuisanceCauses)
     by_cause +=
         (by_cause.empty() ? "" : ", ") + std::string(to_string(c)) + " " + count(r.nuisances(c));
   const std::string rejected =

@@ -3,6 +3,7 @@
 // manoeuvres seen in its window.
 #pragma once
 
+#include <array>
 #include <string_view>
 
 #include "atc/shadow/alerts.hpp"
@@ -23,6 +24,11 @@ namespace atc::shadow {
 ///   was under the minimum and the flights' was not (a speed change, the tracks' error, a small
 ///   change of track under the turn threshold).
 enum class NuisanceCause { kVerticalRate, kTurn, kAdjacentLevels, kStraightLine };
+
+/// Every cause, in that order (report.json's nuisance_by_cause, report.html's figure).
+inline constexpr std::array<NuisanceCause, 4> kNuisanceCauses{
+    NuisanceCause::kVerticalRate, NuisanceCause::kTurn, NuisanceCause::kAdjacentLevels,
+    NuisanceCause::kStraightLine};
 
 /// "vertical_rate", "turn", "adjacent_levels", "straight_line".
 std::string_view to_string(NuisanceCause cause) noexcept;
