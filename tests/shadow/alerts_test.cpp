@@ -109,16 +109,32 @@ class AlertsOfARecording : public ::testing::Test {
     climb.verified = true;
     advice.ranked.push_back(climb);
     w.append(advice, advice.time_ns + kLag, false);
-    // The advice for AAA~BBB: BBB to descend, not verified (neither aircraft manoeuvred).
+    // The advice for AAA~BBB: BBB to descend, not verified (neither aircraft manoeuvred),
+    // computed from the picture of 206 s (one update older than the sample that raised the
+    // conflict at 216 s), then republished slower at 220 s.
     advice.conflict_id = "AAA~BBB";
     advice.track_a = "AAA";
     advice.track_b = "BBB";
-    advice.time_ns = kT0 + 216 * kS;
+    advice.time_ns = kT0 + 206 * kS;
     advice.compute_us = 1800;
     advice.ranked.front().track_id = "BBB";
     advice.ranked.front().kind = icd::CommandKind::kDescend;
     advice.ranked.front().verified = false;
+    w.append(advice, kT0 + 216 * kS + kLag, false);
+    advice.time_ns = kT0 + 220 * kS;
+    advice.compute_us = 9000;
     w.append(advice, advice.time_ns + kLag, false);
+    // The advice for each of EEE~FFF's two alerts: the second's from the picture of 115 s.
+    advice.conflict_id = "EEE~FFF";
+    advice.track_a = "EEE";
+    advice.track_b = "FFF";
+    advice.ranked.front().track_id = "EEE";
+    advice.time_ns = kT0 + 10 * kS;
+    advice.compute_us = 700;
+    w.append(advice, advice.time_ns + kLag, false);
+    advice.time_ns = kT0 + 115 * kS;
+    advice.compute_us = 1200;
+    w.append(advice, kT0 + 120 * kS + kLag, false);
     icd::ServiceHealth health;
     health.instance = "advisor";
     health.rejected_samples = 3;
@@ -221,10 +237,11 @@ TEST_F(AlertsOfARecording, TheReportAddsUp) {
   EXPECT_EQ(r.count(AlertOutcome::kNuisance), 2U) << "EEE~FFF twice";
   EXPECT_EQ(r.missed_losses, 1U) << "AAA~BBB's, detected 60 s before";
   EXPECT_EQ(r.alerts_with_manoeuvre(), 1U);
-  EXPECT_EQ(r.advisories, 2U);
+  EXPECT_EQ(r.advisories, 4U) << "GGG~HHH's, AAA~BBB's and both of EEE~FFF's alerts";
   EXPECT_EQ(r.advised_agrees, 1U) << "GGG advised to climb, and climbed";
-  EXPECT_DOUBLE_EQ(r.verified_first_share, 0.5);
-  EXPECT_EQ(r.compute_us_p50, 1800.0);
+  EXPECT_DOUBLE_EQ(r.verified_first_share, 0.25);
+  // Each alert's first publication: 700, 1200, 1800 and 2400 us (not AAA~BBB's republication).
+  EXPECT_EQ(r.compute_us_p50, 1200.0);
   EXPECT_EQ(r.compute_us_p99, 2400.0);
   EXPECT_EQ(r.model_id, "0123456789ab");
   EXPECT_EQ(r.rejected_samples, 3U);

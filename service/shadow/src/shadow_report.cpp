@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
+#include <map>
 #include <set>
 #include <string>
 #include <variant>
@@ -32,7 +34,7 @@ bool agrees(const icd::Resolution& r, const AlertManoeuvre& m) {
   return false;
 }
 
-// The first advisory publication of each conflict id, in the order recorded.
+// The advisory publications (not ENDED) of each conflict id, in the order recorded.
 std::map<std::string, std::vector<icd::Advisory>> advisories_of(
     const recording::RecordingReader& recording) {
   const std::array<const recording::TableSchema*, 1> tables{
@@ -47,6 +49,20 @@ std::map<std::string, std::vector<icd::Advisory>> advisories_of(
     out[id].push_back(std::move(a));
   }
   return out;
+}
+
+// An alert's first advisory publication among its conflict id's `published`: the first after
+// `after_s`, the end of the id's previous alert (none: -infinity), and not after the alert's
+// end. The advisory is timed by the picture it was computed from, which may be one update older
+// than the sample that raised the conflict: its time is no bound on its own.
+const icd::Advisory* first_advice(const std::vector<icd::Advisory>& published, const Alert& alert,
+                                  double after_s, std::int64_t epoch_ns) {
+  for (const icd::Advisory& p : published) {
+    const double t_s = static_cast<double>(p.time_ns - epoch_ns) * 1e-9;
+    if (alert.ended && t_s > alert.ended_s) break;
+    if (t_s > after_s) return &p;
+  }
+  return nullptr;
 }
 
 }  // namespace
@@ -103,10 +119,11 @@ ShadowReport evaluate(const recording::RecordingReader& recording, const Recorde
     if (missed(l, alerts, settings.min_warning_s)) ++out.missed_losses;
 
   // The advisories: each conflict id's publications in the order recorded; an alert's first is
-  // the first published at or after its detection.
+  // the first after the id's previous alert ended (first_advice).
   const std::map<std::string, std::vector<icd::Advisory>> advisories = advisories_of(recording);
   std::vector<double> compute_us, lead_s, duration_s;
   std::uint64_t verified_first = 0;
+  std::map<std::string, double> previous_end_s;  // by conflict id: its latest alert's end
   for (const Alert& alert : alerts) {
     JudgedAlert j;
     j.alert = alert;
@@ -123,13 +140,16 @@ ShadowReport evaluate(const recording::RecordingReader& recording, const Recorde
                                    settings.max_gap_s);
     lead_s.push_back(alert.predicted_loss_s - alert.detected_s);
     if (alert.ended) duration_s.push_back(alert.ended_s - alert.detected_s);
+    const auto previous_end = previous_end_s.find(alert.conflict_id);
+    const double after_s = previous_end == previous_end_s.end()
+                               ? -std::numeric_limits<double>::infinity()
+                               : previous_end->second;
+    previous_end_s[alert.conflict_id] = alert.ended ? alert.ended_s
+                                                    : std::numeric_limits<double>::infinity();
     if (const auto published = advisories.find(alert.conflict_id); published != advisories.end()) {
-      const auto first = std::find_if(
-          published->second.begin(), published->second.end(), [&](const icd::Advisory& p) {
-            return static_cast<double>(p.time_ns - traffic.epoch_ns) * 1e-9 >=
-                   alert.detected_s - 1e-9;
-          });
-      if (first != published->second.end()) {
+      const icd::Advisory* first =
+          first_advice(published->second, alert, after_s, traffic.epoch_ns);
+      if (first != nullptr) {
         ++out.advisories;
         compute_us.push_back(first->compute_us);
         if (out.model_id.empty()) out.model_id = first->model_id;
