@@ -56,10 +56,12 @@ std::unique_ptr<AdvisorDds> open_dds(const AdvisorConfig& config) {
 }  // namespace
 
 int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>& policy,
-                const std::string& model_id, const std::atomic<bool>& stop) {
+                const std::string& model_id, bool fast_time, const std::atomic<bool>& stop) {
   const std::unique_ptr<AdvisorDds> opened = open_dds(config);
   AdvisorDds& dds = *opened;
-  AdvisoryEngine engine(EngineSettings::from(config), policy ? &*policy : nullptr);
+  EngineSettings settings = EngineSettings::from(config);
+  settings.fast_time = fast_time;
+  AdvisoryEngine engine(settings, policy ? &*policy : nullptr);
   ComputeTimes times;
   HealthMonitor health(policy.has_value(), config.input_timeout_s,
                        static_cast<std::uint32_t>(config.compute_budget_us));

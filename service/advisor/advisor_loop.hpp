@@ -12,9 +12,10 @@
 namespace atc::service::advisor {
 
 /// Runs until `stop` is set (checked at least every 100 ms); returns the exit code. `policy`
-/// may be empty (search only, health degraded "no model"). Throws dds::DdsError when the
+/// may be empty (search only, health degraded "no model"); `fast_time`: the feed is replayed
+/// faster than real time (EngineSettings::fast_time). Throws dds::DdsError when the
 /// participant or an endpoint cannot be created.
 int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>& policy,
-                const std::string& model_id, const std::atomic<bool>& stop);
+                const std::string& model_id, bool fast_time, const std::atomic<bool>& stop);
 
 }  // namespace atc::service::advisor

@@ -35,6 +35,7 @@ int program(CLI::App& app, int argc, char** argv) {
   atc::service::ConfigOverrides o;
   bool check_config = false;
   bool default_config = false;
+  bool fast_time = false;
   app.add_option("--config", o.config_path, "configuration file (TOML)");
   app.add_option("--domain", o.domain, "DDS domain id 0..232 (over $ATC_DOMAIN and the file)");
   app.add_option("--profile", o.profile, "Fast DDS XML profile name or file");
@@ -48,6 +49,9 @@ int program(CLI::App& app, int argc, char** argv) {
                  "seconds between progress reports within a second (health.progress_interval_s)");
   app.add_option("--instance", o.instance,
                  "its atm/health key (health.instance; default host name and process id)");
+  app.add_flag("--fast-time", fast_time,
+               "the feed is replayed faster than real time (atc-shadow run): a silence of the "
+               "whole feed is also seen in data time");
   app.add_flag("--check-config", check_config,
                "validate the configuration (and the model file), print it as JSON, exit");
   app.add_flag("--default-config", default_config,
@@ -86,7 +90,7 @@ int program(CLI::App& app, int argc, char** argv) {
     std::printf("%s\n", j.dump(2).c_str());
     return 0;
   }
-  return atc::service::advisor::run_advisor(config, policy, model_id, stop);
+  return atc::service::advisor::run_advisor(config, policy, model_id, fast_time, stop);
 }
 
 }  // namespace

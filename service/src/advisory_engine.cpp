@@ -47,14 +47,49 @@ AdvisoryEngine::AdvisoryEngine(EngineSettings settings, const policy::Policy* po
 
 EngineOutput AdvisoryEngine::on_track(const TrackSample& sample, std::int64_t wall_now_ns) {
   EngineOutput out;
+  if (held_) {
+    const TrackSample held = *std::exchange(held_, std::nullopt);
+    // The feed goes on from the held sample: the old picture was silent for the input timeout.
+    const double before_held_s = static_cast<double>(held.time_ns - sample.time_ns) * 1e-9;
+    if (before_held_s <= settings_.picture.max_ahead_s) time_out(out);
+    take(held, wall_now_ns, out);  // else refused: too far ahead
+  }
+  if (settings_.fast_time && after_silence(sample)) {
+    held_ = sample;
+    clock_.input_at(wall_now_ns);
+  } else {
+    take(sample, wall_now_ns, out);
+  }
+  return out;
+}
+
+bool AdvisoryEngine::after_silence(const TrackSample& sample) const {
+  const std::optional<std::int64_t> clock_ns = picture_.data_time_ns();
+  if (!clock_ns || clock_.newest_accepted_ns() == 0) return false;
+  const double after_newest_s =
+      static_cast<double>(sample.time_ns - clock_.newest_accepted_ns()) * 1e-9;
+  const double ahead_s = static_cast<double>(sample.time_ns - *clock_ns) * 1e-9;
+  return after_newest_s >= settings_.input_timeout_s && ahead_s > settings_.picture.max_ahead_s;
+}
+
+void AdvisoryEngine::take(const TrackSample& sample, std::int64_t wall_now_ns, EngineOutput& out) {
   const OfferResult offered = picture_.offer(sample, wall_now_ns);
   clock_.input_at(wall_now_ns);
-  if (!offered.is_accepted()) return out;
+  if (!offered.is_accepted()) return;
   clock_.accepted(sample.time_ns, wall_now_ns);
   timed_out_ = false;
   predict(offered.track(), out);
   advice_.advise_due(sample.track_id, AdviceTrigger::of(sample), out);
-  return out;
+}
+
+void AdvisoryEngine::time_out(EngineOutput& out) {
+  timed_out_ = true;
+  advice_.apply(book_.end_all(), out);
+  advice_.end_all(out);
+  std::vector<std::string> ids;
+  ids.reserve(picture_.size());
+  for (const auto& [id, track] : picture_.tracks()) ids.push_back(id);
+  for (const std::string& id : ids) out.append(on_track_ended(id));
 }
 
 void AdvisoryEngine::predict(const TrackState& track, EngineOutput& out) {
@@ -161,7 +196,10 @@ EngineOutput AdvisoryEngine::collect_searches(std::size_t at_most) {
 }
 
 std::int64_t AdvisoryEngine::processed_through_ns(std::int64_t wall_now_ns) const {
-  return advice_.ledger().processed_through_ns(clock_.newest_accepted_ns(), wall_now_ns);
+  // A held sample is all the work there is on it until the next comes.
+  const std::int64_t newest_ns =
+      std::max(clock_.newest_accepted_ns(), held_ ? held_->time_ns : std::int64_t{0});
+  return advice_.ledger().processed_through_ns(newest_ns, wall_now_ns);
 }
 
 EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
@@ -170,11 +208,7 @@ EngineOutput AdvisoryEngine::tick(std::int64_t wall_now_ns) {
   const std::int64_t last_accepted_ns = clock_.last_accepted_wall_ns();
   const double silent_s = static_cast<double>(wall_now_ns - last_accepted_ns) * 1e-9;
   if (last_accepted_ns != 0 && silent_s >= settings_.input_timeout_s) {
-    if (!timed_out_) {
-      timed_out_ = true;
-      advice_.apply(book_.end_all(), out);
-      advice_.end_all(out);
-    }
+    if (!timed_out_) time_out(out);
     return out;
   }
   for (const std::string& id : picture_.drop_stale()) forget_track(id, out);

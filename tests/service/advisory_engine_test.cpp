@@ -334,6 +334,84 @@ TEST(AdvisoryEngine, AStoppedFeedEndsEveryConflictAndAdvisory) {
   EXPECT_TRUE(engine.tick(flight.now_ns() + 11 * kSecond).empty());  // ended once
 }
 
+// A feed that stops for minutes (a night without aircraft, an outage) and comes back: the first
+// samples after it are new traffic, not a data time far ahead of a picture that is gone.
+TEST(AdvisoryEngine, AFeedBackAfterItsInputTimeoutIsAcceptedAsANewPicture) {
+  EngineSettings settings = immediate();
+  settings.input_timeout_s = 10.0;
+  AdvisoryEngine engine(settings, &shipped_policy());
+  Flight flight;
+  feed(engine, flight, 0.0);
+  const std::int64_t stopped_ns = flight.now_ns();
+  engine.tick(stopped_ns + 10 * kSecond);
+  ASSERT_TRUE(engine.input_timed_out());
+  flight.fly_to(400.0);  // 400 s on, past the picture's max_ahead_s of data time
+  for (std::size_t i = 0; i < flight.size(); ++i)
+    engine.on_track(flight.sample(i), flight.now_ns());
+  EXPECT_EQ(engine.picture().rejected(), 0U) << "the samples after the outage were refused";
+  EXPECT_FALSE(engine.input_timed_out());
+  ASSERT_NE(engine.picture().find("encounterA"), nullptr);
+  EXPECT_EQ(engine.picture().find("encounterA")->sample.time_ns, flight.now_ns());
+}
+
+// Replayed in fast time the wall clock all but stands still: a silence of the whole feed (406 s
+// on the Kansai night) is seen in data time, and the samples after it start a new picture.
+TEST(AdvisoryEngine, InFastTimeAFeedBackAfterASilenceOfTheInputTimeoutStartsANewPicture) {
+  EngineSettings settings = immediate();
+  settings.fast_time = true;
+  AdvisoryEngine engine(settings, &shipped_policy());
+  Flight flight;
+  feed(engine, flight, 0.0);
+  ASSERT_EQ(engine.book().conflicts().size(), 1U);
+  flight.fly_to(400.0);
+  const std::int64_t wall_ns = kT0 + kSecond;  // a second of wall time since
+  EngineOutput out = engine.on_track(flight.sample(0), wall_ns);
+  EXPECT_TRUE(out.conflicts.empty()) << "one sample alone is held";
+  out.append(engine.on_track(flight.sample(1), wall_ns));
+  EXPECT_EQ(engine.picture().rejected(), 0U);
+  ASSERT_EQ(out.conflicts.size(), 1U);
+  EXPECT_EQ(out.conflicts[0].state, ConflictState::kEnded) << "the input timeout's end";
+  ASSERT_NE(engine.picture().find("encounterA"), nullptr);
+  EXPECT_EQ(engine.picture().find("encounterA")->sample.time_ns, flight.now_ns());
+  EXPECT_EQ(engine.picture().find("encounterB")->sample.time_ns, flight.now_ns());
+}
+
+// A lone aircraft at the edge of a receiver's range, heard every 110 s or so in fast time: each
+// of its samples is a new picture, as the wall clock's input timeout makes it live.
+TEST(AdvisoryEngine, InFastTimeALoneAircraftHeardRarelyIsNeverRefused) {
+  EngineSettings settings = immediate();
+  settings.fast_time = true;
+  AdvisoryEngine engine(settings, &shipped_policy());
+  Flight flight;
+  feed(engine, flight, 0.0);
+  for (const double t : {400.0, 510.0, 548.0, 563.0}) {
+    flight.fly_to(t);
+    engine.on_track(flight.sample(0), kT0 + kSecond);
+  }
+  EXPECT_EQ(engine.picture().rejected(), 0U);
+  ASSERT_NE(engine.picture().find("encounterA"), nullptr);
+  EXPECT_EQ(engine.picture().find("encounterA")->sample.time_ns, flight.now_ns());
+  EXPECT_EQ(engine.picture().find("encounterB"), nullptr) << "gone with the first silence";
+}
+
+// In fast time one sample far ahead among a feed that goes on is refused, not a new picture.
+TEST(AdvisoryEngine, InFastTimeOneSampleWithABadTimeIsRefusedAndThePictureKept) {
+  EngineSettings settings = immediate();
+  settings.fast_time = true;
+  AdvisoryEngine engine(settings, &shipped_policy());
+  Flight flight;
+  feed(engine, flight, 0.0);
+  flight.fly_to(1.0);
+  TrackSample bad = flight.sample(0);
+  bad.time_ns += 3600 * kSecond;
+  EngineOutput out = engine.on_track(bad, kT0 + kSecond);
+  out.append(engine.on_track(flight.sample(1), kT0 + kSecond));
+  EXPECT_EQ(engine.picture().rejected_by_reason()[static_cast<std::size_t>(RejectReason::kTimeAhead)],
+            1U);
+  EXPECT_EQ(engine.book().conflicts().size(), 1U) << "the conflict goes on";
+  EXPECT_EQ(engine.picture().size(), 2U);
+}
+
 TEST(AdvisoryEngine, AnEndedTrackEndsItsConflicts) {
   AdvisoryEngine engine(immediate(), &shipped_policy());
   Flight flight;

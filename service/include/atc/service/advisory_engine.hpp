@@ -37,6 +37,14 @@ class AdvisoryEngine {
   /// A track sample (arrival_ns set): validated; if accepted, its aircraft predicted again
   /// unless the sample conforms to its current prediction, checked against its neighbours, and
   /// the advice of its conflicts brought up to date.
+  ///
+  /// In fast time (EngineSettings::fast_time) a sample input_timeout_s or more of data time
+  /// after the newest accepted one, and too far ahead of the data clock to be accepted, is held
+  /// until the next: if that one is no more than max_ahead_s before it (the feed goes on from
+  /// it), the whole feed was silent for the input timeout, as live operation would have seen by
+  /// the wall clock, and the held sample starts a new picture (after the input timeout's ends);
+  /// otherwise it is refused as too far ahead (a sample with a bad time cannot empty the picture
+  /// alone). A sample held when the feed ends is not taken.
   EngineOutput on_track(const TrackSample& sample, std::int64_t wall_now_ns);
   /// A track sample refused before it became a TrackSample (too_long, by the DDS reader):
   /// counted as received and rejected.
@@ -57,7 +65,8 @@ class AdvisoryEngine {
   EngineOutput on_clearance(const icd::Clearance& clearance);
   void on_clearance_ended(const std::string& callsign);
   /// Time passes (call at least once a second): no input for input_timeout_s of wall time ends
-  /// every conflict and advisory; stale tracks (track_timeout_s data seconds behind the data
+  /// every conflict and advisory and empties the picture (the feed's next samples start a new
+  /// one, whatever their data time); stale tracks (track_timeout_s data seconds behind the data
   /// clock, or silent for input_timeout_s of wall time) are dropped; conflicts advance their
   /// life.
   EngineOutput tick(std::int64_t wall_now_ns);
@@ -96,12 +105,18 @@ class AdvisoryEngine {
   /// Wall time of the last accepted sample (ns), 0 before the first.
   std::int64_t last_accepted_wall_ns() const { return clock_.last_accepted_wall_ns(); }
   /// The data time (ns) through which the engine has done all its work on its input, at wall
-  /// time `wall_now_ns`: the newest accepted sample's time, but no later than each search under
+  /// time `wall_now_ns`: the newest accepted (or held) sample's time, but no later than each search under
   /// way allows, the data time it began at plus the wall time since (real-time operation would
   /// have moved the data on by that much meanwhile, and no more). 0 before the first sample.
   std::int64_t processed_through_ns(std::int64_t wall_now_ns) const;
 
  private:
+  /// on_track's work on one sample, held or not.
+  void take(const TrackSample& sample, std::int64_t wall_now_ns, EngineOutput& out);
+  /// Whether `sample` comes after a silence of the whole feed in data time (on_track).
+  bool after_silence(const TrackSample& sample) const;
+  /// The input timed out: every conflict and advisory ends, the picture empties.
+  void time_out(EngineOutput& out);
   /// The track's aircraft predicted again if its sample calls for it (PredictionScheduler), its
   /// conflicts detected and published.
   void predict(const TrackState& track, EngineOutput& out);
@@ -118,6 +133,7 @@ class AdvisoryEngine {
   PredictionScheduler predictions_;
   EngineCounters counters_;
   bool timed_out_ = false;
+  std::optional<TrackSample> held_;  ///< fast time: a sample after a silence, until the next
   AdviceScheduler advice_;  ///< last: its search thread stops first
 };
 

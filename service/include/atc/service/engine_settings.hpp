@@ -36,6 +36,10 @@ struct EngineSettings {
   /// to 300 s after it, "even from a prediction a few seconds old").
   double max_prediction_age_s = 30.0;
   double input_timeout_s = 10.0;  ///< wall seconds without an accepted sample: all advice ends
+  /// The feed is replayed faster than real time (atc-shadow run: atc-advisor --fast-time): the
+  /// wall clock all but stands still, so a silence of the whole feed is also seen in data time
+  /// (AdvisoryEngine::on_track).
+  bool fast_time = false;
   double hysteresis_q = 0.05;
   /// Searches run on the engine's search thread (the service); false: each runs to its end when
   /// it is started, and its result is published at once (deterministic: tests).
