@@ -232,6 +232,7 @@ TEST_F(ReportHtmlOfARecording, EmbedsEachAlertAndEachTrackThinnedWithItsGaps) {
   EXPECT_DOUBLE_EQ(hit.at("to").get<double>(), 328.0 + 120.0)
       << "120 s after its end: the newest track when its ENDED was received";
   EXPECT_TRUE(hit.at("advice").is_null());
+  EXPECT_TRUE(hit.at("cause").is_null()) << "a hit has no nuisance cause";
   // Level with each other at 300 s, a sample of both: the chord between those samples.
   const simulator::LatLon a_at = simulator::destination(kOrigin, 0.0, 60'000.0);
   const simulator::LatLon b_at = simulator::destination(b_start_, 180.0, 60'000.0);
@@ -239,6 +240,8 @@ TEST_F(ReportHtmlOfARecording, EmbedsEachAlertAndEachTrackThinnedWithItsGaps) {
   EXPECT_NEAR(hit.at("plan").at("h").get<double>(), test::chord_m(a_at, b_at), 0.5);
   EXPECT_NEAR(hit.at("plan").at("v").get<double>(), 200.0, 0.5);
   const nlohmann::json& nuisance = alerts.at(1);
+  ASSERT_TRUE(report_.alerts.at(1).nuisance_cause.has_value());
+  EXPECT_EQ(nuisance.at("cause"), to_string(*report_.alerts.at(1).nuisance_cause));
   EXPECT_EQ(nuisance.at("advice").at("kind"), "CMD_CLIMB");
   EXPECT_EQ(nuisance.at("advice").at("verified"), true);
   // The call sign's track: a point at least every 10 s, its 60 s gap kept as it was.
@@ -296,12 +299,62 @@ TEST(ReportHtml, SaysNoDataWhereAFigureHasNone) {
 
 // The pages that report_html_browser_test.sh renders: this recording's, and an empty one's. In
 // $ATC_REPORT_HTML_DIR when set, else in a directory of this test's own, removed after.
+// Two copies judged by hand: one detected 400 s ahead, one missed.
+ShiftedConflicts two_copies(const ShadowReport& report) {
+  ShiftedConflicts shifted;
+  for (const char* outcome : {"detected", "missed"}) {
+    ShiftedConflict c;
+    c.copy.copy_id = std::string("~") + outcome;
+    c.copy.original_id = "4B1A2C";
+    c.copy.met_id = "<met>";
+    c.copy.crossing_deg = 90.0;
+    c.copy.target_cpa_m = 2'000.0;
+    c.copy.loss_time_ns = report.epoch_ns + 500 * kS;
+    c.loss = Loss{"<met>~~" + std::string(outcome), 500.0, 540.0, 1'900.0, 30.0};
+
+    c.closest_h_m = 1'900.0;
+    if (std::string(outcome) == "detected") {
+      c.detected_s = 100.0;
+      c.outcome = ShiftedOutcome::kDetected;
+    } else {
+      c.outcome = ShiftedOutcome::kMissed;
+    }
+    shifted.copies.push_back(c);
+  }
+  shifted.conflicts = 2;
+  shifted.detected = 1;
+  shifted.missed = 1;
+  shifted.lead_time_s_p50 = 400.0;
+  return shifted;
+}
+
+TEST_F(ReportHtmlOfARecording, ShowsTheTimeShiftedConflictsApartOnlyWhenThereAreAny) {
+  EXPECT_EQ(page().find("Time-shifted conflicts"), std::string::npos);
+  report_.shifted = two_copies(report_);
+  const std::string html = page();
+  EXPECT_EQ(figure_value(html, "shifted_copies"), "2");
+  EXPECT_EQ(figure_value(html, "shifted_detected"), "1 (50.0 %)");
+  EXPECT_EQ(figure_value(html, "shifted_missed"), "1");
+  EXPECT_EQ(figure_value(html, "shifted_lead_time_s_p50"), "400.0 s");
+  const std::size_t table = html.find("<table id=\"shifted-table\">");
+  ASSERT_NE(table, std::string::npos);
+  const std::string rows = html.substr(table, html.find("</table>", table) - table);
+  EXPECT_EQ(occurrences(rows, "<tr><td>"), 2U);
+  EXPECT_NE(rows.find("<td>~detected</td><td>4B1A2C</td><td>&lt;met&gt;</td><td>90</td><td>2.0</td>"),
+            std::string::npos)
+      << "escaped, in the table's order";
+  EXPECT_NE(rows.find("<td>400</td><td>detected</td>"), std::string::npos);
+  EXPECT_NE(rows.find("<td></td><td></td><td>missed</td>"), std::string::npos);
+  EXPECT_EQ(rows.find("(planned)"), std::string::npos) << "both losses happened";
+}
+
 TEST_F(ReportHtmlOfARecording, WritesThePagesForTheBrowserTest) {
   const char* wanted = std::getenv("ATC_REPORT_HTML_DIR");
   const std::filesystem::path dir = wanted != nullptr ? wanted : path_ + ".pages";
   std::filesystem::create_directories(dir);
   {
     std::ofstream sample(dir / "sample.html");
+    report_.shifted = two_copies(report_);
     sample << page();
     std::ofstream empty(dir / "empty.html");
     write_report_html(empty, ShadowReport{}, RecordedTraffic{}, ReportSettings{},

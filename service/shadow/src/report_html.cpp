@@ -221,6 +221,7 @@ nlohmann::json alert_json(const JudgedAlert& j, const RecordedTraffic& traffic,
           {"from", rounded(from_s, 1)},
           {"to", rounded(to_s, 1)},
           {"outcome", to_string(j.outcome)},
+          {"cause", j.nuisance_cause ? nlohmann::json(to_string(*j.nuisance_cause)) : nullptr},
           {"single_update", j.single_update},
           {"raised", a.raised},
           {"closest_h", or_null(j.closest.min_h_m, 0)},
@@ -344,8 +345,9 @@ std::vector<Figure> figures(const ShadowReport& r, const ReportSettings& setting
            fixed(simulator::mps_to_kt(rules.speed_change_mps), 0) +
            " kt (intent unknown without flight plans)"},
       {"advisories", "Advisories", count(r.advisories),
-       "alerts with an advisory publication of their conflict id (not ENDED) at or after the "
-       "detection"},
+       "alerts with an advisory publication of their conflict id (not ENDED) after the end of "
+       "the id's previous alert and not after their own end; the first such is the alert's "
+       "first advice"},
       {"advised_agrees", "Advice agreement", count(r.advised_agrees),
        "alerts whose first-ranked resolution names the aircraft of the first manoeuvre seen and "
        "its kind (climb or descend as the level changed, speed up or slow down as the ground "
@@ -753,7 +755,8 @@ function describe(a) {
                                                : "does not agree with the first manoeuvre seen"];
   return [
     ["Alert", [a.id + (a.raised > 1 ? " (raised " + a.raised + " times)" : "")]],
-    ["Outcome", [a.outcome + (a.single_update ? ", single update" : "")]],
+    ["Outcome", [a.outcome + (a.cause === null ? "" : " (" + a.cause + ")") +
+                 (a.single_update ? ", single update" : "")]],
     ["Detected", [utc(a.detected) + " UTC"]],
     ["Predicted loss",
      [utc(a.loss) + " UTC, lead time " + (a.loss - a.detected).toFixed(0) + " s"]],
@@ -802,7 +805,7 @@ function fillAlertTable() {
     swatch.className = "swatch";
     swatch.style.background = report.outcome_colours[a.outcome];
     const cells = [String(i + 1), a.track_a + " – " + a.track_b, utc(a.detected),
-      (a.loss - a.detected).toFixed(0), a.outcome,
+      (a.loss - a.detected).toFixed(0), a.outcome + (a.cause === null ? "" : " (" + a.cause + ")"),
       a.closest_h === null ? "" : (a.closest_h / 1000).toFixed(1),
       a.closest_v === null ? "" : Math.round(a.closest_v / FT).toString(),
       a.manoeuvres.map(m => m.track + " " + m.kind).join(", "),
@@ -834,6 +837,62 @@ if (report.alerts.length) showAlert(0);
 else ["plan-view", "vertical-view"].forEach(id => noData(document.getElementById(id)));
 document.body.dataset.rendered = "ok";
 )js";
+
+// The time-shifted conflicts: their figures and one row per copy, as plain HTML.
+void write_shifted(std::ostream& out, const ShadowReport& r, const ShiftedConflicts& shifted,
+                   const ReportSettings& settings) {
+  const auto at = [&](std::int64_t utc_ns) {
+    return utc(r, static_cast<double>(utc_ns - r.epoch_ns) * 1e-9);
+  };
+  const std::string warning = fixed(settings.min_warning_s, 0) + " s";
+  const std::string share =
+      shifted.conflicts > 0 ? " (" +
+                                  percent(static_cast<double>(shifted.detected) /
+                                          static_cast<double>(shifted.conflicts)) +
+                                  ")"
+                            : "";
+  const std::vector<Figure> rows{
+      {"shifted_copies", "Copies", std::to_string(shifted.copies.size()),
+       "copies of real flights planned, each shifted in time to meet another real flight (its "
+       "met flight) at its level in a crossing, the target closest approach drawn uniformly in "
+       "[0, 0.5 x the horizontal minimum)"},
+      {"shifted_conflicts", "Conflicts", std::to_string(shifted.conflicts),
+       "copies whose loss with their met flight happened in the recording"},
+      {"shifted_detected", "Detected in time", std::to_string(shifted.detected) + share,
+       "conflicts with an alert of the pair detected at least " + warning +
+           " before the loss began"},
+      {"shifted_missed", "Missed", std::to_string(shifted.missed),
+       "conflicts not detected in time (late or never)"},
+      {"shifted_no_loss", "No loss", std::to_string(shifted.no_loss),
+       "copies whose loss the real tracks took away"},
+      {"shifted_lead_time_s_p50", "Lead time, median", or_no_data(shifted.lead_time_s_p50, 1, " s"),
+       "the loss's beginning minus the detection, over the conflicts alerted (nearest rank)"},
+      {"shifted_other_alerts", "Other alerts", std::to_string(shifted.other_alerts),
+       "alerts of a copy with any aircraft but its met flight"}};
+  out << "<h2>Time-shifted conflicts</h2>\n<p>Made, not flown: they are left out of every "
+         "figure above.</p>\n<table id=\"shifted-figures\">\n"
+         "<tr><th>Figure</th><th>Value</th><th>Definition</th></tr>\n";
+  for (const Figure& f : rows)
+    out << "<tr id=\"figure-" << f.key << "\"><th>" << f.name << " <code>" << f.key
+        << "</code></th><td class=\"value\">" << escaped(f.value) << "</td><td>"
+        << escaped(f.definition) << "</td></tr>\n";
+  out << "</table>\n<div class=\"alert-list\">\n<table id=\"shifted-table\">\n<thead><tr>"
+         "<th>Copy</th><th>Of</th><th>Met flight</th><th>Crossing (deg)</th>"
+         "<th>Target CPA (km)</th><th>Loss began (UTC)</th><th>Closest (km)</th>"
+         "<th>Detected (UTC)</th><th>Lead (s)</th><th>Outcome</th></tr></thead>\n<tbody>\n";
+  for (const ShiftedConflict& c : shifted.copies) {
+    const std::optional<double> lead = c.lead_s();
+    out << "<tr><td>" << escaped(c.copy.copy_id) << "</td><td>" << escaped(c.copy.original_id)
+        << "</td><td>" << escaped(c.copy.met_id) << "</td><td>" << fixed(c.copy.crossing_deg, 0)
+        << "</td><td>" << fixed(c.copy.target_cpa_m / 1000.0, 1) << "</td><td>"
+        << (c.loss ? utc(r, c.loss->begin_s) : at(c.copy.loss_time_ns) + " (planned)")
+        << "</td><td>" << (c.closest_h_m ? fixed(*c.closest_h_m / 1000.0, 1) : "")
+        << "</td><td>" << (c.detected_s ? utc(r, *c.detected_s) : "") << "</td><td>"
+        << (lead ? fixed(*lead, 0) : "") << "</td><td>" << to_string(c.outcome) << "</td></tr>\n";
+  }
+  if (shifted.copies.empty()) out << "<tr><td colspan=\"10\">no data</td></tr>\n";
+  out << "</tbody>\n</table>\n</div>\n";
+}
 
 }  // namespace
 
@@ -900,6 +959,8 @@ void write_report_html(std::ostream& out, const ShadowReport& report,
         << "</td><td>" << escaped(outcome_definition(o.outcome)) << "</td></tr>\n";
   }
   out << "</table>\n";
+
+  if (report.shifted) write_shifted(out, report, *report.shifted, settings);
 
   out << "<h2>Plots</h2>\n<div class=\"plots\">\n"
          "<figure><canvas id=\"hours-plot\" width=\"640\" height=\"300\"></canvas><figcaption>"

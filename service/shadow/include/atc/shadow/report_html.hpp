@@ -13,10 +13,11 @@ namespace atc::shadow {
 
 /// Writes report.html of `report` to `out`: one page that needs no network (inline CSS and a
 /// small inline script, the data embedded as JSON). The figures, the minima and the provenance
-/// are plain HTML (a figure without data reads "no data"); the script draws the alerts by hour
+/// are plain HTML (a figure without data reads "no data"), and so are, when the recording has
+/// time-shifted copies, their figures and a row per copy; the script draws the alerts by hour
 /// of day (UTC) against the flights seen in that hour, the lead-time histogram, a map of the
 /// tracks (about one point per 30 s) with the pairs' positions at detection coloured by outcome,
-/// the alert table, and for the alert chosen in it (the first at load) its pair in plan and
+/// the alert table (a nuisance with its cause), and for the alert chosen in it (the first at load) its pair in plan and
 /// vertical view from 120 s before detection to 120 s after the later of its end and its predicted
 /// loss (about one point per 10 s), with the positions at detection and the closest approach in
 /// plan marked. When the script has drawn all of it, it sets `document.body.dataset.rendered` to
