@@ -62,6 +62,8 @@ target_sources(atm_dds PRIVATE
 target_sources(atm_dds PRIVATE src/traffic.cpp)
 # Pacing by the programs downstream (their atm/health progress).
 target_sources(atm_dds PRIVATE src/progress_pacer.cpp)
+# A private domain leased for a run that starts its own programs.
+target_sources(atm_dds PRIVATE src/private_domain.cpp)
 
 # The IDL itself, for programs built by other DDS implementations (tests/interop).
 set(ATM_IDL_FILE ${ATM_IDL_FILE} CACHE INTERNAL "The normative IDL of the ATM topics")

@@ -141,6 +141,7 @@ target_sources(atm_dds_tests PRIVATE
   dds/gateway_fusion_test.cpp
   dds/gateway_test.cpp
   dds/progress_pacer_test.cpp
+  dds/private_domain_test.cpp
   dds/record_replay_test.cpp
   support/pcap_file.cpp)
 target_link_libraries(atm_dds_tests PRIVATE atm_dds atm_idl atm_surveillance atm_recording fastrtps

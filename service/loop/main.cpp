@@ -5,12 +5,14 @@
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <iostream>
+#include <optional>
 #include <string_view>
 
 #include "atc/common/child_process.hpp"
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
+#include "atc/dds/private_domain.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/simulator/scenario_generator.hpp"
 #include "loop_run.hpp"
@@ -74,8 +76,9 @@ int program(CLI::App& app, int argc, char** argv) {
                  "data seconds a scenario flies at most (default 1500)")
       ->check(CLI::Range(60.0, 86400.0));
   app.add_option("--domain", domain,
-                 "the private DDS domain, 0..231 (default 221 + process id mod 11; atc-advisor's "
-                 "participant ids do not fit the ports of domain 232)")
+                 "the private DDS domain, 0..231 (default the first free of 221..231 from 221 + "
+                 "process id mod 11; atc-advisor's participant ids do not fit the ports of domain "
+                 "232)")
       ->check(CLI::Range(0, 231));
   app.add_option("--profile", o.profile,
                  "Fast DDS profile: local, local-udp or local-shm (default local)")
@@ -85,7 +88,11 @@ int program(CLI::App& app, int argc, char** argv) {
   app.parse(argc, argv);
   if (o.scenarios_file.empty() && !o.generate)
     throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
-  o.domain = domain ? static_cast<int>(*domain) : 221 + static_cast<int>(::getpid() % 11);
+  // Leased for the run: another atc-loop or atc-shadow run on this machine holds its own.
+  const atc::dds::PrivateDomain leased = atc::dds::PrivateDomain::lease(
+      domain ? std::optional<int>(static_cast<int>(*domain)) : std::nullopt,
+      atc::dds::kFirstPrivateDomain + static_cast<int>(::getpid() % 11));
+  o.domain = leased.id();
   o.bin_dir = atc::common::executable_dir();  // atc-sim, atc-advisor, atc-controller beside it
   const nlohmann::ordered_json report = atc::service::loop::run_loop(o, stop);
   if (json) std::cout << report.dump() << std::endl;

@@ -15,5 +15,5 @@ target_link_libraries(atm_shadow PUBLIC atm_recording atm_sim nlohmann_json::nlo
 # shadow_run.cpp runs the programs of `run`, which it needs built beside it.
 atc_program(atc-shadow
   SOURCES main.cpp shadow_run.cpp
-  LINK atm_shadow atm_service nlohmann_json::nlohmann_json)
+  LINK atm_shadow atm_service atm_dds nlohmann_json::nlohmann_json)
 add_dependencies(atc-shadow atc-gateway atc-record atc-replay atc-advisor)

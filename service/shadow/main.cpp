@@ -15,6 +15,7 @@
 #include "atc/common/input_error.hpp"
 #include "atc/common/program.hpp"
 #include "atc/common/stop_signal.hpp"
+#include "atc/dds/private_domain.hpp"
 #include "atc/git_revision.hpp"
 #include "atc/icd/utc_time.hpp"
 #include "atc/recording/recording_reader.hpp"
@@ -126,7 +127,9 @@ int program(CLI::App& app, int argc, char** argv) {
   run->add_option("--sbs-timezone", o.sbs_timezone,
                   "atc-gateway --sbs-timezone: the SBS-1 receiver's time zone (Asia/Tokyo)");
   run->add_option("--domain", domain,
-                  "the private DDS domain, 0..232 (default 221 + process id mod 11, as atc-loop)");
+                  "the private DDS domain, 0..231 (default the first free of 221..231 from 221 + "
+                  "process id mod 11, as atc-loop)")
+      ->check(CLI::Range(0, 231));
   run->add_option("--profile", o.profile, "a loopback profile: local, local-udp or local-shm")
       ->check(CLI::IsMember({"local", "local-udp", "local-shm"}))
       ->capture_default_str();
@@ -153,7 +156,11 @@ int program(CLI::App& app, int argc, char** argv) {
   if (model) o.model = *model;
   o.rate = rate;
   o.minima = {config.separation_h_m, config.separation_v_m, config.separation_tolerance_m};
-  o.domain = domain ? static_cast<int>(*domain) : 221 + static_cast<int>(::getpid() % 11);
+  // Leased for the run: another atc-loop or atc-shadow run on this machine holds its own.
+  const atc::dds::PrivateDomain leased = atc::dds::PrivateDomain::lease(
+      domain ? std::optional<int>(static_cast<int>(*domain)) : std::nullopt,
+      atc::dds::kFirstPrivateDomain + static_cast<int>(::getpid() % 11));
+  o.domain = leased.id();
   o.bin_dir = atc::common::executable_dir();
   const nlohmann::ordered_json summary = atc::shadow::run_shadow(o, stop);
   std::ofstream(std::filesystem::path(out_dir) / "run.json") << summary.dump(2) << '\n';

@@ -45,6 +45,12 @@ expect_usage_error "run with too many copies" "--time-shift" run "$source" --out
   --time-shift 10000
 expect_usage_error "run on an operational profile" "--profile" run "$source" --out "$dir/r" \
   --profile multihost
+# A domain that another run holds (its lock taken here by flock(1)) is refused before anything runs.
+exec 9> "${TMPDIR:-/tmp}/atc-domain-$domain.lock"
+flock -n 9 || fail "the test could not lock domain $domain"
+expect_usage_error "run on a domain held" "in use by another run" run "$source" --out "$dir/r" \
+  --domain "$domain"
+exec 9>&-
 # The gateway finds the source missing: atc-shadow exits 2 and says so (after its progress line).
 "$program" run "$source" --out "$dir/r" --domain "$domain" > "$dir/u.out" 2> "$dir/u.err"
 code=$?
