@@ -39,10 +39,18 @@ std::map<std::string, icd::Track> heard_until(Reader<icd::Track>& reader,
                                               const std::function<bool()>& done,
                                               std::chrono::seconds wall) {
   std::map<std::string, icd::Track> heard;
-  const auto deadline = std::chrono::steady_clock::now() + wall;
-  while (!done() && std::chrono::steady_clock::now() < deadline)
-    for (const Received<icd::Track>& r : reader.take(10ms))
+  const auto take = [&](std::chrono::milliseconds wait) {
+    const std::vector<Received<icd::Track>> got = reader.take(wait);
+    for (const Received<icd::Track>& r : got)
       if (r.meta.valid_data) heard[r.data.track_id] = r.data;
+    return !got.empty();
+  };
+  const auto deadline = std::chrono::steady_clock::now() + wall;
+  while (!done() && std::chrono::steady_clock::now() < deadline) take(10ms);
+  // What was on its way when the writer's program ended (a gateway at --fast is done in a few
+  // milliseconds: its last sample could reach the reader after the exit was seen).
+  while (take(300ms)) {
+  }
   return heard;
 }
 
