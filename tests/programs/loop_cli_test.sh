@@ -122,7 +122,10 @@ cmp -s "$dir/sim.jsonl" "$dir/out/scenarios.jsonl" \
 loop_pid=$!
 advisor=""
 for _ in $(seq 1 100); do
-  advisor=$(pgrep -f "atc-advisor --domain $domain " | head -1)
+  # This run's own (a child of its atc-loop): an earlier run's may still be on its way out.
+  parent=$(pgrep -f "atc-loop --generate 20 --seed 7 " | head -1)
+  advisor=""
+  [ -n "$parent" ] && advisor=$(pgrep -P "$parent" -f "atc-advisor --domain $domain " | head -1)
   [ -n "$advisor" ] && grep -q "^atc-loop: 1/20 " "$dir/killed.err" && break
   sleep 0.1
 done
