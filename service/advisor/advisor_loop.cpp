@@ -102,6 +102,7 @@ int run_advisor(const AdvisorConfig& config, const std::optional<policy::Policy>
     }
     engine.release_searches();  // the searches this output started, now that it is out
   };
+  engine.set_publisher(publish);  // each advisory out as soon as it is made
   const auto log_rejections = [&](std::int64_t now) {
     const RejectionCounts& counts = engine.picture().rejected_by_reason();
     for (const RejectReason reason : kAllRejectReasons) {

@@ -37,6 +37,10 @@ void AdviceScheduler::publish(AdvisoryUpdate update, EngineOutput& out) {
   if (changed_instructions) after_it = ledger_.followers(update.conflict_id, book_);
   ledger_.record(update);
   out.advisories.push_back(update);
+  if (publisher_) {  // out at once, before the dependants' advice that it may cause
+    publisher_(out);
+    out = {};
+  }
   if (changed_instructions) {
     after_it.merge(ledger_.followers(update.conflict_id, book_));
     // Whom it instructed before matters as much as whom it instructs now.

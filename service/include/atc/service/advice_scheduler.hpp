@@ -6,9 +6,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "atc/policy/policy.hpp"
@@ -61,6 +63,10 @@ class AdviceScheduler {
   EngineOutput advise_held();
   void wait_for_searches() { searches_.wait_idle(); }
   void release_searches() { searches_.release(); }
+  /// AdvisoryEngine::set_publisher.
+  void set_publisher(std::function<void(const EngineOutput&)> publish) {
+    publisher_ = std::move(publish);
+  }
 
   const AdvisoryLedger& ledger() const { return ledger_; }
 
@@ -127,6 +133,7 @@ class AdviceScheduler {
   ResolutionAdvisor advisor_;
   FirstResolutionKeeper keeper_;
   std::set<std::string> clustering_;  ///< conflicts advised in the cluster pass under way
+  std::function<void(const EngineOutput&)> publisher_;  ///< none: all output returned
   SearchWorker searches_;             ///< last: its thread stops first
 };
 

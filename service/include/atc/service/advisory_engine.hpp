@@ -6,10 +6,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "atc/policy/policy.hpp"
 #include "atc/service/advice_scheduler.hpp"
@@ -82,6 +84,14 @@ class AdvisoryEngine {
   /// Whether a search is under way (its result not collected yet): it holds the data time
   /// processed through back to its start plus its wall time.
   bool searches_under_way() const { return !advice_.ledger().searching.empty(); }
+  /// Each advisory made is given to `publish` at once, with the output before it, rather than
+  /// returned with all the output of the input that caused it: a new conflict's first advisory
+  /// then does not wait for the dependants' advice its sample also causes (one sample of the
+  /// Swiss day under the default minima caused 26 advice computations, 15 ms). Each call then
+  /// returns what is left. Not set (tests): everything is returned.
+  void set_publisher(std::function<void(const EngineOutput&)> publish) {
+    advice_.set_publisher(std::move(publish));
+  }
   /// Blocks until the search thread is idle (tests).
   void wait_for_searches() { advice_.wait_for_searches(); }
   /// Lets the searches started since the last call run on the search thread: called once the
