@@ -334,6 +334,39 @@ TEST(AdvisoryEngine, AStoppedFeedEndsEveryConflictAndAdvisory) {
   EXPECT_TRUE(engine.tick(flight.now_ns() + 11 * kSecond).empty());  // ended once
 }
 
+// With a publisher, each advisory goes out as it is made, with the conflicts before it; what the
+// engine returns is the rest. The same advice either way, in the same order.
+TEST(AdvisoryEngine, WithAPublisherEachAdvisoryGoesOutAsItIsMadeAndTheAdviceIsTheSame) {
+  AdvisoryEngine returned(immediate(), &shipped_policy());
+  AdvisoryEngine streamed(immediate(), &shipped_policy());
+  std::vector<EngineOutput> published;
+  streamed.set_publisher([&](const EngineOutput& out) { published.push_back(out); });
+  Flight a, b;
+  EngineOutput all_returned, all_streamed;
+  for (int t = 0; t <= 30; ++t) {
+    all_returned.append(feed(returned, a, t));
+    all_streamed.append(feed(streamed, b, t));
+  }
+  EXPECT_TRUE(all_streamed.advisories.empty()) << "every advisory went to the publisher";
+  ASSERT_FALSE(published.empty());
+  EngineOutput given;
+  for (const EngineOutput& out : published) {
+    ASSERT_FALSE(out.advisories.empty()) << "a publication without an advisory";
+    given.append(out);
+  }
+  given.append(all_streamed);
+  ASSERT_EQ(given.advisories.size(), all_returned.advisories.size());
+  for (std::size_t i = 0; i < given.advisories.size(); ++i) {
+    EXPECT_EQ(given.advisories[i].conflict_id, all_returned.advisories[i].conflict_id) << i;
+    ASSERT_EQ(given.advisories[i].ranked.size(), all_returned.advisories[i].ranked.size()) << i;
+    for (std::size_t r = 0; r < given.advisories[i].ranked.size(); ++r)
+      EXPECT_EQ(given.advisories[i].ranked[r].resolution.text,
+                all_returned.advisories[i].ranked[r].resolution.text);
+  }
+  ASSERT_EQ(given.conflicts.size(), all_returned.conflicts.size());
+  EXPECT_EQ(published.front().conflicts.size(), 1U) << "the conflict before its first advisory";
+}
+
 // A feed that stops for minutes (a night without aircraft, an outage) and comes back: the first
 // samples after it are new traffic, not a data time far ahead of a picture that is gone.
 TEST(AdvisoryEngine, AFeedBackAfterItsInputTimeoutIsAcceptedAsANewPicture) {
