@@ -35,10 +35,9 @@ PrivateDomain PrivateDomain::lease(std::optional<int> wanted, int start, int fir
   if (wanted) {
     const int fd = try_lock(where, *wanted);
     if (fd < 0)
-      throw ConfigError("DDS domain " + std::to_string(*wanted) +
-                        " is in use by another run on this machine (" +
-                        (where / ("atc-domain-" + std::to_string(*wanted) + ".lock")).string() +
-                        " is locked)");
+      throw ConfigError(
+          "DDS domain " + std::to_string(*wanted) + " is in use by another run on this machine (" +
+          (where / ("atc-domain-" + std::to_string(*wanted) + ".lock")).string() + " is locked)");
     return {*wanted, fd};
   }
   const int count = last - first + 1;
@@ -47,7 +46,8 @@ PrivateDomain PrivateDomain::lease(std::optional<int> wanted, int start, int fir
     if (const int fd = try_lock(where, id); fd >= 0) return {id, fd};
   }
   throw ConfigError("every private DDS domain " + std::to_string(first) + ".." +
-                    std::to_string(last) + " is in use by another run on this machine (give one "
+                    std::to_string(last) +
+                    " is in use by another run on this machine (give one "
                     "with --domain)");
 }
 

@@ -206,8 +206,8 @@ nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<b
     const Clock::time_point t0 = Clock::now();
     const fs::path advisor_log = dir / "atc-advisor.log";
     // Replayed at any rate, a silence of the whole feed is seen in data time (--fast-time).
-    std::vector<std::string> advisor{o.bin_dir + "/atc-advisor", "--instance",        kAdvisor,
-                                     "--progress-interval",       kProgressInterval, "--fast-time"};
+    std::vector<std::string> advisor{o.bin_dir + "/atc-advisor", "--instance",      kAdvisor,
+                                     "--progress-interval",      kProgressInterval, "--fast-time"};
     append(advisor, dds_args(o));
     if (!o.advisor_config.empty()) append(advisor, {"--config", o.advisor_config});
     if (o.model) {

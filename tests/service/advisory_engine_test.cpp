@@ -439,8 +439,9 @@ TEST(AdvisoryEngine, InFastTimeOneSampleWithABadTimeIsRefusedAndThePictureKept) 
   bad.time_ns += 3600 * kSecond;
   EngineOutput out = engine.on_track(bad, kT0 + kSecond);
   out.append(engine.on_track(flight.sample(1), kT0 + kSecond));
-  EXPECT_EQ(engine.picture().rejected_by_reason()[static_cast<std::size_t>(RejectReason::kTimeAhead)],
-            1U);
+  EXPECT_EQ(
+      engine.picture().rejected_by_reason()[static_cast<std::size_t>(RejectReason::kTimeAhead)],
+      1U);
   EXPECT_EQ(engine.book().conflicts().size(), 1U) << "the conflict goes on";
   EXPECT_EQ(engine.picture().size(), 2U);
 }

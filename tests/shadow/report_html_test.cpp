@@ -340,8 +340,9 @@ TEST_F(ReportHtmlOfARecording, ShowsTheTimeShiftedConflictsApartOnlyWhenThereAre
   ASSERT_NE(table, std::string::npos);
   const std::string rows = html.substr(table, html.find("</table>", table) - table);
   EXPECT_EQ(occurrences(rows, "<tr><td>"), 2U);
-  EXPECT_NE(rows.find("<td>~detected</td><td>4B1A2C</td><td>&lt;met&gt;</td><td>90</td><td>2.0</td>"),
-            std::string::npos)
+  EXPECT_NE(
+      rows.find("<td>~detected</td><td>4B1A2C</td><td>&lt;met&gt;</td><td>90</td><td>2.0</td>"),
+      std::string::npos)
       << "escaped, in the table's order";
   EXPECT_NE(rows.find("<td>400</td><td>detected</td>"), std::string::npos);
   EXPECT_NE(rows.find("<td></td><td></td><td>missed</td>"), std::string::npos);

@@ -845,12 +845,12 @@ void write_shifted(std::ostream& out, const ShadowReport& r, const ShiftedConfli
     return utc(r, static_cast<double>(utc_ns - r.epoch_ns) * 1e-9);
   };
   const std::string warning = fixed(settings.min_warning_s, 0) + " s";
-  const std::string share =
-      shifted.conflicts > 0 ? " (" +
-                                  percent(static_cast<double>(shifted.detected) /
-                                          static_cast<double>(shifted.conflicts)) +
-                                  ")"
-                            : "";
+  const std::string share = shifted.conflicts > 0
+                                ? " (" +
+                                      percent(static_cast<double>(shifted.detected) /
+                                              static_cast<double>(shifted.conflicts)) +
+                                      ")"
+                                : "";
   const std::vector<Figure> rows{
       {"shifted_copies", "Copies", std::to_string(shifted.copies.size()),
        "copies of real flights planned, each shifted in time to meet another real flight (its "
@@ -886,8 +886,8 @@ void write_shifted(std::ostream& out, const ShadowReport& r, const ShiftedConfli
         << "</td><td>" << escaped(c.copy.met_id) << "</td><td>" << fixed(c.copy.crossing_deg, 0)
         << "</td><td>" << fixed(c.copy.target_cpa_m / 1000.0, 1) << "</td><td>"
         << (c.loss ? utc(r, c.loss->begin_s) : at(c.copy.loss_time_ns) + " (planned)")
-        << "</td><td>" << (c.closest_h_m ? fixed(*c.closest_h_m / 1000.0, 1) : "")
-        << "</td><td>" << (c.detected_s ? utc(r, *c.detected_s) : "") << "</td><td>"
+        << "</td><td>" << (c.closest_h_m ? fixed(*c.closest_h_m / 1000.0, 1) : "") << "</td><td>"
+        << (c.detected_s ? utc(r, *c.detected_s) : "") << "</td><td>"
         << (lead ? fixed(*lead, 0) : "") << "</td><td>" << to_string(c.outcome) << "</td></tr>\n";
   }
   if (shifted.copies.empty()) out << "<tr><td colspan=\"10\">no data</td></tr>\n";

@@ -144,8 +144,8 @@ ShadowReport evaluate(const recording::RecordingReader& recording, const Recorde
     const double after_s = previous_end == previous_end_s.end()
                                ? -std::numeric_limits<double>::infinity()
                                : previous_end->second;
-    previous_end_s[alert.conflict_id] = alert.ended ? alert.ended_s
-                                                    : std::numeric_limits<double>::infinity();
+    previous_end_s[alert.conflict_id] =
+        alert.ended ? alert.ended_s : std::numeric_limits<double>::infinity();
     if (const auto published = advisories.find(alert.conflict_id); published != advisories.end()) {
       const icd::Advisory* first =
           first_advice(published->second, alert, after_s, traffic.epoch_ns);

@@ -22,9 +22,8 @@ class PrivateDomain {
   /// first free of [first, last] from `start` on (wrapping; a process's own start spreads the
   /// runs), or a ConfigError when every one is held. `dir`: where the locks are (default the
   /// temporary directory). Throws std::system_error when a lock file cannot be opened.
-  static PrivateDomain lease(std::optional<int> wanted, int start,
-                             int first = kFirstPrivateDomain, int last = kLastPrivateDomain,
-                             const std::filesystem::path& dir = {});
+  static PrivateDomain lease(std::optional<int> wanted, int start, int first = kFirstPrivateDomain,
+                             int last = kLastPrivateDomain, const std::filesystem::path& dir = {});
   PrivateDomain(PrivateDomain&& other) noexcept;
   PrivateDomain& operator=(PrivateDomain&& other) noexcept;
   PrivateDomain(const PrivateDomain&) = delete;

@@ -134,7 +134,7 @@ class AdviceScheduler {
   FirstResolutionKeeper keeper_;
   std::set<std::string> clustering_;  ///< conflicts advised in the cluster pass under way
   std::function<void(const EngineOutput&)> publisher_;  ///< none: all output returned
-  SearchWorker searches_;             ///< last: its thread stops first
+  SearchWorker searches_;                               ///< last: its thread stops first
 };
 
 }  // namespace atc::service

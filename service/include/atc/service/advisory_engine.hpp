@@ -115,9 +115,9 @@ class AdvisoryEngine {
   /// Wall time of the last accepted sample (ns), 0 before the first.
   std::int64_t last_accepted_wall_ns() const { return clock_.last_accepted_wall_ns(); }
   /// The data time (ns) through which the engine has done all its work on its input, at wall
-  /// time `wall_now_ns`: the newest accepted (or held) sample's time, but no later than each search under
-  /// way allows, the data time it began at plus the wall time since (real-time operation would
-  /// have moved the data on by that much meanwhile, and no more). 0 before the first sample.
+  /// time `wall_now_ns`: the newest accepted (or held) sample's time, but no later than each search
+  /// under way allows, the data time it began at plus the wall time since (real-time operation
+  /// would have moved the data on by that much meanwhile, and no more). 0 before the first sample.
   std::int64_t processed_through_ns(std::int64_t wall_now_ns) const;
 
  private:
@@ -144,7 +144,7 @@ class AdvisoryEngine {
   EngineCounters counters_;
   bool timed_out_ = false;
   std::optional<TrackSample> held_;  ///< fast time: a sample after a silence, until the next
-  AdviceScheduler advice_;  ///< last: its search thread stops first
+  AdviceScheduler advice_;           ///< last: its search thread stops first
 };
 
 }  // namespace atc::service
