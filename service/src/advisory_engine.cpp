@@ -35,12 +35,12 @@ const TrackState* track_flying(const TrackPicture& picture, const std::string& c
 }  // namespace
 
 AdvisoryEngine::AdvisoryEngine(EngineSettings settings, const policy::Policy* policy)
-    : settings_(settings),
-      clock_(settings.dt_s),
-      picture_(settings.picture),
-      monitor_(settings.monitor),
-      book_(settings.end_hold_s),
-      intents_(picture_, clock_, settings.advice.band, settings.predict_horizon_s),
+    : settings_(std::move(settings)),
+      clock_(settings_.dt_s),
+      picture_(settings_.picture),
+      monitor_(settings_.monitor),
+      book_(settings_.end_hold_s),
+      intents_(picture_, clock_, settings_.advice.band, settings_.predict_horizon_s),
       predictions_(settings_, picture_, intents_, clock_, predictor_),
       advice_(settings_, policy, picture_, monitor_, book_, intents_, clock_, predictor_,
               counters_) {}

@@ -495,7 +495,8 @@ TEST(AdvisoryEngine, InFastTimeASilentTrackIsDroppedByTheNewestSamplesDataTime) 
   engine.on_track(c, kT0);
   for (int t = 0; t <= 120; t += 10) {
     flight.fly_to(t);
-    const std::int64_t wall_ns = kT0 + t * 1'000'000;  // a millisecond of wall time a step
+    const std::int64_t wall_ns =
+        kT0 + t * std::int64_t{1'000'000};  // a millisecond of wall time a step
     engine.on_track(flight.sample(1), wall_ns);
     engine.tick(wall_ns);
   }
