@@ -113,6 +113,13 @@ EngineSettings immediate() {
   return s;
 }
 
+// immediate(), on a feed replayed faster than real time.
+EngineSettings in_fast_time() {
+  EngineSettings s = immediate();
+  s.fast_time = true;
+  return s;
+}
+
 // A clearance given at data time `issued_ns`.
 icd::Clearance clearance(const std::string& callsign, const std::string& track_id,
                          simulator::CommandKind kind, double change, const std::string& conflict_id,
@@ -387,12 +394,10 @@ TEST(AdvisoryEngine, AFeedBackAfterItsInputTimeoutIsAcceptedAsANewPicture) {
   EXPECT_EQ(engine.picture().find("encounterA")->sample.time_ns, flight.now_ns());
 }
 
-// Replayed in fast time the wall clock all but stands still: a silence of the whole feed (406 s
-// on the Kansai night) is seen in data time, and the samples after it start a new picture.
+// Replayed in fast time the wall clock all but stands still: a silence of the whole feed (up to
+// 604 s on the Kansai night) is seen in data time, and the samples after it start a new picture.
 TEST(AdvisoryEngine, InFastTimeAFeedBackAfterASilenceOfTheInputTimeoutStartsANewPicture) {
-  EngineSettings settings = immediate();
-  settings.fast_time = true;
-  AdvisoryEngine engine(settings, &shipped_policy());
+  AdvisoryEngine engine(in_fast_time(), &shipped_policy());
   Flight flight;
   feed(engine, flight, 0.0);
   ASSERT_EQ(engine.book().conflicts().size(), 1U);
@@ -412,9 +417,7 @@ TEST(AdvisoryEngine, InFastTimeAFeedBackAfterASilenceOfTheInputTimeoutStartsANew
 // A lone aircraft at the edge of a receiver's range, heard every 110 s or so in fast time: each
 // of its samples is a new picture, as the wall clock's input timeout makes it live.
 TEST(AdvisoryEngine, InFastTimeALoneAircraftHeardRarelyIsNeverRefused) {
-  EngineSettings settings = immediate();
-  settings.fast_time = true;
-  AdvisoryEngine engine(settings, &shipped_policy());
+  AdvisoryEngine engine(in_fast_time(), &shipped_policy());
   Flight flight;
   feed(engine, flight, 0.0);
   for (const double t : {400.0, 510.0, 548.0, 563.0}) {
@@ -429,9 +432,7 @@ TEST(AdvisoryEngine, InFastTimeALoneAircraftHeardRarelyIsNeverRefused) {
 
 // In fast time one sample far ahead among a feed that goes on is refused, not a new picture.
 TEST(AdvisoryEngine, InFastTimeOneSampleWithABadTimeIsRefusedAndThePictureKept) {
-  EngineSettings settings = immediate();
-  settings.fast_time = true;
-  AdvisoryEngine engine(settings, &shipped_policy());
+  AdvisoryEngine engine(in_fast_time(), &shipped_policy());
   Flight flight;
   feed(engine, flight, 0.0);
   flight.fly_to(1.0);
