@@ -110,6 +110,10 @@ nlohmann::ordered_json run_replay(const dds::Participant& participant,
   while (const std::optional<recording::RecordedSample> row = rows.next()) {
     if (!pacer.wait_until_due(row->data_time_ns, stop)) break;
     if (progress.active() && !progress.wait_until(row->data_time_ns)) break;
+    // A dispose follows its instance's last sample (its data time is that sample's): sent at
+    // once, a reader with one sample of history took the dispose in its place, the sample was
+    // never processed, and the pacer stalled on it (38 times in the Swiss day with 200 copies).
+    if (row->disposed && progress.active() && !progress.wait_processed(row->data_time_ns)) break;
     if (!first_ns) first_ns = row->data_time_ns;
     last_ns = row->data_time_ns;
     writers.publish(*row);

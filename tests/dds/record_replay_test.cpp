@@ -6,17 +6,20 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "atc/dds/reader.hpp"
 #include "atc/dds/writer.hpp"
 #include "atc/recording/recording_reader.hpp"
+#include "atc/recording/recording_writer.hpp"
 #include "test_support.hpp"
 
 namespace atc::dds::test {
@@ -237,6 +240,58 @@ TEST_F(RecordReplay, EverySampleIsARowAndComesBackOnItsDataClock) {
   EXPECT_EQ(windowed.at("topics").at("atm/tracks").at("written"), 9) << windowed.dump();
   EXPECT_EQ(windowed.at("first_data_time_ns"), kT0 + 3 * kS);
   EXPECT_EQ(windowed.at("last_data_time_ns"), kT0 + 5 * kS);
+}
+
+// Paced by a consumer whose reader keeps one sample per instance, as atc-advisor's does: a
+// track's last sample and its dispose, of one data time, are not sent together (the dispose
+// would take the sample's place unread, the consumer's progress never reach it, and the replay
+// stall on the gap after it: 38 times in the Swiss day with 200 time-shifted copies).
+TEST_F(RecordReplay, PacedAReadersLastSampleComesBeforeItsDispose) {
+  const std::string file = path("paced.db");
+  {
+    recording::RecordingWriter w(file, {"test", "0", "", "{}", {"atm/tracks"}, kT0});
+    const std::int64_t third = kS / 3;
+    for (const std::int64_t t : {0, 1, 2}) {
+      w.append(track("AC1", kT0 + t * kS), kT0 + t * kS, false);
+      w.append(track("AC2", kT0 + t * kS + third), kT0 + t * kS + third, false);
+    }
+    w.append(track("AC2", kT0 + 2 * kS + third), kT0 + 2 * kS + third + 1, true);
+    for (const std::int64_t t : {10, 11}) w.append(track("AC1", kT0 + t * kS), kT0 + t * kS, false);
+    w.commit(kT0 + 12 * kS);
+  }
+  const int domain = domain_id(kReplayPaced);
+  Participant p(local_options(domain));
+  Reader<icd::Track> tracks(p);  // one sample per instance
+  Writer<icd::ServiceHealth> health(p);
+  icd::ServiceHealth progress;
+  progress.instance = "consumer";
+  progress.state = icd::HealthState::kRunning;
+  ASSERT_TRUE(health.write(progress).ok());
+  Child replay(
+      {ATC_REPLAY_PATH, file, "--domain", std::to_string(domain), "--profile", "local", "--fast",
+       "--paced-by", "consumer", "--topics", "atm/tracks", "--wait-readers", "1", "--json"},
+      kEnv);
+  std::vector<icd::Track> heard;
+  const auto deadline = std::chrono::steady_clock::now() + 30s;
+  while (!replay.poll() && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(50ms);  // a consumer busy between its takes
+    for (const auto& r : tracks.take(0ms))
+      if (r.meta.valid_data) {
+        heard.push_back(r.data);
+        progress.processed_through_ns = std::max(progress.processed_through_ns, r.data.time_ns);
+      }
+    ASSERT_TRUE(health.write(progress).ok());
+  }
+  ASSERT_EQ(replay.wait(10s), 0) << replay.stderr_text();
+  EXPECT_NE(std::find_if(heard.begin(), heard.end(),
+                         [](const icd::Track& t) {
+                           return t.track_id == "AC2" && t.time_ns == kT0 + 2 * kS + kS / 3;
+                         }),
+            heard.end())
+      << "AC2's last sample was not taken: " << testing::PrintToString(names_of(heard));
+  const nlohmann::json summary = last_json_line(replay);
+  EXPECT_EQ(summary.at("pace_stalls"), 0) << summary.dump();
+  EXPECT_EQ(summary.at("topics").at("atm/tracks").at("disposed"), 1) << summary.dump();
 }
 
 TEST_F(RecordReplay, ARecorderKilledMidwayLeavesWhatItHadCommitted) {

@@ -74,7 +74,8 @@ enum DomainOffset : int {
   kGatewayPaced = 56,    ///< atc-gateway --fast --paced-by atc-record
   kShadowRun = 57,       ///< tests/programs/shadow_run_test.sh: atc-shadow run's domain
   kShadowCli = 58,       ///< tests/programs/shadow_cli_test.sh: a run refused by the gateway
-  kOffsetsEnd = 59,      ///< one past the last: a run's base owns 73 ids (tests/CMakeLists.txt)
+  kReplayPaced = 59,     ///< atc-replay --paced-by a consumer keeping one sample per instance
+  kOffsetsEnd = 60,      ///< one past the last: a run's base owns 73 ids (tests/CMakeLists.txt)
 
 };
 
