@@ -29,6 +29,11 @@ int try_lock(const std::filesystem::path& dir, int id) {
 
 }  // namespace
 
+PrivateDomain PrivateDomain::lease(std::optional<int> wanted) {
+  constexpr int kCount = kLastPrivateDomain - kFirstPrivateDomain + 1;
+  return lease(wanted, kFirstPrivateDomain + static_cast<int>(::getpid() % kCount));
+}
+
 PrivateDomain PrivateDomain::lease(std::optional<int> wanted, int start, int first, int last,
                                    const std::filesystem::path& dir) {
   const std::filesystem::path where = dir.empty() ? std::filesystem::temp_directory_path() : dir;

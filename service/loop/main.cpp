@@ -1,6 +1,5 @@
 // atc-loop: the whole system in its loop on scenarios, its losses of separation classed (thin
 // main: options, run, report).
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <csignal>
@@ -90,8 +89,7 @@ int program(CLI::App& app, int argc, char** argv) {
     throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
   // Leased for the run: another atc-loop or atc-shadow run on this machine holds its own.
   const atc::dds::PrivateDomain leased = atc::dds::PrivateDomain::lease(
-      domain ? std::optional<int>(static_cast<int>(*domain)) : std::nullopt,
-      atc::dds::kFirstPrivateDomain + static_cast<int>(::getpid() % 11));
+      domain ? std::optional<int>(static_cast<int>(*domain)) : std::nullopt);
   o.domain = leased.id();
   o.bin_dir = atc::common::executable_dir();  // atc-sim, atc-advisor, atc-controller beside it
   const nlohmann::ordered_json report = atc::service::loop::run_loop(o, stop);

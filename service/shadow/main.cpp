@@ -1,6 +1,5 @@
 // atc-shadow: the service judged on real traffic (thin main; the evaluation is atm_shadow, the
 // run's stages shadow_run.cpp).
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -158,8 +157,7 @@ int program(CLI::App& app, int argc, char** argv) {
   o.minima = {config.separation_h_m, config.separation_v_m, config.separation_tolerance_m};
   // Leased for the run: another atc-loop or atc-shadow run on this machine holds its own.
   const atc::dds::PrivateDomain leased = atc::dds::PrivateDomain::lease(
-      domain ? std::optional<int>(static_cast<int>(*domain)) : std::nullopt,
-      atc::dds::kFirstPrivateDomain + static_cast<int>(::getpid() % 11));
+      domain ? std::optional<int>(static_cast<int>(*domain)) : std::nullopt);
   o.domain = leased.id();
   o.bin_dir = atc::common::executable_dir();
   const nlohmann::ordered_json summary = atc::shadow::run_shadow(o, stop);

@@ -18,6 +18,8 @@ inline constexpr int kLastPrivateDomain = 231;
 /// process ends, however it ends). Moved, not copied.
 class PrivateDomain {
  public:
+  /// As below, from this process's own start in the private domains (its id spreads the runs).
+  static PrivateDomain lease(std::optional<int> wanted);
   /// `wanted`: that domain, or a ConfigError naming it if another run holds it; none: the
   /// first free of [first, last] from `start` on (wrapping; a process's own start spreads the
   /// runs), or a ConfigError when every one is held. `dir`: where the locks are (default the
