@@ -60,7 +60,7 @@ void evaluate_into(const std::string& recording_path, const std::string& out_dir
                    const atc::service::AdvisorConfig& config, bool json,
                    Clock::time_point started) {
   atc::shadow::ReportSettings settings;
-  settings.minima = {config.separation_h_m, config.separation_v_m, config.separation_tolerance_m};
+  settings.minima = config.minima();
   settings.vertical_rate_dead_band_mps = config.vertical_rate_dead_band_mps;
   const atc::recording::RecordingReader recording(recording_path);
   const auto shifted = atc::shadow::read_shifted_copies(recording_path);
@@ -154,7 +154,7 @@ int program(CLI::App& app, int argc, char** argv) {
   if (no_model) o.model = "";
   if (model) o.model = *model;
   o.rate = rate;
-  o.minima = {config.separation_h_m, config.separation_v_m, config.separation_tolerance_m};
+  o.minima = config.minima();
   // Leased for the run: another atc-loop or atc-shadow run on this machine holds its own.
   const atc::dds::PrivateDomain leased = atc::dds::PrivateDomain::lease(
       domain ? std::optional<int>(static_cast<int>(*domain)) : std::nullopt);

@@ -16,7 +16,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.picture.fallback_ceiling_m = c.fallback_ceiling_m;
   if (!c.types_path.empty()) s.picture.types_by_address = read_aircraft_type_table(c.types_path);
   s.monitor.detect_horizon_s = c.detect_horizon_s;
-  s.monitor.minima = {c.separation_h_m, c.separation_v_m, c.separation_tolerance_m};
+  s.monitor.minima = c.minima();
   s.advice.k = static_cast<std::size_t>(c.k);
   s.advice.top_verified = static_cast<std::size_t>(c.top_verified);
   s.advice.urgent_below_s = c.urgent_below_s;

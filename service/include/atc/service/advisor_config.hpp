@@ -14,6 +14,7 @@
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/service/phraseology.hpp"
+#include "atc/simulator/separation_minima.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
 
 namespace atc::service {
@@ -98,6 +99,10 @@ struct AdvisorConfig {
   std::map<std::string, std::string> overridden_by;
 
   bool operator==(const AdvisorConfig&) const = default;
+  /// The separation minima of [separation]: the detection's, and the shadow evaluation's.
+  simulator::SeparationMinima minima() const {
+    return {separation_h_m, separation_v_m, separation_tolerance_m};
+  }
 };
 
 /// The command-line values main() parsed (CLI11); unset fields were not given.
