@@ -100,9 +100,8 @@ int wait_for(ChildProcess& p, const std::vector<ChildProcess*>& others,
 
 // Stops a recorder and returns its summary.
 nlohmann::json stop_recorder(ChildProcess& recorder, const fs::path& log) {
-  const int code = recorder.stop(kStopGrace);
   // SIGTERM is its way to end: it commits the rest and prints its summary.
-  if (code != 0) check_exit(recorder, code, log);
+  check_exit(recorder, recorder.stop(kStopGrace), log);
   return summary_of(recorder, log);
 }
 
@@ -127,6 +126,16 @@ void append(std::vector<std::string>& to, const std::vector<std::string>& more) 
   to.insert(to.end(), more.begin(), more.end());
 }
 
+// atc-record into `path` as `instance`, reporting its progress for the feed paced by it.
+std::vector<std::string> recorder_command(const ShadowRunOptions& o, const std::string& path,
+                                          const char* instance) {
+  std::vector<std::string> record{
+      o.bin_dir + "/atc-record", "--out",           path,    "--instance", instance,
+      "--progress-interval",     kProgressInterval, "--json"};
+  append(record, dds_args(o));
+  return record;
+}
+
 }  // namespace
 
 nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<bool>& stop) {
@@ -144,11 +153,8 @@ nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<b
   {
     const Clock::time_point t0 = Clock::now();
     const fs::path record_log = dir / "atc-record-surveillance.log";
-    std::vector<std::string> record{
-        o.bin_dir + "/atc-record", "--out", surveillance_db, "--topics", "atm/tracks", "--instance",
-        kSurveillanceRecorder,     "--json"};
-    append(record, {"--progress-interval", kProgressInterval});
-    append(record, dds_args(o));
+    std::vector<std::string> record = recorder_command(o, surveillance_db, kSurveillanceRecorder);
+    append(record, {"--topics", "atm/tracks"});
     ChildProcess recorder(record, {false, true, record_log.string()});
     const fs::path gateway_log = dir / "atc-gateway.log";
     std::vector<std::string> gateway{o.bin_dir + "/atc-gateway",
@@ -218,11 +224,8 @@ nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<b
     }
     ChildProcess adv(advisor, {false, false, advisor_log.string()});
     const fs::path record_log = dir / "atc-record.log";
-    std::vector<std::string> record{
-        o.bin_dir + "/atc-record", "--out", recording_db, "--instance", kRecorder, "--json"};
-    append(record, {"--progress-interval", kProgressInterval});
-    append(record, dds_args(o));
-    ChildProcess recorder(record, {false, true, record_log.string()});
+    ChildProcess recorder(recorder_command(o, recording_db, kRecorder),
+                          {false, true, record_log.string()});
     const fs::path replay_log = dir / "atc-replay.log";
     std::vector<std::string> replay{o.bin_dir + "/atc-replay", surveillance_db, "--topics",
                                     "atm/tracks", "--paced-by", kAdvisor,
@@ -246,8 +249,7 @@ nlohmann::ordered_json run_shadow(const ShadowRunOptions& o, const std::atomic<b
     // The advisor has processed every sample (the replay waited for it); what it published on
     // them reaches the recorder a moment later.
     std::this_thread::sleep_for(std::chrono::seconds(1));
-    const int advisor_code = adv.stop(kStopGrace);
-    if (advisor_code != 0) check_exit(adv, advisor_code, advisor_log);
+    check_exit(adv, adv.stop(kStopGrace), advisor_log);
     std::this_thread::sleep_for(std::chrono::seconds(1));
     const nlohmann::json recorded = stop_recorder(recorder, record_log);
     const nlohmann::json& tracks = replayed.at("topics").at("atm/tracks");
