@@ -838,6 +838,16 @@ else ["plan-view", "vertical-view"].forEach(id => noData(document.getElementById
 document.body.dataset.rendered = "ok";
 )js";
 
+// A table of figures, a row each with its report.json key (figure-KEY), value and definition.
+void write_figure_table(std::ostream& out, std::string_view id, const std::vector<Figure>& rows) {
+  out << "<table id=\"" << id << "\">\n<tr><th>Figure</th><th>Value</th><th>Definition</th></tr>\n";
+  for (const Figure& f : rows)
+    out << "<tr id=\"figure-" << f.key << "\"><th>" << f.name << " <code>" << f.key
+        << "</code></th><td class=\"value\">" << escaped(f.value) << "</td><td>"
+        << escaped(f.definition) << "</td></tr>\n";
+  out << "</table>\n";
+}
+
 // The time-shifted conflicts: their figures and one row per copy, as plain HTML.
 void write_shifted(std::ostream& out, const ShadowReport& r, const ShiftedConflicts& shifted,
                    const ReportSettings& settings) {
@@ -870,13 +880,9 @@ void write_shifted(std::ostream& out, const ShadowReport& r, const ShiftedConfli
       {"shifted_other_alerts", "Other alerts", std::to_string(shifted.other_alerts),
        "alerts of a copy with any aircraft but its met flight"}};
   out << "<h2>Time-shifted conflicts</h2>\n<p>Made, not flown: they are left out of every "
-         "figure above.</p>\n<table id=\"shifted-figures\">\n"
-         "<tr><th>Figure</th><th>Value</th><th>Definition</th></tr>\n";
-  for (const Figure& f : rows)
-    out << "<tr id=\"figure-" << f.key << "\"><th>" << f.name << " <code>" << f.key
-        << "</code></th><td class=\"value\">" << escaped(f.value) << "</td><td>"
-        << escaped(f.definition) << "</td></tr>\n";
-  out << "</table>\n<div class=\"alert-list\">\n<table id=\"shifted-table\">\n<thead><tr>"
+         "figure above.</p>\n";
+  write_figure_table(out, "shifted-figures", rows);
+  out << "<div class=\"alert-list\">\n<table id=\"shifted-table\">\n<thead><tr>"
          "<th>Copy</th><th>Of</th><th>Met flight</th><th>Crossing (deg)</th>"
          "<th>Target CPA (km)</th><th>Loss began (UTC)</th><th>Closest (km)</th>"
          "<th>Detected (UTC)</th><th>Lead (s)</th><th>Outcome</th></tr></thead>\n<tbody>\n";
@@ -937,13 +943,8 @@ void write_report_html(std::ostream& out, const ShadowReport& report,
          "vertical minimum less half the two tracks' altitude quanta and the altimetry "
          "tolerance. Times are on the data clock.</p>\n";
 
-  out << "<h2>Figures</h2>\n<table id=\"figures\">\n"
-         "<tr><th>Figure</th><th>Value</th><th>Definition</th></tr>\n";
-  for (const Figure& f : figures(report, settings))
-    out << "<tr id=\"figure-" << f.key << "\"><th>" << f.name << " <code>" << f.key
-        << "</code></th><td class=\"value\">" << escaped(f.value) << "</td><td>"
-        << escaped(f.definition) << "</td></tr>\n";
-  out << "</table>\n";
+  out << "<h2>Figures</h2>\n";
+  write_figure_table(out, "figures", figures(report, settings));
 
   out << "<h2>Outcomes</h2>\n<table id=\"outcomes\">\n"
          "<tr><th>Outcome</th><th>Alerts</th><th>Share</th><th>Definition (the first that "
