@@ -29,6 +29,11 @@ constexpr std::array<common::Named<LevelSystem>, 2> kLevelSystems{{
     {"feet", LevelSystem::kFeet},
 }};
 
+constexpr std::array<common::Named<StateVelocity>, 2> kStateVelocities{{
+    {"filter", StateVelocity::kFilter},
+    {"reported", StateVelocity::kReported},
+}};
+
 using common::number_text;
 
 /// The key table: every key of the file, once, with its range and its comment in the default
@@ -188,6 +193,15 @@ void advisor_keys(V& v, C& c) {
   v.number({"input", "track_timeout_s",
             "A track with no update for this long is dropped from the picture", "data seconds"},
            c.track_timeout_s, 1.0, 3600.0);
+  v.choice({"input", "state_velocity",
+            "The ground velocity a track without a flight plan is predicted with in a straight "
+            "line",
+            "",
+            "filter: its track filter's, from the positions (a 1 Hz feed); reported: its newest "
+            "sample's ground speed and track, ADS-B's own or a system tracker's (a feed of 4 to "
+            "12 s updates, whose positions can be seconds older than their time: on the OpenSky "
+            "10 s grid the filter's velocity is tens of m/s off)"},
+           c.state_velocity, std::span<const common::Named<StateVelocity>>(kStateVelocities));
   v.number({"input", "conformance_h_m",
             "A sample within this horizontal distance of its aircraft's current prediction needs "
             "no new prediction",

@@ -33,6 +33,7 @@ EngineSettings EngineSettings::from(const AdvisorConfig& c) {
   s.end_hold_s = c.end_hold_s;
   s.pilot_reaction_s = c.pilot_reaction_s;
   s.reask_interval_s = c.reask_interval_s;
+  s.state_velocity = c.state_velocity;
   s.conformance_h_m = c.conformance_h_m;
   s.conformance_v_m = c.conformance_v_m;
   s.input_timeout_s = c.input_timeout_s;

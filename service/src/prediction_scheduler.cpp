@@ -26,7 +26,7 @@ Renewal PredictionScheduler::renew(const TrackState& track, const Trajectory* cu
     } else {
       r.method = DetectionMethod::kState;
       prediction = straight_line(track, t, settings_.predict_horizon_s, settings_.dt_s,
-                                 settings_.advice.band);
+                                 settings_.advice.band, settings_.state_velocity);
     }
   }
   if (!prediction || prediction->samples.empty()) {

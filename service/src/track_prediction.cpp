@@ -109,7 +109,8 @@ std::optional<double> state_level_limit(double alt_m, double vs_mps, simulator::
 }
 
 simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
-                                    double dt_s, simulator::LevelBand band) {
+                                    double dt_s, simulator::LevelBand band,
+                                    StateVelocity velocity) {
   simulator::Trajectory t;
   t.id = track.sample.track_id;
   t.alt_quantum_m = track.sample.alt_quantum_m;
@@ -120,7 +121,12 @@ simulator::Trajectory straight_line(const TrackState& track, double t_s, double 
   // filter's: differentiated from altitudes in 25 ft steps every 10 s, the filter's rate of a
   // level aircraft is tenths of a metre per second, 100 m in 5 minutes, and put aircraft level
   // 1000 ft apart into predicted losses (on the Swiss day, with the Europe example).
-  const double gs = f.gs_mps(), course = f.track_deg(), vs = track.sample.vs_mps;
+  // The horizontal velocity as configured: on the OpenSky 10 s grid a position can be seconds
+  // older than its time, and the filter's velocity from the positions is tens of m/s off.
+  const bool reported = velocity == StateVelocity::kReported;
+  const double gs = reported ? track.sample.gs_mps : f.gs_mps();
+  const double course = reported ? track.sample.track_deg : f.track_deg();
+  const double vs = track.sample.vs_mps;
   const std::optional<double> limit_m = state_level_limit(f.alt_m(), vs, band);
   const auto n = static_cast<std::size_t>(
       std::floor(std::max(0.0, t_s + horizon_s - t.t0_s) / dt_s + 1e-9) + 1.0);

@@ -144,6 +144,36 @@ TEST(TrackPrediction, AStraightLineKeepsALevelAircraftReportedInQuantaLevel) {
   EXPECT_DOUBLE_EQ(line.samples.back().vs_mps, 0.0);
 }
 
+// On the OpenSky 10 s grid a sample's position can be seconds older than its time (the
+// resampling keeps the last position heard); its reported ground speed and track are the
+// aircraft's own. The filter's velocity, from the positions, turns with the stale fix.
+TEST(TrackPrediction, AStraightLineWithTheReportedVelocityIgnoresAStalePosition) {
+  PictureSettings settings;
+  settings.filter_max_gap_s = 15.0;
+  TrackPicture picture(settings);
+  const simulator::LatLon start{30.0, 114.0};
+  const TrackState* track = nullptr;
+  for (int k = 0; k < 6; ++k) {
+    // The last fix is where the aircraft was 4 s before its time: 920 m short along track.
+    const double along_m = 2300.0 * k - (k == 5 ? 920.0 : 0.0);
+    const TrackSample s =
+        sample(kT0 + k * 10'000'000'000LL, simulator::destination(start, 90.0, along_m));
+    track = &picture.offer(s, kWall + k * 10'000'000'000LL).track();
+  }
+  const double t_s = 50.0;
+  const simulator::LatLon truth = simulator::destination(start, 90.0, 2300.0 * 5 + 230.0 * 600.0);
+  const simulator::Trajectory filtered = straight_line(*track, t_s, 600.0, 5.0);
+  const simulator::Trajectory reported =
+      straight_line(*track, t_s, 600.0, 5.0, {}, StateVelocity::kReported);
+  ASSERT_DOUBLE_EQ(filtered.t_end_s(), 650.0);
+  ASSERT_DOUBLE_EQ(reported.t_end_s(), 650.0);
+  EXPECT_GT(simulator::distance_m(filtered.samples.back().position, truth), 10'000.0)
+      << "the filter's ground speed fell with the stale fix";
+  // The position is the filter's (a little short of the truth); the velocity the aircraft's.
+  EXPECT_LT(simulator::distance_m(reported.samples.back().position, truth), 1'000.0);
+  EXPECT_DOUBLE_EQ(reported.samples.back().track_deg, 90.0);
+}
+
 TEST(TrackPrediction, AStateClimbLevelsOffAtTheBandsEdgeAndAClimbAboveItGoesOn) {
   const simulator::LevelBand band{6000.0, 12000.0};
   EXPECT_EQ(state_level_limit(9000.0, 5.0, band), 12000.0);

@@ -14,6 +14,7 @@
 #include "atc/common/input_error.hpp"
 #include "atc/common/log.hpp"
 #include "atc/service/phraseology.hpp"
+#include "atc/service/track_prediction.hpp"
 #include "atc/simulator/separation_minima.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
 
@@ -79,8 +80,10 @@ struct AdvisorConfig {
   double max_wall_ahead_s = 86400.0;  ///< input.max_wall_ahead_s: data s ahead of the wall clock
   double input_timeout_s = 10.0;      ///< input.input_timeout_s: wall s with no accepted sample
   double track_timeout_s = 30.0;      ///< input.track_timeout_s: data s before a track is dropped
-  double conformance_h_m = 500.0;     ///< input.conformance_h_m: within it, no new prediction
-  double conformance_v_m = 60.0;      ///< input.conformance_v_m: within it, no new prediction
+  /// input.state_velocity: the ground velocity of a straight-line (plan-less) prediction
+  StateVelocity state_velocity = StateVelocity::kFilter;
+  double conformance_h_m = 500.0;  ///< input.conformance_h_m: within it, no new prediction
+  double conformance_v_m = 60.0;   ///< input.conformance_v_m: within it, no new prediction
   /// input.vertical_rate_dead_band_mps: a smaller vertical rate is taken as level
   double vertical_rate_dead_band_mps = 0.0;
   /// input.filter_max_gap_s: a longer gap between a track's fixes restarts its filter

@@ -6,6 +6,7 @@
 #include "atc/service/conflict_monitor.hpp"
 #include "atc/service/resolution_advisor.hpp"
 #include "atc/service/track_picture.hpp"
+#include "atc/service/track_prediction.hpp"
 #include "atc/simulator/trajectory_predictor.hpp"
 
 namespace atc::service {
@@ -29,6 +30,8 @@ struct EngineSettings {
   /// A conflict no longer predicted ends this long after, unless predicted again (ConflictBook).
   double end_hold_s = 5.0;
   double reask_interval_s = 60.0;
+  /// The ground velocity a track without a plan is predicted with (input.state_velocity).
+  StateVelocity state_velocity = StateVelocity::kFilter;
   double conformance_h_m = 500.0;
   double conformance_v_m = 60.0;
   /// A conforming prediction is made again once it is this old, so that it keeps reaching the

@@ -65,14 +65,21 @@ inline constexpr double kLevelRateMps = 2.54;
 /// above the band, a descent below it).
 std::optional<double> state_level_limit(double alt_m, double vs_mps, simulator::LevelBand band);
 
-/// The straight-line prediction of a track without a plan: from the track's smoothed position,
-/// altitude and ground velocity (its alpha-beta filter) at data time t_s, along its ground track
-/// at its ground speed, a climb or descent at its newest sample's vertical rate (the picture took
-/// one within its dead band as level) until state_level_limit (then level; a descent below the band
-/// at 0 m at the lowest), sampled on the grid of
-/// dt_s from the first multiple at or after t_s to t_s + horizon_s.
+/// Which ground velocity a track without a plan is predicted with (input.state_velocity).
+enum class StateVelocity {
+  kFilter,    ///< its alpha-beta filter's, from the positions (a 1 Hz feed)
+  kReported,  ///< its newest sample's ground speed and track (ADS-B's own, a system tracker's)
+};
+
+/// The straight-line prediction of a track without a plan: from the track's smoothed position
+/// and altitude (its alpha-beta filter) at data time t_s, along its ground track at its ground
+/// speed (`velocity`: the filter's, or the newest sample's), a climb or descent at its newest
+/// sample's vertical rate (the picture took one within its dead band as level) until
+/// state_level_limit (then level; a descent below the band at 0 m at the lowest), sampled on the
+/// grid of dt_s from the first multiple at or after t_s to t_s + horizon_s.
 simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
-                                    double dt_s, simulator::LevelBand band = {});
+                                    double dt_s, simulator::LevelBand band = {},
+                                    StateVelocity velocity = StateVelocity::kFilter);
 
 /// The aircraft without a plan as the what-if world flies it (docs/ICD.md, "Intent assumed"):
 /// the state of its newest sample and a provisional intent from it: a route straight ahead along
