@@ -30,8 +30,8 @@ constexpr std::array<common::Named<LevelSystem>, 2> kLevelSystems{{
 }};
 
 constexpr std::array<common::Named<StateVelocity>, 2> kStateVelocities{{
-    {"filter", StateVelocity::kFilter},
     {"reported", StateVelocity::kReported},
+    {"filter", StateVelocity::kFilter},
 }};
 
 using common::number_text;
@@ -197,10 +197,11 @@ void advisor_keys(V& v, C& c) {
             "The ground velocity a track without a flight plan is predicted with in a straight "
             "line",
             "",
-            "filter: its track filter's, from the positions (a 1 Hz feed); reported: its newest "
-            "sample's ground speed and track, ADS-B's own or a system tracker's (a feed of 4 to "
-            "12 s updates, whose positions can be seconds older than their time: on the OpenSky "
-            "10 s grid the filter's velocity is tens of m/s off)"},
+            "reported: its newest sample's ground speed and track, ADS-B's own or a system "
+            "tracker's; filter: its track filter's, from the positions. A position of the "
+            "OpenSky 10 s grid can be seconds older than its time: differenced over 10 s (as the "
+            "filter's gains at 10 s all but do), the Swiss day's positions give a velocity 25 m/s "
+            "off the reported one at p90, 15 km in 10 minutes"},
            c.state_velocity, std::span<const common::Named<StateVelocity>>(kStateVelocities));
   v.number({"input", "conformance_h_m",
             "A sample within this horizontal distance of its aircraft's current prediction needs "

@@ -131,7 +131,6 @@ TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   EXPECT_DOUBLE_EQ(europe.input_timeout_s, 30.0);
   EXPECT_DOUBLE_EQ(europe.track_timeout_s, 40.0);
   EXPECT_DOUBLE_EQ(europe.filter_max_gap_s, 15.0);
-  EXPECT_EQ(europe.state_velocity, StateVelocity::kReported);
   EXPECT_DOUBLE_EQ(europe.level_band_min_m, 5943.6);
   EXPECT_DOUBLE_EQ(europe.level_band_max_m, 14325.6);
   EXPECT_EQ(europe.fallback_type, "A320");
@@ -141,7 +140,6 @@ TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   rest.level_band_max_m = AdvisorConfig{}.level_band_max_m;
   rest.fallback_ceiling_m = AdvisorConfig{}.fallback_ceiling_m;
   rest.filter_max_gap_s = AdvisorConfig{}.filter_max_gap_s;
-  rest.state_velocity = AdvisorConfig{}.state_velocity;
   rest.settle_s = AdvisorConfig{}.settle_s;
   rest.input_timeout_s = AdvisorConfig{}.input_timeout_s;
   rest.track_timeout_s = AdvisorConfig{}.track_timeout_s;
@@ -151,7 +149,7 @@ TEST(AdvisorConfig, TheEuropeExampleIsFiveMilesAThousandFeetAndFlightLevels) {
   rest.separation_tolerance_m = AdvisorConfig{}.separation_tolerance_m;
   rest.vertical_rate_dead_band_mps = AdvisorConfig{}.vertical_rate_dead_band_mps;
   rest.source = AdvisorConfig{}.source;
-  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those thirteen is set";
+  EXPECT_TRUE(rest == AdvisorConfig{}) << "a key beyond those twelve is set";
 }
 
 TEST(AdvisorConfig, TheShippedFileSetsEveryKeyToItsBuiltInDefault) {
@@ -220,7 +218,7 @@ TEST(AdvisorConfig, AWrongTypeIsNamedWithItsLineAndKey) {
   EXPECT_EQ(error_of("[separation]\nlevel_system = \"imperial\"\n"),
             "t.toml:2: separation.level_system = \"imperial\": must be one of metric, feet");
   EXPECT_EQ(error_of("[input]\nstate_velocity = \"radar\"\n"),
-            "t.toml:2: input.state_velocity = \"radar\": must be one of filter, reported");
+            "t.toml:2: input.state_velocity = \"radar\": must be one of reported, filter");
   EXPECT_EQ(error_of("[advice\nk = 3\n").rfind("t.toml:1: ", 0), 0u) << "malformed TOML";
 }
 

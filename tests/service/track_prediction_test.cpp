@@ -162,9 +162,9 @@ TEST(TrackPrediction, AStraightLineWithTheReportedVelocityIgnoresAStalePosition)
   }
   const double t_s = 50.0;
   const simulator::LatLon truth = simulator::destination(start, 90.0, 2300.0 * 5 + 230.0 * 600.0);
-  const simulator::Trajectory filtered = straight_line(*track, t_s, 600.0, 5.0);
-  const simulator::Trajectory reported =
-      straight_line(*track, t_s, 600.0, 5.0, {}, StateVelocity::kReported);
+  const simulator::Trajectory filtered =
+      straight_line(*track, t_s, 600.0, 5.0, {}, StateVelocity::kFilter);
+  const simulator::Trajectory reported = straight_line(*track, t_s, 600.0, 5.0);
   ASSERT_DOUBLE_EQ(filtered.t_end_s(), 650.0);
   ASSERT_DOUBLE_EQ(reported.t_end_s(), 650.0);
   EXPECT_GT(simulator::distance_m(filtered.samples.back().position, truth), 10'000.0)

@@ -81,7 +81,7 @@ struct AdvisorConfig {
   double input_timeout_s = 10.0;      ///< input.input_timeout_s: wall s with no accepted sample
   double track_timeout_s = 30.0;      ///< input.track_timeout_s: data s before a track is dropped
   /// input.state_velocity: the ground velocity of a straight-line (plan-less) prediction
-  StateVelocity state_velocity = StateVelocity::kFilter;
+  StateVelocity state_velocity = StateVelocity::kReported;
   double conformance_h_m = 500.0;  ///< input.conformance_h_m: within it, no new prediction
   double conformance_v_m = 60.0;   ///< input.conformance_v_m: within it, no new prediction
   /// input.vertical_rate_dead_band_mps: a smaller vertical rate is taken as level

@@ -31,7 +31,7 @@ struct EngineSettings {
   double end_hold_s = 5.0;
   double reask_interval_s = 60.0;
   /// The ground velocity a track without a plan is predicted with (input.state_velocity).
-  StateVelocity state_velocity = StateVelocity::kFilter;
+  StateVelocity state_velocity = StateVelocity::kReported;
   double conformance_h_m = 500.0;
   double conformance_v_m = 60.0;
   /// A conforming prediction is made again once it is this old, so that it keeps reaching the

@@ -67,8 +67,8 @@ std::optional<double> state_level_limit(double alt_m, double vs_mps, simulator::
 
 /// Which ground velocity a track without a plan is predicted with (input.state_velocity).
 enum class StateVelocity {
-  kFilter,    ///< its alpha-beta filter's, from the positions (a 1 Hz feed)
   kReported,  ///< its newest sample's ground speed and track (ADS-B's own, a system tracker's)
+  kFilter,    ///< its alpha-beta filter's, from the positions
 };
 
 /// The straight-line prediction of a track without a plan: from the track's smoothed position
@@ -79,7 +79,7 @@ enum class StateVelocity {
 /// grid of dt_s from the first multiple at or after t_s to t_s + horizon_s.
 simulator::Trajectory straight_line(const TrackState& track, double t_s, double horizon_s,
                                     double dt_s, simulator::LevelBand band = {},
-                                    StateVelocity velocity = StateVelocity::kFilter);
+                                    StateVelocity velocity = StateVelocity::kReported);
 
 /// The aircraft without a plan as the what-if world flies it (docs/ICD.md, "Intent assumed"):
 /// the state of its newest sample and a provisional intent from it: a route straight ahead along
