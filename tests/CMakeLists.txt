@@ -212,7 +212,9 @@ target_sources(atm_training_tests PRIVATE
   trainer/training_config_test.cpp
   trainer/conflict_environment_test.cpp
   trainer/dqn_learner_test.cpp
-  trainer/scenario_pool_test.cpp)
+  trainer/scenario_pool_test.cpp
+  trainer/start_labels_test.cpp
+  trainer/start_label_learner_test.cpp)
 target_link_libraries(atm_training_tests PRIVATE atm_training atc_warnings GTest::gtest_main)
 target_compile_definitions(atm_training_tests PRIVATE
   ATC_PROFILES_DIR="${PROJECT_SOURCE_DIR}/trainer/profiles")
@@ -348,6 +350,11 @@ gtest_discover_tests(atm_evaluation_tests PROPERTIES LABELS unit DISCOVERY_TIMEO
 add_test(NAME atc_eval_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/eval_cli_test.sh
                                    $<TARGET_FILE:atc-eval>)
 set_tests_properties(atc_eval_cli PROPERTIES LABELS integration TIMEOUT 120)
+
+# atc-label: --help, --version, bad flags and files, a generated pool's and a file's labels.
+add_test(NAME atc_label_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/label_cli_test.sh
+                                    $<TARGET_FILE:atc-label> $<TARGET_FILE:atc-sim>)
+set_tests_properties(atc_label_cli PROPERTIES LABELS integration TIMEOUT 120)
 
 add_test(NAME atc_gateway_cli COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/programs/gateway_cli_test.sh
                                       $<TARGET_FILE:atc-gateway> ${PROJECT_SOURCE_DIR})

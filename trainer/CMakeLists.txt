@@ -30,12 +30,18 @@ target_sources(atm_training PRIVATE
   src/baselines.cpp
   src/evaluation.cpp)
 
+# Start-state labels: every action's outcome from each scenario's start, and their file.
+target_sources(atm_training PRIVATE src/start_labels.cpp src/start_label_learner.cpp)
+
 # atc-eval: evaluates a policy or a baseline on scenarios (thin main over atm_training).
 atc_program(atc-eval SOURCES app/eval_main.cpp app/eval_run.cpp
   LINK atm_training nlohmann_json::nlohmann_json)
 
+# atc-label: labels a pool's start states (thin main over atm_training).
+atc_program(atc-label SOURCES app/label_main.cpp LINK atm_training nlohmann_json::nlohmann_json)
+
 # atc-train: trains a policy (thin main; the run in train_run.cpp, the log, curves and plots in
 # training_outputs.cpp).
 atc_program(atc-train
-  SOURCES app/train_main.cpp app/train_run.cpp app/training_outputs.cpp
+  SOURCES app/train_main.cpp app/train_run.cpp app/supervised_run.cpp app/training_outputs.cpp
   LINK atm_training nlohmann_json::nlohmann_json)

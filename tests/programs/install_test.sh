@@ -24,7 +24,7 @@ DESTDIR="$root" cmake --install "$build" > "$dir/install.log" 2>&1 ||
   { echo "FAIL cmake --install: $(tail -5 "$dir/install.log")"; exit 1; }
 
 for program in atc-advisor atc-controller atc-echo atc-gateway atc-latency atc-loop atc-sim atc-train \
-               atc-eval; do
+               atc-eval atc-label; do
   "$root$bin/$program" --version > /dev/null 2>&1 || fail "$program --version from $root$bin"
 done
 

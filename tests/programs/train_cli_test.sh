@@ -73,5 +73,27 @@ cmp -s "$dir/a/train.csv" "$dir/b/train.csv" || fail "the same seed gave a diffe
 run 5 "$dir/c" --no-plots || fail "the third run exited $?"
 cmp -s "$dir/a/model.bin" "$dir/c/model.bin" && fail "another seed gave the same model.bin"
 
+# Supervised on start-state labels: atc-label's file for the pool, or exit 2 naming the mismatch.
+label="$(dirname "$train")/atc-label"
+"$label" --generate 6 --seed 8 --out "$dir/g8.labels.jsonl" > /dev/null 2>&1 ||
+  fail "atc-label exited $?"
+expect_usage_error "excludes" --start-labels "$dir/g8.labels.jsonl" --steps 10 --generate 6 \
+  --seed 8 --out "$dir/x"
+expect_usage_error "--start-labels" --epochs 3 --generate 6 --seed 8 --out "$dir/x"
+expect_usage_error "digest" --start-labels "$dir/g8.labels.jsonl" --generate 6 --seed 9 \
+  --out "$dir/x"
+"$train" --start-labels "$dir/g8.labels.jsonl" --generate 6 --seed 8 --epochs 4 \
+  --out "$dir/s" 2> "$dir/s.err" || fail "the supervised run exited $?: $(cat "$dir/s.err")"
+[ -s "$dir/s/model.bin" ] || fail "the supervised run wrote no model.bin"
+[ "$(head -n 1 "$dir/s/epochs.csv")" = "epoch,loss,start_success" ] &&
+  [ "$(wc -l < "$dir/s/epochs.csv")" -eq 5 ] || fail "epochs.csv: $(cat "$dir/s/epochs.csv")"
+python3 - "$dir/s/run.json" << 'PY' || fail "run.json lacks the supervised settings or the pool"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["supervised"]["epochs"] == 4 and r["supervised"]["open_target"] == 0
+assert r["supervised"]["start_labels"].endswith("g8.labels.jsonl")
+assert r["pool"]["seed"] == 8 and r["pool"]["count"] == 6
+PY
+
 [ "$failures" -eq 0 ] && echo "train_cli: all checks passed"
 [ "$failures" -eq 0 ]

@@ -32,8 +32,22 @@ int program(CLI::App& app, int argc, char** argv) {
                  "the run's one seed: the generated pool's, and by name (derive_seed) the "
                  "network-init, exploration, replay and scenario-order streams")
       ->required();
-  app.add_option("--steps", o.steps, "training steps (default: the configuration's, 30,000)")
-      ->check(CLI::PositiveNumber);
+  auto* steps =
+      app.add_option("--steps", o.steps, "training steps (default: the configuration's, 30,000)")
+          ->check(CLI::PositiveNumber);
+  auto* labels = app.add_option(
+      "--start-labels", o.start_labels,
+      "supervised instead of DQN: the network regressed at each scenario's start on atc-label's "
+      "labels of the pool (a resolving or failing action's exact return, an open one's "
+      "--open-target)");
+  labels->excludes(steps);
+  app.add_option("--epochs", o.epochs, "with --start-labels: passes over the pool (default 30)")
+      ->check(CLI::PositiveNumber)
+      ->needs(labels);
+  app.add_option("--open-target", o.open_target,
+                 "with --start-labels: the target of an action that neither resolves nor fails "
+                 "in period 0 (default 0)")
+      ->needs(labels);
   app.add_option("--out", o.out,
                  "directory for model.bin, train.csv, run.json, checkpoints/, curves and plots")
       ->required();
@@ -53,7 +67,7 @@ int program(CLI::App& app, int argc, char** argv) {
          "meaning) and exit")
       ->trigger_on_parse();
   app.parse(argc, argv);
-  return run_training(o);
+  return o.start_labels.empty() ? run_training(o) : run_supervised(o);
 }
 
 }  // namespace

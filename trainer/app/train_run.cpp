@@ -38,6 +38,11 @@ std::string format_duration(double s) {
 
 }  // namespace
 
+ScenarioPool training_pool(const TrainOptions& o) {
+  return o.scenarios.empty() ? generate_pool(o.generate.value_or(kPaperPool), o.seed)
+                             : read_pool(o.scenarios);
+}
+
 int run_training(const TrainOptions& o) {
   TrainingConfig config = o.config.empty() ? reference_config() : read_training_config(o.config);
   if (o.steps) config.learner.steps = *o.steps;
@@ -49,9 +54,7 @@ int run_training(const TrainOptions& o) {
                                   ": cannot create the directory: " + ec.message());
   }
 
-  const ScenarioPool pool = o.scenarios.empty()
-                                ? generate_pool(o.generate.value_or(kPaperPool), o.seed)
-                                : read_pool(o.scenarios);
+  const ScenarioPool pool = training_pool(o);
 
   DqnLearner learner(config, o.seed);
   nlohmann::json training{{"config", to_json(config)},

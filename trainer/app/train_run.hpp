@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include "atc/trainer/scenario_pool.hpp"
+
 namespace atc::trainer::app {
 
 /// The command line's choices (atc-train --help).
@@ -20,10 +22,23 @@ struct TrainOptions {
   std::string out;
   std::vector<long> checkpoints;
   bool no_plots = false;
+  /// Supervised on start-state labels instead of DQN (supervised_run.cpp).
+  std::string start_labels;
+  long epochs = 30;
+  double open_target = 0.0;
 };
 
 /// Trains as the options say and writes run.json (before training), checkpoints, model.bin,
 /// train.csv and the curves into --out; returns 0. Throws common::InputError for bad input.
 int run_training(const TrainOptions& o);
+
+/// The training pool the options name: --scenarios FILE, else --generate N (default the paper's
+/// 16,865) --seed S.
+ScenarioPool training_pool(const TrainOptions& o);
+
+/// Trains on o.start_labels (atc-label's file for the pool) as StartLabelLearner does and writes
+/// run.json (before training), epochs.csv (epoch, loss, start_success) and model.bin into --out;
+/// returns 0. Throws common::InputError for bad input (labels of another pool included).
+int run_supervised(const TrainOptions& o);
 
 }  // namespace atc::trainer::app
