@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "atc/simulator/encounter.hpp"
@@ -212,6 +213,51 @@ TEST(Baselines, TheModelRanksFeasibleActionsAndTimesEachDecision) {
 // The untrained tiny network fails the generated conflicts on its own; verified as the service
 // verifies, every command it gives keeps separation, so each episode ends in the first period,
 // and the first-ranked command is given whenever it verifies.
+// A head-on pair 25 s from meeting, already all but in loss: nothing can resolve it.
+simulator::Scenario imminent_head_on() {
+  simulator::EncounterSpec spec;
+  spec.id = "imminent";
+  spec.t_centre_s = 25.0;
+  return simulator::make_encounter(spec);
+}
+
+TEST(Baselines, TheSearchFromThePeriodNowGivesItsPlansFirstCommandOrNothing) {
+  SearchDecider search(reference_table());
+  ConflictEnvironment env = reference_environment(search.actions());
+  env.reset(simulator::make_encounter({}));
+  env.step(0);  // a minute without a command: the search starts from period 1
+  const std::optional<std::size_t> first = search.first_action_of_a_plan(env);
+  ASSERT_TRUE(first.has_value());
+  EXPECT_EQ(env.period(), 1) << "the environment is left as it was";
+  ASSERT_TRUE(env.mask()[*first]);
+  EXPECT_TRUE(env.verdict_if(*first).separated);
+
+  env.reset(imminent_head_on());
+  EXPECT_FALSE(search.first_action_of_a_plan(env).has_value());
+}
+
+// The service's rule: when no command verifies and the search finds no plan, no command is
+// given, never the network's unverified best.
+TEST(Baselines, TheVerifiedModelGivesNoCommandWhenNothingVerifies) {
+  const policy::Policy policy = test::tiny_policy();
+  ModelDecider verified(policy, 3, Verification::kPerformanceBounds);
+  ConflictEnvironment env = reference_environment(verified.actions());
+  env.reset(imminent_head_on());
+  for (std::size_t i = 0; i < env.mask().size(); ++i) {
+    if (env.mask()[i]) {
+      ASSERT_FALSE(env.verdict_if(i).separated) << i;
+    }
+  }
+  policy::QNetwork::Activations scratch;
+  const std::vector<policy::RankedAction> ranked =
+      policy.rank(policy.encoder().encode(env.observations(), 0, 1), env.mask(), scratch);
+  ASSERT_FALSE(ranked.empty());
+  ASSERT_NE(ranked.front().index, 0U) << "the network's best is a command";
+  EXPECT_EQ(verified.decide(env), 0U);
+  EXPECT_EQ(verified.none_verified(), 1U);
+  EXPECT_EQ(verified.found_by_search(), 0U);
+}
+
 TEST(Baselines, TheVerifiedModelGivesTheBestRankedCommandThatKeepsSeparation) {
   const policy::Policy policy = test::tiny_policy();
   ModelDecider verified(policy, 3, Verification::kPerformanceBounds);

@@ -52,15 +52,18 @@ int program(CLI::App& app, int argc, char** argv) {
   app.add_flag("--solvable", o.solvable,
                "also run the search baseline to count the scenarios it solves");
   app.add_option("--search-checks-per-s", o.search_checks_per_s,
-                 "the search's budget: episodes flown per data second before the first loss, at "
-                 "least one per command (default 2)")
+                 "the search's budget (the search baseline's, and the verified model's when no "
+                 "single command verifies): episodes flown per data second before the first "
+                 "loss, at least one per command (default 2)")
       ->check(CLI::PositiveNumber);
   app.add_option("--policy-seed", o.policy_seed, "seed of the random baseline (default 1)");
   CLI::Option* verify_top =
       app.add_option("--verify-top", o.verify_top,
                      "with a model: the service's procedure, the K best commands by Q checked with "
                      "the separation check, then the rest in Q order; the first that keeps "
-                     "separation is given (default 0: the network's best, unchecked)")
+                     "separation is given; if none does, the first command of the search's plan, "
+                     "and if it finds none, no command (default 0: the network's best, "
+                     "unchecked)")
           ->check(CLI::Range(std::size_t{1}, std::size_t{1000}))
           ->excludes(policy);
   app.add_flag("--verify-bounds", o.verify_bounds,

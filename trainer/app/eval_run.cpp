@@ -112,9 +112,11 @@ void print_summary(const nlohmann::json& j) {
                          (j["verify_bounds"].get<bool>() ? " at the performance bounds" : "") +
                          "; " + j["verified_beyond_top"].dump() + " decisions found beyond them, " +
                          j["verified_nominal_only"].dump() +
-                         " verified on the nominal model only, " + j["none_verified"].dump() +
-                         " with none verified; a check p50 " + figure(j["verification_p50_us"], 0) +
-                         " us, p99 " + figure(j["verification_p99_us"], 0) + " us");
+                         " verified on the nominal model only, " + j["verified_by_search"].dump() +
+                         " found by the search, " + j["none_verified"].dump() +
+                         " with nothing found (no command); a check p50 " +
+                         figure(j["verification_p50_us"], 0) + " us, p99 " +
+                         figure(j["verification_p99_us"], 0) + " us");
   if (!j["reflown"].is_null())
     line("re-flown", j["reflown"].dump() + " solved episodes, " + j["reflown_losses"].dump() +
                          " with a loss of separation, " + j["reflown_solved"].dump() +
@@ -144,7 +146,8 @@ int run_eval(const EvalOptions& o) {
     model_id = atc::policy::model_id_of_file(path);
     auto model_decider = std::make_unique<ModelDecider>(
         *policy, o.verify_top,
-        o.verify_bounds ? Verification::kPerformanceBounds : Verification::kNominal);
+        o.verify_bounds ? Verification::kPerformanceBounds : Verification::kNominal,
+        o.search_checks_per_s);
     verified = model_decider.get();
     decider = std::move(model_decider);
   }
@@ -193,6 +196,7 @@ int run_eval(const EvalOptions& o) {
     report.verify_bounds = o.verify_bounds;
     report.verified_beyond_top = verified->beyond_top();
     report.verified_nominal_only = verified->nominal_only();
+    report.verified_by_search = verified->found_by_search();
     report.none_verified = verified->none_verified();
     report.verification_us = verified->verification_us();
   }

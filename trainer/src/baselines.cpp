@@ -18,8 +18,15 @@ const std::vector<double>& Decider::decision_us() const {
 }
 
 ModelDecider::ModelDecider(const policy::Policy& policy, std::size_t verify_top,
-                           Verification verification)
-    : policy_(&policy), verify_top_(verify_top), verification_(verification) {}
+                           Verification verification, double search_checks_per_s)
+    : policy_(&policy),
+      verify_top_(verify_top),
+      verification_(verification),
+      search_(verify_top > 0
+                  ? std::make_unique<SearchDecider>(policy.actions(), search_checks_per_s)
+                  : nullptr) {}
+
+ModelDecider::~ModelDecider() = default;
 
 std::size_t ModelDecider::decide(ConflictEnvironment& env) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -48,8 +55,16 @@ std::size_t ModelDecider::decide(ConflictEnvironment& env) {
     if (chosen) ++nominal_only_;
   }
   if (chosen) return *chosen;
+  // Under uncertainty the search would fly the true, perturbed aircraft (SearchDecider): not
+  // what a controller knows.
+  const std::optional<std::size_t> planned =
+      env.uncertain() ? std::nullopt : search_->first_action_of_a_plan(env);
+  if (planned) {
+    ++found_by_search_;
+    return *planned;
+  }
   ++none_verified_;
-  return ranked.front().index;
+  return 0;  // nothing verifies: no command this period, never an unverified one
 }
 
 NoopDecider::NoopDecider(policy::ActionTable actions) : actions_(std::move(actions)) {}
@@ -96,6 +111,12 @@ std::size_t SearchDecider::decide(ConflictEnvironment& env) {
   if (k >= plan_.size()) return 0;
   const std::size_t a = plan_[k];
   return a < env.mask().size() && env.mask()[a] ? a : 0;
+}
+
+std::optional<std::size_t> SearchDecider::first_action_of_a_plan(ConflictEnvironment& env) {
+  search(env);
+  if (!succeeded_) return std::nullopt;
+  return plan_.empty() ? 0 : plan_.front();
 }
 
 std::vector<std::size_t> SearchDecider::choices(const ConflictEnvironment& env) const {

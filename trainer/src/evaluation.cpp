@@ -313,6 +313,7 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
   j["verify_top"] = or_null(r.verify_top);
   j["verified_beyond_top"] = or_null(r.verified_beyond_top);
   j["verified_nominal_only"] = or_null(r.verified_nominal_only);
+  j["verified_by_search"] = or_null(r.verified_by_search);
   j["none_verified"] = or_null(r.none_verified);
   j["verify_bounds"] = r.verify_bounds;
   j["verification_p50_us"] = or_null(common::nearest_rank(r.verification_us, 0.5));

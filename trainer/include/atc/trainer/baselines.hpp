@@ -5,6 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,8 @@
 #include "atc/trainer/conflict_environment.hpp"
 
 namespace atc::trainer {
+
+class SearchDecider;
 
 /// Chooses the action of each period of an episode. The environment must have been built with
 /// actions(): decide() returns an index into that table that is feasible in env.mask() (an
@@ -42,23 +46,33 @@ class Decider {
 /// Q-value. With verify_top = k > 0 ("model-verified") it is the service's advisory procedure
 /// (DESIGN.md, Decisions): the k best commands by Q-value are checked with the separation check
 /// (env.verdict_if), then, if none of them keeps separation, the remaining ones in Q order; the
-/// first that keeps separation is given, and the best by Q-value if none does. "No command" is
-/// ranked like any other action, so it is given when the network prefers it and it is already
-/// separated. `verification` says how a command is checked; when no command verifies at the
-/// performance bounds, the first that verifies on the nominal model is given.
+/// first that keeps separation is given. "No command" is ranked like any other action, so it is
+/// given when the network prefers it and it is already separated. `verification` says how a
+/// command is checked; when no command verifies at the performance bounds, the first that
+/// verifies on the nominal model is given. When none verifies at all, the service's rule: the
+/// search (SearchDecider's, from the period now, with its budget of `search_checks_per_s`) gives
+/// the first command of the plan it finds, and if it finds none, no command is given this period
+/// (the service tells the controller that nothing verifies): never an unverified command. Under
+/// uncertainty (re-flights) there is no search: it would fly the true, perturbed aircraft.
 class ModelDecider : public Decider {
  public:
   /// `policy` must outlive the decider.
   explicit ModelDecider(const policy::Policy& policy, std::size_t verify_top = 0,
-                        Verification verification = Verification::kNominal);
+                        Verification verification = Verification::kNominal,
+                        double search_checks_per_s = 2.0);
+  ~ModelDecider() override;
+  ModelDecider(const ModelDecider&) = delete;
+  ModelDecider& operator=(const ModelDecider&) = delete;
   std::string name() const override { return verify_top_ == 0 ? "model" : "model-verified"; }
   const policy::ActionTable& actions() const override { return policy_->actions(); }
   std::size_t decide(ConflictEnvironment& env) override;
   const std::vector<double>& decision_us() const override { return decision_us_; }
-  /// Verified mode: decisions whose command was not among the k best (found by the fallback
-  /// search), decisions verified on the nominal model only (none at the bounds), and decisions
-  /// where no command verified.
+  /// Verified mode: decisions whose command was not among the k best (found further down the
+  /// ranking), decisions verified on the nominal model only (none at the bounds), decisions whose
+  /// command the search found (no single command verified), and decisions where nothing was
+  /// found (no command given).
   std::size_t beyond_top() const { return beyond_top_; }
+  std::size_t found_by_search() const { return found_by_search_; }
   /// Wall time of each command's check (verdict_if), microseconds.
   const std::vector<double>& verification_us() const { return verification_us_; }
   std::size_t nominal_only() const { return nominal_only_; }
@@ -68,9 +82,10 @@ class ModelDecider : public Decider {
   const policy::Policy* policy_;
   std::size_t verify_top_;
   Verification verification_;
+  std::unique_ptr<SearchDecider> search_;  // verified mode only
   policy::QNetwork::Activations scratch_;
   std::vector<double> decision_us_, verification_us_;
-  std::size_t beyond_top_ = 0, nominal_only_ = 0, none_verified_ = 0;
+  std::size_t beyond_top_ = 0, nominal_only_ = 0, found_by_search_ = 0, none_verified_ = 0;
 };
 
 /// Never gives a command (output 0, A's "no command").
@@ -151,6 +166,10 @@ class SearchDecider : public Decider {
   std::string name() const override { return "search"; }
   const policy::ActionTable& actions() const override { return actions_; }
   std::size_t decide(ConflictEnvironment& env) override;
+  /// Searches from env's period now as decide() does at period 0 (env left as it was) and gives
+  /// the first action of the plan found if that plan succeeds (no command when the pair
+  /// separates without one); nullopt when no plan within the budget succeeds.
+  std::optional<std::size_t> first_action_of_a_plan(ConflictEnvironment& env);
 
   /// Searches stopped by the budget before they were finished.
   std::size_t budget_hits() const { return budget_hits_; }
