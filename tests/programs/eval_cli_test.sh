@@ -50,7 +50,8 @@ import json, sys
 j = json.loads(open(sys.argv[1]).read().splitlines()[-1])
 ok = (j["policy"] == "model-verified" and j["verify_top"] == 3 and j["verify_bounds"] is True
       and all(isinstance(j[k], int)
-              for k in ("verified_beyond_top", "verified_nominal_only", "verified_by_search",
+              for k in ("verified_first_ranked", "verified_beyond_top", "verified_nominal_only",
+                        "verified_by_search",
                         "none_verified")))
 sys.exit(0 if ok else 1)' "$dir/verified.out" || fail "verified report: $(cat "$dir/verified.out")"
 else

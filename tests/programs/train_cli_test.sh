@@ -95,5 +95,20 @@ assert r["supervised"]["start_labels"].endswith("g8.labels.jsonl")
 assert r["pool"]["seed"] == 8 and r["pool"]["count"] == 6
 PY
 
+# DQN from the supervised network: the run names its warm start; refused with --start-labels,
+# or from a file that is no model.
+"$train" --config "$dir/small.toml" --warm-start "$dir/s/model.bin" --generate 12 --seed 4 \
+  --steps 60 --checkpoints 60 --no-plots --out "$dir/w" 2> "$dir/w.err" ||
+  fail "the warm-started run exited $?: $(cat "$dir/w.err")"
+python3 - "$dir/w/run.json" << 'PY' || fail "run.json does not name the warm start"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["warm_start"]["model"].endswith("s/model.bin") and len(r["warm_start"]["model_id"]) == 12
+PY
+expect_usage_error "excludes" --warm-start "$dir/s/model.bin" --start-labels "$dir/g8.labels.jsonl" \
+  --generate 6 --seed 8 --out "$dir/x"
+printf 'not a model\n' > "$dir/broken.bin"
+expect_usage_error "broken.bin" --warm-start "$dir/broken.bin" --generate 6 --seed 8 --out "$dir/x"
+
 [ "$failures" -eq 0 ] && echo "train_cli: all checks passed"
 [ "$failures" -eq 0 ]

@@ -264,12 +264,14 @@ TEST(Baselines, TheVerifiedModelGivesTheBestRankedCommandThatKeepsSeparation) {
   EXPECT_EQ(verified.name(), "model-verified");
   ConflictEnvironment env = reference_environment(verified.actions());
   policy::QNetwork::Activations scratch;
+  std::size_t first_ranked = 0;
   for (const simulator::Scenario& s : generated()) {
     env.reset(s);
     const std::vector<policy::RankedAction> ranked =
         policy.rank(policy.encoder().encode(env.observations(), 0, 1), env.mask(), scratch);
     const std::size_t chosen = verified.decide(env);
     ASSERT_FALSE(ranked.empty());
+    if (chosen == ranked.front().index) ++first_ranked;
     EXPECT_TRUE(env.verdict_if(chosen, Verification::kPerformanceBounds).separated) << s.id;
     for (const policy::RankedAction& r : ranked) {
       if (r.index == chosen) break;
@@ -279,6 +281,7 @@ TEST(Baselines, TheVerifiedModelGivesTheBestRankedCommandThatKeepsSeparation) {
     EXPECT_EQ(env.step(chosen).outcome, PeriodOutcome::kSuccess) << s.id;
   }
   EXPECT_EQ(verified.none_verified(), 0u);
+  EXPECT_EQ(verified.first_ranked(), first_ranked);
 
   ModelDecider raw(policy);
   EXPECT_EQ(raw.name(), "model");

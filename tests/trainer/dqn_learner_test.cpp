@@ -86,6 +86,36 @@ TEST(DqnLearner, TheSameSeedGivesTheSameNetworkBitForBit) {
   EXPECT_FALSE(runs[0][0].values == runs[2][0].values);
 }
 
+// A warm start: the run begins from the given network (its greedy policy before any update is
+// that network's), and a network of another shape is refused naming both.
+TEST(DqnLearner, AWarmStartBeginsFromTheGivenNetwork) {
+  const std::vector<simulator::Scenario> pool = head_on_pool(20, 3);
+  TrainingConfig config = reference_config();
+  config.learner.steps = 300;
+  config.learner.learning_starts = 50;
+  DqnLearner trained(config, 5);
+  trained.train(pool, {});
+  DqnLearner warm(config, 6);
+  DqnLearner cold(config, 6);
+  warm.start_from(trained.online());
+  EXPECT_TRUE(warm.online().to_tensors()[0].values == trained.online().to_tensors()[0].values);
+  EXPECT_FALSE(cold.online().to_tensors()[0].values == trained.online().to_tensors()[0].values);
+  warm.train(pool, {});
+  EXPECT_FALSE(warm.online().to_tensors()[0].values == trained.online().to_tensors()[0].values)
+      << "it learns on from there";
+
+  TrainingConfig narrow = config;
+  narrow.hidden1 = 32;
+  DqnLearner other(narrow, 5);
+  try {
+    warm.start_from(other.online());
+    FAIL() << "a 32-unit network was taken for a 64-unit one";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("-32-64-40"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-64-64-40"), std::string::npos) << e.what();
+  }
+}
+
 TEST(DqnLearner, ExplorationFallsLinearlyOverTheFirstTenthAsInSB2) {
   TrainingConfig config = reference_config();
   const DqnLearner learner(config, 1);

@@ -110,8 +110,9 @@ void print_summary(const nlohmann::json& j) {
   if (!j["verify_top"].is_null())
     line("verified", "top " + j["verify_top"].dump() +
                          (j["verify_bounds"].get<bool>() ? " at the performance bounds" : "") +
-                         "; " + j["verified_beyond_top"].dump() + " decisions found beyond them, " +
-                         j["verified_nominal_only"].dump() +
+                         "; of the decisions " + j["verified_first_ranked"].dump() +
+                         " with the first-ranked command, " + j["verified_beyond_top"].dump() +
+                         " found beyond the top, " + j["verified_nominal_only"].dump() +
                          " verified on the nominal model only, " + j["verified_by_search"].dump() +
                          " found by the search, " + j["none_verified"].dump() +
                          " with nothing found (no command); a check p50 " +
@@ -194,6 +195,7 @@ int run_eval(const EvalOptions& o) {
   if (verified != nullptr && o.verify_top > 0) {
     report.verify_top = o.verify_top;
     report.verify_bounds = o.verify_bounds;
+    report.verified_first_ranked = verified->first_ranked();
     report.verified_beyond_top = verified->beyond_top();
     report.verified_nominal_only = verified->nominal_only();
     report.verified_by_search = verified->found_by_search();

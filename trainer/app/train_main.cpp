@@ -41,6 +41,11 @@ int program(CLI::App& app, int argc, char** argv) {
       "labels of the pool (a resolving or failing action's exact return, an open one's "
       "--open-target)");
   labels->excludes(steps);
+  app.add_option("--warm-start", o.warm_start,
+                 "DQN from this model file's network (e.g. one atc-train --start-labels made) "
+                 "instead of a fresh one; its shape and action table must be the configuration's")
+      ->check(CLI::ExistingFile)
+      ->excludes(labels);
   app.add_option("--epochs", o.epochs, "with --start-labels: passes over the pool (default 30)")
       ->check(CLI::PositiveNumber)
       ->needs(labels);

@@ -57,13 +57,29 @@ int run_training(const TrainOptions& o) {
   const ScenarioPool pool = training_pool(o);
 
   DqnLearner learner(config, o.seed);
+  nlohmann::json warm_start = nullptr;
+  if (!o.warm_start.empty()) {
+    const atc::policy::Policy start = atc::policy::Policy::load(o.warm_start);
+    if (start.actions().name() != action_table_of(config).name())
+      throw atc::common::InputError("--warm-start " + o.warm_start + ": action table " +
+                                    start.actions().name() + ", the configuration's is " +
+                                    action_table_of(config).name());
+    try {
+      learner.start_from(start.network());
+    } catch (const std::invalid_argument& e) {
+      throw atc::common::InputError("--warm-start " + o.warm_start + ": " + e.what());
+    }
+    warm_start = {{"model", o.warm_start},
+                  {"model_id", atc::policy::model_id_of_file(o.warm_start)}};
+  }
   nlohmann::json training{{"config", to_json(config)},
                           {"config_hash", config_hash(config)},
                           {"seeds", learner.seeds().to_json()},
                           {"steps", config.learner.steps},
                           {"git_revision", ATC_GIT_REVISION},
                           {"program", std::string("atc-train ") + ATC_VERSION},
-                          {"pool", describe(pool)}};
+                          {"pool", describe(pool)},
+                          {"warm_start", warm_start}};
   {
     // The resolved configuration, seeds and revision, written before training starts.
     std::ofstream run(o.out + "/run.json");

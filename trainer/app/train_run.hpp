@@ -22,6 +22,8 @@ struct TrainOptions {
   std::string out;
   std::vector<long> checkpoints;
   bool no_plots = false;
+  /// DQN from this model file's network instead of a fresh one.
+  std::string warm_start;
   /// Supervised on start-state labels instead of DQN (supervised_run.cpp).
   std::string start_labels;
   long epochs = 30;

@@ -50,6 +50,7 @@ std::size_t ModelDecider::decide(ConflictEnvironment& env) {
     return std::nullopt;
   };
   std::optional<std::size_t> chosen = first_verified(verification_);
+  if (chosen && *chosen == ranked.front().index) ++first_ranked_;
   if (!chosen && verification_ != Verification::kNominal) {
     chosen = first_verified(Verification::kNominal);
     if (chosen) ++nominal_only_;

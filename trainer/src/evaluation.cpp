@@ -311,6 +311,7 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
   j["noise"] = r.noise;
   j["perturb"] = r.perturb;
   j["verify_top"] = or_null(r.verify_top);
+  j["verified_first_ranked"] = or_null(r.verified_first_ranked);
   j["verified_beyond_top"] = or_null(r.verified_beyond_top);
   j["verified_nominal_only"] = or_null(r.verified_nominal_only);
   j["verified_by_search"] = or_null(r.verified_by_search);

@@ -73,6 +73,8 @@ class ModelDecider : public Decider {
   /// found (no command given).
   std::size_t beyond_top() const { return beyond_top_; }
   std::size_t found_by_search() const { return found_by_search_; }
+  /// Verified mode: decisions whose first-ranked command verified (as `verification` checks).
+  std::size_t first_ranked() const { return first_ranked_; }
   /// Wall time of each command's check (verdict_if), microseconds.
   const std::vector<double>& verification_us() const { return verification_us_; }
   std::size_t nominal_only() const { return nominal_only_; }
@@ -86,6 +88,7 @@ class ModelDecider : public Decider {
   policy::QNetwork::Activations scratch_;
   std::vector<double> decision_us_, verification_us_;
   std::size_t beyond_top_ = 0, nominal_only_ = 0, found_by_search_ = 0, none_verified_ = 0;
+  std::size_t first_ranked_ = 0;
 };
 
 /// Never gives a command (output 0, A's "no command").

@@ -61,6 +61,11 @@ class DqnLearner {
   /// @throws std::invalid_argument for an empty pool; EnvironmentError for a bad scenario.
   void train(const std::vector<simulator::Scenario>& pool, const Callbacks& callbacks);
 
+  /// Starts from `network` instead of the Glorot initialisation (a warm start, e.g. from
+  /// atc-train --start-labels): the online and the target network become it, Adam starts anew.
+  /// Call before train(). @throws std::invalid_argument when its shape is not the
+  /// configuration's (both named).
+  void start_from(const policy::QNetwork& network);
   /// The online network with the configuration's action table; `training` goes in the header.
   policy::Policy policy(nlohmann::json training) const;
   const policy::QNetwork& online() const { return online_; }

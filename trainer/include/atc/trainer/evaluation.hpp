@@ -89,8 +89,8 @@ struct EvaluationReport {
   std::optional<std::string> model_id;  ///< set by the caller for a model
   /// Set by the caller for a model-verified decider (ModelDecider): its k, the decisions found
   /// beyond the k best, verified on the nominal model only, with none verified; how it verifies.
-  std::optional<std::size_t> verify_top, verified_beyond_top, verified_nominal_only,
-      verified_by_search, none_verified;
+  std::optional<std::size_t> verify_top, verified_first_ranked, verified_beyond_top,
+      verified_nominal_only, verified_by_search, none_verified;
   bool verify_bounds = false;           ///< verified at the performance bounds (Verification)
   std::vector<double> verification_us;  ///< each command's check, microseconds
   std::size_t scenarios = 0, solved = 0;
