@@ -38,5 +38,28 @@ head -c 4 "$dir/out/sensitivity/learning_rate_reward.png" 2> /dev/null | grep -q
 python3 "$root/trainer/plots/summary.py" "$dir/out" > "$dir/summary.md" || fail "summary.py exited $?"
 grep -q "^| rules | 3 | " "$dir/summary.md" || fail "the summary has no rules row: $(cat "$dir/summary.md")"
 
+# What each policy asks of the controller, paired on the same scenarios.
+"$eval_bin" --policy search --generate 3 --seed 5 --out "$dir/search-episodes.json" \
+  > /dev/null 2>&1 || fail "atc-eval search exited $?"
+python3 "$root/trainer/plots/controller_metrics.py" "$dir/out/designed/model-episodes.json" \
+  "$dir/search-episodes.json" > "$dir/controller.md" || fail "controller_metrics.py exited $?"
+grep -q "^| $dir/search-episodes.json | search | [0-3] / 3 | " "$dir/controller.md" &&
+  grep -q "^| $dir/search-episodes.json | level_change_m | " "$dir/controller.md" ||
+  fail "controller metrics: $(cat "$dir/controller.md")"
+python3 "$root/trainer/plots/controller_metrics.py" "$dir/out/designed/model.json" \
+  > /dev/null 2>&1 && fail "a report without episodes was taken"
+# The signed-rank test against a hand count: ranks 1..6, W+ = 15, z = 4.5 / sqrt(22.75).
+python3 -c '
+import math, sys
+sys.path.insert(0, sys.argv[1])
+from controller_metrics import wilcoxon
+n, w, z, p = wilcoxon([1, 2, 0, 3, 4, 5, -6])
+assert (n, w) == (6, 15.0) and abs(z - 4.5 / math.sqrt(22.75)) < 1e-12, (n, w, z)
+assert abs(p - math.erfc(z / math.sqrt(2))) < 1e-12
+n, w, z, p = wilcoxon([2, -2, 2, 2])  # one tie group of 4: variance 7.5 - 60 / 48
+assert (n, w) == (4, 7.5) and abs(z - (7.5 - 5) / math.sqrt(7.5 - 60 / 48)) < 1e-12, z
+assert wilcoxon([0, 0]) is None
+' "$root/trainer/plots" || fail "the signed-rank test"
+
 [ "$failures" -eq 0 ] && echo "reproduce_plots: all checks passed"
 [ "$failures" -eq 0 ]

@@ -245,15 +245,15 @@ void DqnLearner::train(const std::vector<simulator::Scenario>& pool, const Callb
 }
 
 void DqnLearner::start_from(const policy::QNetwork& network) {
-  const policy::QNetworkShape want = network_shape_of(config_), got = network.shape();
-  if (!(got == want))
-    throw std::invalid_argument("the warm start's network is " + std::to_string(got.inputs) + "-" +
-                                std::to_string(got.hidden1) + "-" + std::to_string(got.hidden2) +
-                                "-" + std::to_string(got.outputs) +
-                                (got.dueling ? " dueling" : "") + ", the configuration's " +
-                                std::to_string(want.inputs) + "-" + std::to_string(want.hidden1) +
-                                "-" + std::to_string(want.hidden2) + "-" +
-                                std::to_string(want.outputs) + (want.dueling ? " dueling" : ""));
+  const auto text = [](const policy::QNetworkShape& s) {
+    return std::to_string(s.inputs) + "-" + std::to_string(s.hidden1) + "-" +
+           std::to_string(s.hidden2) + "-" + std::to_string(s.outputs) +
+           (s.dueling ? " dueling" : "");
+  };
+  const policy::QNetworkShape want = network_shape_of(config_);
+  if (!(network.shape() == want))
+    throw std::invalid_argument("the warm start's network is " + text(network.shape()) +
+                                ", the configuration's " + text(want));
   online_ = network;
   target_ = network;
   adam_ = Adam(online_, config_.learner.adam);
