@@ -78,7 +78,7 @@ TEST(ProgressPacer, ASampleWaitsForTheConsumerOrGoesOnceItHasProcessedEverything
 // A consumer whose progress stops (it rejected the last sample sent): after the stall time the
 // next sample goes anyway, and is counted.
 TEST(ProgressPacer, AStalledConsumerIsPassedAfterTheStallTime) {
-  const int domain = domain_id(kProgressPacer);
+  const int domain = domain_id(kProgressPacerStall);
   Participant publisher(local_options(domain));
   ProgressPacer pacer(publisher, {{"consumer"}, 1.0, 0.3}, [] { return false; });
   Consumer consumer(domain);

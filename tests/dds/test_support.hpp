@@ -75,7 +75,10 @@ enum DomainOffset : int {
   kShadowRun = 57,       ///< tests/programs/shadow_run_test.sh: atc-shadow run's domain
   kShadowCli = 58,       ///< tests/programs/shadow_cli_test.sh: a run refused by the gateway
   kReplayPaced = 59,     ///< atc-replay --paced-by a consumer keeping one sample per instance
-  kOffsetsEnd = 60,      ///< one past the last: a run's base owns 73 ids (tests/CMakeLists.txt)
+  /// dds::ProgressPacer against a stalled consumer: not kProgressPacer's domain, whose test ctest
+  /// may run at the same time (its consumer's progress moved this pacer's)
+  kProgressPacerStall = 60,
+  kOffsetsEnd = 61,  ///< one past the last: a run's base owns 73 ids (tests/CMakeLists.txt)
 
 };
 
