@@ -143,7 +143,7 @@ TEST(StartLabels, ABrokenFileIsRefusedNamingItsLine) {
   const std::string not_json = with_line_3("{\"id\": ");
   EXPECT_NE(not_json.find(path + ":3:"), std::string::npos) << not_json;
   std::string letter = lines[2];
-  letter.replace(letter.find("\"outcomes\":\"") + 12, 1, "x");
+  letter.replace(letter.find(R"("outcomes":")") + 12, 1, "x");
   const std::string bad_letter = with_line_3(letter);
   EXPECT_NE(bad_letter.find("outcome 'x'"), std::string::npos) << bad_letter;
   const std::string missing = with_line_3(lines[3]);  // the third scenario where the second was

@@ -109,7 +109,7 @@ void StartLabelLearner::train(const std::vector<StartSample>& samples,
         for (std::size_t a = 0; a < s.mask.size(); ++a) {
           if (!s.mask[a]) continue;
           const auto i = static_cast<Eigen::Index>(a);
-          const double error = static_cast<double>(act.q[i] - s.targets[i]);
+          const auto error = static_cast<double>(act.q[i] - s.targets[i]);
           loss += huber(error, l.huber_delta);
           ++terms;
           dloss_dq[i] = static_cast<float>(huber_derivative(error, l.huber_delta) /

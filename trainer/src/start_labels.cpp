@@ -41,7 +41,7 @@ StartLabel parse_label(const nlohmann::json& j, std::size_t actions, const std::
   StartLabel label;
   if (!j.is_object() || !j.contains("id") || !j["id"].is_string() || !j.contains("outcomes") ||
       !j["outcomes"].is_string() || !j.contains("rewards") || !j["rewards"].is_array())
-    fail(path, line, "not a label: expected {\"id\", \"outcomes\", \"rewards\"}");
+    fail(path, line, R"(not a label: expected {"id", "outcomes", "rewards"})");
   label.scenario_id = j["id"].get<std::string>();
   const auto letters = j["outcomes"].get<std::string>();
   if (letters.size() != actions || j["rewards"].size() != actions)

@@ -45,7 +45,8 @@ struct StartLabel {
 };
 
 /// A pool's labels and what they were made under.
-struct StartLabels {
+// nlohmann::json's destructor may allocate (it flattens nested values), hence the NOLINT.
+struct StartLabels {               // NOLINT(bugprone-exception-escape)
   nlohmann::json pool;             ///< describe() of the pool labelled (its digest included)
   nlohmann::json environment;      ///< the configuration's "environment" and "reward" tables
   std::size_t actions = 0;         ///< the action table's size
