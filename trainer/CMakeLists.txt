@@ -34,11 +34,11 @@ target_sources(atm_training PRIVATE
 target_sources(atm_training PRIVATE src/start_labels.cpp src/start_label_learner.cpp)
 
 # atc-eval: evaluates a policy or a baseline on scenarios (thin main over atm_training).
-atc_program(atc-eval SOURCES app/eval_main.cpp app/eval_run.cpp
+atc_program(atc-eval SOURCES app/eval_main.cpp app/eval_run.cpp app/pool_options.cpp
   LINK atm_training nlohmann_json::nlohmann_json)
 
 # atc-label: labels a pool's start states (thin main over atm_training).
-atc_program(atc-label SOURCES app/label_main.cpp LINK atm_training nlohmann_json::nlohmann_json)
+atc_program(atc-label SOURCES app/label_main.cpp app/pool_options.cpp LINK atm_training nlohmann_json::nlohmann_json)
 
 # atc-train: trains a policy (thin main; the run in train_run.cpp, the log, curves and plots in
 # training_outputs.cpp).

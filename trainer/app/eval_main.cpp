@@ -6,7 +6,6 @@
 
 #include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
-#include "atc/simulator/scenario_generator.hpp"
 #include "eval_run.hpp"
 
 namespace {
@@ -31,15 +30,7 @@ int program(CLI::App& app, int argc, char** argv) {
                      "a baseline instead of a model: noop, random, rules or search")
           ->check(CLI::IsMember({"noop", "random", "rules", "search"}));
   model->excludes(policy);
-  CLI::Option* scenarios =
-      app.add_option("--scenarios", o.scenarios, "scenario file (JSON Lines, ICD)");
-  CLI::Option* generate = app.add_option("--generate", o.generate, "generate N conflict scenarios")
-                              ->check(CLI::Range(std::size_t{1}, std::size_t{10000000}));
-  CLI::Option* seed =
-      app.add_option("--seed", o.seed, "seed of the generated scenarios (ids g<seed>_<index>)");
-  generate->needs(seed);
-  scenarios->excludes(generate);
-  app.add_flag("--plausible", o.plausible, atc::simulator::kPlausibleHelp)->needs(generate);
+  atc::trainer::app::add_pool_options(app, o.pool);
   app.add_flag("--json", o.json, "one JSON object on the last stdout line");
   app.add_flag("--noise", o.noise,
                "re-fly each solved episode with surveillance error: position sigma 40 m, altitude "

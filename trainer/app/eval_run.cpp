@@ -37,12 +37,6 @@ std::string default_model() {
   throw atc::common::InputError("no --model or --policy given and no model at " + looked);
 }
 
-ScenarioPool load_scenarios(const EvalOptions& o) {
-  if (!o.scenarios.empty()) return read_pool(o.scenarios);
-  if (o.generate) return generate_pool(*o.generate, *o.seed, o.plausible);
-  throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
-}
-
 void print_progress(const EvaluationProgress& p) {
   if (p.done % 50 != 0 && p.done != p.total) return;
   if (p.total < 50 && p.done != p.total) return;
@@ -159,7 +153,7 @@ int run_eval(const EvalOptions& o) {
     if (!out) throw atc::common::InputError("--out " + o.out + ": cannot be written");
   }
 
-  const ScenarioPool pool = load_scenarios(o);
+  const ScenarioPool pool = load_pool(o.pool);
   if (policy) {
     const nlohmann::json& training = policy->training();
     if (!training.is_object() || !training.contains("pool")) {

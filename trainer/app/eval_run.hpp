@@ -7,6 +7,7 @@
 #include <string>
 
 #include "atc/trainer/baselines.hpp"
+#include "pool_options.hpp"
 
 namespace atc::trainer::app {
 
@@ -14,10 +15,7 @@ namespace atc::trainer::app {
 struct EvalOptions {
   std::string model;
   std::string policy;
-  std::string scenarios;
-  std::optional<std::size_t> generate;
-  std::optional<std::uint64_t> seed;
-  bool plausible = false;
+  PoolOptions pool;
   bool json = false;
   bool noise = false;
   bool perturb = false;

@@ -13,8 +13,8 @@
 #include "atc/common/log.hpp"
 #include "atc/common/program.hpp"
 #include "atc/git_revision.hpp"
-#include "atc/simulator/scenario_generator.hpp"
 #include "atc/trainer/start_labels.hpp"
+#include "pool_options.hpp"
 
 namespace {
 
@@ -27,10 +27,7 @@ constexpr std::string_view kAbout =
     "under";
 
 struct Options {
-  std::string scenarios;
-  std::optional<std::size_t> generate;
-  std::optional<std::uint64_t> seed;
-  bool plausible = false;
+  atc::trainer::app::PoolOptions pool;
   std::string config;
   std::string out;
   unsigned threads = 0;
@@ -39,10 +36,10 @@ struct Options {
 
 int run(const Options& o) {
   using atc::trainer::ScenarioPool;
-  if (o.scenarios.empty() && !o.generate)
+  if (o.pool.scenarios.empty() && !o.pool.generate)
     throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
   const std::string out =
-      !o.out.empty() ? o.out : (o.scenarios.empty() ? "" : o.scenarios + ".labels.jsonl");
+      !o.out.empty() ? o.out : (o.pool.scenarios.empty() ? "" : o.pool.scenarios + ".labels.jsonl");
   if (out.empty()) throw atc::common::UsageError("a generated pool needs --out FILE");
   const atc::trainer::TrainingConfig config = o.config.empty()
                                                   ? atc::trainer::reference_config()
@@ -50,9 +47,7 @@ int run(const Options& o) {
   // Refused before the labelling, not after it.
   if (!std::ofstream(out, std::ios::app))
     throw atc::trainer::StartLabelsError(out + ": cannot be written");
-  const ScenarioPool pool = o.scenarios.empty()
-                                ? atc::trainer::generate_pool(*o.generate, *o.seed, o.plausible)
-                                : atc::trainer::read_pool(o.scenarios);
+  const ScenarioPool pool = atc::trainer::app::load_pool(o.pool);
   const auto started = std::chrono::steady_clock::now();
   const auto progress = [&](std::size_t done, std::size_t total) {
     if (done % 500 != 0 && done != total) return;
@@ -85,15 +80,7 @@ int run(const Options& o) {
 // Declares the options, parses them, runs.
 int program(CLI::App& app, int argc, char** argv) {
   Options o;
-  CLI::Option* scenarios =
-      app.add_option("--scenarios", o.scenarios, "scenario file (JSON Lines, ICD)");
-  CLI::Option* generate = app.add_option("--generate", o.generate, "generate N conflict scenarios")
-                              ->check(CLI::Range(std::size_t{1}, std::size_t{10000000}));
-  CLI::Option* seed =
-      app.add_option("--seed", o.seed, "seed of the generated scenarios (ids g<seed>_<index>)");
-  generate->needs(seed);
-  scenarios->excludes(generate);
-  app.add_flag("--plausible", o.plausible, atc::simulator::kPlausibleHelp)->needs(generate);
+  atc::trainer::app::add_pool_options(app, o.pool);
   app.add_option("--config", o.config,
                  "training configuration (TOML) whose decision process labels (default: the "
                  "reference profile)");
