@@ -36,8 +36,7 @@ struct Options {
 
 int run(const Options& o) {
   using atc::trainer::ScenarioPool;
-  if (o.pool.scenarios.empty() && !o.pool.generate)
-    throw atc::common::UsageError("give --scenarios FILE or --generate N --seed S");
+  atc::trainer::app::require_pool(o.pool);  // before --out is worked out from it
   const std::string out =
       !o.out.empty() ? o.out : (o.pool.scenarios.empty() ? "" : o.pool.scenarios + ".labels.jsonl");
   if (out.empty()) throw atc::common::UsageError("a generated pool needs --out FILE");

@@ -18,10 +18,15 @@ void add_pool_options(CLI::App& app, PoolOptions& o) {
   app.add_flag("--plausible", o.plausible, atc::simulator::kPlausibleHelp)->needs(generate);
 }
 
+void require_pool(const PoolOptions& o) {
+  if (o.scenarios.empty() && !o.generate)
+    throw common::UsageError("give --scenarios FILE or --generate N --seed S");
+}
+
 ScenarioPool load_pool(const PoolOptions& o) {
-  if (!o.scenarios.empty()) return read_pool(o.scenarios);
-  if (o.generate) return generate_pool(*o.generate, *o.seed, o.plausible);
-  throw common::UsageError("give --scenarios FILE or --generate N --seed S");
+  require_pool(o);
+  return o.scenarios.empty() ? generate_pool(*o.generate, *o.seed, o.plausible)
+                             : read_pool(o.scenarios);
 }
 
 }  // namespace atc::trainer::app

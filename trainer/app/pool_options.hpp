@@ -23,6 +23,9 @@ struct PoolOptions {
 /// --plausible needs --generate, --scenarios excludes --generate).
 void add_pool_options(CLI::App& app, PoolOptions& o);
 
+/// @throws common::UsageError when the options name no pool.
+void require_pool(const PoolOptions& o);
+
 /// The pool the options name. @throws common::UsageError when they name none; ScenarioPoolError
 /// for a bad scenario file.
 ScenarioPool load_pool(const PoolOptions& o);
