@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <mutex>
 #include <thread>
 
 #include "atc/dds/writer.hpp"
@@ -19,22 +20,51 @@ using namespace std::chrono_literals;
 constexpr std::int64_t kT0 = 1'533'099'600'000'000'000;  // 2018-08-01T05:00:00Z
 constexpr std::int64_t kS = 1'000'000'000;
 
-// A consumer that has processed its input through `through_ns`.
+// A consumer that has processed its input through `through_ns`. atm/health is best effort, so,
+// like the programs (once a second), it says so again every 100 ms until it is destroyed: one
+// sample lost at discovery would otherwise leave the pacer waiting for ever.
 class Consumer {
  public:
-  explicit Consumer(int domain) : participant_(local_options(domain)), health_(participant_) {}
+  explicit Consumer(int domain)
+      : participant_(local_options(domain)),
+        health_(participant_),
+        repeater_([this] { repeat(); }) {}
+  ~Consumer() {
+    stop_ = true;
+    repeater_.join();
+  }
+  Consumer(const Consumer&) = delete;
+  Consumer& operator=(const Consumer&) = delete;
+
   bool processed(std::int64_t through_ns) {
-    icd::ServiceHealth h;
-    h.instance = "consumer";
-    h.processed_through_ns = through_ns;
-    h.state = icd::HealthState::kRunning;
-    return health_.write(h).ok();
+    through_ns_ = through_ns;
+    return publish(through_ns);
   }
   bool wait_for_readers() { return health_.wait_for_readers(1, 5s); }
 
  private:
+  bool publish(std::int64_t through_ns) {
+    icd::ServiceHealth h;
+    h.instance = "consumer";
+    h.processed_through_ns = through_ns;
+    h.state = icd::HealthState::kRunning;
+    const std::lock_guard lock(write_mutex_);
+    return health_.write(h).ok();
+  }
+  void repeat() {
+    while (!stop_) {
+      std::this_thread::sleep_for(100ms);
+      if (const std::int64_t t = through_ns_; t != kNothingYet) publish(t);
+    }
+  }
+
+  static constexpr std::int64_t kNothingYet = -1;
   Participant participant_;
   Writer<icd::ServiceHealth> health_;
+  std::mutex write_mutex_;
+  std::atomic<std::int64_t> through_ns_{kNothingYet};
+  std::atomic<bool> stop_{false};
+  std::thread repeater_;
 };
 
 TEST(ProgressPacer, ASampleWaitsForTheConsumerOrGoesOnceItHasProcessedEverythingSent) {
