@@ -197,6 +197,8 @@ target_sources(atm_policy_tests PRIVATE
 target_sources(atm_policy_tests PRIVATE
   policy/action_table_test.cpp
   policy/grid_encoder_test.cpp
+  policy/relative_encoder_test.cpp
+  policy/set_q_network_test.cpp
   policy/q_network_test.cpp
   policy/policy_test.cpp
   policy/gradient_check_test.cpp

@@ -44,7 +44,9 @@ std::vector<ResolutionAdvisor::Candidate> ResolutionAdvisor::candidates(
   const bool urgent = picture.t_los_s - picture.t_s < settings_.urgent_below_s;
   if (policy_ != nullptr && !urgent && !picture.cluster) {
     basis = Basis::kDqn;
-    const policy::SparseState state = policy_->encoder().encode(picture.observations, 0, 1);
+    const policy::EncodedState state = policy_->encoder().encode(
+        {picture.observations,
+         {policy::intent_of(picture.pair[0].traffic), policy::intent_of(picture.pair[1].traffic)}});
     for (const policy::RankedAction& r : policy_->rank(state, mask, scratch_))
       if (r.action.command.kind != CommandKind::kNone) out.push_back({r.index, r.q});
     return out;

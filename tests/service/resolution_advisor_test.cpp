@@ -143,6 +143,30 @@ TEST(ResolutionAdvisor, TheShippedNetworksBestVerifiedCommandComesFirst) {
   }
 }
 
+TEST(ResolutionAdvisor, ARelativeModelIsAskedWithThePairsIntent) {
+  policy::QFunction net{policy::SetQNetwork(policy::SetQNetworkShape{})};
+  simulator::Rng rng(5);
+  net.initialise(rng);
+  const policy::Policy relative(policy::ActionTable::paper(), std::move(net));
+  const Traffic t(head_on({8900.0}));
+  const ConflictPicture p = t.picture();
+  ResolutionAdvisor advisor(&relative, unlimited());
+  const Advice advice = advised(advisor, p);
+  EXPECT_EQ(advice.basis, Basis::kDqn);
+  ASSERT_FALSE(advice.ranked.empty());
+  const std::vector<bool> all(40, true);
+  const auto q_with = [&](const std::array<policy::ReferenceIntent, 2>& intents) {
+    policy::QFunction::Activations act;
+    (void)relative.rank(relative.encoder().encode({p.observations, intents}), all, act);
+    return act.q;
+  };
+  const Eigen::VectorXf q =
+      q_with({policy::intent_of(p.pair[0].traffic), policy::intent_of(p.pair[1].traffic)});
+  for (const Resolution& r : advice.ranked)
+    EXPECT_FLOAT_EQ(r.q_value, q(static_cast<Eigen::Index>(r.action_index))) << r.text;
+  EXPECT_FALSE(q.isApprox(q_with({}), 1e-4F)) << "the intent is part of the state";
+}
+
 TEST(ResolutionAdvisor, WithoutAModelTheSearchGivesTheControllersFirstChoice) {
   const Traffic t(head_on());
   ResolutionAdvisor advisor(nullptr, unlimited());

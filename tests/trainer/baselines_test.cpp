@@ -248,9 +248,9 @@ TEST(Baselines, TheVerifiedModelGivesNoCommandWhenNothingVerifies) {
       ASSERT_FALSE(env.verdict_if(i).separated) << i;
     }
   }
-  policy::QNetwork::Activations scratch;
+  policy::QFunction::Activations scratch;
   const std::vector<policy::RankedAction> ranked =
-      policy.rank(policy.encoder().encode(env.observations(), 0, 1), env.mask(), scratch);
+      policy.rank(policy.encoder().encode(env.input()), env.mask(), scratch);
   ASSERT_FALSE(ranked.empty());
   ASSERT_NE(ranked.front().index, 0U) << "the network's best is a command";
   EXPECT_EQ(verified.decide(env), 0U);
@@ -263,12 +263,12 @@ TEST(Baselines, TheVerifiedModelGivesTheBestRankedCommandThatKeepsSeparation) {
   ModelDecider verified(policy, 3, Verification::kPerformanceBounds);
   EXPECT_EQ(verified.name(), "model-verified");
   ConflictEnvironment env = reference_environment(verified.actions());
-  policy::QNetwork::Activations scratch;
+  policy::QFunction::Activations scratch;
   std::size_t first_ranked = 0;
   for (const simulator::Scenario& s : generated()) {
     env.reset(s);
     const std::vector<policy::RankedAction> ranked =
-        policy.rank(policy.encoder().encode(env.observations(), 0, 1), env.mask(), scratch);
+        policy.rank(policy.encoder().encode(env.input()), env.mask(), scratch);
     const std::size_t chosen = verified.decide(env);
     ASSERT_FALSE(ranked.empty());
     if (chosen == ranked.front().index) ++first_ranked;

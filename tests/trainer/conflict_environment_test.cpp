@@ -105,6 +105,11 @@ TEST(ConflictEnvironment, MaskedActionsAreRefused) {
   EXPECT_THROW(env.step(env.actions().size()), std::invalid_argument);
 }
 
+// The environment's state now as the grid encoder gives it.
+policy::SparseState grid_state(const ConflictEnvironment& env) {
+  return std::get<policy::SparseState>(policy::StateEncoder().encode(env.input()));
+}
+
 TEST(ConflictEnvironment, GeneratedScenariosAreSolvableAndDeterministic) {
   simulator::ScenarioGenerator generator(7);
   ConflictEnvironment env = paper_environment();
@@ -112,7 +117,7 @@ TEST(ConflictEnvironment, GeneratedScenariosAreSolvableAndDeterministic) {
   for (std::size_t i = 0; i < 5; ++i) {
     const simulator::Scenario s = generator.generate(i);
     env.reset(s);
-    EXPECT_GT(env.state().index.size(), 16u);  // the pair and some neighbours are encoded
+    EXPECT_GT(grid_state(env).index.size(), 16u);  // the pair and some neighbours are encoded
     std::size_t chosen = env.actions().size();
     for (std::size_t a = 1; a < env.actions().size() && chosen == env.actions().size(); ++a)
       if (env.mask()[a] && env.verdict_if(a).separated) chosen = a;
@@ -121,12 +126,12 @@ TEST(ConflictEnvironment, GeneratedScenariosAreSolvableAndDeterministic) {
     EXPECT_EQ(first.outcome, PeriodOutcome::kSuccess) << s.id << " action " << chosen;
     solved += first.outcome == PeriodOutcome::kSuccess;
     env.reset(s);
-    const policy::SparseState before = env.state();
+    const policy::SparseState before = grid_state(env);
     const StepResult again = env.step(chosen);
     EXPECT_EQ(again.reward, first.reward);
     env.reset(s);
-    EXPECT_EQ(env.state().index, before.index);
-    EXPECT_EQ(env.state().value, before.value);
+    EXPECT_EQ(grid_state(env).index, before.index);
+    EXPECT_EQ(grid_state(env).value, before.value);
   }
   EXPECT_GE(solved, 4);
 }
@@ -138,13 +143,19 @@ TEST(ConflictEnvironment, RestoringASnapshotReplaysTheSameEpisode) {
   env.reset(s);
   env.step(0);
   const auto saved = env.snapshot();
-  const std::vector<float> values = env.state().value;
+  const std::vector<float> values = grid_state(env).value;
+  const policy::StateEncoder relative(policy::EncoderKind::kRelative);
+  const auto own_of_a = [&] {
+    return std::get<policy::RelativeState>(relative.encode(env.input())).views[0].own;
+  };
+  const std::vector<float> own = own_of_a();  // with A's intent
   StepResult r1;
   for (int k = 0; k < 4 && !env.done(); ++k) r1 = env.step(0);
   const double reward1 = env.episode_reward();
   env.restore(*saved);
   EXPECT_EQ(env.period(), 1);
-  EXPECT_EQ(env.state().value, values);
+  EXPECT_EQ(grid_state(env).value, values);
+  EXPECT_EQ(own_of_a(), own);
   for (int k = 0; k < 4 && !env.done(); ++k) env.step(0);
   EXPECT_DOUBLE_EQ(env.episode_reward(), reward1);
 }

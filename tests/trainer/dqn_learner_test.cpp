@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "atc/simulator/encounter.hpp"
@@ -38,11 +39,13 @@ std::vector<simulator::Scenario> head_on_pool(std::size_t n, std::uint64_t seed)
 /// Share of the scenarios the greedy policy solves.
 double greedy_success(const policy::Policy& policy, const std::vector<simulator::Scenario>& tests) {
   ConflictEnvironment env(policy.actions(), reference_config().environment);
-  policy::QNetwork::Activations scratch;
+  policy::QFunction::Activations scratch;
   int solved = 0;
   for (const simulator::Scenario& s : tests) {
     env.reset(s);
-    while (!env.done()) env.step(policy.rank(env.state(), env.mask(), scratch).front().index);
+    while (!env.done())
+      env.step(
+          policy.rank(policy.encoder().encode(env.input()), env.mask(), scratch).front().index);
     solved += env.outcome() == PeriodOutcome::kSuccess;
   }
   return static_cast<double>(solved) / static_cast<double>(tests.size());
@@ -88,6 +91,22 @@ TEST(DqnLearner, TheSameSeedGivesTheSameNetworkBitForBit) {
 
 // A warm start: the run begins from the given network (its greedy policy before any update is
 // that network's), and a network of another shape is refused naming both.
+TEST(DqnLearner, TheRelativeEncoderLearnsTheHeadOnEncounterIn5000Steps) {
+  const std::vector<simulator::Scenario> pool = head_on_pool(400, 1);
+  const std::vector<simulator::Scenario> tests = head_on_pool(100, 2);
+  TrainingConfig config = reference_config();
+  config.encoder = policy::EncoderKind::kRelative;
+  config.learner.steps = 5000;
+  DqnLearner learner(config, 11);
+  learner.train(pool, {});
+  const policy::Policy policy = learner.policy({});
+  EXPECT_EQ(policy.encoder().kind(), policy::EncoderKind::kRelative);
+  const double success = greedy_success(policy, tests);
+  std::printf("relative encoder, seed 11: %.0f %% of 100 held-out head-on encounters solved\n",
+              100.0 * success);
+  EXPECT_GE(success, 0.95);
+}
+
 TEST(DqnLearner, AWarmStartBeginsFromTheGivenNetwork) {
   const std::vector<simulator::Scenario> pool = head_on_pool(20, 3);
   TrainingConfig config = reference_config();
@@ -114,6 +133,63 @@ TEST(DqnLearner, AWarmStartBeginsFromTheGivenNetwork) {
     EXPECT_NE(std::string(e.what()).find("-32-64-40"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("-64-64-40"), std::string::npos) << e.what();
   }
+  TrainingConfig relative = config;
+  relative.encoder = policy::EncoderKind::kRelative;
+  DqnLearner set(relative, 5);
+  try {
+    warm.start_from(set.online());
+    FAIL() << "a relative network was taken for a grid one";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("relative"), std::string::npos) << e.what();
+  }
+}
+
+TEST(DqnLearner, LabelTargetsTeachTheValuesOfTheActionsNotTaken) {
+  // The relative encoder (seconds, not minutes), 1,500 steps on 30 head-on starts.
+  const std::vector<simulator::Scenario> pool = head_on_pool(30, 4);
+  TrainingConfig config = reference_config();
+  config.encoder = policy::EncoderKind::kRelative;
+  config.learner.steps = 1500;
+  config.learner.learning_starts = 100;
+  ScenarioPool labelled_pool;
+  labelled_pool.source = "file";
+  labelled_pool.scenarios = pool;
+  labelled_pool.digest = pool_digest(pool);
+  const StartLabels labels = label_start_states(labelled_pool, config, 1);
+  // Mean |Q - exact return| over the labelled (resolving or failing) actions at the starts.
+  const auto label_error = [&](const DqnLearner& learner) {
+    ConflictEnvironment env(action_table_of(config), config.environment);
+    const policy::StateEncoder encoder(config.encoder);
+    policy::QFunction::Activations act;
+    double sum = 0.0;
+    int n = 0;
+    for (std::size_t i = 0; i < pool.size(); ++i) {
+      env.reset(pool[i]);
+      learner.online().forward(encoder.encode(env.input()), act);
+      for (std::size_t a = 0; a < labels.labels[i].outcomes.size(); ++a) {
+        const StartOutcome o = labels.labels[i].outcomes[a];
+        if (o != StartOutcome::kResolves && o != StartOutcome::kLoss) continue;
+        sum += std::abs(static_cast<double>(act.q[static_cast<Eigen::Index>(a)]) -
+                        labels.labels[i].rewards[a]);
+        ++n;
+      }
+    }
+    return sum / n;
+  };
+  DqnLearner plain(config, 7), labelled(config, 7);
+  labelled.use_start_labels(labels);
+  plain.train(pool, {});
+  labelled.train(pool, {});
+  const double without = label_error(plain), with = label_error(labelled);
+  std::printf("mean |Q - return| at the starts: %.3f without label targets, %.3f with\n", without,
+              with);
+  EXPECT_LT(with, 0.5 * without);
+
+  StartLabels other = labels;
+  other.labels[3].scenario_id = "elsewhere";
+  DqnLearner mismatched(config, 7);
+  mismatched.use_start_labels(other);
+  EXPECT_THROW(mismatched.train(pool, {}), std::invalid_argument);
 }
 
 TEST(DqnLearner, ExplorationFallsLinearlyOverTheFirstTenthAsInSB2) {

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+
+#include "atc/policy/q_network.hpp"
 
 namespace atc::trainer {
 namespace {
@@ -55,8 +58,8 @@ TEST(Adam, FirstStepMovesEachParameterByTheLearningRateAgainstItsGradient) {
   g.layers[0].rows = {4};
   g.layers[0].row_values = {Eigen::VectorXf::LinSpaced(6, -3.0f, 2.0f)};
   g.layers[2].weights.setConstant(-0.01f);
-  Adam adam(net);
-  adam.step(net, g);
+  Adam adam(std::as_const(net).layers());
+  adam.step(net.layers(), g);
   // TF Adam, step 1: lr sqrt(1 - b2) / (1 - b1) (1 - b1) g / (sqrt(1 - b2) |g| + eps) = lr sign(g).
   const float delta = net.layers()[0]->weights(4, 0) - before.layers()[0]->weights(4, 0);
   EXPECT_NEAR(delta, 5e-4f, 1e-8f);  // g = -3: moves up by lr
@@ -64,7 +67,7 @@ TEST(Adam, FirstStepMovesEachParameterByTheLearningRateAgainstItsGradient) {
   EXPECT_EQ(net.layers()[0]->weights(5, 0), before.layers()[0]->weights(5, 0));  // untouched row
   // Step 2 without gradient on row 4: TF's dense Adam keeps moving it with its momentum.
   const float after_one = net.layers()[0]->weights(4, 0);
-  adam.step(net, net.zero_gradients());
+  adam.step(net.layers(), net.zero_gradients());
   // m2 = b1 m1 = 0.9 x 0.1 x -3, v2 = b2 v1 = 0.999 x 0.001 x 9, lr_t = lr sqrt(1 - b2^2) / (1 -
   // b1^2).
   const double m2 = 0.9 * 0.1 * -3.0, v2 = 0.999 * 0.001 * 9.0;
@@ -76,7 +79,7 @@ TEST(Adam, FirstStepMovesEachParameterByTheLearningRateAgainstItsGradient) {
 
 TEST(Adam, HuberRegressionOfQValuesConverges) {
   policy::QNetwork net = tiny(3);
-  Adam adam(net, {1e-2, 0.9, 0.999, 1e-8});
+  Adam adam(std::as_const(net).layers(), {1e-2, 0.9, 0.999, 1e-8});
   const std::vector<policy::SparseState> states{state_of({1, 5, 17}, {1.0f, 0.5f, 0.2f}),
                                                 state_of({2, 5, 11}, {0.3f, 0.9f, 0.7f})};
   const std::vector<Eigen::Vector3f> targets{{1.0f, -0.5f, 2.0f}, {0.2f, 1.5f, -1.0f}};
@@ -101,7 +104,7 @@ TEST(Adam, HuberRegressionOfQValuesConverges) {
       net.backward(states[i], act, d, g);
     }
     clip_each_tensor(g, 10.0);
-    adam.step(net, g);
+    adam.step(net.layers(), g);
   }
   EXPECT_LT(total_loss(), start / 100.0) << start;
 }

@@ -11,8 +11,7 @@ namespace {
 Transition numbered(std::size_t n) {
   Transition t;
   t.action = n;
-  t.state.index = {static_cast<std::uint32_t>(n % 64000)};
-  t.state.value = {0.5f};
+  t.state = policy::SparseState{{static_cast<std::uint32_t>(n % 64000)}, {0.5f}};
   return t;
 }
 
@@ -45,13 +44,30 @@ TEST(ReplayBuffer, StatesStaySparse) {
   ReplayBuffer replay(50);
   for (std::size_t n = 0; n < 50; ++n) {
     Transition t = numbered(n);
-    t.state.index.assign(240, 1);
-    t.state.value.assign(240, 0.5f);
+    t.state =
+        policy::SparseState{std::vector<std::uint32_t>(240, 1), std::vector<float>(240, 0.5f)};
     t.next_state = t.state;
     replay.push(std::move(t));
   }
   // 50 transitions of two 240-entry states: 50 x 2 x 240 x 8 bytes, not 50 x 2 x 256 KB.
   EXPECT_EQ(replay.state_bytes(), 50u * 2u * 240u * 8u);
+}
+
+TEST(ReplayBuffer, CountsTheBytesOfRelativeStates) {
+  ReplayBuffer replay(10);
+  policy::RelativeState s;
+  for (policy::RelativeView& v : s.views) {
+    v.own.assign(8, 0.0f);
+    v.elements.assign(std::size_t{3} * 13, 0.0f);
+    v.own.shrink_to_fit();
+    v.elements.shrink_to_fit();
+  }
+  Transition t;
+  t.state = s;
+  t.next_state = s;
+  replay.push(t);
+  // Two states of two views, each 8 own + 39 element floats.
+  EXPECT_EQ(replay.state_bytes(), 2u * 2u * (8u + 39u) * 4u);
 }
 
 }  // namespace

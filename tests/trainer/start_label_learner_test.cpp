@@ -83,7 +83,7 @@ TEST(StartLabelLearner, TheNetworkLearnsWhichActionsResolveAtTheStart) {
 
   StartLabelLearner again(config, 5);
   again.train(samples, settings);
-  policy::QNetwork::Activations x, y;
+  policy::QFunction::Activations x, y;
   learner.network().forward(samples[0].state, x);
   again.network().forward(samples[0].state, y);
   EXPECT_EQ(x.q, y.q);

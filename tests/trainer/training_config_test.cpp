@@ -43,7 +43,28 @@ TEST(TrainingConfig, TheReferenceProfileIsTheStableBaselines2ReadingOfTable3) {
   EXPECT_DOUBLE_EQ(c.environment.period_s, 60.0);
   EXPECT_DOUBLE_EQ(c.environment.reward.p_fail, -100.0);
   EXPECT_NEAR(c.environment.reward.v_max_mps, simulator::kt_to_mps(30.0), 1e-12);
-  EXPECT_EQ(network_shape_of(c).outputs, 40u);
+  EXPECT_EQ(c.encoder, policy::EncoderKind::kGrid);
+  const policy::QFunction net = network_of(c);
+  ASSERT_NE(net.grid(), nullptr);
+  EXPECT_EQ(net.grid()->shape().inputs, 64000u);
+  EXPECT_EQ(net.outputs(), 40u);
+}
+
+TEST(TrainingConfig, TheRelativeEncoderTakesItsElementLayersFromSetHidden) {
+  const TrainingConfig c = parse_training_config(
+      "[network]\nencoder = \"relative\"\nset_hidden = [32, 16]\nhidden = [48, 24]\n", "t.toml",
+      reference_config());
+  EXPECT_EQ(c.encoder, policy::EncoderKind::kRelative);
+  const policy::QFunction net = network_of(c);
+  ASSERT_NE(net.relative(), nullptr);
+  const policy::SetQNetworkShape& s = net.relative()->shape();
+  EXPECT_EQ(s.set_hidden1, 32u);
+  EXPECT_EQ(s.set_hidden2, 16u);
+  EXPECT_EQ(s.hidden1, 48u);
+  EXPECT_EQ(s.hidden2, 24u);
+  EXPECT_EQ(s.outputs, 40u);
+  EXPECT_NE(config_hash(c), config_hash(reference_config()));
+  EXPECT_EQ(to_json(c).at("network").at("encoder"), "relative");
 }
 
 TEST(TrainingConfig, AFileChangesOnlyTheKeysItSets) {
@@ -81,6 +102,10 @@ TEST(TrainingConfig, ErrorsNameTheLineAndTheKey) {
             "t.toml:2: learner.prioritized_replay.alpha = -1: must be 0 to 1");
   EXPECT_EQ(error_of("[reward]\nv_min_kt = 40\n"),
             "t.toml:2: reward.v_min_kt = 40 must be below reward.v_max_kt = 30");
+  EXPECT_EQ(error_of("[network]\nencoder = \"egocentric\"\n"),
+            "t.toml:2: network.encoder = \"egocentric\": must be one of grid, relative");
+  EXPECT_EQ(error_of("[network]\nencoder = \"relative\"\ndueling = true\n"),
+            "t.toml:3: network.dueling is for the grid encoder only");
   EXPECT_EQ(error_of("[learner]\nn_step = 3\n[learner.prioritized_replay]\nenabled = true\n"),
             "t.toml:2: learner.n_step > 1 with prioritised replay is not supported: choose one");
 }

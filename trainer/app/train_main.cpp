@@ -46,6 +46,12 @@ int program(CLI::App& app, int argc, char** argv) {
                  "instead of a fresh one; its shape and action table must be the configuration's")
       ->check(CLI::ExistingFile)
       ->excludes(labels);
+  app.add_option("--label-targets", o.label_targets,
+                 "DQN with label targets: at each scenario's start every action that atc-label's "
+                 "labels of the pool say resolves or fails is also regressed on its exact return, "
+                 "beside the TD target of the action taken")
+      ->check(CLI::ExistingFile)
+      ->excludes(labels);
   app.add_option("--epochs", o.epochs, "with --start-labels: passes over the pool (default 30)")
       ->check(CLI::PositiveNumber)
       ->needs(labels);

@@ -14,6 +14,7 @@
 #include "atc/policy/model_file.hpp"
 #include "atc/trainer/dqn_learner.hpp"
 #include "atc/trainer/scenario_pool.hpp"
+#include "atc/trainer/start_labels.hpp"
 #include "atc/trainer/training_config.hpp"
 #include "training_outputs.hpp"
 
@@ -72,6 +73,11 @@ int run_training(const TrainOptions& o) {
     warm_start = {{"model", o.warm_start},
                   {"model_id", atc::policy::model_id_of_file(o.warm_start)}};
   }
+  nlohmann::json label_targets = nullptr;
+  if (!o.label_targets.empty()) {
+    learner.use_start_labels(read_start_labels(o.label_targets, pool, config));
+    label_targets = {{"start_labels", o.label_targets}};
+  }
   nlohmann::json training{{"config", to_json(config)},
                           {"config_hash", config_hash(config)},
                           {"seeds", learner.seeds().to_json()},
@@ -79,7 +85,8 @@ int run_training(const TrainOptions& o) {
                           {"git_revision", ATC_GIT_REVISION},
                           {"program", std::string("atc-train ") + ATC_VERSION},
                           {"pool", describe(pool)},
-                          {"warm_start", warm_start}};
+                          {"warm_start", warm_start},
+                          {"label_targets", label_targets}};
   {
     // The resolved configuration, seeds and revision, written before training starts.
     std::ofstream run(o.out + "/run.json");

@@ -24,6 +24,8 @@ struct TrainOptions {
   bool no_plots = false;
   /// DQN from this model file's network instead of a fresh one.
   std::string warm_start;
+  /// DQN with label targets at the scenarios' starts from this labels file.
+  std::string label_targets;
   /// Supervised on start-state labels instead of DQN (supervised_run.cpp).
   std::string start_labels;
   long epochs = 30;

@@ -30,7 +30,7 @@ ModelDecider::~ModelDecider() = default;
 
 std::size_t ModelDecider::decide(ConflictEnvironment& env) {
   const auto t0 = std::chrono::steady_clock::now();
-  const policy::SparseState state = policy_->encoder().encode(env.observations(), 0, 1);
+  const policy::EncodedState state = policy_->encoder().encode(env.input());
   const std::vector<policy::RankedAction> ranked = policy_->rank(state, env.mask(), scratch_);
   const auto t1 = std::chrono::steady_clock::now();
   decision_us_.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());

@@ -213,7 +213,8 @@ void ConflictEnvironment::observe() {
                                             scenario_->aircraft[neighbour_index_[n]].type});
     }
   }
-  episode_.state = encoder_.encode(traffic, 0, 1);
+  for (std::size_t m = 0; m < 2; ++m)
+    episode_.intents[m] = policy::intent_of(episode_.observed_pair[m]);
   episode_.mask =
       actions_.feasible(episode_.observed_pair[0], episode_.observed_pair[1], settings_.band);
 }

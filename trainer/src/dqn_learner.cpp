@@ -2,8 +2,10 @@
 #include "atc/trainer/dqn_learner.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include "atc/trainer/prioritized_replay.hpp"
 
@@ -12,6 +14,27 @@ namespace atc::trainer {
 namespace {
 
 constexpr std::size_t kRecentEpisodes = 100;
+
+/// Start labels must be the pool's, scenario by scenario.
+void check_labels_match(const StartLabels& labels, const std::vector<simulator::Scenario>& pool) {
+  if (labels.labels.size() != pool.size())
+    throw std::invalid_argument(std::to_string(labels.labels.size()) + " start labels for " +
+                                std::to_string(pool.size()) + " scenarios");
+  for (std::size_t i = 0; i < pool.size(); ++i)
+    if (labels.labels[i].scenario_id != pool[i].id)
+      throw std::invalid_argument("start label " + std::to_string(i) + " is scenario " +
+                                  labels.labels[i].scenario_id + "'s, the pool's is " + pool[i].id);
+}
+
+/// Each action's return as its start label knows it: a resolving or failing action's exact
+/// return, NaN for the others (open, masked).
+std::vector<float> known_returns(const StartLabel& label) {
+  std::vector<float> out(label.outcomes.size(), std::numeric_limits<float>::quiet_NaN());
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (label.outcomes[k] == StartOutcome::kResolves || label.outcomes[k] == StartOutcome::kLoss)
+      out[k] = static_cast<float>(label.rewards[k]);
+  return out;
+}
 
 /// The feasible action with the largest value (the first of equals).
 std::size_t masked_argmax(const Eigen::VectorXf& q, const std::vector<bool>& mask) {
@@ -53,9 +76,10 @@ DqnLearner::DqnLearner(const TrainingConfig& config, std::uint64_t seed)
     : config_(config),
       seeds_(TrainingSeeds::from(seed)),
       actions_(action_table_of(config)),
-      online_(network_shape_of(config)),
-      target_(network_shape_of(config)),
-      adam_(online_, config.learner.adam),
+      encoder_(config.encoder),
+      online_(network_of(config)),
+      target_(online_),
+      adam_(std::as_const(online_).layers(), config.learner.adam),
       exploration_rng_(seeds_.exploration),
       replay_rng_(seeds_.replay),
       scenario_rng_(seeds_.scenarios),
@@ -84,7 +108,7 @@ double DqnLearner::epsilon_at(long step) const {
          fraction * (l.exploration_final_eps - l.exploration_initial_eps);
 }
 
-std::size_t DqnLearner::act(const policy::SparseState& state, const std::vector<bool>& mask,
+std::size_t DqnLearner::act(const policy::EncodedState& state, const std::vector<bool>& mask,
                             double epsilon, double* max_q) {
   online_.forward(state, act_);
   const std::size_t greedy = masked_argmax(act_.q, mask);
@@ -145,11 +169,19 @@ double DqnLearner::update(long step) {
     dloss_dq.setZero();
     dloss_dq[a] = static_cast<float>(weights[j] * huber_derivative(td, l.huber_delta) /
                                      static_cast<double>(batch));  // mean over the batch
+    for (std::size_t k = 0; k < t.known_returns.size(); ++k) {
+      const auto i = static_cast<Eigen::Index>(k);
+      if (i == a || std::isnan(t.known_returns[k])) continue;
+      const auto error = static_cast<double>(act_.q[i] - t.known_returns[k]);
+      loss += weights[j] * huber(error, l.huber_delta);
+      dloss_dq[i] = static_cast<float>(weights[j] * huber_derivative(error, l.huber_delta) /
+                                       static_cast<double>(batch));
+    }
     online_.backward(t.state, act_, dloss_dq, grads_);
     priorities[j] = std::abs(td) + l.prioritized_replay.epsilon;
   }
   clip_each_tensor(grads_, l.grad_norm_clipping);
-  adam_.step(online_, grads_);
+  adam_.step(online_.layers(), grads_);
   if (replay_->prioritized) replay_->prioritized->update(slots, priorities);
   return loss / static_cast<double>(batch);
 }
@@ -157,10 +189,12 @@ double DqnLearner::update(long step) {
 void DqnLearner::train(const std::vector<simulator::Scenario>& pool, const Callbacks& callbacks) {
   if (pool.empty()) throw std::invalid_argument("training needs at least one scenario");
   const LearnerSettings& l = config_.learner;
+  if (start_labels_) check_labels_match(*start_labels_, pool);
   ConflictEnvironment env(actions_, config_.environment);
   std::vector<std::size_t> order(pool.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::size_t next = order.size();
+  std::size_t scenario_index = 0;  // in the pool, of the episode flown
   const auto next_scenario = [&]() -> const simulator::Scenario& {
     if (next == order.size()) {  // a new pass: Fisher-Yates with the scenario stream
       for (std::size_t i = order.size() - 1; i > 0; --i)
@@ -168,16 +202,23 @@ void DqnLearner::train(const std::vector<simulator::Scenario>& pool, const Callb
                                 scenario_rng_, 0, static_cast<std::int64_t>(i)))]);
       next = 0;
     }
-    return pool[order[next++]];
+    scenario_index = order[next++];
+    return pool[scenario_index];
   };
 
   struct Pending {
-    policy::SparseState state;
+    policy::EncodedState state;
     std::size_t action;
     double reward;
+    std::vector<float> known_returns;
+  };
+  const auto known_returns_at_start = [&]() -> std::vector<float> {
+    if (!start_labels_ || env.period() != 0) return {};
+    return known_returns(start_labels_->labels[scenario_index]);
   };
   std::vector<Pending> pending;  // the last n steps of this episode (n-step returns)
   const auto n = static_cast<std::size_t>(l.n_step);
+  policy::EncodedState state, next_state;  // the environment's, encoded once per step
   const auto transition_from = [&](std::size_t first, bool done) {
     double reward = 0.0, discount = 1.0;
     for (std::size_t k = first; k < pending.size(); ++k) {
@@ -187,22 +228,25 @@ void DqnLearner::train(const std::vector<simulator::Scenario>& pool, const Callb
     return Transition{pending[first].state,
                       pending[first].action,
                       reward,
-                      env.state(),
+                      next_state,
                       env.mask(),
                       done,
-                      static_cast<int>(pending.size() - first)};
+                      static_cast<int>(pending.size() - first),
+                      pending[first].known_returns};
   };
 
   env.reset(next_scenario());
+  state = encoder_.encode(env.input());
   EpisodeRecord episode;
   double q_sum = 0.0, loss_sum = 0.0;
   int losses = 0;
   for (long step = 1; step <= l.steps; ++step) {
     const double epsilon = epsilon_at(step - 1);
     double max_q = 0.0;
-    const std::size_t action = act(env.state(), env.mask(), epsilon, &max_q);
-    pending.push_back({env.state(), action, 0.0});
+    const std::size_t action = act(state, env.mask(), epsilon, &max_q);
+    pending.push_back({state, action, 0.0, known_returns_at_start()});
     const StepResult r = env.step(action);
+    next_state = encoder_.encode(env.input());
     pending.back().reward = r.reward;
     steps_done_ = step;
     q_sum += max_q;
@@ -239,24 +283,29 @@ void DqnLearner::train(const std::vector<simulator::Scenario>& pool, const Callb
       q_sum = loss_sum = 0.0;
       losses = 0;
       env.reset(next_scenario());
+      next_state = encoder_.encode(env.input());
     }
+    state = std::move(next_state);
     if (callbacks.on_step) callbacks.on_step(step, *this);
   }
 }
 
-void DqnLearner::start_from(const policy::QNetwork& network) {
-  const auto text = [](const policy::QNetworkShape& s) {
-    return std::to_string(s.inputs) + "-" + std::to_string(s.hidden1) + "-" +
-           std::to_string(s.hidden2) + "-" + std::to_string(s.outputs) +
-           (s.dueling ? " dueling" : "");
-  };
-  const policy::QNetworkShape want = network_shape_of(config_);
-  if (!(network.shape() == want))
-    throw std::invalid_argument("the warm start's network is " + text(network.shape()) +
-                                ", the configuration's " + text(want));
+void DqnLearner::start_from(const policy::QFunction& network) {
+  const policy::QFunction want = network_of(config_);
+  if (!network.same_shape(want))
+    throw std::invalid_argument("the warm start's network is " + network.describe() +
+                                ", the configuration's " + want.describe());
   online_ = network;
   target_ = network;
-  adam_ = Adam(online_, config_.learner.adam);
+  adam_ = Adam(std::as_const(online_).layers(), config_.learner.adam);
+}
+
+void DqnLearner::use_start_labels(StartLabels labels) {
+  if (labels.actions != actions_.size())
+    throw std::invalid_argument("the start labels are for " + std::to_string(labels.actions) +
+                                " actions, the action table has " +
+                                std::to_string(actions_.size()));
+  start_labels_ = std::move(labels);
 }
 
 policy::Policy DqnLearner::policy(nlohmann::json training) const {

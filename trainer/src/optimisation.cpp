@@ -14,12 +14,12 @@ double huber_derivative(double x, double delta) {
   return std::abs(x) <= delta ? x : (x > 0 ? delta : -delta);
 }
 
-void clip_each_tensor(policy::QNetwork::Gradients& g, double max_norm) {
+void clip_each_tensor(policy::Gradients& g, double max_norm) {
   const auto clip = [&](double norm_squared, auto&& scale) {
     const double norm = std::sqrt(norm_squared);
     if (norm > max_norm) scale(static_cast<float>(max_norm / norm));
   };
-  for (policy::QNetwork::Gradients::Layer& l : g.layers) {
+  for (policy::Gradients::Layer& l : g.layers) {
     double w = 0.0;
     if (l.weights.size() > 0) {
       w = static_cast<double>(l.weights.squaredNorm());
@@ -34,8 +34,8 @@ void clip_each_tensor(policy::QNetwork::Gradients& g, double max_norm) {
   }
 }
 
-Adam::Adam(const policy::QNetwork& net, Settings settings) : s_(settings) {
-  for (const policy::DenseLayer* l : net.layers()) {
+Adam::Adam(const std::vector<const policy::DenseLayer*>& layers, Settings settings) : s_(settings) {
+  for (const policy::DenseLayer* l : layers) {
     m_w_.emplace_back(policy::RowMatrix::Zero(l->weights.rows(), l->weights.cols()));
     v_w_.emplace_back(policy::RowMatrix::Zero(l->weights.rows(), l->weights.cols()));
     m_b_.emplace_back(Eigen::VectorXf::Zero(l->bias.size()));
@@ -43,16 +43,15 @@ Adam::Adam(const policy::QNetwork& net, Settings settings) : s_(settings) {
   }
 }
 
-void Adam::step(policy::QNetwork& net, const policy::QNetwork::Gradients& g) {
+void Adam::step(const std::vector<policy::DenseLayer*>& layers, const policy::Gradients& g) {
   ++t_;
   const auto b1 = static_cast<float>(s_.beta1), b2 = static_cast<float>(s_.beta2);
   const auto t = static_cast<double>(t_);
   const auto lr_t = static_cast<float>(s_.learning_rate * std::sqrt(1.0 - std::pow(s_.beta2, t)) /
                                        (1.0 - std::pow(s_.beta1, t)));
   const auto eps = static_cast<float>(s_.epsilon);
-  const std::vector<policy::DenseLayer*> layers = net.layers();
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    const policy::QNetwork::Gradients::Layer& gl = g.layers[i];
+    const policy::Gradients::Layer& gl = g.layers[i];
     policy::RowMatrix& m = m_w_[i];
     policy::RowMatrix& v = v_w_[i];
     policy::RowMatrix& w = layers[i]->weights;

@@ -30,13 +30,22 @@ std::vector<std::size_t> ReplayBuffer::sample(std::size_t batch, simulator::Rng&
   return out;
 }
 
+namespace {
+
+std::size_t bytes_of(const policy::EncodedState& state) {
+  if (const auto* s = std::get_if<policy::SparseState>(&state))
+    return s->index.capacity() * sizeof(std::uint32_t) + s->value.capacity() * sizeof(float);
+  std::size_t bytes = 0;
+  for (const policy::RelativeView& v : std::get<policy::RelativeState>(state).views)
+    bytes += (v.own.capacity() + v.elements.capacity()) * sizeof(float);
+  return bytes;
+}
+
+}  // namespace
+
 std::size_t ReplayBuffer::state_bytes() const {
   std::size_t bytes = 0;
-  for (const Transition& t : items_) {
-    for (const policy::SparseState* s : {&t.state, &t.next_state}) {
-      bytes += s->index.capacity() * sizeof(std::uint32_t) + s->value.capacity() * sizeof(float);
-    }
-  }
+  for (const Transition& t : items_) bytes += bytes_of(t.state) + bytes_of(t.next_state);
   return bytes;
 }
 

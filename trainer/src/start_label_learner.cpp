@@ -17,8 +17,8 @@ Adam::Settings adam_settings(const TrainingConfig& config) {
   return s;
 }
 
-policy::QNetwork initialised(const TrainingConfig& config, std::uint64_t seed) {
-  policy::QNetwork net(network_shape_of(config));
+policy::QFunction initialised(const TrainingConfig& config, std::uint64_t seed) {
+  policy::QFunction net = network_of(config);
   simulator::Rng rng(simulator::derive_seed(seed, "network-init"));
   net.initialise(rng);
   return net;
@@ -40,12 +40,13 @@ std::vector<StartSample> start_samples(const std::vector<simulator::Scenario>& p
     throw StartLabelsError(std::to_string(labels.labels.size()) + " labels for " +
                            std::to_string(pool.size()) + " scenarios");
   ConflictEnvironment env(action_table_of(config), config.environment);
+  const policy::StateEncoder encoder(config.encoder);
   std::vector<StartSample> samples;
   samples.reserve(pool.size());
   for (std::size_t i = 0; i < pool.size(); ++i) {
     const StartLabel& label = labels.labels[i];
     env.reset(pool[i]);
-    StartSample s{env.state(), env.mask(), label.outcomes,
+    StartSample s{encoder.encode(env.input()), env.mask(), label.outcomes,
                   Eigen::VectorXf::Zero(static_cast<Eigen::Index>(label.outcomes.size()))};
     if (s.mask.size() != label.outcomes.size())
       throw StartLabelsError("scenario " + label.scenario_id + ": " +
@@ -65,9 +66,9 @@ std::vector<StartSample> start_samples(const std::vector<simulator::Scenario>& p
   return samples;
 }
 
-double start_success(const policy::QNetwork& network, const std::vector<StartSample>& samples) {
+double start_success(const policy::QFunction& network, const std::vector<StartSample>& samples) {
   if (samples.empty()) return 0.0;
-  policy::QNetwork::Activations act;
+  policy::QFunction::Activations act;
   std::size_t resolved = 0;
   for (const StartSample& s : samples) {
     network.forward(s.state, act);
@@ -80,7 +81,7 @@ StartLabelLearner::StartLabelLearner(const TrainingConfig& config, std::uint64_t
     : config_(config),
       seed_(seed),
       network_(initialised(config, seed)),
-      adam_(network_, adam_settings(config)) {}
+      adam_(std::as_const(network_).layers(), adam_settings(config)) {}
 
 void StartLabelLearner::train(const std::vector<StartSample>& samples,
                               const StartLabelSettings& settings,
@@ -91,7 +92,7 @@ void StartLabelLearner::train(const std::vector<StartSample>& samples,
   std::vector<std::size_t> order(samples.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   const auto batch = static_cast<std::size_t>(l.batch_size);
-  policy::QNetwork::Activations act;
+  policy::QFunction::Activations act;
   Eigen::VectorXf dloss_dq;
   for (long epoch = 1; epoch <= settings.epochs; ++epoch) {
     for (std::size_t i = order.size() - 1; i > 0; --i)
@@ -101,7 +102,7 @@ void StartLabelLearner::train(const std::vector<StartSample>& samples,
     std::size_t terms = 0;
     for (std::size_t first = 0; first < order.size(); first += batch) {
       const std::size_t end = std::min(first + batch, order.size());
-      policy::QNetwork::Gradients grads = network_.zero_gradients();
+      policy::Gradients grads = network_.zero_gradients();
       for (std::size_t k = first; k < end; ++k) {
         const StartSample& s = samples[order[k]];
         network_.forward(s.state, act);
@@ -118,7 +119,7 @@ void StartLabelLearner::train(const std::vector<StartSample>& samples,
         network_.backward(s.state, act, dloss_dq, grads);
       }
       clip_each_tensor(grads, l.grad_norm_clipping);
-      adam_.step(network_, grads);
+      adam_.step(network_.layers(), grads);
     }
     if (on_epoch)
       on_epoch({epoch, terms == 0 ? 0.0 : loss / static_cast<double>(terms),

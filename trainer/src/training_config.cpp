@@ -20,6 +20,11 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::int64_t kLongMax = std::numeric_limits<long>::max();
 
+constexpr std::array<common::Named<policy::EncoderKind>, 2> kEncoders{{
+    {"grid", policy::EncoderKind::kGrid},
+    {"relative", policy::EncoderKind::kRelative},
+}};
+
 constexpr std::array<common::Named<bool>, 2> kCommandRewards{{
     {"final_period", false},
     {"every_period", true},
@@ -100,16 +105,30 @@ void training_keys(V& v, C& c) {
   v.number({"learner.prioritized_replay", "epsilon", "Added to every priority"}, p.epsilon, 1e-300,
            1.0);
 
+  v.choice({"network", "encoder", "The state encoder", "",
+            "grid: the paper's 20 x 20 x 20 cells; relative: each pair aircraft's own state and "
+            "intent and the others as a set in its track frame, a Deep Sets network shared by A "
+            "and B (trainer/README.md)"},
+           c.encoder, std::span<const common::Named<policy::EncoderKind>>(kEncoders));
   std::vector<long> hidden{c.hidden1, c.hidden2};
-  v.integers(
-      {"network", "hidden", "Units of the two hidden layers", "", "64 and 64: the paper's network"},
-      hidden, 1, kLongMax, 2);
+  v.integers({"network", "hidden", "Units of the two hidden layers", "",
+              "64 and 64: the paper's network; relative: the head's, after the pooling"},
+             hidden, 1, kLongMax, 2);
   if constexpr (!std::is_const_v<C>) {
     c.hidden1 = hidden[0];
     c.hidden2 = hidden[1];
   }
+  std::vector<long> set_hidden{c.set_hidden1, c.set_hidden2};
+  v.integers({"network", "set_hidden",
+              "Units of the two layers each element goes through before the pooling", "",
+              "relative encoder only"},
+             set_hidden, 1, kLongMax, 2);
+  if constexpr (!std::is_const_v<C>) {
+    c.set_hidden1 = set_hidden[0];
+    c.set_hidden2 = set_hidden[1];
+  }
   v.boolean({"network", "dueling", "A dueling head (value and advantage streams)", "",
-             "false: the paper's one stream"},
+             "false: the paper's one stream; grid encoder only"},
             c.dueling);
 
   auto& e = c.environment;
@@ -188,6 +207,9 @@ void check_rules(const common::TomlReader& reader, const TrainingConfig& c) {
     throw reader.rule_error(
         {"environment.action_table"},
         "environment.action_table: unknown table \"" + c.action_table + "\" (known: paper)");
+  if (c.dueling && c.encoder != policy::EncoderKind::kGrid)
+    throw reader.rule_error({"network.dueling", "network.encoder"},
+                            "network.dueling is for the grid encoder only");
   if (l.prioritized_replay.enabled && l.n_step > 1)
     throw reader.rule_error(
         {"learner.n_step", "learner.prioritized_replay.enabled"},
@@ -243,14 +265,24 @@ policy::ActionTable action_table_of(const TrainingConfig& config) {
                             "\"");
 }
 
-policy::QNetworkShape network_shape_of(const TrainingConfig& config) {
+policy::QFunction network_of(const TrainingConfig& config) {
+  const std::size_t outputs = action_table_of(config).size();
+  if (config.encoder == policy::EncoderKind::kRelative) {
+    policy::SetQNetworkShape shape;
+    shape.set_hidden1 = static_cast<std::size_t>(config.set_hidden1);
+    shape.set_hidden2 = static_cast<std::size_t>(config.set_hidden2);
+    shape.hidden1 = static_cast<std::size_t>(config.hidden1);
+    shape.hidden2 = static_cast<std::size_t>(config.hidden2);
+    shape.outputs = outputs;
+    return policy::SetQNetwork(shape);
+  }
   policy::QNetworkShape shape;
   shape.inputs = policy::GridEncoder::kSize;
   shape.hidden1 = static_cast<std::size_t>(config.hidden1);
   shape.hidden2 = static_cast<std::size_t>(config.hidden2);
-  shape.outputs = action_table_of(config).size();
+  shape.outputs = outputs;
   shape.dueling = config.dueling;
-  return shape;
+  return policy::QNetwork(shape);
 }
 
 }  // namespace atc::trainer

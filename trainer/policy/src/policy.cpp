@@ -2,6 +2,7 @@
 #include "atc/policy/policy.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 
 namespace atc::policy {
@@ -39,24 +40,22 @@ ActionTable action_table_from_json(const nlohmann::json& j, const std::string& s
   }
 }
 
-Policy::Policy(ActionTable actions, QNetwork network, nlohmann::json training)
-    : actions_(std::move(actions)), network_(std::move(network)), training_(std::move(training)) {
-  if (network_.shape().outputs != actions_.size()) {
-    throw std::invalid_argument("the network has " + std::to_string(network_.shape().outputs) +
+Policy::Policy(ActionTable actions, QFunction network, nlohmann::json training)
+    : actions_(std::move(actions)),
+      network_(std::move(network)),
+      encoder_(network_.encoder()),
+      training_(std::move(training)) {
+  if (network_.outputs() != actions_.size()) {
+    throw std::invalid_argument("the network has " + std::to_string(network_.outputs()) +
                                 " outputs, the action table " + std::to_string(actions_.size()));
   }
 }
 
 nlohmann::json Policy::header() const {
-  const QNetworkShape& s = network_.shape();
   return {{"format", "atc-dqn"},
           {"encoder", {{"name", encoder_.name()}}},
           {"action_table", to_json(actions_)},
-          {"network",
-           {{"inputs", s.inputs},
-            {"hidden", {s.hidden1, s.hidden2}},
-            {"outputs", s.outputs},
-            {"dueling", s.dueling}}},
+          {"network", network_.header()},
           {"training", training_}};
 }
 
@@ -72,39 +71,28 @@ Policy Policy::load(const std::string& path) {
     return h[key];
   };
   if (need("format") != "atc-dqn") throw ModelFileError(path, "header format is not \"atc-dqn\"");
-  const GridEncoder encoder;
   const nlohmann::json& enc = need("encoder");
-  if (!enc.is_object() || !enc.contains("name") || enc["name"] != encoder.name()) {
-    throw ModelFileError(
-        path, "encoder " + enc.dump() + " is not this build's \"" + encoder.name() + "\"");
+  const std::optional<EncoderKind> kind =
+      enc.is_object() && enc.contains("name") && enc["name"].is_string()
+          ? StateEncoder::from_model_name(enc["name"].get<std::string>())
+          : std::nullopt;
+  if (!kind) {
+    throw ModelFileError(path, "encoder " + enc.dump() + " is none of this build's (\"" +
+                                   StateEncoder(EncoderKind::kGrid).name() + "\", \"" +
+                                   StateEncoder(EncoderKind::kRelative).name() + "\")");
   }
   ActionTable actions = action_table_from_json(need("action_table"), path);
-  const nlohmann::json& n = need("network");
-  QNetworkShape shape;
-  try {
-    shape.inputs = n.at("inputs").get<std::size_t>();
-    shape.hidden1 = n.at("hidden").at(0).get<std::size_t>();
-    shape.hidden2 = n.at("hidden").at(1).get<std::size_t>();
-    shape.outputs = n.at("outputs").get<std::size_t>();
-    shape.dueling = n.at("dueling").get<bool>();
-  } catch (const nlohmann::json::exception& e) {
-    throw ModelFileError(path, std::string("header network: ") + e.what());
-  }
-  if (shape.inputs != GridEncoder::kSize) {
-    throw ModelFileError(path, "network inputs " + std::to_string(shape.inputs) +
-                                   " are not the encoder's " + std::to_string(GridEncoder::kSize));
-  }
-  if (shape.outputs != actions.size()) {
-    throw ModelFileError(path, "network outputs " + std::to_string(shape.outputs) +
+  QFunction network = QFunction::from_model(*kind, need("network"), model.tensors, path);
+  if (network.outputs() != actions.size()) {
+    throw ModelFileError(path, "network outputs " + std::to_string(network.outputs()) +
                                    " are not the action table's " + std::to_string(actions.size()));
   }
-  QNetwork network = QNetwork::from_tensors(shape, model.tensors, path);
   return Policy(std::move(actions), std::move(network),
                 h.value("training", nlohmann::json::object()));
 }
 
-std::vector<RankedAction> Policy::rank(const SparseState& state, const std::vector<bool>& mask,
-                                       QNetwork::Activations& scratch) const {
+std::vector<RankedAction> Policy::rank(const EncodedState& state, const std::vector<bool>& mask,
+                                       QFunction::Activations& scratch) const {
   network_.forward(state, scratch);
   std::vector<RankedAction> out;
   for (std::size_t i = 0; i < actions_.size() && i < mask.size(); ++i) {

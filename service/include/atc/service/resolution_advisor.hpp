@@ -269,7 +269,7 @@ class ResolutionAdvisor {
   AdviceSettings settings_;
   policy::ActionTable actions_;
   simulator::TrajectoryPredictor predictor_;
-  policy::QNetwork::Activations scratch_;
+  policy::QFunction::Activations scratch_;
 };
 
 }  // namespace atc::service

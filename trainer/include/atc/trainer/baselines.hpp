@@ -85,7 +85,7 @@ class ModelDecider : public Decider {
   std::size_t verify_top_;
   Verification verification_;
   std::unique_ptr<SearchDecider> search_;  // verified mode only
-  policy::QNetwork::Activations scratch_;
+  policy::QFunction::Activations scratch_;
   std::vector<double> decision_us_, verification_us_;
   std::size_t beyond_top_ = 0, nominal_only_ = 0, found_by_search_ = 0, none_verified_ = 0;
   std::size_t first_ranked_ = 0;

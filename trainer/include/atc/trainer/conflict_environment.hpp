@@ -11,7 +11,7 @@
 
 #include "atc/common/input_error.hpp"
 #include "atc/policy/action_table.hpp"
-#include "atc/policy/grid_encoder.hpp"
+#include "atc/policy/state_encoder.hpp"
 #include "atc/simulator/conflict_detection.hpp"
 #include "atc/simulator/flight_integrator.hpp"
 #include "atc/simulator/random.hpp"
@@ -75,10 +75,12 @@ class ConflictEnvironment {
   /// Gives action `index` (a masked action is refused: std::invalid_argument) and flies one period.
   StepResult step(std::size_t index);
 
-  /// The encoded state now and which actions are feasible now.
-  const policy::SparseState& state() const { return episode_.state; }
-  /// What the state encodes: every aircraft as surveillance sees it now, the pair first (A, B).
+  /// What a policy decides on now (encode it with the policy's encoder): every aircraft as
+  /// surveillance sees it, the pair first (A, B), and the pair's intents. Valid until the next
+  /// step, reset or restore.
+  policy::DecisionInput input() const { return {episode_.observations, episode_.intents}; }
   const std::vector<policy::Observation>& observations() const { return episode_.observations; }
+  /// Which actions are feasible now.
   const std::vector<bool>& mask() const { return episode_.mask; }
   bool done() const { return episode_.outcome != PeriodOutcome::kContinue; }
   PeriodOutcome outcome() const { return episode_.outcome; }
@@ -141,7 +143,6 @@ class ConflictEnvironment {
 
   policy::ActionTable actions_;
   EnvironmentSettings settings_;
-  policy::GridEncoder encoder_;
   simulator::TrajectoryPredictor predictor_;
   simulator::Rng noise_rng_;
 
@@ -184,7 +185,7 @@ class ConflictEnvironment {
     std::optional<simulator::AtcCommand> previous_command;
     std::optional<simulator::PairSeparation> resolved;
     std::vector<policy::Observation> observations;
-    policy::SparseState state;
+    std::array<policy::ReferenceIntent, 2> intents;
     std::vector<bool> mask;
     std::vector<simulator::TrafficAircraft> observed_pair;        // A, B as surveillance sees them
     std::vector<simulator::TrafficAircraft> observed_neighbours;  // under uncertainty only

@@ -16,6 +16,7 @@
 #include "atc/trainer/conflict_environment.hpp"
 #include "atc/trainer/optimisation.hpp"
 #include "atc/trainer/replay_buffer.hpp"
+#include "atc/trainer/start_labels.hpp"
 #include "atc/trainer/training_config.hpp"
 
 namespace atc::trainer {
@@ -65,10 +66,15 @@ class DqnLearner {
   /// atc-train --start-labels): the online and the target network become it, Adam starts anew.
   /// Call before train(). @throws std::invalid_argument when its shape is not the
   /// configuration's (both named).
-  void start_from(const policy::QNetwork& network);
+  void start_from(const policy::QFunction& network);
+  /// Label targets (issue 17, part 3): at each scenario's start, every action whose start label
+  /// resolves or fails is also regressed on its exact return, beside the TD target of the action
+  /// taken. `labels` must be the pool's (train() checks the scenario ids), in the pool's order.
+  /// Call before train().
+  void use_start_labels(StartLabels labels);
   /// The online network with the configuration's action table; `training` goes in the header.
   policy::Policy policy(nlohmann::json training) const;
-  const policy::QNetwork& online() const { return online_; }
+  const policy::QFunction& online() const { return online_; }
   double epsilon_at(long step) const;
   long steps_done() const { return steps_done_; }
   const TrainingSeeds& seeds() const { return seeds_; }
@@ -79,21 +85,23 @@ class DqnLearner {
  private:
   struct Replay;
   double update(long step);  // one gradient step; returns the batch's mean Huber loss
-  std::size_t act(const policy::SparseState& state, const std::vector<bool>& mask, double epsilon,
+  std::size_t act(const policy::EncodedState& state, const std::vector<bool>& mask, double epsilon,
                   double* max_q);
   void store(Transition t);
 
   TrainingConfig config_;
   TrainingSeeds seeds_;
   policy::ActionTable actions_;
-  policy::QNetwork online_, target_;
+  policy::StateEncoder encoder_;
+  policy::QFunction online_, target_;
   Adam adam_;
   simulator::Rng exploration_rng_, replay_rng_, scenario_rng_;
   std::unique_ptr<Replay> replay_;
-  policy::QNetwork::Activations act_, act_next_, act_next_online_;
-  policy::QNetwork::Gradients grads_;
+  policy::QFunction::Activations act_, act_next_, act_next_online_;
+  policy::Gradients grads_;
   long steps_done_ = 0;
   std::vector<EpisodeRecord> recent_;
+  std::optional<StartLabels> start_labels_;
 };
 
 }  // namespace atc::trainer

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "atc/policy/q_network.hpp"
+#include "atc/policy/dense_layer.hpp"
 
 namespace atc::trainer {
 
@@ -16,7 +16,7 @@ double huber_derivative(double x, double delta = 1.0);
 /// Scales each gradient tensor (every layer's weights, every layer's bias, separately) whose
 /// L2 norm exceeds max_norm down to max_norm (tf.clip_by_norm per tensor, SB2's
 /// grad_norm_clipping = 10).
-void clip_each_tensor(policy::QNetwork::Gradients& g, double max_norm);
+void clip_each_tensor(policy::Gradients& g, double max_norm);
 
 /// TensorFlow's Adam (lr_t = lr sqrt(1 - b2^t) / (1 - b1^t); theta -= lr_t m / (sqrt(v) + eps)),
 /// applied to every parameter at every step as TF does for a dense layer: the moments of
@@ -29,11 +29,13 @@ class Adam {
     double beta2 = 0.999;
     double epsilon = 1e-8;
   };
-  Adam(const policy::QNetwork& net, Settings settings);
-  Adam(const policy::QNetwork& net) : Adam(net, Settings{}) {}
+  /// For a network's layers (QNetwork::layers(), SetQNetwork::layers(), QFunction::layers()).
+  Adam(const std::vector<const policy::DenseLayer*>& layers, Settings settings);
+  explicit Adam(const std::vector<const policy::DenseLayer*>& layers) : Adam(layers, Settings{}) {}
 
-  /// One update of `net` with the gradient `g` (laid out as net.zero_gradients()).
-  void step(policy::QNetwork& net, const policy::QNetwork::Gradients& g);
+  /// One update of the layers (those Adam was made for) with the gradient `g`, laid out as the
+  /// network's zero_gradients().
+  void step(const std::vector<policy::DenseLayer*>& layers, const policy::Gradients& g);
   long steps() const { return t_; }
 
  private:

@@ -1,24 +1,28 @@
-// Experience replay holding sparse states, sampled uniformly with replacement (SB2's ReplayBuffer).
+// Experience replay holding encoded states (the grid's sparse), sampled uniformly with replacement
+// (SB2's ReplayBuffer).
 #pragma once
 
 #include <cstddef>
 #include <vector>
 
-#include "atc/policy/grid_encoder.hpp"
+#include "atc/policy/state_encoder.hpp"
 #include "atc/simulator/random.hpp"
 
 namespace atc::trainer {
 
 /// One transition of the decision process.
 struct Transition {
-  policy::SparseState state;
+  policy::EncodedState state;
   std::size_t action = 0;
   double reward = 0.0;
-  policy::SparseState next_state;
+  policy::EncodedState next_state;
   std::vector<bool> next_mask;  ///< feasible actions in next_state (for the masked max)
   bool done = false;
   int horizon =
       1;  ///< environment steps the reward spans (n-step): the target discounts by gamma^horizon
+  /// At a scenario's start, with label targets (DqnLearner::use_start_labels): each action's
+  /// known return (NaN where it is not known: masked or open), else empty.
+  std::vector<float> known_returns;
 };
 
 /// A ring of at most `capacity` transitions (the oldest overwritten), states kept sparse: a

@@ -26,7 +26,7 @@ struct StartLabelSettings {
 
 /// One scenario's start, encoded, with its targets.
 struct StartSample {
-  policy::SparseState state;
+  policy::EncodedState state;
   std::vector<bool> mask;
   std::vector<StartOutcome> outcomes;
   Eigen::VectorXf targets;  ///< per action; 0 where masked (never trained)
@@ -42,7 +42,7 @@ struct StartEpoch {
 /// The network's best feasible action (the first of equals; no command always feasible).
 std::size_t best_feasible(const Eigen::VectorXf& q, const std::vector<bool>& mask);
 
-/// The starts of `pool` encoded as the environment encodes them, with `labels`' targets.
+/// The starts of `pool` encoded by the configuration's encoder, with `labels`' targets.
 /// @throws StartLabelsError when a label's mask disagrees with the environment's (labels made
 /// under another action table or simulator).
 std::vector<StartSample> start_samples(const std::vector<simulator::Scenario>& pool,
@@ -50,13 +50,13 @@ std::vector<StartSample> start_samples(const std::vector<simulator::Scenario>& p
                                        const StartLabelSettings& settings);
 
 /// The share of `samples` whose best feasible output by `network` resolves.
-double start_success(const policy::QNetwork& network, const std::vector<StartSample>& samples);
+double start_success(const policy::QFunction& network, const std::vector<StartSample>& samples);
 
-/// Trains a fresh network (the configuration's shape, Glorot-initialised from the "network-init"
-/// stream of `seed`) on the samples: epochs in an order reshuffled each one ("scenario-order"
-/// stream), batches of learner.batch_size, Huber loss over every feasible output, per-tensor
-/// clipping and Adam at learner.learning_rate. Single-threaded: the same inputs give the same
-/// network bit for bit.
+/// Trains a fresh network (the configuration's encoder and shape, Glorot-initialised from the
+/// "network-init" stream of `seed`) on the samples: epochs in an order reshuffled each one
+/// ("scenario-order" stream), batches of learner.batch_size, Huber loss over every feasible output,
+/// per-tensor clipping and Adam at learner.learning_rate. Single-threaded: the same inputs give the
+/// same network bit for bit.
 class StartLabelLearner {
  public:
   StartLabelLearner(const TrainingConfig& config, std::uint64_t seed);
@@ -64,14 +64,14 @@ class StartLabelLearner {
   void train(const std::vector<StartSample>& samples, const StartLabelSettings& settings,
              const std::function<void(const StartEpoch&)>& on_epoch = {});
 
-  const policy::QNetwork& network() const { return network_; }
+  const policy::QFunction& network() const { return network_; }
   /// The network with the configuration's action table; `training` goes in the header.
   policy::Policy policy(nlohmann::json training) const;
 
  private:
   TrainingConfig config_;
   std::uint64_t seed_;
-  policy::QNetwork network_;
+  policy::QFunction network_;
   Adam adam_;
 };
 

@@ -10,7 +10,7 @@
 
 #include "atc/common/config_keys.hpp"
 #include "atc/policy/action_table.hpp"
-#include "atc/policy/q_network.hpp"
+#include "atc/policy/q_function.hpp"
 #include "atc/trainer/environment_settings.hpp"
 #include "atc/trainer/optimisation.hpp"
 
@@ -53,7 +53,9 @@ struct LearnerSettings {
 /// Everything a training run depends on besides its seed and its scenarios.
 struct TrainingConfig {
   LearnerSettings learner;
+  policy::EncoderKind encoder = policy::EncoderKind::kGrid;
   long hidden1 = 64, hidden2 = 64;
+  long set_hidden1 = 64, set_hidden2 = 64;  ///< relative encoder: the element network's
   bool dueling = false;
   EnvironmentSettings environment;
   std::string action_table = "paper";
@@ -78,7 +80,7 @@ std::string config_hash(const TrainingConfig& config);
 
 /// The action table the configuration names ("paper").
 policy::ActionTable action_table_of(const TrainingConfig& config);
-/// The network shape the configuration gives for that table and the grid encoder.
-policy::QNetworkShape network_shape_of(const TrainingConfig& config);
+/// A network (all zeros) of the configuration's encoder and shape, for that table.
+policy::QFunction network_of(const TrainingConfig& config);
 
 }  // namespace atc::trainer

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "atc/policy/action_table.hpp"
-#include "atc/policy/grid_encoder.hpp"
-#include "atc/policy/q_network.hpp"
+#include "atc/policy/q_function.hpp"
+#include "atc/policy/state_encoder.hpp"
 
 namespace atc::policy {
 
@@ -21,37 +21,39 @@ struct RankedAction {
 
 /// Network + encoder + action table. The model file's header records:
 ///   "format": "atc-dqn", "encoder": {"name": ...}, "action_table": {"name", "commands": [{"kind",
-///   "change"}]}, "network": {"inputs", "hidden": [h1, h2], "outputs", "dueling"}, "training":
-///   {...}
+///   "change"}]}, "network": {...} (QFunction::header(), by encoder), "training": {...}
 /// (the training configuration, its hash, seeds, step count and git revision, written by the
 /// trainer; free-form here). Thread-compatible: rank() is const, each thread its Activations.
 class Policy {
  public:
-  Policy(ActionTable actions, QNetwork network, nlohmann::json training = nlohmann::json::object());
+  Policy(ActionTable actions, QFunction network,
+         nlohmann::json training = nlohmann::json::object());
 
-  /// Loads and checks a model file: the encoder must be this build's grid encoder, the action
-  /// table must parse and match the network's outputs, the tensors the declared layer sizes.
+  /// Loads and checks a model file: the encoder must be one of this build's (grid or relative),
+  /// the action table must parse and match the network's outputs, the network's header its
+  /// encoder, the tensors the declared layer sizes.
   /// @throws ModelFileError naming the file and what does not match.
   static Policy load(const std::string& path);
   /// Writes the model file (header as above, the network's tensors).
   void save(const std::string& path) const;
 
   /// The feasible actions (mask[i] true) ranked by Q-value, best first.
-  std::vector<RankedAction> rank(const SparseState& state, const std::vector<bool>& mask,
-                                 QNetwork::Activations& scratch) const;
+  std::vector<RankedAction> rank(const EncodedState& state, const std::vector<bool>& mask,
+                                 QFunction::Activations& scratch) const;
 
   const ActionTable& actions() const { return actions_; }
-  const QNetwork& network() const { return network_; }
-  QNetwork& network() { return network_; }
-  const GridEncoder& encoder() const { return encoder_; }
+  const QFunction& network() const { return network_; }
+  QFunction& network() { return network_; }
+  /// The encoder the network reads (encode a DecisionInput with it, then rank()).
+  const StateEncoder& encoder() const { return encoder_; }
   const nlohmann::json& training() const { return training_; }
   /// The header the model file carries.
   nlohmann::json header() const;
 
  private:
   ActionTable actions_;
-  QNetwork network_;
-  GridEncoder encoder_;
+  QFunction network_;
+  StateEncoder encoder_;
   nlohmann::json training_;
 };
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "atc/policy/dense_layer.hpp"
 #include "atc/policy/grid_encoder.hpp"
 #include "atc/policy/model_file.hpp"
 #include "atc/simulator/random.hpp"
@@ -23,16 +24,6 @@ struct QNetworkShape {
   std::size_t outputs = 40;
   bool dueling = false;
   bool operator==(const QNetworkShape&) const = default;
-};
-
-/// Row-major float matrix: row i of a first-layer weight matrix is input i's fan-out, so a
-/// sparse input is a sum of a few rows.
-using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-/// One dense layer: y = W^T x + b, W stored inputs x outputs.
-struct DenseLayer {
-  RowMatrix weights;
-  Eigen::VectorXf bias;
 };
 
 /// The network's parameters and its forward pass. forward() is const and thread-compatible
@@ -51,20 +42,9 @@ class QNetwork {
   /// Q-values of the sparse state into act.q (size outputs); indices must be < inputs.
   void forward(const SparseState& state, Activations& act) const;
 
-  /// Gradient of a loss with respect to the parameters, laid out like layers(). The first layer
-  /// of each tower is sparse: only the input rows a state touched are held (`rows`, one row of
-  /// `row_values` each), so that a step costs what the state's non-zeros cost, not 4 M floats.
-  struct Gradients {
-    struct Layer {
-      RowMatrix weights;  ///< dense layers (empty for a first layer)
-      Eigen::VectorXf bias;
-      std::vector<std::uint32_t> rows;  ///< first layers: the input rows touched
-      std::vector<Eigen::VectorXf> row_values;
-    };
-    std::vector<Layer> layers;
-    /// The gradient of weight (row, column) of layer `layer` (0 for untouched first-layer rows).
-    float weight(std::size_t layer, std::size_t row, std::size_t column) const;
-  };
+  /// Gradients laid out like layers(); the first layer of each tower is sparse (only the input
+  /// rows a state touched are held).
+  using Gradients = policy::Gradients;
   /// Empty gradients shaped for this network.
   Gradients zero_gradients() const;
   /// Adds to `grads` the gradient of a loss whose derivative with respect to the Q-values of
