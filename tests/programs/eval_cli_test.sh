@@ -91,7 +91,8 @@ check(j["decision_p50_us"] is None and j["decision_p99_us"] is None, "decision t
 check(sum(j["periods_used"].values()) == 3, "periods_used")
 check(j["search_budget_hits"] is None and j["reflown"] is None and j["reflown_losses"] is None,
       "search and reflown figures of a deterministic rules run")
-check(j["policy"] == "rules" and j["model_id"] is None, "policy, model_id")
+check(j["policy"] == "rules" and j["model_id"] is None and j["encoder"] is None,
+      "policy, model_id, encoder")
 ' "$dir/rules.json" || fail "the --json report"
 python3 -c 'import json, sys; j = json.load(open(sys.argv[1])); sys.exit(0 if len(j["episodes"]) == 3 else 1)' \
   "$dir/report.json" || fail "--out does not hold the 3 episodes"

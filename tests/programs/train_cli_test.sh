@@ -110,5 +110,22 @@ expect_usage_error "excludes" --warm-start "$dir/s/model.bin" --start-labels "$d
 printf 'not a model\n' > "$dir/broken.bin"
 expect_usage_error "broken.bin" --warm-start "$dir/broken.bin" --generate 6 --seed 8 --out "$dir/x"
 
+# DQN with label targets, on the relative encoder: the run names both; labels of another pool are
+# refused naming the digest, and label targets go with DQN only.
+printf '[learner]\nlearning_starts = 30\n[network]\nencoder = "relative"\n' > "$dir/relative.toml"
+"$train" --config "$dir/relative.toml" --label-targets "$dir/g8.labels.jsonl" --generate 6 --seed 8 \
+  --steps 60 --checkpoints 60 --no-plots --out "$dir/lt" 2> "$dir/lt.err" ||
+  fail "the label-targets run exited $?: $(cat "$dir/lt.err")"
+python3 - "$dir/lt/run.json" << 'PY' || fail "run.json does not name the label targets and the encoder"
+import json, sys
+r = json.load(open(sys.argv[1]))
+assert r["label_targets"]["start_labels"].endswith("g8.labels.jsonl")
+assert r["config"]["network"]["encoder"] == "relative"
+PY
+expect_usage_error "digest" --label-targets "$dir/g8.labels.jsonl" --generate 6 --seed 9 \
+  --steps 10 --out "$dir/x"
+expect_usage_error "excludes" --label-targets "$dir/g8.labels.jsonl" \
+  --start-labels "$dir/g8.labels.jsonl" --generate 6 --seed 8 --out "$dir/x"
+
 [ "$failures" -eq 0 ] && echo "train_cli: all checks passed"
 [ "$failures" -eq 0 ]

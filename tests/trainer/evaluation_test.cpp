@@ -217,6 +217,7 @@ TEST(Evaluation, AtcEvalRefusesTheModelsTrainingPool) {
   EXPECT_EQ(j["policy"], "model");
   EXPECT_TRUE(j["model_id"].is_string());
   EXPECT_EQ(j["model_id"].get<std::string>(), policy::model_id_of_file(unknown));
+  EXPECT_EQ(j["encoder"], "grid-20x20x20-v1");
   std::filesystem::remove_all(dir);
 }
 

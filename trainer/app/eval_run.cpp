@@ -186,6 +186,7 @@ int run_eval(const EvalOptions& o) {
   options.progress = print_progress;
   EvaluationReport report = evaluate(pool.scenarios, *decider, options);
   report.model_id = model_id;
+  if (policy) report.encoder = policy->encoder().name();
   if (verified != nullptr && o.verify_top > 0) {
     report.verify_top = o.verify_top;
     report.verify_bounds = o.verify_bounds;

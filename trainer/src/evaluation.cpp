@@ -268,6 +268,7 @@ nlohmann::json to_json(const EvaluationReport& r, bool with_episodes) {
   nlohmann::json j;
   j["policy"] = r.policy;
   j["model_id"] = or_null(r.model_id);
+  j["encoder"] = or_null(r.encoder);
   j["scenarios"] = r.scenarios;
   j["solved"] = r.solved;
   j["success_rate"] =

@@ -87,6 +87,7 @@ struct CategoryFigures {
 struct EvaluationReport {
   std::string policy;                   ///< the decider's name
   std::optional<std::string> model_id;  ///< set by the caller for a model
+  std::optional<std::string> encoder;   ///< the model's (its file's name), set by the caller
   /// Set by the caller for a model-verified decider (ModelDecider): its k, the decisions found
   /// beyond the k best, verified on the nominal model only, with none verified; how it verifies.
   std::optional<std::size_t> verify_top, verified_first_ranked, verified_beyond_top,
