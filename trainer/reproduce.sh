@@ -14,6 +14,10 @@
 #   sensitivity  full runs varying the learning rate, the discount and p_fail (figures 5, 6)
 #   sets         the model (alone and verified) and the baselines on a dense and a blocked set
 #                (other generator settings)
+#   factorial    issue 17, part 4: encoder (grid, relative) x targets (TD, label targets) x seeds
+#                1, 2, 3 on one pool (seed 1's 16,865, labelled once), every run's network alone
+#                on the validation set (2,000, seed 1003); OUT/factorial/summary.md names the arm
+#                chosen, with McNemar's tests and the learning curves
 #   summary      OUT/summary.md from everything above
 # Binaries come from build/bin (run `make` first). Needs python3 and gnuplot for the summary and
 # the plots.
@@ -25,7 +29,7 @@ if [ "${1:-}" = "-o" ]; then
   out="$2"
   shift 2
 fi
-stages="${*:-reference table5 baselines designed sensitivity sets summary}"
+stages="${*:-reference table5 baselines designed sensitivity sets factorial summary}"
 mkdir -p "$out"
 log() { echo "reproduce: $(date -u +%H:%M:%S) $*" >&2; }
 # claim NAME: true if this process may produce NAME. Two processes may run the script at once
@@ -41,6 +45,7 @@ claim() {
 }
 
 held_out="--generate 1000 --seed 1001"  # never trained on: the training pools use seed 1
+validation="--generate 2000 --seed 1003"  # the set arms are chosen on
 model="$out/reference/model.bin"
 verified="--verify-top 3 --verify-bounds"  # the model as the service uses it ("model-verified")
 
@@ -124,6 +129,32 @@ for stage in $stages; do
           evaluate "sets/$set-$p" --policy "$p" --scenarios "$out/sets/$set.jsonl"
         done
       done
+      ;;
+    factorial)
+      f="$out/factorial"
+      mkdir -p "$f"
+      if [ ! -s "$f/g1.labels.jsonl" ] && claim factorial/g1; then
+        "$bin/atc-sim" scenarios --generate 16865 --seed 1 --out "$f/g1.jsonl" 2> /dev/null
+        log "factorial: atc-label on the pool"
+        "$bin/atc-label" --scenarios "$f/g1.jsonl" --out "$f/g1.labels.jsonl" 2> "$f/g1.labels.log"
+        rmdir "$f/g1.lock"
+      fi
+      for encoder in grid relative; do
+        config="$root/trainer/profiles/reference.toml"
+        [ "$encoder" = relative ] && config="$root/trainer/profiles/encoders/relative.toml"
+        for targets in td labels; do
+          extra=""
+          [ "$targets" = labels ] && extra="--label-targets $f/g1.labels.jsonl"
+          for seed in 1 2 3; do
+            arm="factorial/$encoder-$targets-$seed"
+            # shellcheck disable=SC2086
+            train "$arm" --config "$config" --scenarios "$f/g1.jsonl" --seed "$seed" $extra --no-plots
+            evaluate "$arm-validation" --model "$out/$arm/model.bin" $validation
+          done
+        done
+      done
+      python3 "$root/trainer/plots/factorial.py" "$f" > "$f/summary.md"
+      log "factorial: $f/summary.md"
       ;;
     summary)
       python3 "$root/trainer/plots/summary.py" "$out" > "$out/summary.md"

@@ -61,5 +61,36 @@ assert (n, w) == (4, 7.5) and abs(z - (7.5 - 5) / math.sqrt(7.5 - 60 / 48)) < 1e
 assert wilcoxon([0, 0]) is None
 ' "$root/trainer/plots" || fail "the signed-rank test"
 
+# The factorial's summary: two arms of one seed each (the small run above, and one more), their
+# validation reports on 3 scenarios, the arm chosen, McNemar's test and the learning curves.
+mkdir -p "$dir/f"
+cp -r "$dir/out/reference" "$dir/f/small-1"
+"$train_bin" --config "$dir/c.toml" --generate 3 --seed 6 --steps 60 --out "$dir/f/other-1" \
+  --no-plots 2> /dev/null || fail "atc-train exited $?"
+for run in small-1 other-1; do
+  "$eval_bin" --model "$dir/f/$run/model.bin" --generate 3 --seed 7 --json \
+    --out "$dir/f/$run-validation-episodes.json" 2> /dev/null | tail -n 1 \
+    > "$dir/f/$run-validation.json" || fail "atc-eval of $run exited $?"
+done
+python3 "$root/trainer/plots/factorial.py" "$dir/f" > "$dir/factorial.md" ||
+  fail "factorial.py exited $?"
+grep -q "^| small | 1 | " "$dir/factorial.md" && grep -q "^| other | 1 | " "$dir/factorial.md" &&
+  grep -q "^Chosen on validation: " "$dir/factorial.md" &&
+  grep -q "^| [a-z]* | 1 | [0-3] | [0-3] | " "$dir/factorial.md" ||
+  fail "factorial summary: $(cat "$dir/factorial.md")"
+head -c 4 "$dir/f/learning_curves.png" 2> /dev/null | grep -q PNG || fail "no learning_curves.png"
+rm "$dir/f/other-1-validation-episodes.json"
+python3 "$root/trainer/plots/factorial.py" "$dir/f" > /dev/null 2>&1 &&
+  fail "a run without its validation episodes was taken"
+# McNemar's exact test against hand counts: 0 and 5 discordant pairs, p = 2 / 32; 1 and 4,
+# p = 2 x (1 + 5) / 32; equal counts, 1.
+python3 -c '
+import sys
+sys.path.insert(0, sys.argv[1])
+from factorial import mcnemar
+assert abs(mcnemar(0, 5) - 2 / 32) < 1e-12 and abs(mcnemar(4, 1) - 12 / 32) < 1e-12
+assert mcnemar(3, 3) == 1.0 and mcnemar(0, 0) == 1.0
+' "$root/trainer/plots" || fail "the McNemar test"
+
 [ "$failures" -eq 0 ] && echo "reproduce_plots: all checks passed"
 [ "$failures" -eq 0 ]
