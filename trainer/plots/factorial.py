@@ -129,9 +129,9 @@ def curves(folder, runs):
                 lines.append(f"'{path}' using 1:4 with lines title '{arm} seed {seed}'")
     script = os.path.join(folder, "curves.gp")
     with open(script, "w") as f:
-        f.write("set datafile separator ','\nset key bottom right\nset xlabel 'training step'\n"
+        f.write("set datafile separator ','\nset key outside right\nset xlabel 'training step'\n"
                 "set ylabel 'success, last 100 episodes'\nset yrange [0:1]\n"
-                "set terminal pngcairo size 1000,600\n"
+                "set terminal pngcairo size 1200,600\n"
                 f"set output '{os.path.join(folder, 'learning_curves.png')}'\n"
                 "plot " + ", \\\n     ".join(lines) + "\n")
     if shutil.which("gnuplot"):
