@@ -51,23 +51,30 @@ double greedy_success(const policy::Policy& policy, const std::vector<simulator:
   return static_cast<double>(solved) / static_cast<double>(tests.size());
 }
 
-TEST(DqnLearner, LearnsTheHeadOnEncounterIn5000StepsOnEachOf3Seeds) {
+TEST(DqnLearner, LearnsTheHeadOnEncounterIn5000StepsOnEachOf3SeedsWithEitherEncoder) {
   const std::vector<simulator::Scenario> pool = head_on_pool(400, 1);
   const std::vector<simulator::Scenario> tests = head_on_pool(100, 2);
-  TrainingConfig config = reference_config();
-  config.learner.steps = 5000;
-  for (const std::uint64_t seed : {11u, 12u, 13u}) {
-    DqnLearner learner(config, seed);
-    const auto start = std::chrono::steady_clock::now();
-    learner.train(pool, {});
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const double success = greedy_success(learner.policy({}), tests);
-    std::printf(
-        "seed %llu: %.0f %% of 100 held-out head-on encounters solved after 5000 steps "
-        "(%.1f s, %.0f steps/s)\n",
-        static_cast<unsigned long long>(seed), 100.0 * success, seconds, 5000.0 / seconds);
-    EXPECT_GE(success, 0.95) << "seed " << seed;
+  for (const policy::EncoderKind encoder :
+       {policy::EncoderKind::kGrid, policy::EncoderKind::kRelative}) {
+    TrainingConfig config = reference_config();
+    config.encoder = encoder;
+    config.learner.steps = 5000;
+    const char* const name = encoder == policy::EncoderKind::kGrid ? "grid" : "relative";
+    for (const std::uint64_t seed : {11u, 12u, 13u}) {
+      DqnLearner learner(config, seed);
+      const auto start = std::chrono::steady_clock::now();
+      learner.train(pool, {});
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const policy::Policy policy = learner.policy({});
+      EXPECT_EQ(policy.encoder().kind(), encoder);
+      const double success = greedy_success(policy, tests);
+      std::printf(
+          "%s, seed %llu: %.0f %% of 100 held-out head-on encounters solved after 5000 steps "
+          "(%.1f s, %.0f steps/s)\n",
+          name, static_cast<unsigned long long>(seed), 100.0 * success, seconds, 5000.0 / seconds);
+      EXPECT_GE(success, 0.95) << name << ", seed " << seed;
+    }
   }
 }
 
@@ -91,22 +98,6 @@ TEST(DqnLearner, TheSameSeedGivesTheSameNetworkBitForBit) {
 
 // A warm start: the run begins from the given network (its greedy policy before any update is
 // that network's), and a network of another shape is refused naming both.
-TEST(DqnLearner, TheRelativeEncoderLearnsTheHeadOnEncounterIn5000Steps) {
-  const std::vector<simulator::Scenario> pool = head_on_pool(400, 1);
-  const std::vector<simulator::Scenario> tests = head_on_pool(100, 2);
-  TrainingConfig config = reference_config();
-  config.encoder = policy::EncoderKind::kRelative;
-  config.learner.steps = 5000;
-  DqnLearner learner(config, 11);
-  learner.train(pool, {});
-  const policy::Policy policy = learner.policy({});
-  EXPECT_EQ(policy.encoder().kind(), policy::EncoderKind::kRelative);
-  const double success = greedy_success(policy, tests);
-  std::printf("relative encoder, seed 11: %.0f %% of 100 held-out head-on encounters solved\n",
-              100.0 * success);
-  EXPECT_GE(success, 0.95);
-}
-
 TEST(DqnLearner, AWarmStartBeginsFromTheGivenNetwork) {
   const std::vector<simulator::Scenario> pool = head_on_pool(20, 3);
   TrainingConfig config = reference_config();
